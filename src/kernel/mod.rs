@@ -1,0 +1,22 @@
+//! Layer 2 — geometry: points, lines (Plücker), planes, exact filtered predicates, the line
+//! through a point and two lines, lines through four lines or segments, and swaths.
+
+pub mod linalg;
+mod line;
+mod point;
+mod predicates;
+mod stab;
+mod stab_segments;
+mod swath;
+mod through_point;
+
+pub use line::{HPoint, Line, Plane};
+pub use point::{is_zero_vec, vec3, Point3};
+pub use predicates::{
+    orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d, orient3d_exact, orient3d_f64,
+    orient3d_in, orient3d_static, Point2,
+};
+pub use stab::{canonical, meets_flat, stab_flats, Component, Family, Flat, StabError, SurdLine, Transversals};
+pub use stab_segments::{meets_segment, stab_segments, Segment, SegmentComponent, SegmentTransversals};
+pub use swath::{classify_conic, on_quadric, plane_frame, section, swath, Conic, ConicKind, Quadric, SwathDegeneracy};
+pub use through_point::{line_through_point, ThroughPoint};

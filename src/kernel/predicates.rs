@@ -1,0 +1,223 @@
+//! Orientation predicates, exact and filtered.
+//!
+//! Each predicate is written once over [`Ring`] (`orient3d_in` ...) and offered as
+//! * `orient3d` — **filtered** (the default): a semi-static f64 filter when all coordinates
+//!   are doubles, else an interval filter, else exact; every outcome counted in
+//!   [`crate::num::filter`];
+//! * `orient3d_exact` — always exact rational arithmetic;
+//! * `orient3d_f64` — plain floating point, no guarantee (for measuring only).
+//!
+//! The semi-static error bounds are CGAL's (`Filtered_kernel/internal/Static_filters/
+//! Orientation_{2,3}.h`, derived with its `Static_filter_error` forward error analysis) for
+//! exactly the same evaluation order, which the code below reproduces term by term:
+//! differences to the first point, then `m01 = a00*a11 - a10*a01`, `m02 = a00*a21 - a20*a01`,
+//! `m12 = a10*a21 - a20*a11`, `det = m01*a22 - m02*a12 + m12*a02`. The bound is
+//! `eps = 5.1107127829973299e-15 · maxx · maxy · maxz` (maxima of the absolute differences per
+//! axis), valid when the smallest maximum is at least 1e-97 (no underflow in `eps`) and the
+//! largest below 1e102 (no overflow in `det`); outside that range the filter abstains.
+
+use super::point::Point3;
+use crate::num::filter::{record, Pred};
+use crate::num::{Interval, RationalBackend, Ring, Sign};
+
+/// A point of the plane with exact coordinates and an f64 shadow.
+#[derive(Clone, Debug)]
+pub struct Point2<R = crate::num::Q> {
+    c: [R; 2],
+    approx: [f64; 2],
+    f64_exact: bool,
+}
+
+impl<R: PartialEq> PartialEq for Point2<R> {
+    fn eq(&self, o: &Self) -> bool {
+        self.c == o.c
+    }
+}
+impl<R: Eq> Eq for Point2<R> {}
+
+impl<R: RationalBackend> Point2<R> {
+    /// A point from exact coordinates.
+    pub fn new(c: [R; 2]) -> Point2<R> {
+        let approx = [c[0].to_f64(), c[1].to_f64()];
+        let f64_exact = (0..2)
+            .all(|i| approx[i].is_finite() && R::from_f64_exact(approx[i]).is_some_and(|e| e == c[i]));
+        Point2 { c, approx, f64_exact }
+    }
+    /// Integer coordinates.
+    pub fn from_i64(x: i64, y: i64) -> Point2<R> {
+        Point2::new([R::from_i64(x), R::from_i64(y)])
+    }
+    /// The exact coordinates.
+    pub fn coords(&self) -> &[R; 2] {
+        &self.c
+    }
+    /// Nearest doubles.
+    pub fn approx(&self) -> [f64; 2] {
+        self.approx
+    }
+    fn enclose(&self) -> [Interval; 2] {
+        if self.f64_exact {
+            return self.approx.map(Interval::point);
+        }
+        let e = |r: &R| {
+            let (lo, hi) = r.enclose();
+            Interval::new(lo, hi)
+        };
+        [e(&self.c[0]), e(&self.c[1])]
+    }
+}
+
+/// `sign det[q - p; r - p]` in any ring: positive when `p, q, r` turn counter-clockwise.
+pub fn orient2d_in<F: Ring>(p: &[F; 2], q: &[F; 2], r: &[F; 2]) -> Option<Sign> {
+    let a00 = q[0].clone() - p[0].clone();
+    let a01 = q[1].clone() - p[1].clone();
+    let a10 = r[0].clone() - p[0].clone();
+    let a11 = r[1].clone() - p[1].clone();
+    (a00 * a11 - a10 * a01).sign()
+}
+
+/// `sign det[q - p; r - p; s - p]` in any ring: positive when `s` lies on the side of the
+/// plane `(p, q, r)` that `(q - p) × (r - p)` points to (CGAL's `orientation`).
+pub fn orient3d_in<F: Ring>(p: &[F; 3], q: &[F; 3], r: &[F; 3], s: &[F; 3]) -> Option<Sign> {
+    let d = |a: &[F; 3], i: usize| a[i].clone() - p[i].clone();
+    let (a00, a01, a02) = (d(q, 0), d(q, 1), d(q, 2));
+    let (a10, a11, a12) = (d(r, 0), d(r, 1), d(r, 2));
+    let (a20, a21, a22) = (d(s, 0), d(s, 1), d(s, 2));
+    let m01 = a00.clone() * a11.clone() - a10.clone() * a01.clone();
+    let m02 = a00 * a21.clone() - a20.clone() * a01;
+    let m12 = a10 * a21 - a20 * a11;
+    (m01 * a22 - m02 * a12 + m12 * a02).sign()
+}
+
+/// The semi-static filter of `orient2d` on doubles; `None` when it abstains.
+#[inline]
+pub fn orient2d_static(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> Option<Sign> {
+    let (pqx, pqy, prx, pry) = (q[0] - p[0], q[1] - p[1], r[0] - p[0], r[1] - p[1]);
+    let det = pqx * pry - prx * pqy;
+    let mut maxx = pqx.abs().max(prx.abs());
+    let mut maxy = pqy.abs().max(pry.abs());
+    if maxx > maxy {
+        std::mem::swap(&mut maxx, &mut maxy);
+    }
+    if maxx < 1e-146 {
+        if maxx == 0.0 {
+            return Some(Sign::Zero);
+        }
+    } else if maxy < 1e153 {
+        let eps = 8.887_205_737_259_28e-16 * maxx * maxy;
+        if det > eps {
+            return Some(Sign::Positive);
+        }
+        if det < -eps {
+            return Some(Sign::Negative);
+        }
+    }
+    None
+}
+
+/// The semi-static filter of `orient3d` on doubles; `None` when it abstains.
+#[inline]
+pub fn orient3d_static(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Option<Sign> {
+    let (pqx, pqy, pqz) = (q[0] - p[0], q[1] - p[1], q[2] - p[2]);
+    let (prx, pry, prz) = (r[0] - p[0], r[1] - p[1], r[2] - p[2]);
+    let (psx, psy, psz) = (s[0] - p[0], s[1] - p[1], s[2] - p[2]);
+    let mut maxx = pqx.abs().max(prx.abs()).max(psx.abs());
+    let mut maxy = pqy.abs().max(pry.abs()).max(psy.abs());
+    let mut maxz = pqz.abs().max(prz.abs()).max(psz.abs());
+    let m01 = pqx * pry - prx * pqy;
+    let m02 = pqx * psy - psx * pqy;
+    let m12 = prx * psy - psx * pry;
+    let det = m01 * psz - m02 * prz + m12 * pqz;
+    let eps = 5.110_712_782_997_33e-15 * maxx * maxy * maxz;
+    if maxx > maxz {
+        std::mem::swap(&mut maxx, &mut maxz);
+    }
+    if maxy > maxz {
+        std::mem::swap(&mut maxy, &mut maxz);
+    } else if maxy < maxx {
+        std::mem::swap(&mut maxx, &mut maxy);
+    }
+    if maxx < 1e-97 {
+        if maxx == 0.0 {
+            return Some(Sign::Zero);
+        }
+    } else if maxz < 1e102 {
+        if det > eps {
+            return Some(Sign::Positive);
+        }
+        if det < -eps {
+            return Some(Sign::Negative);
+        }
+    }
+    None
+}
+
+/// Filtered orientation of three points of the plane.
+///
+/// # Example
+/// ```
+/// use penumbra::kernel::{orient2d, Point2};
+/// use penumbra::num::Sign;
+/// let p = |x, y| Point2::from_i64(x, y);
+/// assert_eq!(orient2d(&p(0, 0), &p(1, 0), &p(0, 1)), Sign::Positive);
+/// assert_eq!(orient2d(&p(0, 0), &p(1, 1), &p(2, 2)), Sign::Zero);
+/// ```
+pub fn orient2d<R: RationalBackend>(p: &Point2<R>, q: &Point2<R>, r: &Point2<R>) -> Sign {
+    if p.f64_exact && q.f64_exact && r.f64_exact {
+        if let Some(s) = orient2d_static(p.approx, q.approx, r.approx) {
+            record(Pred::Orient2d, true);
+            return s;
+        }
+    }
+    if let Some(s) = orient2d_in(&p.enclose(), &q.enclose(), &r.enclose()) {
+        record(Pred::Orient2d, true);
+        return s;
+    }
+    record(Pred::Orient2d, false);
+    orient2d_exact(p, q, r)
+}
+
+/// Exact orientation of three points of the plane (no filter).
+pub fn orient2d_exact<R: RationalBackend>(p: &Point2<R>, q: &Point2<R>, r: &Point2<R>) -> Sign {
+    orient2d_in(&p.c, &q.c, &r.c).unwrap_or(Sign::Zero)
+}
+
+/// Plain-f64 orientation of three points (no guarantee; measuring only).
+pub fn orient2d_f64(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> Sign {
+    orient2d_in(&p, &q, &r).unwrap_or(Sign::Zero)
+}
+
+/// Filtered orientation of four points of space.
+///
+/// # Example
+/// ```
+/// use penumbra::kernel::{orient3d, Point3};
+/// use penumbra::num::Sign;
+/// let p = |x, y, z| Point3::from_i64(x, y, z);
+/// assert_eq!(orient3d(&p(0,0,0), &p(1,0,0), &p(0,1,0), &p(0,0,1)), Sign::Positive);
+/// assert_eq!(orient3d(&p(0,0,0), &p(1,0,0), &p(0,1,0), &p(5,7,0)), Sign::Zero);
+/// ```
+pub fn orient3d<R: RationalBackend>(p: &Point3<R>, q: &Point3<R>, r: &Point3<R>, s: &Point3<R>) -> Sign {
+    if p.is_f64_exact() && q.is_f64_exact() && r.is_f64_exact() && s.is_f64_exact() {
+        if let Some(o) = orient3d_static(p.approx(), q.approx(), r.approx(), s.approx()) {
+            record(Pred::Orient3d, true);
+            return o;
+        }
+    }
+    if let Some(o) = orient3d_in(&p.enclose(), &q.enclose(), &r.enclose(), &s.enclose()) {
+        record(Pred::Orient3d, true);
+        return o;
+    }
+    record(Pred::Orient3d, false);
+    orient3d_exact(p, q, r, s)
+}
+
+/// Exact orientation of four points (no filter).
+pub fn orient3d_exact<R: RationalBackend>(p: &Point3<R>, q: &Point3<R>, r: &Point3<R>, s: &Point3<R>) -> Sign {
+    orient3d_in(p.coords(), q.coords(), r.coords(), s.coords()).unwrap_or(Sign::Zero)
+}
+
+/// Plain-f64 orientation of four points (no guarantee; measuring only).
+pub fn orient3d_f64(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Sign {
+    orient3d_in(&p, &q, &r, &s).unwrap_or(Sign::Zero)
+}

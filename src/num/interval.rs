@@ -1,0 +1,203 @@
+//! f64 interval arithmetic with outward rounding: the dynamic filter.
+//!
+//! Rust has no access to the FPU rounding mode, so every operation computes the
+//! round-to-nearest result and then widens it by one ulp on each side (`next_down`/`next_up`).
+//! Round-to-nearest is within half an ulp of the exact result, so the widened interval always
+//! contains it: a sign read off an interval that excludes 0 is proven.
+
+use super::ring::{Ring, Sign};
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A closed interval `[lo, hi]` of reals, with f64 bounds, containing the exact value.
+///
+/// # Example
+/// ```
+/// use penumbra::num::{Interval, Ring, Sign};
+/// let a = Interval::point(0.1); // 0.1 as the double nearest to 1/10
+/// let b = a * a - Interval::point(0.01);
+/// assert!(b.lo() <= b.hi());
+/// assert_eq!(Interval::point(2.0).sign(), Some(Sign::Positive));
+/// assert_eq!((Interval::point(3.0) - Interval::point(3.0)).sign(), Some(Sign::Zero));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    lo: f64,
+    hi: f64,
+}
+
+#[inline]
+fn down(x: f64) -> f64 {
+    if x == f64::NEG_INFINITY || x.is_nan() {
+        x
+    } else {
+        x.next_down()
+    }
+}
+#[inline]
+fn up(x: f64) -> f64 {
+    if x == f64::INFINITY || x.is_nan() {
+        x
+    } else {
+        x.next_up()
+    }
+}
+
+/// Rounded-to-nearest result `r` of an operation whose exact value is `r` whenever the
+/// operation was exact; we widen only when it may not have been. `a + b` is exact when the
+/// error term is 0, which `two_sum` checks cheaply.
+#[inline]
+fn add_bounds(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    // Knuth's two-sum: err is the exact rounding error of s (valid without overflow).
+    let bb = s - a;
+    let err = (a - (s - bb)) + (b - bb);
+    if err == 0.0 && s.is_finite() {
+        (s, s)
+    } else if err > 0.0 && s.is_finite() {
+        (s, up(s))
+    } else if err < 0.0 && s.is_finite() {
+        (down(s), s)
+    } else {
+        (down(s), up(s))
+    }
+}
+
+/// Below this magnitude a product's rounding error may itself underflow, so the fused
+/// multiply-add no longer gives it exactly: such products are widened both ways. (An exact
+/// zero factor gives an exact zero product and is handled before.)
+const UNDERFLOW_GUARD: f64 = f64::MIN_POSITIVE * 9_007_199_254_740_992.0;
+
+#[inline]
+fn mul_bounds(a: f64, b: f64) -> (f64, f64) {
+    if a == 0.0 || b == 0.0 {
+        return (0.0, 0.0);
+    }
+    let p = a * b;
+    if !p.is_finite() || p.abs() < UNDERFLOW_GUARD {
+        return (down(p), up(p));
+    }
+    // The exact error of the product via fused multiply-add.
+    let err = a.mul_add(b, -p);
+    if err == 0.0 {
+        (p, p)
+    } else if err > 0.0 {
+        (p, up(p))
+    } else {
+        (down(p), p)
+    }
+}
+
+impl Interval {
+    /// The degenerate interval `[v, v]` (exact: `v` is an exact dyadic rational).
+    #[inline]
+    pub fn point(v: f64) -> Interval {
+        Interval { lo: v, hi: v }
+    }
+    /// `[lo, hi]`; requires `lo <= hi`.
+    #[inline]
+    pub fn new(lo: f64, hi: f64) -> Interval {
+        debug_assert!(lo <= hi || lo.is_nan() || hi.is_nan());
+        Interval { lo, hi }
+    }
+    /// Lower bound.
+    #[inline]
+    pub fn lo(&self) -> f64 {
+        self.lo
+    }
+    /// Upper bound.
+    #[inline]
+    pub fn hi(&self) -> f64 {
+        self.hi
+    }
+    /// The midpoint (an approximation, for drawing and heuristics).
+    pub fn mid(&self) -> f64 {
+        0.5 * self.lo + 0.5 * self.hi
+    }
+    /// Whether the bounds are finite numbers (NaN or infinite bounds decide nothing).
+    pub fn is_finite(&self) -> bool {
+        self.lo.is_finite() && self.hi.is_finite()
+    }
+    /// Square root of an interval (its negative part clamped to 0).
+    pub fn sqrt(self) -> Interval {
+        let lo = if self.lo <= 0.0 { 0.0 } else { down(self.lo.sqrt()).max(0.0) };
+        Interval { lo, hi: up(self.hi.max(0.0).sqrt()) }
+    }
+}
+
+impl Add for Interval {
+    type Output = Interval;
+    #[inline]
+    fn add(self, o: Interval) -> Interval {
+        let lo = add_bounds(self.lo, o.lo).0;
+        let hi = add_bounds(self.hi, o.hi).1;
+        Interval { lo, hi }
+    }
+}
+impl Sub for Interval {
+    type Output = Interval;
+    #[inline]
+    fn sub(self, o: Interval) -> Interval {
+        self + (-o)
+    }
+}
+impl Neg for Interval {
+    type Output = Interval;
+    #[inline]
+    fn neg(self) -> Interval {
+        Interval { lo: -self.hi, hi: -self.lo }
+    }
+}
+impl Mul for Interval {
+    type Output = Interval;
+    #[inline]
+    fn mul(self, o: Interval) -> Interval {
+        let c = [
+            mul_bounds(self.lo, o.lo),
+            mul_bounds(self.lo, o.hi),
+            mul_bounds(self.hi, o.lo),
+            mul_bounds(self.hi, o.hi),
+        ];
+        if c.iter().any(|(l, h)| l.is_nan() || h.is_nan()) {
+            return Interval { lo: f64::NEG_INFINITY, hi: f64::INFINITY };
+        }
+        let lo = c.iter().map(|x| x.0).fold(f64::INFINITY, f64::min);
+        let hi = c.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
+        Interval { lo, hi }
+    }
+}
+
+impl Ring for Interval {
+    fn zero() -> Self {
+        Interval::point(0.0)
+    }
+    fn one() -> Self {
+        Interval::point(1.0)
+    }
+    fn from_i64(v: i64) -> Self {
+        let f = v as f64;
+        if v.unsigned_abs() < (1u64 << 53) {
+            Interval::point(f)
+        } else {
+            Interval { lo: down(f), hi: up(f) }
+        }
+    }
+    /// Proven sign, or `None` when the interval contains 0 (and is not exactly `[0, 0]`).
+    fn sign(&self) -> Option<Sign> {
+        if self.lo > 0.0 {
+            Some(Sign::Positive)
+        } else if self.hi < 0.0 {
+            Some(Sign::Negative)
+        } else if self.lo == 0.0 && self.hi == 0.0 {
+            Some(Sign::Zero)
+        } else {
+            None
+        }
+    }
+    fn inv(&self) -> Option<Self> {
+        if self.lo > 0.0 || self.hi < 0.0 {
+            Some(Interval { lo: down(1.0 / self.hi), hi: up(1.0 / self.lo) })
+        } else {
+            None
+        }
+    }
+}

@@ -1,0 +1,19 @@
+//! Layer 1 — numbers: exact rationals (two backends), f64 intervals (the filter), quadratic
+//! surds, exact input parsing and the filtered/exact decision counters.
+//!
+//! See `docs/ARCHITECTURE.md` for the exactness contract these types implement.
+
+pub mod filter;
+mod interval;
+mod parse;
+mod rational;
+mod ring;
+mod surd;
+
+pub use interval::Interval;
+pub use parse::{parse_rational, rational_from_f64, rational_from_json, NumberError, MAX_DIGITS, MAX_EXPONENT};
+#[cfg(feature = "rug")]
+pub use rational::RugQ;
+pub use rational::{convert, to_ratio_string, NumQ, RationalBackend, Q};
+pub use ring::{ExactRing, Ring, Sign};
+pub use surd::{cmp_surds, Surd};

@@ -1,0 +1,289 @@
+//! The exact rational backend concept and its two implementations.
+//!
+//! * `rug::Rational` (GMP) — feature `rug`, the default;
+//! * `num_rational::BigRational` (pure Rust) — always compiled; the default backend when the
+//!   feature `num` is on or `rug` is off.
+//!
+//! [`Q`] is the default backend chosen by features; generic code names [`RationalBackend`].
+
+use super::ring::{ExactRing, Ring, Sign};
+use num_bigint::BigInt;
+use num_traits::{Signed, ToPrimitive, Zero};
+use std::cmp::Ordering;
+use std::fmt::Display;
+use std::hash::Hash;
+use std::ops::Div;
+
+/// An exact rational number type: a field with total order.
+///
+/// # Example
+/// ```
+/// use penumbra::num::{RationalBackend, Q, Sign, ExactRing};
+/// let third = Q::from_ratio(1, 3);
+/// let x = third.clone() + third.clone() + third;
+/// assert_eq!(x, Q::from_i64_exact(1));
+/// assert_eq!((Q::from_ratio(-1, 7)).exact_sign(), Sign::Negative);
+/// ```
+pub trait RationalBackend:
+    ExactRing + Ord + Eq + Hash + Display + Div<Output = Self> + Send + Sync + 'static
+{
+    /// A short name of the backend (`"rug"` or `"num"`).
+    const NAME: &'static str;
+    /// The integer `v`.
+    fn from_i64_exact(v: i64) -> Self {
+        <Self as Ring>::from_i64(v)
+    }
+    /// `n / d`; `d` must be nonzero.
+    fn from_ratio(n: i64, d: i64) -> Self {
+        Self::from_i64_exact(n) / Self::from_i64_exact(d)
+    }
+    /// The exact value of a finite `f64` (every finite double is a dyadic rational).
+    fn from_f64_exact(v: f64) -> Option<Self>;
+    /// From a big integer numerator and denominator given as `num_bigint` values (den != 0).
+    fn from_bigints(n: &BigInt, d: &BigInt) -> Self;
+    /// Numerator and denominator (denominator > 0, lowest terms) as `num_bigint` values.
+    fn to_bigints(&self) -> (BigInt, BigInt);
+    /// The nearest `f64` (ties to even), or ±inf/0 on overflow/underflow.
+    fn to_f64(&self) -> f64;
+    /// The absolute value.
+    fn abs(&self) -> Self {
+        if self.exact_sign() == Sign::Negative {
+            -self.clone()
+        } else {
+            self.clone()
+        }
+    }
+    /// The exact square root when `self` is the square of a rational.
+    fn sqrt_exact(&self) -> Option<Self> {
+        let (n, d) = self.to_bigints();
+        if n.is_negative() {
+            return None;
+        }
+        let rn = n.sqrt();
+        let rd = d.sqrt();
+        if &rn * &rn == n && &rd * &rd == d {
+            Some(Self::from_bigints(&rn, &rd))
+        } else {
+            None
+        }
+    }
+    /// An f64 interval `[lo, hi]` guaranteed to contain the value.
+    fn enclose(&self) -> (f64, f64) {
+        let f = self.to_f64();
+        if !f.is_finite() {
+            return if f > 0.0 {
+                (f64::MAX, f64::INFINITY)
+            } else {
+                (f64::NEG_INFINITY, -f64::MAX)
+            };
+        }
+        match Self::from_f64_exact(f) {
+            Some(e) => match e.cmp(self) {
+                Ordering::Equal => (f, f),
+                Ordering::Less => (f, f.next_up()),
+                Ordering::Greater => (f.next_down(), f),
+            },
+            None => (f.next_down(), f.next_up()),
+        }
+    }
+}
+
+/// The default exact rational type selected by cargo features.
+#[cfg(all(feature = "rug", not(feature = "num")))]
+pub type Q = rug::Rational;
+/// The default exact rational type selected by cargo features.
+#[cfg(not(all(feature = "rug", not(feature = "num"))))]
+pub type Q = num_rational::BigRational;
+
+/// The pure-Rust backend type (always available).
+pub type NumQ = num_rational::BigRational;
+/// The GMP backend type.
+#[cfg(feature = "rug")]
+pub type RugQ = rug::Rational;
+
+// ---------------------------------------------------------------- num-rational backend
+
+impl Ring for num_rational::BigRational {
+    fn zero() -> Self {
+        Zero::zero()
+    }
+    fn one() -> Self {
+        num_traits::One::one()
+    }
+    fn from_i64(v: i64) -> Self {
+        num_rational::BigRational::from_integer(BigInt::from(v))
+    }
+    fn sign(&self) -> Option<Sign> {
+        Some(self.exact_sign())
+    }
+    fn inv(&self) -> Option<Self> {
+        if Zero::is_zero(self) {
+            None
+        } else {
+            Some(self.recip())
+        }
+    }
+}
+
+impl ExactRing for num_rational::BigRational {
+    fn exact_sign(&self) -> Sign {
+        if self.numer().is_negative() {
+            Sign::Negative
+        } else if Zero::is_zero(self.numer()) {
+            Sign::Zero
+        } else {
+            Sign::Positive
+        }
+    }
+}
+
+impl RationalBackend for num_rational::BigRational {
+    const NAME: &'static str = "num";
+    fn from_f64_exact(v: f64) -> Option<Self> {
+        num_rational::BigRational::from_float(v)
+    }
+    fn from_bigints(n: &BigInt, d: &BigInt) -> Self {
+        num_rational::BigRational::new(n.clone(), d.clone())
+    }
+    fn to_bigints(&self) -> (BigInt, BigInt) {
+        (self.numer().clone(), self.denom().clone())
+    }
+    fn to_f64(&self) -> f64 {
+        bigratio_to_f64(self.numer(), self.denom())
+    }
+}
+
+/// Correctly rounded n/d for big integers (d > 0).
+fn bigratio_to_f64(n: &BigInt, d: &BigInt) -> f64 {
+    if Zero::is_zero(n) {
+        return 0.0;
+    }
+    let neg = n.is_negative();
+    let n = n.abs();
+    // Scale so that the quotient has 54+ significant bits, then round once.
+    let nb = n.bits() as i64;
+    let db = d.bits() as i64;
+    let shift = 65 - (nb - db); // quotient then has about 65 bits
+    let (num, den) = if shift >= 0 {
+        (n << (shift as usize), d.clone())
+    } else {
+        (n, d << ((-shift) as usize))
+    };
+    let q = &num / &den;
+    let r = &num % &den;
+    // q has 64..66 bits; keep it as u128 with a sticky bit for the remainder.
+    let mut qi = q.to_u128().unwrap_or(u128::MAX);
+    if !Zero::is_zero(&r) {
+        qi |= 1;
+    }
+    // qi * 2^-shift, rounded to nearest by the u128 -> f64 conversion (which rounds correctly),
+    // then scaled exactly by a power of two (exact unless it under/overflows).
+    let f = qi as f64; // correctly rounded (sticky bit keeps ties honest)
+    let r = scale_pow2(f, -shift);
+    if neg {
+        -r
+    } else {
+        r
+    }
+}
+
+fn scale_pow2(mut f: f64, mut e: i64) -> f64 {
+    while e > 1000 {
+        f *= 2f64.powi(1000);
+        e -= 1000;
+    }
+    while e < -1000 {
+        f *= 2f64.powi(-1000);
+        e += 1000;
+    }
+    f * 2f64.powi(e as i32)
+}
+
+// ---------------------------------------------------------------- rug backend
+
+#[cfg(feature = "rug")]
+mod rug_impl {
+    use super::*;
+    use rug::Rational;
+
+    impl Ring for Rational {
+        fn zero() -> Self {
+            Rational::new()
+        }
+        fn one() -> Self {
+            Rational::from(1)
+        }
+        fn from_i64(v: i64) -> Self {
+            Rational::from(v)
+        }
+        fn sign(&self) -> Option<Sign> {
+            Some(self.exact_sign())
+        }
+        fn inv(&self) -> Option<Self> {
+            if self.cmp0() == Ordering::Equal {
+                None
+            } else {
+                Some(self.clone().recip())
+            }
+        }
+    }
+
+    impl ExactRing for Rational {
+        fn exact_sign(&self) -> Sign {
+            match self.cmp0() {
+                Ordering::Less => Sign::Negative,
+                Ordering::Equal => Sign::Zero,
+                Ordering::Greater => Sign::Positive,
+            }
+        }
+    }
+
+    impl RationalBackend for Rational {
+        const NAME: &'static str = "rug";
+        fn from_f64_exact(v: f64) -> Option<Self> {
+            Rational::from_f64(v)
+        }
+        fn from_bigints(n: &BigInt, d: &BigInt) -> Self {
+            let n = rug::Integer::from_str_radix(&n.to_str_radix(16), 16).expect("hex digits");
+            let d = rug::Integer::from_str_radix(&d.to_str_radix(16), 16).expect("hex digits");
+            Rational::from((n, d))
+        }
+        fn to_bigints(&self) -> (BigInt, BigInt) {
+            let n = BigInt::parse_bytes(self.numer().to_string_radix(16).as_bytes(), 16)
+                .expect("hex digits");
+            let d = BigInt::parse_bytes(self.denom().to_string_radix(16).as_bytes(), 16)
+                .expect("hex digits");
+            (n, d)
+        }
+        fn to_f64(&self) -> f64 {
+            Rational::to_f64(self)
+        }
+        fn sqrt_exact(&self) -> Option<Self> {
+            if self.cmp0() == Ordering::Less {
+                return None;
+            }
+            let (n, d) = (self.numer(), self.denom());
+            if n.is_perfect_square() && d.is_perfect_square() {
+                Some(Rational::from((n.clone().sqrt(), d.clone().sqrt())))
+            } else {
+                None
+            }
+        }
+    }
+}
+
+/// Converts between the two backends exactly.
+pub fn convert<A: RationalBackend, B: RationalBackend>(a: &A) -> B {
+    let (n, d) = a.to_bigints();
+    B::from_bigints(&n, &d)
+}
+
+/// A canonical text form `"p"` or `"p/q"` (lowest terms, q > 0) of any backend's value.
+pub fn to_ratio_string<R: RationalBackend>(r: &R) -> String {
+    let (n, d) = r.to_bigints();
+    if d == BigInt::from(1) {
+        n.to_string()
+    } else {
+        format!("{n}/{d}")
+    }
+}
