@@ -6,6 +6,7 @@ mod line;
 mod point;
 mod predicates;
 mod stab;
+mod stab_filter;
 mod stab_segments;
 mod swath;
 mod through_point;
@@ -17,6 +18,7 @@ pub use predicates::{
     orient3d_in, orient3d_static, Point2,
 };
 pub use stab::{canonical, meets_flat, stab_flats, Component, Family, Flat, StabError, SurdLine, Transversals};
+pub use stab_filter::{count_of, stab_count, stab_count_exact, stab_count_in, INFINITE_TRANSVERSALS};
 pub use stab_segments::{meets_segment, stab_segments, Segment, SegmentComponent, SegmentTransversals};
 pub use swath::{classify_conic, on_quadric, plane_frame, section, swath, Conic, ConicKind, Quadric, SwathDegeneracy};
 pub use through_point::{line_through_point, ThroughPoint};

@@ -1,0 +1,132 @@
+//! The number layer against independent oracles: exact decimal parsing against hand values,
+//! interval enclosures against exact rationals, surd signs against exact squaring, and the two
+//! backends against each other.
+
+use penumbra::num::{
+    cmp_surds, convert, parse_rational, rational_from_json, ExactRing, Interval, NumQ, NumberError, RationalBackend,
+    Ring, Sign, Surd, Q,
+};
+use proptest::prelude::*;
+use std::cmp::Ordering;
+
+#[test]
+fn decimals_are_exact() {
+    let q = |n, d| Q::from_ratio(n, d);
+    assert_eq!(parse_rational::<Q>("0.1").unwrap(), q(1, 10));
+    assert_eq!(parse_rational::<Q>("1e-3").unwrap(), q(1, 1000));
+    assert_eq!(parse_rational::<Q>("-2.5E+2").unwrap(), q(-250, 1));
+    assert_eq!(parse_rational::<Q>("3/6").unwrap(), q(1, 2));
+    assert_eq!(parse_rational::<Q>("0.5/3").unwrap(), q(1, 6));
+    assert_eq!(parse_rational::<Q>(".5").unwrap(), q(1, 2));
+    assert_eq!(parse_rational::<Q>("7.").unwrap(), q(7, 1));
+    let v: serde_json::Value = serde_json::from_str("[0.1, 1e-3, \"1/3\", 12345678901234567890123]").unwrap();
+    let a = v.as_array().unwrap();
+    assert_eq!(rational_from_json::<Q>(&a[0]).unwrap(), q(1, 10));
+    assert_eq!(rational_from_json::<Q>(&a[1]).unwrap(), q(1, 1000));
+    assert_eq!(rational_from_json::<Q>(&a[2]).unwrap(), q(1, 3));
+    assert_eq!(rational_from_json::<Q>(&a[3]).unwrap().to_string(), "12345678901234567890123");
+}
+
+#[test]
+fn bad_numbers_are_typed_errors() {
+    for t in ["", "abc", "1..2", "1e", "--1", "1/2/3", "0x10", "1 2"] {
+        assert!(matches!(parse_rational::<Q>(t), Err(NumberError::Malformed(_))), "{t:?}");
+    }
+    for t in ["NaN", "inf", "-Infinity"] {
+        assert!(matches!(parse_rational::<Q>(t), Err(NumberError::NonFinite(_))), "{t:?}");
+    }
+    assert!(matches!(parse_rational::<Q>("1/0"), Err(NumberError::ZeroDenominator(_))));
+    assert!(matches!(parse_rational::<Q>("1e999999"), Err(NumberError::TooLarge(_))));
+    assert!(matches!(parse_rational::<Q>(&"9".repeat(5000)), Err(NumberError::TooLarge(_))));
+    assert!(rational_from_json::<Q>(&serde_json::json!(true)).is_err());
+    assert!(penumbra::num::rational_from_f64::<Q>(f64::NAN).is_err());
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    /// f64 values are read exactly, and the two backends agree exactly.
+    #[test]
+    fn f64_exact_and_backends_agree(x in any::<f64>().prop_filter("finite", |x| x.is_finite())) {
+        let a = Q::from_f64_exact(x).unwrap();
+        let b = NumQ::from_f64_exact(x).unwrap();
+        prop_assert_eq!(convert::<Q, NumQ>(&a), b.clone());
+        prop_assert_eq!(a.to_f64(), x);
+        prop_assert_eq!(b.to_f64(), x);
+    }
+
+    /// Interval arithmetic encloses the exact result of a random expression.
+    #[test]
+    fn intervals_enclose(xs in prop::array::uniform4(-1.0e6..1.0e6f64), ops in prop::array::uniform3(0u8..3)) {
+        let mut iv = Interval::point(xs[0]);
+        let mut ex = NumQ::from_f64_exact(xs[0]).unwrap();
+        for (k, op) in ops.iter().enumerate() {
+            let (i2, e2) = (Interval::point(xs[k + 1] / 3.0), NumQ::from_f64_exact(xs[k + 1] / 3.0).unwrap());
+            match op {
+                0 => { iv = iv + i2; ex = ex + e2; }
+                1 => { iv = iv - i2; ex = ex - e2; }
+                _ => { iv = iv * i2; ex = ex * e2; }
+            }
+        }
+        let lo = NumQ::from_f64_exact(iv.lo()).unwrap();
+        let hi = NumQ::from_f64_exact(iv.hi()).unwrap();
+        prop_assert!(lo <= ex && ex <= hi, "{:?} does not contain {}", iv, ex);
+        if let Some(s) = iv.sign() { prop_assert_eq!(s, ex.exact_sign()); }
+    }
+
+    /// The sign of a + b√d against the independent oracle: compare a² with b²d by hand.
+    #[test]
+    fn surd_sign(a in -50i64..50, b in -50i64..50, d in 0i64..40, ad in 1i64..9, bd in 1i64..9) {
+        let (aq, bq) = (Q::from_ratio(a, ad), Q::from_ratio(b, bd));
+        let s = Surd::new(aq.clone(), bq.clone(), Q::from(d));
+        let f = (a as f64 / ad as f64) + (b as f64 / bd as f64) * (d as f64).sqrt();
+        // oracle: sign(a + b√d) from integer arithmetic on the squared magnitudes
+        let (an, bn) = (a * bd, b * ad); // common denominator ad*bd > 0
+        let want = if bn == 0 || d == 0 { Sign::of_i32(an.signum() as i32) }
+            else if an == 0 { Sign::of_i32(bn.signum() as i32) }
+            else if an.signum() == bn.signum() { Sign::of_i32(an.signum() as i32) }
+            else { match (an * an).cmp(&(bn * bn * d)) { Ordering::Greater => Sign::of_i32(an.signum() as i32), Ordering::Less => Sign::of_i32(bn.signum() as i32), Ordering::Equal => Sign::Zero } };
+        prop_assert_eq!(s.exact_sign(), want);
+        if want != Sign::Zero && f.abs() > 1e-9 { prop_assert_eq!(Sign::of_i32(f.signum() as i32), want); }
+        // inverse: s * s^-1 = 1
+        if want != Sign::Zero {
+            let one = s.clone() * s.inv().unwrap();
+            prop_assert_eq!(one.as_rational(), Some(&Q::from(1)));
+        }
+    }
+
+    /// Comparison across fields, against an independent integer computation:
+    /// sign(c + √a - √b) with c = p - q by squaring in i128.
+    #[test]
+    fn surd_compare_fields(a in 1i64..200, b in 1i64..200, p in -20i64..20, q in -20i64..20) {
+        let r = |x: i64| Q::from_i64_exact(x);
+        let sa = Surd::new(r(p), r(1), r(a));
+        let sb = Surd::new(r(q), r(1), r(b));
+        let got = cmp_surds(&sa, &sb);
+        let c = (p - q) as i128;
+        let (a, b) = (a as i128, b as i128);
+        // sign of t + 2c√a for integers t, c
+        let sgn_surd = |t: i128, c: i128| -> i128 {
+            if c == 0 || t.signum() == c.signum() { if t != 0 { t.signum() } else { c.signum() } }
+            else if t == 0 { c.signum() }
+            else { match (t * t).cmp(&(4 * c * c * a)) { Ordering::Greater => t.signum(), Ordering::Less => c.signum(), Ordering::Equal => 0 } }
+        };
+        // u = c + √a; sign(u) then compare u² = c² + a + 2c√a with b
+        let su = { let t = c; if t >= 0 { if t == 0 { 1 } else { 1 } } else if t * t < a { 1 } else if t * t == a { 0 } else { -1 } };
+        let want = if su < 0 { -1 } else if su == 0 { -1 /* 0 - √b < 0 */ } else { sgn_surd(c * c + a - b, c) };
+        let want = match want { x if x < 0 => Ordering::Less, 0 => Ordering::Equal, _ => Ordering::Greater };
+        prop_assert_eq!(got, want, "p={} q={} a={} b={}", p, q, a, b);
+        prop_assert_eq!(cmp_surds(&sb, &sa), got.reverse());
+    }
+}
+
+#[test]
+fn interval_sign_of_exact_zero() {
+    let z = Interval::point(3.0) - Interval::point(3.0);
+    assert_eq!(z.sign(), Some(Sign::Zero));
+    let t = Interval::point(0.1) * Interval::point(3.0) - Interval::point(0.3);
+    // 0.1*3 is inexact in binary: the interval is wide enough to be honest
+    let ex = NumQ::from_f64_exact(0.1).unwrap() * NumQ::from_i64_exact(3) - NumQ::from_f64_exact(0.3).unwrap();
+    let lo = NumQ::from_f64_exact(t.lo()).unwrap();
+    let hi = NumQ::from_f64_exact(t.hi()).unwrap();
+    assert!(lo <= ex && ex <= hi);
+}

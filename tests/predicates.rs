@@ -1,0 +1,126 @@
+//! Oracle 1 (filtered vs always-exact): every filtered predicate gives the exact sign, on
+//! random, near-degenerate (a few ulps off) and exactly degenerate inputs, with each backend.
+
+use penumbra::kernel::{orient2d, orient2d_exact, orient3d, orient3d_exact, Line, Point2, Point3};
+use penumbra::num::{filter, NumQ, RationalBackend, Sign};
+use proptest::prelude::*;
+
+fn nudge(x: f64, k: i8) -> f64 {
+    let mut y = x;
+    for _ in 0..k.unsigned_abs() {
+        y = if k > 0 { y.next_up() } else { y.next_down() };
+    }
+    y
+}
+
+fn check3<R: RationalBackend>(p: [[f64; 3]; 4]) {
+    let pts: Vec<Point3<R>> = p.iter().map(|c| Point3::from_f64(c[0], c[1], c[2]).unwrap()).collect();
+    let f = orient3d(&pts[0], &pts[1], &pts[2], &pts[3]);
+    let e = orient3d_exact(&pts[0], &pts[1], &pts[2], &pts[3]);
+    assert_eq!(f, e, "orient3d filtered != exact on {p:?}");
+    // permutation antisymmetry (metamorphic)
+    assert_eq!(orient3d(&pts[1], &pts[0], &pts[2], &pts[3]), e.flip());
+    // the side operator of the lines p0p1, p2p3 equals orient3d (docs of kernel::line)
+    if let (Some(a), Some(b)) = (Line::through(&pts[0], &pts[1]), Line::through(&pts[2], &pts[3])) {
+        assert_eq!(a.side_exact(&b), e);
+    }
+}
+
+fn check2<R: RationalBackend>(p: [[f64; 2]; 3]) {
+    let pts: Vec<Point2<R>> =
+        p.iter().map(|c| Point2::new([R::from_f64_exact(c[0]).unwrap(), R::from_f64_exact(c[1]).unwrap()])).collect();
+    assert_eq!(orient2d(&pts[0], &pts[1], &pts[2]), orient2d_exact(&pts[0], &pts[1], &pts[2]), "{p:?}");
+}
+
+fn coord() -> impl Strategy<Value = f64> {
+    prop_oneof![-1.0e3..1.0e3f64, -1.0..1.0f64, (-20i32..20).prop_map(f64::from), -1.0e-200..1.0e-200f64]
+}
+
+/// Points exactly on a plane through `o` spanned by `u`, `v` with small integer weights (all
+/// coordinates stay doubles: integer inputs).
+fn coplanar() -> impl Strategy<Value = [[f64; 3]; 4]> {
+    let iv = || prop::array::uniform3(-50i32..50);
+    (iv(), iv(), iv(), prop::array::uniform4((-5i32..5, -5i32..5))).prop_map(|(o, u, v, w)| {
+        let pt = |(a, b): (i32, i32)| [0, 1, 2].map(|i| f64::from(o[i] + a * u[i] + b * v[i]));
+        [pt(w[0]), pt(w[1]), pt(w[2]), pt(w[3])]
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+    #[test]
+    fn orient3d_random(p in prop::array::uniform4(prop::array::uniform3(coord()))) {
+        check3::<penumbra::num::Q>(p);
+        check3::<NumQ>(p);
+    }
+    #[test]
+    fn orient3d_degenerate(p in coplanar()) {
+        check3::<penumbra::num::Q>(p);
+        check3::<NumQ>(p);
+        let pts: Vec<Point3> = p.iter().map(|c| Point3::from_f64(c[0], c[1], c[2]).unwrap()).collect();
+        prop_assert_eq!(orient3d(&pts[0], &pts[1], &pts[2], &pts[3]), Sign::Zero);
+    }
+    #[test]
+    fn orient3d_near_degenerate(p in coplanar(), i in 0usize..4, j in 0usize..3, k in -4i8..=4, scale in 1u32..40) {
+        // scale to non-integers (exact: a power of two), then move one coordinate a few ulps
+        let s = 2f64.powi(-(scale as i32));
+        let mut q = p.map(|c| c.map(|x| x * s + 0.5));
+        q[i][j] = nudge(q[i][j], k);
+        check3::<penumbra::num::Q>(q);
+        check3::<NumQ>(q);
+    }
+    #[test]
+    fn orient2d_all(p in prop::array::uniform3(prop::array::uniform2(coord())), t in -3i32..3, k in -3i8..=3) {
+        check2::<penumbra::num::Q>(p);
+        // collinear, then nudged
+        let mut c = p;
+        c[2] = [p[0][0] + f64::from(t) * (p[1][0] - p[0][0]), p[0][1] + f64::from(t) * (p[1][1] - p[0][1])];
+        check2::<penumbra::num::Q>(c);
+        c[2][1] = nudge(c[2][1], k);
+        check2::<penumbra::num::Q>(c);
+        check2::<NumQ>(c);
+    }
+}
+
+/// Points with coordinates that are not doubles (1/3, 1/10) use the interval filter.
+#[test]
+fn non_dyadic_coordinates_are_exact() {
+    type Q = penumbra::num::Q;
+    let r = |n: i64, d: i64| Q::from_ratio(n, d);
+    let p = |a: Q, b: Q, c: Q| Point3::new([a, b, c]);
+    // four points of the plane x + y + z = 1 with thirds and tenths: exactly coplanar
+    let pts = [
+        p(r(1, 3), r(1, 3), r(1, 3)),
+        p(r(1, 10), r(2, 10), r(7, 10)),
+        p(r(1, 1), r(0, 1), r(0, 1)),
+        p(r(-1, 3), r(2, 3), r(2, 3)),
+    ];
+    let _ = filter::take();
+    assert_eq!(orient3d(&pts[0], &pts[1], &pts[2], &pts[3]), Sign::Zero);
+    let s = filter::take();
+    assert_eq!(s.exact(filter::Pred::Orient3d), 1, "exact zero needs the exact path");
+    // move one point off the plane by 1/10^30: the filter cannot decide, exact says positive
+    let off = p(r(-1, 3), r(2, 3), r(2, 3) + Q::from_ratio(1, 1) / Q::from(10u32).pow_q(30));
+    assert_eq!(orient3d(&pts[0], &pts[1], &pts[2], &off), orient3d_exact(&pts[0], &pts[1], &pts[2], &off));
+}
+
+trait PowQ {
+    fn pow_q(self, e: u32) -> Self;
+}
+impl<R: RationalBackend> PowQ for R {
+    fn pow_q(self, e: u32) -> R {
+        (0..e).fold(R::one(), |a, _| a * self.clone())
+    }
+}
+
+/// A hand-computed value: det[(1,0,0),(0,1,0),(0,0,1)] = 1, and the mirror is -1.
+#[test]
+fn orient3d_hand_values() {
+    let p = |x, y, z| Point3::<NumQ>::from_i64(x, y, z);
+    assert_eq!(orient3d(&p(0, 0, 0), &p(1, 0, 0), &p(0, 1, 0), &p(0, 0, 1)), Sign::Positive);
+    assert_eq!(orient3d(&p(0, 0, 0), &p(1, 0, 0), &p(0, 1, 0), &p(0, 0, -1)), Sign::Negative);
+    // huge and tiny magnitudes outside the static filter's range still decide correctly
+    let big = |x: f64, y: f64, z: f64| Point3::<NumQ>::from_f64(x, y, z).unwrap();
+    let a = [big(0.0, 0.0, 0.0), big(1e150, 0.0, 0.0), big(0.0, 1e150, 0.0), big(0.0, 0.0, 1e-300)];
+    assert_eq!(orient3d(&a[0], &a[1], &a[2], &a[3]), Sign::Positive);
+}
