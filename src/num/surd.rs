@@ -104,14 +104,30 @@ impl<R: RationalBackend> Surd<R> {
             self.a.to_f64() + self.b.to_f64() * self.d.to_f64().sqrt()
         }
     }
+    /// Both operands over one radicand. `Q(√d1) = Q(√d2)` exactly when `d1/d2` is a rational
+    /// square `r²`; then `b√d1 = (b·r)√d2`. Combining surds of two different quadratic fields
+    /// is a programming error (their sum is not a surd): compare them with [`cmp_surds`].
+    fn unify(self, o: Surd<R>) -> (Surd<R>, Surd<R>) {
+        if self.b.is_zero() || o.b.is_zero() || self.d == o.d {
+            return (self, o);
+        }
+        let r = (self.d.clone() / o.d.clone()).sqrt_exact().unwrap_or_else(|| {
+            panic!("surds from different fields Q(√{}) and Q(√{}) combined", self.d, o.d)
+        });
+        // keep the smaller radicand
+        if self.d > o.d {
+            (Surd { a: self.a, b: self.b * r, d: o.d.clone() }, o)
+        } else {
+            let inv = R::one() / r;
+            let d = self.d.clone();
+            (self, Surd { a: o.a, b: o.b * inv, d })
+        }
+    }
     fn field(&self, o: &Surd<R>) -> R {
-        match (self.b.is_zero(), o.b.is_zero()) {
-            (true, _) => o.d.clone(),
-            (_, true) => self.d.clone(),
-            _ => {
-                assert!(self.d == o.d, "surds from different fields Q(√{}) and Q(√{}) combined", self.d, o.d);
-                self.d.clone()
-            }
+        if self.b.is_zero() {
+            o.d.clone()
+        } else {
+            self.d.clone()
         }
     }
     fn exact_sign_uncounted(&self) -> Sign {
@@ -137,15 +153,19 @@ impl<R: RationalBackend> Surd<R> {
 impl<R: RationalBackend> Add for Surd<R> {
     type Output = Surd<R>;
     fn add(self, o: Surd<R>) -> Surd<R> {
-        let d = self.field(&o);
-        Surd::new(self.a + o.a, self.b + o.b, d)
+        let (this, o) = self.unify(o);
+        let d = this.field(&o);
+        let self_ = this;
+        Surd::new(self_.a + o.a, self_.b + o.b, d)
     }
 }
 impl<R: RationalBackend> Sub for Surd<R> {
     type Output = Surd<R>;
     fn sub(self, o: Surd<R>) -> Surd<R> {
-        let d = self.field(&o);
-        Surd::new(self.a - o.a, self.b - o.b, d)
+        let (this, o) = self.unify(o);
+        let d = this.field(&o);
+        let self_ = this;
+        Surd::new(self_.a - o.a, self_.b - o.b, d)
     }
 }
 impl<R: RationalBackend> Neg for Surd<R> {
@@ -157,9 +177,11 @@ impl<R: RationalBackend> Neg for Surd<R> {
 impl<R: RationalBackend> Mul for Surd<R> {
     type Output = Surd<R>;
     fn mul(self, o: Surd<R>) -> Surd<R> {
-        let d = self.field(&o);
-        let a = self.a.clone() * o.a.clone() + self.b.clone() * o.b.clone() * d.clone();
-        let b = self.a * o.b + self.b * o.a;
+        let (s, o) = self.unify(o);
+        let d = s.field(&o);
+        let self_ = s;
+        let a = self_.a.clone() * o.a.clone() + self_.b.clone() * o.b.clone() * d.clone();
+        let b = self_.a * o.b + self_.b * o.a;
         Surd::new(a, b, d)
     }
 }
@@ -211,7 +233,8 @@ impl<R: RationalBackend> ExactRing for Surd<R> {
 /// assert_eq!(cmp_surds(&r2, &r3), Ordering::Less);
 /// ```
 pub fn cmp_surds<R: RationalBackend>(x: &Surd<R>, y: &Surd<R>) -> Ordering {
-    if x.b.is_zero() || y.b.is_zero() || x.d == y.d {
+    let same_field = x.b.is_zero() || y.b.is_zero() || x.d == y.d || (x.d.clone() / y.d.clone()).sqrt_exact().is_some();
+    if same_field {
         return match (x.clone() - y.clone()).exact_sign() {
             Sign::Negative => Ordering::Less,
             Sign::Zero => Ordering::Equal,
