@@ -18,6 +18,8 @@
 //! ```
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// Exact matrix code (null spaces, Gram matrices) reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
 
 pub mod io;
 pub mod kernel;

@@ -6,8 +6,8 @@
 //! Output: see `docs/cli.md`.
 
 use crate::kernel::{
-    canonical, stab_flats, stab_segments, Component, Family, Flat, Line, Plane, Point3, Segment, SegmentComponent,
-    SegmentTransversals, StabError, SurdLine, Transversals,
+    canonical, stab_flats, stab_segments, Component, Family, Flat, Line, Plane, Point3, Segment,
+    SegmentComponent, SegmentTransversals, StabError, SurdLine, Transversals,
 };
 use crate::num::{rational_from_json, to_ratio_string, NumberError, RationalBackend, Surd};
 use serde_json::{json, Value};
@@ -39,7 +39,9 @@ impl fmt::Display for InputError {
             InputError::Json(m) => write!(f, "malformed JSON: {m}"),
             InputError::Shape(m) => write!(f, "bad input: {m}"),
             InputError::Number { at, err } => write!(f, "bad number at {at}: {err}"),
-            InputError::EqualPoints(at) => write!(f, "bad input: {at}: a line needs two distinct points"),
+            InputError::EqualPoints(at) => {
+                write!(f, "bad input: {at}: a line needs two distinct points")
+            }
             InputError::Stab(e) => write!(f, "{e}"),
         }
     }
@@ -57,12 +59,22 @@ pub enum StabInput<R> {
 
 /// Reads a point `[x, y, z]`.
 pub fn point_from_json<R: RationalBackend>(v: &Value, at: &str) -> Result<Point3<R>, InputError> {
-    let a = v.as_array().filter(|a| a.len() == 3).ok_or_else(|| InputError::Shape(format!("{at}: a point is [x, y, z]")))?;
+    let a = v
+        .as_array()
+        .filter(|a| a.len() == 3)
+        .ok_or_else(|| InputError::Shape(format!("{at}: a point is [x, y, z]")))?;
     let mut c = Vec::with_capacity(3);
     for (i, x) in a.iter().enumerate() {
-        c.push(rational_from_json::<R>(x).map_err(|err| InputError::Number { at: format!("{at}[{i}]"), err })?);
+        c.push(
+            rational_from_json::<R>(x).map_err(|err| InputError::Number {
+                at: format!("{at}[{i}]"),
+                err,
+            })?,
+        );
     }
-    let [x, y, z]: [R; 3] = c.try_into().map_err(|_| InputError::Shape(at.to_string()))?;
+    let [x, y, z]: [R; 3] = c
+        .try_into()
+        .map_err(|_| InputError::Shape(at.to_string()))?;
     Ok(Point3::new([x, y, z]))
 }
 
@@ -78,7 +90,9 @@ pub fn point_from_json<R: RationalBackend>(v: &Value, at: &str) -> Result<Point3
 /// ```
 pub fn parse_stab_input<R: RationalBackend>(text: &str) -> Result<StabInput<R>, InputError> {
     let v: Value = serde_json::from_str(text).map_err(|e| InputError::Json(e.to_string()))?;
-    let obj = v.as_object().ok_or_else(|| InputError::Shape("top level must be an object".into()))?;
+    let obj = v
+        .as_object()
+        .ok_or_else(|| InputError::Shape("top level must be an object".into()))?;
     if obj.len() != 1 {
         return Err(InputError::Shape(format!(
             "expected exactly one of \"lines\" or \"segments\", found keys {:?}",
@@ -87,16 +101,26 @@ pub fn parse_stab_input<R: RationalBackend>(text: &str) -> Result<StabInput<R>, 
     }
     let (key, items) = obj.iter().next().expect("one key");
     if key != "lines" && key != "segments" {
-        return Err(InputError::Shape(format!("unknown field {key:?} (expected \"lines\" or \"segments\")")));
+        return Err(InputError::Shape(format!(
+            "unknown field {key:?} (expected \"lines\" or \"segments\")"
+        )));
     }
-    let items = items.as_array().ok_or_else(|| InputError::Shape(format!("{key} must be an array")))?;
+    let items = items
+        .as_array()
+        .ok_or_else(|| InputError::Shape(format!("{key} must be an array")))?;
     if items.len() != 4 {
-        return Err(InputError::Shape(format!("{key}: expected 4 items, found {}", items.len())));
+        return Err(InputError::Shape(format!(
+            "{key}: expected 4 items, found {}",
+            items.len()
+        )));
     }
     let mut pairs = Vec::new();
     for (i, it) in items.iter().enumerate() {
         let at = format!("{key}[{i}]");
-        let a = it.as_array().filter(|a| a.len() == 2).ok_or_else(|| InputError::Shape(format!("{at}: expected [P, Q]")))?;
+        let a = it
+            .as_array()
+            .filter(|a| a.len() == 2)
+            .ok_or_else(|| InputError::Shape(format!("{at}: expected [P, Q]")))?;
         let p = point_from_json::<R>(&a[0], &format!("{at}[0]"))?;
         let q = point_from_json::<R>(&a[1], &format!("{at}[1]"))?;
         pairs.push((p, q, at));
@@ -108,7 +132,12 @@ pub fn parse_stab_input<R: RationalBackend>(text: &str) -> Result<StabInput<R>, 
         }
         Ok(StabInput::Lines(ls))
     } else {
-        Ok(StabInput::Segments(pairs.into_iter().map(|(p, q, _)| Segment { p, q }).collect()))
+        Ok(StabInput::Segments(
+            pairs
+                .into_iter()
+                .map(|(p, q, _)| Segment { p, q })
+                .collect(),
+        ))
     }
 }
 
@@ -122,7 +151,10 @@ fn surd_json<R: RationalBackend>(s: &Surd<R>) -> Value {
 
 /// The radicand shared by a surd line's coordinates ("0" when rational).
 fn radicand<R: RationalBackend>(l: &[Surd<R>]) -> String {
-    l.iter().find(|c| !c.b().is_zero()).map(|c| to_ratio_string(c.d())).unwrap_or_else(|| "0".into())
+    l.iter()
+        .find(|c| !c.b().is_zero())
+        .map(|c| to_ratio_string(c.d()))
+        .unwrap_or_else(|| "0".into())
 }
 
 /// JSON of one exact transversal: f64 `point`/`direction` and the exact canonical form
@@ -160,16 +192,27 @@ fn plane_json<R: RationalBackend>(p: &Plane<R>) -> Value {
 /// JSON of a family.
 pub fn family_json<R: RationalBackend>(f: &Family<R>) -> Value {
     let mut v = match f {
-        Family::Regulus { directrices, excluded } => json!({
+        Family::Regulus {
+            directrices,
+            excluded,
+        } => json!({
             "directrices": directrices.iter().map(rline).collect::<Vec<_>>(),
             "excluded": excluded.iter().map(rline).collect::<Vec<_>>(),
         }),
-        Family::Pencil { apex, plane, excluded } => json!({
+        Family::Pencil {
+            apex,
+            plane,
+            excluded,
+        } => json!({
             "apex": point_json(apex), "plane": plane_json(plane),
             "excluded": excluded.iter().map(rline).collect::<Vec<_>>(),
         }),
         Family::Star { apex } => json!({"apex": point_json(apex)}),
-        Family::Plane { plane, excluded_directions, kept } => json!({
+        Family::Plane {
+            plane,
+            excluded_directions,
+            kept,
+        } => json!({
             "plane": plane_json(plane),
             "excluded_directions": excluded_directions.iter().map(|d| d.iter().map(q).collect::<Vec<_>>()).collect::<Vec<_>>(),
             "kept": kept.iter().map(rline).collect::<Vec<_>>(),
@@ -207,10 +250,13 @@ pub fn segments_output<R: RationalBackend>(t: &SegmentTransversals<R>) -> Value 
             "transversals": v.iter().map(transversal_json).collect::<Vec<_>>(),
         }),
         SegmentTransversals::Infinite(c) => {
-            let names: Vec<&str> = c.iter().map(|c| match c {
-                SegmentComponent::Line(_) => "line",
-                SegmentComponent::Set { family, .. } => family,
-            }).collect();
+            let names: Vec<&str> = c
+                .iter()
+                .map(|c| match c {
+                    SegmentComponent::Line(_) => "line",
+                    SegmentComponent::Set { family, .. } => family,
+                })
+                .collect();
             json!({
                 "kind": "infinite", "family": names.join("+"),
                 "components": c.iter().map(|c| match c {

@@ -17,7 +17,9 @@ pub fn null_space<R: RationalBackend>(rows: &[Vec<R>], n: usize) -> Vec<Vec<R>> 
     let mut pivots: Vec<usize> = Vec::new();
     let mut r = 0;
     for c in 0..n {
-        let Some(p) = (r..m.len()).find(|&i| !m[i][c].is_zero()) else { continue };
+        let Some(p) = (r..m.len()).find(|&i| !m[i][c].is_zero()) else {
+            continue;
+        };
         m.swap(r, p);
         let inv = m[r][c].inv().expect("nonzero pivot");
         for j in 0..n {
@@ -87,7 +89,13 @@ pub fn diagonalize<R: RationalBackend>(g: &[Vec<R>]) -> Diagonal<R> {
     let k = g.len();
     let mut g: Vec<Vec<R>> = g.to_vec();
     // basis vectors as rows of the change-of-basis matrix
-    let mut p: Vec<Vec<R>> = (0..k).map(|i| (0..k).map(|j| if i == j { R::one() } else { R::zero() }).collect()).collect();
+    let mut p: Vec<Vec<R>> = (0..k)
+        .map(|i| {
+            (0..k)
+                .map(|j| if i == j { R::one() } else { R::zero() })
+                .collect()
+        })
+        .collect();
     let mut out_b = Vec::new();
     let mut out_d = Vec::new();
     let mut active: Vec<usize> = (0..k).collect();
@@ -152,5 +160,8 @@ pub fn diagonalize<R: RationalBackend>(g: &[Vec<R>]) -> Diagonal<R> {
         out_b.push(p[i].clone());
         out_d.push(R::zero());
     }
-    Diagonal { basis: out_b, diag: out_d }
+    Diagonal {
+        basis: out_b,
+        diag: out_d,
+    }
 }

@@ -65,7 +65,10 @@ impl<F: Ring> Line<F> {
     }
     /// From a 6-vector `[d, m]`.
     pub fn from_array(a: &[F; 6]) -> Line<F> {
-        Line { d: [a[0].clone(), a[1].clone(), a[2].clone()], m: [a[3].clone(), a[4].clone(), a[5].clone()] }
+        Line {
+            d: [a[0].clone(), a[1].clone(), a[2].clone()],
+            m: [a[3].clone(), a[4].clone(), a[5].clone()],
+        }
     }
     /// The permuted inner product `⟨self, o⟩` (uncertain in inexact rings).
     pub fn side_value(&self, o: &Line<F>) -> F {
@@ -80,21 +83,33 @@ impl<F: Ring> Line<F> {
     pub fn join_point(&self, p: &HPoint<F>) -> Plane<F> {
         let n = vec3::cross(&self.d, &p.x);
         let n = [0, 1, 2].map(|i| n[i].clone() + p.w.clone() * self.m[i].clone());
-        Plane { n, n0: -vec3::dot(&p.x, &self.m) }
+        Plane {
+            n,
+            n0: -vec3::dot(&p.x, &self.m),
+        }
     }
     /// The homogeneous intersection point with a plane; all-zero when the line lies in it.
     pub fn meet_plane(&self, pl: &Plane<F>) -> HPoint<F> {
         let c = vec3::cross(&pl.n, &self.m);
         let x = [0, 1, 2].map(|i| c[i].clone() - pl.n0.clone() * self.d[i].clone());
-        HPoint { x, w: vec3::dot(&pl.n, &self.d) }
+        HPoint {
+            x,
+            w: vec3::dot(&pl.n, &self.d),
+        }
     }
     /// Scales both parts by `s`.
     pub fn scale(&self, s: &F) -> Line<F> {
-        Line { d: vec3::scale(s, &self.d), m: vec3::scale(s, &self.m) }
+        Line {
+            d: vec3::scale(s, &self.d),
+            m: vec3::scale(s, &self.m),
+        }
     }
     /// Maps every coordinate.
     pub fn map<G>(&self, f: impl Fn(&F) -> G) -> Line<G> {
-        Line { d: [f(&self.d[0]), f(&self.d[1]), f(&self.d[2])], m: [f(&self.m[0]), f(&self.m[1]), f(&self.m[2])] }
+        Line {
+            d: [f(&self.d[0]), f(&self.d[1]), f(&self.d[2])],
+            m: [f(&self.m[0]), f(&self.m[1]), f(&self.m[2])],
+        }
     }
 }
 
@@ -109,7 +124,9 @@ impl<F: ExactRing> Line<F> {
     }
     /// Whether the two lines are parallel (directions proportional; lines at infinity never).
     pub fn is_parallel(&self, o: &Line<F>) -> bool {
-        !self.is_at_infinity() && !o.is_at_infinity() && is_zero_vec(&vec3::cross(&self.d, &o.d)) == Some(true)
+        !self.is_at_infinity()
+            && !o.is_at_infinity()
+            && is_zero_vec(&vec3::cross(&self.d, &o.d)) == Some(true)
     }
     /// Whether the two 6-vectors are proportional (the same projective line).
     pub fn same_line(&self, o: &Line<F>) -> bool {
@@ -134,7 +151,10 @@ impl<F: ExactRing> Line<F> {
         if self.same_line(o) {
             return true;
         }
-        self.side_exact(o) == Sign::Zero && !self.is_parallel(o) && !self.is_at_infinity() && !o.is_at_infinity()
+        self.side_exact(o) == Sign::Zero
+            && !self.is_parallel(o)
+            && !self.is_at_infinity()
+            && !o.is_at_infinity()
     }
     /// The common point of two distinct coplanar lines (homogeneous; `w = 0` when parallel).
     pub fn meet_line(&self, o: &Line<F>) -> Option<HPoint<F>> {
@@ -175,7 +195,10 @@ impl<R: RationalBackend> Line<R> {
         if p == q {
             return None;
         }
-        Some(Line { d: q.sub(p), m: vec3::cross(p.coords(), q.coords()) })
+        Some(Line {
+            d: q.sub(p),
+            m: vec3::cross(p.coords(), q.coords()),
+        })
     }
     /// Whether the affine point lies on the line.
     pub fn contains(&self, p: &Point3<R>) -> bool {
@@ -193,7 +216,10 @@ impl<F: Ring> HPoint<F> {
 impl<R: RationalBackend> HPoint<R> {
     /// An affine point.
     pub fn affine(p: &Point3<R>) -> HPoint<R> {
-        HPoint { x: p.coords().clone(), w: R::one() }
+        HPoint {
+            x: p.coords().clone(),
+            w: R::one(),
+        }
     }
     /// The affine point `x / w`, or `None` at infinity.
     pub fn to_affine(&self) -> Option<Point3<R>> {
@@ -229,10 +255,22 @@ pub(crate) fn basis_points<F: Ring>() -> [HPoint<F>; 4] {
     let z = F::zero;
     let o = F::one;
     [
-        HPoint { x: [z(), z(), z()], w: o() },
-        HPoint { x: [o(), z(), z()], w: z() },
-        HPoint { x: [z(), o(), z()], w: z() },
-        HPoint { x: [z(), z(), o()], w: z() },
+        HPoint {
+            x: [z(), z(), z()],
+            w: o(),
+        },
+        HPoint {
+            x: [o(), z(), z()],
+            w: z(),
+        },
+        HPoint {
+            x: [z(), o(), z()],
+            w: z(),
+        },
+        HPoint {
+            x: [z(), z(), o()],
+            w: z(),
+        },
     ]
 }
 
@@ -241,9 +279,21 @@ pub(crate) fn basis_planes<F: Ring>() -> [Plane<F>; 4] {
     let z = F::zero;
     let o = F::one;
     [
-        Plane { n: [o(), z(), z()], n0: z() },
-        Plane { n: [z(), o(), z()], n0: z() },
-        Plane { n: [z(), z(), o()], n0: z() },
-        Plane { n: [z(), z(), z()], n0: o() },
+        Plane {
+            n: [o(), z(), z()],
+            n0: z(),
+        },
+        Plane {
+            n: [z(), o(), z()],
+            n0: z(),
+        },
+        Plane {
+            n: [z(), z(), o()],
+            n0: z(),
+        },
+        Plane {
+            n: [z(), z(), z()],
+            n0: o(),
+        },
     ]
 }

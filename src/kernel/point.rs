@@ -41,7 +41,11 @@ impl<R: RationalBackend> Point3<R> {
         let f64_exact = (0..3).all(|i| {
             approx[i].is_finite() && R::from_f64_exact(approx[i]).is_some_and(|e| e == c[i])
         });
-        Point3 { c, approx, f64_exact }
+        Point3 {
+            c,
+            approx,
+            f64_exact,
+        }
     }
     /// A point with integer coordinates.
     pub fn from_i64(x: i64, y: i64, z: i64) -> Point3<R> {
@@ -49,7 +53,11 @@ impl<R: RationalBackend> Point3<R> {
     }
     /// A point whose coordinates are the exact values of finite doubles.
     pub fn from_f64(x: f64, y: f64, z: f64) -> Result<Point3<R>, NumberError> {
-        Ok(Point3::new([rational_from_f64(x)?, rational_from_f64(y)?, rational_from_f64(z)?]))
+        Ok(Point3::new([
+            rational_from_f64(x)?,
+            rational_from_f64(y)?,
+            rational_from_f64(z)?,
+        ]))
     }
     /// The exact coordinates.
     pub fn coords(&self) -> &[R; 3] {
@@ -113,11 +121,19 @@ pub mod vec3 {
     }
     /// Difference.
     pub fn sub<F: Ring>(a: &[F; 3], b: &[F; 3]) -> [F; 3] {
-        [a[0].clone() - b[0].clone(), a[1].clone() - b[1].clone(), a[2].clone() - b[2].clone()]
+        [
+            a[0].clone() - b[0].clone(),
+            a[1].clone() - b[1].clone(),
+            a[2].clone() - b[2].clone(),
+        ]
     }
     /// Scalar multiple.
     pub fn scale<F: Ring>(s: &F, a: &[F; 3]) -> [F; 3] {
-        [s.clone() * a[0].clone(), s.clone() * a[1].clone(), s.clone() * a[2].clone()]
+        [
+            s.clone() * a[0].clone(),
+            s.clone() * a[1].clone(),
+            s.clone() * a[2].clone(),
+        ]
     }
     /// `det[a; b; c]` (rows).
     pub fn det3<F: Ring>(a: &[F; 3], b: &[F; 3], c: &[F; 3]) -> F {

@@ -39,9 +39,14 @@ impl<R: RationalBackend> Point2<R> {
     /// A point from exact coordinates.
     pub fn new(c: [R; 2]) -> Point2<R> {
         let approx = [c[0].to_f64(), c[1].to_f64()];
-        let f64_exact = (0..2)
-            .all(|i| approx[i].is_finite() && R::from_f64_exact(approx[i]).is_some_and(|e| e == c[i]));
-        Point2 { c, approx, f64_exact }
+        let f64_exact = (0..2).all(|i| {
+            approx[i].is_finite() && R::from_f64_exact(approx[i]).is_some_and(|e| e == c[i])
+        });
+        Point2 {
+            c,
+            approx,
+            f64_exact,
+        }
     }
     /// Integer coordinates.
     pub fn from_i64(x: i64, y: i64) -> Point2<R> {
@@ -197,7 +202,12 @@ pub fn orient2d_f64(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> Sign {
 /// assert_eq!(orient3d(&p(0,0,0), &p(1,0,0), &p(0,1,0), &p(0,0,1)), Sign::Positive);
 /// assert_eq!(orient3d(&p(0,0,0), &p(1,0,0), &p(0,1,0), &p(5,7,0)), Sign::Zero);
 /// ```
-pub fn orient3d<R: RationalBackend>(p: &Point3<R>, q: &Point3<R>, r: &Point3<R>, s: &Point3<R>) -> Sign {
+pub fn orient3d<R: RationalBackend>(
+    p: &Point3<R>,
+    q: &Point3<R>,
+    r: &Point3<R>,
+    s: &Point3<R>,
+) -> Sign {
     if p.is_f64_exact() && q.is_f64_exact() && r.is_f64_exact() && s.is_f64_exact() {
         if let Some(o) = orient3d_static(p.approx(), q.approx(), r.approx(), s.approx()) {
             record(Pred::Orient3d, true);
@@ -213,7 +223,12 @@ pub fn orient3d<R: RationalBackend>(p: &Point3<R>, q: &Point3<R>, r: &Point3<R>,
 }
 
 /// Exact orientation of four points (no filter).
-pub fn orient3d_exact<R: RationalBackend>(p: &Point3<R>, q: &Point3<R>, r: &Point3<R>, s: &Point3<R>) -> Sign {
+pub fn orient3d_exact<R: RationalBackend>(
+    p: &Point3<R>,
+    q: &Point3<R>,
+    r: &Point3<R>,
+    s: &Point3<R>,
+) -> Sign {
     orient3d_in(p.coords(), q.coords(), r.coords(), s.coords()).unwrap_or(Sign::Zero)
 }
 

@@ -22,8 +22,8 @@
 //! must not meet any input line only at infinity (parallel without being equal). Families
 //! whose members all fail collapse to isolated lines or to nothing.
 
-use super::line::{HPoint, Line, Plane};
 use super::linalg::{diagonalize, null_space};
+use super::line::{HPoint, Line, Plane};
 use super::point::{vec3, Point3};
 use super::through_point::parallel_through;
 use crate::num::filter::{self, Construction, Pred};
@@ -199,7 +199,14 @@ fn rows_of<R: RationalBackend>(f: &Flat<R>) -> Vec<Vec<R>> {
             let [x, y, z] = p.coords().clone();
             let (o, i) = (R::zero(), R::one());
             vec![
-                vec![o.clone(), z.clone(), -y.clone(), i.clone(), o.clone(), o.clone()],
+                vec![
+                    o.clone(),
+                    z.clone(),
+                    -y.clone(),
+                    i.clone(),
+                    o.clone(),
+                    o.clone(),
+                ],
                 vec![-z, o.clone(), x.clone(), o.clone(), i.clone(), o.clone()],
                 vec![y, -x, o.clone(), o.clone(), o.clone(), i],
             ]
@@ -208,11 +215,17 @@ fn rows_of<R: RationalBackend>(f: &Flat<R>) -> Vec<Vec<R>> {
 }
 
 fn vec_to_line<R: RationalBackend>(v: &[R]) -> Line<R> {
-    Line { d: [v[0].clone(), v[1].clone(), v[2].clone()], m: [v[3].clone(), v[4].clone(), v[5].clone()] }
+    Line {
+        d: [v[0].clone(), v[1].clone(), v[2].clone()],
+        m: [v[3].clone(), v[4].clone(), v[5].clone()],
+    }
 }
 
 fn lin<R: RationalBackend>(a: &R, x: &[R], b: &R, y: &[R]) -> Vec<R> {
-    x.iter().zip(y).map(|(u, v)| a.clone() * u.clone() + b.clone() * v.clone()).collect()
+    x.iter()
+        .zip(y)
+        .map(|(u, v)| a.clone() * u.clone() + b.clone() * v.clone())
+        .collect()
 }
 
 fn distinct_lines<R: RationalBackend>(inputs: &[Flat<R>]) -> Vec<Line<R>> {
@@ -235,7 +248,7 @@ fn affine_ok<R: RationalBackend>(x: &SurdLine<R>, inputs: &[Flat<R>]) -> bool {
     inputs.iter().all(|f| match f {
         Flat::Line(l) => {
             let l = to_surd_line(l);
-            !(x.is_parallel(&l) && !x.same_line(&l))
+            !x.is_parallel(&l) || x.same_line(&l)
         }
         Flat::Point(_) => true,
     })
@@ -277,7 +290,10 @@ pub fn stab_flats<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Transversals
         4 => dim4(inputs)?,
         5 => {
             let d = distinct_lines(inputs);
-            let axis = d.first().ok_or(StabError::Internal("dim 5 without a line"))?.clone();
+            let axis = d
+                .first()
+                .ok_or(StabError::Internal("dim 5 without a line"))?
+                .clone();
             vec![Component::Family(Family::Complex { axis })]
         }
         _ => return Err(StabError::Internal("no conditions")),
@@ -287,7 +303,11 @@ pub fn stab_flats<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Transversals
     for c in comps {
         match c {
             Component::Line(l) => {
-                if affine_ok(&l, inputs) && !out.iter().any(|o| matches!(o, Component::Line(x) if x.same_line(&l))) {
+                if affine_ok(&l, inputs)
+                    && !out
+                        .iter()
+                        .any(|o| matches!(o, Component::Line(x) if x.same_line(&l)))
+                {
                     out.push(Component::Line(l));
                 }
             }
@@ -310,29 +330,50 @@ pub fn stab_flats<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Transversals
 
 fn gram<R: RationalBackend>(n: &[Vec<R>]) -> Vec<Vec<R>> {
     let ls: Vec<Line<R>> = n.iter().map(|v| vec_to_line(v)).collect();
-    ls.iter().map(|a| ls.iter().map(|b| a.side_value(b)).collect()).collect()
+    ls.iter()
+        .map(|a| ls.iter().map(|b| a.side_value(b)).collect())
+        .collect()
 }
 
-fn dim2<R: RationalBackend>(n: &[Vec<R>], inputs: &[Flat<R>]) -> Result<Vec<Component<R>>, StabError> {
+fn dim2<R: RationalBackend>(
+    n: &[Vec<R>],
+    inputs: &[Flat<R>],
+) -> Result<Vec<Component<R>>, StabError> {
     let g = gram(n);
     // ⟨X, X⟩ for X = s n0 + t n1 is g00 s² + 2 g01 s t + g11 t² (g = side values, which are
     // already twice d·m): solve g00 s² + 2 g01 s t + g11 t² = 0.
     let (g00, g01, g11) = (g[0][0].clone(), g[0][1].clone(), g[1][1].clone());
     if g00.is_zero() && g01.is_zero() && g11.is_zero() {
-        return Ok(pencil_from(&vec_to_line(&n[0]), &vec_to_line(&n[1]), inputs));
+        return Ok(pencil_from(
+            &vec_to_line(&n[0]),
+            &vec_to_line(&n[1]),
+            inputs,
+        ));
     }
     let disc = g01.clone() * g01.clone() - g00.clone() * g11.clone();
     let surd_comb = |a: Surd<R>, b: Surd<R>| -> SurdLine<R> {
-        let x: Vec<Surd<R>> =
-            n[0].iter().zip(&n[1]).map(|(u, v)| a.clone() * Surd::rational(u.clone()) + b.clone() * Surd::rational(v.clone())).collect();
-        Line { d: [x[0].clone(), x[1].clone(), x[2].clone()], m: [x[3].clone(), x[4].clone(), x[5].clone()] }
+        let x: Vec<Surd<R>> = n[0]
+            .iter()
+            .zip(&n[1])
+            .map(|(u, v)| {
+                a.clone() * Surd::rational(u.clone()) + b.clone() * Surd::rational(v.clone())
+            })
+            .collect();
+        Line {
+            d: [x[0].clone(), x[1].clone(), x[2].clone()],
+            m: [x[3].clone(), x[4].clone(), x[5].clone()],
+        }
     };
     let r = |v: R| Surd::rational(v);
     Ok(match disc.exact_sign() {
         Sign::Negative => vec![],
         Sign::Zero => {
             // double root
-            let l = if !g00.is_zero() { surd_comb(r(-g01), r(g00)) } else { surd_comb(r(R::one()), r(R::zero())) };
+            let l = if !g00.is_zero() {
+                surd_comb(r(-g01), r(g00))
+            } else {
+                surd_comb(r(R::one()), r(R::zero()))
+            };
             vec![Component::Line(l)]
         }
         Sign::Positive => {
@@ -340,7 +381,10 @@ fn dim2<R: RationalBackend>(n: &[Vec<R>], inputs: &[Flat<R>]) -> Result<Vec<Comp
                 // s/t = (-g01 ± √disc) / g00  ->  X = (-g01 ± √disc) n0 + g00 n1
                 let plus = Surd::new(-g01.clone(), R::one(), disc.clone());
                 let minus = Surd::new(-g01, -R::one(), disc);
-                vec![Component::Line(surd_comb(plus, r(g00.clone()))), Component::Line(surd_comb(minus, r(g00)))]
+                vec![
+                    Component::Line(surd_comb(plus, r(g00.clone()))),
+                    Component::Line(surd_comb(minus, r(g00))),
+                ]
             } else {
                 // t (2 g01 s + g11 t) = 0
                 vec![
@@ -352,7 +396,10 @@ fn dim2<R: RationalBackend>(n: &[Vec<R>], inputs: &[Flat<R>]) -> Result<Vec<Comp
     })
 }
 
-fn dim3<R: RationalBackend>(n: &[Vec<R>], inputs: &[Flat<R>]) -> Result<Vec<Component<R>>, StabError> {
+fn dim3<R: RationalBackend>(
+    n: &[Vec<R>],
+    inputs: &[Flat<R>],
+) -> Result<Vec<Component<R>>, StabError> {
     let g = gram(n);
     let dg = diagonalize(&g);
     let (pos, neg, _zero) = dg.signature();
@@ -360,7 +407,11 @@ fn dim3<R: RationalBackend>(n: &[Vec<R>], inputs: &[Flat<R>]) -> Result<Vec<Comp
     let b: Vec<Vec<R>> = dg
         .basis
         .iter()
-        .map(|c| (0..6).map(|j| (0..3).fold(R::zero(), |acc, i| acc + c[i].clone() * n[i][j].clone())).collect())
+        .map(|c| {
+            (0..6)
+                .map(|j| (0..3).fold(R::zero(), |acc, i| acc + c[i].clone() * n[i][j].clone()))
+                .collect()
+        })
         .collect();
     let line = |i: usize| vec_to_line(&b[i]);
     Ok(match (pos, neg) {
@@ -374,7 +425,9 @@ fn dim3<R: RationalBackend>(n: &[Vec<R>], inputs: &[Flat<R>]) -> Result<Vec<Comp
             // a e1² + c e2² with a, c of opposite signs: e1 = ±√(-c/a) e2
             let (a, c) = (dg.diag[0].clone(), dg.diag[1].clone());
             let ratio = -c / a;
-            let r = ratio.sqrt_exact().ok_or(StabError::Internal("irrational pair of pencils"))?;
+            let r = ratio
+                .sqrt_exact()
+                .ok_or(StabError::Internal("irrational pair of pencils"))?;
             let x0 = line(2);
             let y1 = vec_to_line(&lin(&r, &b[0], &R::one(), &b[1]));
             let y2 = vec_to_line(&lin(&-r, &b[0], &R::one(), &b[1]));
@@ -394,10 +447,17 @@ fn dim4<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Vec<Component<R>>, Sta
     }
     let (a, b) = (&d[0], &d[1]);
     if a.side_exact(b) != Sign::Zero {
-        return Ok(vec![Component::Family(Family::Congruence { a: a.clone(), b: b.clone() })]);
+        return Ok(vec![Component::Family(Family::Congruence {
+            a: a.clone(),
+            b: b.clone(),
+        })]);
     }
-    let apex = a.meet_line(b).ok_or(StabError::Internal("coplanar lines without a common point"))?;
-    let plane = a.join_line(b).ok_or(StabError::Internal("coplanar lines without a plane"))?;
+    let apex = a
+        .meet_line(b)
+        .ok_or(StabError::Internal("coplanar lines without a common point"))?;
+    let plane = a
+        .join_line(b)
+        .ok_or(StabError::Internal("coplanar lines without a plane"))?;
     let mut v = Vec::new();
     if let Some(p) = apex.to_affine() {
         v.push(Component::Family(Family::Star { apex: p }));
@@ -408,7 +468,11 @@ fn dim4<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Vec<Component<R>>, Sta
 
 /// The members of the projective pencil spanned by two intersecting lines `x`, `y`, restricted
 /// to affine transversals.
-fn pencil_from<R: RationalBackend>(x: &Line<R>, y: &Line<R>, inputs: &[Flat<R>]) -> Vec<Component<R>> {
+fn pencil_from<R: RationalBackend>(
+    x: &Line<R>,
+    y: &Line<R>,
+    inputs: &[Flat<R>],
+) -> Vec<Component<R>> {
     let (Some(apex), Some(plane)) = (x.meet_line(y), x.join_line(y)) else {
         return vec![];
     };
@@ -424,7 +488,11 @@ fn pencil_from<R: RationalBackend>(x: &Line<R>, y: &Line<R>, inputs: &[Flat<R>])
                     }
                 }
             }
-            vec![Component::Family(Family::Pencil { apex: p, plane, excluded })]
+            vec![Component::Family(Family::Pencil {
+                apex: p,
+                plane,
+                excluded,
+            })]
         }
         None => {
             // apex at infinity: members are the lines of `plane` with direction u (and the
@@ -433,7 +501,10 @@ fn pencil_from<R: RationalBackend>(x: &Line<R>, y: &Line<R>, inputs: &[Flat<R>])
                 return vec![];
             }
             let u = apex.x.clone();
-            let par: Vec<&Line<R>> = lines.iter().filter(|l| vec3::cross(&l.d, &u).iter().all(|c| c.is_zero())).collect();
+            let par: Vec<&Line<R>> = lines
+                .iter()
+                .filter(|l| vec3::cross(&l.d, &u).iter().all(|c| c.is_zero()))
+                .collect();
             match par.as_slice() {
                 [] => {
                     // never produced by four inputs (they would all lie in `plane`, a plane
@@ -447,10 +518,17 @@ fn pencil_from<R: RationalBackend>(x: &Line<R>, y: &Line<R>, inputs: &[Flat<R>])
     }
 }
 
-fn plane_or_star<R: RationalBackend>(x: &Line<R>, y: &Line<R>, z: &Line<R>, inputs: &[Flat<R>]) -> Vec<Component<R>> {
+fn plane_or_star<R: RationalBackend>(
+    x: &Line<R>,
+    y: &Line<R>,
+    z: &Line<R>,
+    inputs: &[Flat<R>],
+) -> Vec<Component<R>> {
     // a projective plane inside the Klein quadric: a star (three members concurrent) or a
     // plane field (three members coplanar)
-    let Some(p) = x.meet_line(y) else { return vec![] };
+    let Some(p) = x.meet_line(y) else {
+        return vec![];
+    };
     if z.contains_h(&p) {
         return match p.to_affine() {
             Some(apex) => vec![Component::Family(Family::Star { apex })],
@@ -475,7 +553,9 @@ fn plane_field<R: RationalBackend>(plane: Plane<R>, inputs: &[Flat<R>]) -> Vec<C
         if seen[i] {
             continue;
         }
-        let class: Vec<usize> = (i..lines.len()).filter(|&j| lines[i].is_parallel(&lines[j]) || i == j).collect();
+        let class: Vec<usize> = (i..lines.len())
+            .filter(|&j| lines[i].is_parallel(&lines[j]) || i == j)
+            .collect();
         for &j in &class {
             seen[j] = true;
         }
@@ -484,7 +564,11 @@ fn plane_field<R: RationalBackend>(plane: Plane<R>, inputs: &[Flat<R>]) -> Vec<C
             kept.push(lines[i].clone());
         }
     }
-    vec![Component::Family(Family::Plane { plane, excluded_directions, kept })]
+    vec![Component::Family(Family::Plane {
+        plane,
+        excluded_directions,
+        kept,
+    })]
 }
 
 fn regulus<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Vec<Component<R>>, StabError> {
@@ -493,26 +577,46 @@ fn regulus<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Vec<Component<R>>, 
         return Err(StabError::Internal("regulus with fewer than three lines"));
     }
     let (a, b, c) = (d[0].clone(), d[1].clone(), d[2].clone());
-    if a.side_exact(&b) == Sign::Zero || a.side_exact(&c) == Sign::Zero || b.side_exact(&c) == Sign::Zero {
+    if a.side_exact(&b) == Sign::Zero
+        || a.side_exact(&c) == Sign::Zero
+        || b.side_exact(&c) == Sign::Zero
+    {
         return Err(StabError::Internal("regulus directrices not skew"));
     }
     let mut excluded: Vec<Line<R>> = Vec::new();
     for l in &d {
         // the member through the input's point at infinity
-        let pinf = HPoint { x: l.d.clone(), w: R::zero() };
-        let (u, v) = if l.same_line(&a) { (&b, &c) } else { (&a, &b) };
+        let pinf = HPoint {
+            x: l.d.clone(),
+            w: R::zero(),
+        };
+        // two directrices other than `l` (the point at infinity lies on `l` itself, so the
+        // plane through `l` and it would be null)
+        let (u, v) = if l.same_line(&a) {
+            (&b, &c)
+        } else if l.same_line(&b) {
+            (&a, &c)
+        } else {
+            (&a, &b)
+        };
         let m = super::through_point::plane_meet(&u.join_point(&pinf), &v.join_point(&pinf));
         if !m.is_at_infinity() && !excluded.iter().any(|x| x.same_line(&m)) {
             excluded.push(m);
         }
     }
-    Ok(vec![Component::Family(Family::Regulus { directrices: [a, b, c], excluded })])
+    Ok(vec![Component::Family(Family::Regulus {
+        directrices: [a, b, c],
+        excluded,
+    })])
 }
+
+/// A point and a direction with coordinates in `Q(√D)`.
+pub type PointDirection<R> = ([Surd<R>; 3], [Surd<R>; 3]);
 
 /// Canonical affine form of a transversal: `(point, direction)` with the direction's first
 /// nonzero component equal to 1 and the point the line's point closest to the origin.
 /// `None` for a line at infinity.
-pub fn canonical<R: RationalBackend>(l: &SurdLine<R>) -> Option<([Surd<R>; 3], [Surd<R>; 3])> {
+pub fn canonical<R: RationalBackend>(l: &SurdLine<R>) -> Option<PointDirection<R>> {
     let k = l.d.iter().position(|c| !c.is_zero())?;
     let inv = l.d[k].inv()?;
     let dir = vec3::scale(&inv, &l.d);
@@ -526,6 +630,9 @@ pub fn canonical<R: RationalBackend>(l: &SurdLine<R>) -> Option<([Surd<R>; 3], [
 pub fn meets_flat<R: RationalBackend>(l: &SurdLine<R>, f: &Flat<R>) -> bool {
     match f {
         Flat::Line(x) => l.side_value(&to_surd_line(x)).is_zero(),
-        Flat::Point(p) => l.contains_h(&HPoint { x: p.coords().clone().map(Surd::rational), w: Surd::<R>::one() }),
+        Flat::Point(p) => l.contains_h(&HPoint {
+            x: p.coords().clone().map(Surd::rational),
+            w: Surd::<R>::one(),
+        }),
     }
 }

@@ -66,7 +66,10 @@ fn sl<R: RationalBackend>(l: &Line<R>) -> SurdLine<R> {
 pub fn meets_segment<R: RationalBackend>(x: &SurdLine<R>, s: &Segment<R>) -> bool {
     let p = s.p.coords().clone().map(Surd::rational);
     if s.p == s.q {
-        return x.contains_h(&HPoint { x: p, w: Surd::one() });
+        return x.contains_h(&HPoint {
+            x: p,
+            w: Surd::one(),
+        });
     }
     let l = sl(&Line::through(&s.p, &s.q).expect("distinct endpoints"));
     if x.same_line(&l) {
@@ -78,7 +81,9 @@ pub fn meets_segment<R: RationalBackend>(x: &SurdLine<R>, s: &Segment<R>) -> boo
     // (p + t d) × dx = mx  =>  c + t e = 0 with c = p × dx - mx, e = d × dx
     let c = vec3::sub(&vec3::cross(&p, &x.d), &x.m);
     let e = vec3::cross(&l.d, &x.d);
-    let Some(k) = (0..3).find(|&k| !e[k].is_zero()) else { return false };
+    let Some(k) = (0..3).find(|&k| !e[k].is_zero()) else {
+        return false;
+    };
     // t = -c_k / e_k in [0, 1]  <=>  -c_k e_k in [0, e_k²]
     let num = -(c[k].clone() * e[k].clone());
     let den = e[k].clone() * e[k].clone();
@@ -105,7 +110,9 @@ fn meets_all<R: RationalBackend>(x: &SurdLine<R>, segs: &[Segment<R>]) -> bool {
 ///     other => panic!("{other:?}"),
 /// }
 /// ```
-pub fn stab_segments<R: RationalBackend>(segs: &[Segment<R>]) -> Result<SegmentTransversals<R>, StabError> {
+pub fn stab_segments<R: RationalBackend>(
+    segs: &[Segment<R>],
+) -> Result<SegmentTransversals<R>, StabError> {
     let flats: Vec<Flat<R>> = segs.iter().map(|s| s.flat()).collect();
     let t = stab_flats(&flats)?;
     let comps: Vec<Component<R>> = match t {
@@ -137,21 +144,36 @@ pub fn stab_segments<R: RationalBackend>(segs: &[Segment<R>]) -> Result<SegmentT
             Component::Family(Family::Plane { plane: pl, .. }) => {
                 let field = cut_plane(pl, segs);
                 let whole_star = star.as_ref().is_some_and(|apex| {
-                    cut_star(apex, segs).iter().any(|c| matches!(c, SegmentComponent::Set { .. }))
+                    cut_star(apex, segs)
+                        .iter()
+                        .any(|c| matches!(c, SegmentComponent::Set { .. }))
                 });
                 if whole_star {
                     // every segment contains the apex: the star and the plane's lines form
                     // one connected set
                     let apex = star.clone().expect("star");
-                    let sample = Line { d: some_dir_in(pl), m: vec3::cross(apex.coords(), &some_dir_in(pl)) };
-                    out.push(SegmentComponent::Set { family: "star+plane", dimension: 2, sample });
+                    let sample = Line {
+                        d: some_dir_in(pl),
+                        m: vec3::cross(apex.coords(), &some_dir_in(pl)),
+                    };
+                    out.push(SegmentComponent::Set {
+                        family: "star+plane",
+                        dimension: 2,
+                        sample,
+                    });
                 } else {
                     out.extend(field);
                 }
             }
-            Component::Family(Family::Pencil { apex, plane, .. }) => out.extend(cut_pencil(apex, plane, segs)),
-            Component::Family(Family::Regulus { directrices, .. }) => out.extend(cut_regulus(directrices, segs)),
-            Component::Family(Family::Congruence { a, b }) => out.extend(cut_congruence(a, b, segs)),
+            Component::Family(Family::Pencil { apex, plane, .. }) => {
+                out.extend(cut_pencil(apex, plane, segs))
+            }
+            Component::Family(Family::Regulus { directrices, .. }) => {
+                out.extend(cut_regulus(directrices, segs))
+            }
+            Component::Family(Family::Congruence { a, b }) => {
+                out.extend(cut_congruence(a, b, segs))
+            }
             Component::Family(Family::Complex { axis }) => out.extend(cut_complex(axis, segs)),
         }
     }
@@ -159,7 +181,10 @@ pub fn stab_segments<R: RationalBackend>(segs: &[Segment<R>]) -> Result<SegmentT
     let mut dedup: Vec<SegmentComponent<R>> = Vec::new();
     for c in out {
         if let SegmentComponent::Line(l) = &c {
-            if dedup.iter().any(|d| matches!(d, SegmentComponent::Line(x) if x.same_line(l))) {
+            if dedup
+                .iter()
+                .any(|d| matches!(d, SegmentComponent::Line(x) if x.same_line(l)))
+            {
                 continue;
             }
         }
@@ -200,13 +225,18 @@ fn cut_star<R: RationalBackend>(apex: &Point3<R>, segs: &[Segment<R>]) -> Vec<Se
         let contains = if s.p == s.q {
             &s.p == apex
         } else {
-            meets_segment(&sl(&Line::through(apex, &s.p).unwrap_or_else(|| Line::through(apex, &s.q).expect("distinct"))), s)
-                && point_in_segment(apex, s)
+            meets_segment(
+                &sl(&Line::through(apex, &s.p)
+                    .unwrap_or_else(|| Line::through(apex, &s.q).expect("distinct"))),
+                s,
+            ) && point_in_segment(apex, s)
         };
         if contains {
             continue;
         }
-        let Some(l) = Line::through(&s.p, &s.q) else { return vec![] };
+        let Some(l) = Line::through(&s.p, &s.q) else {
+            return vec![];
+        };
         match &required {
             None => required = Some(l),
             Some(r) if r.same_line(&l) => {}
@@ -216,8 +246,15 @@ fn cut_star<R: RationalBackend>(apex: &Point3<R>, segs: &[Segment<R>]) -> Vec<Se
     match required {
         None => {
             let d = [R::one(), R::zero(), R::zero()];
-            let sample = Line { m: vec3::cross(apex.coords(), &d), d };
-            vec![SegmentComponent::Set { family: "star", dimension: 2, sample }]
+            let sample = Line {
+                m: vec3::cross(apex.coords(), &d),
+                d,
+            };
+            vec![SegmentComponent::Set {
+                family: "star",
+                dimension: 2,
+                sample,
+            }]
         }
         Some(l) => {
             let l = sl(&l);
@@ -247,7 +284,10 @@ fn point_in_segment<R: RationalBackend>(x: &Point3<R>, s: &Segment<R>) -> bool {
 /// A walk over a projective parameter line: critical values (sorted, deduplicated), whether
 /// `∞` is a parameter, and a membership test. Returns the components as (is_point, sample
 /// parameter) pairs, where `None` stands for `∞`.
-fn walk<R: RationalBackend>(mut crit: Vec<R>, member: &dyn Fn(Option<&R>) -> bool) -> Vec<(bool, Option<R>)> {
+fn walk<R: RationalBackend>(
+    mut crit: Vec<R>,
+    member: &dyn Fn(Option<&R>) -> bool,
+) -> Vec<(bool, Option<R>)> {
     crit.sort();
     crit.dedup();
     // circular sequence of cells: c0, (c0,c1), c1, ..., c_{n-1}, (c_{n-1}, +inf), inf, (-inf, c0)
@@ -256,7 +296,10 @@ fn walk<R: RationalBackend>(mut crit: Vec<R>, member: &dyn Fn(Option<&R>) -> boo
     for i in 0..crit.len() {
         cells.push((true, Some(crit[i].clone())));
         if i + 1 < crit.len() {
-            cells.push((false, Some((crit[i].clone() + crit[i + 1].clone()) / two.clone())));
+            cells.push((
+                false,
+                Some((crit[i].clone() + crit[i + 1].clone()) / two.clone()),
+            ));
         }
     }
     match (crit.first(), crit.last()) {
@@ -303,7 +346,11 @@ fn walk<R: RationalBackend>(mut crit: Vec<R>, member: &dyn Fn(Option<&R>) -> boo
     comps
 }
 
-fn cut_pencil<R: RationalBackend>(apex: &Point3<R>, plane: &Plane<R>, segs: &[Segment<R>]) -> Vec<SegmentComponent<R>> {
+fn cut_pencil<R: RationalBackend>(
+    apex: &Point3<R>,
+    plane: &Plane<R>,
+    segs: &[Segment<R>],
+) -> Vec<SegmentComponent<R>> {
     // directions u(t) = e1 + t e2 in the plane, u(∞) = e2
     let e1 = some_dir_in(plane);
     let e2 = vec3::cross(&plane.n, &e1);
@@ -313,7 +360,10 @@ fn cut_pencil<R: RationalBackend>(apex: &Point3<R>, plane: &Plane<R>, segs: &[Se
     };
     let member_line = |t: Option<&R>| {
         let d = dir(t);
-        Line { m: vec3::cross(apex.coords(), &d), d }
+        Line {
+            m: vec3::cross(apex.coords(), &d),
+            d,
+        }
     };
     // parameter of a direction v of the plane: v = a e1 + b e2, t = b / a
     let n = &plane.n;
@@ -346,13 +396,20 @@ fn cut_pencil<R: RationalBackend>(apex: &Point3<R>, plane: &Plane<R>, segs: &[Se
             if pt {
                 SegmentComponent::Line(sl(&l))
             } else {
-                SegmentComponent::Set { family: "pencil", dimension: 1, sample: l }
+                SegmentComponent::Set {
+                    family: "pencil",
+                    dimension: 1,
+                    sample: l,
+                }
             }
         })
         .collect()
 }
 
-fn cut_regulus<R: RationalBackend>(dirs: &[Line<R>; 3], segs: &[Segment<R>]) -> Vec<SegmentComponent<R>> {
+fn cut_regulus<R: RationalBackend>(
+    dirs: &[Line<R>; 3],
+    segs: &[Segment<R>],
+) -> Vec<SegmentComponent<R>> {
     let [l1, l2, l3] = dirs;
     // a point of l1: p1 + s d1 with p1 the closest point to the origin
     let dd = vec3::dot(&l1.d, &l1.d);
@@ -369,8 +426,14 @@ fn cut_regulus<R: RationalBackend>(dirs: &[Line<R>; 3], segs: &[Segment<R>]) -> 
     };
     let member = |s: Option<&R>| -> Line<R> {
         let x = match s {
-            Some(s) => HPoint { x: [0, 1, 2].map(|i| p1[i].clone() + s.clone() * l1.d[i].clone()), w: R::one() },
-            None => HPoint { x: l1.d.clone(), w: R::zero() },
+            Some(s) => HPoint {
+                x: [0, 1, 2].map(|i| p1[i].clone() + s.clone() * l1.d[i].clone()),
+                w: R::one(),
+            },
+            None => HPoint {
+                x: l1.d.clone(),
+                w: R::zero(),
+            },
         };
         member_through(&x, l1)
     };
@@ -383,7 +446,9 @@ fn cut_regulus<R: RationalBackend>(dirs: &[Line<R>; 3], segs: &[Segment<R>]) -> 
     };
     let mut crit = Vec::new();
     for s in segs {
-        let Some(sup) = Line::through(&s.p, &s.q) else { continue };
+        let Some(sup) = Line::through(&s.p, &s.q) else {
+            continue;
+        };
         for e in [&s.p, &s.q] {
             let m = member_through(&HPoint::affine(e), &sup);
             crit.extend(param(&m));
@@ -400,7 +465,11 @@ fn cut_regulus<R: RationalBackend>(dirs: &[Line<R>; 3], segs: &[Segment<R>]) -> 
             if pt {
                 SegmentComponent::Line(sl(&l))
             } else {
-                SegmentComponent::Set { family: "regulus", dimension: 1, sample: l }
+                SegmentComponent::Set {
+                    family: "regulus",
+                    dimension: 1,
+                    sample: l,
+                }
             }
         })
         .collect()
@@ -443,8 +512,14 @@ fn point_at<R: RationalBackend>(axis: &Line<R>, t: &R) -> Point3<R> {
     Point3::new([0, 1, 2].map(|i| p0[i].clone() + t.clone() * axis.d[i].clone()))
 }
 
-fn cut_congruence<R: RationalBackend>(a: &Line<R>, b: &Line<R>, segs: &[Segment<R>]) -> Vec<SegmentComponent<R>> {
-    let (Some(ia), Some(ib)) = (common_interval(a, segs), common_interval(b, segs)) else { return vec![] };
+fn cut_congruence<R: RationalBackend>(
+    a: &Line<R>,
+    b: &Line<R>,
+    segs: &[Segment<R>],
+) -> Vec<SegmentComponent<R>> {
+    let (Some(ia), Some(ib)) = (common_interval(a, segs), common_interval(b, segs)) else {
+        return vec![];
+    };
     let two = R::from_i64(2);
     let pa = point_at(a, &((ia.0.clone() + ia.1.clone()) / two.clone()));
     let pb = point_at(b, &((ib.0.clone() + ib.1.clone()) / two));
@@ -453,25 +528,41 @@ fn cut_congruence<R: RationalBackend>(a: &Line<R>, b: &Line<R>, segs: &[Segment<
     if dim == 0 {
         vec![SegmentComponent::Line(sl(&sample))]
     } else {
-        vec![SegmentComponent::Set { family: "congruence", dimension: dim, sample }]
+        vec![SegmentComponent::Set {
+            family: "congruence",
+            dimension: dim,
+            sample,
+        }]
     }
 }
 
-fn cut_complex<R: RationalBackend>(axis: &Line<R>, segs: &[Segment<R>]) -> Vec<SegmentComponent<R>> {
+fn cut_complex<R: RationalBackend>(
+    axis: &Line<R>,
+    segs: &[Segment<R>],
+) -> Vec<SegmentComponent<R>> {
     match common_interval(axis, segs) {
         // the axis itself always meets every segment on it
         None => vec![SegmentComponent::Line(sl(axis))],
         Some((lo, hi)) => {
             let dim = if lo == hi { 2 } else { 3 };
-            vec![SegmentComponent::Set { family: "complex", dimension: dim, sample: axis.clone() }]
+            vec![SegmentComponent::Set {
+                family: "complex",
+                dimension: dim,
+                sample: axis.clone(),
+            }]
         }
     }
 }
 
 /// Lines of a plane meeting segments of that plane, by directions of their normals.
-fn cut_plane<R: RationalBackend>(plane: &Plane<R>, segs: &[Segment<R>]) -> Vec<SegmentComponent<R>> {
+fn cut_plane<R: RationalBackend>(
+    plane: &Plane<R>,
+    segs: &[Segment<R>],
+) -> Vec<SegmentComponent<R>> {
     // 2D coordinates: drop the axis of a nonzero normal component
-    let drop = (0..3).find(|&i| !plane.n[i].is_zero()).expect("finite plane");
+    let drop = (0..3)
+        .find(|&i| !plane.n[i].is_zero())
+        .expect("finite plane");
     let (u, v) = match drop {
         0 => (1, 2),
         1 => (0, 2),
@@ -526,14 +617,20 @@ fn cut_plane<R: RationalBackend>(plane: &Plane<R>, segs: &[Segment<R>]) -> Vec<S
         let (lo, hi) = fiber(&n2);
         let c = (lo + hi) / R::from_i64(2);
         // 2D line n2·x = c: a point and a direction, lifted into the plane
-        let (x0, y0) = if !n2[0].is_zero() { (c / n2[0].clone(), R::zero()) } else { (R::zero(), c / n2[1].clone()) };
+        let (x0, y0) = if !n2[0].is_zero() {
+            (c / n2[0].clone(), R::zero())
+        } else {
+            (R::zero(), c / n2[1].clone())
+        };
         let dir2 = [-(n2[1].clone()), n2[0].clone()];
         let lift_pt = |x: R, y: R| -> [R; 3] {
             let mut p = [R::zero(), R::zero(), R::zero()];
             p[u] = x;
             p[v] = y;
             // n·p + n0 = 0 solves the dropped coordinate
-            let rest = plane.n[u].clone() * p[u].clone() + plane.n[v].clone() * p[v].clone() + plane.n0.clone();
+            let rest = plane.n[u].clone() * p[u].clone()
+                + plane.n[v].clone() * p[v].clone()
+                + plane.n0.clone();
             p[drop] = -rest / plane.n[drop].clone();
             p
         };
@@ -556,9 +653,12 @@ fn cut_plane<R: RationalBackend>(plane: &Plane<R>, segs: &[Segment<R>]) -> Vec<S
                 // parallel lines; a range of directions is 2-dimensional unless every fibre
                 // is a single line (then it is a pencil-like curve)
                 let dim = if pt || degenerate(t.as_ref()) { 1 } else { 2 };
-                SegmentComponent::Set { family: "plane", dimension: dim, sample: l }
+                SegmentComponent::Set {
+                    family: "plane",
+                    dimension: dim,
+                    sample: l,
+                }
             }
         })
         .collect()
 }
-

@@ -4,8 +4,8 @@
 //! scene edges seen from the light) lies on the quadric swept by the lines meeting the light
 //! and both edges; its trace on a receiver's plane is a conic with rational coefficients.
 
-use super::line::{Line, Plane};
 use super::linalg::null_space;
+use super::line::{Line, Plane};
 use super::point::{vec3, Point3};
 use crate::num::filter::{self, Construction};
 use crate::num::{RationalBackend, Sign};
@@ -58,7 +58,11 @@ impl<R: RationalBackend> Quadric<R> {
 /// let q = swath(&l(0), &l(1), &l(2)).unwrap();
 /// assert_eq!(q.eval(&[Q::from(3), Q::from(5), Q::from(15)]), Q::zero()); // (3, 5, 15) on z = xy
 /// ```
-pub fn swath<R: RationalBackend>(a: &Line<R>, b: &Line<R>, c: &Line<R>) -> Result<Quadric<R>, SwathDegeneracy> {
+pub fn swath<R: RationalBackend>(
+    a: &Line<R>,
+    b: &Line<R>,
+    c: &Line<R>,
+) -> Result<Quadric<R>, SwathDegeneracy> {
     let ls = [a, b, c];
     if let Some(d) = degeneracy(&ls) {
         return Err(d);
@@ -110,7 +114,11 @@ fn from_coefficients<R: RationalBackend>(v: &[R]) -> Quadric<R> {
 
 fn degeneracy<R: RationalBackend>(ls: &[&Line<R>; 3]) -> Option<SwathDegeneracy> {
     let pairs = [(0, 1), (0, 2), (1, 2)];
-    let meeting: Vec<(usize, usize)> = pairs.iter().copied().filter(|&(i, j)| ls[i].side_exact(ls[j]) == Sign::Zero).collect();
+    let meeting: Vec<(usize, usize)> = pairs
+        .iter()
+        .copied()
+        .filter(|&(i, j)| ls[i].side_exact(ls[j]) == Sign::Zero)
+        .collect();
     if meeting.is_empty() {
         return None;
     }
@@ -187,7 +195,10 @@ pub fn plane_frame<R: RationalBackend>(pl: &Plane<R>) -> Option<([R; 3], [R; 3],
         a[i] = R::one();
         a
     });
-    let e1 = axes.iter().map(|a| vec3::cross(&pl.n, a)).find(|v| v.iter().any(|c| !c.is_zero()))?;
+    let e1 = axes
+        .iter()
+        .map(|a| vec3::cross(&pl.n, a))
+        .find(|v| v.iter().any(|c| !c.is_zero()))?;
     let e2 = vec3::cross(&pl.n, &e1);
     Some((o, e1, e2))
 }
@@ -226,7 +237,9 @@ pub fn section<R: RationalBackend>(q: &Quadric<R>, pl: &Plane<R>) -> Option<Coni
         }
         s
     };
-    let g: Vec<Vec<R>> = (0..3).map(|i| (0..3).map(|j| form(&cols[i], &cols[j])).collect()).collect();
+    let g: Vec<Vec<R>> = (0..3)
+        .map(|i| (0..3).map(|j| form(&cols[i], &cols[j])).collect())
+        .collect();
     let two = R::from_i64(2);
     let coefficients = [
         g[0][0].clone(),
@@ -237,7 +250,13 @@ pub fn section<R: RationalBackend>(q: &Quadric<R>, pl: &Plane<R>) -> Option<Coni
         g[2][2].clone(),
     ];
     let kind = classify_conic(&g);
-    Some(Conic { origin: o, e1, e2, coefficients, kind })
+    Some(Conic {
+        origin: o,
+        e1,
+        e2,
+        coefficients,
+        kind,
+    })
 }
 
 fn det3<R: RationalBackend>(g: &[Vec<R>]) -> R {
@@ -276,7 +295,11 @@ pub fn classify_conic<R: RationalBackend>(g: &[Vec<R>]) -> ConicKind {
             let (a, c) = (g[0][0].clone(), g[1][1].clone());
             if a.is_zero() && c.is_zero() {
                 // degenerate linear equation D u + E v + F = 0 with Δ = 0 => D = E = 0
-                return if g[0][2].is_zero() && g[1][2].is_zero() { ConicKind::Empty } else { ConicKind::OneLine };
+                return if g[0][2].is_zero() && g[1][2].is_zero() {
+                    ConicKind::Empty
+                } else {
+                    ConicKind::OneLine
+                };
             }
             // rank of g: 1 => double line; 2 => two parallel lines or empty
             let minors = [

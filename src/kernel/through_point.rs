@@ -40,7 +40,11 @@ pub enum ThroughPoint<R> {
 ///     other => panic!("{other:?}"),
 /// }
 /// ```
-pub fn line_through_point<R: RationalBackend>(p: &Point3<R>, a: &Line<R>, b: &Line<R>) -> ThroughPoint<R> {
+pub fn line_through_point<R: RationalBackend>(
+    p: &Point3<R>,
+    a: &Line<R>,
+    b: &Line<R>,
+) -> ThroughPoint<R> {
     let hp = HPoint::affine(p);
     let on_a = a.contains(p);
     let on_b = b.contains(p);
@@ -58,7 +62,11 @@ pub fn line_through_point<R: RationalBackend>(p: &Point3<R>, a: &Line<R>, b: &Li
                 }
                 v
             });
-        ThroughPoint::Pencil { apex: p.clone(), plane, excluded }
+        ThroughPoint::Pencil {
+            apex: p.clone(),
+            plane,
+            excluded,
+        }
     };
     if on_a {
         return pencil(b.join_point(&hp));
@@ -81,7 +89,10 @@ pub fn line_through_point<R: RationalBackend>(p: &Point3<R>, a: &Line<R>, b: &Li
 
 /// The line through `p` parallel to `l`.
 pub(crate) fn parallel_through<R: RationalBackend>(p: &Point3<R>, l: &Line<R>) -> Line<R> {
-    Line { d: l.d.clone(), m: super::point::vec3::cross(p.coords(), &l.d) }
+    Line {
+        d: l.d.clone(),
+        m: super::point::vec3::cross(p.coords(), &l.d),
+    }
 }
 
 /// The line common to two planes (all-zero when they coincide).

@@ -119,8 +119,15 @@ impl Interval {
     }
     /// Square root of an interval (its negative part clamped to 0).
     pub fn sqrt(self) -> Interval {
-        let lo = if self.lo <= 0.0 { 0.0 } else { down(self.lo.sqrt()).max(0.0) };
-        Interval { lo, hi: up(self.hi.max(0.0).sqrt()) }
+        let lo = if self.lo <= 0.0 {
+            0.0
+        } else {
+            down(self.lo.sqrt()).max(0.0)
+        };
+        Interval {
+            lo,
+            hi: up(self.hi.max(0.0).sqrt()),
+        }
     }
 }
 
@@ -144,7 +151,10 @@ impl Neg for Interval {
     type Output = Interval;
     #[inline]
     fn neg(self) -> Interval {
-        Interval { lo: -self.hi, hi: -self.lo }
+        Interval {
+            lo: -self.hi,
+            hi: -self.lo,
+        }
     }
 }
 impl Mul for Interval {
@@ -158,7 +168,10 @@ impl Mul for Interval {
             mul_bounds(self.hi, o.hi),
         ];
         if c.iter().any(|(l, h)| l.is_nan() || h.is_nan()) {
-            return Interval { lo: f64::NEG_INFINITY, hi: f64::INFINITY };
+            return Interval {
+                lo: f64::NEG_INFINITY,
+                hi: f64::INFINITY,
+            };
         }
         let lo = c.iter().map(|x| x.0).fold(f64::INFINITY, f64::min);
         let hi = c.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
@@ -178,7 +191,10 @@ impl Ring for Interval {
         if v.unsigned_abs() < (1u64 << 53) {
             Interval::point(f)
         } else {
-            Interval { lo: down(f), hi: up(f) }
+            Interval {
+                lo: down(f),
+                hi: up(f),
+            }
         }
     }
     /// Proven sign, or `None` when the interval contains 0 (and is not exactly `[0, 0]`).
@@ -195,7 +211,10 @@ impl Ring for Interval {
     }
     fn inv(&self) -> Option<Self> {
         if self.lo > 0.0 || self.hi < 0.0 {
-            Some(Interval { lo: down(1.0 / self.hi), hi: up(1.0 / self.lo) })
+            Some(Interval {
+                lo: down(1.0 / self.hi),
+                hi: up(1.0 / self.lo),
+            })
         } else {
             None
         }

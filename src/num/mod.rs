@@ -11,7 +11,9 @@ mod ring;
 mod surd;
 
 pub use interval::Interval;
-pub use parse::{parse_rational, rational_from_f64, rational_from_json, NumberError, MAX_DIGITS, MAX_EXPONENT};
+pub use parse::{
+    parse_rational, rational_from_f64, rational_from_json, NumberError, MAX_DIGITS, MAX_EXPONENT,
+};
 #[cfg(feature = "rug")]
 pub use rational::RugQ;
 pub use rational::{convert, to_ratio_string, NumQ, RationalBackend, Q};

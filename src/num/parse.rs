@@ -79,7 +79,10 @@ fn parse_decimal(t: &str, whole: &str) -> Result<(BigInt, BigInt), NumberError> 
     let mut e: i64 = 0;
     if let Some(es) = exp {
         let digits = es.trim_start_matches(['+', '-']);
-        if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) || es.len() - digits.len() > 1 {
+        if digits.is_empty()
+            || !digits.bytes().all(|b| b.is_ascii_digit())
+            || es.len() - digits.len() > 1
+        {
             return Err(bad());
         }
         if digits.len() > 6 {

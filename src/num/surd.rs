@@ -36,7 +36,10 @@ impl<R: RationalBackend> Surd<R> {
     /// implies `√d` is irrational) and a fractional `d = p/q` becomes the integer `pq` (with `b`
     /// divided by `q`); square factors of the integer are not extracted.
     pub fn new(a: R, b: R, d: R) -> Surd<R> {
-        assert!(d.exact_sign() != Sign::Negative, "Surd::new: negative radicand");
+        assert!(
+            d.exact_sign() != Sign::Negative,
+            "Surd::new: negative radicand"
+        );
         if b.is_zero() || d.is_zero() {
             return Surd::rational(a);
         }
@@ -54,7 +57,11 @@ impl<R: RationalBackend> Surd<R> {
     }
     /// A rational value.
     pub fn rational(a: R) -> Surd<R> {
-        Surd { a, b: R::zero(), d: R::zero() }
+        Surd {
+            a,
+            b: R::zero(),
+            d: R::zero(),
+        }
     }
     /// The rational part `a`.
     pub fn a(&self) -> &R {
@@ -78,7 +85,11 @@ impl<R: RationalBackend> Surd<R> {
     }
     /// The conjugate `a - b√d`.
     pub fn conjugate(&self) -> Surd<R> {
-        Surd { a: self.a.clone(), b: -self.b.clone(), d: self.d.clone() }
+        Surd {
+            a: self.a.clone(),
+            b: -self.b.clone(),
+            d: self.d.clone(),
+        }
     }
     /// The norm `(a + b√d)(a - b√d) = a² - b²d`, a rational.
     pub fn norm(&self) -> R {
@@ -111,16 +122,35 @@ impl<R: RationalBackend> Surd<R> {
         if self.b.is_zero() || o.b.is_zero() || self.d == o.d {
             return (self, o);
         }
-        let r = (self.d.clone() / o.d.clone()).sqrt_exact().unwrap_or_else(|| {
-            panic!("surds from different fields Q(√{}) and Q(√{}) combined", self.d, o.d)
-        });
+        let r = (self.d.clone() / o.d.clone())
+            .sqrt_exact()
+            .unwrap_or_else(|| {
+                panic!(
+                    "surds from different fields Q(√{}) and Q(√{}) combined",
+                    self.d, o.d
+                )
+            });
         // keep the smaller radicand
         if self.d > o.d {
-            (Surd { a: self.a, b: self.b * r, d: o.d.clone() }, o)
+            (
+                Surd {
+                    a: self.a,
+                    b: self.b * r,
+                    d: o.d.clone(),
+                },
+                o,
+            )
         } else {
             let inv = R::one() / r;
             let d = self.d.clone();
-            (self, Surd { a: o.a, b: o.b * inv, d })
+            (
+                self,
+                Surd {
+                    a: o.a,
+                    b: o.b * inv,
+                    d,
+                },
+            )
         }
     }
     fn field(&self, o: &Surd<R>) -> R {
@@ -171,7 +201,11 @@ impl<R: RationalBackend> Sub for Surd<R> {
 impl<R: RationalBackend> Neg for Surd<R> {
     type Output = Surd<R>;
     fn neg(self) -> Surd<R> {
-        Surd { a: -self.a, b: -self.b, d: self.d }
+        Surd {
+            a: -self.a,
+            b: -self.b,
+            d: self.d,
+        }
     }
 }
 impl<R: RationalBackend> Mul for Surd<R> {
@@ -233,7 +267,10 @@ impl<R: RationalBackend> ExactRing for Surd<R> {
 /// assert_eq!(cmp_surds(&r2, &r3), Ordering::Less);
 /// ```
 pub fn cmp_surds<R: RationalBackend>(x: &Surd<R>, y: &Surd<R>) -> Ordering {
-    let same_field = x.b.is_zero() || y.b.is_zero() || x.d == y.d || (x.d.clone() / y.d.clone()).sqrt_exact().is_some();
+    let same_field = x.b.is_zero()
+        || y.b.is_zero()
+        || x.d == y.d
+        || (x.d.clone() / y.d.clone()).sqrt_exact().is_some();
     if same_field {
         return match (x.clone() - y.clone()).exact_sign() {
             Sign::Negative => Ordering::Less,
