@@ -12,8 +12,8 @@
 //!
 //! ```
 //! use penumbra::kernel::{Point3, orient3d};
-//! use penumbra::num::Sign;
-//! let p = |x: i64, y: i64, z: i64| Point3::from_i64(x, y, z);
+//! use penumbra::num::{Sign, Q};
+//! let p = |x: i64, y: i64, z: i64| Point3::<Q>::from_i64(x, y, z);
 //! assert_eq!(orient3d(&p(0,0,0), &p(1,0,0), &p(0,1,0), &p(0,0,1)), Sign::Positive);
 //! ```
 #![forbid(unsafe_code)]

@@ -3,8 +3,8 @@
 //! backends against each other.
 
 use penumbra::num::{
-    cmp_surds, convert, parse_rational, rational_from_json, ExactRing, Interval, NumQ, NumberError, RationalBackend,
-    Ring, Sign, Surd, Q,
+    cmp_surds, convert, parse_rational, rational_from_json, ExactRing, Interval, NumQ, NumberError,
+    RationalBackend, Ring, Sign, Surd, Q,
 };
 use proptest::prelude::*;
 use std::cmp::Ordering;
@@ -19,25 +19,44 @@ fn decimals_are_exact() {
     assert_eq!(parse_rational::<Q>("0.5/3").unwrap(), q(1, 6));
     assert_eq!(parse_rational::<Q>(".5").unwrap(), q(1, 2));
     assert_eq!(parse_rational::<Q>("7.").unwrap(), q(7, 1));
-    let v: serde_json::Value = serde_json::from_str("[0.1, 1e-3, \"1/3\", 12345678901234567890123]").unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str("[0.1, 1e-3, \"1/3\", 12345678901234567890123]").unwrap();
     let a = v.as_array().unwrap();
     assert_eq!(rational_from_json::<Q>(&a[0]).unwrap(), q(1, 10));
     assert_eq!(rational_from_json::<Q>(&a[1]).unwrap(), q(1, 1000));
     assert_eq!(rational_from_json::<Q>(&a[2]).unwrap(), q(1, 3));
-    assert_eq!(rational_from_json::<Q>(&a[3]).unwrap().to_string(), "12345678901234567890123");
+    assert_eq!(
+        rational_from_json::<Q>(&a[3]).unwrap().to_string(),
+        "12345678901234567890123"
+    );
 }
 
 #[test]
 fn bad_numbers_are_typed_errors() {
     for t in ["", "abc", "1..2", "1e", "--1", "1/2/3", "0x10", "1 2"] {
-        assert!(matches!(parse_rational::<Q>(t), Err(NumberError::Malformed(_))), "{t:?}");
+        assert!(
+            matches!(parse_rational::<Q>(t), Err(NumberError::Malformed(_))),
+            "{t:?}"
+        );
     }
     for t in ["NaN", "inf", "-Infinity"] {
-        assert!(matches!(parse_rational::<Q>(t), Err(NumberError::NonFinite(_))), "{t:?}");
+        assert!(
+            matches!(parse_rational::<Q>(t), Err(NumberError::NonFinite(_))),
+            "{t:?}"
+        );
     }
-    assert!(matches!(parse_rational::<Q>("1/0"), Err(NumberError::ZeroDenominator(_))));
-    assert!(matches!(parse_rational::<Q>("1e999999"), Err(NumberError::TooLarge(_))));
-    assert!(matches!(parse_rational::<Q>(&"9".repeat(5000)), Err(NumberError::TooLarge(_))));
+    assert!(matches!(
+        parse_rational::<Q>("1/0"),
+        Err(NumberError::ZeroDenominator(_))
+    ));
+    assert!(matches!(
+        parse_rational::<Q>("1e999999"),
+        Err(NumberError::TooLarge(_))
+    ));
+    assert!(matches!(
+        parse_rational::<Q>(&"9".repeat(5000)),
+        Err(NumberError::TooLarge(_))
+    ));
     assert!(rational_from_json::<Q>(&serde_json::json!(true)).is_err());
     assert!(penumbra::num::rational_from_f64::<Q>(f64::NAN).is_err());
 }
@@ -125,7 +144,8 @@ fn interval_sign_of_exact_zero() {
     assert_eq!(z.sign(), Some(Sign::Zero));
     let t = Interval::point(0.1) * Interval::point(3.0) - Interval::point(0.3);
     // 0.1*3 is inexact in binary: the interval is wide enough to be honest
-    let ex = NumQ::from_f64_exact(0.1).unwrap() * NumQ::from_i64_exact(3) - NumQ::from_f64_exact(0.3).unwrap();
+    let ex = NumQ::from_f64_exact(0.1).unwrap() * NumQ::from_i64_exact(3)
+        - NumQ::from_f64_exact(0.3).unwrap();
     let lo = NumQ::from_f64_exact(t.lo()).unwrap();
     let hi = NumQ::from_f64_exact(t.hi()).unwrap();
     assert!(lo <= ex && ex <= hi);

@@ -14,36 +14,64 @@ fn nudge(x: f64, k: i8) -> f64 {
 }
 
 fn check3<R: RationalBackend>(p: [[f64; 3]; 4]) {
-    let pts: Vec<Point3<R>> = p.iter().map(|c| Point3::from_f64(c[0], c[1], c[2]).unwrap()).collect();
+    let pts: Vec<Point3<R>> = p
+        .iter()
+        .map(|c| Point3::from_f64(c[0], c[1], c[2]).unwrap())
+        .collect();
     let f = orient3d(&pts[0], &pts[1], &pts[2], &pts[3]);
     let e = orient3d_exact(&pts[0], &pts[1], &pts[2], &pts[3]);
     assert_eq!(f, e, "orient3d filtered != exact on {p:?}");
     // permutation antisymmetry (metamorphic)
     assert_eq!(orient3d(&pts[1], &pts[0], &pts[2], &pts[3]), e.flip());
     // the side operator of the lines p0p1, p2p3 equals orient3d (docs of kernel::line)
-    if let (Some(a), Some(b)) = (Line::through(&pts[0], &pts[1]), Line::through(&pts[2], &pts[3])) {
+    if let (Some(a), Some(b)) = (
+        Line::through(&pts[0], &pts[1]),
+        Line::through(&pts[2], &pts[3]),
+    ) {
         assert_eq!(a.side_exact(&b), e);
     }
 }
 
 fn check2<R: RationalBackend>(p: [[f64; 2]; 3]) {
-    let pts: Vec<Point2<R>> =
-        p.iter().map(|c| Point2::new([R::from_f64_exact(c[0]).unwrap(), R::from_f64_exact(c[1]).unwrap()])).collect();
-    assert_eq!(orient2d(&pts[0], &pts[1], &pts[2]), orient2d_exact(&pts[0], &pts[1], &pts[2]), "{p:?}");
+    let pts: Vec<Point2<R>> = p
+        .iter()
+        .map(|c| {
+            Point2::new([
+                R::from_f64_exact(c[0]).unwrap(),
+                R::from_f64_exact(c[1]).unwrap(),
+            ])
+        })
+        .collect();
+    assert_eq!(
+        orient2d(&pts[0], &pts[1], &pts[2]),
+        orient2d_exact(&pts[0], &pts[1], &pts[2]),
+        "{p:?}"
+    );
 }
 
 fn coord() -> impl Strategy<Value = f64> {
-    prop_oneof![-1.0e3..1.0e3f64, -1.0..1.0f64, (-20i32..20).prop_map(f64::from), -1.0e-200..1.0e-200f64]
+    prop_oneof![
+        -1.0e3..1.0e3f64,
+        -1.0..1.0f64,
+        (-20i32..20).prop_map(f64::from),
+        -1.0e-200..1.0e-200f64
+    ]
 }
 
 /// Points exactly on a plane through `o` spanned by `u`, `v` with small integer weights (all
 /// coordinates stay doubles: integer inputs).
 fn coplanar() -> impl Strategy<Value = [[f64; 3]; 4]> {
     let iv = || prop::array::uniform3(-50i32..50);
-    (iv(), iv(), iv(), prop::array::uniform4((-5i32..5, -5i32..5))).prop_map(|(o, u, v, w)| {
-        let pt = |(a, b): (i32, i32)| [0, 1, 2].map(|i| f64::from(o[i] + a * u[i] + b * v[i]));
-        [pt(w[0]), pt(w[1]), pt(w[2]), pt(w[3])]
-    })
+    (
+        iv(),
+        iv(),
+        iv(),
+        prop::array::uniform4((-5i32..5, -5i32..5)),
+    )
+        .prop_map(|(o, u, v, w)| {
+            let pt = |(a, b): (i32, i32)| [0, 1, 2].map(|i| f64::from(o[i] + a * u[i] + b * v[i]));
+            [pt(w[0]), pt(w[1]), pt(w[2]), pt(w[3])]
+        })
 }
 
 proptest! {
@@ -98,10 +126,21 @@ fn non_dyadic_coordinates_are_exact() {
     let _ = filter::take();
     assert_eq!(orient3d(&pts[0], &pts[1], &pts[2], &pts[3]), Sign::Zero);
     let s = filter::take();
-    assert_eq!(s.exact(filter::Pred::Orient3d), 1, "exact zero needs the exact path");
+    assert_eq!(
+        s.exact(filter::Pred::Orient3d),
+        1,
+        "exact zero needs the exact path"
+    );
     // move one point off the plane by 1/10^30: the filter cannot decide, exact says positive
-    let off = p(r(-1, 3), r(2, 3), r(2, 3) + Q::from_ratio(1, 1) / Q::from(10u32).pow_q(30));
-    assert_eq!(orient3d(&pts[0], &pts[1], &pts[2], &off), orient3d_exact(&pts[0], &pts[1], &pts[2], &off));
+    let off = p(
+        r(-1, 3),
+        r(2, 3),
+        r(2, 3) + Q::from_ratio(1, 1) / Q::from(10u32).pow_q(30),
+    );
+    assert_eq!(
+        orient3d(&pts[0], &pts[1], &pts[2], &off),
+        orient3d_exact(&pts[0], &pts[1], &pts[2], &off)
+    );
 }
 
 trait PowQ {
@@ -117,10 +156,21 @@ impl<R: RationalBackend> PowQ for R {
 #[test]
 fn orient3d_hand_values() {
     let p = |x, y, z| Point3::<NumQ>::from_i64(x, y, z);
-    assert_eq!(orient3d(&p(0, 0, 0), &p(1, 0, 0), &p(0, 1, 0), &p(0, 0, 1)), Sign::Positive);
-    assert_eq!(orient3d(&p(0, 0, 0), &p(1, 0, 0), &p(0, 1, 0), &p(0, 0, -1)), Sign::Negative);
+    assert_eq!(
+        orient3d(&p(0, 0, 0), &p(1, 0, 0), &p(0, 1, 0), &p(0, 0, 1)),
+        Sign::Positive
+    );
+    assert_eq!(
+        orient3d(&p(0, 0, 0), &p(1, 0, 0), &p(0, 1, 0), &p(0, 0, -1)),
+        Sign::Negative
+    );
     // huge and tiny magnitudes outside the static filter's range still decide correctly
     let big = |x: f64, y: f64, z: f64| Point3::<NumQ>::from_f64(x, y, z).unwrap();
-    let a = [big(0.0, 0.0, 0.0), big(1e150, 0.0, 0.0), big(0.0, 1e150, 0.0), big(0.0, 0.0, 1e-300)];
+    let a = [
+        big(0.0, 0.0, 0.0),
+        big(1e150, 0.0, 0.0),
+        big(0.0, 1e150, 0.0),
+        big(0.0, 0.0, 1e-300),
+    ];
     assert_eq!(orient3d(&a[0], &a[1], &a[2], &a[3]), Sign::Positive);
 }

@@ -3,8 +3,8 @@
 //! scaling) on random and lattice-degenerate inputs.
 
 use penumbra::kernel::{
-    canonical, line_through_point, meets_flat, section, stab_flats, swath, ConicKind, Flat, Line, Plane, Point3,
-    SwathDegeneracy, ThroughPoint, Transversals,
+    canonical, line_through_point, meets_flat, section, stab_flats, swath, ConicKind, Flat, Line,
+    Plane, Point3, SwathDegeneracy, ThroughPoint, Transversals,
 };
 use penumbra::num::{ExactRing, RationalBackend, Ring, Surd, Q};
 use proptest::prelude::*;
@@ -51,9 +51,19 @@ fn three_of_a_regulus_and_one_of_the_other_ruling() {
 #[test]
 fn concurrent_lines_give_a_star_and_coplanar_a_plane() {
     let o = || p(0, 0, 0);
-    let star = [l(o(), p(1, 0, 0)), l(o(), p(0, 1, 0)), l(o(), p(0, 0, 1)), l(o(), p(1, 2, 3))];
+    let star = [
+        l(o(), p(1, 0, 0)),
+        l(o(), p(0, 1, 0)),
+        l(o(), p(0, 0, 1)),
+        l(o(), p(1, 2, 3)),
+    ];
     assert_eq!(solve(&star).family_name(), "star");
-    let plane = [l(p(0, 0, 0), p(1, 0, 0)), l(p(0, 1, 0), p(1, 3, 0)), l(p(5, 0, 0), p(0, 7, 0)), l(p(-2, 1, 0), p(3, 3, 0))];
+    let plane = [
+        l(p(0, 0, 0), p(1, 0, 0)),
+        l(p(0, 1, 0), p(1, 3, 0)),
+        l(p(5, 0, 0), p(0, 7, 0)),
+        l(p(-2, 1, 0), p(3, 3, 0)),
+    ];
     assert_eq!(solve(&plane).family_name(), "plane");
 }
 
@@ -61,7 +71,12 @@ fn concurrent_lines_give_a_star_and_coplanar_a_plane() {
 fn two_crossing_pairs_give_two_lines() {
     // L1, L2 meet at the origin in z = 0; L3, L4 generic: one transversal through the origin,
     // one in the plane z = 0 (through L3 ∩ {z=0} = (1,1,0) and L4 ∩ {z=0} = (3,-1,0))
-    let ls = [l(p(0, 0, 0), p(1, 0, 0)), l(p(0, 0, 0), p(0, 1, 0)), l(p(1, 1, 0), p(2, 3, 5)), l(p(3, -1, 0), p(1, 1, 7))];
+    let ls = [
+        l(p(0, 0, 0), p(1, 0, 0)),
+        l(p(0, 0, 0), p(0, 1, 0)),
+        l(p(1, 1, 0), p(2, 3, 5)),
+        l(p(3, -1, 0), p(1, 1, 7)),
+    ];
     let t = solve(&ls);
     let v = finite(&t);
     assert_eq!(v.len(), 2);
@@ -74,7 +89,12 @@ fn parallel_candidate_is_rejected() {
     // L1 ∥ L2 (both along x, in z = 0); L3, L4 cross z = 0 at (0,5,0) and (7,3,0).
     // Projectively: the line through those crossing points, and the line parallel to x
     // meeting L3 and L4 — the latter meets L1, L2 only at infinity.
-    let ls = [l(p(0, 0, 0), p(1, 0, 0)), l(p(0, 1, 0), p(1, 1, 0)), l(p(0, 5, 0), p(1, 2, 3)), l(p(7, 3, 0), p(2, 2, 9))];
+    let ls = [
+        l(p(0, 0, 0), p(1, 0, 0)),
+        l(p(0, 1, 0), p(1, 1, 0)),
+        l(p(0, 5, 0), p(1, 2, 3)),
+        l(p(7, 3, 0), p(2, 2, 9)),
+    ];
     let t = solve(&ls);
     let v = finite(&t);
     assert_eq!(v.len(), 1);
@@ -85,7 +105,12 @@ fn parallel_candidate_is_rejected() {
 fn transversal_of_parallel_lines_through_points() {
     // four lines parallel to z through the corners of a square: no transversal at all (they
     // meet any common line only at infinity, and are not coplanar)
-    let ls = [l(p(0, 0, 0), p(0, 0, 1)), l(p(1, 0, 0), p(1, 0, 1)), l(p(0, 1, 0), p(0, 1, 1)), l(p(1, 1, 0), p(1, 1, 1))];
+    let ls = [
+        l(p(0, 0, 0), p(0, 0, 1)),
+        l(p(1, 0, 0), p(1, 0, 1)),
+        l(p(0, 1, 0), p(0, 1, 1)),
+        l(p(1, 1, 0), p(1, 1, 1)),
+    ];
     assert_eq!(finite(&solve(&ls)).len(), 0);
 }
 
@@ -93,14 +118,29 @@ fn transversal_of_parallel_lines_through_points() {
 fn line_through_point_outcomes() {
     let a = l(p(0, 0, 0), p(1, 0, 0));
     let b = l(p(0, 1, 1), p(0, 2, 1));
-    assert!(matches!(line_through_point(&p(5, 5, 5), &a, &b), ThroughPoint::One(_)));
-    assert!(matches!(line_through_point(&p(3, 0, 0), &a, &b), ThroughPoint::Pencil { .. }));
+    assert!(matches!(
+        line_through_point(&p(5, 5, 5), &a, &b),
+        ThroughPoint::One(_)
+    ));
+    assert!(matches!(
+        line_through_point(&p(3, 0, 0), &a, &b),
+        ThroughPoint::Pencil { .. }
+    ));
     let c = l(p(0, 0, 0), p(0, 1, 0)); // meets a at the origin
-    assert!(matches!(line_through_point(&p(0, 0, 0), &a, &c), ThroughPoint::Star(_)));
-    assert!(matches!(line_through_point(&p(4, 7, 0), &a, &c), ThroughPoint::Pencil { .. }));
+    assert!(matches!(
+        line_through_point(&p(0, 0, 0), &a, &c),
+        ThroughPoint::Star(_)
+    ));
+    assert!(matches!(
+        line_through_point(&p(4, 7, 0), &a, &c),
+        ThroughPoint::Pencil { .. }
+    ));
     // a ∥ d; from p = (0, 0, 5) the only candidate is parallel to both: none
     let d = l(p(0, 3, 0), p(1, 3, 0));
-    assert!(matches!(line_through_point(&p(0, 0, 5), &a, &d), ThroughPoint::None));
+    assert!(matches!(
+        line_through_point(&p(0, 0, 5), &a, &d),
+        ThroughPoint::None
+    ));
 }
 
 fn hyperboloid_rulings() -> [Line<Q>; 3] {
@@ -112,22 +152,41 @@ fn hyperboloid_rulings() -> [Line<Q>; 3] {
         let b = Point3::new([c.clone() - s.clone(), s + c, Q::one()]);
         Line::through(&a, &b).unwrap()
     };
-    [line(q(1, 1), q(0, 1)), line(q(0, 1), q(1, 1)), line(q(3, 5), q(4, 5))]
+    [
+        line(q(1, 1), q(0, 1)),
+        line(q(0, 1), q(1, 1)),
+        line(q(3, 5), q(4, 5)),
+    ]
 }
 
 #[test]
 fn swath_sections_are_classified() {
     let [a, b, c] = hyperboloid_rulings();
     let quad = swath(&a, &b, &c).unwrap();
-    let plane = |n: [i64; 3], n0: i64| Plane { n: n.map(Q::from_i64_exact), n0: Q::from_i64_exact(n0) };
+    let plane = |n: [i64; 3], n0: i64| Plane {
+        n: n.map(Q::from_i64_exact),
+        n0: Q::from_i64_exact(n0),
+    };
     // z = 0: the circle x² + y² = 1
-    assert_eq!(section(&quad, &plane([0, 0, 1], 0)).unwrap().kind, ConicKind::Ellipse);
+    assert_eq!(
+        section(&quad, &plane([0, 0, 1], 0)).unwrap().kind,
+        ConicKind::Ellipse
+    );
     // x = 1 is tangent along two rulings: y = ±z (the directrix case)
-    assert_eq!(section(&quad, &plane([1, 0, 0], -1)).unwrap().kind, ConicKind::CrossingLines);
+    assert_eq!(
+        section(&quad, &plane([1, 0, 0], -1)).unwrap().kind,
+        ConicKind::CrossingLines
+    );
     // x = 2: 4 + y² - z² = 1, a hyperbola
-    assert_eq!(section(&quad, &plane([1, 0, 0], -2)).unwrap().kind, ConicKind::Hyperbola);
+    assert_eq!(
+        section(&quad, &plane([1, 0, 0], -2)).unwrap().kind,
+        ConicKind::Hyperbola
+    );
     // z = x + 1 is parallel to a generator of the asymptotic cone: a parabola
-    assert_eq!(section(&quad, &plane([1, 0, -1], 1)).unwrap().kind, ConicKind::Parabola);
+    assert_eq!(
+        section(&quad, &plane([1, 0, -1], 1)).unwrap().kind,
+        ConicKind::Parabola
+    );
     // degenerate triples are typed outcomes
     let m = l(p(0, 0, 0), p(1, 1, 1));
     let n = l(p(0, 0, 0), p(1, -1, 2));
@@ -185,20 +244,37 @@ impl Motion {
             // M v = M a + √D M b
             let a = v.clone().map(|x| x.a().clone());
             let b = v.clone().map(|x| x.b().clone());
-            let dsq = v.iter().find(|x| !x.b().is_zero()).map(|x| x.d().clone()).unwrap_or_else(Q::zero);
+            let dsq = v
+                .iter()
+                .find(|x| !x.b().is_zero())
+                .map(|x| x.d().clone())
+                .unwrap_or_else(Q::zero);
             let (ma, mb) = (self.lin(&a), self.lin(&b));
             [0, 1, 2].map(|k| Surd::new(ma[k].clone(), mb[k].clone(), dsq.clone()))
         };
         let q = lin_s(&pt);
         let q = [0, 1, 2].map(|k| q[k].clone() + Surd::rational(Q::from_i64_exact(self.t[k])));
         let e = lin_s(&d);
-        Line { m: penumbra::kernel::vec3::cross(&q, &e), d: e }
+        Line {
+            m: penumbra::kernel::vec3::cross(&q, &e),
+            d: e,
+        }
     }
 }
 
 fn motion() -> impl Strategy<Value = Motion> {
-    (0usize..3, prop::sample::select(vec![(3, 4, 5), (5, 12, 13), (8, 15, 17), (-4, 3, 5)]), prop::array::uniform3(-9i64..9), -3i32..4)
-        .prop_map(|(axis, triple, t, scale_pow)| Motion { axis, triple, t, scale_pow })
+    (
+        0usize..3,
+        prop::sample::select(vec![(3, 4, 5), (5, 12, 13), (8, 15, 17), (-4, 3, 5)]),
+        prop::array::uniform3(-9i64..9),
+        -3i32..4,
+    )
+        .prop_map(|(axis, triple, t, scale_pow)| Motion {
+            axis,
+            triple,
+            t,
+            scale_pow,
+        })
 }
 
 fn lines_strategy() -> impl Strategy<Value = Vec<Line<Q>>> {
@@ -206,7 +282,9 @@ fn lines_strategy() -> impl Strategy<Value = Vec<Line<Q>>> {
     let small = prop::array::uniform4(prop::array::uniform2(prop::array::uniform3(-2i64..=2)));
     let large = prop::array::uniform4(prop::array::uniform2(prop::array::uniform3(-40i64..40)));
     prop_oneof![small, large].prop_filter_map("distinct points", |v| {
-        v.iter().map(|[a, b]| Line::through(&p(a[0], a[1], a[2]), &p(b[0], b[1], b[2]))).collect::<Option<Vec<_>>>()
+        v.iter()
+            .map(|[a, b]| Line::through(&p(a[0], a[1], a[2]), &p(b[0], b[1], b[2])))
+            .collect::<Option<Vec<_>>>()
     })
 }
 

@@ -13,7 +13,7 @@ use crate::num::{rational_from_f64, Interval, NumberError, RationalBackend, Ring
 /// use penumbra::num::{Q, RationalBackend};
 /// let p = Point3::new([Q::from_ratio(1, 10), Q::from_i64_exact(2), Q::from_i64_exact(3)]);
 /// assert!(!p.is_f64_exact()); // 1/10 has no exact double
-/// assert!(Point3::from_i64(1, 2, 3).is_f64_exact());
+/// assert!(Point3::<Q>::from_i64(1, 2, 3).is_f64_exact());
 /// ```
 #[derive(Clone, Debug)]
 pub struct Point3<R = Q> {

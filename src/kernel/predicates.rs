@@ -162,8 +162,8 @@ pub fn orient3d_static(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Op
 /// # Example
 /// ```
 /// use penumbra::kernel::{orient2d, Point2};
-/// use penumbra::num::Sign;
-/// let p = |x, y| Point2::from_i64(x, y);
+/// use penumbra::num::{Sign, Q};
+/// let p = |x, y| Point2::<Q>::from_i64(x, y);
 /// assert_eq!(orient2d(&p(0, 0), &p(1, 0), &p(0, 1)), Sign::Positive);
 /// assert_eq!(orient2d(&p(0, 0), &p(1, 1), &p(2, 2)), Sign::Zero);
 /// ```
@@ -197,8 +197,8 @@ pub fn orient2d_f64(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> Sign {
 /// # Example
 /// ```
 /// use penumbra::kernel::{orient3d, Point3};
-/// use penumbra::num::Sign;
-/// let p = |x, y, z| Point3::from_i64(x, y, z);
+/// use penumbra::num::{Sign, Q};
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
 /// assert_eq!(orient3d(&p(0,0,0), &p(1,0,0), &p(0,1,0), &p(0,0,1)), Sign::Positive);
 /// assert_eq!(orient3d(&p(0,0,0), &p(1,0,0), &p(0,1,0), &p(5,7,0)), Sign::Zero);
 /// ```
