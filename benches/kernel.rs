@@ -11,13 +11,13 @@
 //! `python3 docs/bench/kernel_table.py`.
 
 #[path = "../tests/common/kernel_inputs.rs"]
-#[allow(dead_code)]
 mod kernel_inputs;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use kernel_inputs::*;
 use penumbra::kernel::{
-    orient3d, orient3d_exact, orient3d_f64, stab_count, stab_count_in, stab_flats, Flat, Line, Point3,
+    orient3d, orient3d_exact, orient3d_f64, orient3d_static, stab_count, stab_count_in, stab_flats,
+    Flat, Line, Point3,
 };
 use penumbra::num::filter::{self, Pred};
 use penumbra::num::{NumQ, RationalBackend, Sign, Q};
@@ -37,7 +37,10 @@ fn orient_classes() -> Vec<(&'static str, Vec<Quad>)> {
 fn stab_classes() -> Vec<(&'static str, Vec<Lines4>)> {
     vec![
         ("random", lines_random(N_STAB, 1000, 1)),
-        ("near_degenerate", lines_near_degenerate(N_STAB, STAB_BENCH_KINDS, 2)),
+        (
+            "near_degenerate",
+            lines_near_degenerate(N_STAB, STAB_BENCH_KINDS, 2),
+        ),
         ("degenerate", lines_degenerate(N_STAB, STAB_BENCH_KINDS, 3)),
     ]
 }
@@ -51,11 +54,18 @@ fn line_pts<R: RationalBackend>(l: &Lines4) -> [[Point3<R>; 2]; 4] {
 }
 
 fn flats<R: RationalBackend>(l: &Lines4) -> Vec<Flat<R>> {
-    line_pts::<R>(l).iter().map(|pq| Flat::Line(Line::through(&pq[0], &pq[1]).unwrap())).collect()
+    line_pts::<R>(l)
+        .iter()
+        .map(|pq| Flat::Line(Line::through(&pq[0], &pq[1]).unwrap()))
+        .collect()
 }
 
 fn c3(p: [f64; 3]) -> robust::Coord3D<f64> {
-    robust::Coord3D { x: p[0], y: p[1], z: p[2] }
+    robust::Coord3D {
+        x: p[0],
+        y: p[1],
+        z: p[2],
+    }
 }
 
 fn sgn(s: Sign) -> i64 {
@@ -73,7 +83,10 @@ fn counters(_c: &mut Criterion) {
         }
         let s = filter::take();
         let (f, e) = (s.filtered(Pred::Orient3d), s.exact(Pred::Orient3d));
-        println!("COUNTERS orient3d/{name}: filtered {f} exact {e} ({:.1}% filtered)", 100.0 * f as f64 / (f + e) as f64);
+        println!(
+            "COUNTERS orient3d/{name}: filtered {f} exact {e} ({:.1}% filtered)",
+            100.0 * f as f64 / (f + e) as f64
+        );
     }
     for (name, data) in stab_classes() {
         let p: Vec<[[Point3<Q>; 2]; 4]> = data.iter().map(line_pts).collect();
@@ -83,7 +96,10 @@ fn counters(_c: &mut Criterion) {
         }
         let s = filter::take();
         let (f, e) = (s.filtered(Pred::Stab), s.exact(Pred::Stab));
-        println!("COUNTERS stab/{name}: filtered {f} exact {e} ({:.1}% filtered)", 100.0 * f as f64 / (f + e) as f64);
+        println!(
+            "COUNTERS stab/{name}: filtered {f} exact {e} ({:.1}% filtered)",
+            100.0 * f as f64 / (f + e) as f64
+        );
     }
 }
 
@@ -96,10 +112,29 @@ fn bench_orient3d(c: &mut Criterion) {
         let rug: Vec<[Point3<penumbra::num::RugQ>; 4]> = data.iter().map(pts).collect();
         let num: Vec<[Point3<NumQ>; 4]> = data.iter().map(pts).collect();
         g.bench_function(BenchmarkId::from_parameter("f64"), |b| {
-            b.iter(|| black_box(&data).iter().map(|q| sgn(orient3d_f64(q[0], q[1], q[2], q[3]))).sum::<i64>())
+            b.iter(|| {
+                black_box(&data)
+                    .iter()
+                    .map(|q| sgn(orient3d_f64(q[0], q[1], q[2], q[3])))
+                    .sum::<i64>()
+            })
         });
         g.bench_function(BenchmarkId::from_parameter("filtered"), |b| {
-            b.iter(|| black_box(&filt).iter().map(|[p, q, r, s]| sgn(orient3d(p, q, r, s))).sum::<i64>())
+            b.iter(|| {
+                black_box(&filt)
+                    .iter()
+                    .map(|[p, q, r, s]| sgn(orient3d(p, q, r, s)))
+                    .sum::<i64>()
+            })
+        });
+        // diagnostic: the semi-static filter alone on raw doubles (abstentions count as 0)
+        g.bench_function(BenchmarkId::from_parameter("static_only"), |b| {
+            b.iter(|| {
+                black_box(&data)
+                    .iter()
+                    .map(|q| orient3d_static(q[0], q[1], q[2], q[3]).map_or(0, sgn))
+                    .sum::<i64>()
+            })
         });
         g.bench_function(BenchmarkId::from_parameter("robust"), |b| {
             b.iter(|| {
@@ -114,10 +149,20 @@ fn bench_orient3d(c: &mut Criterion) {
         });
         #[cfg(feature = "rug")]
         g.bench_function(BenchmarkId::from_parameter("exact_rug"), |b| {
-            b.iter(|| black_box(&rug).iter().map(|[p, q, r, s]| sgn(orient3d_exact(p, q, r, s))).sum::<i64>())
+            b.iter(|| {
+                black_box(&rug)
+                    .iter()
+                    .map(|[p, q, r, s]| sgn(orient3d_exact(p, q, r, s)))
+                    .sum::<i64>()
+            })
         });
         g.bench_function(BenchmarkId::from_parameter("exact_num"), |b| {
-            b.iter(|| black_box(&num).iter().map(|[p, q, r, s]| sgn(orient3d_exact(p, q, r, s))).sum::<i64>())
+            b.iter(|| {
+                black_box(&num)
+                    .iter()
+                    .map(|[p, q, r, s]| sgn(orient3d_exact(p, q, r, s)))
+                    .sum::<i64>()
+            })
         });
         g.finish();
     }
@@ -133,24 +178,46 @@ fn bench_stab(c: &mut Criterion) {
         let rug: Vec<Vec<Flat<penumbra::num::RugQ>>> = data.iter().map(flats).collect();
         let num: Vec<Vec<Flat<NumQ>>> = data.iter().map(flats).collect();
         g.bench_function(BenchmarkId::from_parameter("f64"), |b| {
-            b.iter(|| black_box(&data).iter().map(|l| stab_count_in::<f64>(l).unwrap_or(9)).sum::<usize>())
+            b.iter(|| {
+                black_box(&data)
+                    .iter()
+                    .map(|l| stab_count_in::<f64>(l).unwrap_or(9))
+                    .sum::<usize>()
+            })
         });
         g.bench_function(BenchmarkId::from_parameter("filtered"), |b| {
-            b.iter(|| black_box(&filt).iter().map(|l| stab_count(l).min(9)).sum::<usize>())
+            b.iter(|| {
+                black_box(&filt)
+                    .iter()
+                    .map(|l| stab_count(l).min(9))
+                    .sum::<usize>()
+            })
         });
         #[cfg(feature = "rug")]
         g.bench_function(BenchmarkId::from_parameter("exact_rug"), |b| {
-            b.iter(|| black_box(&rug).iter().map(|f| stab_flats(f).unwrap().kind().len()).sum::<usize>())
+            b.iter(|| {
+                black_box(&rug)
+                    .iter()
+                    .map(|f| stab_flats(f).unwrap().kind().len())
+                    .sum::<usize>()
+            })
         });
         g.bench_function(BenchmarkId::from_parameter("exact_num"), |b| {
-            b.iter(|| black_box(&num).iter().map(|f| stab_flats(f).unwrap().kind().len()).sum::<usize>())
+            b.iter(|| {
+                black_box(&num)
+                    .iter()
+                    .map(|f| stab_flats(f).unwrap().kind().len())
+                    .sum::<usize>()
+            })
         });
         g.finish();
     }
 }
 
 fn config() -> Criterion {
-    Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3))
+    Criterion::default()
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3))
 }
 
 criterion_group! {

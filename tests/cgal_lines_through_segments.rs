@@ -18,16 +18,26 @@
 //! were recorded) AND as exact decimals; every N = 4 file gives the same counts both ways.
 
 use penumbra::kernel::{
-    canonical, meets_segment, stab_flats, stab_segments, Component, Family, HPoint, Line, Point3, Segment,
-    SegmentComponent, SegmentTransversals, SurdLine, Transversals,
+    canonical, meets_segment, stab_flats, stab_segments, Component, Family, HPoint, Line, Point3,
+    Segment, SegmentComponent, SegmentTransversals, SurdLine, Transversals,
 };
 use penumbra::num::{cmp_surds, parse_rational, RationalBackend, Surd, Q};
 use std::path::{Path, PathBuf};
 
-const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/testdata/cgal-lines-through-segments");
+const DIR: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../shared/testdata/cgal-lines-through-segments"
+);
 
 type Counts = [u64; 6];
-const LABELS: [&str; 6] = ["LINES", "ARR_CURVES", "ARR_POLYGONS", "POINT_3", "ARR_ARCS", "OVERLAP_SEG_3"];
+const LABELS: [&str; 6] = [
+    "LINES",
+    "ARR_CURVES",
+    "ARR_POLYGONS",
+    "POINT_3",
+    "ARR_ARCS",
+    "OVERLAP_SEG_3",
+];
 
 // ------------------------------------------------------------------------------------------
 // parsing
@@ -51,14 +61,32 @@ struct Case {
 fn parse_file(path: &Path) -> Case {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
     let mut lines = text.lines();
-    let n: usize = lines.next().expect("N").trim().parse().expect("N is an integer");
-    let segs: Vec<Vec<String>> =
-        (0..n).map(|_| lines.next().expect("segment line").split_whitespace().map(String::from).collect()).collect();
+    let n: usize = lines
+        .next()
+        .expect("N")
+        .trim()
+        .parse()
+        .expect("N is an integer");
+    let segs: Vec<Vec<String>> = (0..n)
+        .map(|_| {
+            lines
+                .next()
+                .expect("segment line")
+                .split_whitespace()
+                .map(String::from)
+                .collect()
+        })
+        .collect();
     let rest: Vec<&str> = lines.collect();
     let block = |i: usize| -> Counts {
         let mut c = [0u64; 6];
         for (k, slot) in c.iter_mut().enumerate() {
-            *slot = rest[i + 1 + k].split_whitespace().next().unwrap().parse().expect("count");
+            *slot = rest[i + 1 + k]
+                .split_whitespace()
+                .next()
+                .unwrap()
+                .parse()
+                .expect("count");
         }
         c
     };
@@ -71,7 +99,12 @@ fn parse_file(path: &Path) -> Case {
             flip = Some(block(i));
         }
     }
-    Case { name: path.file_name().unwrap().to_string_lossy().into_owned(), segs, output, flip }
+    Case {
+        name: path.file_name().unwrap().to_string_lossy().into_owned(),
+        segs,
+        output,
+        flip,
+    }
 }
 
 fn case(name: &str) -> Case {
@@ -81,7 +114,10 @@ fn case(name: &str) -> Case {
 fn num(t: &str, r: Reading) -> Q {
     match r {
         Reading::Decimal => parse_rational::<Q>(t).unwrap_or_else(|e| panic!("{t}: {e:?}")),
-        Reading::Double => Q::from_f64_exact(t.parse::<f64>().unwrap_or_else(|e| panic!("{t}: {e}"))).expect("finite"),
+        Reading::Double => {
+            Q::from_f64_exact(t.parse::<f64>().unwrap_or_else(|e| panic!("{t}: {e}")))
+                .expect("finite")
+        }
     }
 }
 
@@ -91,7 +127,10 @@ fn segments(c: &Case, r: Reading) -> Vec<Segment<Q>> {
         .map(|v| {
             assert_eq!(v.len(), 6, "{}: segment line {v:?}", c.name);
             let x: Vec<Q> = v.iter().map(|t| num(t, r)).collect();
-            Segment { p: Point3::new([x[0].clone(), x[1].clone(), x[2].clone()]), q: Point3::new([x[3].clone(), x[4].clone(), x[5].clone()]) }
+            Segment {
+                p: Point3::new([x[0].clone(), x[1].clone(), x[2].clone()]),
+                q: Point3::new([x[3].clone(), x[4].clone(), x[5].clone()]),
+            }
         })
         .collect()
 }
@@ -114,7 +153,8 @@ fn on_segment(x: &Point3<Q>, s: &Segment<Q>) -> bool {
     // on the supporting line and between the endpoints: (x - p)·(x - q) <= 0
     let a = x.sub(&s.p);
     let b = x.sub(&s.q);
-    let dot = a[0].clone() * b[0].clone() + a[1].clone() * b[1].clone() + a[2].clone() * b[2].clone();
+    let dot =
+        a[0].clone() * b[0].clone() + a[1].clone() * b[1].clone() + a[2].clone() * b[2].clone();
     Line::through(&s.p, &s.q).unwrap().contains(x) && dot <= Q::from_i64_exact(0)
 }
 
@@ -132,7 +172,10 @@ fn check_meets(segs: &[Segment<Q>], t: &SegmentTransversals<Q>, what: &str) {
     };
     for l in &lines {
         for (k, s) in segs.iter().enumerate() {
-            assert!(meets_segment(l, s), "{what}: reported transversal {l:?} misses segment {k}");
+            assert!(
+                meets_segment(l, s),
+                "{what}: reported transversal {l:?} misses segment {k}"
+            );
         }
     }
 }
@@ -158,7 +201,11 @@ fn counts(segs: &[Segment<Q>], t: &SegmentTransversals<Q>) -> Counts {
     for comp in &comps {
         let slot = match comp {
             SegmentComponent::Line(_) => 0,
-            SegmentComponent::Set { family, dimension, sample } => match (*family, *dimension) {
+            SegmentComponent::Set {
+                family,
+                dimension,
+                sample,
+            } => match (*family, *dimension) {
                 ("pencil", 1) => {
                     let (apex, _) = pencils
                         .iter()
@@ -221,7 +268,10 @@ const TABLE: &[(&str, Verdict)] = &[
     ("4_segs_point_on_sphere.tst", Verdict::Output),
     // the same four segments as 4_segs_point_on_sphere, permuted: one connected pencil interval
     // and nothing else (proof_point_on_sphere2). CGAL says 1 line + 2 curves / 2 curves.
-    ("4_segs_point_on_sphere2.tst", Verdict::Ours([0, 1, 0, 0, 0, 0])),
+    (
+        "4_segs_point_on_sphere2.tst",
+        Verdict::Ours([0, 1, 0, 0, 0, 0]),
+    ),
     // one pencil interval, no isolated line (proof_split_face_9_to_12); OUTPUT adds 1 line
     ("4_segs_split_face9.tst", Verdict::Flip),
     ("4_segs_split_face10.tst", Verdict::Flip),
@@ -258,7 +308,11 @@ fn n4_all_files_match_cgal_counts() {
         seen += 1;
         let (_, ours) = solve(&segments(&c, Reading::Double), &c.name);
         let (_, ours_dec) = solve(&segments(&c, Reading::Decimal), &c.name);
-        assert_eq!(ours, ours_dec, "{}: the two readings of the numbers disagree", c.name);
+        assert_eq!(
+            ours, ours_dec,
+            "{}: the two readings of the numbers disagree",
+            c.name
+        );
         let got = if ours == out {
             Verdict::Output
         } else if c.flip == Some(ours) {
@@ -276,19 +330,34 @@ fn n4_all_files_match_cgal_counts() {
             }
             None => {
                 if got != Verdict::Output {
-                    failures.push(format!("{}: ours {ours:?}, OUTPUT {out:?}, FLIP {:?}", c.name, c.flip));
+                    failures.push(format!(
+                        "{}: ours {ours:?}, OUTPUT {out:?}, FLIP {:?}",
+                        c.name, c.flip
+                    ));
                 }
                 if c.flip.is_some_and(|fl| fl != out) {
-                    failures.push(format!("{}: OUTPUT and AFTER FLIP differ but the file is not in TABLE", c.name));
+                    failures.push(format!(
+                        "{}: OUTPUT and AFTER FLIP differ but the file is not in TABLE",
+                        c.name
+                    ));
                 }
             }
         }
-        report.push(format!("{:45} ours {ours:?} OUTPUT {out:?} FLIP {:?} -> {got:?}", c.name, c.flip));
+        report.push(format!(
+            "{:45} ours {ours:?} OUTPUT {out:?} FLIP {:?} -> {got:?}",
+            c.name, c.flip
+        ));
     }
     println!("counts are {LABELS:?}\n{}", report.join("\n"));
-    assert_eq!(seen, 79, "79 N = 4 files with an OUTPUT block (78 in test_cases/ + 4_segs_debug.tst)");
+    assert_eq!(
+        seen, 79,
+        "79 N = 4 files with an OUTPUT block (78 in test_cases/ + 4_segs_debug.tst)"
+    );
     for (n, _) in TABLE {
-        assert!(table_hits.iter().any(|h| h == n), "TABLE entry {n} not found in the data");
+        assert!(
+            table_hits.iter().any(|h| h == n),
+            "TABLE entry {n} not found in the data"
+        );
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
@@ -341,7 +410,10 @@ fn pencil_scan_y0(apex: &Point3<Q>, segs: &[Segment<Q>]) -> (usize, usize) {
     for (i, c) in crit.iter().enumerate() {
         cells.push((true, member(Some(c))));
         if let Some(n) = crit.get(i + 1) {
-            cells.push((false, member(Some(&((c.clone() + n.clone()) / two.clone())))));
+            cells.push((
+                false,
+                member(Some(&((c.clone() + n.clone()) / two.clone()))),
+            ));
         }
     }
     let last = crit.last().cloned().unwrap_or_else(|| zero.clone());
@@ -380,19 +452,37 @@ fn coplanar_three_and_crossing(segs: &[Segment<Q>], crossing: usize) -> Point3<Q
     let zero = Q::from_i64_exact(0);
     let plane: Vec<usize> = (0..4).filter(|&k| k != crossing).collect();
     for &k in &plane {
-        assert!(segs[k].p.coord(1) == &zero && segs[k].q.coord(1) == &zero, "segment {k} in y = 0");
+        assert!(
+            segs[k].p.coord(1) == &zero && segs[k].q.coord(1) == &zero,
+            "segment {k} in y = 0"
+        );
     }
     let s = &segs[crossing];
     let (y0, y1) = (s.p.coord(1).clone(), s.q.coord(1).clone());
-    assert!(y0.clone() * y1.clone() < zero, "the fourth segment crosses y = 0 strictly inside");
+    assert!(
+        y0.clone() * y1.clone() < zero,
+        "the fourth segment crosses y = 0 strictly inside"
+    );
     // P = p + t (q - p) with t = y0 / (y0 - y1)
     let t = y0.clone() / (y0 - y1);
     let apex = s.p.add_scaled(&t, &s.q.sub(&s.p));
     // not concurrent: the three supporting lines have no common point
-    let l: Vec<Line<Q>> = plane.iter().map(|&k| Line::through(&segs[k].p, &segs[k].q).unwrap()).collect();
-    let common = l[0].meet_line(&l[1]).map(|x| l[2].contains_h(&x)).unwrap_or(false)
-        || l[0].meet_line(&l[2]).map(|x| l[1].contains_h(&x)).unwrap_or(false);
-    assert!(!common, "the three coplanar supporting lines are not concurrent");
+    let l: Vec<Line<Q>> = plane
+        .iter()
+        .map(|&k| Line::through(&segs[k].p, &segs[k].q).unwrap())
+        .collect();
+    let common = l[0]
+        .meet_line(&l[1])
+        .map(|x| l[2].contains_h(&x))
+        .unwrap_or(false)
+        || l[0]
+            .meet_line(&l[2])
+            .map(|x| l[1].contains_h(&x))
+            .unwrap_or(false);
+    assert!(
+        !common,
+        "the three coplanar supporting lines are not concurrent"
+    );
     apex
 }
 
@@ -403,9 +493,16 @@ fn reading_sixteen_elevenths() {
     let c = case("4_lines_3_on_the_same_plane.tst");
     assert_eq!(c.segs[2][5], "1.454545");
     let mut s = segments(&c, Reading::Decimal);
-    s[2].q = Point3::new([Q::from_i64_exact(2), Q::from_i64_exact(0), Q::from_ratio(16, 11)]);
+    s[2].q = Point3::new([
+        Q::from_i64_exact(2),
+        Q::from_i64_exact(0),
+        Q::from_ratio(16, 11),
+    ]);
     assert_eq!(solve(&s, "16/11").1, c.output.unwrap());
-    assert_eq!(solve(&segments(&c, Reading::Double), "double").1, c.output.unwrap());
+    assert_eq!(
+        solve(&segments(&c, Reading::Double), "double").1,
+        c.output.unwrap()
+    );
 }
 
 #[test]
@@ -454,12 +551,19 @@ fn proof_split_face_9_to_12() {
     // s2's [90°, 104.0°]: one interval, no isolated line. 10, 11, 12 are the same segments
     // with endpoints swapped. CGAL's OUTPUT (1 line + 1 curve) reports an extra line that is
     // not an isolated transversal; AFTER FLIP (1 curve) agrees with us.
-    for name in ["4_segs_split_face9.tst", "4_segs_split_face10.tst", "4_segs_split_face11.tst", "4_segs_split_face12.tst"] {
+    for name in [
+        "4_segs_split_face9.tst",
+        "4_segs_split_face10.tst",
+        "4_segs_split_face11.tst",
+        "4_segs_split_face12.tst",
+    ] {
         let c = case(name);
         let s = segments(&c, Reading::Double);
         let apex = p(3, 0, -5);
         assert!(s[3].p == apex, "{name}: s4 starts at P");
-        let l: Vec<Line<Q>> = (0..3).map(|k| Line::through(&s[k].p, &s[k].q).unwrap()).collect();
+        let l: Vec<Line<Q>> = (0..3)
+            .map(|k| Line::through(&s[k].p, &s[k].q).unwrap())
+            .collect();
         let m = l[0].meet_line(&l[1]).unwrap();
         assert!(!l[2].contains_h(&m), "{name}: not concurrent");
         // s4 leaves y = 0 at P: a transversal in y = 0 meets s4 only at P; one not in y = 0
@@ -499,7 +603,9 @@ fn proof_two_points() {
     assert!(s.iter().all(|q| meets_segment(&x, q)));
     let (t, c) = solve(&s, "4_lines_2points");
     assert_eq!(c, [1, 0, 0, 0, 0, 0]);
-    let SegmentTransversals::Finite(v) = t else { panic!() };
+    let SegmentTransversals::Finite(v) = t else {
+        panic!()
+    };
     assert!(v[0].same_line(&x));
     let key = |x: &Segment<Q>| format!("{x:?}");
     let mut r = segments(&case("4_lines_L3_contains_P1_P2.tst"), Reading::Double);
@@ -525,12 +631,20 @@ fn proof_debug_two_arcs() {
         let (b, c) = (s[0].q.clone(), s[1].p.clone());
         assert_eq!(s[1].q, b);
         assert_eq!(s[2].q, c);
-        assert_eq!((s[3].p.clone(), s[3].q.clone()), (s[2].q.clone(), s[2].p.clone()));
+        assert_eq!(
+            (s[3].p.clone(), s[3].q.clone()),
+            (s[2].q.clone(), s[2].p.clone())
+        );
         let bc = sl(&Line::through(&b, &c).unwrap());
-        assert!(s.iter().all(|x| meets_segment(&bc, x)), "BC is a transversal");
+        assert!(
+            s.iter().all(|x| meets_segment(&bc, x)),
+            "BC is a transversal"
+        );
         let (t, cnt) = solve(&s, "4_segs_debug");
         assert_eq!(cnt, [0, 0, 0, 0, 2, 0]);
-        let SegmentTransversals::Infinite(v) = t else { panic!() };
+        let SegmentTransversals::Infinite(v) = t else {
+            panic!()
+        };
         let samples: Vec<Line<Q>> = v
             .iter()
             .map(|x| match x {
@@ -557,7 +671,11 @@ struct Enumeration {
 
 fn enumerate4(s: &[Segment<Q>]) -> Enumeration {
     let n = s.len();
-    let mut e = Enumeration { lines: 0, found: vec![], sets: vec![] };
+    let mut e = Enumeration {
+        lines: 0,
+        found: vec![],
+        sets: vec![],
+    };
     for a in 0..n {
         for b in a + 1..n {
             for c in b + 1..n {
@@ -567,7 +685,9 @@ fn enumerate4(s: &[Segment<Q>]) -> Enumeration {
                     let t = stab_segments(&q).unwrap_or_else(|err| panic!("{idx:?}: {err}"));
                     check_meets(&q, &t, &format!("subset {idx:?}"));
                     let comps = match t {
-                        SegmentTransversals::Finite(v) => v.into_iter().map(SegmentComponent::Line).collect(),
+                        SegmentTransversals::Finite(v) => {
+                            v.into_iter().map(SegmentComponent::Line).collect()
+                        }
                         SegmentTransversals::Infinite(v) => v,
                     };
                     for x in comps {
@@ -577,7 +697,11 @@ fn enumerate4(s: &[Segment<Q>]) -> Enumeration {
                                 let k = s.iter().filter(|x| meets_segment(&l, x)).count();
                                 e.found.push((l, k, idx));
                             }
-                            SegmentComponent::Set { family, dimension, sample } => e.sets.push((family, dimension, idx, sample)),
+                            SegmentComponent::Set {
+                                family,
+                                dimension,
+                                sample,
+                            } => e.sets.push((family, dimension, idx, sample)),
                         }
                     }
                 }
@@ -588,7 +712,9 @@ fn enumerate4(s: &[Segment<Q>]) -> Enumeration {
 }
 
 fn same_line_any_field(a: &SurdLine<Q>, b: &SurdLine<Q>) -> bool {
-    let (Some((p, d)), Some((q, e))) = (canonical(a), canonical(b)) else { return false };
+    let (Some((p, d)), Some((q, e))) = (canonical(a), canonical(b)) else {
+        return false;
+    };
     (0..3).all(|i| cmp_surds(&p[i], &q[i]).is_eq() && cmp_surds(&d[i], &e[i]).is_eq())
 }
 
@@ -651,7 +777,7 @@ fn expected_rows(name: &str) -> Vec<[[f64; 3]; 2]> {
         .filter(|l| l.trim_start().starts_with('('))
         .map(|l| {
             let v: Vec<f64> = l
-                .split(|c| c == '(' || c == ')' || c == ',' || c == '\t')
+                .split(['(', ')', ',', '\t'])
                 .filter(|t| !t.trim().is_empty())
                 .map(|t| t.trim().parse::<f64>().unwrap())
                 .collect();
@@ -677,7 +803,8 @@ fn match_rows(e: &Enumeration, rows: &[[[f64; 3]; 2]], what: &str) {
         let dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
         let t = (v[0] * d[0] + v[1] * d[1] + v[2] * d[2]) / dd;
         let r = [v[0] - t * d[0], v[1] - t * d[1], v[2] - t * d[2]];
-        (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt() / (1.0 + x.iter().map(|c| c.abs()).fold(0.0, f64::max))
+        (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt()
+            / (1.0 + x.iter().map(|c| c.abs()).fold(0.0, f64::max))
     };
     let mut used = vec![false; ours.len()];
     for (i, row) in rows.iter().enumerate() {
@@ -686,7 +813,11 @@ fn match_rows(e: &Enumeration, rows: &[[[f64; 3]; 2]], what: &str) {
             .map(|j| (j, dist(&row[0], &ours[j]).max(dist(&row[1], &ours[j]))))
             .min_by(|a, b| a.1.partial_cmp(&b.1).unwrap())
             .unwrap_or_else(|| panic!("{what}: row {i} has no line left"));
-        assert!(best.1 < 1e-4, "{what}: row {i} {row:?}: nearest line off by {:e}", best.1);
+        assert!(
+            best.1 < 1e-4,
+            "{what}: row {i} {row:?}: nearest line off by {:e}",
+            best.1
+        );
         used[best.0] = true;
     }
 }
@@ -728,11 +859,25 @@ fn n8_two_triangles_disagreement() {
     let lines: Vec<SurdLine<Q>> = e.found.iter().map(|x| x.0.clone()).collect();
     assert_eq!(distinct(&lines).len(), 30);
     // lines through a triangle vertex (a point shared by two input edges)
-    let verts = [p(3, -1, 3), p(15, 0, 15), p(4, 0, 17), p(3, -6, 3), p(15, -6, 15), p(4, -4, 17)];
+    let verts = [
+        p(3, -1, 3),
+        p(15, 0, 15),
+        p(4, 0, 17),
+        p(3, -6, 3),
+        p(15, -6, 15),
+        p(4, -4, 17),
+    ];
     let one = Surd::rational(Q::from_i64_exact(1));
     let through_vertex = lines
         .iter()
-        .filter(|l| verts.iter().any(|v| l.contains_h(&HPoint { x: v.coords().clone().map(Surd::rational), w: one.clone() })))
+        .filter(|l| {
+            verts.iter().any(|v| {
+                l.contains_h(&HPoint {
+                    x: v.coords().clone().map(Surd::rational),
+                    w: one.clone(),
+                })
+            })
+        })
         .count();
     assert_eq!(through_vertex, 26, "lines through a vertex of a triangle");
     // the nine vertex-to-vertex lines, built by hand
@@ -777,12 +922,20 @@ fn n20_lines_with_points_disagreement() {
                         0 => solve(&q, "subset").0.count_lines(),
                         1 => {
                             let pp = s[pts[0]].p.clone();
-                            let others: Vec<usize> = idx.iter().copied().filter(|&k| k != pts[0]).collect();
+                            let others: Vec<usize> =
+                                idx.iter().copied().filter(|&k| k != pts[0]).collect();
                             let planes: Vec<_> = others
                                 .iter()
-                                .map(|&k| Line::through(&s[k].p, &s[k].q).unwrap().join_point(&HPoint::affine(&pp)))
+                                .map(|&k| {
+                                    Line::through(&s[k].p, &s[k].q)
+                                        .unwrap()
+                                        .join_point(&HPoint::affine(&pp))
+                                })
                                 .collect();
-                            if planes.iter().any(|pl| pl.n.iter().all(|x| x == &Q::from_i64_exact(0))) {
+                            if planes
+                                .iter()
+                                .any(|pl| pl.n.iter().all(|x| x == &Q::from_i64_exact(0)))
+                            {
                                 fallback += 1;
                                 solve(&q, "subset").0.count_lines()
                             } else {
@@ -797,7 +950,11 @@ fn n20_lines_with_points_disagreement() {
                                     fallback += 1;
                                     solve(&q, "subset").0.count_lines()
                                 } else {
-                                    let m = Line::through(&pp, &pp.add_scaled(&Q::from_i64_exact(1), &dir)).unwrap();
+                                    let m = Line::through(
+                                        &pp,
+                                        &pp.add_scaled(&Q::from_i64_exact(1), &dir),
+                                    )
+                                    .unwrap();
                                     assert!(planes.iter().take(2).all(|pl| pl.contains_line(&m)));
                                     usize::from(q.iter().all(|x| meets_segment(&sl(&m), x)))
                                 }
@@ -844,7 +1001,10 @@ fn n_gt_4_degenerate_files_record_semantics() {
     // the sixth starts at the origin, on D. Any 4-subset has >= 3 inputs on D with empty
     // common part, so D is its only transversal: D is the only line meeting >= 4 inputs (it
     // meets all 6). Ours: D in each of the 15 subsets. CGAL: 5 lines + 2 curves / 7 lines.
-    let s = segments(&case("6_lines_2_on_the_same_supporting_line.tst"), Reading::Double);
+    let s = segments(
+        &case("6_lines_2_on_the_same_supporting_line.tst"),
+        Reading::Double,
+    );
     let e = enumerate4(&s);
     assert!(e.sets.is_empty());
     assert_eq!(e.lines, 15);
@@ -862,7 +1022,10 @@ fn n_gt_4_degenerate_files_record_semantics() {
     let e = enumerate4(&s);
     assert_eq!(e.lines, 0);
     assert_eq!(e.sets.len(), 1);
-    assert_eq!((e.sets[0].0, e.sets[0].1, e.sets[0].2), ("pencil", 1, [0, 1, 2, 3]));
+    assert_eq!(
+        (e.sets[0].0, e.sets[0].1, e.sets[0].2),
+        ("pencil", 1, [0, 1, 2, 3])
+    );
     let q = [0, 1, 2, 3].map(|k| s[k].clone());
     assert_eq!(solve(&q, "dup_iso_points").1, [0, 0, 0, 0, 1, 0]);
 
@@ -877,30 +1040,70 @@ fn n_gt_4_degenerate_files_record_semantics() {
     let e = enumerate4(&s);
     assert_eq!(e.lines, 13);
     let sets: Vec<[usize; 4]> = e.sets.iter().map(|x| x.2).collect();
-    assert_eq!(sets, vec![[0, 1, 2, 3], [0, 1, 3, 4], [0, 1, 3, 5], [0, 1, 3, 6], [0, 1, 3, 7]]);
+    assert_eq!(
+        sets,
+        vec![
+            [0, 1, 2, 3],
+            [0, 1, 3, 4],
+            [0, 1, 3, 5],
+            [0, 1, 3, 6],
+            [0, 1, 3, 7]
+        ]
+    );
     assert!(e.sets.iter().all(|x| x.0 == "pencil" && x.1 == 1));
     let all: Vec<SurdLine<Q>> = e.found.iter().map(|x| x.0.clone()).collect();
     let d = distinct(&all);
     assert_eq!(d.len(), 5);
     let origin = HPoint::affine(&p(0, 0, 0)).x.map(Surd::rational);
     let one = Surd::rational(Q::from_i64_exact(1));
-    let through_origin: Vec<&SurdLine<Q>> = d.iter().filter(|l| l.contains_h(&HPoint { x: origin.clone(), w: one.clone() })).collect();
-    assert_eq!(through_origin.len(), 4, "four of the five lines pass through the origin");
+    let through_origin: Vec<&SurdLine<Q>> = d
+        .iter()
+        .filter(|l| {
+            l.contains_h(&HPoint {
+                x: origin.clone(),
+                w: one.clone(),
+            })
+        })
+        .collect();
+    assert_eq!(
+        through_origin.len(),
+        4,
+        "four of the five lines pass through the origin"
+    );
     let generic: Vec<usize> = d
         .iter()
-        .filter(|l| !l.contains_h(&HPoint { x: origin.clone(), w: one.clone() }))
-        .map(|l| (0..8).filter(|&j| meets_segment(l, &s[j])).fold(0usize, |acc, j| acc | (1 << j)))
+        .filter(|l| {
+            !l.contains_h(&HPoint {
+                x: origin.clone(),
+                w: one.clone(),
+            })
+        })
+        .map(|l| {
+            (0..8)
+                .filter(|&j| meets_segment(l, &s[j]))
+                .fold(0usize, |acc, j| acc | (1 << j))
+        })
         .collect();
-    assert_eq!(generic, vec![(1 << 2) | (1 << 4) | (1 << 5) | (1 << 6)], "the fifth meets exactly 2, 4, 5, 6");
+    assert_eq!(
+        generic,
+        vec![(1 << 2) | (1 << 4) | (1 << 5) | (1 << 6)],
+        "the fifth meets exactly 2, 4, 5, 6"
+    );
     let mut pieces = 5;
     for l in through_origin {
-        let ks: Vec<usize> = [2, 4, 5, 6, 7].into_iter().filter(|&k| meets_segment(l, &s[k])).collect();
+        let ks: Vec<usize> = [2, 4, 5, 6, 7]
+            .into_iter()
+            .filter(|&k| meets_segment(l, &s[k]))
+            .collect();
         assert_eq!(ks.len(), 2, "each shared line meets two of the k's");
         for k in ks {
             // an interior cut adds a piece; a cut at an endpoint of segment k does not
-            let at_end = [&s[k].p, &s[k].q]
-                .iter()
-                .any(|e| l.contains_h(&HPoint { x: e.coords().clone().map(Surd::rational), w: one.clone() }));
+            let at_end = [&s[k].p, &s[k].q].iter().any(|e| {
+                l.contains_h(&HPoint {
+                    x: e.coords().clone().map(Surd::rational),
+                    w: one.clone(),
+                })
+            });
             if !at_end {
                 pieces += 1;
             }
@@ -916,7 +1119,10 @@ fn n_gt_4_degenerate_files_record_semantics() {
     assert_eq!(e.lines, 0);
     assert_eq!(e.sets.len(), 70);
     let dd = Line::through(&p(0, 0, 0), &p(1, 1, 1)).unwrap();
-    assert!(e.sets.iter().all(|x| x.0 == "complex" && x.3.same_line(&dd)));
+    assert!(e
+        .sets
+        .iter()
+        .all(|x| x.0 == "complex" && x.3.same_line(&dd)));
     // a line through (3.5, 3.5, 3.5) meets all eight segments: the 70 sets share it
     let h = Q::from_ratio(7, 2);
     let x = sl(&Line::through(&Point3::new([h.clone(), h.clone(), h]), &p(0, 1, 0)).unwrap());

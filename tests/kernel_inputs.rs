@@ -6,7 +6,9 @@
 mod common;
 
 use common::kernel_inputs::*;
-use penumbra::kernel::{orient3d, orient3d_exact, orient3d_f64, stab_count, stab_count_exact, Point3};
+use penumbra::kernel::{
+    orient3d, orient3d_exact, orient3d_f64, stab_count, stab_count_exact, Point3,
+};
 use penumbra::num::{NumQ, RationalBackend, Sign, Q};
 
 fn pts<R: RationalBackend>(q: &Quad) -> [Point3<R>; 4] {
@@ -14,7 +16,11 @@ fn pts<R: RationalBackend>(q: &Quad) -> [Point3<R>; 4] {
 }
 
 fn robust_sign(q: &Quad) -> Sign {
-    let c = |p: [f64; 3]| robust::Coord3D { x: p[0], y: p[1], z: p[2] };
+    let c = |p: [f64; 3]| robust::Coord3D {
+        x: p[0],
+        y: p[1],
+        z: p[2],
+    };
     let v = -robust::orient3d(c(q[0]), c(q[1]), c(q[2]), c(q[3]));
     if v > 0.0 {
         Sign::Positive
@@ -32,9 +38,17 @@ fn check_orient(data: &[Quad], robust_too: bool) -> (usize, usize) {
     for q in data {
         let [a, b, c, d] = pts::<Q>(q);
         let exact = orient3d_exact(&a, &b, &c, &d);
-        assert_eq!(orient3d(&a, &b, &c, &d), exact, "filtered orient3d wrong on {q:?}");
+        assert_eq!(
+            orient3d(&a, &b, &c, &d),
+            exact,
+            "filtered orient3d wrong on {q:?}"
+        );
         let [a, b, c, d] = pts::<NumQ>(q);
-        assert_eq!(orient3d_exact(&a, &b, &c, &d), exact, "backends disagree on {q:?}");
+        assert_eq!(
+            orient3d_exact(&a, &b, &c, &d),
+            exact,
+            "backends disagree on {q:?}"
+        );
         assert_eq!(orient3d(&a, &b, &c, &d), exact);
         if robust_too {
             assert_eq!(robust_sign(q), exact, "robust (negated) wrong on {q:?}");
@@ -70,19 +84,30 @@ fn orient3d_degenerate() {
 
 #[test]
 fn robust_sign_convention() {
-    let q: Quad = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let q: Quad = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+    ];
     let [a, b, c, d] = pts::<Q>(&q);
     assert_eq!(orient3d(&a, &b, &c, &d), Sign::Positive);
-    let cc = |p: [f64; 3]| robust::Coord3D { x: p[0], y: p[1], z: p[2] };
+    let cc = |p: [f64; 3]| robust::Coord3D {
+        x: p[0],
+        y: p[1],
+        z: p[2],
+    };
     assert!(robust::orient3d(cc(q[0]), cc(q[1]), cc(q[2]), cc(q[3])) < 0.0);
 }
 
 fn check_stab(data: &[Lines4]) {
     for l in data {
-        let p: [[Point3<Q>; 2]; 4] = l.map(|pq| pq.map(|p| Point3::from_f64(p[0], p[1], p[2]).unwrap()));
+        let p: [[Point3<Q>; 2]; 4] =
+            l.map(|pq| pq.map(|p| Point3::from_f64(p[0], p[1], p[2]).unwrap()));
         let e = stab_count_exact(&p);
         assert_eq!(stab_count(&p), e, "filtered stab_count wrong on {l:?}");
-        let pn: [[Point3<NumQ>; 2]; 4] = l.map(|pq| pq.map(|p| Point3::from_f64(p[0], p[1], p[2]).unwrap()));
+        let pn: [[Point3<NumQ>; 2]; 4] =
+            l.map(|pq| pq.map(|p| Point3::from_f64(p[0], p[1], p[2]).unwrap()));
         assert_eq!(stab_count_exact(&pn), e, "backends disagree on {l:?}");
     }
 }

@@ -81,9 +81,9 @@ proptest! {
         for (k, op) in ops.iter().enumerate() {
             let (i2, e2) = (Interval::point(xs[k + 1] / 3.0), NumQ::from_f64_exact(xs[k + 1] / 3.0).unwrap());
             match op {
-                0 => { iv = iv + i2; ex = ex + e2; }
-                1 => { iv = iv - i2; ex = ex - e2; }
-                _ => { iv = iv * i2; ex = ex * e2; }
+                0 => { iv = iv + i2; ex += e2; }
+                1 => { iv = iv - i2; ex -= e2; }
+                _ => { iv = iv * i2; ex *= e2; }
             }
         }
         let lo = NumQ::from_f64_exact(iv.lo()).unwrap();
@@ -130,8 +130,9 @@ proptest! {
             else { match (t * t).cmp(&(4 * c * c * a)) { Ordering::Greater => t.signum(), Ordering::Less => c.signum(), Ordering::Equal => 0 } }
         };
         // u = c + √a; sign(u) then compare u² = c² + a + 2c√a with b
-        let su = { let t = c; if t >= 0 { if t == 0 { 1 } else { 1 } } else if t * t < a { 1 } else if t * t == a { 0 } else { -1 } };
-        let want = if su < 0 { -1 } else if su == 0 { -1 /* 0 - √b < 0 */ } else { sgn_surd(c * c + a - b, c) };
+        let su = if c >= 0 || c * c < a { 1 } else if c * c == a { 0 } else { -1 };
+        // u <= 0 < √b: u - √b < 0
+        let want = if su <= 0 { -1 } else { sgn_surd(c * c + a - b, c) };
         let want = match want { x if x < 0 => Ordering::Less, 0 => Ordering::Equal, _ => Ordering::Greater };
         prop_assert_eq!(got, want, "p={} q={} a={} b={}", p, q, a, b);
         prop_assert_eq!(cmp_surds(&sb, &sa), got.reverse());

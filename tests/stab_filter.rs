@@ -4,7 +4,9 @@
 mod common;
 
 use common::kernel_inputs::*;
-use penumbra::kernel::{stab_count, stab_count_exact, stab_count_in, Point3, INFINITE_TRANSVERSALS};
+use penumbra::kernel::{
+    stab_count, stab_count_exact, stab_count_in, Point3, INFINITE_TRANSVERSALS,
+};
 use penumbra::num::filter::{self, Pred};
 use penumbra::num::{RationalBackend, Q};
 use rand::Rng;
@@ -22,17 +24,26 @@ fn check(pts: &[[Point3<Q>; 2]; 4]) -> (usize, Option<usize>, bool) {
     let exact = stab_count_exact(pts);
     let generic = stab_count_in::<Q>(&to_ring(pts));
     if let Some(g) = generic {
-        assert_eq!(g, exact, "generic count in Q disagrees with stab_flats on {pts:?}");
+        assert_eq!(
+            g, exact,
+            "generic count in Q disagrees with stab_flats on {pts:?}"
+        );
     }
     filter::take();
     let filtered = stab_count(pts);
     let st = filter::take();
-    assert_eq!(filtered, exact, "filtered count disagrees with stab_flats on {pts:?}");
+    assert_eq!(
+        filtered, exact,
+        "filtered count disagrees with stab_flats on {pts:?}"
+    );
     let ok = st.filtered(Pred::Stab) == 1;
     assert_eq!(st.filtered(Pred::Stab) + st.exact(Pred::Stab), 1);
     if ok {
         // the filter only answers generic configurations
-        assert!(generic.is_some(), "filter answered where the exact generic test abstains: {pts:?}");
+        assert!(
+            generic.is_some(),
+            "filter answered where the exact generic test abstains: {pts:?}"
+        );
     }
     (exact, generic, ok)
 }
@@ -70,7 +81,9 @@ fn random_rational_lines() {
     for _ in 0..300 {
         let pts: [[Point3<Q>; 2]; 4] = [0; 4].map(|_| {
             [0; 2].map(|_| {
-                Point3::new([0; 3].map(|_| Q::from_ratio(r.gen_range(-1000..=1000), r.gen_range(1..=9))))
+                Point3::new(
+                    [0; 3].map(|_| Q::from_ratio(r.gen_range(-1000..=1000), r.gen_range(1..=9))),
+                )
             })
         });
         if pts.iter().any(|pq| pq[0] == pq[1]) {
@@ -91,7 +104,9 @@ fn exactly_degenerate() {
             assert!(g.is_none(), "{kind}: generic test answered {g:?} on {l:?}");
             assert!(!ok);
             let expect: &[usize] = match *kind {
-                "regulus" | "concurrent" | "three_concurrent" | "coplanar" => &[INFINITE_TRANSVERSALS],
+                "regulus" | "concurrent" | "three_concurrent" | "coplanar" => {
+                    &[INFINITE_TRANSVERSALS]
+                }
                 "tangent" | "parallel_to_l4" => &[1],
                 _ => &[0, 1, 2, INFINITE_TRANSVERSALS],
             };

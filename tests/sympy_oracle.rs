@@ -73,20 +73,31 @@ struct Aff {
 
 impl Aff {
     fn identity() -> Aff {
-        Aff { m: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], t: [0, 0, 0] }
+        Aff {
+            m: [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+            t: [0, 0, 0],
+        }
     }
     fn random(rng: &mut ChaCha8Rng) -> Aff {
         loop {
             let m = [[0; 3]; 3].map(|r: [i64; 3]| r.map(|_| rng.gen_range(-2..=2)));
-            let d = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            let d = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
                 + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
             if d != 0 {
-                return Aff { m, t: [0; 3].map(|_| rng.gen_range(-3..=3)) };
+                return Aff {
+                    m,
+                    t: [0; 3].map(|_| rng.gen_range(-3..=3)),
+                };
             }
         }
     }
     fn pt(&self, p: &P) -> P {
-        [0, 1, 2].map(|i| (0..3).fold(qi(self.t[i]), |acc, j| acc + qi(self.m[i][j]) * p[j].clone()))
+        [0, 1, 2].map(|i| {
+            (0..3).fold(qi(self.t[i]), |acc, j| {
+                acc + qi(self.m[i][j]) * p[j].clone()
+            })
+        })
     }
     fn seg(&self, s: &Seg) -> Seg {
         (self.pt(&s.0), self.pt(&s.1))
@@ -94,7 +105,11 @@ impl Aff {
 }
 
 fn rpt(rng: &mut ChaCha8Rng, r: i64) -> P {
-    pi(rng.gen_range(-r..=r), rng.gen_range(-r..=r), rng.gen_range(-r..=r))
+    pi(
+        rng.gen_range(-r..=r),
+        rng.gen_range(-r..=r),
+        rng.gen_range(-r..=r),
+    )
 }
 fn rdir(rng: &mut ChaCha8Rng, r: i64) -> P {
     loop {
@@ -125,7 +140,11 @@ fn circle(m: &Q) -> (Q, Q) {
 fn hyperboloid_line(m: &Q, ruling: bool) -> Seg {
     let (c, s) = circle(m);
     let p = [c.clone(), s.clone(), qi(0)];
-    let d = if ruling { [-s, c, qi(1)] } else { [s, -c, qi(1)] };
+    let d = if ruling {
+        [-s, c, qi(1)]
+    } else {
+        [s, -c, qi(1)]
+    };
     by_dir(&p, &d)
 }
 /// Ruling x = c, z = c y of the paraboloid z = x y.
@@ -151,10 +170,22 @@ fn distinct_ints(rng: &mut ChaCha8Rng, n: usize, lo: i64, hi: i64) -> Vec<i64> {
 fn stab_cases(rng: &mut ChaCha8Rng) -> Vec<(String, Vec<Seg>)> {
     let mut cases: Vec<(String, Vec<Seg>)> = Vec::new();
     let push = |cases: &mut Vec<(String, Vec<Seg>)>, fam: &str, aff: &Aff, ls: Vec<Seg>| {
-        let i = cases.iter().filter(|c| c.0.starts_with(&format!("{fam}#"))).count();
-        cases.push((format!("{fam}#{i}"), ls.iter().map(|s| aff.seg(s)).collect()));
+        let i = cases
+            .iter()
+            .filter(|c| c.0.starts_with(&format!("{fam}#")))
+            .count();
+        cases.push((
+            format!("{fam}#{i}"),
+            ls.iter().map(|s| aff.seg(s)).collect(),
+        ));
     };
-    let aff = |rng: &mut ChaCha8Rng, i: usize| if i == 0 { Aff::identity() } else { Aff::random(rng) };
+    let aff = |rng: &mut ChaCha8Rng, i: usize| {
+        if i == 0 {
+            Aff::identity()
+        } else {
+            Aff::random(rng)
+        }
+    };
 
     for _ in 0..100 {
         let ls = (0..4).map(|_| rline(rng, 9)).collect();
@@ -183,7 +214,13 @@ fn stab_cases(rng: &mut ChaCha8Rng) -> Vec<(String, Vec<Seg>)> {
         let flat = i % 4 == 3;
         let pool: Vec<P> = loop {
             let pool: Vec<P> = (0..n)
-                .map(|_| if flat { pi(rng.gen_range(-4..=4), rng.gen_range(-4..=4), 0) } else { rpt(rng, 4) })
+                .map(|_| {
+                    if flat {
+                        pi(rng.gen_range(-4..=4), rng.gen_range(-4..=4), 0)
+                    } else {
+                        rpt(rng, 4)
+                    }
+                })
                 .collect();
             if (0..n).all(|a| (a + 1..n).all(|b| pool[a] != pool[b])) {
                 break pool;
@@ -208,19 +245,34 @@ fn stab_cases(rng: &mut ChaCha8Rng) -> Vec<(String, Vec<Seg>)> {
     for i in 0..15 {
         let cs = distinct_ints(rng, 4, -5, 5);
         let a = aff(rng, i);
-        push(&mut cases, "regulus-paraboloid", &a, cs.iter().map(|&c| para1(c)).collect());
+        push(
+            &mut cases,
+            "regulus-paraboloid",
+            &a,
+            cs.iter().map(|&c| para1(c)).collect(),
+        );
     }
     // one regulus of the hyperboloid x² + y² - z² = 1 (rational parametrisation)
     for i in 0..15 {
         let ms = distinct_ints(rng, 4, -7, 7);
         let ruling = rng.gen_bool(0.5);
         let a = aff(rng, i);
-        push(&mut cases, "regulus-hyperboloid", &a, ms.iter().map(|&m| hyperboloid_line(&qr(m, 3), ruling)).collect());
+        push(
+            &mut cases,
+            "regulus-hyperboloid",
+            &a,
+            ms.iter()
+                .map(|&m| hyperboloid_line(&qr(m, 3), ruling))
+                .collect(),
+        );
     }
     // three lines of one ruling and one of the other: the only transversal is that line itself
     for i in 0..10 {
         let ms = distinct_ints(rng, 4, -7, 7);
-        let mut ls: Vec<Seg> = ms[..3].iter().map(|&m| hyperboloid_line(&qr(m, 3), true)).collect();
+        let mut ls: Vec<Seg> = ms[..3]
+            .iter()
+            .map(|&m| hyperboloid_line(&qr(m, 3), true))
+            .collect();
         ls.insert(rng.gen_range(0..4), hyperboloid_line(&qr(ms[3], 2), false));
         let a = aff(rng, i);
         push(&mut cases, "hyperboloid-mixed", &a, ls);
@@ -249,7 +301,12 @@ fn stab_cases(rng: &mut ChaCha8Rng) -> Vec<(String, Vec<Seg>)> {
                 break (p, q);
             }
         };
-        let ls = vec![by_dir(&p, &rdir(rng, 4)), by_dir(&p, &rdir(rng, 4)), by_dir(&q, &rdir(rng, 4)), by_dir(&q, &rdir(rng, 4))];
+        let ls = vec![
+            by_dir(&p, &rdir(rng, 4)),
+            by_dir(&p, &rdir(rng, 4)),
+            by_dir(&q, &rdir(rng, 4)),
+            by_dir(&q, &rdir(rng, 4)),
+        ];
         let a = aff(rng, i);
         push(&mut cases, "two-pairs", &a, ls);
     }
@@ -307,7 +364,10 @@ fn stab_cases(rng: &mut ChaCha8Rng) -> Vec<(String, Vec<Seg>)> {
         push(&mut cases, "parallel4", &a, ls);
         // coplanar parallel: offsets along one vector
         let (p, w) = (rpt(rng, 4), rdir(rng, 3));
-        let ls = distinct_ints(rng, 4, -4, 4).iter().map(|&k| by_dir(&add(&p, &scale(&qi(k), &w)), &d)).collect();
+        let ls = distinct_ints(rng, 4, -4, 4)
+            .iter()
+            .map(|&k| by_dir(&add(&p, &scale(&qi(k), &w)), &d))
+            .collect();
         push(&mut cases, "parallel4-coplanar", &a, ls);
         let mut ls = vec![by_dir(&rpt(rng, 5), &d), by_dir(&rpt(rng, 5), &d)];
         ls.push(rline(rng, 6));
@@ -321,18 +381,48 @@ fn stab_cases(rng: &mut ChaCha8Rng) -> Vec<(String, Vec<Seg>)> {
     for i in 0..4 {
         let a = aff(rng, i);
         let (x, y, z) = (rline(rng, 6), rline(rng, 6), rline(rng, 6));
-        push(&mut cases, "repeat-3distinct", &a, vec![x.clone(), respell(&x), y.clone(), z.clone()]);
-        push(&mut cases, "repeat-2skew", &a, vec![x.clone(), y.clone(), respell(&x), respell(&y)]);
-        push(&mut cases, "repeat-1", &a, vec![x.clone(), respell(&x), x.clone(), respell(&respell(&x))]);
+        push(
+            &mut cases,
+            "repeat-3distinct",
+            &a,
+            vec![x.clone(), respell(&x), y.clone(), z.clone()],
+        );
+        push(
+            &mut cases,
+            "repeat-2skew",
+            &a,
+            vec![x.clone(), y.clone(), respell(&x), respell(&y)],
+        );
+        push(
+            &mut cases,
+            "repeat-1",
+            &a,
+            vec![x.clone(), respell(&x), x.clone(), respell(&respell(&x))],
+        );
         let p = rpt(rng, 5);
         let (u, v) = (by_dir(&p, &rdir(rng, 3)), by_dir(&p, &rdir(rng, 3)));
-        push(&mut cases, "repeat-2meeting", &a, vec![u.clone(), respell(&v), respell(&u), v.clone()]);
+        push(
+            &mut cases,
+            "repeat-2meeting",
+            &a,
+            vec![u.clone(), respell(&v), respell(&u), v.clone()],
+        );
         let d = rdir(rng, 3);
         let (u, v) = (by_dir(&rpt(rng, 5), &d), by_dir(&rpt(rng, 5), &d));
-        push(&mut cases, "repeat-2parallel", &a, vec![u.clone(), v.clone(), respell(&u), v.clone()]);
+        push(
+            &mut cases,
+            "repeat-2parallel",
+            &a,
+            vec![u.clone(), v.clone(), respell(&u), v.clone()],
+        );
         // x, y skew; w meets x: lines meeting x, y, w
         let w = by_dir(&add(&x.0, &sub(&x.1, &x.0)), &rdir(rng, 3));
-        push(&mut cases, "repeat-pencils", &a, vec![x.clone(), y.clone(), w.clone(), respell(&w)]);
+        push(
+            &mut cases,
+            "repeat-pencils",
+            &a,
+            vec![x.clone(), y.clone(), w.clone(), respell(&w)],
+        );
     }
     // pencils: x, y skew, w meets x at p; fourth line through p (a pencil) or meeting y and w
     for i in 0..10 {
@@ -361,7 +451,10 @@ fn stab_cases(rng: &mut ChaCha8Rng) -> Vec<(String, Vec<Seg>)> {
         let ks = distinct_ints(rng, 2, -4, 4);
         let x1 = rng.gen_range(-4..=4);
         let mut ls: Vec<Seg> = cs.iter().map(|&c| para1(c)).collect();
-        ls.insert(rng.gen_range(0..4), by_dir(&pi(x1, ks[0], ks[0] * x1), &pi(1, 0, ks[1])));
+        ls.insert(
+            rng.gen_range(0..4),
+            by_dir(&pi(x1, ks[0], ks[0] * x1), &pi(1, 0, ks[1])),
+        );
         let a = aff(rng, i);
         push(&mut cases, "parallel-candidate", &a, ls);
     }
@@ -369,8 +462,8 @@ fn stab_cases(rng: &mut ChaCha8Rng) -> Vec<(String, Vec<Seg>)> {
     for i in 0..8 {
         let (k, m) = (rng.gen_range(1..=4), rng.gen_range(2..=5));
         let ls = vec![
-            (pi(k, 0, 0), pi(k, 1, 0)),   // x = k, z = 0: parallel to the y axis
-            (pi(1, 5, 0), pi(2, 6, 0)),   // in z = 0, meets the y axis at (0, 4, 0)
+            (pi(k, 0, 0), pi(k, 1, 0)),     // x = k, z = 0: parallel to the y axis
+            (pi(1, 5, 0), pi(2, 6, 0)),     // in z = 0, meets the y axis at (0, 4, 0)
             (pi(0, 2, m), pi(0, 3, m + 1)), // in x = 0
             (pi(0, 2, m), pi(0, 3, m - 1)),
         ];
@@ -414,8 +507,13 @@ fn skew(a: &Seg, b: &Seg) -> bool {
 
 fn swath_cases(rng: &mut ChaCha8Rng) -> Vec<Value> {
     let mut out = Vec::new();
-    let add_case = |out: &mut Vec<Value>, name: String, ls: [Seg; 3], pl: Plane<Q>, expect: Option<&str>| {
-        let q = swath(&line_of(&ls[0]), &line_of(&ls[1]), &line_of(&ls[2])).expect("skew lines have a swath");
+    let add_case = |out: &mut Vec<Value>,
+                    name: String,
+                    ls: [Seg; 3],
+                    pl: Plane<Q>,
+                    expect: Option<&str>| {
+        let q = swath(&line_of(&ls[0]), &line_of(&ls[1]), &line_of(&ls[2]))
+            .expect("skew lines have a swath");
         let c = section(&q, &pl).expect("affine plane");
         let mut v = json!({
             "name": name,
@@ -462,13 +560,27 @@ fn swath_cases(rng: &mut ChaCha8Rng) -> Vec<Value> {
                 break pl;
             }
         };
-        add_case(&mut out, format!("swath-directrix#{i}"), ls, pl, Some("CrossingLines"));
+        add_case(
+            &mut out,
+            format!("swath-directrix#{i}"),
+            ls,
+            pl,
+            Some("CrossingLines"),
+        );
     }
     // paraboloid z = x y, moved: vertical planes give parabolas (other planes hyperbolas)
     for i in 0..10 {
         let cs = distinct_ints(rng, 3, -4, 4);
-        let a = if i == 0 { Aff::identity() } else { Aff::random(rng) };
-        let ls = [a.seg(&para1(cs[0])), a.seg(&para1(cs[1])), a.seg(&para1(cs[2]))];
+        let a = if i == 0 {
+            Aff::identity()
+        } else {
+            Aff::random(rng)
+        };
+        let ls = [
+            a.seg(&para1(cs[0])),
+            a.seg(&para1(cs[1])),
+            a.seg(&para1(cs[2])),
+        ];
         let (p1, p2) = loop {
             let p1 = pi(rng.gen_range(-4..=4), rng.gen_range(-4..=4), 0);
             let p2 = pi(rng.gen_range(-4..=4), rng.gen_range(-4..=4), 0);
@@ -480,37 +592,108 @@ fn swath_cases(rng: &mut ChaCha8Rng) -> Vec<Value> {
         };
         let p3 = add(&p1, &pi(0, 0, 1));
         let pl = plane_through(&a.pt(&p1), &a.pt(&p2), &a.pt(&p3)).expect("plane");
-        add_case(&mut out, format!("swath-paraboloid-vertical#{i}"), ls.clone(), pl, Some("Parabola"));
+        add_case(
+            &mut out,
+            format!("swath-paraboloid-vertical#{i}"),
+            ls.clone(),
+            pl,
+            Some("Parabola"),
+        );
         let z = rng.gen_range(1..=5);
-        let pl = plane_through(&a.pt(&pi(0, 0, z)), &a.pt(&pi(1, 0, z)), &a.pt(&pi(0, 1, z))).expect("plane");
-        add_case(&mut out, format!("swath-paraboloid-level#{i}"), ls, pl, Some("Hyperbola"));
+        let pl = plane_through(
+            &a.pt(&pi(0, 0, z)),
+            &a.pt(&pi(1, 0, z)),
+            &a.pt(&pi(0, 1, z)),
+        )
+        .expect("plane");
+        add_case(
+            &mut out,
+            format!("swath-paraboloid-level#{i}"),
+            ls,
+            pl,
+            Some("Hyperbola"),
+        );
     }
     // hyperboloid x² + y² - z² = 1, moved: z = k circles (ellipses), z = x + k parabolas,
     // x = k (|k| > 1) hyperbolas, x = 1 crossing lines
     for i in 0..10 {
         let ms = distinct_ints(rng, 3, -7, 7);
-        let a = if i == 0 { Aff::identity() } else { Aff::random(rng) };
+        let a = if i == 0 {
+            Aff::identity()
+        } else {
+            Aff::random(rng)
+        };
         let ls = [0, 1, 2].map(|j| a.seg(&hyperboloid_line(&qr(ms[j], 3), true)));
         let k = rng.gen_range(-4..=4);
-        let pl = plane_through(&a.pt(&pi(0, 0, k)), &a.pt(&pi(1, 0, k)), &a.pt(&pi(0, 1, k))).expect("plane");
-        add_case(&mut out, format!("swath-hyperboloid-level#{i}"), ls.clone(), pl, Some("Ellipse"));
-        let pl = plane_through(&a.pt(&pi(0, 0, k)), &a.pt(&pi(1, 0, k + 1)), &a.pt(&pi(0, 1, k))).expect("plane");
-        add_case(&mut out, format!("swath-hyperboloid-oblique#{i}"), ls.clone(), pl, Some(if k == 0 { "ParallelLines" } else { "Parabola" }));
+        let pl = plane_through(
+            &a.pt(&pi(0, 0, k)),
+            &a.pt(&pi(1, 0, k)),
+            &a.pt(&pi(0, 1, k)),
+        )
+        .expect("plane");
+        add_case(
+            &mut out,
+            format!("swath-hyperboloid-level#{i}"),
+            ls.clone(),
+            pl,
+            Some("Ellipse"),
+        );
+        let pl = plane_through(
+            &a.pt(&pi(0, 0, k)),
+            &a.pt(&pi(1, 0, k + 1)),
+            &a.pt(&pi(0, 1, k)),
+        )
+        .expect("plane");
+        add_case(
+            &mut out,
+            format!("swath-hyperboloid-oblique#{i}"),
+            ls.clone(),
+            pl,
+            Some(if k == 0 { "ParallelLines" } else { "Parabola" }),
+        );
         let x = *[-3i64, -2, 2, 3].get(rng.gen_range(0..4)).unwrap();
-        let pl = plane_through(&a.pt(&pi(x, 0, 0)), &a.pt(&pi(x, 1, 0)), &a.pt(&pi(x, 0, 1))).expect("plane");
-        add_case(&mut out, format!("swath-hyperboloid-vertical#{i}"), ls.clone(), pl, Some("Hyperbola"));
-        let pl = plane_through(&a.pt(&pi(1, 0, 0)), &a.pt(&pi(1, 1, 0)), &a.pt(&pi(1, 0, 1))).expect("plane");
-        add_case(&mut out, format!("swath-hyperboloid-tangent#{i}"), ls, pl, Some("CrossingLines"));
+        let pl = plane_through(
+            &a.pt(&pi(x, 0, 0)),
+            &a.pt(&pi(x, 1, 0)),
+            &a.pt(&pi(x, 0, 1)),
+        )
+        .expect("plane");
+        add_case(
+            &mut out,
+            format!("swath-hyperboloid-vertical#{i}"),
+            ls.clone(),
+            pl,
+            Some("Hyperbola"),
+        );
+        let pl = plane_through(
+            &a.pt(&pi(1, 0, 0)),
+            &a.pt(&pi(1, 1, 0)),
+            &a.pt(&pi(1, 0, 1)),
+        )
+        .expect("plane");
+        add_case(
+            &mut out,
+            format!("swath-hyperboloid-tangent#{i}"),
+            ls,
+            pl,
+            Some("CrossingLines"),
+        );
     }
     out
 }
 
 fn python_ok() -> Result<(), String> {
-    match Command::new("python3").args(["-c", "import sympy"]).output() {
-        Err(e) => Err(format!("python3 not runnable ({e}); install sympy: pip install sympy")),
-        Ok(o) if !o.status.success() => {
-            Err(format!("python3 cannot import sympy ({}); install sympy: pip install sympy", String::from_utf8_lossy(&o.stderr).trim()))
-        }
+    match Command::new("python3")
+        .args(["-c", "import sympy"])
+        .output()
+    {
+        Err(e) => Err(format!(
+            "python3 not runnable ({e}); install sympy: pip install sympy"
+        )),
+        Ok(o) if !o.status.success() => Err(format!(
+            "python3 cannot import sympy ({}); install sympy: pip install sympy",
+            String::from_utf8_lossy(&o.stderr).trim()
+        )),
         Ok(_) => Ok(()),
     }
 }
@@ -541,10 +724,15 @@ fn sympy_oracle_agrees() {
     let sw = swath_cases(&mut rng);
     assert!(sw.len() >= 50);
     let all = json!({"stab": stab, "swath": sw});
-    let path = std::env::temp_dir().join(format!("penumbra-sympy-oracle-{}.json", std::process::id()));
+    let path =
+        std::env::temp_dir().join(format!("penumbra-sympy-oracle-{}.json", std::process::id()));
     std::fs::write(&path, serde_json::to_string(&all).unwrap()).expect("write cases");
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/oracle/stab_oracle.py");
-    let out = Command::new("python3").arg(script).arg(&path).output().expect("run python3");
+    let out = Command::new("python3")
+        .arg(script)
+        .arg(&path)
+        .output()
+        .expect("run python3");
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     println!("{stdout}");

@@ -14,11 +14,21 @@ mod through_point;
 pub use line::{HPoint, Line, Plane};
 pub use point::{is_zero_vec, vec3, Point3};
 pub use predicates::{
-    orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d, orient3d_exact, orient3d_f64,
-    orient3d_in, orient3d_static, Point2,
+    orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d, orient3d_exact,
+    orient3d_f64, orient3d_in, orient3d_static, Point2,
 };
-pub use stab::{canonical, meets_flat, stab_flats, Component, Family, Flat, StabError, SurdLine, Transversals};
-pub use stab_filter::{count_of, stab_count, stab_count_exact, stab_count_in, INFINITE_TRANSVERSALS};
-pub use stab_segments::{meets_segment, stab_segments, Segment, SegmentComponent, SegmentTransversals};
-pub use swath::{classify_conic, on_quadric, plane_frame, section, swath, Conic, ConicKind, Quadric, SwathDegeneracy};
+pub use stab::{
+    canonical, meets_flat, stab_flats, Component, Family, Flat, PointDirection, StabError,
+    SurdLine, Transversals,
+};
+pub use stab_filter::{
+    count_of, stab_count, stab_count_exact, stab_count_in, INFINITE_TRANSVERSALS,
+};
+pub use stab_segments::{
+    meets_segment, stab_segments, Segment, SegmentComponent, SegmentTransversals,
+};
+pub use swath::{
+    classify_conic, on_quadric, plane_frame, section, swath, Conic, ConicKind, Quadric,
+    SwathDegeneracy,
+};
 pub use through_point::{line_through_point, ThroughPoint};

@@ -63,7 +63,11 @@ impl<F: Ring> Quad<F> {
         Quad(self.0 - o.0, self.1 - o.1, self.2 - o.2)
     }
     fn scale(&self, s: &F) -> Quad<F> {
-        Quad(self.0.clone() * s.clone(), self.1.clone() * s.clone(), self.2.clone() * s.clone())
+        Quad(
+            self.0.clone() * s.clone(),
+            self.1.clone() * s.clone(),
+            self.2.clone() * s.clone(),
+        )
     }
 }
 
@@ -76,12 +80,17 @@ fn cross_lin<F: Ring>(a: &[Lin<F>; 3], b: &[Lin<F>; 3]) -> [Quad<F>; 3] {
 }
 
 fn dot_quad<F: Ring>(a: &[Quad<F>; 3], v: &[F; 3]) -> Quad<F> {
-    a[0].scale(&v[0]).add(a[1].scale(&v[1])).add(a[2].scale(&v[2]))
+    a[0].scale(&v[0])
+        .add(a[1].scale(&v[1]))
+        .add(a[2].scale(&v[2]))
 }
 
 /// The Plücker line through two points (`d = q − p`, `m = p × q`).
 fn line_of<F: Ring>(pq: &[[F; 3]; 2]) -> Line<F> {
-    Line { d: vec3::sub(&pq[1], &pq[0]), m: vec3::cross(&pq[0], &pq[1]) }
+    Line {
+        d: vec3::sub(&pq[1], &pq[0]),
+        m: vec3::cross(&pq[0], &pq[1]),
+    }
 }
 
 /// The plane through `l` and the affine point `p(t) = p + t·d`: `(n(t), n0(t))`.
@@ -100,7 +109,10 @@ fn through_infinity_side<F: Ring>(dir: &[F; 3], u: &Line<F>, v: &Line<F>, l: &Li
     // plane through u and the point (dir, 0): n = d_u × dir, n0 = −dir·m_u
     let (n1, n01) = (vec3::cross(&u.d, dir), -vec3::dot(dir, &u.m));
     let (n2, n02) = (vec3::cross(&v.d, dir), -vec3::dot(dir, &v.m));
-    let r = Line { d: vec3::cross(&n1, &n2), m: vec3::sub(&vec3::scale(&n01, &n2), &vec3::scale(&n02, &n1)) };
+    let r = Line {
+        d: vec3::cross(&n1, &n2),
+        m: vec3::sub(&vec3::scale(&n01, &n2), &vec3::scale(&n02, &n1)),
+    };
     r.side_value(l)
 }
 
@@ -200,7 +212,8 @@ pub fn stab_count_exact<R: RationalBackend>(lines: &[[Point3<R>; 2]; 4]) -> usiz
 /// assert!(matches!(stab_count(&gen), 0 | 2));
 /// ```
 pub fn stab_count<R: RationalBackend>(lines: &[[Point3<R>; 2]; 4]) -> usize {
-    let enc: [[[Interval; 3]; 2]; 4] = [0, 1, 2, 3].map(|i| [lines[i][0].enclose(), lines[i][1].enclose()]);
+    let enc: [[[Interval; 3]; 2]; 4] =
+        [0, 1, 2, 3].map(|i| [lines[i][0].enclose(), lines[i][1].enclose()]);
     if let Some(n) = stab_count_in::<Interval>(&enc) {
         filter::record(Pred::Stab, true);
         filter::built(Construction::Stabber);

@@ -30,7 +30,9 @@ fn unit(r: &mut ChaCha8Rng) -> [f64; 3] {
 /// Random points, uniform in [-1, 1)^3.
 pub fn orient_random(n: usize, seed: u64) -> Vec<Quad> {
     let mut r = rng(seed);
-    (0..n).map(|_| [unit(&mut r), unit(&mut r), unit(&mut r), unit(&mut r)]).collect()
+    (0..n)
+        .map(|_| [unit(&mut r), unit(&mut r), unit(&mut r), unit(&mut r)])
+        .collect()
 }
 
 /// `s` computed (in f64) on the plane of random `p, q, r`, then moved by 1–4 ulps in one
@@ -59,7 +61,10 @@ pub fn orient_degenerate(n: usize, seed: u64) -> Vec<Quad> {
         .map(|_| {
             let (o, u, v) = (iv(&mut r), iv(&mut r), iv(&mut r));
             let pt = |r: &mut ChaCha8Rng| {
-                let (a, b) = (r.gen_range(-1000i64..=1000) as f64, r.gen_range(-1000i64..=1000) as f64);
+                let (a, b) = (
+                    r.gen_range(-1000i64..=1000) as f64,
+                    r.gen_range(-1000i64..=1000) as f64,
+                );
                 [0, 1, 2].map(|i| o[i] + a * u[i] + b * v[i])
             };
             [pt(&mut r), pt(&mut r), pt(&mut r), pt(&mut r)]
@@ -90,7 +95,8 @@ pub fn lines_random(n: usize, m: i64, seed: u64) -> Vec<Lines4> {
 fn affine(r: &mut ChaCha8Rng) -> impl Fn([f64; 3]) -> [f64; 3] {
     let a = loop {
         let a: [[f64; 3]; 3] = [0; 3].map(|_| [0; 3].map(|_| r.gen_range(-3i64..=3) as f64));
-        let det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+        let det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
             + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
         if det != 0.0 {
             break a;
@@ -131,8 +137,17 @@ fn rule_a(c: i64, k: i64) -> [[f64; 3]; 2] {
 }
 
 /// Named kinds of exactly degenerate four-line configurations (before a random affine map).
-pub const DEGENERATE_KINDS: &[&str] =
-    &["regulus", "tangent", "parallel_to_l4", "at_infinity", "concurrent", "three_concurrent", "two_meet", "two_parallel", "coplanar"];
+pub const DEGENERATE_KINDS: &[&str] = &[
+    "regulus",
+    "tangent",
+    "parallel_to_l4",
+    "at_infinity",
+    "concurrent",
+    "three_concurrent",
+    "two_meet",
+    "two_parallel",
+    "coplanar",
+];
 
 /// One exactly degenerate configuration of kind `kind`, with small integer coordinates mapped
 /// by a random integer affine map (exact in f64).
@@ -152,7 +167,12 @@ pub fn lines_degenerate_one(r: &mut ChaCha8Rng, kind: &str) -> Lines4 {
             let p0 = [x0 as f64, y0 as f64, (x0 * y0) as f64];
             let d = [u as f64, v as f64, (y0 * u + x0 * v) as f64];
             let l4 = [p0, [p0[0] + d[0], p0[1] + d[1], p0[2] + d[2]]];
-            [rule_a(c[0], nz(r, 3)), rule_a(c[1], nz(r, 3)), rule_a(c[2], nz(r, 3)), l4]
+            [
+                rule_a(c[0], nz(r, 3)),
+                rule_a(c[1], nz(r, 3)),
+                rule_a(c[2], nz(r, 3)),
+                l4,
+            ]
         }
         // L4 with direction (1, 0, k) (a point at infinity of the quadric): one transversal is
         // parallel to L4 (excluded), one remains
@@ -166,12 +186,25 @@ pub fn lines_degenerate_one(r: &mut ChaCha8Rng, kind: &str) -> Lines4 {
                     break p1;
                 }
             };
-            let p = [r.gen_range(-5i64..=5) as f64, p1, r.gen_range(-9i64..=9) as f64];
-            [rule_a(c[0], 1), rule_a(c[1], 2), rule_a(c[2], -1), [p, [p[0] + 1.0, p[1], p[2] + k]]]
+            let p = [
+                r.gen_range(-5i64..=5) as f64,
+                p1,
+                r.gen_range(-9i64..=9) as f64,
+            ];
+            [
+                rule_a(c[0], 1),
+                rule_a(c[1], 2),
+                rule_a(c[2], -1),
+                [p, [p[0] + 1.0, p[1], p[2] + k]],
+            ]
         }
         // all directions horizontal: the line at infinity of z = const is a projective transversal
         "at_infinity" => [0, 1, 2, 3].map(|i| {
-            let p = [r.gen_range(-9i64..=9) as f64, r.gen_range(-9i64..=9) as f64, (i * 2 + 1) as f64];
+            let p = [
+                r.gen_range(-9i64..=9) as f64,
+                r.gen_range(-9i64..=9) as f64,
+                (i * 2 + 1) as f64,
+            ];
             let d = [nz(r, 5) as f64, nz(r, 5) as f64, 0.0];
             [p, [p[0] + d[0], p[1] + d[1], p[2]]]
         }),
@@ -228,8 +261,16 @@ pub fn lines_degenerate_one(r: &mut ChaCha8Rng, kind: &str) -> Lines4 {
         }
         // all in the plane z = 0: a plane field
         "coplanar" => [0; 4].map(|_| {
-            let p = [r.gen_range(-9i64..=9) as f64, r.gen_range(-9i64..=9) as f64, 0.0];
-            let q = [p[0] + nz(r, 5) as f64, p[1] + r.gen_range(-5i64..=5) as f64, 0.0];
+            let p = [
+                r.gen_range(-9i64..=9) as f64,
+                r.gen_range(-9i64..=9) as f64,
+                0.0,
+            ];
+            let q = [
+                p[0] + nz(r, 5) as f64,
+                p[1] + r.gen_range(-5i64..=5) as f64,
+                0.0,
+            ];
             [p, q]
         }),
         _ => panic!("unknown kind {kind}"),
@@ -241,7 +282,9 @@ pub fn lines_degenerate_one(r: &mut ChaCha8Rng, kind: &str) -> Lines4 {
 /// `n` exactly degenerate configurations, cycling through `kinds`.
 pub fn lines_degenerate(n: usize, kinds: &[&str], seed: u64) -> Vec<Lines4> {
     let mut r = rng(seed);
-    (0..n).map(|i| lines_degenerate_one(&mut r, kinds[i % kinds.len()])).collect()
+    (0..n)
+        .map(|i| lines_degenerate_one(&mut r, kinds[i % kinds.len()]))
+        .collect()
 }
 
 /// Degenerate configurations with one coordinate of one point moved by 1–4 ulps.
