@@ -96,7 +96,7 @@ proptest! {
     #[test]
     fn surd_sign(a in -50i64..50, b in -50i64..50, d in 0i64..40, ad in 1i64..9, bd in 1i64..9) {
         let (aq, bq) = (Q::from_ratio(a, ad), Q::from_ratio(b, bd));
-        let s = Surd::new(aq.clone(), bq.clone(), Q::from(d));
+        let s = Surd::new(aq.clone(), bq.clone(), Q::from_i64_exact(d));
         let f = (a as f64 / ad as f64) + (b as f64 / bd as f64) * (d as f64).sqrt();
         // oracle: sign(a + b√d) from integer arithmetic on the squared magnitudes
         let (an, bn) = (a * bd, b * ad); // common denominator ad*bd > 0
@@ -109,7 +109,7 @@ proptest! {
         // inverse: s * s^-1 = 1
         if want != Sign::Zero {
             let one = s.clone() * s.inv().unwrap();
-            prop_assert_eq!(one.as_rational(), Some(&Q::from(1)));
+            prop_assert_eq!(one.as_rational(), Some(&Q::from_i64_exact(1)));
         }
     }
 

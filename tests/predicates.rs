@@ -135,7 +135,7 @@ fn non_dyadic_coordinates_are_exact() {
     let off = p(
         r(-1, 3),
         r(2, 3),
-        r(2, 3) + Q::from_ratio(1, 1) / Q::from(10u32).pow_q(30),
+        r(2, 3) + Q::from_ratio(1, 1) / Q::from_i64_exact(10).pow_q(30),
     );
     assert_eq!(
         orient3d(&pts[0], &pts[1], &pts[2], &off),

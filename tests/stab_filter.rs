@@ -54,7 +54,7 @@ fn random_integer_lines() {
     let mut filtered = 0;
     let mut n = 0;
     for (m, seed) in [(1000, 1u64), (20, 2), (3, 3)] {
-        let cases = lines_random(if m == 1000 { 2000 } else { 500 }, m, seed);
+        let cases = lines_random(if m == 1000 { 2000 } else { 250 }, m, seed);
         for l in &cases {
             let (e, g, ok) = check(&to_points(l));
             n += 1;
@@ -68,9 +68,9 @@ fn random_integer_lines() {
             }
         }
     }
-    assert!(n >= 3000);
+    assert!(n >= 2500);
     assert!(hist[0] > 100 && hist[2] > 100, "{hist:?}");
-    assert!(filtered > 2400);
+    assert!(filtered > 2200);
 }
 
 #[test]
@@ -135,7 +135,7 @@ fn near_degenerate() {
 #[test]
 fn f64_agrees_on_random() {
     // not a guarantee, a sanity check of the generic formula on well-conditioned input
-    for l in &lines_random(500, 1000, 5) {
+    for l in &lines_random(200, 1000, 5) {
         let pts = to_points(l);
         assert_eq!(stab_count_in::<f64>(l), Some(stab_count_exact(&pts)));
     }

@@ -56,7 +56,7 @@ impl<R: RationalBackend> Quadric<R> {
 /// // three lines x = c, z = c y of the paraboloid z = x y
 /// let l = |c| Line::through(&p(c, 0, 0), &p(c, 1, c)).unwrap();
 /// let q = swath(&l(0), &l(1), &l(2)).unwrap();
-/// assert_eq!(q.eval(&[Q::from(3), Q::from(5), Q::from(15)]), Q::zero()); // (3, 5, 15) on z = xy
+/// assert_eq!(q.eval(&[Q::from_i64(3), Q::from_i64(5), Q::from_i64(15)]), Q::zero()); // (3, 5, 15) on z = xy
 /// ```
 pub fn swath<R: RationalBackend>(
     a: &Line<R>,
