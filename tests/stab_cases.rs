@@ -45,7 +45,7 @@ fn three_of_a_regulus_and_one_of_the_other_ruling() {
     let t = solve(&ls);
     let v = finite(&t);
     assert_eq!(v.len(), 1);
-    assert!(v[0].same_line(&m.map(|c| Surd::rational(c.clone()))));
+    assert!(v[0].same_line(&m.to_surd()));
 }
 
 #[test]
@@ -80,7 +80,7 @@ fn two_crossing_pairs_give_two_lines() {
     let t = solve(&ls);
     let v = finite(&t);
     assert_eq!(v.len(), 2);
-    let in_plane = l(p(1, 1, 0), p(3, -1, 0)).map(|c| Surd::rational(c.clone()));
+    let in_plane = l(p(1, 1, 0), p(3, -1, 0)).to_surd();
     assert!(v.iter().any(|x| x.same_line(&in_plane)));
 }
 
@@ -98,7 +98,7 @@ fn parallel_candidate_is_rejected() {
     let t = solve(&ls);
     let v = finite(&t);
     assert_eq!(v.len(), 1);
-    assert!(v[0].same_line(&l(p(0, 5, 0), p(7, 3, 0)).map(|c| Surd::rational(c.clone()))));
+    assert!(v[0].same_line(&l(p(0, 5, 0), p(7, 3, 0)).to_surd()));
 }
 
 #[test]
@@ -231,8 +231,7 @@ impl Motion {
     }
     fn line(&self, l: &Line<Q>) -> Line<Q> {
         // two points of the line
-        let dd = l.d.iter().fold(Q::zero(), |a, x| a + x.clone() * x.clone());
-        let c = penumbra::kernel::vec3::cross(&l.d, &l.m).map(|x| x / dd.clone());
+        let c = l.nearest_origin().unwrap();
         let a = Point3::new(c.clone());
         let b = Point3::new([0, 1, 2].map(|k| c[k].clone() + l.d[k].clone()));
         Line::through(&self.point(&a), &self.point(&b)).unwrap()

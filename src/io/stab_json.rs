@@ -178,7 +178,7 @@ pub fn transversal_json<R: RationalBackend>(l: &SurdLine<R>) -> Value {
 }
 
 fn rline<R: RationalBackend>(l: &Line<R>) -> Value {
-    transversal_json(&l.map(|c| Surd::rational(c.clone())))
+    transversal_json(&l.to_surd())
 }
 
 fn point_json<R: RationalBackend>(p: &Point3<R>) -> Value {
@@ -268,19 +268,17 @@ pub fn segments_output<R: RationalBackend>(t: &SegmentTransversals<R>) -> Value 
     }
 }
 
-/// Runs `stab` on input text: the output JSON, or a typed error.
+/// Runs `stab` on input text: the output JSON, or a typed error. Its `stats` count this call
+/// only: the calling thread's counters are reset first (and read, and reset, at the end).
 pub fn run_stab<R: RationalBackend>(text: &str) -> Result<Value, InputError> {
-    let before = crate::num::filter::take();
-    let out = match parse_stab_input::<R>(text)? {
+    crate::num::filter::take();
+    let mut out = match parse_stab_input::<R>(text)? {
         StabInput::Lines(ls) => {
             let flats: Vec<Flat<R>> = ls.into_iter().map(Flat::Line).collect();
             lines_output(&stab_flats(&flats).map_err(InputError::Stab)?)
         }
         StabInput::Segments(ss) => segments_output(&stab_segments(&ss).map_err(InputError::Stab)?),
     };
-    let mut out = out;
     out["stats"] = crate::num::filter::take().to_json();
-    let mut restore = before;
-    restore.merge(&crate::num::filter::snapshot());
     Ok(out)
 }

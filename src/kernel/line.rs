@@ -8,7 +8,7 @@
 //! A plane `(n, n0)` is `{x : n·x + n0 = 0}`; a homogeneous point is `(x, w)`.
 
 use super::point::{is_zero_vec, vec3, Point3};
-use crate::num::{ExactRing, RationalBackend, Ring, Sign};
+use crate::num::{ExactRing, RationalBackend, Ring, Sign, Surd};
 
 /// A line of projective 3-space in Plücker coordinates over the ring `F`.
 ///
@@ -111,6 +111,30 @@ impl<F: Ring> Line<F> {
             m: [f(&self.m[0]), f(&self.m[1]), f(&self.m[2])],
         }
     }
+    /// The line through the points with coordinates `p` and `q` (`d = q - p`, `m = p × q`);
+    /// all-zero when they coincide.
+    pub fn through_coords(p: &[F; 3], q: &[F; 3]) -> Line<F> {
+        Line {
+            d: vec3::sub(q, p),
+            m: vec3::cross(p, q),
+        }
+    }
+    /// The point of the line nearest the origin, `(d × m) / (d·d)`; `None` at infinity (or
+    /// when `d·d` may be zero in an inexact ring).
+    pub fn nearest_origin(&self) -> Option<[F; 3]> {
+        let inv = vec3::dot(&self.d, &self.d).inv()?;
+        Some(vec3::scale(&inv, &vec3::cross(&self.d, &self.m)))
+    }
+}
+
+impl<F: Ring> Plane<F> {
+    /// The line common to two planes (all-zero when they coincide).
+    pub fn meet(&self, o: &Plane<F>) -> Line<F> {
+        Line {
+            d: vec3::cross(&self.n, &o.n),
+            m: vec3::sub(&vec3::scale(&self.n0, &o.n), &vec3::scale(&o.n0, &self.n)),
+        }
+    }
 }
 
 impl<F: ExactRing> Line<F> {
@@ -195,10 +219,11 @@ impl<R: RationalBackend> Line<R> {
         if p == q {
             return None;
         }
-        Some(Line {
-            d: q.sub(p),
-            m: vec3::cross(p.coords(), q.coords()),
-        })
+        Some(Line::through_coords(p.coords(), q.coords()))
+    }
+    /// The same line with coordinates in `Q(√D)` (rational ones).
+    pub fn to_surd(&self) -> Line<Surd<R>> {
+        self.map(|c| Surd::rational(c.clone()))
     }
     /// Whether the affine point lies on the line.
     pub fn contains(&self, p: &Point3<R>) -> bool {
@@ -296,4 +321,24 @@ pub(crate) fn basis_planes<F: Ring>() -> [Plane<F>; 4] {
             n0: o(),
         },
     ]
+}
+
+/// The documented frame of a plane `n·x + n0 = 0`: with `k` the first axis where `n_k != 0`,
+/// the origin is `-n0/n_k · e_k`, `e1 = n × a`, `e2 = n × e1`, where `a` is the first unit axis
+/// not parallel to `n`. Returns `None` for the plane at infinity.
+pub fn plane_frame<R: RationalBackend>(pl: &Plane<R>) -> Option<([R; 3], [R; 3], [R; 3])> {
+    let k = (0..3).find(|&i| !pl.n[i].is_zero())?;
+    let mut o = [R::zero(), R::zero(), R::zero()];
+    o[k] = -pl.n0.clone() / pl.n[k].clone();
+    let axes = [0, 1, 2].map(|i| {
+        let mut a = [R::zero(), R::zero(), R::zero()];
+        a[i] = R::one();
+        a
+    });
+    let e1 = axes
+        .iter()
+        .map(|a| vec3::cross(&pl.n, a))
+        .find(|v| v.iter().any(|c| !c.is_zero()))?;
+    let e2 = vec3::cross(&pl.n, &e1);
+    Some((o, e1, e2))
 }

@@ -11,7 +11,7 @@ mod stab_segments;
 mod swath;
 mod through_point;
 
-pub use line::{HPoint, Line, Plane};
+pub use line::{plane_frame, HPoint, Line, Plane};
 pub use point::{is_zero_vec, vec3, Point3};
 pub use predicates::{
     orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d, orient3d_exact,
@@ -28,7 +28,6 @@ pub use stab_segments::{
     meets_segment, stab_segments, Segment, SegmentComponent, SegmentTransversals,
 };
 pub use swath::{
-    classify_conic, on_quadric, plane_frame, section, swath, Conic, ConicKind, Quadric,
-    SwathDegeneracy,
+    classify_conic, on_quadric, section, swath, Conic, ConicKind, Quadric, SwathDegeneracy,
 };
 pub use through_point::{line_through_point, ThroughPoint};

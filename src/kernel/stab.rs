@@ -181,10 +181,6 @@ impl std::fmt::Display for StabError {
 }
 impl std::error::Error for StabError {}
 
-fn to_surd_line<R: RationalBackend>(l: &Line<R>) -> SurdLine<R> {
-    l.map(|c| Surd::rational(c.clone()))
-}
-
 fn rows_of<R: RationalBackend>(f: &Flat<R>) -> Vec<Vec<R>> {
     match f {
         Flat::Line(l) => vec![vec![
@@ -247,7 +243,7 @@ fn affine_ok<R: RationalBackend>(x: &SurdLine<R>, inputs: &[Flat<R>]) -> bool {
     }
     inputs.iter().all(|f| match f {
         Flat::Line(l) => {
-            let l = to_surd_line(l);
+            let l = l.to_surd();
             !x.is_parallel(&l) || x.same_line(&l)
         }
         Flat::Point(_) => true,
@@ -280,7 +276,7 @@ pub fn stab_flats<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Transversals
         1 => {
             let x = vec_to_line(&n[0]);
             if x.klein().is_zero() {
-                vec![Component::Line(to_surd_line(&x))]
+                vec![Component::Line(x.to_surd())]
             } else {
                 vec![]
             }
@@ -420,7 +416,7 @@ fn dim3<R: RationalBackend>(
             // rank 1: zero set = the 2-dim radical (basis 1, 2): a pencil
             pencil_from(&line(1), &line(2), inputs)
         }
-        (2, 0) | (0, 2) => vec![Component::Line(to_surd_line(&line(2)))],
+        (2, 0) | (0, 2) => vec![Component::Line(line(2).to_surd())],
         (1, 1) => {
             // a e1² + c e2² with a, c of opposite signs: e1 = ±√(-c/a) e2
             let (a, c) = (dg.diag[0].clone(), dg.diag[1].clone());
@@ -511,7 +507,7 @@ fn pencil_from<R: RationalBackend>(
                     // field); kept for completeness as its members: a line of each offset
                     vec![]
                 }
-                [only] if plane.contains_line(only) => vec![Component::Line(to_surd_line(only))],
+                [only] if plane.contains_line(only) => vec![Component::Line(only.to_surd())],
                 _ => vec![],
             }
         }
@@ -599,7 +595,7 @@ fn regulus<R: RationalBackend>(inputs: &[Flat<R>]) -> Result<Vec<Component<R>>, 
         } else {
             (&a, &b)
         };
-        let m = super::through_point::plane_meet(&u.join_point(&pinf), &v.join_point(&pinf));
+        let m = u.join_point(&pinf).meet(&v.join_point(&pinf));
         if !m.is_at_infinity() && !excluded.iter().any(|x| x.same_line(&m)) {
             excluded.push(m);
         }
@@ -619,17 +615,14 @@ pub type PointDirection<R> = ([Surd<R>; 3], [Surd<R>; 3]);
 pub fn canonical<R: RationalBackend>(l: &SurdLine<R>) -> Option<PointDirection<R>> {
     let k = l.d.iter().position(|c| !c.is_zero())?;
     let inv = l.d[k].inv()?;
-    let dir = vec3::scale(&inv, &l.d);
-    let m = vec3::scale(&inv, &l.m);
-    let dd = vec3::dot(&dir, &dir).inv()?;
-    let p = vec3::scale(&dd, &vec3::cross(&dir, &m));
-    Some((p, dir))
+    // the nearest point does not depend on the scale of (d, m)
+    Some((l.nearest_origin()?, vec3::scale(&inv, &l.d)))
 }
 
 /// Whether `l` meets the input `f` (a line: coplanar with it; a point: through it).
 pub fn meets_flat<R: RationalBackend>(l: &SurdLine<R>, f: &Flat<R>) -> bool {
     match f {
-        Flat::Line(x) => l.side_value(&to_surd_line(x)).is_zero(),
+        Flat::Line(x) => l.side_value(&x.to_surd()).is_zero(),
         Flat::Point(p) => l.contains_h(&HPoint {
             x: p.coords().clone().map(Surd::rational),
             w: Surd::<R>::one(),

@@ -29,7 +29,7 @@
 //! Under these conditions the count equals the number of lines of
 //! `stab_flats(..) == Transversals::Finite(..)`.
 
-use super::line::Line;
+use super::line::{HPoint, Line};
 use super::point::{vec3, Point3};
 use super::stab::{stab_flats, Flat, Transversals};
 use crate::num::filter::{self, Construction, Pred};
@@ -85,14 +85,6 @@ fn dot_quad<F: Ring>(a: &[Quad<F>; 3], v: &[F; 3]) -> Quad<F> {
         .add(a[2].scale(&v[2]))
 }
 
-/// The Plücker line through two points (`d = q − p`, `m = p × q`).
-fn line_of<F: Ring>(pq: &[[F; 3]; 2]) -> Line<F> {
-    Line {
-        d: vec3::sub(&pq[1], &pq[0]),
-        m: vec3::cross(&pq[0], &pq[1]),
-    }
-}
-
 /// The plane through `l` and the affine point `p(t) = p + t·d`: `(n(t), n0(t))`.
 fn join_moving<F: Ring>(l: &Line<F>, p: &[F; 3], d: &[F; 3]) -> ([Lin<F>; 3], Lin<F>) {
     // n = d_l × P + m_l, n0 = −P·m_l
@@ -106,13 +98,11 @@ fn join_moving<F: Ring>(l: &Line<F>, p: &[F; 3], d: &[F; 3]) -> ([Lin<F>; 3], Li
 /// `⟨R, l⟩` for `R` the line through the point at infinity of direction `dir` meeting `u`
 /// and `v` (zero when that line is not unique or does not exist).
 fn through_infinity_side<F: Ring>(dir: &[F; 3], u: &Line<F>, v: &Line<F>, l: &Line<F>) -> F {
-    // plane through u and the point (dir, 0): n = d_u × dir, n0 = −dir·m_u
-    let (n1, n01) = (vec3::cross(&u.d, dir), -vec3::dot(dir, &u.m));
-    let (n2, n02) = (vec3::cross(&v.d, dir), -vec3::dot(dir, &v.m));
-    let r = Line {
-        d: vec3::cross(&n1, &n2),
-        m: vec3::sub(&vec3::scale(&n01, &n2), &vec3::scale(&n02, &n1)),
+    let at_infinity = HPoint {
+        x: dir.clone(),
+        w: F::zero(),
     };
+    let r = u.join_point(&at_infinity).meet(&v.join_point(&at_infinity));
     r.side_value(l)
 }
 
@@ -140,7 +130,7 @@ fn nonzero<F: Ring>(x: &F) -> Option<Sign> {
 /// assert!(matches!(stab_count_in::<f64>(&lines), Some(0) | Some(2)));
 /// ```
 pub fn stab_count_in<F: Ring>(lines: &[[[F; 3]; 2]; 4]) -> Option<usize> {
-    let l: [Line<F>; 4] = [0, 1, 2, 3].map(|i| line_of(&lines[i]));
+    let l: [Line<F>; 4] = [0, 1, 2, 3].map(|i| Line::through_coords(&lines[i][0], &lines[i][1]));
     // 1. pairwise skew
     for i in 0..4 {
         for j in i + 1..4 {

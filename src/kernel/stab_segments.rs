@@ -8,10 +8,9 @@
 //! and of one rational sample strictly between consecutive ones decides the connected
 //! components.
 
-use super::line::{HPoint, Line, Plane};
+use super::line::{plane_frame, HPoint, Line, Plane};
 use super::point::{vec3, Point3};
 use super::stab::{stab_flats, Component, Family, Flat, StabError, SurdLine, Transversals};
-use super::through_point::plane_meet;
 use crate::num::{ExactRing, RationalBackend, Ring, Sign, Surd};
 
 /// A segment `[p, q]`; `p == q` is a point.
@@ -58,10 +57,6 @@ pub enum SegmentTransversals<R> {
     Infinite(Vec<SegmentComponent<R>>),
 }
 
-fn sl<R: RationalBackend>(l: &Line<R>) -> SurdLine<R> {
-    l.map(|c| Surd::rational(c.clone()))
-}
-
 /// Whether the (exact) line meets the segment.
 pub fn meets_segment<R: RationalBackend>(x: &SurdLine<R>, s: &Segment<R>) -> bool {
     let p = s.p.coords().clone().map(Surd::rational);
@@ -71,7 +66,9 @@ pub fn meets_segment<R: RationalBackend>(x: &SurdLine<R>, s: &Segment<R>) -> boo
             w: Surd::one(),
         });
     }
-    let l = sl(&Line::through(&s.p, &s.q).expect("distinct endpoints"));
+    let l = Line::through(&s.p, &s.q)
+        .expect("distinct endpoints")
+        .to_surd();
     if x.same_line(&l) {
         return true;
     }
@@ -142,7 +139,6 @@ pub fn stab_segments<R: RationalBackend>(
                 }
             }
             Component::Family(Family::Plane { plane: pl, .. }) => {
-                let field = cut_plane(pl, segs);
                 let whole_star = star.as_ref().is_some_and(|apex| {
                     cut_star(apex, segs)
                         .iter()
@@ -151,18 +147,17 @@ pub fn stab_segments<R: RationalBackend>(
                 if whole_star {
                     // every segment contains the apex: the star and the plane's lines form
                     // one connected set
-                    let apex = star.clone().expect("star");
-                    let sample = Line {
-                        d: some_dir_in(pl),
-                        m: vec3::cross(apex.coords(), &some_dir_in(pl)),
-                    };
+                    let (apex, (_, e1, _)) = (star.as_ref().expect("star"), frame(pl));
                     out.push(SegmentComponent::Set {
                         family: "star+plane",
                         dimension: 2,
-                        sample,
+                        sample: Line {
+                            m: vec3::cross(apex.coords(), &e1),
+                            d: e1,
+                        },
                     });
                 } else {
-                    out.extend(field);
+                    out.extend(cut_plane(pl, segs));
                 }
             }
             Component::Family(Family::Pencil { apex, plane, .. }) => {
@@ -205,16 +200,9 @@ pub fn stab_segments<R: RationalBackend>(
     }
 }
 
-fn some_dir_in<R: RationalBackend>(pl: &Plane<R>) -> [R; 3] {
-    let axes: [[R; 3]; 3] = [
-        [R::one(), R::zero(), R::zero()],
-        [R::zero(), R::one(), R::zero()],
-        [R::zero(), R::zero(), R::one()],
-    ];
-    axes.iter()
-        .map(|a| vec3::cross(&pl.n, a))
-        .find(|v| v.iter().any(|c| !c.is_zero()))
-        .unwrap_or_else(|| [R::one(), R::zero(), R::zero()])
+/// The frame of a finite plane (every plane reaching this module contains a finite point).
+fn frame<R: RationalBackend>(pl: &Plane<R>) -> ([R; 3], [R; 3], [R; 3]) {
+    plane_frame(pl).expect("a finite plane")
 }
 
 fn cut_star<R: RationalBackend>(apex: &Point3<R>, segs: &[Segment<R>]) -> Vec<SegmentComponent<R>> {
@@ -222,16 +210,7 @@ fn cut_star<R: RationalBackend>(apex: &Point3<R>, segs: &[Segment<R>]) -> Vec<Se
     // only by its own supporting line
     let mut required: Option<Line<R>> = None;
     for s in segs {
-        let contains = if s.p == s.q {
-            &s.p == apex
-        } else {
-            meets_segment(
-                &sl(&Line::through(apex, &s.p)
-                    .unwrap_or_else(|| Line::through(apex, &s.q).expect("distinct"))),
-                s,
-            ) && point_in_segment(apex, s)
-        };
-        if contains {
+        if point_in_segment(apex, s) {
             continue;
         }
         let Some(l) = Line::through(&s.p, &s.q) else {
@@ -257,7 +236,7 @@ fn cut_star<R: RationalBackend>(apex: &Point3<R>, segs: &[Segment<R>]) -> Vec<Se
             }]
         }
         Some(l) => {
-            let l = sl(&l);
+            let l = l.to_surd();
             if meets_all(&l, segs) {
                 vec![SegmentComponent::Line(l)]
             } else {
@@ -352,8 +331,7 @@ fn cut_pencil<R: RationalBackend>(
     segs: &[Segment<R>],
 ) -> Vec<SegmentComponent<R>> {
     // directions u(t) = e1 + t e2 in the plane, u(∞) = e2
-    let e1 = some_dir_in(plane);
-    let e2 = vec3::cross(&plane.n, &e1);
+    let (_, e1, e2) = frame(plane);
     let dir = |t: Option<&R>| match t {
         Some(t) => [0, 1, 2].map(|i| e1[i].clone() + t.clone() * e2[i].clone()),
         None => e2.clone(),
@@ -388,13 +366,13 @@ fn cut_pencil<R: RationalBackend>(
             crit.extend(param(&s.q.sub(&s.p)));
         }
     }
-    let member = |t: Option<&R>| meets_all(&sl(&member_line(t)), segs);
+    let member = |t: Option<&R>| meets_all(&member_line(t).to_surd(), segs);
     walk(crit, &member)
         .into_iter()
         .map(|(pt, t)| {
             let l = member_line(t.as_ref());
             if pt {
-                SegmentComponent::Line(sl(&l))
+                SegmentComponent::Line(l.to_surd())
             } else {
                 SegmentComponent::Set {
                     family: "pencil",
@@ -412,8 +390,7 @@ fn cut_regulus<R: RationalBackend>(
 ) -> Vec<SegmentComponent<R>> {
     let [l1, l2, l3] = dirs;
     // a point of l1: p1 + s d1 with p1 the closest point to the origin
-    let dd = vec3::dot(&l1.d, &l1.d);
-    let p1 = vec3::scale(&(R::one() / dd), &vec3::cross(&l1.d, &l1.m));
+    let p1 = l1.nearest_origin().expect("an affine directrix");
     let member_through = |x: &HPoint<R>, skip: &Line<R>| -> Line<R> {
         let (u, v) = if skip.same_line(l2) {
             (l1, l3)
@@ -422,7 +399,7 @@ fn cut_regulus<R: RationalBackend>(
         } else {
             (l2, l3)
         };
-        plane_meet(&u.join_point(x), &v.join_point(x))
+        u.join_point(x).meet(&v.join_point(x))
     };
     let member = |s: Option<&R>| -> Line<R> {
         let x = match s {
@@ -456,14 +433,14 @@ fn cut_regulus<R: RationalBackend>(
     }
     let inside = |s: Option<&R>| {
         let m = member(s);
-        !m.is_at_infinity() && meets_all(&sl(&m), segs)
+        !m.is_at_infinity() && meets_all(&m.to_surd(), segs)
     };
     walk(crit, &inside)
         .into_iter()
         .map(|(pt, t)| {
             let l = member(t.as_ref());
             if pt {
-                SegmentComponent::Line(sl(&l))
+                SegmentComponent::Line(l.to_surd())
             } else {
                 SegmentComponent::Set {
                     family: "regulus",
@@ -479,26 +456,12 @@ fn cut_regulus<R: RationalBackend>(
 /// `p + t d` (`p` the point closest to the origin), or `None` when empty.
 fn common_interval<R: RationalBackend>(axis: &Line<R>, segs: &[Segment<R>]) -> Option<(R, R)> {
     let dd = vec3::dot(&axis.d, &axis.d);
-    let p0 = vec3::scale(&(R::one() / dd.clone()), &vec3::cross(&axis.d, &axis.m));
+    let p0 = axis.nearest_origin().expect("an affine supporting line");
     let t = |x: &Point3<R>| vec3::dot(&vec3::sub(x.coords(), &p0), &axis.d) / dd.clone();
-    let mut lo: Option<R> = None;
-    let mut hi: Option<R> = None;
-    for s in segs {
-        if !axis.contains(&s.p) || !axis.contains(&s.q) {
-            continue;
-        }
-        let (a, b) = (t(&s.p), t(&s.q));
-        let (a, b) = if a <= b { (a, b) } else { (b, a) };
-        lo = Some(match lo {
-            Some(l) if l > a => l,
-            _ => a,
-        });
-        hi = Some(match hi {
-            Some(h) if h < b => h,
-            _ => b,
-        });
-    }
-    let (lo, hi) = (lo?, hi?);
+    let on_axis = segs
+        .iter()
+        .filter(|s| axis.contains(&s.p) && axis.contains(&s.q));
+    let (lo, hi) = common_range(on_axis.map(|s| (t(&s.p), t(&s.q))))?;
     if lo > hi {
         None
     } else {
@@ -506,9 +469,15 @@ fn common_interval<R: RationalBackend>(axis: &Line<R>, segs: &[Segment<R>]) -> O
     }
 }
 
+/// `[max of the lower ends, min of the upper ends]` of the intervals with ends `(a, b)` in
+/// either order (empty when the first exceeds the second); `None` for no intervals.
+fn common_range<R: RationalBackend>(ends: impl Iterator<Item = (R, R)>) -> Option<(R, R)> {
+    ends.map(|(a, b)| if a <= b { (a, b) } else { (b, a) })
+        .reduce(|(l1, h1), (l2, h2)| (l1.max(l2), h1.min(h2)))
+}
+
 fn point_at<R: RationalBackend>(axis: &Line<R>, t: &R) -> Point3<R> {
-    let dd = vec3::dot(&axis.d, &axis.d);
-    let p0 = vec3::scale(&(R::one() / dd), &vec3::cross(&axis.d, &axis.m));
+    let p0 = axis.nearest_origin().expect("an affine supporting line");
     Point3::new([0, 1, 2].map(|i| p0[i].clone() + t.clone() * axis.d[i].clone()))
 }
 
@@ -526,7 +495,7 @@ fn cut_congruence<R: RationalBackend>(
     let sample = Line::through(&pa, &pb).expect("skew lines have distinct points");
     let dim = usize::from(ia.0 != ia.1) + usize::from(ib.0 != ib.1);
     if dim == 0 {
-        vec![SegmentComponent::Line(sl(&sample))]
+        vec![SegmentComponent::Line(sample.to_surd())]
     } else {
         vec![SegmentComponent::Set {
             family: "congruence",
@@ -542,7 +511,7 @@ fn cut_complex<R: RationalBackend>(
 ) -> Vec<SegmentComponent<R>> {
     match common_interval(axis, segs) {
         // the axis itself always meets every segment on it
-        None => vec![SegmentComponent::Line(sl(axis))],
+        None => vec![SegmentComponent::Line(axis.to_surd())],
         Some((lo, hi)) => {
             let dim = if lo == hi { 2 } else { 3 };
             vec![SegmentComponent::Set {
@@ -573,21 +542,7 @@ fn cut_plane<R: RationalBackend>(
     let dot2 = |a: &[R; 2], b: &[R; 2]| a[0].clone() * b[0].clone() + a[1].clone() * b[1].clone();
     // fiber at normal direction nn: [max lo, min hi] of the offsets nn·x
     let fiber = |nn: &[R; 2]| -> (R, R) {
-        let mut lo: Option<R> = None;
-        let mut hi: Option<R> = None;
-        for s in &pts {
-            let (a, b) = (dot2(nn, &s[0]), dot2(nn, &s[1]));
-            let (a, b) = if a <= b { (a, b) } else { (b, a) };
-            lo = Some(match lo {
-                Some(l) if l > a => l,
-                _ => a,
-            });
-            hi = Some(match hi {
-                Some(h) if h < b => h,
-                _ => b,
-            });
-        }
-        (lo.expect("segments"), hi.expect("segments"))
+        common_range(pts.iter().map(|s| (dot2(nn, &s[0]), dot2(nn, &s[1])))).expect("segments")
     };
     // normals as a projective parameter: nn(t) = (1, t), nn(∞) = (0, 1)
     let nn = |t: Option<&R>| match t {
@@ -647,7 +602,7 @@ fn cut_plane<R: RationalBackend>(
         .map(|(pt, t)| {
             let l = lift(t.as_ref());
             if pt && degenerate(t.as_ref()) {
-                SegmentComponent::Line(sl(&l))
+                SegmentComponent::Line(l.to_surd())
             } else {
                 // a single direction with an interval of offsets is a 1-parameter family of
                 // parallel lines; a range of directions is 2-dimensional unless every fibre

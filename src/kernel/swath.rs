@@ -5,7 +5,7 @@
 //! and both edges; its trace on a receiver's plane is a conic with rational coefficients.
 
 use super::linalg::null_space;
-use super::line::{Line, Plane};
+use super::line::{plane_frame, Line, Plane};
 use super::point::{vec3, Point3};
 use crate::num::filter::{self, Construction};
 use crate::num::{RationalBackend, Sign};
@@ -71,8 +71,7 @@ pub fn swath<R: RationalBackend>(
     // three points on each line, 10 unknown coefficients of the quadric
     let mut rows: Vec<Vec<R>> = Vec::new();
     for l in ls {
-        let dd = vec3::dot(&l.d, &l.d);
-        let p0 = vec3::scale(&(R::one() / dd), &vec3::cross(&l.d, &l.m));
+        let p0 = l.nearest_origin().ok_or(SwathDegeneracy::Coplanar)?;
         for t in [0i64, 1, 2] {
             let t = R::from_i64(t);
             let x = [0, 1, 2].map(|i| p0[i].clone() + t.clone() * l.d[i].clone());
@@ -181,26 +180,6 @@ pub struct Conic<R> {
     pub coefficients: [R; 6],
     /// Its classification.
     pub kind: ConicKind,
-}
-
-/// The documented frame of a plane `n·x + n0 = 0`: with `k` the first axis where `n_k != 0`,
-/// the origin is `-n0/n_k · e_k`, `e1 = n × a`, `e2 = n × e1`, where `a` is the first unit axis
-/// not parallel to `n`. Returns `None` for the plane at infinity.
-pub fn plane_frame<R: RationalBackend>(pl: &Plane<R>) -> Option<([R; 3], [R; 3], [R; 3])> {
-    let k = (0..3).find(|&i| !pl.n[i].is_zero())?;
-    let mut o = [R::zero(), R::zero(), R::zero()];
-    o[k] = -pl.n0.clone() / pl.n[k].clone();
-    let axes = [0, 1, 2].map(|i| {
-        let mut a = [R::zero(), R::zero(), R::zero()];
-        a[i] = R::one();
-        a
-    });
-    let e1 = axes
-        .iter()
-        .map(|a| vec3::cross(&pl.n, a))
-        .find(|v| v.iter().any(|c| !c.is_zero()))?;
-    let e2 = vec3::cross(&pl.n, &e1);
-    Some((o, e1, e2))
 }
 
 /// The section of a quadric by a plane, in the plane's documented frame ([`plane_frame`]).

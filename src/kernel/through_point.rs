@@ -76,9 +76,10 @@ pub fn line_through_point<R: RationalBackend>(
     }
     let pa = a.join_point(&hp);
     let pb = b.join_point(&hp);
-    let x = plane_meet(&pa, &pb);
-    if x.is_at_infinity() || x.d.iter().all(|c| c.is_zero()) && x.m.iter().all(|c| c.is_zero()) {
-        // the two planes coincide: a, b coplanar with p
+    let x = pa.meet(&pb);
+    if x.is_at_infinity() {
+        // two distinct planes through p meet in an affine line; d = 0 means they coincide:
+        // a, b coplanar with p
         return pencil(pa);
     }
     if (x.is_parallel(a) && !x.same_line(a)) || (x.is_parallel(b) && !x.same_line(b)) {
@@ -93,12 +94,4 @@ pub(crate) fn parallel_through<R: RationalBackend>(p: &Point3<R>, l: &Line<R>) -
         d: l.d.clone(),
         m: super::point::vec3::cross(p.coords(), &l.d),
     }
-}
-
-/// The line common to two planes (all-zero when they coincide).
-pub(crate) fn plane_meet<R: RationalBackend>(p1: &Plane<R>, p2: &Plane<R>) -> Line<R> {
-    use super::point::vec3;
-    let d = vec3::cross(&p1.n, &p2.n);
-    let m = vec3::sub(&vec3::scale(&p1.n0, &p2.n), &vec3::scale(&p2.n0, &p1.n));
-    Line { d, m }
 }
