@@ -16,8 +16,8 @@ mod kernel_inputs;
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use kernel_inputs::*;
 use penumbra::kernel::{
-    orient3d, orient3d_exact, orient3d_f64, orient3d_static, stab_count, stab_count_in, stab_flats,
-    Flat, Line, Point3,
+    orient3d, orient3d_doubles, orient3d_exact, orient3d_f64, orient3d_static, stab_count,
+    stab_count_in, stab_flats, Flat, Line, Point3,
 };
 use penumbra::num::filter::{self, Pred};
 use penumbra::num::{NumQ, RationalBackend, Sign, Q};
@@ -124,6 +124,14 @@ fn bench_orient3d(c: &mut Criterion) {
                 black_box(&filt)
                     .iter()
                     .map(|[p, q, r, s]| sgn(orient3d(p, q, r, s)))
+                    .sum::<i64>()
+            })
+        });
+        g.bench_function(BenchmarkId::from_parameter("filtered_doubles"), |b| {
+            b.iter(|| {
+                black_box(&data)
+                    .iter()
+                    .map(|q| sgn(orient3d_doubles(q[0], q[1], q[2], q[3]).expect("finite")))
                     .sum::<i64>()
             })
         });

@@ -1,7 +1,10 @@
 //! Oracle 1 (filtered vs always-exact): every filtered predicate gives the exact sign, on
 //! random, near-degenerate (a few ulps off) and exactly degenerate inputs, with each backend.
 
-use penumbra::kernel::{orient2d, orient2d_exact, orient3d, orient3d_exact, Line, Point2, Point3};
+use penumbra::kernel::{
+    orient2d, orient2d_exact, orient3d, orient3d_adaptive, orient3d_doubles, orient3d_exact, Line,
+    Point2, Point3,
+};
 use penumbra::num::{filter, NumQ, RationalBackend, Sign};
 use proptest::prelude::*;
 
@@ -21,6 +24,14 @@ fn check3<R: RationalBackend>(p: [[f64; 3]; 4]) {
     let f = orient3d(&pts[0], &pts[1], &pts[2], &pts[3]);
     let e = orient3d_exact(&pts[0], &pts[1], &pts[2], &pts[3]);
     assert_eq!(f, e, "orient3d filtered != exact on {p:?}");
+    assert_eq!(
+        orient3d_doubles(p[0], p[1], p[2], p[3]),
+        Ok(e),
+        "orient3d_doubles on {p:?}"
+    );
+    if let Some(a) = orient3d_adaptive(p[0], p[1], p[2], p[3]) {
+        assert_eq!(a, e, "adaptive stage != exact on {p:?}");
+    }
     // permutation antisymmetry (metamorphic)
     assert_eq!(orient3d(&pts[1], &pts[0], &pts[2], &pts[3]), e.flip());
     // the side operator of the lines p0p1, p2p3 equals orient3d (docs of kernel::line)

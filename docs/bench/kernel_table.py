@@ -15,7 +15,7 @@ CRIT = os.path.join(ROOT, "criterion")
 CLASSES = ["random", "near_degenerate", "degenerate"]
 BATCH = {"orient3d": 1000, "stab": 100}
 VARIANTS = {
-    "orient3d": ["f64", "static_only", "filtered", "robust", "exact_rug", "exact_num"],
+    "orient3d": ["f64", "static_only", "filtered", "filtered_doubles", "robust", "exact_rug", "exact_num"],
     "stab": ["f64", "filtered", "exact_rug", "exact_num"],
 }
 

@@ -14,8 +14,9 @@ mod through_point;
 pub use line::{plane_frame, HPoint, Line, Plane};
 pub use point::{is_zero_vec, vec3, Point3};
 pub use predicates::{
-    orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d, orient3d_exact,
-    orient3d_f64, orient3d_in, orient3d_static, Point2,
+    orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d,
+    orient3d_adaptive, orient3d_doubles, orient3d_exact, orient3d_f64, orient3d_in,
+    orient3d_static, Point2,
 };
 pub use stab::{
     canonical, meets_flat, stab_flats, Component, Family, Flat, PointDirection, StabError,

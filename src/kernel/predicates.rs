@@ -15,6 +15,9 @@
 //! `eps = 5.1107127829973299e-15 · maxx · maxy · maxz` (maxima of the absolute differences per
 //! axis), valid when the smallest maximum is at least 1e-97 (no underflow in `eps`) and the
 //! largest below 1e102 (no overflow in `det`); outside that range the filter abstains.
+//!
+//! When the semi-static filter abstains on double coordinates, Shewchuk's adaptive exact
+//! predicate decides ([`orient3d_adaptive`], within its proven range), before exact rationals.
 
 use super::point::Point3;
 use crate::num::filter::{record, Pred};
@@ -94,7 +97,8 @@ pub fn orient3d_in<F: Ring>(p: &[F; 3], q: &[F; 3], r: &[F; 3], s: &[F; 3]) -> O
     (m01 * a22 - m02 * a12 + m12 * a02).sign()
 }
 
-/// The semi-static filter of `orient2d` on doubles; `None` when it abstains.
+/// The semi-static filter of `orient2d` on doubles; `None` when it abstains. Inputs must be
+/// finite.
 #[inline]
 pub fn orient2d_static(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> Option<Sign> {
     let (pqx, pqy, prx, pry) = (q[0] - p[0], q[1] - p[1], r[0] - p[0], r[1] - p[1]);
@@ -120,7 +124,8 @@ pub fn orient2d_static(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> Option<Sign> {
     None
 }
 
-/// The semi-static filter of `orient3d` on doubles; `None` when it abstains.
+/// The semi-static filter of `orient3d` on doubles; `None` when it abstains. Inputs must be
+/// finite.
 #[inline]
 pub fn orient3d_static(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Option<Sign> {
     let (pqx, pqy, pqz) = (q[0] - p[0], q[1] - p[1], q[2] - p[2]);
@@ -209,8 +214,13 @@ pub fn orient3d<R: RationalBackend>(
     s: &Point3<R>,
 ) -> Sign {
     if p.is_f64_exact() && q.is_f64_exact() && r.is_f64_exact() && s.is_f64_exact() {
-        if let Some(o) = orient3d_static(p.approx(), q.approx(), r.approx(), s.approx()) {
+        let (a, b, c, d) = (p.approx(), q.approx(), r.approx(), s.approx());
+        if let Some(o) = orient3d_static(a, b, c, d) {
             record(Pred::Orient3d, true);
+            return o;
+        }
+        if let Some(o) = orient3d_adaptive(a, b, c, d) {
+            record(Pred::Orient3d, false);
             return o;
         }
     }
@@ -220,6 +230,97 @@ pub fn orient3d<R: RationalBackend>(
     }
     record(Pred::Orient3d, false);
     orient3d_exact(p, q, r, s)
+}
+
+/// Nonzero coordinates of at least this magnitude, and at most [`ADAPTIVE_MAX`], keep
+/// Shewchuk's adaptive orient3d exact (see [`orient3d_adaptive`]).
+const ADAPTIVE_MIN: f64 = 1.0 / (1u64 << 60) as f64 / (1u64 << 60) as f64 / (1u64 << 20) as f64; // 2^-140
+/// See [`ADAPTIVE_MIN`].
+const ADAPTIVE_MAX: f64 = (1u64 << 60) as f64 * (1u64 << 60) as f64 * (1u64 << 20) as f64; // 2^140
+
+/// Shewchuk's adaptive exact `orient3d` (the `robust` crate) on doubles, where its exactness
+/// proof holds; `None` elsewhere.
+///
+/// Shewchuk's predicates are exact when no operation underflows or overflows. With every
+/// nonzero coordinate of magnitude in `[2^-140, 2^140]`, every coordinate is a multiple of
+/// `2^-192`, so every difference, rounding tail and product term of degree at most 3 that the
+/// expansion arithmetic forms is a multiple of `2^-576` (far above the smallest normal double,
+/// `2^-1022`), and every magnitude stays below `2^430` (far below the largest, `2^1024`); the
+/// error-bound estimates it compares against are of the same orders times `2^-53`.
+pub fn orient3d_adaptive(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Option<Sign> {
+    let ok = |x: f64| x == 0.0 || (ADAPTIVE_MIN..=ADAPTIVE_MAX).contains(&x.abs());
+    if ![p, q, r, s].iter().all(|c| c.iter().all(|&x| ok(x))) {
+        return None;
+    }
+    let c = |a: [f64; 3]| robust::Coord3D {
+        x: a[0],
+        y: a[1],
+        z: a[2],
+    };
+    // robust's sign is Shewchuk's convention, the opposite of ours (CGAL's)
+    let v = robust::orient3d(c(p), c(q), c(r), c(s));
+    Some(if v < 0.0 {
+        Sign::Positive
+    } else if v > 0.0 {
+        Sign::Negative
+    } else {
+        Sign::Zero
+    })
+}
+
+/// Filtered exact orientation of four points given by doubles: the semi-static filter, then
+/// the adaptive exact stage, then exact rationals. Non-finite input is an error, never a
+/// silently wrong sign.
+///
+/// # Example
+/// ```
+/// use penumbra::kernel::orient3d_doubles;
+/// use penumbra::num::Sign;
+/// let o = [0.0, 0.0, 0.0];
+/// assert_eq!(orient3d_doubles(o, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]), Ok(Sign::Positive));
+/// // 0.1 + 0.2 is not 0.3 in doubles: the fourth point is off the plane z = x + y by an ulp
+/// assert_eq!(orient3d_doubles(o, [1.0, 0.0, 1.0], [0.0, 1.0, 1.0], [0.1, 0.2, 0.1 + 0.2]), Ok(Sign::Positive));
+/// assert!(orient3d_doubles(o, o, o, [f64::NAN, 0.0, 0.0]).is_err());
+/// ```
+#[inline]
+pub fn orient3d_doubles(
+    p: [f64; 3],
+    q: [f64; 3],
+    r: [f64; 3],
+    s: [f64; 3],
+) -> Result<Sign, crate::num::NumberError> {
+    // The static filter presumes finite input: with a NaN or an infinity it never returns a
+    // strict sign (every comparison with the NaN or infinite bound fails), but its `maxx == 0`
+    // shortcut may answer Zero; so a Zero is trusted only for finite input, and non-finite
+    // input reaches the erroring exact conversion of the slow path.
+    match orient3d_static(p, q, r, s) {
+        Some(o) if o != Sign::Zero => {
+            record(Pred::Orient3d, true);
+            Ok(o)
+        }
+        _ => orient3d_doubles_slow(p, q, r, s),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn orient3d_doubles_slow(
+    p: [f64; 3],
+    q: [f64; 3],
+    r: [f64; 3],
+    s: [f64; 3],
+) -> Result<Sign, crate::num::NumberError> {
+    let finite = [p, q, r, s].iter().flatten().all(|x| x.is_finite());
+    if finite && orient3d_static(p, q, r, s) == Some(Sign::Zero) {
+        record(Pred::Orient3d, true);
+        return Ok(Sign::Zero);
+    }
+    record(Pred::Orient3d, false);
+    if let Some(o) = orient3d_adaptive(p, q, r, s) {
+        return Ok(o);
+    }
+    let pt = |a: [f64; 3]| Point3::<crate::num::Q>::from_f64(a[0], a[1], a[2]);
+    Ok(orient3d_exact(&pt(p)?, &pt(q)?, &pt(r)?, &pt(s)?))
 }
 
 /// Exact orientation of four points (no filter).
