@@ -21,6 +21,7 @@
 // Exact matrix code (null spaces, Gram matrices) reads best with explicit indices.
 #![allow(clippy::needless_range_loop)]
 
+pub mod arrangement;
 pub mod io;
 pub mod kernel;
 pub mod num;

@@ -1,0 +1,775 @@
+//! The exact arrangement of 2D segments with rational endpoints (CGAL's `Arrangement_2` with
+//! curve data recording which input segments cover each edge).
+//!
+//! See [`Arrangement`] and `docs/arrangement.md` for semantics, determinism and complexity.
+
+use crate::kernel::{orient2d, Point2};
+use crate::num::{RationalBackend, Sign, Q};
+use crate::topology::{FaceId, FaceSpec, HalfEdgeId, PlanarMap, RotationSystem, VertexId};
+use std::cmp::Ordering;
+
+/// Where a point lies in an [`Arrangement`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Location {
+    /// On the vertex.
+    Vertex(VertexId),
+    /// In the relative interior of the edge.
+    Edge(usize),
+    /// In the interior of the face.
+    Face(FaceId),
+}
+
+/// The exact arrangement of a set of segments and isolated points.
+///
+/// * Vertices are all segment endpoints, all intersection points (crossings, touchings,
+///   endpoints of overlaps) and the isolated points; they are numbered in lexicographic order
+///   of their exact coordinates `(x, then y)`.
+/// * Edges are the maximal pieces of segments between vertices; overlapping pieces merge and
+///   keep the sorted ids of all input segments covering them ([`Arrangement::edge_curves`]).
+///   Edges are numbered in lexicographic order of `(first endpoint, second endpoint)`, the
+///   first endpoint being the smaller vertex; half-edge `2e` runs from the first to the second
+///   endpoint.
+/// * Face 0 is the unbounded face; bounded faces are numbered in increasing order of the
+///   smallest half-edge id on their outer boundary.
+///
+/// # Example
+/// ```
+/// use penumbra::arrangement::{Arrangement, Location};
+/// use penumbra::kernel::Point2;
+/// use penumbra::num::Q;
+/// let p = |x, y| Point2::<Q>::from_i64(x, y);
+/// // a square crossed by one of its diagonals, plus a repeated side
+/// let segs = [
+///     [p(0, 0), p(2, 0)], [p(2, 0), p(2, 2)], [p(2, 2), p(0, 2)], [p(0, 2), p(0, 0)],
+///     [p(0, 0), p(2, 2)], [p(2, 0), p(0, 0)],
+/// ];
+/// let arr = Arrangement::build(&segs, &[p(5, 5)]);
+/// assert_eq!((arr.num_vertices(), arr.num_edges(), arr.num_faces()), (5, 5, 3));
+/// assert_eq!(arr.edge_endpoints(1), (0, 2)); // (0,0)-(2,0), covered twice
+/// assert_eq!(arr.edge_curves(1), &[0, 5]);
+/// assert_eq!(arr.locate(&p(5, 5)), Location::Vertex(4));
+/// assert_eq!(arr.locate(&p(9, 9)), Location::Face(0));
+/// assert!(arr.map().validate().is_ok());
+/// ```
+#[derive(Clone, Debug)]
+pub struct Arrangement {
+    map: PlanarMap,
+    points: Vec<Point2<Q>>,
+    /// Conservative f64 boxes of the vertices: `[xlo, xhi, ylo, yhi]`.
+    vbox: Vec<[f64; 4]>,
+    edges: Vec<(VertexId, VertexId)>,
+    curves: Vec<Vec<u32>>,
+    degree: Vec<usize>,
+    rotation: Vec<Vec<HalfEdgeId>>,
+    xindex: XIndex,
+}
+
+/// Lexicographic exact comparison of points; the f64 shadows decide when they differ (both
+/// backends round monotonically, so different shadows order the exact values the same way).
+pub fn cmp_points(a: &Point2<Q>, b: &Point2<Q>) -> Ordering {
+    let (fa, fb) = (a.approx(), b.approx());
+    for i in 0..2 {
+        if fa[i] < fb[i] {
+            return Ordering::Less;
+        }
+        if fa[i] > fb[i] {
+            return Ordering::Greater;
+        }
+        match a.coords()[i].cmp(&b.coords()[i]) {
+            Ordering::Equal => {}
+            o => return o,
+        }
+    }
+    Ordering::Equal
+}
+
+fn pbox(p: &Point2<Q>) -> [f64; 4] {
+    let (xl, xh) = p.coords()[0].enclose();
+    let (yl, yh) = p.coords()[1].enclose();
+    [xl, xh, yl, yh]
+}
+
+/// `p` strictly between `a` and `b` in lexicographic order (`a < b`).
+fn strictly_between(a: &Point2<Q>, p: &Point2<Q>, b: &Point2<Q>) -> bool {
+    cmp_points(a, p) == Ordering::Less && cmp_points(p, b) == Ordering::Less
+}
+
+/// The crossing point of the segments `pq` and `rs`, known to cross properly.
+fn crossing(p: &Point2<Q>, q: &Point2<Q>, r: &Point2<Q>, s: &Point2<Q>) -> Point2<Q> {
+    let [px, py] = p.coords().clone();
+    let d1x = q.coords()[0].clone() - px.clone();
+    let d1y = q.coords()[1].clone() - py.clone();
+    let d2x = s.coords()[0].clone() - r.coords()[0].clone();
+    let d2y = s.coords()[1].clone() - r.coords()[1].clone();
+    let rpx = r.coords()[0].clone() - px.clone();
+    let rpy = r.coords()[1].clone() - py.clone();
+    let den = d1x.clone() * d2y.clone() - d1y.clone() * d2x.clone();
+    let num = rpx * d2y - rpy * d2x;
+    let t = num / den;
+    Point2::new([px + t.clone() * d1x, py + t * d1y])
+}
+
+/// A uniform bucketing of the x-axis holding edges by their conservative x-range.
+#[derive(Clone, Debug, Default)]
+struct XIndex {
+    x0: f64,
+    scale: f64,
+    k: usize,
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl XIndex {
+    fn bucket(&self, x: f64) -> usize {
+        let b = ((x - self.x0) * self.scale).floor();
+        if b.is_nan() || b < 0.0 {
+            0
+        } else {
+            (b as usize).min(self.k - 1)
+        }
+    }
+    fn new(ranges: &[(f64, f64)], lo: f64, hi: f64) -> XIndex {
+        let n = ranges.len();
+        let mut k = ((n as f64).sqrt() * 4.0) as usize;
+        k = k.clamp(1, n.max(1));
+        let w = hi - lo;
+        let (x0, scale) = if lo.is_finite() && hi.is_finite() && w > 0.0 && w.is_finite() {
+            (lo, k as f64 / w)
+        } else {
+            k = 1;
+            (0.0, 0.0)
+        };
+        let mut ix = XIndex {
+            x0,
+            scale,
+            k,
+            start: vec![0; k + 1],
+            items: Vec::new(),
+        };
+        for &(a, b) in ranges {
+            for bk in ix.bucket(a)..=ix.bucket(b) {
+                ix.start[bk + 1] += 1;
+            }
+        }
+        for i in 0..k {
+            ix.start[i + 1] += ix.start[i];
+        }
+        let mut fill = ix.start.clone();
+        ix.items = vec![0; ix.start[k] as usize];
+        for (e, &(a, b)) in ranges.iter().enumerate() {
+            for bk in ix.bucket(a)..=ix.bucket(b) {
+                ix.items[fill[bk] as usize] = e as u32;
+                fill[bk] += 1;
+            }
+        }
+        ix
+    }
+    /// Every item whose range may meet `[a, b]` (possibly with repetitions).
+    fn query(&self, a: f64, b: f64) -> impl Iterator<Item = usize> + '_ {
+        let (s, t) = (self.bucket(a), self.bucket(b));
+        let lo = self.start[s] as usize;
+        let hi = self.start[t + 1] as usize;
+        self.items[lo..hi].iter().map(|&e| e as usize)
+    }
+}
+
+/// The half of the plane a nonzero direction `t - w` points into: 0 for angles in `[0, π)`,
+/// 1 for `[π, 2π)`.
+fn half(w: &Point2<Q>, t: &Point2<Q>) -> u8 {
+    let (wx, wy) = (&w.coords()[0], &w.coords()[1]);
+    let (tx, ty) = (&t.coords()[0], &t.coords()[1]);
+    match ty.cmp(wy) {
+        Ordering::Greater => 0,
+        Ordering::Less => 1,
+        Ordering::Equal => {
+            if tx > wx {
+                0
+            } else {
+                1
+            }
+        }
+    }
+}
+
+/// Counter-clockwise angular order of the directions `a - w` and `b - w` from angle 0.
+fn cmp_angle(w: &Point2<Q>, a: &Point2<Q>, b: &Point2<Q>) -> Ordering {
+    match half(w, a).cmp(&half(w, b)) {
+        Ordering::Equal => match orient2d(w, a, b) {
+            Sign::Positive => Ordering::Less,
+            Sign::Negative => Ordering::Greater,
+            Sign::Zero => Ordering::Equal,
+        },
+        o => o,
+    }
+}
+
+impl Arrangement {
+    /// Builds the arrangement of `segments` (segment `i` gets curve id `i`; a zero-length
+    /// segment counts as an isolated point) and `isolated` points (a point on a segment splits
+    /// it, a point on a vertex adds nothing, a point inside a face becomes an isolated vertex).
+    pub fn build(segments: &[[Point2<Q>; 2]], isolated: &[Point2<Q>]) -> Arrangement {
+        // 1. normalised segments (a < b) and isolated points
+        let mut seg: Vec<(Point2<Q>, Point2<Q>, u32)> = Vec::with_capacity(segments.len());
+        let mut pts: Vec<Point2<Q>> = isolated.to_vec();
+        for (i, s) in segments.iter().enumerate() {
+            match cmp_points(&s[0], &s[1]) {
+                Ordering::Equal => pts.push(s[0].clone()),
+                Ordering::Less => seg.push((s[0].clone(), s[1].clone(), i as u32)),
+                Ordering::Greater => seg.push((s[1].clone(), s[0].clone(), i as u32)),
+            }
+        }
+        let ns = seg.len();
+        // 2. conservative boxes; items 0..ns are segments, ns.. points
+        let mut boxes: Vec<[f64; 4]> = Vec::with_capacity(ns + pts.len());
+        for (a, b, _) in &seg {
+            let (ba, bb) = (pbox(a), pbox(b));
+            boxes.push([ba[0], bb[1], ba[2].min(bb[2]), ba[3].max(bb[3])]);
+        }
+        boxes.extend(pts.iter().map(pbox));
+        // 3. split points of every segment, from candidate pairs (sweep over x-intervals)
+        let mut splits: Vec<Vec<Point2<Q>>> = seg
+            .iter()
+            .map(|(a, b, _)| vec![a.clone(), b.clone()])
+            .collect();
+        let mut order: Vec<usize> = (0..boxes.len()).collect();
+        order.sort_by(|&i, &j| boxes[i][0].total_cmp(&boxes[j][0]));
+        for (oi, &i) in order.iter().enumerate() {
+            let bi = boxes[i];
+            for &j in &order[oi + 1..] {
+                let bj = boxes[j];
+                if bj[0] > bi[1] {
+                    break;
+                }
+                if bj[2] > bi[3] || bj[3] < bi[2] {
+                    continue;
+                }
+                match (i < ns, j < ns) {
+                    (true, true) => Self::intersect(&seg, &mut splits, i, j),
+                    (true, false) => Self::point_on(&seg, &mut splits, i, &pts[j - ns]),
+                    (false, true) => Self::point_on(&seg, &mut splits, j, &pts[i - ns]),
+                    (false, false) => {}
+                }
+            }
+        }
+        for s in splits.iter_mut() {
+            s.sort_by(cmp_points);
+            s.dedup_by(|a, b| cmp_points(a, b) == Ordering::Equal);
+        }
+        // 4. vertices: every occurrence sorted, equal points merged
+        let mut occ: Vec<(u32, u32)> = Vec::new(); // (segment or ns + point index, position)
+        for (i, s) in splits.iter().enumerate() {
+            occ.extend((0..s.len()).map(|k| (i as u32, k as u32)));
+        }
+        occ.extend((0..pts.len()).map(|k| ((ns + k) as u32, 0)));
+        let at = |o: &(u32, u32)| -> &Point2<Q> {
+            let i = o.0 as usize;
+            if i < ns {
+                &splits[i][o.1 as usize]
+            } else {
+                &pts[i - ns]
+            }
+        };
+        occ.sort_by(|a, b| cmp_points(at(a), at(b)));
+        let mut vid: Vec<Vec<VertexId>> = splits.iter().map(|s| vec![0; s.len()]).collect();
+        let mut points: Vec<Point2<Q>> = Vec::new();
+        for o in &occ {
+            let p = at(o);
+            if points
+                .last()
+                .is_none_or(|l| cmp_points(l, p) != Ordering::Equal)
+            {
+                points.push(p.clone());
+            }
+            if (o.0 as usize) < ns {
+                vid[o.0 as usize][o.1 as usize] = points.len() - 1;
+            }
+        }
+        drop(occ);
+        let nv = points.len();
+        // 5. edges with their curves
+        let mut pieces: Vec<(VertexId, VertexId, u32)> = Vec::new();
+        for (i, ids) in vid.iter().enumerate() {
+            for w in ids.windows(2) {
+                pieces.push((w[0], w[1], seg[i].2));
+            }
+        }
+        pieces.sort_unstable();
+        let mut edges: Vec<(VertexId, VertexId)> = Vec::new();
+        let mut curves: Vec<Vec<u32>> = Vec::new();
+        for (u, v, c) in pieces {
+            if edges.last() == Some(&(u, v)) {
+                curves.last_mut().expect("edge").push(c);
+            } else {
+                edges.push((u, v));
+                curves.push(vec![c]);
+            }
+        }
+        let ne = edges.len();
+        // 6. rotation: outgoing half-edges CCW from angle 0
+        let mut rotation: Vec<Vec<HalfEdgeId>> = vec![Vec::new(); nv];
+        for (e, &(u, v)) in edges.iter().enumerate() {
+            rotation[u].push(2 * e);
+            rotation[v].push(2 * e + 1);
+        }
+        let target = |h: HalfEdgeId| {
+            let (u, v) = edges[h / 2];
+            if h % 2 == 0 {
+                v
+            } else {
+                u
+            }
+        };
+        for (w, rot) in rotation.iter_mut().enumerate() {
+            if rot.len() > 1 {
+                rot.sort_by(|&a, &b| cmp_angle(&points[w], &points[target(a)], &points[target(b)]));
+            }
+        }
+        let degree: Vec<usize> = rotation.iter().map(|r| r.len()).collect();
+        let rs = RotationSystem::new(nv, &edges, &rotation).expect("consistent rotation system");
+        // 7. classify cycles: outer boundaries of bounded faces (CCW) or holes
+        let nc = rs.num_cycles();
+        let mut min_vertex = vec![usize::MAX; nc];
+        for h in 0..2 * ne {
+            let c = rs.cycle_of(h);
+            min_vertex[c] = min_vertex[c].min(rs.origin(h));
+        }
+        let mut is_hole = vec![false; nc];
+        for h in 0..2 * ne {
+            let c = rs.cycle_of(h);
+            let v = rs.origin(h);
+            if v != min_vertex[c] || is_hole[c] {
+                continue;
+            }
+            let a = rs.origin(rs.prev(h));
+            let b = target(h);
+            if a == b || orient2d(&points[v], &points[a], &points[b]) == Sign::Positive {
+                is_hole[c] = true;
+            }
+        }
+        let mut face_of_cycle = vec![usize::MAX; nc];
+        let mut faces = vec![FaceSpec::default()];
+        for c in 0..nc {
+            if !is_hole[c] {
+                face_of_cycle[c] = faces.len();
+                faces.push(FaceSpec {
+                    outer: Some(c),
+                    ..FaceSpec::default()
+                });
+            }
+        }
+        // 8. holes and isolated vertices: the face below their lowest vertex
+        let vbox: Vec<[f64; 4]> = points.iter().map(pbox).collect();
+        let xindex = Self::make_index(&edges, &vbox);
+        let mut arr = Arrangement {
+            map: RotationSystem::new(0, &[], &[])
+                .and_then(|r| r.into_map(vec![FaceSpec::default()]))
+                .expect("empty map"),
+            points,
+            vbox,
+            edges,
+            curves,
+            degree,
+            rotation,
+            xindex,
+        };
+        let mut holes: Vec<usize> = (0..nc).filter(|&c| is_hole[c]).collect();
+        holes.sort_by_key(|&c| min_vertex[c]);
+        let mut hole_of: Vec<Option<usize>> = vec![None; nv]; // component min vertex -> cycle
+        for &c in &holes {
+            hole_of[min_vertex[c]] = Some(c);
+        }
+        let mut isolated_in: Vec<(FaceId, VertexId)> = Vec::new();
+        for v in 0..nv {
+            let is_iso = arr.degree[v] == 0;
+            if !is_iso && hole_of[v].is_none() {
+                continue;
+            }
+            let f = match arr.ray_down(&arr.points[v].clone()) {
+                None => 0,
+                Some(g) => {
+                    let c = rs.cycle_of(g);
+                    let f = face_of_cycle[c];
+                    assert!(f != usize::MAX, "hole below an unresolved component");
+                    f
+                }
+            };
+            if is_iso {
+                isolated_in.push((f, v));
+            } else {
+                let c = hole_of[v].expect("hole");
+                face_of_cycle[c] = f;
+                faces[f].holes.push(c);
+            }
+        }
+        for (f, v) in isolated_in {
+            faces[f].isolated.push(v);
+        }
+        for f in faces.iter_mut() {
+            f.holes.sort_unstable();
+        }
+        arr.map = rs.into_map(faces).expect("valid planar map");
+        arr
+    }
+
+    fn make_index(edges: &[(VertexId, VertexId)], vbox: &[[f64; 4]]) -> XIndex {
+        let ranges: Vec<(f64, f64)> = edges
+            .iter()
+            .map(|&(u, v)| (vbox[u][0], vbox[v][1]))
+            .collect();
+        let lo = vbox.iter().map(|b| b[0]).fold(f64::INFINITY, f64::min);
+        let hi = vbox.iter().map(|b| b[1]).fold(f64::NEG_INFINITY, f64::max);
+        XIndex::new(&ranges, lo, hi)
+    }
+
+    fn intersect(
+        seg: &[(Point2<Q>, Point2<Q>, u32)],
+        splits: &mut [Vec<Point2<Q>>],
+        i: usize,
+        j: usize,
+    ) {
+        let (p, q) = (&seg[i].0, &seg[i].1);
+        let (r, s) = (&seg[j].0, &seg[j].1);
+        let o1 = orient2d(p, q, r);
+        let o2 = orient2d(p, q, s);
+        if o1 == Sign::Zero && o2 == Sign::Zero {
+            // collinear: each endpoint inside the other segment splits it
+            for x in [r, s] {
+                if strictly_between(p, x, q) {
+                    splits[i].push(x.clone());
+                }
+            }
+            for x in [p, q] {
+                if strictly_between(r, x, s) {
+                    splits[j].push(x.clone());
+                }
+            }
+            return;
+        }
+        if o1 == o2 {
+            return;
+        }
+        let o3 = orient2d(r, s, p);
+        let o4 = orient2d(r, s, q);
+        if o3 == o4 {
+            return; // both nonzero (not collinear)
+        }
+        if o1 == Sign::Zero || o2 == Sign::Zero || o3 == Sign::Zero || o4 == Sign::Zero {
+            // touching at an endpoint of one of them
+            for (x, o) in [(r, o1), (s, o2)] {
+                if o == Sign::Zero && strictly_between(p, x, q) {
+                    splits[i].push(x.clone());
+                }
+            }
+            for (x, o) in [(p, o3), (q, o4)] {
+                if o == Sign::Zero && strictly_between(r, x, s) {
+                    splits[j].push(x.clone());
+                }
+            }
+            return;
+        }
+        let x = crossing(p, q, r, s);
+        splits[i].push(x.clone());
+        splits[j].push(x);
+    }
+
+    fn point_on(
+        seg: &[(Point2<Q>, Point2<Q>, u32)],
+        splits: &mut [Vec<Point2<Q>>],
+        i: usize,
+        x: &Point2<Q>,
+    ) {
+        let (p, q) = (&seg[i].0, &seg[i].1);
+        if strictly_between(p, x, q) && orient2d(p, q, x) == Sign::Zero {
+            splits[i].push(x.clone());
+        }
+    }
+
+    /// Shoots a ray from `p` straight down. Returns the half-edge whose left face contains the
+    /// open segment between `p` and the first edge or vertex hit (`None`: nothing below).
+    /// `p` must not lie on an edge (it may be a vertex whose edges all lie to its right or
+    /// above-right, like the lowest vertex of a component).
+    fn ray_down(&self, p: &Point2<Q>) -> Option<HalfEdgeId> {
+        let pb = pbox(p);
+        let (px, py) = (&p.coords()[0], &p.coords()[1]);
+        // best hit: (y, edge or vertex)
+        let mut best: Option<(Q, Result<usize, VertexId>)> = None;
+        let mut best_lo = f64::NEG_INFINITY;
+        for e in self.xindex.query(pb[0], pb[1]) {
+            let (u, v) = self.edges[e];
+            let (bu, bv) = (&self.vbox[u], &self.vbox[v]);
+            // conservative f64 rejection: x-range, below p, above the best hit so far
+            if bu[0] > pb[1] || bv[1] < pb[0] {
+                continue;
+            }
+            if bu[2].min(bv[2]) > pb[3] || bu[3].max(bv[3]) < best_lo {
+                continue;
+            }
+            let (pu, pv) = (&self.points[u], &self.points[v]);
+            let (ux, vx) = (&pu.coords()[0], &pv.coords()[0]);
+            if px < ux || px > vx {
+                continue;
+            }
+            let hit: (Q, Result<usize, VertexId>) = if ux == vx || px == vx || px == ux {
+                // a vertex on the vertical line: the higher endpoint on it below p
+                let w = if px == vx { v } else { u };
+                let w = if ux == vx { v } else { w };
+                let wy = &self.points[w].coords()[1];
+                if wy >= py {
+                    continue;
+                }
+                (wy.clone(), Err(w))
+            } else {
+                match orient2d(pu, pv, p) {
+                    Sign::Positive => {}
+                    _ => continue,
+                }
+                let uy = &pu.coords()[1];
+                let y = uy.clone()
+                    + (pv.coords()[1].clone() - uy.clone()) * (px.clone() - ux.clone())
+                        / (vx.clone() - ux.clone());
+                (y, Ok(e))
+            };
+            if best.as_ref().is_none_or(|b| hit.0 > b.0) {
+                best_lo = hit.0.enclose().0;
+                best = Some(hit);
+            }
+        }
+        match best?.1 {
+            Ok(e) => Some(2 * e),
+            Err(w) => {
+                // the sector at w containing the upward direction: after the last outgoing
+                // half-edge with angle < π/2 (dx > 0, dy >= 0), cyclically
+                let wp = &self.points[w];
+                let rot = &self.rotation[w];
+                let below_up = |h: &HalfEdgeId| {
+                    let t = &self.points[self.target_of(*h)];
+                    t.coords()[0] > wp.coords()[0] && t.coords()[1] >= wp.coords()[1]
+                };
+                let k = rot.iter().take_while(|h| below_up(h)).count();
+                Some(if k == 0 {
+                    rot[rot.len() - 1]
+                } else {
+                    rot[k - 1]
+                })
+            }
+        }
+    }
+
+    fn target_of(&self, h: HalfEdgeId) -> VertexId {
+        let (u, v) = self.edges[h / 2];
+        if h % 2 == 0 {
+            v
+        } else {
+            u
+        }
+    }
+
+    /// The underlying coordinate-free planar map (half-edge `2e` runs from the first to the
+    /// second endpoint of edge `e`; the rotation at every vertex is counter-clockwise from
+    /// angle 0).
+    pub fn map(&self) -> &PlanarMap {
+        &self.map
+    }
+    /// Number of vertices.
+    pub fn num_vertices(&self) -> usize {
+        self.points.len()
+    }
+    /// Number of edges.
+    pub fn num_edges(&self) -> usize {
+        self.edges.len()
+    }
+    /// Number of faces, the unbounded face included.
+    pub fn num_faces(&self) -> usize {
+        self.map.num_faces()
+    }
+    /// Number of connected components (an isolated vertex counts as one).
+    pub fn num_components(&self) -> usize {
+        self.map.num_components()
+    }
+    /// The exact coordinates of vertex `v`.
+    pub fn point(&self, v: VertexId) -> &Point2<Q> {
+        &self.points[v]
+    }
+    /// All vertices, in lexicographic order.
+    pub fn points(&self) -> &[Point2<Q>] {
+        &self.points
+    }
+    /// The number of edges at `v`.
+    pub fn degree(&self, v: VertexId) -> usize {
+        self.degree[v]
+    }
+    /// The endpoints of edge `e`, the lexicographically smaller first.
+    pub fn edge_endpoints(&self, e: usize) -> (VertexId, VertexId) {
+        self.edges[e]
+    }
+    /// The sorted ids of the input segments covering edge `e` (its multiplicity is the length).
+    pub fn edge_curves(&self, e: usize) -> &[u32] {
+        &self.curves[e]
+    }
+    /// The faces `(left, right)` of edge `e` directed from its first to its second endpoint.
+    pub fn edge_faces(&self, e: usize) -> (FaceId, FaceId) {
+        (self.map.face(2 * e), self.map.face(2 * e + 1))
+    }
+    /// The outer boundary of `f` as a counter-clockwise vertex cycle (starting at the origin
+    /// of its smallest half-edge); `None` for the unbounded face.
+    pub fn face_outer(&self, f: FaceId) -> Option<Vec<VertexId>> {
+        let h = self.map.outer(f)?;
+        Some(self.map.cycle(h).map(|g| self.map.origin(g)).collect())
+    }
+    /// The inner boundaries of `f`, each a clockwise vertex cycle.
+    pub fn face_holes(&self, f: FaceId) -> Vec<Vec<VertexId>> {
+        self.map
+            .holes(f)
+            .iter()
+            .map(|&h| self.map.cycle(h).map(|g| self.map.origin(g)).collect())
+            .collect()
+    }
+    /// The isolated vertices inside `f`, sorted.
+    pub fn face_isolated(&self, f: FaceId) -> &[VertexId] {
+        self.map.isolated(f)
+    }
+    /// All edges on the boundary of `f` (outer and holes), sorted, without repetitions.
+    pub fn face_edges(&self, f: FaceId) -> Vec<usize> {
+        let mut es: Vec<usize> = self
+            .map
+            .outer(f)
+            .iter()
+            .chain(self.map.holes(f).iter())
+            .flat_map(|&h| self.map.cycle(h).map(|g| g / 2))
+            .collect();
+        es.sort_unstable();
+        es.dedup();
+        es
+    }
+
+    /// An exact point strictly inside face `f` (deterministic): the midpoint `m` of the first
+    /// boundary edge of `f`, moved halfway to the nearest edge or vertex met by the axis-parallel
+    /// ray from `m` into `f` (or by one unit if there is none).
+    ///
+    /// # Example
+    /// ```
+    /// use penumbra::arrangement::{Arrangement, Location};
+    /// use penumbra::kernel::Point2;
+    /// use penumbra::num::Q;
+    /// let p = |x, y| Point2::<Q>::from_i64(x, y);
+    /// let arr = Arrangement::build(&[[p(0, 0), p(4, 0)], [p(4, 0), p(0, 4)], [p(0, 4), p(0, 0)]], &[]);
+    /// for f in 0..arr.num_faces() {
+    ///     assert_eq!(arr.locate(&arr.sample_point(f)), Location::Face(f));
+    /// }
+    /// assert_eq!(arr.sample_point(1), Point2::<Q>::from_i64(1, 2));
+    /// ```
+    pub fn sample_point(&self, f: FaceId) -> Point2<Q> {
+        let h = match self
+            .map
+            .outer(f)
+            .or_else(|| self.map.holes(f).first().copied())
+        {
+            Some(h) => h,
+            None => {
+                // no edges at all: right of every (isolated) vertex
+                let x = self
+                    .points
+                    .iter()
+                    .map(|p| p.coords()[0].clone())
+                    .max()
+                    .map_or_else(|| Q::from_i64_exact(0), |x| x + Q::from_i64_exact(1));
+                return Point2::new([x, Q::from_i64_exact(0)]);
+            }
+        };
+        let (a, b) = (
+            &self.points[self.map.origin(h)],
+            &self.points[self.map.target(h)],
+        );
+        let two = Q::from_i64_exact(2);
+        let m: [Q; 2] =
+            [0, 1].map(|i| (a.coords()[i].clone() + b.coords()[i].clone()) / two.clone());
+        // moving axis k, direction s (+1 / -1): the left of h
+        let (k, up) = if a.coords()[0] != b.coords()[0] {
+            (1, a.coords()[0] < b.coords()[0]) // vertical ray: up if h runs to the right
+        } else {
+            (0, a.coords()[1] > b.coords()[1]) // horizontal ray: right if h runs down
+        };
+        let fx = 1 - k;
+        let mf = &m[fx];
+        let (mlo, mhi) = mf.enclose();
+        let ahead = |t: &Q| if up { t > &m[k] } else { t < &m[k] };
+        let mut best: Option<Q> = None;
+        let mut consider = |t: Q| {
+            if ahead(&t)
+                && best
+                    .as_ref()
+                    .is_none_or(|b| if up { &t < b } else { &t > b })
+            {
+                best = Some(t);
+            }
+        };
+        let fb = |v: VertexId| (self.vbox[v][2 * fx], self.vbox[v][2 * fx + 1]);
+        for &(u, v) in &self.edges {
+            let ((ul, uh), (vl, vh)) = (fb(u), fb(v));
+            if ul.min(vl) > mhi || uh.max(vh) < mlo {
+                continue;
+            }
+            let (pu, pv) = (&self.points[u], &self.points[v]);
+            let (uf, vf) = (&pu.coords()[fx], &pv.coords()[fx]);
+            let (lo, hi) = if uf <= vf { (uf, vf) } else { (vf, uf) };
+            if mf < lo || mf > hi {
+                continue;
+            }
+            if uf == vf {
+                consider(pu.coords()[k].clone());
+                consider(pv.coords()[k].clone());
+            } else {
+                let uk = &pu.coords()[k];
+                let t = uk.clone()
+                    + (pv.coords()[k].clone() - uk.clone()) * (mf.clone() - uf.clone())
+                        / (vf.clone() - uf.clone());
+                consider(t);
+            }
+        }
+        for v in (0..self.points.len()).filter(|&v| self.degree[v] == 0) {
+            if &self.points[v].coords()[fx] == mf {
+                consider(self.points[v].coords()[k].clone());
+            }
+        }
+        let mut out = m.clone();
+        out[k] = match best {
+            Some(t) => (m[k].clone() + t) / two,
+            None => {
+                let one = Q::from_i64_exact(1);
+                if up {
+                    m[k].clone() + one
+                } else {
+                    m[k].clone() - one
+                }
+            }
+        };
+        Point2::new(out)
+    }
+
+    /// Where `p` lies: on a vertex, in an edge's relative interior, or inside a face. Exact.
+    pub fn locate(&self, p: &Point2<Q>) -> Location {
+        if let Ok(v) = self.points.binary_search_by(|q| cmp_points(q, p)) {
+            return Location::Vertex(v);
+        }
+        let pb = pbox(p);
+        for e in self.xindex.query(pb[0], pb[1]) {
+            let (u, v) = self.edges[e];
+            let (bu, bv) = (&self.vbox[u], &self.vbox[v]);
+            if bu[0] > pb[1]
+                || bv[1] < pb[0]
+                || bu[2].min(bv[2]) > pb[3]
+                || bu[3].max(bv[3]) < pb[2]
+            {
+                continue;
+            }
+            let (pu, pv) = (&self.points[u], &self.points[v]);
+            if strictly_between(pu, p, pv) && orient2d(pu, pv, p) == Sign::Zero {
+                return Location::Edge(e);
+            }
+        }
+        match self.ray_down(p) {
+            None => Location::Face(0),
+            Some(g) => Location::Face(self.map.face(g)),
+        }
+    }
+}
