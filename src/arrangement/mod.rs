@@ -747,6 +747,28 @@ impl Arrangement {
     }
 
     /// Where `p` lies: on a vertex, in an edge's relative interior, or inside a face. Exact.
+    ///
+    /// # Example
+    /// ```
+    /// use penumbra::arrangement::{Arrangement, Location};
+    /// use penumbra::kernel::Point2;
+    /// use penumbra::num::{RationalBackend, Q};
+    /// let p = |x, y| Point2::<Q>::from_i64(x, y);
+    /// // a square with a square hole
+    /// let sq = |a: i64, b: i64| vec![
+    ///     [p(a, a), p(b, a)], [p(b, a), p(b, b)], [p(b, b), p(a, b)], [p(a, b), p(a, a)],
+    /// ];
+    /// let mut segs = sq(0, 6);
+    /// segs.extend(sq(2, 4));
+    /// let arr = Arrangement::build(&segs, &[]);
+    /// assert_eq!(arr.num_faces(), 3);
+    /// let Location::Face(ring) = arr.locate(&p(1, 3)) else { panic!() };
+    /// // CCW, from the origin of the smallest half-edge (1: from (0,6) down to (0,0))
+    /// assert_eq!(arr.face_outer(ring), Some(vec![1, 0, 6, 7]));
+    /// assert_eq!(arr.face_holes(ring), vec![vec![2, 3, 5, 4]]); // CW from (2,2)
+    /// let third = Point2::<Q>::new([Q::from_ratio(1, 3), Q::from_i64_exact(0)]);
+    /// assert!(matches!(arr.locate(&third), Location::Edge(_)));
+    /// ```
     pub fn locate(&self, p: &Point2<Q>) -> Location {
         if let Ok(v) = self.points.binary_search_by(|q| cmp_points(q, p)) {
             return Location::Vertex(v);
