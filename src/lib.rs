@@ -24,3 +24,4 @@
 pub mod io;
 pub mod kernel;
 pub mod num;
+pub mod scene;

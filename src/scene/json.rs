@@ -1,0 +1,214 @@
+//! The scene JSON reader: a strict schema walk (unknown fields are errors) with paths.
+
+use super::build::SceneBuilder;
+use super::error::SceneError;
+use super::mesh::{parse_obj, parse_off};
+use super::model::Light;
+use super::read_text;
+use crate::kernel::Point3;
+use crate::num::{rational_from_json, Q};
+use serde_json::{Map, Value};
+use std::path::Path;
+
+fn schema(path: &str, message: impl Into<String>) -> SceneError {
+    SceneError::Schema {
+        path: if path.is_empty() {
+            "(root)".to_string()
+        } else {
+            path.to_string()
+        },
+        message: message.into(),
+    }
+}
+
+fn join(path: &str, key: &str) -> String {
+    if path.is_empty() {
+        key.to_string()
+    } else {
+        format!("{path}.{key}")
+    }
+}
+
+fn object<'a>(v: &'a Value, path: &str) -> Result<&'a Map<String, Value>, SceneError> {
+    v.as_object()
+        .ok_or_else(|| schema(path, "expected an object"))
+}
+
+fn array<'a>(v: &'a Value, path: &str) -> Result<&'a Vec<Value>, SceneError> {
+    v.as_array()
+        .ok_or_else(|| schema(path, "expected an array"))
+}
+
+/// Checks that `m` has only `allowed` keys and all `required` ones.
+fn fields(
+    m: &Map<String, Value>,
+    path: &str,
+    allowed: &[&str],
+    required: &[&str],
+) -> Result<(), SceneError> {
+    if let Some(k) = m.keys().find(|k| !allowed.contains(&k.as_str())) {
+        return Err(schema(
+            &join(path, k),
+            format!("unknown field (expected {})", allowed.join(", ")),
+        ));
+    }
+    if let Some(k) = required.iter().find(|k| !m.contains_key(**k)) {
+        return Err(schema(path, format!("missing field {k}")));
+    }
+    Ok(())
+}
+
+/// The single key of an object that must hold exactly one of `kinds`.
+fn one_of<'a>(
+    v: &'a Value,
+    path: &str,
+    kinds: &[&str],
+) -> Result<(&'a str, &'a Value), SceneError> {
+    let m = object(v, path)?;
+    fields(m, path, kinds, &[])?;
+    if m.len() != 1 {
+        return Err(schema(
+            path,
+            format!(
+                "expected exactly one of {}, found {} fields",
+                kinds.join(", "),
+                m.len()
+            ),
+        ));
+    }
+    let (k, v) = m.iter().next().expect("one field");
+    Ok((k.as_str(), v))
+}
+
+fn coordinate(v: &Value, path: &str) -> Result<Q, SceneError> {
+    if !v.is_number() && !v.is_string() {
+        return Err(schema(path, "expected a number or a string"));
+    }
+    rational_from_json::<Q>(v).map_err(|error| SceneError::Number {
+        path: path.to_string(),
+        error,
+    })
+}
+
+fn point(v: &Value, path: &str) -> Result<Point3<Q>, SceneError> {
+    let a = array(v, path)?;
+    if a.len() != 3 {
+        return Err(schema(
+            path,
+            format!("expected [x, y, z], found {} values", a.len()),
+        ));
+    }
+    Ok(Point3::new([
+        coordinate(&a[0], &format!("{path}[0]"))?,
+        coordinate(&a[1], &format!("{path}[1]"))?,
+        coordinate(&a[2], &format!("{path}[2]"))?,
+    ]))
+}
+
+fn points(v: &Value, path: &str) -> Result<Vec<Point3<Q>>, SceneError> {
+    array(v, path)?
+        .iter()
+        .enumerate()
+        .map(|(i, p)| point(p, &format!("{path}[{i}]")))
+        .collect()
+}
+
+fn faces(v: &Value, path: &str) -> Result<Vec<Vec<usize>>, SceneError> {
+    let mut out = Vec::new();
+    for (i, f) in array(v, path)?.iter().enumerate() {
+        let fp = format!("{path}[{i}]");
+        let idx = array(f, &fp)?
+            .iter()
+            .enumerate()
+            .map(|(j, x)| {
+                x.as_u64()
+                    .and_then(|u| usize::try_from(u).ok())
+                    .ok_or_else(|| {
+                        schema(
+                            &format!("{fp}[{j}]"),
+                            "expected a non-negative integer vertex index",
+                        )
+                    })
+            })
+            .collect::<Result<Vec<usize>, _>>()?;
+        out.push(idx);
+    }
+    Ok(out)
+}
+
+/// Parses scene JSON text into a builder (meshes are read relative to `base_dir`).
+pub(crate) fn parse(text: &str, base_dir: &Path) -> Result<SceneBuilder, SceneError> {
+    let v: Value = serde_json::from_str(text).map_err(|e| SceneError::Json {
+        message: e.to_string(),
+    })?;
+    let top = object(&v, "")?;
+    fields(top, "", &["solids", "lights"], &["solids"])?;
+    let mut b = SceneBuilder::new();
+    for (i, s) in array(&top["solids"], "solids")?.iter().enumerate() {
+        let path = format!("solids[{i}]");
+        let (kind, body) = one_of(s, &path, &["box", "lamina", "polyhedron", "mesh"])?;
+        let path = join(&path, kind);
+        match kind {
+            "box" => {
+                let m = object(body, &path)?;
+                fields(m, &path, &["min", "max"], &["min", "max"])?;
+                let lo = point(&m["min"], &join(&path, "min"))?;
+                let hi = point(&m["max"], &join(&path, "max"))?;
+                b.add_box(lo, hi);
+            }
+            "lamina" => {
+                b.add_lamina(points(body, &path)?);
+            }
+            "polyhedron" => {
+                let m = object(body, &path)?;
+                fields(m, &path, &["vertices", "faces"], &["vertices", "faces"])?;
+                let vs = points(&m["vertices"], &join(&path, "vertices"))?;
+                let fs = faces(&m["faces"], &join(&path, "faces"))?;
+                b.add_polyhedron(vs, fs);
+            }
+            _ => {
+                let name = body
+                    .as_str()
+                    .ok_or_else(|| schema(&path, "expected a file name"))?;
+                let file = base_dir.join(name);
+                let ext = file
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .map(|e| e.to_ascii_lowercase());
+                let parser = match ext.as_deref() {
+                    Some("obj") => parse_obj,
+                    Some("off") => parse_off,
+                    _ => {
+                        return Err(schema(
+                            &path,
+                            "unknown mesh format (expected a .obj or .off file)",
+                        ))
+                    }
+                };
+                let text = read_text(&file)?;
+                let (vs, fs) = parser(&text, &file.display().to_string())?;
+                b.add_mesh(vs, fs);
+            }
+        }
+    }
+    if let Some(lights) = top.get("lights") {
+        for (i, l) in array(lights, "lights")?.iter().enumerate() {
+            let path = format!("lights[{i}]");
+            let (kind, body) = one_of(l, &path, &["point", "linear", "area"])?;
+            let path = join(&path, kind);
+            let light = match kind {
+                "point" => Light::Point(point(body, &path)?),
+                "linear" => {
+                    let ps = points(body, &path)?;
+                    let pair: [Point3<Q>; 2] = ps
+                        .try_into()
+                        .map_err(|_| schema(&path, "a linear light has exactly two points"))?;
+                    Light::Linear(pair)
+                }
+                _ => Light::Area(points(body, &path)?),
+            };
+            b.add_light(light);
+        }
+    }
+    Ok(b)
+}

@@ -1,0 +1,162 @@
+//! The scene data model: solids, their polygons, the half-edge topology and the lights.
+
+use crate::kernel::{vec3, Point3};
+use crate::num::{ExactRing, Sign, Q};
+use std::collections::HashSet;
+use std::ops::Range;
+
+/// Index into [`Scene::vertices`].
+pub type VertexId = usize;
+/// Index into [`Scene::polygons`].
+pub type PolygonId = usize;
+/// Index into [`Scene::edges`].
+pub type EdgeId = usize;
+
+/// A validated scene: closed solids and laminae, with their face topology, and lights.
+///
+/// Built by [`Scene::builder`] or loaded by [`Scene::from_json_str`] / [`Scene::load`]; a
+/// `Scene` value has passed every check listed in `docs/scene.md`.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    /// Vertices of all solids; solids never share vertex ids.
+    pub vertices: Vec<Point3<Q>>,
+    /// All faces of all solids, solid by solid, in input face order.
+    pub polygons: Vec<Polygon>,
+    /// Every undirected edge once.
+    pub edges: Vec<SceneEdge>,
+    /// The solids.
+    pub solids: Vec<Solid>,
+    /// The lights.
+    pub lights: Vec<Light>,
+    /// Pairs `(p, q)`, `p < q`, of polygons sharing an edge.
+    pub(crate) adjacency: HashSet<(PolygonId, PolygonId)>,
+}
+
+/// One face of a solid: a simple planar polygon.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Polygon {
+    /// Index into [`Scene::solids`].
+    pub solid: usize,
+    /// Index of the face within its solid.
+    pub face: usize,
+    /// Counter-clockwise seen from outside (from the side `normal` points to).
+    pub vertices: Vec<VertexId>,
+    /// `edges[i]` joins `vertices[i]` and `vertices[(i + 1) % n]`.
+    pub edges: Vec<EdgeId>,
+    /// Outward normal, exact, not normalised (Newell's normal: twice the area vector).
+    pub normal: [Q; 3],
+    /// The plane is `normal · x = offset`.
+    pub offset: Q,
+}
+
+/// An undirected edge and its two polygons (its two half-edges).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SceneEdge {
+    /// The smaller vertex id.
+    pub a: VertexId,
+    /// The larger vertex id.
+    pub b: VertexId,
+    /// `polygons[0]` traverses `a -> b`, `polygons[1]` traverses `b -> a`.
+    pub polygons: [PolygonId; 2],
+}
+
+/// A solid: a contiguous range of polygons and of vertices.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Solid {
+    /// How it was given.
+    pub kind: SolidKind,
+    /// Its polygons.
+    pub polygons: Range<PolygonId>,
+    /// Its vertices.
+    pub vertices: Range<VertexId>,
+}
+
+/// How a solid was given.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SolidKind {
+    /// An axis-aligned box (6 quadrilateral faces).
+    Box,
+    /// A two-sided polygon: two faces of opposite orientation sharing all edges.
+    Lamina,
+    /// A closed polyhedron given by vertices and faces.
+    Polyhedron,
+    /// One connected component of an OBJ/OFF mesh file.
+    Mesh,
+}
+
+impl SolidKind {
+    /// Whether the solid encloses a volume (everything but a lamina).
+    pub fn is_closed_volume(self) -> bool {
+        self != SolidKind::Lamina
+    }
+}
+
+/// A light source.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Light {
+    /// A point light.
+    Point(Point3<Q>),
+    /// A segment light.
+    Linear([Point3<Q>; 2]),
+    /// A planar polygonal light.
+    Area(Vec<Point3<Q>>),
+}
+
+impl Light {
+    /// `"point"`, `"linear"` or `"area"`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Light::Point(_) => "point",
+            Light::Linear(_) => "linear",
+            Light::Area(_) => "area",
+        }
+    }
+    /// The light's points (one, two, or the polygon's vertices).
+    pub fn points(&self) -> &[Point3<Q>] {
+        match self {
+            Light::Point(p) => std::slice::from_ref(p),
+            Light::Linear(s) => s,
+            Light::Area(v) => v,
+        }
+    }
+}
+
+impl Scene {
+    /// Whether polygons `p` and `q` share an edge (O(1)).
+    ///
+    /// # Example
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::Q;
+    /// use penumbra::scene::Scene;
+    /// let scene = Scene::builder()
+    ///     .add_box(Point3::<Q>::from_i64(0, 0, 0), Point3::<Q>::from_i64(1, 1, 1))
+    ///     .build()
+    ///     .unwrap();
+    /// let n = (0..6).filter(|&q| scene.adjacent(0, q)).count();
+    /// assert_eq!(n, 4); // a box face meets four others, not its opposite face nor itself
+    /// ```
+    pub fn adjacent(&self, p: PolygonId, q: PolygonId) -> bool {
+        self.adjacency.contains(&(p.min(q), p.max(q)))
+    }
+
+    /// The vertices of polygon `p`, in order.
+    pub fn polygon_points(&self, p: PolygonId) -> impl Iterator<Item = &Point3<Q>> + '_ {
+        self.polygons[p]
+            .vertices
+            .iter()
+            .map(move |&v| &self.vertices[v])
+    }
+
+    /// The sign of `normal · eye - offset`: `Positive` when `eye` is strictly on the outer side
+    /// of polygon `p`'s plane, `Zero` when it lies in the plane.
+    pub fn is_front_facing(&self, p: PolygonId, eye: &Point3<Q>) -> Sign {
+        let poly = &self.polygons[p];
+        (vec3::dot(&poly.normal, eye.coords()) - poly.offset.clone()).exact_sign()
+    }
+
+    /// The polygons of solid `s`.
+    pub fn solid_polygons(&self, s: usize) -> Range<PolygonId> {
+        self.solids[s].polygons.clone()
+    }
+}
