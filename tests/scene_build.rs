@@ -47,9 +47,7 @@ fn box_has_six_outward_quads_and_four_neighbours_each() {
         // the face centroid minus the box centre points outwards: normal · (c - centre) > 0
         let mut c = [q(0, 1), q(0, 1), q(0, 1)];
         for v in s.polygon_points(i) {
-            for k in 0..3 {
-                c[k] = c[k].clone() + v.coord(k).clone() * q(1, 4);
-            }
+            c = [0, 1, 2].map(|k| c[k].clone() + v.coord(k).clone() * q(1, 4));
         }
         let d = [0, 1, 2].map(|k| c[k].clone() - centre[k].clone());
         assert!(

@@ -120,7 +120,7 @@ pub(crate) fn face_enters(
             touched = true;
             continue;
         }
-        if !zero && !(pos && neg) {
+        if !(zero || pos && neg) {
             continue;
         }
         touched = true;
@@ -185,7 +185,7 @@ pub(crate) fn face_enters(
 pub(crate) fn cell_samples(segs: &[(P2, P2)], mut xs: Vec<Q>, xlo: &Q, xhi: &Q) -> Vec<P2> {
     let segs: Vec<&(P2, P2)> = segs
         .iter()
-        .filter(|(a, b)| !(a[0] < *xlo && b[0] < *xlo) && !(a[0] > *xhi && b[0] > *xhi))
+        .filter(|(a, b)| !(a[0] < *xlo && b[0] < *xlo || a[0] > *xhi && b[0] > *xhi))
         .collect();
     for (a, b) in &segs {
         xs.push(a[0].clone());

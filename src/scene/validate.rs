@@ -123,6 +123,9 @@ pub(crate) fn face_error(d: Defect, solid: usize, face: usize, local: &[usize]) 
     }
 }
 
+/// An undirected edge `(a, b)`, `a < b`, with the faces traversing it `a -> b` and `b -> a`.
+type EdgeUses = ((VertexId, VertexId), Vec<PolygonId>, Vec<PolygonId>);
+
 /// The edges of one solid: checks that every undirected edge is used by exactly two faces in
 /// opposite directions, and returns the edges (ids from `first_edge`) and each face's edge ids.
 ///
@@ -137,7 +140,7 @@ pub(crate) fn solid_edges(
 ) -> Result<(Vec<SceneEdge>, Vec<Vec<usize>>), SceneError> {
     // (a, b) with a < b -> (uses a->b, uses b->a)
     let mut index: HashMap<(VertexId, VertexId), usize> = HashMap::new();
-    let mut uses: Vec<((VertexId, VertexId), Vec<PolygonId>, Vec<PolygonId>)> = Vec::new();
+    let mut uses: Vec<EdgeUses> = Vec::new();
     let mut face_edges = Vec::with_capacity(faces.len());
     for (f, vs) in faces.iter().enumerate() {
         let n = vs.len();
