@@ -25,4 +25,5 @@ pub mod arrangement;
 pub mod io;
 pub mod kernel;
 pub mod num;
+pub mod scene;
 pub mod topology;
