@@ -25,5 +25,8 @@ pub mod arrangement;
 pub mod io;
 pub mod kernel;
 pub mod num;
+pub mod render;
 pub mod scene;
+pub mod shadow;
 pub mod topology;
+pub mod visibility;

@@ -4,6 +4,7 @@
 pub mod linalg;
 mod line;
 mod point;
+mod polygon;
 mod predicates;
 mod stab;
 mod stab_filter;
@@ -13,6 +14,7 @@ mod through_point;
 
 pub use line::{plane_frame, HPoint, Line, Plane};
 pub use point::{is_zero_vec, vec3, Point3};
+pub use polygon::{dominant_axis, drop_axis, point_in_polygon, point_in_polygon_3d, Containment};
 pub use predicates::{
     orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d,
     orient3d_adaptive, orient3d_doubles, orient3d_exact, orient3d_f64, orient3d_in,

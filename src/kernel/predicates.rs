@@ -173,6 +173,10 @@ pub fn orient3d_static(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Op
 /// assert_eq!(orient2d(&p(0, 0), &p(1, 1), &p(2, 2)), Sign::Zero);
 /// ```
 pub fn orient2d<R: RationalBackend>(p: &Point2<R>, q: &Point2<R>, r: &Point2<R>) -> Sign {
+    if crate::num::filter::always_exact() {
+        record(Pred::Orient2d, false);
+        return orient2d_exact(p, q, r);
+    }
     if p.f64_exact && q.f64_exact && r.f64_exact {
         if let Some(s) = orient2d_static(p.approx, q.approx, r.approx) {
             record(Pred::Orient2d, true);
@@ -213,6 +217,10 @@ pub fn orient3d<R: RationalBackend>(
     r: &Point3<R>,
     s: &Point3<R>,
 ) -> Sign {
+    if crate::num::filter::always_exact() {
+        record(Pred::Orient3d, false);
+        return orient3d_exact(p, q, r, s);
+    }
     if p.is_f64_exact() && q.is_f64_exact() && r.is_f64_exact() && s.is_f64_exact() {
         let (a, b, c, d) = (p.approx(), q.approx(), r.approx(), s.approx());
         if let Some(o) = orient3d_static(a, b, c, d) {

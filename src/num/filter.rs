@@ -156,3 +156,18 @@ pub fn take() -> Stats {
     BUILT.with(|c| c.iter().for_each(|x| x.set(0)));
     s
 }
+
+static ALWAYS_EXACT: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Switches the filters off process-wide (`true`): every filtered predicate then decides in
+/// exact arithmetic, and counts the decision as exact. For measuring what the filters save
+/// (`benches/point_light.rs`); results are identical either way.
+pub fn set_always_exact(on: bool) {
+    ALWAYS_EXACT.store(on, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// Whether the filters are switched off (see [`set_always_exact`]).
+#[inline]
+pub fn always_exact() -> bool {
+    ALWAYS_EXACT.load(std::sync::atomic::Ordering::Relaxed)
+}

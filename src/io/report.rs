@@ -1,0 +1,240 @@
+//! `report.json` of `penumbra shadows` (schema: `docs/report.md`).
+//!
+//! The report is deterministic: the same scene gives the same bytes whatever the thread count
+//! (wall-clock times are added only on request).
+
+use crate::kernel::Point2;
+use crate::num::{to_ratio_string, RationalBackend, Q};
+use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
+use crate::shadow::{degree_histogram, Delimiter, ShadowEdge, Shadows};
+use crate::visibility::VertexKind;
+use serde_json::{json, Map, Value};
+
+/// Upper bound on the distance between exact points and their f64 rendering, kept while
+/// writing.
+#[derive(Default)]
+struct Tolerance(f64);
+
+impl Tolerance {
+    /// The f64 point of an exact one, recording the rounding distance (an upper bound: the sum
+    /// of the per-coordinate errors, rounded up).
+    fn point(&mut self, x: &[Q; 3]) -> Value {
+        let mut err = 0.0f64;
+        let mut out = Vec::with_capacity(3);
+        for c in x {
+            let f = c.to_f64();
+            let e = match Q::from_f64_exact(f) {
+                Some(q) => (q - c.clone()).abs().to_f64().next_up(),
+                None => f64::INFINITY,
+            };
+            err = (err + e).next_up();
+            out.push(json!(f));
+        }
+        if err > self.0 {
+            self.0 = err;
+        }
+        Value::Array(out)
+    }
+}
+
+fn f64_point(x: &[Q; 3]) -> Value {
+    json!([x[0].to_f64(), x[1].to_f64(), x[2].to_f64()])
+}
+
+fn exact_point(x: &[Q; 3]) -> Value {
+    json!([
+        to_ratio_string(&x[0]),
+        to_ratio_string(&x[1]),
+        to_ratio_string(&x[2])
+    ])
+}
+
+fn vertex_ref(scene: &Scene, v: VertexId) -> Value {
+    let s = scene
+        .solids
+        .iter()
+        .position(|s| s.vertices.contains(&v))
+        .expect("vertex of a solid");
+    json!({"solid": s, "vertex": v - scene.solids[s].vertices.start})
+}
+
+fn edge_ref(scene: &Scene, e: EdgeId) -> Value {
+    let ed = &scene.edges[e];
+    let s = scene.polygons[ed.polygons[0]].solid;
+    let base = scene.solids[s].vertices.start;
+    json!({"solid": s, "vertices": [ed.a - base, ed.b - base]})
+}
+
+fn polygon_ref(scene: &Scene, p: PolygonId) -> Value {
+    json!({"solid": scene.polygons[p].solid, "face": scene.polygons[p].face})
+}
+
+fn delimiter(scene: &Scene, d: &Delimiter) -> Value {
+    let vertex = match &d.vertex {
+        VertexKind::Real(v) => json!({"real": vertex_ref(scene, *v)}),
+        VertexKind::Apparent(es) => {
+            json!({"apparent": es.iter().map(|&e| edge_ref(scene, e)).collect::<Vec<_>>()})
+        }
+    };
+    json!({"vertex": vertex, "lambda": d.lambda.map(|e| edge_ref(scene, e))})
+}
+
+fn shadow_edge(scene: &Scene, e: &ShadowEdge, tol: &mut Tolerance) -> Value {
+    json!({
+        "kind": "segment",
+        "light": e.light,
+        "occluder": polygon_ref(scene, e.occluder),
+        "casting_edges": e.casting.iter().map(|&c| edge_ref(scene, c)).collect::<Vec<_>>(),
+        "delimiters": [delimiter(scene, &e.delimiters[0]), delimiter(scene, &e.delimiters[1])],
+        "endpoints": {
+            "exact": [exact_point(e.endpoints[0].coords()), exact_point(e.endpoints[1].coords())],
+            "f64": [tol.point(e.endpoints[0].coords()), tol.point(e.endpoints[1].coords())],
+        },
+    })
+}
+
+fn unit_normal(n: &[Q; 3]) -> Value {
+    let v = glam::DVec3::new(n[0].to_f64(), n[1].to_f64(), n[2].to_f64()).normalize();
+    json!([v.x, v.y, v.z])
+}
+
+/// The report of a point-light run. `timings` adds wall-clock times (which makes the report
+/// differ between runs).
+pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
+    let mut tol = Tolerance::default();
+    let mut receivers = Vec::with_capacity(s.receivers.len());
+    let mut max_degree_hist: std::collections::BTreeMap<usize, usize> = Default::default();
+    let mut matched = 0;
+    for ra in &s.receivers {
+        let r = ra.polygon;
+        let poly = &scene.polygons[r];
+        let arr = &ra.arrangement;
+        let lift = |p: &Point2<Q>| ra.lift(scene, p);
+        let cycle = |vs: &[usize], tol: &mut Tolerance| -> Value {
+            Value::Array(vs.iter().map(|&v| tol.point(&lift(arr.point(v)))).collect())
+        };
+        let faces: Vec<Value> = ra
+            .faces
+            .iter()
+            .map(|f| {
+                let outer = arr.face_outer(f.face).expect("bounded face");
+                let holes: Vec<Value> = arr.face_holes(f.face).iter().map(|h| cycle(h, &mut tol)).collect();
+                json!({"outer": cycle(&outer, &mut tol), "holes": holes, "lights_seen": f.lights_seen})
+            })
+            .collect();
+        let hist = degree_histogram(arr);
+        for (d, c) in &hist {
+            *max_degree_hist.entry(*d).or_insert(0) += c;
+        }
+        matched += ra.matched_endpoints;
+        let max_mult = (0..arr.num_edges())
+            .map(|e| arr.edge_curves(e).len())
+            .max()
+            .unwrap_or(0);
+        let mut h = Map::new();
+        for (d, c) in hist {
+            h.insert(d.to_string(), json!(c));
+        }
+        receivers.push(json!({
+            "solid": poly.solid,
+            "face": poly.face,
+            "normal": unit_normal(&poly.normal),
+            "polygon": scene.polygon_points(r).map(|p| f64_point(p.coords())).collect::<Vec<_>>(),
+            "shadow_edges": ra.shadow.iter().map(|&i| shadow_edge(scene, &s.edges[i], &mut tol)).collect::<Vec<_>>(),
+            "arrangement": {
+                "vertices": arr.num_vertices(),
+                "edges": arr.num_edges(),
+                "faces": arr.num_faces(),
+                "max_multiplicity": max_mult,
+                "vertex_degrees": Value::Object(h),
+            },
+            "faces": faces,
+        }));
+    }
+    let lights: Vec<Value> = s
+        .lights
+        .iter()
+        .map(|l| {
+            let m = &l.map;
+            let real = m.vertices.iter().filter(|v| matches!(v.kind, VertexKind::Real(_))).count();
+            json!({
+                "light": l.index,
+                "kind": "point",
+                "position": f64_point(&l.eye),
+                "visibility_map": {
+                    "vertices": m.vertices.len(),
+                    "real_vertices": real,
+                    "apparent_vertices": m.vertices.len() - real,
+                    "edges": m.edges.len(),
+                    "faces": m.faces.len(),
+                    "components": m.components,
+                    "front_polygons": m.front_polygons,
+                    "frame": m.frame.index,
+                    "sector_arrangement_edges": m.sectors.iter().map(|x| x.arrangement.num_edges()).sum::<usize>(),
+                },
+            })
+        })
+        .collect();
+    let tied = s
+        .lights
+        .iter()
+        .map(|l| l.map.faces.iter().filter(|f| f.len() > 1).count())
+        .sum::<usize>();
+    let multi_cast = s.edges.iter().filter(|e| e.casting.len() > 1).count();
+    let degenerate_vertices = s
+        .lights
+        .iter()
+        .flat_map(|l| l.map.vertices.iter())
+        .filter(|v| matches!(&v.kind, VertexKind::Apparent(es) if es.len() > 2))
+        .count();
+    let edge_on = s
+        .lights
+        .iter()
+        .map(|l| {
+            (0..scene.polygons.len())
+                .filter(|&p| {
+                    scene.is_front_facing(p, &crate::kernel::Point3::new(l.eye.clone()))
+                        == crate::num::Sign::Zero
+                })
+                .count()
+        })
+        .sum::<usize>();
+    let mut hist = Map::new();
+    for (d, c) in max_degree_hist {
+        hist.insert(d.to_string(), json!(c));
+    }
+    let mut stats = json!({
+        "predicates": s.stats.to_json(),
+        "shadow_edges": s.edges.len(),
+        "receivers_with_shadow_edges": s.receivers.iter().filter(|r| !r.shadow.is_empty()).count(),
+        "matched_endpoints": matched,
+        "arrangement_vertex_degrees": Value::Object(hist),
+        "stabbers": 0,
+        "conics": 0,
+        "degeneracies": {
+            "polygons_edge_on_to_a_light": edge_on,
+            "map_faces_with_coplanar_ties": tied,
+            "map_vertices_of_three_or_more_edges": degenerate_vertices,
+            "shadow_edges_with_several_casting_edges": multi_cast,
+        },
+    });
+    if timings {
+        stats["time_ms"] = json!({
+            "visibility_maps": s.timings.visibility.as_secs_f64() * 1e3,
+            "shadow_edges": s.timings.shadow_edges.as_secs_f64() * 1e3,
+            "arrangements": s.timings.arrangements.as_secs_f64() * 1e3,
+        });
+    }
+    json!({
+        "penumbra": env!("CARGO_PKG_VERSION"),
+        "scene": {
+            "solids": scene.solids.len(),
+            "polygons": scene.polygons.len(),
+            "lights": scene.lights.len(),
+        },
+        "lights": lights,
+        "receivers": receivers,
+        "boundary_tolerance": tol.0,
+        "stats": stats,
+    })
+}

@@ -1,0 +1,211 @@
+//! SVG output.
+
+use crate::kernel::Point2;
+use crate::num::{RationalBackend, Q};
+use crate::scene::Scene;
+use crate::shadow::{ReceiverArrangement, Shadows};
+use crate::visibility::VisibilityMap;
+use std::fmt::Write;
+
+const SIZE: f64 = 480.0;
+const PAD: f64 = 16.0;
+
+struct Fit {
+    min: [f64; 2],
+    scale: f64,
+    flip_x: bool,
+}
+
+impl Fit {
+    fn new(pts: &[[f64; 2]], flip_x: bool) -> Fit {
+        let mut min = [f64::INFINITY; 2];
+        let mut max = [f64::NEG_INFINITY; 2];
+        for p in pts {
+            for k in 0..2 {
+                min[k] = min[k].min(p[k]);
+                max[k] = max[k].max(p[k]);
+            }
+        }
+        let span = (max[0] - min[0]).max(max[1] - min[1]).max(1e-300);
+        Fit {
+            min,
+            scale: (SIZE - 2.0 * PAD) / span,
+            flip_x,
+        }
+    }
+    fn map(&self, p: [f64; 2]) -> (f64, f64) {
+        let x = (p[0] - self.min[0]) * self.scale;
+        let x = if self.flip_x { SIZE - 2.0 * PAD - x } else { x };
+        (PAD + x, SIZE - PAD - (p[1] - self.min[1]) * self.scale)
+    }
+}
+
+fn path(fit: &Fit, cycles: &[Vec<[f64; 2]>]) -> String {
+    let mut d = String::new();
+    for c in cycles {
+        for (i, p) in c.iter().enumerate() {
+            let (x, y) = fit.map(*p);
+            let _ = write!(d, "{}{x:.3},{y:.3} ", if i == 0 { "M" } else { "L" });
+        }
+        d.push_str("Z ");
+    }
+    d
+}
+
+fn approx(p: &Point2<Q>) -> [f64; 2] {
+    [p.coords()[0].to_f64(), p.coords()[1].to_f64()]
+}
+
+/// The drawing of one receiver in its own plane: faces shaded by how many lights they see
+/// (dark: none; light yellow: all), shadow edges stroked red, the boundary black.
+pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> String {
+    let arr = &ra.arrangement;
+    let pts: Vec<[f64; 2]> = (0..arr.num_vertices())
+        .map(|v| approx(arr.point(v)))
+        .collect();
+    // Keep the polygon counter-clockwise as seen from outside.
+    let flip = ra_flip(scene, ra);
+    let fit = Fit::new(&pts, flip);
+    let nl = s.lights.len().max(1) as f64;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{SIZE}\" height=\"{SIZE}\" viewBox=\"0 0 {SIZE} {SIZE}\">"
+    );
+    let poly = &scene.polygons[ra.polygon];
+    let _ = writeln!(
+        out,
+        "<title>solid {} face {}: {} shadow edges, {} faces</title>",
+        poly.solid,
+        poly.face,
+        ra.shadow.len(),
+        ra.faces.len()
+    );
+    for f in &ra.faces {
+        let mut cycles = vec![arr
+            .face_outer(f.face)
+            .expect("bounded")
+            .iter()
+            .map(|&v| pts[v])
+            .collect()];
+        for h in arr.face_holes(f.face) {
+            cycles.push(h.iter().map(|&v| pts[v]).collect());
+        }
+        let t = f.lights_seen.len() as f64 / nl;
+        let c = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
+        let _ = writeln!(
+            out,
+            "<path d=\"{}\" fill=\"rgb({},{},{})\" fill-rule=\"evenodd\" stroke=\"none\"><title>lights seen: {:?}</title></path>",
+            path(&fit, &cycles),
+            c(70.0, 255.0),
+            c(70.0, 236.0),
+            c(80.0, 170.0),
+            f.lights_seen
+        );
+    }
+    for e in 0..arr.num_edges() {
+        let (u, v) = arr.edge_endpoints(e);
+        let shadow = arr
+            .edge_curves(e)
+            .iter()
+            .any(|&c| c as usize >= ra.n_boundary);
+        let (x0, y0) = fit.map(pts[u]);
+        let (x1, y1) = fit.map(pts[v]);
+        let (stroke, w) = if shadow {
+            ("#c0392b", 2.0)
+        } else {
+            ("#111", 1.5)
+        };
+        let _ = writeln!(
+            out,
+            "<line x1=\"{x0:.3}\" y1=\"{y0:.3}\" x2=\"{x1:.3}\" y2=\"{y1:.3}\" stroke=\"{stroke}\" stroke-width=\"{w}\"/>"
+        );
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
+fn ra_flip(scene: &Scene, ra: &ReceiverArrangement) -> bool {
+    // Dropping axis k maps (x_i, x_j) with (i, j) = (k+1, k+2): orientation is kept when the
+    // normal's k-th coordinate is positive.
+    let n = &scene.polygons[ra.polygon].normal;
+    n[ra.axis] < Q::from_i64_exact(0)
+}
+
+fn colour(label: &[usize]) -> String {
+    match label.first() {
+        None => "#1d2430".to_string(),
+        Some(&p) => {
+            let h = (p as u64).wrapping_mul(2654435761) % 360;
+            format!("hsl({h},55%,62%)")
+        }
+    }
+}
+
+/// The scene seen from a light: its six sector charts side by side (+x, −x, +y, −y, +z, −z
+/// of the map's frame), faces coloured by the polygon seen (dark: background), map edges
+/// stroked.
+pub fn overview_svg(map: &VisibilityMap) -> String {
+    let cell = 240.0;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\">",
+        3.0 * cell,
+        2.0 * cell + 20.0,
+        3.0 * cell,
+        2.0 * cell + 20.0
+    );
+    let names = ["+x", "-x", "+y", "-y", "+z", "-z"];
+    for (si, s) in map.sectors.iter().enumerate() {
+        let ox = (si % 3) as f64 * cell;
+        let oy = (si / 3) as f64 * (cell + 10.0);
+        let m = |p: [f64; 2]| {
+            (
+                ox + (p[0] + 1.0) / 2.0 * (cell - 8.0) + 4.0,
+                oy + (1.0 - p[1]) / 2.0 * (cell - 8.0) + 4.0,
+            )
+        };
+        let arr = &s.arrangement;
+        let pts: Vec<[f64; 2]> = (0..arr.num_vertices())
+            .map(|v| approx(arr.point(v)))
+            .collect();
+        for f in 1..arr.num_faces() {
+            let mut d = String::new();
+            let mut cycles = vec![arr.face_outer(f).expect("bounded")];
+            cycles.extend(arr.face_holes(f));
+            for c in cycles {
+                for (i, &v) in c.iter().enumerate() {
+                    let (x, y) = m(pts[v]);
+                    let _ = write!(d, "{}{x:.2},{y:.2} ", if i == 0 { "M" } else { "L" });
+                }
+                d.push_str("Z ");
+            }
+            let label = s.labels[f].as_deref().unwrap_or(&[]);
+            let _ = writeln!(
+                out,
+                "<path d=\"{d}\" fill=\"{}\" fill-rule=\"evenodd\"/>",
+                colour(label)
+            );
+        }
+        for e in 0..arr.num_edges() {
+            let (l, r) = arr.edge_faces(e);
+            if l == 0 || r == 0 || s.labels[l] == s.labels[r] {
+                continue;
+            }
+            let (u, v) = arr.edge_endpoints(e);
+            let (x0, y0) = m(pts[u]);
+            let (x1, y1) = m(pts[v]);
+            let _ = writeln!(out, "<line x1=\"{x0:.2}\" y1=\"{y0:.2}\" x2=\"{x1:.2}\" y2=\"{y1:.2}\" stroke=\"#000\" stroke-width=\"1\"/>");
+        }
+        let _ = writeln!(
+            out,
+            "<text x=\"{}\" y=\"{}\" font-size=\"12\" fill=\"#fff\">{}</text>",
+            ox + 8.0,
+            oy + 18.0,
+            names[si]
+        );
+    }
+    out.push_str("</svg>\n");
+    out
+}

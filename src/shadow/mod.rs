@@ -1,0 +1,241 @@
+//! Layer 6 — shadow edges and their arrangements on the receivers (paper §2.2–2.3).
+//!
+//! [`point_light_shadows`] runs the point-light pipeline on a scene:
+//! 1. the visibility map from every point light ([`VisibilityMap`]);
+//! 2. the shadow edges read off each map ([`ShadowEdge`]): for every map edge, every polygon
+//!    seen on one side only and continuing across it receives a shadow edge from the nearer
+//!    polygon whose boundary the edge is — which contains the paper's rule (no shadow edge
+//!    towards the background or between polygons adjacent along the edge) and also handles
+//!    contact (an edge lying on the receiver) and coplanar overlap exactly;
+//! 3. one arrangement per receiving polygon holding the shadow edges of all lights, every face
+//!    labelled by the lights it sees ([`ReceiverArrangement`]).
+//!
+//! Effects on demand: a light contributes nothing to a polygon facing away from it, and only
+//! polygons with shadow edges or seen by a light get more than their boundary.
+
+mod point;
+mod receiver;
+
+pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
+pub use receiver::{degree_histogram, LightView, ReceiverArrangement, ReceiverFace};
+
+use crate::num::filter::{self, Stats};
+use crate::num::Q;
+use crate::scene::{Light, Scene};
+use crate::visibility::{VisibilityError, VisibilityMap};
+use rayon::prelude::*;
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+/// Why shadows could not be computed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ShadowError {
+    /// The light kind is not supported by this pipeline yet.
+    UnsupportedLight {
+        /// Index into the scene's lights.
+        light: usize,
+        /// `"linear"` or `"area"`.
+        kind: &'static str,
+    },
+    /// The visibility map failed an invariant.
+    Visibility(VisibilityError),
+    /// An internal invariant failed (a bug, reported instead of a wrong answer).
+    Inconsistent(String),
+}
+
+impl std::fmt::Display for ShadowError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ShadowError::UnsupportedLight { light, kind } => write!(
+                f,
+                "light {light}: {kind} lights are not supported yet (only point lights)"
+            ),
+            ShadowError::Visibility(e) => write!(f, "{e}"),
+            ShadowError::Inconsistent(m) => write!(f, "internal inconsistency: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for ShadowError {}
+
+impl From<VisibilityError> for ShadowError {
+    fn from(e: VisibilityError) -> Self {
+        ShadowError::Visibility(e)
+    }
+}
+
+/// Options of the pipeline.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Worker threads (`None`: rayon's default). The output does not depend on it.
+    pub threads: Option<usize>,
+}
+
+/// One point light's results.
+#[derive(Debug)]
+pub struct LightResult {
+    /// Index into the scene's lights.
+    pub index: usize,
+    /// Its position.
+    pub eye: [Q; 3],
+    /// Its visibility map.
+    pub map: VisibilityMap,
+}
+
+/// Wall-clock time per stage (not part of the deterministic report unless asked for).
+#[derive(Clone, Debug, Default)]
+pub struct Timings {
+    /// Visibility maps.
+    pub visibility: Duration,
+    /// Shadow edges.
+    pub shadow_edges: Duration,
+    /// Receiver arrangements.
+    pub arrangements: Duration,
+}
+
+/// Everything the point-light pipeline computed.
+#[derive(Debug)]
+pub struct Shadows {
+    /// Per point light.
+    pub lights: Vec<LightResult>,
+    /// All shadow edges, light by light, in map-edge order.
+    pub edges: Vec<ShadowEdge>,
+    /// One arrangement per polygon of the scene (in polygon order).
+    pub receivers: Vec<ReceiverArrangement>,
+    /// Filtered vs exact decisions made.
+    pub stats: Stats,
+    /// Time per stage.
+    pub timings: Timings,
+}
+
+fn harvest(acc: &Mutex<Stats>) {
+    let s = filter::take();
+    acc.lock().expect("stats lock").merge(&s);
+}
+
+/// Exact shadows of every point light of `scene` on every polygon.
+///
+/// ```
+/// use penumbra::scene::{Light, Scene};
+/// use penumbra::shadow::{point_light_shadows, Options};
+/// use penumbra::kernel::Point3;
+/// use penumbra::num::Q;
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// // A unit box on a floor, lit from above one corner.
+/// let scene = Scene::builder()
+///     .add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)])
+///     .add_box(p(0, 0, 0), p(1, 1, 1))
+///     .add_light(Light::Point(p(3, 2, 5)))
+///     .build()
+///     .unwrap();
+/// let s = point_light_shadows(&scene, &Options::default()).unwrap();
+/// // The floor's upper face receives the box's shadow.
+/// let floor = &s.receivers[0];
+/// assert!(!floor.shadow.is_empty());
+/// ```
+pub fn point_light_shadows(scene: &Scene, opts: &Options) -> Result<Shadows, ShadowError> {
+    let mut eyes = Vec::new();
+    for (i, l) in scene.lights.iter().enumerate() {
+        match l {
+            Light::Point(p) => eyes.push((i, p.coords().clone())),
+            Light::Linear(_) => {
+                return Err(ShadowError::UnsupportedLight {
+                    light: i,
+                    kind: "linear",
+                })
+            }
+            Light::Area(_) => {
+                return Err(ShadowError::UnsupportedLight {
+                    light: i,
+                    kind: "area",
+                })
+            }
+        }
+    }
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(t) = opts.threads {
+        builder = builder.num_threads(t);
+    }
+    let pool = builder
+        .build()
+        .map_err(|e| ShadowError::Inconsistent(format!("thread pool: {e}")))?;
+    let acc = Mutex::new(Stats::default());
+    filter::take();
+    let out = pool.install(|| run(scene, &eyes, &acc));
+    harvest(&acc);
+    let (lights, edges, receivers, timings) = out?;
+    let stats = acc.into_inner().expect("stats lock");
+    Ok(Shadows {
+        lights,
+        edges,
+        receivers,
+        stats,
+        timings,
+    })
+}
+
+type RunOut = (
+    Vec<LightResult>,
+    Vec<ShadowEdge>,
+    Vec<ReceiverArrangement>,
+    Timings,
+);
+
+fn run(scene: &Scene, eyes: &[(usize, [Q; 3])], acc: &Mutex<Stats>) -> Result<RunOut, ShadowError> {
+    let mut timings = Timings::default();
+    let t0 = Instant::now();
+    let lights: Vec<LightResult> = eyes
+        .par_iter()
+        .map(|(i, eye)| {
+            let m = VisibilityMap::build(scene, eye);
+            harvest(acc);
+            m.map(|map| LightResult {
+                index: *i,
+                eye: eye.clone(),
+                map,
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    timings.visibility = t0.elapsed();
+    let t1 = Instant::now();
+    let per_light: Vec<Vec<ShadowEdge>> = lights
+        .par_iter()
+        .map(|l| {
+            let r = shadow_edges(scene, l.index, &l.eye, &l.map);
+            harvest(acc);
+            r
+        })
+        .collect::<Result<_, _>>()?;
+    let edges: Vec<ShadowEdge> = per_light.into_iter().flatten().collect();
+    timings.shadow_edges = t1.elapsed();
+    let t2 = Instant::now();
+    let mut by_receiver: Vec<Vec<(usize, &ShadowEdge)>> = vec![Vec::new(); scene.polygons.len()];
+    for (i, e) in edges.iter().enumerate() {
+        by_receiver[e.receiver].push((i, e));
+    }
+    let seen: Vec<std::collections::HashSet<usize>> = lights
+        .iter()
+        .map(|l| l.map.faces.iter().flatten().copied().collect())
+        .collect();
+    let receivers: Vec<ReceiverArrangement> = (0..scene.polygons.len())
+        .into_par_iter()
+        .map(|r| {
+            let views: Vec<LightView> = lights
+                .iter()
+                .zip(&seen)
+                .map(|(l, s)| LightView {
+                    index: l.index,
+                    eye: l.eye.clone(),
+                    front: scene.is_front_facing(r, &crate::kernel::Point3::new(l.eye.clone()))
+                        == crate::num::Sign::Positive,
+                    seen_somewhere: s.contains(&r),
+                })
+                .collect();
+            let a = receiver::build(scene, r, &by_receiver[r], &views);
+            harvest(acc);
+            a
+        })
+        .collect::<Result<_, _>>()?;
+    timings.arrangements = t2.elapsed();
+    Ok((lights, edges, receivers, timings))
+}

@@ -1,0 +1,146 @@
+//! Shadow edges under a point light, read off the visibility map from the light (paper §2.3).
+
+use super::ShadowError;
+use crate::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
+use crate::num::{ExactRing, Sign, Q};
+use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
+use crate::visibility::{VertexKind, View, VisibilityMap};
+
+/// How one end of a shadow edge is delimited (the paper's `getOtherEdge`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Delimiter {
+    /// The map vertex's definition: a scene vertex seen from the light, or the crossing of
+    /// scene edges seen from the light. Together with the light it is the endpoint's
+    /// signature: endpoints with equal signatures coincide.
+    pub vertex: VertexKind,
+    /// λ: another scene edge whose projection ends or crosses at the map vertex, not a casting
+    /// edge (the smallest such id; `None` only if the vertex has no other edge).
+    pub lambda: Option<EdgeId>,
+}
+
+/// A shadow edge cast by a point light: a segment on the receiver.
+#[derive(Clone, Debug)]
+pub struct ShadowEdge {
+    /// The light (index into the scene's lights).
+    pub light: usize,
+    /// The polygon the shadow falls on.
+    pub receiver: PolygonId,
+    /// The nearer polygon whose boundary casts it.
+    pub occluder: PolygonId,
+    /// The casting scene edges (edges of the occluder whose projection is the map edge; one on
+    /// generic input).
+    pub casting: Vec<EdgeId>,
+    /// The map edge it comes from (index into the light's visibility map).
+    pub map_edge: usize,
+    /// Exact endpoints on the receiver's plane.
+    pub endpoints: [Point3<Q>; 2],
+    /// The delimiters at the two endpoints.
+    pub delimiters: [Delimiter; 2],
+    /// The normal of the plane through the light and the edge, oriented so that a point `x` of
+    /// the receiver is on the lit side iff `lit_normal · (x − light) > 0`.
+    pub lit_normal: [Q; 3],
+}
+
+/// The shadow edges cast by the point light `light` at `eye`, from its visibility map.
+pub fn shadow_edges(
+    scene: &Scene,
+    light: usize,
+    eye: &[Q; 3],
+    map: &VisibilityMap,
+) -> Result<Vec<ShadowEdge>, ShadowError> {
+    let view = View::new(scene, eye);
+    let mut out = Vec::new();
+    for (mi, me) in map.edges.iter().enumerate() {
+        for near_is_left in [true, false] {
+            let (near, far) = if near_is_left {
+                (&me.left, &me.right)
+            } else {
+                (&me.right, &me.left)
+            };
+            for &r in far
+                .iter()
+                .filter(|r| !near.contains(r) && view.is_front(**r))
+            {
+                // The receiver must continue across the edge: the ray through the edge's inner
+                // direction meets it strictly inside.
+                let Some(x) = view.hit(r, &me.inner) else {
+                    continue;
+                };
+                let pts: Vec<_> = scene.polygon_points(r).collect();
+                if point_in_polygon_3d(&x, &pts, &scene.polygons[r].normal) != Containment::Inside {
+                    continue;
+                }
+                let owns = |c: PolygonId| {
+                    me.curves
+                        .iter()
+                        .filter(|&&e| scene.edges[e].polygons.contains(&c))
+                        .copied()
+                        .collect::<Vec<EdgeId>>()
+                };
+                let Some((occluder, casting)) = near
+                    .iter()
+                    .map(|&c| (c, owns(c)))
+                    .find(|(_, v)| !v.is_empty())
+                else {
+                    return Err(ShadowError::Inconsistent(format!(
+                        "map edge {mi}: no nearer polygon owns the edge"
+                    )));
+                };
+                let mut endpoints = Vec::with_capacity(2);
+                let mut delimiters = Vec::with_capacity(2);
+                for &v in &me.ends {
+                    let mv = &map.vertices[v];
+                    let p = view.hit(r, &mv.direction).ok_or_else(|| {
+                        ShadowError::Inconsistent(format!("map vertex {v} misses receiver {r}"))
+                    })?;
+                    endpoints.push(Point3::new(p));
+                    let mut others: Vec<EdgeId> = mv
+                        .edges
+                        .iter()
+                        .flat_map(|&e| map.edges[e].curves.iter().copied())
+                        .filter(|e| !casting.contains(e))
+                        .collect();
+                    if let VertexKind::Apparent(es) = &mv.kind {
+                        others.extend(es.iter().copied().filter(|e| !casting.contains(e)));
+                    }
+                    others.sort_unstable();
+                    delimiters.push(Delimiter {
+                        vertex: mv.kind.clone(),
+                        lambda: others.first().copied(),
+                    });
+                }
+                let d0 = &map.vertices[me.ends[0]].direction;
+                let d1 = &map.vertices[me.ends[1]].direction;
+                let n = vec3::cross(d0, d1);
+                // `left` is the positive side of d0 × d1; the lit side is the far side.
+                let lit_normal = if near_is_left { n.map(|c| -c) } else { n };
+                let [e0, e1]: [Point3<Q>; 2] = endpoints.try_into().expect("two ends");
+                let [l0, l1]: [Delimiter; 2] = delimiters.try_into().expect("two ends");
+                out.push(ShadowEdge {
+                    light,
+                    receiver: r,
+                    occluder,
+                    casting,
+                    map_edge: mi,
+                    endpoints: [e0, e1],
+                    delimiters: [l0, l1],
+                    lit_normal,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Whether the point `x` (on the receiver of `e`) lies strictly on the lit side of `e`'s plane.
+pub fn lit_side(e: &ShadowEdge, eye: &[Q; 3], x: &[Q; 3]) -> Sign {
+    vec3::dot(&e.lit_normal, &vec3::sub(x, eye)).exact_sign()
+}
+
+/// The scene vertex a delimiter names, if it is a real vertex.
+pub fn real_vertex(d: &Delimiter) -> Option<VertexId> {
+    match d.vertex {
+        VertexKind::Real(v) => Some(v),
+        VertexKind::Apparent(_) => None,
+    }
+}

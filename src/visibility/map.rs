@@ -1,0 +1,511 @@
+//! The visibility map over the whole sphere of directions: the six sector charts glued along
+//! their seams.
+//!
+//! A *piece* is an arrangement edge of one chart whose two faces have different labels. Pieces
+//! meeting at a point where exactly two pieces end, carrying the same scene edges and the same
+//! labels on the same sides, are one map edge (this removes the seams and the crossings with
+//! hidden edges); every other end point is a map vertex, *real* when it is the projection of a
+//! scene vertex and *apparent* otherwise. Faces are the classes of chart faces joined across
+//! non-map edges and across the seams. The result satisfies Euler's formula on the sphere,
+//! `V − E + F = 1 + C`, which [`VisibilityMap::build`] checks.
+
+use super::frame::{Frame, SectorId};
+use super::sector::{Label, Sector};
+use super::view::View;
+use super::VisibilityError;
+use crate::kernel::vec3;
+use crate::num::{ExactRing, RationalBackend, Sign, Q};
+use crate::scene::{EdgeId, Scene, VertexId};
+use std::collections::{BTreeMap, HashMap};
+
+/// What defines a vertex of the visibility map.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum VertexKind {
+    /// The projection of a scene vertex.
+    Real(VertexId),
+    /// The apparent crossing of the projections of two (or, degenerately, more) scene edges;
+    /// the edges are listed sorted.
+    Apparent(Vec<EdgeId>),
+}
+
+/// A vertex of the visibility map.
+#[derive(Clone, Debug)]
+pub struct MapVertex {
+    /// Its direction from the eye (world coordinates; a point of the frame's cube mapped back).
+    pub direction: [Q; 3],
+    /// Its symbolic definition.
+    pub kind: VertexKind,
+    /// The map edges ending here (an edge appears twice if both its ends are here).
+    pub edges: Vec<usize>,
+}
+
+/// An edge of the visibility map: a maximal arc of the projection of one scene edge (or of
+/// several collinear ones, degenerately) with the same two labels on its sides.
+#[derive(Clone, Debug)]
+pub struct MapEdge {
+    /// The scene edges whose projection is this arc (sorted; one on generic input).
+    pub curves: Vec<EdgeId>,
+    /// The two end vertices, in the edge's direction.
+    pub ends: [usize; 2],
+    /// The label on the left (the side of `direction(ends[0]) × direction(ends[1])`).
+    pub left: Label,
+    /// The label on the right.
+    pub right: Label,
+    /// Its pieces: `(sector index, arrangement edge)` in order along the edge.
+    pub pieces: Vec<(usize, usize)>,
+    /// A direction strictly inside the arc (the midpoint of its first piece).
+    pub inner: [Q; 3],
+}
+
+/// The visibility map from a point.
+#[derive(Debug)]
+pub struct VisibilityMap {
+    /// The frame whose cube defines the sectors.
+    pub frame: Frame,
+    /// The six charts.
+    pub sectors: Vec<Sector>,
+    /// Map vertices, ordered by their cube point.
+    pub vertices: Vec<MapVertex>,
+    /// Map edges.
+    pub edges: Vec<MapEdge>,
+    /// The label of every map face.
+    pub faces: Vec<Label>,
+    /// Connected components of the map's edge graph.
+    pub components: usize,
+    /// Number of front-facing polygons considered.
+    pub front_polygons: usize,
+}
+
+struct Piece {
+    sector: usize,
+    edge: usize,
+    keys: [[Q; 3]; 2],
+    curves: Vec<EdgeId>,
+    left: Label,
+    right: Label,
+}
+
+struct Dsu(Vec<usize>);
+impl Dsu {
+    fn new(n: usize) -> Dsu {
+        Dsu((0..n).collect())
+    }
+    fn find(&mut self, x: usize) -> usize {
+        let mut r = x;
+        while self.0[r] != r {
+            r = self.0[r];
+        }
+        let mut y = x;
+        while self.0[y] != r {
+            let n = self.0[y];
+            self.0[y] = r;
+            y = n;
+        }
+        r
+    }
+    fn union(&mut self, a: usize, b: usize) {
+        let (a, b) = (self.find(a), self.find(b));
+        if a != b {
+            self.0[a.max(b)] = a.min(b);
+        }
+    }
+}
+
+impl VisibilityMap {
+    /// The visibility map of `scene` from `eye` (outside every solid's interior).
+    ///
+    /// ```
+    /// use penumbra::scene::Scene;
+    /// use penumbra::visibility::VisibilityMap;
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::Q;
+    /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    /// let scene = Scene::builder().add_box(p(0, 0, 0), p(1, 1, 1)).build().unwrap();
+    /// let map = VisibilityMap::build(&scene, p(3, 4, 5).coords()).unwrap();
+    /// // Three faces of the box are seen: 7 vertices, 9 edges, 3 + 1 faces (background).
+    /// assert_eq!((map.vertices.len(), map.edges.len(), map.faces.len()), (7, 9, 4));
+    /// ```
+    pub fn build(scene: &Scene, eye: &[Q; 3]) -> Result<VisibilityMap, VisibilityError> {
+        let view = View::new(scene, eye);
+        // The planes through the eye that contain an inserted edge, as canonical normals.
+        let planes: std::collections::HashSet<[Q; 3]> = view
+            .edges
+            .iter()
+            .map(|&e| {
+                let ed = &scene.edges[e];
+                canonical_direction(&vec3::cross(&view.rel(ed.a), &view.rel(ed.b)))
+            })
+            .collect();
+        let frame = Frame::candidates()
+            .find(|f| {
+                f.seam_normals()
+                    .iter()
+                    .all(|n| !planes.contains(&canonical_direction(&n.map(Q::from_i64_exact))))
+            })
+            .ok_or(VisibilityError::NoFrame)?;
+        let sectors = SectorId::ALL
+            .iter()
+            .map(|&s| Sector::build(&view, &frame, s))
+            .collect::<Result<Vec<_>, _>>()?;
+        let pieces = collect_pieces(&frame, &sectors)?;
+        let (vertices, edges) = chain(&view, &frame, &sectors, &pieces)?;
+        let (faces, _) = glue_faces(&frame, &sectors)?;
+        let components = {
+            let mut d = Dsu::new(vertices.len());
+            for e in &edges {
+                d.union(e.ends[0], e.ends[1]);
+            }
+            (0..vertices.len()).filter(|&v| d.find(v) == v).count()
+        };
+        let (v, e, f) = (
+            vertices.len() as i64,
+            edges.len() as i64,
+            faces.len() as i64,
+        );
+        if v - e + f != 1 + components as i64 {
+            return Err(VisibilityError::Inconsistent(format!(
+                "Euler's formula fails: V={v} E={e} F={f} C={components}"
+            )));
+        }
+        Ok(VisibilityMap {
+            frame,
+            sectors,
+            vertices,
+            edges,
+            faces,
+            components,
+            front_polygons: view.front.len(),
+        })
+    }
+
+    /// The label seen in direction `d` (exact point location in the sector charts), or
+    /// `None` when `d` lies on a map edge or vertex or on a seam.
+    pub fn label_at(&self, d: &[Q; 3]) -> Option<&Label> {
+        use crate::arrangement::Location;
+        use crate::kernel::Point2;
+        let f = self.frame.to_frame(d);
+        for s in &self.sectors {
+            let (i, j) = s.id.plane_axes();
+            let z = if s.id.positive {
+                f[s.id.axis].clone()
+            } else {
+                -f[s.id.axis].clone()
+            };
+            if z.exact_sign() != Sign::Positive || f[i].clone().abs() > z || f[j].clone().abs() > z
+            {
+                continue;
+            }
+            let p = Point2::new([f[i].clone() / z.clone(), f[j].clone() / z]);
+            return match s.arrangement.locate(&p) {
+                Location::Face(face) => s.labels[face].as_ref(),
+                _ => None,
+            };
+        }
+        None
+    }
+}
+
+/// `v / v_k` for the first nonzero `v_k`: equal for parallel vectors, whatever their sign.
+fn canonical_direction(v: &[Q; 3]) -> [Q; 3] {
+    let k = (0..3).find(|&k| !v[k].is_zero()).unwrap_or(0);
+    if v[k].is_zero() {
+        return v.clone();
+    }
+    let s = v[k].clone();
+    v.clone().map(|c| c / s.clone())
+}
+
+fn collect_pieces(frame: &Frame, sectors: &[Sector]) -> Result<Vec<Piece>, VisibilityError> {
+    let mut pieces = Vec::new();
+    for (si, s) in sectors.iter().enumerate() {
+        let arr = &s.arrangement;
+        for e in 0..arr.num_edges() {
+            let (l, r) = arr.edge_faces(e);
+            if l == 0 || r == 0 {
+                continue;
+            }
+            let (ll, rl) = (s.labels[l].as_ref().unwrap(), s.labels[r].as_ref().unwrap());
+            if ll == rl {
+                continue;
+            }
+            let curves = s.scene_curves(e);
+            if curves.is_empty() || s.is_seam(e) {
+                return Err(VisibilityError::Inconsistent(format!(
+                    "labels change across a non-scene edge in sector {si}"
+                )));
+            }
+            let (u, v) = arr.edge_endpoints(e);
+            let keys = [
+                frame.cube_point(s.id, arr.point(u).coords()),
+                frame.cube_point(s.id, arr.point(v).coords()),
+            ];
+            let (left, right) = if frame.orientation_sign(s.id) == Sign::Positive {
+                (ll.clone(), rl.clone())
+            } else {
+                (rl.clone(), ll.clone())
+            };
+            pieces.push(Piece {
+                sector: si,
+                edge: e,
+                keys,
+                curves,
+                left,
+                right,
+            });
+        }
+    }
+    Ok(pieces)
+}
+
+type Ends = BTreeMap<[Q; 3], Vec<(usize, usize)>>;
+
+fn pass_through(pieces: &[Piece], ends: &[(usize, usize)]) -> bool {
+    if ends.len() != 2 {
+        return false;
+    }
+    let (a, ea) = ends[0];
+    let (b, eb) = ends[1];
+    if a == b {
+        return false;
+    }
+    let (pa, pb) = (&pieces[a], &pieces[b]);
+    if pa.curves != pb.curves {
+        return false;
+    }
+    // Continuing from a through the point into b: same orientation iff the ends differ.
+    if ea != eb {
+        pa.left == pb.left && pa.right == pb.right
+    } else {
+        pa.left == pb.right && pa.right == pb.left
+    }
+}
+
+fn chain(
+    view: &View,
+    frame: &Frame,
+    sectors: &[Sector],
+    pieces: &[Piece],
+) -> Result<(Vec<MapVertex>, Vec<MapEdge>), VisibilityError> {
+    let mut ends: Ends = BTreeMap::new();
+    for (i, p) in pieces.iter().enumerate() {
+        for k in 0..2 {
+            ends.entry(p.keys[k].clone()).or_default().push((i, k));
+        }
+    }
+    let mut is_vertex: BTreeMap<[Q; 3], bool> = ends
+        .iter()
+        .map(|(k, v)| (k.clone(), !pass_through(pieces, v)))
+        .collect();
+    let mut visited = vec![false; pieces.len()];
+    // (pieces with their direction, first key, last key)
+    type Walk = (Vec<(usize, bool)>, [Q; 3], [Q; 3]);
+    let mut raw_edges: Vec<Walk> = Vec::new();
+    loop {
+        let mut progressed = false;
+        let starts: Vec<[Q; 3]> = is_vertex
+            .iter()
+            .filter(|(_, &v)| v)
+            .map(|(k, _)| k.clone())
+            .collect();
+        for key in starts {
+            for &(pi, end) in &ends[&key] {
+                if visited[pi] {
+                    continue;
+                }
+                // Walk from `key` along piece pi (leaving through its other end).
+                let mut walk = Vec::new();
+                let (mut cur, mut from) = (pi, end);
+                let last_key = loop {
+                    visited[cur] = true;
+                    walk.push((cur, from == 1));
+                    let other = pieces[cur].keys[1 - from].clone();
+                    if is_vertex[&other] {
+                        break other;
+                    }
+                    let e = &ends[&other];
+                    let &(next, nend) = e.iter().find(|&&(p, _)| p != cur).expect("pass-through");
+                    if visited[next] {
+                        break other;
+                    }
+                    cur = next;
+                    from = nend;
+                };
+                raw_edges.push((walk, key.clone(), last_key));
+                progressed = true;
+            }
+        }
+        match (0..pieces.len()).find(|&i| !visited[i]) {
+            None => break,
+            Some(i) => {
+                // A closed loop of pass-through points: promote its smallest point.
+                let _ = progressed;
+                is_vertex.insert(pieces[i].keys[0].clone(), true);
+            }
+        }
+    }
+    let vkeys: Vec<[Q; 3]> = is_vertex
+        .iter()
+        .filter(|(_, &v)| v)
+        .map(|(k, _)| k.clone())
+        .collect();
+    let index: HashMap<&[Q; 3], usize> = vkeys.iter().enumerate().map(|(i, k)| (k, i)).collect();
+    let mut vertices: Vec<MapVertex> = vkeys
+        .iter()
+        .map(|k| MapVertex {
+            direction: frame.to_world(k),
+            kind: VertexKind::Apparent(Vec::new()),
+            edges: Vec::new(),
+        })
+        .collect();
+    let mut edges = Vec::new();
+    for (walk, k0, k1) in raw_edges {
+        let (p0, rev0) = walk[0];
+        let first = &pieces[p0];
+        let (left, right) = if rev0 {
+            (first.right.clone(), first.left.clone())
+        } else {
+            (first.left.clone(), first.right.clone())
+        };
+        let s = &sectors[first.sector];
+        let (u, v) = s.arrangement.edge_endpoints(first.edge);
+        let (a, b) = (
+            s.arrangement.point(u).coords(),
+            s.arrangement.point(v).coords(),
+        );
+        let two = Q::from_i64_exact(2);
+        let mid = [
+            (a[0].clone() + b[0].clone()) / two.clone(),
+            (a[1].clone() + b[1].clone()) / two,
+        ];
+        let id = edges.len();
+        let (i0, i1) = (index[&k0], index[&k1]);
+        vertices[i0].edges.push(id);
+        vertices[i1].edges.push(id);
+        edges.push(MapEdge {
+            curves: first.curves.clone(),
+            ends: [i0, i1],
+            left,
+            right,
+            pieces: walk
+                .iter()
+                .map(|&(p, _)| (pieces[p].sector, pieces[p].edge))
+                .collect(),
+            inner: frame.direction(s.id, &mid),
+        });
+    }
+    for v in vertices.iter_mut() {
+        let mut curves: Vec<EdgeId> = v
+            .edges
+            .iter()
+            .flat_map(|&e| edges[e].curves.clone())
+            .collect();
+        curves.sort_unstable();
+        curves.dedup();
+        v.kind = classify(view, &v.direction, &curves);
+    }
+    Ok((vertices, edges))
+}
+
+fn classify(view: &View, d: &[Q; 3], curves: &[EdgeId]) -> VertexKind {
+    let scene: &Scene = view.scene;
+    let mut cands: Vec<VertexId> = curves
+        .iter()
+        .flat_map(|&e| [scene.edges[e].a, scene.edges[e].b])
+        .collect();
+    cands.sort_unstable();
+    cands.dedup();
+    for v in cands {
+        let r = view.rel(v);
+        if vec3::cross(&r, d).iter().all(|c| c.is_zero())
+            && vec3::dot(&r, d).exact_sign() == Sign::Positive
+        {
+            return VertexKind::Real(v);
+        }
+    }
+    VertexKind::Apparent(curves.to_vec())
+}
+
+/// Joins chart faces into map faces: across arrangement edges with equal labels and across
+/// seams. Returns the label of each map face and the face of every `(sector, face)`.
+#[allow(clippy::type_complexity)]
+fn glue_faces(
+    frame: &Frame,
+    sectors: &[Sector],
+) -> Result<(Vec<Label>, HashMap<(usize, usize), usize>), VisibilityError> {
+    let mut base = Vec::new();
+    let mut off = 0;
+    for s in sectors {
+        base.push(off);
+        off += s.arrangement.num_faces();
+    }
+    let mut d = Dsu::new(off);
+    // Seam pieces grouped by cube edge: (fixed axes and values) -> (lo, hi, global face, sector).
+    let mut seams: BTreeMap<(usize, [Q; 3]), Vec<(Q, Q, usize, usize)>> = BTreeMap::new();
+    for (si, s) in sectors.iter().enumerate() {
+        let arr = &s.arrangement;
+        for e in 0..arr.num_edges() {
+            let (l, r) = arr.edge_faces(e);
+            if l != 0 && r != 0 {
+                if s.labels[l] == s.labels[r] {
+                    d.union(base[si] + l, base[si] + r);
+                }
+                continue;
+            }
+            let inner = if l == 0 { r } else { l };
+            let (u, v) = arr.edge_endpoints(e);
+            let ku = frame.cube_point(s.id, arr.point(u).coords());
+            let kv = frame.cube_point(s.id, arr.point(v).coords());
+            // The varying axis is the one where the two cube points differ.
+            let a = (0..3)
+                .find(|&k| ku[k] != kv[k])
+                .expect("seam piece has length");
+            let mut fixed = ku.clone();
+            fixed[a] = Q::from_i64_exact(0);
+            let (lo, hi) = if ku[a] < kv[a] {
+                (ku[a].clone(), kv[a].clone())
+            } else {
+                (kv[a].clone(), ku[a].clone())
+            };
+            seams
+                .entry((a, fixed))
+                .or_default()
+                .push((lo, hi, base[si] + inner, si));
+        }
+    }
+    let label_of = |g: usize| -> &Option<Label> {
+        let si = base.iter().rposition(|&b| b <= g).unwrap();
+        &sectors[si].labels[g - base[si]]
+    };
+    for (_, mut list) in seams {
+        list.sort_by(|x, y| x.0.cmp(&y.0).then(x.1.cmp(&y.1)));
+        for i in 0..list.len() {
+            for j in i + 1..list.len() {
+                if list[j].0 >= list[i].1 {
+                    break;
+                }
+                if list[j].3 != list[i].3 {
+                    if label_of(list[i].2) != label_of(list[j].2) {
+                        return Err(VisibilityError::Inconsistent(
+                            "labels differ across a seam".into(),
+                        ));
+                    }
+                    d.union(list[i].2, list[j].2);
+                }
+            }
+        }
+    }
+    let mut class: HashMap<usize, usize> = HashMap::new();
+    let mut labels = Vec::new();
+    let mut of = HashMap::new();
+    for (si, s) in sectors.iter().enumerate() {
+        for f in 1..s.arrangement.num_faces() {
+            let r = d.find(base[si] + f);
+            let id = *class.entry(r).or_insert_with(|| {
+                labels.push(s.labels[f].clone().unwrap());
+                labels.len() - 1
+            });
+            of.insert((si, f), id);
+        }
+    }
+    Ok((labels, of))
+}

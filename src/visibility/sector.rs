@@ -1,0 +1,202 @@
+//! One chart of the visibility map: the exact arrangement of the scene edges seen in one
+//! sector, its faces labelled by the polygon seen first.
+//!
+//! Labels are found without a depth order (so cyclic overlap needs nothing special): the set
+//! of polygons whose projection covers a face (its *cover*) is computed exactly once, by
+//! exact ray–polygon tests at one face's sample point, and then carried across every edge of
+//! the arrangement — crossing the projection of a scene edge toggles the front-facing
+//! polygons of that edge. The label of a face is the set of covering polygons at least depth
+//! along the ray through the face's sample point (one polygon unless coplanar faces overlap);
+//! an empty label is the background.
+
+use super::frame::{Frame, SectorId};
+use super::view::View;
+use super::VisibilityError;
+use crate::arrangement::Arrangement;
+use crate::kernel::{point_in_polygon_3d, Containment, Point2};
+use crate::num::Q;
+use crate::scene::{EdgeId, PolygonId};
+
+/// What an input curve of a sector's arrangement is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Curve {
+    /// The projection of a scene edge (clipped to the sector).
+    Scene(EdgeId),
+    /// A side of the sector's square (0: y = -1, 1: x = 1, 2: y = 1, 3: x = -1).
+    Seam(u8),
+}
+
+/// A face label: the polygons seen first (sorted; several only when coplanar polygons overlap
+/// at equal depth); empty for the background.
+pub type Label = Vec<PolygonId>;
+
+/// One sector of the visibility map.
+#[derive(Debug)]
+pub struct Sector {
+    /// Which sector.
+    pub id: SectorId,
+    /// The arrangement of the clipped projected edges and the sector's square.
+    pub arrangement: Arrangement,
+    /// The meaning of each input curve id of the arrangement.
+    pub curves: Vec<Curve>,
+    /// The label of every face (`None` for the unbounded face, outside the square).
+    pub labels: Vec<Option<Label>>,
+}
+
+impl Sector {
+    /// Builds the chart of sector `id`.
+    pub fn build(view: &View, frame: &Frame, id: SectorId) -> Result<Sector, VisibilityError> {
+        let scene = view.scene;
+        let mut segments: Vec<[Point2<Q>; 2]> = Vec::new();
+        let mut curves = Vec::new();
+        for &e in &view.edges {
+            let ed = &scene.edges[e];
+            let d0 = view.rel(ed.a);
+            let d1 = view.rel(ed.b);
+            if let Some([a, b]) = frame.clip(id, &d0, &d1) {
+                segments.push([Point2::new(a), Point2::new(b)]);
+                curves.push(Curve::Scene(e));
+            }
+        }
+        let c = |x: i64, y: i64| Point2::<Q>::from_i64(x, y);
+        let square = [c(-1, -1), c(1, -1), c(1, 1), c(-1, 1)];
+        for k in 0..4 {
+            segments.push([square[k].clone(), square[(k + 1) % 4].clone()]);
+            curves.push(Curve::Seam(k as u8));
+        }
+        let arrangement = Arrangement::build(&segments, &[]);
+        let labels = label_faces(view, frame, id, &arrangement, &curves)?;
+        Ok(Sector {
+            id,
+            arrangement,
+            curves,
+            labels,
+        })
+    }
+
+    /// The scene edges among the curves covering arrangement edge `e`.
+    pub fn scene_curves(&self, e: usize) -> Vec<EdgeId> {
+        let mut v: Vec<EdgeId> = self
+            .arrangement
+            .edge_curves(e)
+            .iter()
+            .filter_map(|&c| match self.curves[c as usize] {
+                Curve::Scene(s) => Some(s),
+                Curve::Seam(_) => None,
+            })
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+
+    /// Whether arrangement edge `e` lies on the sector's square.
+    pub fn is_seam(&self, e: usize) -> bool {
+        self.arrangement
+            .edge_curves(e)
+            .iter()
+            .any(|&c| matches!(self.curves[c as usize], Curve::Seam(_)))
+    }
+}
+
+fn sym_diff(a: &[PolygonId], b: &[PolygonId]) -> Vec<PolygonId> {
+    let (mut i, mut j) = (0, 0);
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    while i < a.len() || j < b.len() {
+        if j == b.len() || (i < a.len() && a[i] < b[j]) {
+            out.push(a[i]);
+            i += 1;
+        } else if i == a.len() || b[j] < a[i] {
+            out.push(b[j]);
+            j += 1;
+        } else {
+            i += 1;
+            j += 1;
+        }
+    }
+    out
+}
+
+/// The front-facing polygons whose projection contains direction `d` (strictly inside), by
+/// exact ray–polygon tests.
+fn cover_at(view: &View, d: &[Q; 3]) -> Result<Vec<PolygonId>, VisibilityError> {
+    let mut out = Vec::new();
+    for &p in &view.front {
+        let Some(x) = view.hit(p, d) else { continue };
+        let pts: Vec<_> = view.scene.polygon_points(p).collect();
+        match point_in_polygon_3d(&x, &pts, &view.scene.polygons[p].normal) {
+            Containment::Inside => out.push(p),
+            Containment::Outside => {}
+            Containment::Boundary => {
+                return Err(VisibilityError::Inconsistent(
+                    "anchor sample on a polygon boundary".into(),
+                ))
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn label_faces(
+    view: &View,
+    frame: &Frame,
+    id: SectorId,
+    arr: &Arrangement,
+    curves: &[Curve],
+) -> Result<Vec<Option<Label>>, VisibilityError> {
+    let nf = arr.num_faces();
+    let mut cover: Vec<Option<Vec<PolygonId>>> = vec![None; nf];
+    let toggles = |e: usize| -> Vec<PolygonId> {
+        let mut t: Vec<PolygonId> = Vec::new();
+        for &c in arr.edge_curves(e) {
+            if let Curve::Scene(se) = curves[c as usize] {
+                t = sym_diff(&t, &view.edge_front[&se]);
+            }
+        }
+        t
+    };
+    for start in 0..nf {
+        if start == 0 || cover[start].is_some() {
+            continue;
+        }
+        let s2 = arr.sample_point(start);
+        let d = frame.direction(id, s2.coords());
+        cover[start] = Some(cover_at(view, &d)?);
+        let mut stack = vec![start];
+        while let Some(f) = stack.pop() {
+            let cf = cover[f].clone().expect("labelled");
+            for e in arr.face_edges(f) {
+                let (l, r) = arr.edge_faces(e);
+                if l == r {
+                    continue;
+                }
+                let g = if l == f { r } else { l };
+                if g == 0 {
+                    continue;
+                }
+                let cg = sym_diff(&cf, &toggles(e));
+                match &cover[g] {
+                    Some(old) => {
+                        if *old != cg {
+                            return Err(VisibilityError::Inconsistent(format!(
+                                "cover of face {g} differs across edge {e}"
+                            )));
+                        }
+                    }
+                    None => {
+                        cover[g] = Some(cg);
+                        stack.push(g);
+                    }
+                }
+            }
+        }
+    }
+    let mut labels = vec![None; nf];
+    for f in 1..nf {
+        let c = cover[f].as_ref().expect("every bounded face is reached");
+        let s2 = arr.sample_point(f);
+        let d = frame.direction(id, s2.coords());
+        labels[f] = Some(view.nearest(c, &d));
+    }
+    Ok(labels)
+}

@@ -1,0 +1,287 @@
+//! Independent oracles for the point-light pipeline: exact ray casting against every polygon
+//! of the scene, with no visibility map, no arrangement and no label propagation.
+#![allow(dead_code)]
+
+use penumbra::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
+use penumbra::num::{ExactRing, RationalBackend, Sign, Q};
+use penumbra::scene::Scene;
+use penumbra::shadow::Shadows;
+
+/// Whether `x` lies strictly inside closed solid `s` (box, polyhedron, mesh), by exact ray
+/// parity along the directions (1, k, k²), skipping a direction whenever its ray lies in a
+/// face plane or meets a face's boundary.
+pub fn inside_solid(scene: &Scene, s: usize, x: &[Q; 3]) -> bool {
+    use penumbra::scene::SolidKind;
+    if scene.solids[s].kind == SolidKind::Lamina {
+        return false;
+    }
+    'dirs: for k in 2i64.. {
+        let d = [
+            Q::from_i64_exact(1),
+            Q::from_i64_exact(k),
+            Q::from_i64_exact(k * k),
+        ];
+        let mut inside = false;
+        for p in scene.solids[s].polygons.clone() {
+            let poly = &scene.polygons[p];
+            let v = vec3::dot(&poly.normal, x) - poly.offset.clone();
+            let nd = vec3::dot(&poly.normal, &d);
+            let pts: Vec<&Point3<Q>> = scene.polygon_points(p).collect();
+            if v.is_zero() && point_in_polygon_3d(x, &pts, &poly.normal) != Containment::Outside {
+                return false; // on the boundary
+            }
+            if nd.is_zero() {
+                if v.is_zero() {
+                    continue 'dirs;
+                }
+                continue;
+            }
+            let t = -v / nd;
+            if t.exact_sign() != Sign::Positive {
+                continue;
+            }
+            let h = [0, 1, 2].map(|c| x[c].clone() + t.clone() * d[c].clone());
+            match point_in_polygon_3d(&h, &pts, &poly.normal) {
+                Containment::Inside => inside = !inside,
+                Containment::Boundary => continue 'dirs,
+                Containment::Outside => {}
+            }
+        }
+        return inside;
+    }
+    unreachable!()
+}
+
+/// Whether the open segment from `x` to `light` is blocked: it crosses a polygon of the scene
+/// (closed polygons; a polygon containing the whole segment in its plane is grazed, not
+/// crossed), or runs through a closed solid's interior (tested at 1/3, 1/2 and 2/3 of the
+/// segment, which suffices when nothing is crossed).
+pub fn blocked(scene: &Scene, x: &[Q; 3], light: &[Q; 3]) -> bool {
+    if crosses(scene, x, light) {
+        return true;
+    }
+    for (n, d) in [(1, 3), (1, 2), (2, 3)] {
+        let t = Q::from_ratio(n, d);
+        let m = [0, 1, 2].map(|k| x[k].clone() + t.clone() * (light[k].clone() - x[k].clone()));
+        if (0..scene.solids.len()).any(|s| inside_solid(scene, s, &m)) {
+            return true;
+        }
+    }
+    false
+}
+
+fn crosses(scene: &Scene, x: &[Q; 3], light: &[Q; 3]) -> bool {
+    for (p, poly) in scene.polygons.iter().enumerate() {
+        let sx = vec3::dot(&poly.normal, x) - poly.offset.clone();
+        let sl = vec3::dot(&poly.normal, light) - poly.offset.clone();
+        let (a, b) = (sx.exact_sign(), sl.exact_sign());
+        if a == Sign::Zero || b == Sign::Zero || a == b {
+            // Endpoint in the plane (t = 0 or 1, excluded) or both strictly on one side.
+            continue;
+        }
+        let t = sx.clone() / (sx - sl);
+        let h = [0, 1, 2].map(|k| x[k].clone() + t.clone() * (light[k].clone() - x[k].clone()));
+        let pts: Vec<&Point3<Q>> = scene.polygon_points(p).collect();
+        if point_in_polygon_3d(&h, &pts, &poly.normal) != Containment::Outside {
+            return true;
+        }
+    }
+    false
+}
+
+/// Whether point `x` of polygon `r` is lit by the point light at `light`: `r` faces the light
+/// and nothing blocks the segment.
+pub fn lit(scene: &Scene, r: usize, x: &[Q; 3], light: &[Q; 3]) -> bool {
+    scene.is_front_facing(r, &Point3::new(light.clone())) == Sign::Positive
+        && !blocked(scene, x, light)
+}
+
+/// The polygons seen first along direction `d` from `eye` by brute force: every polygon the
+/// ray meets ahead — front-facing ones, and back-facing ones of closed solids (met first only
+/// when the ray runs inside the solid: then they block, and win ties) — at least depth
+/// (sorted). Back faces of laminae are skipped (they tie with their front twin). Returns
+/// `None` if the ray meets some polygon's boundary (the direction is then on a map edge or
+/// vertex and has no face label).
+pub fn first_hit(scene: &Scene, eye: &[Q; 3], d: &[Q; 3]) -> Option<Vec<usize>> {
+    use penumbra::scene::SolidKind;
+    let mut best: Option<Q> = None;
+    let mut out: Vec<(usize, bool)> = Vec::new();
+    for (p, poly) in scene.polygons.iter().enumerate() {
+        let num = poly.offset.clone() - vec3::dot(&poly.normal, eye);
+        let den = vec3::dot(&poly.normal, d);
+        let back = num.exact_sign() == Sign::Positive;
+        if num.is_zero() || den.exact_sign() != num.exact_sign() {
+            continue;
+        }
+        if back && scene.solids[poly.solid].kind == SolidKind::Lamina {
+            continue;
+        }
+        let t = num / den;
+        let h = [0, 1, 2].map(|k| eye[k].clone() + t.clone() * d[k].clone());
+        let pts: Vec<&Point3<Q>> = scene.polygon_points(p).collect();
+        match point_in_polygon_3d(&h, &pts, &poly.normal) {
+            Containment::Outside => continue,
+            Containment::Boundary => return None,
+            Containment::Inside => {}
+        }
+        match &best {
+            Some(b) if t > *b => {}
+            Some(b) if t == *b => out.push((p, back)),
+            _ => {
+                best = Some(t);
+                out = vec![(p, back)];
+            }
+        }
+    }
+    if out.iter().any(|x| x.1) {
+        out.retain(|x| x.1);
+    }
+    let mut v: Vec<usize> = out.into_iter().map(|x| x.0).collect();
+    v.sort_unstable();
+    Some(v)
+}
+
+/// A small deterministic generator of rationals (no dependence on the code under test).
+pub struct Rng(pub u64);
+impl Rng {
+    pub fn next(&mut self) -> u64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        self.0 >> 11
+    }
+    /// A rational in (0, 1) with a large odd denominator.
+    pub fn unit(&mut self) -> Q {
+        let den = 1_000_003i64;
+        Q::from_ratio(1 + (self.next() % (den as u64 - 1)) as i64, den)
+    }
+}
+
+/// Checks every face of every receiver: its exact sample point, lifted to the receiver's
+/// plane, is lit by exactly the lights the face says it sees. Returns the number of checks.
+pub fn check_faces_by_ray_casting(scene: &Scene, s: &Shadows) -> usize {
+    let mut n = 0;
+    for ra in &s.receivers {
+        for f in &ra.faces {
+            let p2 = ra.arrangement.sample_point(f.face);
+            let x = ra.lift(scene, &p2);
+            for l in &s.lights {
+                let expect = lit(scene, ra.polygon, &x, &l.eye);
+                let got = f.lights_seen.contains(&l.index);
+                assert_eq!(
+                    got, expect,
+                    "receiver {} (solid {} face {}), face {}, light {}: label {got}, ray casting {expect}",
+                    ra.polygon, scene.polygons[ra.polygon].solid, scene.polygons[ra.polygon].face, f.face, l.index
+                );
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+/// Checks `count` random points per receiver: each point strictly inside an arrangement face
+/// is lit by exactly that face's lights (exact ray casting). Returns the number of checks.
+pub fn check_random_points(scene: &Scene, s: &Shadows, rng: &mut Rng, count: usize) -> usize {
+    use penumbra::arrangement::Location;
+    let mut n = 0;
+    for ra in &s.receivers {
+        let arr = &ra.arrangement;
+        // Random points in the bounding box of the receiver's 2D image.
+        let (mut lo, mut hi) = (arr.point(0).coords().clone(), arr.point(0).coords().clone());
+        for v in 0..arr.num_vertices() {
+            let c = arr.point(v).coords();
+            for k in 0..2 {
+                if c[k] < lo[k] {
+                    lo[k] = c[k].clone();
+                }
+                if c[k] > hi[k] {
+                    hi[k] = c[k].clone();
+                }
+            }
+        }
+        for _ in 0..count {
+            let p = penumbra::kernel::Point2::new(
+                [0, 1].map(|k| lo[k].clone() + rng.unit() * (hi[k].clone() - lo[k].clone())),
+            );
+            let Location::Face(f) = arr.locate(&p) else {
+                continue;
+            };
+            if f == 0 {
+                continue;
+            }
+            let face = ra
+                .faces
+                .iter()
+                .find(|rf| rf.face == f)
+                .expect("bounded face labelled");
+            let x = ra.lift(scene, &p);
+            for l in &s.lights {
+                let expect = lit(scene, ra.polygon, &x, &l.eye);
+                assert_eq!(
+                    face.lights_seen.contains(&l.index),
+                    expect,
+                    "receiver {} face {f} light {}: random point {:?} disagrees with ray casting",
+                    ra.polygon,
+                    l.index,
+                    x.clone().map(|c| c.to_f64())
+                );
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+/// Checks the visibility map of every light at `count` random directions against
+/// [`first_hit`]. Returns the number of checks.
+pub fn check_map_directions(scene: &Scene, s: &Shadows, rng: &mut Rng, count: usize) -> usize {
+    let mut n = 0;
+    let two = Q::from_i64_exact(2);
+    for l in &s.lights {
+        for _ in 0..count {
+            let d = [0, 1, 2].map(|_| rng.unit() * two.clone() - Q::from_i64_exact(1));
+            let Some(expect) = first_hit(scene, &l.eye, &d) else {
+                continue;
+            };
+            let Some(got) = l.map.label_at(&d) else {
+                continue;
+            };
+            assert_eq!(
+                got,
+                &expect,
+                "light {}: direction {:?}",
+                l.index,
+                d.clone().map(|c| c.to_f64())
+            );
+            n += 1;
+        }
+    }
+    n
+}
+
+/// Checks the label of every chart face of every light's visibility map at its sample point
+/// against [`first_hit`]. Returns the number of checks.
+pub fn check_map_faces(scene: &Scene, s: &Shadows) -> usize {
+    let mut n = 0;
+    for l in &s.lights {
+        for sec in &l.map.sectors {
+            for f in 1..sec.arrangement.num_faces() {
+                let p = sec.arrangement.sample_point(f);
+                let d = l.map.frame.direction(sec.id, p.coords());
+                let expect = first_hit(scene, &l.eye, &d).expect("sample direction on no boundary");
+                assert_eq!(
+                    sec.labels[f].as_ref().unwrap(),
+                    &expect,
+                    "light {} sector {:?} face {f}: direction {:?}",
+                    l.index,
+                    sec.id,
+                    d.clone().map(|c| c.to_f64())
+                );
+                n += 1;
+            }
+        }
+    }
+    n
+}

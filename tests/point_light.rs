@@ -1,0 +1,400 @@
+//! The point-light pipeline against hand-derived values and exact ray casting.
+
+mod common;
+
+use common::raycast::{
+    check_faces_by_ray_casting, check_map_directions, check_map_faces, check_random_points, Rng,
+};
+use penumbra::io::report::report;
+use penumbra::kernel::Point3;
+use penumbra::num::{RationalBackend, Q};
+use penumbra::scene::{Light, Scene};
+use penumbra::shadow::{point_light_shadows, Options, Shadows};
+
+fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
+    Point3::from_i64(x, y, z)
+}
+fn pq(x: Q, y: Q, z: Q) -> Point3<Q> {
+    Point3::new([x, y, z])
+}
+fn r(n: i64, d: i64) -> Q {
+    Q::from_ratio(n, d)
+}
+
+fn floor_and_box(light: Point3<Q>) -> Scene {
+    Scene::builder()
+        .add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)])
+        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_light(Light::Point(light))
+        .build()
+        .unwrap()
+}
+
+fn run(scene: &Scene) -> Shadows {
+    point_light_shadows(scene, &Options::default()).unwrap()
+}
+
+/// Twice the signed area of a cycle of the receiver's 2D image.
+fn area2(s: &Shadows, ri: usize, cycle: &[usize]) -> Q {
+    let arr = &s.receivers[ri].arrangement;
+    let mut a = Q::from_i64_exact(0);
+    for k in 0..cycle.len() {
+        let (u, v) = (
+            arr.point(cycle[k]).coords(),
+            arr.point(cycle[(k + 1) % cycle.len()]).coords(),
+        );
+        a += u[0].clone() * v[1].clone() - v[0].clone() * u[1].clone();
+    }
+    a
+}
+
+fn upper_floor(scene: &Scene) -> usize {
+    (0..scene.polygons.len())
+        .find(|&i| {
+            scene.polygons[i].solid == 0 && scene.polygons[i].normal[2] > Q::from_i64_exact(0)
+        })
+        .unwrap()
+}
+
+#[test]
+fn box_on_floor_hand_derived_shadow() {
+    // Light (3, 2, 5) over the unit box on the floor z = 0. The shadow on the floor is the
+    // hull of the footprint and of the top square projected from the light (scale 5/4 about
+    // the light): (-3/4,-1/2) (1/2,-1/2) (1,0) (1,1) (0,1) (-3/4,3/4), area 77/32 (by hand).
+    let scene = floor_and_box(p(3, 2, 5));
+    let s = run(&scene);
+    let f = upper_floor(&scene);
+    let ra = &s.receivers[f];
+    // Six shadow edges: two top edges, two vertical silhouette edges, two contact edges.
+    assert_eq!(ra.shadow.len(), 6);
+    let arr = &ra.arrangement;
+    // The floor square and the shadow hexagon: V = 4 + 6, E = 4 + 6, F = unbounded + lit + dark.
+    assert_eq!(
+        (arr.num_vertices(), arr.num_edges(), arr.num_faces()),
+        (10, 10, 3)
+    );
+    let mut lit = Q::from_i64_exact(0);
+    let mut dark = Q::from_i64_exact(0);
+    for face in &ra.faces {
+        let outer = arr.face_outer(face.face).unwrap();
+        let mut a = area2(&s, f, &outer).abs();
+        for h in arr.face_holes(face.face) {
+            a -= area2(&s, f, &h).abs();
+        }
+        if face.lights_seen == vec![0] {
+            lit += a;
+        } else {
+            assert!(face.lights_seen.is_empty());
+            dark += a;
+        }
+    }
+    // Areas are doubled by the shoelace sums.
+    assert_eq!(dark, r(77, 16));
+    assert_eq!(lit, Q::from_i64_exact(128) - r(77, 16));
+    let hexagon = [
+        (r(-3, 4), r(-1, 2)),
+        (r(1, 2), r(-1, 2)),
+        (r(1, 1), r(0, 1)),
+        (r(1, 1), r(1, 1)),
+        (r(0, 1), r(1, 1)),
+        (r(-3, 4), r(3, 4)),
+    ];
+    for (x, y) in hexagon {
+        assert!(
+            (0..arr.num_vertices()).any(|v| arr.point(v).coords() == &[x.clone(), y.clone()]),
+            "shadow vertex ({x}, {y}) missing"
+        );
+    }
+    // The box receives nothing; its faces facing away see no light.
+    for ra in &s.receivers[scene.solids[1].polygons.clone()] {
+        assert!(ra.shadow.is_empty());
+        assert_eq!(ra.faces.len(), 1);
+    }
+    // The visibility map from the light (by hand): the box's hexagonal silhouette with the
+    // three edges meeting at (1,1,1), and the floor's outline: V = 7 + 4, E = 9 + 4,
+    // F = background, floor, three box faces.
+    let m = &s.lights[0].map;
+    assert_eq!(
+        (m.vertices.len(), m.edges.len(), m.faces.len(), m.components),
+        (11, 13, 5, 2)
+    );
+    assert!(check_faces_by_ray_casting(&scene, &s) > 0);
+}
+
+#[test]
+fn endpoints_match_by_signature() {
+    let scene = floor_and_box(p(3, 2, 5));
+    let s = run(&scene);
+    let f = upper_floor(&scene);
+    // The hexagon's six vertices are each shared by two shadow edges: six matches.
+    assert_eq!(s.receivers[f].matched_endpoints, 6);
+}
+
+#[test]
+fn ray_casting_agrees_on_many_lights() {
+    let mut rng = Rng(7);
+    let mut checks = 0;
+    let lights = [
+        p(3, 2, 5),
+        pq(r(-7, 3), r(5, 2), r(9, 4)),
+        p(1, 1, 1),                      // at a box vertex
+        pq(r(1, 2), r(0, 1), r(1, 1)),   // on a box edge
+        pq(r(5, 2), r(1, 3), r(1, 1)),   // in the plane of the box's top
+        pq(r(1, 2), r(1, 2), r(3, 1)),   // straight above
+        pq(r(-1, 1), r(-3, 2), r(1, 3)), // low, long shadows
+    ];
+    for l in lights {
+        let scene = floor_and_box(l);
+        let s = run(&scene);
+        checks += check_map_faces(&scene, &s);
+        checks += check_faces_by_ray_casting(&scene, &s);
+        checks += check_random_points(&scene, &s, &mut rng, 60);
+        checks += check_map_directions(&scene, &s, &mut rng, 60);
+    }
+    assert!(checks > 1000, "{checks} checks");
+}
+
+#[test]
+fn light_at_a_box_vertex() {
+    // The light at the box's top corner (1,1,1): the three faces through it are edge-on, the
+    // other three face away, and every ray into the octant x, y, z < 1 enters the box. On the
+    // floor that is the square x, y < 1 (by hand): dark area 5·5 = 25, lit 64 − 25, bounded by
+    // four shadow edges along x = 1 and y = 1 (two of them contact edges under the box).
+    let scene = floor_and_box(p(1, 1, 1));
+    let s = run(&scene);
+    for ra in &s.receivers[scene.solids[1].polygons.clone()] {
+        assert!(ra.faces.iter().all(|f| f.lights_seen.is_empty()));
+    }
+    let f = upper_floor(&scene);
+    let ra = &s.receivers[f];
+    assert_eq!(ra.shadow.len(), 4);
+    let arr = &ra.arrangement;
+    assert_eq!(
+        (arr.num_vertices(), arr.num_edges(), arr.num_faces()),
+        (9, 10, 3)
+    );
+    for face in &ra.faces {
+        let outer = arr.face_outer(face.face).unwrap();
+        let a = area2(&s, f, &outer).abs();
+        if face.lights_seen.is_empty() {
+            assert_eq!(a, Q::from_i64_exact(50));
+        } else {
+            assert_eq!(a, Q::from_i64_exact(78));
+        }
+    }
+    assert!(check_map_faces(&scene, &s) > 0);
+    check_faces_by_ray_casting(&scene, &s);
+}
+
+fn stick(t0: (Q, Q), t1: (Q, Q)) -> Vec<Point3<Q>> {
+    // A planar strip along t0 -> t1 extended by 1/5 at both ends, falling from z = 2 to z = 1.
+    let u = (t1.0.clone() - t0.0.clone(), t1.1.clone() - t0.1.clone());
+    let w = (-u.1.clone() * r(1, 20), u.0.clone() * r(1, 20));
+    let at = |s: Q, side: i64| {
+        let z = Q::from_i64_exact(2) - (s.clone() + r(1, 5)) / r(7, 5);
+        let sd = Q::from_i64_exact(side);
+        pq(
+            t0.0.clone() + s.clone() * u.0.clone() + sd.clone() * w.0.clone(),
+            t0.1.clone() + s.clone() * u.1.clone() + sd * w.1.clone(),
+            z,
+        )
+    };
+    vec![
+        at(r(-1, 5), -1),
+        at(r(6, 5), -1),
+        at(r(6, 5), 1),
+        at(r(-1, 5), 1),
+    ]
+}
+
+fn cyclic_scene() -> Scene {
+    let t = [(r(0, 1), r(0, 1)), (r(4, 1), r(0, 1)), (r(2, 1), r(7, 2))];
+    Scene::builder()
+        .add_lamina(vec![p(-6, -6, 0), p(9, -6, 0), p(9, 9, 0), p(-6, 9, 0)])
+        .add_lamina(stick(t[0].clone(), t[1].clone()))
+        .add_lamina(stick(t[1].clone(), t[2].clone()))
+        .add_lamina(stick(t[2].clone(), t[0].clone()))
+        .add_light(Light::Point(pq(r(2, 1), r(6, 5), r(10, 1))))
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn cyclic_overlap_needs_no_splitting() {
+    let scene = cyclic_scene();
+    let s = run(&scene);
+    // Each stick is crossed over by the next: each of the three upper faces receives a shadow.
+    for solid in 1..=3 {
+        let got = scene.solids[solid]
+            .polygons
+            .clone()
+            .map(|q| s.receivers[q].shadow.len())
+            .sum::<usize>();
+        assert!(got > 0, "stick {solid} receives no shadow");
+    }
+    let mut rng = Rng(11);
+    assert!(check_faces_by_ray_casting(&scene, &s) > 0);
+    check_random_points(&scene, &s, &mut rng, 200);
+    assert!(check_map_directions(&scene, &s, &mut rng, 400) > 50);
+}
+
+#[test]
+fn report_is_deterministic_across_thread_counts() {
+    let scene = cyclic_scene();
+    let one = point_light_shadows(&scene, &Options { threads: Some(1) }).unwrap();
+    let two = point_light_shadows(&scene, &Options { threads: Some(2) }).unwrap();
+    let a = serde_json::to_string(&report(&scene, &one, false)).unwrap();
+    let b = serde_json::to_string(&report(&scene, &two, false)).unwrap();
+    assert_eq!(a, b);
+}
+
+type Fingerprint = (
+    Vec<(usize, usize, usize)>,
+    Vec<(usize, usize, usize, usize)>,
+);
+
+/// Combinatorial fingerprint: map sizes per light and per-receiver arrangement sizes.
+fn fingerprint(scene: &Scene) -> Fingerprint {
+    let s = run(scene);
+    let maps = s
+        .lights
+        .iter()
+        .map(|l| (l.map.vertices.len(), l.map.edges.len(), l.map.faces.len()))
+        .collect();
+    let recv = s
+        .receivers
+        .iter()
+        .map(|r| {
+            (
+                r.arrangement.num_vertices(),
+                r.arrangement.num_edges(),
+                r.arrangement.num_faces(),
+                r.shadow.len(),
+            )
+        })
+        .collect();
+    (maps, recv)
+}
+
+fn transform(scene_fn: impl Fn(&dyn Fn(Point3<Q>) -> Point3<Q>) -> Scene) -> Vec<Scene> {
+    let id = |q: Point3<Q>| q;
+    let translate = |q: Point3<Q>| {
+        let c = q.coords();
+        pq(
+            c[0].clone() + Q::from_i64_exact(7),
+            c[1].clone() - Q::from_i64_exact(3),
+            c[2].clone() + Q::from_i64_exact(2),
+        )
+    };
+    let scale = |q: Point3<Q>| {
+        let c = q.coords();
+        pq(
+            c[0].clone() * r(5, 2),
+            c[1].clone() * r(5, 2),
+            c[2].clone() * r(5, 2),
+        )
+    };
+    // Rotation about z by the Pythagorean angle (3/5, 4/5): exact and orientation-preserving.
+    let rotate = |q: Point3<Q>| {
+        let c = q.coords();
+        pq(
+            r(3, 5) * c[0].clone() - r(4, 5) * c[1].clone(),
+            r(4, 5) * c[0].clone() + r(3, 5) * c[1].clone(),
+            c[2].clone(),
+        )
+    };
+    vec![
+        scene_fn(&id),
+        scene_fn(&translate),
+        scene_fn(&scale),
+        scene_fn(&rotate),
+    ]
+}
+
+#[test]
+fn metamorphic_rigid_motions_and_scaling() {
+    let scenes = transform(|f| {
+        Scene::builder()
+            .add_lamina(vec![
+                f(p(-4, -4, 0)),
+                f(p(4, -4, 0)),
+                f(p(4, 4, 0)),
+                f(p(-4, 4, 0)),
+            ])
+            .add_polyhedron(
+                (0..8)
+                    .map(|i| f(p(i & 1, (i >> 1) & 1, (i >> 2) & 1)))
+                    .collect(),
+                BOX_FACES.iter().map(|f| f.to_vec()).collect(),
+            )
+            .add_lamina(vec![
+                f(p(-2, 0, 2)),
+                f(p(0, 0, 2)),
+                f(p(0, 2, 3)),
+                f(p(-2, 2, 3)),
+            ])
+            .add_light(Light::Point(f(pq(r(3, 1), r(2, 1), r(5, 1)))))
+            .add_light(Light::Point(f(pq(r(-3, 1), r(1, 2), r(6, 1)))))
+            .build()
+            .unwrap()
+    });
+    let base = fingerprint(&scenes[0]);
+    for s in &scenes[1..] {
+        assert_eq!(fingerprint(s), base);
+    }
+}
+
+/// The unit cube's faces (vertex i = (i&1, i>>1&1, i>>2&1)), counter-clockwise from outside.
+const BOX_FACES: [[usize; 4]; 6] = [
+    [0, 2, 3, 1],
+    [4, 5, 7, 6],
+    [0, 1, 5, 4],
+    [2, 6, 7, 3],
+    [0, 4, 6, 2],
+    [1, 3, 7, 5],
+];
+
+#[test]
+fn metamorphic_permuted_solids() {
+    let floor = vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)];
+    let tilted = vec![p(-2, 0, 2), p(0, 0, 2), p(0, 2, 3), p(-2, 2, 3)];
+    let light = Light::Point(pq(r(3, 1), r(2, 1), r(5, 1)));
+    let a = Scene::builder()
+        .add_lamina(floor.clone())
+        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_lamina(tilted.clone())
+        .add_light(light.clone())
+        .build()
+        .unwrap();
+    let b = Scene::builder()
+        .add_lamina(tilted)
+        .add_lamina(floor)
+        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_light(light)
+        .build()
+        .unwrap();
+    let (sa, sb) = (run(&a), run(&b));
+    let key = |scene: &Scene, s: &Shadows| {
+        let mut v: Vec<(usize, usize, usize, usize)> = s
+            .receivers
+            .iter()
+            .map(|r| {
+                (
+                    r.arrangement.num_vertices(),
+                    r.arrangement.num_edges(),
+                    r.arrangement.num_faces(),
+                    r.shadow.len(),
+                )
+            })
+            .collect();
+        v.sort();
+        let _ = scene;
+        (
+            v,
+            s.lights[0].map.vertices.len(),
+            s.lights[0].map.edges.len(),
+            s.lights[0].map.faces.len(),
+        )
+    };
+    assert_eq!(key(&a, &sa), key(&b, &sb));
+}
