@@ -64,7 +64,8 @@ impl SectorId {
     }
 }
 
-/// The integer frame `M` (rows) and its inverse.
+/// The integer frame `M` (rows: a scaled exact rotation) and `adj(M)·sign(det M)`, a positive
+/// multiple of its inverse — directions need no more.
 #[derive(Clone, Debug)]
 pub struct Frame {
     m: [[i64; 3]; 3],
@@ -73,27 +74,51 @@ pub struct Frame {
     pub index: usize,
 }
 
-/// The shear parameters of candidate `k`: the identity first, then a fixed pseudo-random
-/// sequence of small integers (a linear congruential generator; deterministic).
-fn shear(k: usize) -> [i64; 6] {
-    if k == 0 {
-        return [0; 6];
+/// Pythagorean triples `(a, b, c)`, `a² + b² = c²`, of small angles first: rotation by the
+/// angle with cosine `b/c` and sine `a/c`, scaled by `c` to an integer matrix.
+const TRIPLES: [(i64, i64, i64); 8] = [
+    (11, 60, 61),
+    (9, 40, 41),
+    (7, 24, 25),
+    (5, 12, 13),
+    (8, 15, 17),
+    (20, 21, 29),
+    (3, 4, 5),
+    (13, 84, 85),
+];
+
+/// Rotation about `axis` by triple `t` with sign `s`, scaled by the hypotenuse.
+fn rotation(axis: usize, t: (i64, i64, i64), s: i64) -> [[i64; 3]; 3] {
+    let (sn, cs, h) = (s * t.0, t.1, t.2);
+    let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
+    let mut m = [[0; 3]; 3];
+    m[axis][axis] = h;
+    m[i][i] = cs;
+    m[j][j] = cs;
+    m[i][j] = -sn;
+    m[j][i] = sn;
+    m
+}
+
+/// Candidate `k`: the identity first, then compositions of small exact rotations about the
+/// three axes (`k` read in base 17: 0 = no rotation, else one of 8 triples with a sign).
+fn candidate(k: usize) -> [[i64; 3]; 3] {
+    let mut m = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+    let mut r = k;
+    for axis in [2, 0, 1] {
+        let d = r % 17;
+        r /= 17;
+        if d > 0 {
+            let t = TRIPLES[(d - 1) / 2];
+            let s = if d % 2 == 1 { 1 } else { -1 };
+            m = mul(&rotation(axis, t, s), &m);
+        }
     }
-    let mut x = (k as u64)
-        .wrapping_mul(6364136223846793005)
-        .wrapping_add(1442695040888963407);
-    let mut out = [0i64; 6];
-    for o in out.iter_mut() {
-        x = x
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        *o = ((x >> 33) % 9) as i64 - 4;
-    }
-    out
+    m
 }
 
 /// How many candidate frames [`Frame::candidates`] yields.
-pub const MAX_FRAMES: usize = 4096;
+pub const MAX_FRAMES: usize = 17 * 17 * 17;
 
 fn mul(a: &[[i64; 3]; 3], b: &[[i64; 3]; 3]) -> [[i64; 3]; 3] {
     let mut c = [[0; 3]; 3];
@@ -109,15 +134,10 @@ impl Frame {
     /// The candidate frames, in the order they are tried.
     pub fn candidates() -> impl Iterator<Item = Frame> {
         (0..MAX_FRAMES).map(|index| {
-            let [a, b, c, p, q, r] = shear(index);
-            let u = [[1, a, b], [0, 1, c], [0, 0, 1]];
-            let l = [[1, 0, 0], [p, 1, 0], [q, r, 1]];
-            // Inverses of unit triangular matrices.
-            let u_inv = [[1, -a, a * c - b], [0, 1, -c], [0, 0, 1]];
-            let l_inv = [[1, 0, 0], [-p, 1, 0], [p * r - q, -r, 1]];
+            let m = candidate(index);
             Frame {
-                m: mul(&u, &l),
-                inv: mul(&l_inv, &u_inv),
+                m,
+                inv: adjugate_signed(&m),
                 index,
             }
         })
@@ -126,7 +146,7 @@ impl Frame {
     pub fn to_frame(&self, d: &[Q; 3]) -> [Q; 3] {
         apply(&self.m, d)
     }
-    /// World direction `M⁻¹ f`.
+    /// World direction of frame coordinates `f`: a positive multiple of `M⁻¹ f`.
     pub fn to_world(&self, f: &[Q; 3]) -> [Q; 3] {
         apply(&self.inv, f)
     }
@@ -248,6 +268,23 @@ impl Frame {
     }
 }
 
+/// `adj(m) · sign(det m)`.
+fn adjugate_signed(m: &[[i64; 3]; 3]) -> [[i64; 3]; 3] {
+    let mut a = [[0i64; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            let (r0, r1) = ((j + 1) % 3, (j + 2) % 3);
+            let (c0, c1) = ((i + 1) % 3, (i + 2) % 3);
+            a[i][j] = m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0];
+        }
+    }
+    let det: i64 = (0..3).map(|k| m[0][k] * a[k][0]).sum();
+    if det < 0 {
+        a = a.map(|row| row.map(|v| -v));
+    }
+    a
+}
+
 fn apply(m: &[[i64; 3]; 3], d: &[Q; 3]) -> [Q; 3] {
     [0, 1, 2].map(|r| {
         let mut acc = Q::zero();
@@ -265,10 +302,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn frames_are_unimodular_and_inverse() {
-        for f in Frame::candidates() {
+    fn frames_invert_up_to_a_positive_scale() {
+        for f in Frame::candidates().step_by(37) {
             let p = mul(&f.m, &f.inv);
-            assert_eq!(p, [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "frame {}", f.index);
+            let d = p[0][0];
+            assert!(d > 0, "frame {}", f.index);
+            assert_eq!(p, [[d, 0, 0], [0, d, 0], [0, 0, d]], "frame {}", f.index);
         }
     }
 

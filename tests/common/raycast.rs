@@ -104,8 +104,8 @@ pub fn lit(scene: &Scene, r: usize, x: &[Q; 3], light: &[Q; 3]) -> bool {
 /// vertex and has no face label).
 pub fn first_hit(scene: &Scene, eye: &[Q; 3], d: &[Q; 3]) -> Option<Vec<usize>> {
     use penumbra::scene::SolidKind;
-    let mut best: Option<Q> = None;
-    let mut out: Vec<(usize, bool)> = Vec::new();
+    // (depth, polygon, back-facing, hit on the polygon's boundary)
+    let mut hits: Vec<(Q, usize, bool, bool)> = Vec::new();
     for (p, poly) in scene.polygons.iter().enumerate() {
         let num = poly.offset.clone() - vec3::dot(&poly.normal, eye);
         let den = vec3::dot(&poly.normal, d);
@@ -121,18 +121,22 @@ pub fn first_hit(scene: &Scene, eye: &[Q; 3], d: &[Q; 3]) -> Option<Vec<usize>> 
         let pts: Vec<&Point3<Q>> = scene.polygon_points(p).collect();
         match point_in_polygon_3d(&h, &pts, &poly.normal) {
             Containment::Outside => continue,
-            Containment::Boundary => return None,
-            Containment::Inside => {}
-        }
-        match &best {
-            Some(b) if t > *b => {}
-            Some(b) if t == *b => out.push((p, back)),
-            _ => {
-                best = Some(t);
-                out = vec![(p, back)];
-            }
+            Containment::Boundary => hits.push((t, p, back, true)),
+            Containment::Inside => hits.push((t, p, back, false)),
         }
     }
+    let Some(best) = hits.iter().map(|h| h.0.clone()).min() else {
+        return Some(Vec::new());
+    };
+    // A boundary met first (or at the first depth): the direction is on a map edge.
+    if hits.iter().any(|h| h.3 && h.0 == best) {
+        return None;
+    }
+    let mut out: Vec<(usize, bool)> = hits
+        .into_iter()
+        .filter(|h| h.0 == best)
+        .map(|h| (h.1, h.2))
+        .collect();
     if out.iter().any(|x| x.1) {
         out.retain(|x| x.1);
     }
