@@ -1,0 +1,242 @@
+//! `penumbra shadows` and `penumbra demo` end to end: the files written, the report's schema,
+//! byte-identical output across thread counts, and bad input (exit code 2, a message, nothing
+//! written).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("penumbra-shadows-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn penumbra(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_penumbra"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+fn example(name: &str) -> String {
+    format!("{}/examples/scenes/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn report(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn shadows_writes_report_and_pictures() {
+    let out = tmp("boxes");
+    let (code, stdout, stderr) = penumbra(&[
+        "shadows",
+        &example("boxes.json"),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.contains("22 receivers"), "{stdout}");
+    let r = report(&out);
+    // Every polygon is a receiver: floor lamina 2 + three boxes 3·6 + tilted lamina 2.
+    let recv = r["receivers"].as_array().unwrap();
+    assert_eq!(recv.len(), 22);
+    for x in recv {
+        for key in [
+            "solid",
+            "face",
+            "normal",
+            "polygon",
+            "shadow_edges",
+            "faces",
+            "arrangement",
+        ] {
+            assert!(x.get(key).is_some(), "receiver lacks {key}");
+        }
+        for f in x["faces"].as_array().unwrap() {
+            assert!(f["outer"].as_array().unwrap().len() >= 3);
+            assert!(f["holes"].is_array() && f["lights_seen"].is_array());
+        }
+        for e in x["shadow_edges"].as_array().unwrap() {
+            assert_eq!(e["kind"], "segment");
+            assert_eq!(e["endpoints"]["exact"].as_array().unwrap().len(), 2);
+            assert_eq!(e["delimiters"].as_array().unwrap().len(), 2);
+        }
+    }
+    assert!(r["boundary_tolerance"].as_f64().unwrap() < 1e-12);
+    assert_eq!(r["stats"]["stabbers"], 0);
+    assert!(r["stats"].get("time_ms").is_none());
+    // The scene seen from each light, and one picture per receiver with shadow edges.
+    assert!(out.join("light-0.svg").exists() && out.join("light-1.svg").exists());
+    let with_edges = recv
+        .iter()
+        .filter(|x| !x["shadow_edges"].as_array().unwrap().is_empty())
+        .count();
+    let svgs = std::fs::read_dir(&out)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .file_name()
+                .to_string_lossy()
+                .starts_with("receiver-")
+        })
+        .count();
+    assert_eq!(svgs, with_edges);
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn report_is_byte_identical_across_runs_and_threads() {
+    let a = tmp("det-a");
+    let b = tmp("det-b");
+    assert_eq!(
+        penumbra(&[
+            "shadows",
+            &example("boxes.json"),
+            "--out",
+            a.to_str().unwrap(),
+            "--threads",
+            "1"
+        ])
+        .0,
+        0
+    );
+    assert_eq!(
+        penumbra(&[
+            "shadows",
+            &example("boxes.json"),
+            "--out",
+            b.to_str().unwrap(),
+            "--threads",
+            "2"
+        ])
+        .0,
+        0
+    );
+    for f in ["report.json", "light-0.svg", "receiver-0-0.svg"] {
+        assert_eq!(
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&a);
+    let _ = std::fs::remove_dir_all(&b);
+}
+
+#[test]
+fn timings_on_request() {
+    let out = tmp("timings");
+    assert_eq!(
+        penumbra(&[
+            "shadows",
+            &example("two-tetrahedra.json"),
+            "--out",
+            out.to_str().unwrap(),
+            "--timings"
+        ])
+        .0,
+        0
+    );
+    assert!(report(&out)["stats"]["time_ms"]["visibility_maps"].is_number());
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn demo_writes_every_scene() {
+    let out = tmp("demo");
+    let (code, stdout, stderr) = penumbra(&["demo", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stderr}");
+    for name in ["two-tetrahedra", "boxes"] {
+        assert!(stdout.contains(name));
+        assert!(out.join(name).join("report.json").exists());
+        assert!(out.join(name).join("light-0.svg").exists());
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// Bad input: exit code 2, a message naming the problem, and the output directory untouched.
+fn refused(name: &str, scene: &[u8], expect: &str) {
+    let dir = tmp(&format!("bad-{name}"));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("scene.json");
+    std::fs::write(&file, scene).unwrap();
+    let out = dir.join("out");
+    let (code, stdout, stderr) = penumbra(&[
+        "shadows",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{name}: {stderr}");
+    assert!(stdout.is_empty(), "{name}: {stdout}");
+    assert!(
+        stderr.contains(expect),
+        "{name}: {stderr:?} lacks {expect:?}"
+    );
+    assert!(!stderr.contains("panicked"), "{name}");
+    assert!(!out.exists(), "{name}: output written");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_input_writes_nothing() {
+    let floor = r#"{"lamina": [[-4,-4,0],[4,-4,0],[4,4,0],[-4,4,0]]}"#;
+    refused("json", b"{\"solids\": [", "JSON");
+    refused("utf8", b"{\"solids\": [\xff]}", "UTF-8");
+    refused(
+        "unknown-field",
+        format!(r#"{{"solids": [{floor}], "lights": [{{"point": [0,0,1], "colour": 1}}]}}"#)
+            .as_bytes(),
+        "colour",
+    );
+    refused(
+        "linear-light",
+        format!(r#"{{"solids": [{floor}], "lights": [{{"linear": [[0,0,1],[1,0,1]]}}]}}"#)
+            .as_bytes(),
+        "not supported",
+    );
+    refused(
+        "nan",
+        format!(r#"{{"solids": [{floor}], "lights": [{{"point": [0,"NaN",1]}}]}}"#).as_bytes(),
+        "NaN",
+    );
+    refused(
+        "inverted-box",
+        br#"{"solids": [{"box": {"min": [0,0,0], "max": [1,-1,1]}}], "lights": []}"#,
+        "box",
+    );
+    refused(
+        "light-inside",
+        br#"{"solids": [{"box": {"min": [0,0,0], "max": [2,2,2]}}], "lights": [{"point": [1,1,1]}]}"#,
+        "light",
+    );
+    let (code, _, stderr) = penumbra(&[
+        "shadows",
+        "/nonexistent/scene.json",
+        "--out",
+        "/tmp/penumbra-never",
+    ]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("nonexistent"));
+    assert!(!Path::new("/tmp/penumbra-never").exists());
+    assert_eq!(penumbra(&["shadows", &example("boxes.json")]).0, 2); // no --out
+    assert_eq!(
+        penumbra(&[
+            "shadows",
+            &example("boxes.json"),
+            "--out",
+            "/tmp/x",
+            "--threads",
+            "0"
+        ])
+        .0,
+        2
+    );
+}
