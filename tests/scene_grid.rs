@@ -5,63 +5,32 @@
 //! (default 3).
 
 use penumbra::kernel::Point3;
-use penumbra::num::{parse_rational, RationalBackend, Q};
-use penumbra::scene::{Scene, SceneError};
+use penumbra::num::Q;
+use penumbra::scene::grid::{add_box_stack_grid, read_obj};
+use penumbra::scene::{Scene, SceneBuilder, SceneError};
 
-const BOX_STACK: &str = "/work/shared/testdata/discontinuitymesh/box-stack.obj";
+const BOX_STACK: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../shared/testdata/discontinuitymesh/box-stack.obj"
+);
 
-fn grid(text: &str, n: usize, last_onto_first: bool) -> (Vec<Point3<Q>>, Vec<Vec<usize>>) {
-    let verts: Vec<[Q; 3]> = text
-        .lines()
-        .filter_map(|l| l.strip_prefix("v "))
-        .map(|l| {
-            let t: Vec<Q> = l
-                .split_whitespace()
-                .map(|s| parse_rational::<Q>(s).unwrap())
-                .collect();
-            [t[0].clone(), t[1].clone(), t[2].clone()]
-        })
-        .collect();
-    let faces: Vec<Vec<usize>> = text
-        .lines()
-        .filter_map(|l| l.strip_prefix("f "))
-        .map(|f| {
-            f.split_whitespace()
-                .map(|t| t.split('/').next().unwrap().parse::<usize>().unwrap() - 1)
-                .collect()
-        })
-        .collect();
-    let (mut vs, mut fs) = (Vec::new(), Vec::new());
-    for i in 0..n {
-        for j in 0..n {
-            let base = vs.len();
-            let r = (67 * i + 79 * j) % 4;
-            let (ti, tj) = if last_onto_first && i == n - 1 && j == n - 1 {
-                (0, 0)
-            } else {
-                (i, j)
-            };
-            for [x, y, z] in &verts {
-                let (rx, rz) = match r {
-                    0 => (x.clone(), z.clone()),
-                    1 => (z.clone(), -x.clone()),
-                    2 => (-x.clone(), -z.clone()),
-                    _ => (-z.clone(), x.clone()),
-                };
-                vs.push(Point3::new([
-                    rx + Q::from_i64_exact(10 * ti as i64),
-                    y.clone(),
-                    rz + Q::from_i64_exact(10 * tj as i64),
-                ]));
-            }
-            fs.extend(
-                faces
-                    .iter()
-                    .map(|f| f.iter().map(|k| k + base).collect::<Vec<_>>()),
-            );
-        }
+/// The grid (`penumbra::scene::grid`), optionally with the last copy moved onto the first.
+fn grid(text: &str, n: usize, last_onto_first: bool) -> SceneBuilder {
+    let (vs, fs) = read_obj(text, BOX_STACK).unwrap();
+    let mut b = Scene::builder();
+    add_box_stack_grid(&mut b, &vs, &fs, n);
+    if last_onto_first && n > 1 {
+        // One more copy, turned a quarter, at the first copy's place.
+        let turned: Vec<Point3<Q>> = vs
+            .iter()
+            .map(|v| {
+                let [x, y, z] = v.coords();
+                Point3::new([z.clone(), y.clone(), -x.clone()])
+            })
+            .collect();
+        b.add_mesh(turned, fs);
     }
-    (vs, fs)
+    b
 }
 
 #[test]
@@ -74,9 +43,9 @@ fn box_stack_grid_validates() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(3);
-    let (vs, fs) = grid(&text, n, false);
+    let b = grid(&text, n, false);
     let t = std::time::Instant::now();
-    let s = Scene::builder().add_mesh(vs, fs).build().unwrap();
+    let s = b.build().unwrap();
     eprintln!(
         "grid {n}: {} faces validated in {:?}",
         s.polygons.len(),
@@ -86,8 +55,7 @@ fn box_stack_grid_validates() {
     assert_eq!(s.polygons.len(), 48 * n * n);
     if n > 1 {
         // the last copy moved onto the first (with another rotation) interpenetrates it
-        let (vs, fs) = grid(&text, n, true);
-        let r = Scene::builder().add_mesh(vs, fs).build();
+        let r = grid(&text, n, true).build();
         assert!(
             matches!(r, Err(SceneError::Interpenetrating { .. })),
             "{:?}",

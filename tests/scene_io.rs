@@ -320,7 +320,10 @@ fn off_reading() {
 
 #[test]
 fn box_stack_mesh_is_four_closed_boxes() {
-    let path = "/work/shared/testdata/discontinuitymesh/box-stack.obj";
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/testdata/discontinuitymesh/box-stack.obj"
+    );
     if !Path::new(path).exists() {
         eprintln!("skipping: {path} not present");
         return;

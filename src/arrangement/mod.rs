@@ -643,8 +643,9 @@ impl Arrangement {
     }
 
     /// An exact point strictly inside face `f` (deterministic): the midpoint `m` of the first
-    /// boundary edge of `f`, moved halfway to the nearest edge or vertex met by the axis-parallel
-    /// ray from `m` into `f` (or by one unit if there is none).
+    /// boundary edge of `f`, moved halfway to the nearest point of `f`'s own boundary (its
+    /// cycles and isolated vertices) met by the axis-parallel ray from `m` into `f` (or by one
+    /// unit if there is none). Linear in the size of `f`'s boundary.
     ///
     /// # Example
     /// ```
@@ -704,7 +705,10 @@ impl Arrangement {
             }
         };
         let fb = |v: VertexId| (self.vbox[v][2 * fx], self.vbox[v][2 * fx + 1]);
-        for &(u, v) in &self.edges {
+        // Only the face's own boundary can stop the ray before it leaves the face: any path
+        // out of `f` crosses `f`'s boundary (outer cycle, holes, isolated vertices).
+        for e in self.face_edges(f) {
+            let (u, v) = self.edges[e];
             let ((ul, uh), (vl, vh)) = (fb(u), fb(v));
             if ul.min(vl) > mhi || uh.max(vh) < mlo {
                 continue;
@@ -726,7 +730,7 @@ impl Arrangement {
                 consider(t);
             }
         }
-        for v in (0..self.points.len()).filter(|&v| self.degree[v] == 0) {
+        for &v in self.face_isolated(f) {
             if &self.points[v].coords()[fx] == mf {
                 consider(self.points[v].coords()[k].clone());
             }

@@ -30,6 +30,7 @@
 mod build;
 mod error;
 mod geom;
+pub mod grid;
 mod inside;
 mod interpenetration;
 mod json;

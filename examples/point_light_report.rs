@@ -1,0 +1,141 @@
+//! Stage times and map sizes of the point-light pipeline on the benchmark scenes, for
+//! `docs/bench/point-light.md` (the filtered-vs-exact ratios come from `benches/point_light.rs`).
+//!
+//! `cargo run --release --example point_light_report -- [MAX_N] [SOUP_SIZES...]`
+
+use penumbra::kernel::Point3;
+use penumbra::num::filter::{self, Pred};
+use penumbra::num::{RationalBackend, Q};
+use penumbra::scene::grid::{add_box_stack_grid, read_obj};
+use penumbra::scene::{Light, Scene};
+use penumbra::shadow::{point_light_shadows, Options, Shadows};
+use std::time::Instant;
+
+fn grid(n: usize) -> Scene {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/testdata/discontinuitymesh/box-stack.obj"
+    );
+    let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
+    let (vs, fs) = read_obj(&text, path).expect("valid OBJ");
+    let mut b = Scene::builder();
+    add_box_stack_grid(&mut b, &vs, &fs, n);
+    let c = 5.0 * (n as f64 - 1.0);
+    let at = |v: f64, d: f64| {
+        Q::from_f64_exact(((c * d + 200.0 * v) * 1000.0).round() / 1000.0).unwrap()
+    };
+    b.add_light(Light::Point(Point3::new([
+        at(-0.211, 1.0),
+        at(0.906, 0.0),
+        at(0.366, 1.0),
+    ])));
+    b.build().expect("valid grid")
+}
+
+/// `count` random triangles, each inside its own unit cell of a k × k × 3 block (so none
+/// interpenetrate), over a floor, lit from above. Coordinates are multiples of 1/64.
+fn soup(count: usize, seed: u64) -> Scene {
+    let mut x = seed;
+    let mut next = move || {
+        x = x
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (x >> 33) as i64
+    };
+    let k = ((count as f64 / 3.0).sqrt().ceil() as i64).max(1);
+    let mut b = Scene::builder();
+    let e = k * 2;
+    b.add_lamina(vec![
+        Point3::from_i64(-1, -1, 0),
+        Point3::from_i64(e + 1, -1, 0),
+        Point3::from_i64(e + 1, e + 1, 0),
+        Point3::from_i64(-1, e + 1, 0),
+    ]);
+    let mut made = 0;
+    'cells: for cz in 0..3 {
+        for cy in 0..k {
+            for cx in 0..k {
+                if made == count {
+                    break 'cells;
+                }
+                let base = [2 * cx, 2 * cy, 1 + 2 * cz];
+                let pt = |n: &mut dyn FnMut() -> i64| {
+                    Point3::new([0, 1, 2].map(|a| Q::from_ratio(64 * base[a] + 4 + n() % 120, 64)))
+                };
+                let (p0, p1, p2) = (pt(&mut next), pt(&mut next), pt(&mut next));
+                let (a, c) = (p1.sub(&p0), p2.sub(&p0));
+                let n = penumbra::kernel::vec3::cross(&a, &c);
+                if n.iter().all(|v| *v == Q::from_i64_exact(0)) {
+                    continue;
+                }
+                b.add_lamina(vec![p0, p1, p2]);
+                made += 1;
+            }
+        }
+    }
+    b.add_light(Light::Point(Point3::new([
+        Q::from_ratio(2 * k + 3, 3),
+        Q::from_ratio(k, 2),
+        Q::from_i64_exact(4 * k + 9),
+    ])));
+    b.build().expect("valid soup")
+}
+
+fn best_of(scene: &Scene, runs: usize) -> (Shadows, f64) {
+    let mut best = f64::INFINITY;
+    let mut last = None;
+    for _ in 0..runs {
+        let t = Instant::now();
+        let s = point_light_shadows(scene, &Options { threads: Some(1) }).unwrap();
+        best = best.min(t.elapsed().as_secs_f64());
+        last = Some(s);
+    }
+    (last.unwrap(), best)
+}
+
+fn row(name: &str, scene: &Scene) {
+    filter::set_always_exact(false);
+    let (s, t) = best_of(scene, 3);
+    filter::set_always_exact(true);
+    let (_, te) = best_of(scene, 3);
+    filter::set_always_exact(false);
+    let m = &s.lights[0].map;
+    let chart_edges: usize = m.sectors.iter().map(|x| x.arrangement.num_edges()).sum();
+    println!(
+        "| {name} | {} | {} / {} / {} | {chart_edges} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {} / {} |",
+        scene.polygons.len(),
+        m.vertices.len(),
+        m.edges.len(),
+        m.faces.len(),
+        s.edges.len(),
+        s.timings.visibility.as_secs_f64() * 1e3,
+        s.timings.shadow_edges.as_secs_f64() * 1e3,
+        s.timings.arrangements.as_secs_f64() * 1e3,
+        t * 1e3,
+        te * 1e3,
+        te / t,
+        s.stats.filtered(Pred::Orient2d),
+        s.stats.exact(Pred::Orient2d),
+    );
+}
+
+fn main() {
+    let args: Vec<usize> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    let max_n = args.first().copied().unwrap_or(3);
+    let soups: Vec<usize> = if args.len() > 1 {
+        args[1..].to_vec()
+    } else {
+        vec![50, 200]
+    };
+    println!("| scene | faces | map V / E / F | chart edges | shadow edges | visibility ms | shadow edges ms | arrangements ms | total ms | always-exact ms | exact / filtered | orient2d filtered / exact |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for n in 1..=max_n {
+        row(&format!("box-stack grid N={n}"), &grid(n));
+    }
+    for c in soups {
+        row(&format!("triangle soup {c}"), &soup(c, 7));
+    }
+}

@@ -1,0 +1,64 @@
+//! The public discontinuity-meshing benchmark's scene recipe (`testdata/discontinuitymesh/`):
+//! an N × N grid of box stacks.
+
+use super::build::SceneBuilder;
+use super::error::SceneError;
+use super::mesh::parse_obj;
+use crate::kernel::Point3;
+use crate::num::{RationalBackend, Q};
+
+/// A mesh: exact vertices and faces as 0-based vertex indices.
+pub type Mesh = (Vec<Point3<Q>>, Vec<Vec<usize>>);
+
+/// Reads OBJ text into exact vertices and 0-based faces (`file` names it in errors), as the
+/// scene's `{"mesh": ...}` loader does.
+pub fn read_obj(text: &str, file: &str) -> Result<Mesh, SceneError> {
+    parse_obj(text, file)
+}
+
+/// Adds the benchmark's grid of step `n` to `builder`: `n × n` copies of the mesh, copy
+/// `(i, j)` rotated about the y axis by `((67 i + 79 j) mod 4)` quarter turns (exact) and
+/// translated by `(10 i, 0, 10 j)`. With `box-stack.obj` that is `48 n²` faces.
+///
+/// ```
+/// use penumbra::kernel::Point3;
+/// use penumbra::num::Q;
+/// use penumbra::scene::{grid::add_box_stack_grid, Scene};
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// // A unit cube as the "stack": 2 × 2 copies, 10 apart.
+/// let v: Vec<_> = (0..8).map(|i| p(i & 1, (i >> 1) & 1, (i >> 2) & 1)).collect();
+/// let f = vec![vec![0, 2, 3, 1], vec![4, 5, 7, 6], vec![0, 1, 5, 4], vec![2, 6, 7, 3], vec![0, 4, 6, 2], vec![1, 3, 7, 5]];
+/// let mut b = Scene::builder();
+/// add_box_stack_grid(&mut b, &v, &f, 2);
+/// assert_eq!(b.build().unwrap().polygons.len(), 24);
+/// ```
+pub fn add_box_stack_grid(
+    builder: &mut SceneBuilder,
+    vertices: &[Point3<Q>],
+    faces: &[Vec<usize>],
+    n: usize,
+) {
+    for i in 0..n {
+        for j in 0..n {
+            let quarter = (67 * i + 79 * j) % 4;
+            let moved: Vec<Point3<Q>> = vertices
+                .iter()
+                .map(|v| {
+                    let [x, y, z] = v.coords();
+                    let (x, z) = match quarter {
+                        0 => (x.clone(), z.clone()),
+                        1 => (z.clone(), -x.clone()),
+                        2 => (-x.clone(), -z.clone()),
+                        _ => (-z.clone(), x.clone()),
+                    };
+                    Point3::new([
+                        x + Q::from_i64_exact(10 * i as i64),
+                        y.clone(),
+                        z + Q::from_i64_exact(10 * j as i64),
+                    ])
+                })
+                .collect();
+            builder.add_mesh(moved, faces.to_vec());
+        }
+    }
+}
