@@ -30,3 +30,8 @@ pub mod scene;
 pub mod shadow;
 pub mod topology;
 pub mod visibility;
+
+/// The README's examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -355,7 +355,7 @@ const BOX_FACES: [[usize; 4]; 6] = [
 ];
 
 #[test]
-fn metamorphic_permuted_solids() {
+fn metamorphic_permuted_solids_and_faces() {
     let floor = vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)];
     let tilted = vec![p(-2, 0, 2), p(0, 0, 2), p(0, 2, 3), p(-2, 2, 3)];
     let light = Light::Point(pq(r(3, 1), r(2, 1), r(5, 1)));
@@ -366,10 +366,22 @@ fn metamorphic_permuted_solids() {
         .add_light(light.clone())
         .build()
         .unwrap();
+    // Solids permuted, and the box given as a polyhedron with its faces in reverse order and
+    // each face's cycle rotated.
+    let faces: Vec<Vec<usize>> = BOX_FACES
+        .iter()
+        .rev()
+        .map(|f| vec![f[2], f[3], f[0], f[1]])
+        .collect();
     let b = Scene::builder()
         .add_lamina(tilted)
         .add_lamina(floor)
-        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_polyhedron(
+            (0..8)
+                .map(|i| p(i & 1, (i >> 1) & 1, (i >> 2) & 1))
+                .collect(),
+            faces,
+        )
         .add_light(light)
         .build()
         .unwrap();
