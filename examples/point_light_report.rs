@@ -1,7 +1,8 @@
 //! Stage times and map sizes of the point-light pipeline on the benchmark scenes, for
 //! `docs/bench/point-light.md` (the filtered-vs-exact ratios come from `benches/point_light.rs`).
 //!
-//! `cargo run --release --example point_light_report -- [MAX_N] [SOUP_SIZES...]`
+//! `cargo run --release --example point_light_report -- [GRID_STEPS] [SOUP_SIZES]`, each a
+//! comma-separated list (default `1,2,3` and `50,200`).
 
 use penumbra::kernel::Point3;
 use penumbra::num::filter::{self, Pred};
@@ -120,19 +121,19 @@ fn row(name: &str, scene: &Scene) {
 }
 
 fn main() {
-    let args: Vec<usize> = std::env::args()
-        .skip(1)
-        .filter_map(|a| a.parse().ok())
-        .collect();
-    let max_n = args.first().copied().unwrap_or(3);
-    let soups: Vec<usize> = if args.len() > 1 {
-        args[1..].to_vec()
-    } else {
-        vec![50, 200]
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let list = |i: usize, default: &str| -> Vec<usize> {
+        args.get(i)
+            .map(String::as_str)
+            .unwrap_or(default)
+            .split(',')
+            .filter_map(|x| x.parse().ok())
+            .collect()
     };
+    let (grids, soups) = (list(0, "1,2,3"), list(1, "50,200"));
     println!("| scene | faces | map V / E / F | chart edges | shadow edges | visibility ms | shadow edges ms | arrangements ms | total ms | always-exact ms | exact / filtered | orient2d filtered / exact |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
-    for n in 1..=max_n {
+    for n in grids {
         row(&format!("box-stack grid N={n}"), &grid(n));
     }
     for c in soups {

@@ -107,3 +107,58 @@ proptest! {
         }
     }
 }
+
+/// Three thin strips over a floor, each passing over the next at one crossing and under the
+/// previous at the other (cyclic overlap), with lattice-random shapes and lights.
+fn strips(t: [(i64, i64); 3], light: Point3<Q>) -> Result<Scene, SceneError> {
+    let q = |v: i64, d: i64| Q::from_ratio(v, d);
+    let mut b = Scene::builder();
+    b.add_lamina(vec![
+        p(-20, -20, 0),
+        p(30, -20, 0),
+        p(30, 30, 0),
+        p(-20, 30, 0),
+    ]);
+    for k in 0..3 {
+        let (a, c) = (t[k], t[(k + 1) % 3]);
+        let u = (c.0 - a.0, c.1 - a.1);
+        // Width 1/20 of the length, from 1/5 before a to 1/5 past c, falling from z = 2 to 1.
+        let at = |s: Q, side: i64| {
+            let z = Q::from_i64_exact(2) - (s.clone() + q(1, 5)) / q(7, 5);
+            Point3::new([
+                Q::from_i64_exact(a.0) + s.clone() * Q::from_i64_exact(u.0) - q(side * u.1, 20),
+                Q::from_i64_exact(a.1) + s * Q::from_i64_exact(u.1) + q(side * u.0, 20),
+                z,
+            ])
+        };
+        b.add_lamina(vec![
+            at(q(-1, 5), -1),
+            at(q(6, 5), -1),
+            at(q(6, 5), 1),
+            at(q(-1, 5), 1),
+        ]);
+    }
+    b.add_light(Light::Point(light));
+    b.build()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
+
+    #[test]
+    fn cyclic_overlap_triples(
+        a in (0i64..3, 0i64..3),
+        b in (6i64..10, 0i64..3),
+        c in (2i64..7, 6i64..10),
+        light in (-2i64..10, -2i64..10, 6i64..14),
+        seed in any::<u64>(),
+    ) {
+        let l = p(light.0, light.1, light.2);
+        match strips([a, b, c], l) {
+            Ok(scene) => check(&scene, seed)?,
+            // Strips of a degenerate (thin) triangle may cross at equal heights.
+            Err(SceneError::Interpenetrating { .. }) => {}
+            Err(e) => return Err(TestCaseError::fail(format!("unexpected {e}"))),
+        }
+    }
+}
