@@ -410,3 +410,16 @@ fn metamorphic_permuted_solids_and_faces() {
     };
     assert_eq!(key(&a, &sa), key(&b, &sb));
 }
+
+#[test]
+fn demo_scenes_agree_with_ray_casting() {
+    // Several lights per scene: each face of each receiver is checked for every light.
+    let mut rng = Rng(5);
+    for d in penumbra::io::demo::DEMOS {
+        let scene = Scene::from_json_str(d.json, std::path::Path::new(".")).unwrap();
+        let s = run(&scene);
+        assert!(check_map_faces(&scene, &s) > 0);
+        assert!(check_faces_by_ray_casting(&scene, &s) > 0, "{}", d.name);
+        check_random_points(&scene, &s, &mut rng, 40);
+    }
+}
