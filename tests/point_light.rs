@@ -423,3 +423,102 @@ fn demo_scenes_agree_with_ray_casting() {
         check_random_points(&scene, &s, &mut rng, 40);
     }
 }
+
+/// A prism over a simple polygon `base` (counter-clockwise from above), from z = 0 to z = h.
+fn prism(base: &[(i64, i64)], h: i64) -> (Vec<Point3<Q>>, Vec<Vec<usize>>) {
+    let n = base.len();
+    let mut v: Vec<Point3<Q>> = base.iter().map(|&(x, y)| p(x, y, 0)).collect();
+    v.extend(base.iter().map(|&(x, y)| p(x, y, h)));
+    let mut f = vec![(0..n).rev().collect::<Vec<_>>(), (n..2 * n).collect()];
+    for k in 0..n {
+        let k1 = (k + 1) % n;
+        f.push(vec![k, k1, n + k1, n + k]);
+    }
+    (v, f)
+}
+
+#[test]
+fn genus_one_solid_lets_light_through_its_hole() {
+    // A square frame (outer [0,3]², hole [1,2]², height 1; 16 quads, genus 1) on a floor, lit
+    // from above the hole: the floor's shadow is an annulus around a lit square — a dark face
+    // with a hole and a lit face inside it.
+    let o = [(0, 0), (3, 0), (3, 3), (0, 3)];
+    let i = [(1, 1), (2, 1), (2, 2), (1, 2)];
+    let mut v: Vec<Point3<Q>> = Vec::new();
+    for z in [0, 1] {
+        v.extend(o.iter().map(|&(x, y)| p(x, y, z)));
+    }
+    for z in [0, 1] {
+        v.extend(i.iter().map(|&(x, y)| p(x, y, z)));
+    }
+    let mut f = Vec::new();
+    for k in 0..4 {
+        let k1 = (k + 1) % 4;
+        f.push(vec![4 + k, 4 + k1, 12 + k1, 12 + k]); // top
+        f.push(vec![k, 8 + k, 8 + k1, k1]); // bottom
+        f.push(vec![k, k1, 4 + k1, 4 + k]); // outer wall
+        f.push(vec![8 + k1, 8 + k, 12 + k, 12 + k1]); // inner wall
+    }
+    let scene = Scene::builder()
+        .add_lamina(vec![p(-6, -6, 0), p(9, -6, 0), p(9, 9, 0), p(-6, 9, 0)])
+        .add_polyhedron(v, f)
+        .add_light(Light::Point(pq(r(3, 2), r(13, 10), r(6, 1))))
+        .build()
+        .unwrap();
+    let s = run(&scene);
+    let fl = upper_floor(&scene);
+    let arr = &s.receivers[fl].arrangement;
+    let dark_with_hole = s.receivers[fl]
+        .faces
+        .iter()
+        .any(|face| face.lights_seen.is_empty() && !arr.face_holes(face.face).is_empty());
+    assert!(dark_with_hole, "the shadow annulus is a face with a hole");
+    let lit_faces = s.receivers[fl]
+        .faces
+        .iter()
+        .filter(|f| f.lights_seen == vec![0])
+        .count();
+    assert_eq!(lit_faces, 2, "outside the shadow, and under the hole");
+    let mut rng = Rng(13);
+    assert!(check_map_faces(&scene, &s) > 0);
+    check_faces_by_ray_casting(&scene, &s);
+    check_random_points(&scene, &s, &mut rng, 200);
+}
+
+#[test]
+fn non_convex_faces() {
+    // An L-shaped prism (non-convex top and bottom hexagons) beside a U-shaped one, on a floor.
+    let (lv, lf) = prism(&[(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)], 1);
+    let (uv, uf) = prism(
+        &[
+            (3, 0),
+            (6, 0),
+            (6, 3),
+            (5, 3),
+            (5, 1),
+            (4, 1),
+            (4, 3),
+            (3, 3),
+        ],
+        2,
+    );
+    for light in [
+        pq(r(3, 1), r(3, 1), r(3, 1)),
+        pq(r(9, 2), r(2, 1), r(5, 1)),
+        pq(r(-1, 1), r(5, 2), r(3, 2)),
+    ] {
+        let scene = Scene::builder()
+            .add_lamina(vec![p(-6, -6, 0), p(12, -6, 0), p(12, 12, 0), p(-6, 12, 0)])
+            .add_polyhedron(lv.clone(), lf.clone())
+            .add_polyhedron(uv.clone(), uf.clone())
+            .add_light(Light::Point(light))
+            .build()
+            .unwrap();
+        let s = run(&scene);
+        assert!(!s.edges.is_empty());
+        let mut rng = Rng(17);
+        check_map_faces(&scene, &s);
+        check_faces_by_ray_casting(&scene, &s);
+        check_random_points(&scene, &s, &mut rng, 100);
+    }
+}
