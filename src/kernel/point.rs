@@ -19,6 +19,8 @@ use crate::num::{rational_from_f64, Interval, NumberError, RationalBackend, Ring
 pub struct Point3<R = Q> {
     c: [R; 3],
     approx: [f64; 3],
+    /// Enclosing intervals of the coordinates, computed once.
+    enc: [Interval; 3],
     f64_exact: bool,
 }
 
@@ -38,12 +40,15 @@ impl<R: RationalBackend> Point3<R> {
     /// A point from exact coordinates.
     pub fn new(c: [R; 3]) -> Point3<R> {
         let approx = [c[0].to_f64(), c[1].to_f64(), c[2].to_f64()];
-        let f64_exact = (0..3).all(|i| {
-            approx[i].is_finite() && R::from_f64_exact(approx[i]).is_some_and(|e| e == c[i])
+        let enc = [0, 1, 2].map(|i| {
+            let (lo, hi) = c[i].enclose();
+            Interval::new(lo, hi)
         });
+        let f64_exact = (0..3).all(|i| approx[i].is_finite() && enc[i].lo() == enc[i].hi());
         Point3 {
             c,
             approx,
+            enc,
             f64_exact,
         }
     }
@@ -77,14 +82,7 @@ impl<R: RationalBackend> Point3<R> {
     }
     /// Enclosing intervals of the coordinates.
     pub fn enclose(&self) -> [Interval; 3] {
-        if self.f64_exact {
-            return self.approx.map(Interval::point);
-        }
-        let e = |r: &R| {
-            let (lo, hi) = r.enclose();
-            Interval::new(lo, hi)
-        };
-        [e(&self.c[0]), e(&self.c[1]), e(&self.c[2])]
+        self.enc
     }
     /// `self - o` as an exact vector.
     pub fn sub(&self, o: &Point3<R>) -> [R; 3] {

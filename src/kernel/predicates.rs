@@ -28,6 +28,8 @@ use crate::num::{Interval, RationalBackend, Ring, Sign};
 pub struct Point2<R = crate::num::Q> {
     c: [R; 2],
     approx: [f64; 2],
+    /// Enclosing intervals of the coordinates, computed once (the interval filter's input).
+    enc: [Interval; 2],
     f64_exact: bool,
 }
 
@@ -42,12 +44,15 @@ impl<R: RationalBackend> Point2<R> {
     /// A point from exact coordinates.
     pub fn new(c: [R; 2]) -> Point2<R> {
         let approx = [c[0].to_f64(), c[1].to_f64()];
-        let f64_exact = (0..2).all(|i| {
-            approx[i].is_finite() && R::from_f64_exact(approx[i]).is_some_and(|e| e == c[i])
+        let enc = [0, 1].map(|i| {
+            let (lo, hi) = c[i].enclose();
+            Interval::new(lo, hi)
         });
+        let f64_exact = (0..2).all(|i| approx[i].is_finite() && enc[i].lo() == enc[i].hi());
         Point2 {
             c,
             approx,
+            enc,
             f64_exact,
         }
     }
@@ -64,14 +69,7 @@ impl<R: RationalBackend> Point2<R> {
         self.approx
     }
     fn enclose(&self) -> [Interval; 2] {
-        if self.f64_exact {
-            return self.approx.map(Interval::point);
-        }
-        let e = |r: &R| {
-            let (lo, hi) = r.enclose();
-            Interval::new(lo, hi)
-        };
-        [e(&self.c[0]), e(&self.c[1])]
+        self.enc
     }
 }
 
@@ -188,6 +186,9 @@ pub fn orient2d<R: RationalBackend>(p: &Point2<R>, q: &Point2<R>, r: &Point2<R>)
         return s;
     }
     record(Pred::Orient2d, false);
+    if p == q || q == r || p == r {
+        return Sign::Zero;
+    }
     orient2d_exact(p, q, r)
 }
 
