@@ -203,8 +203,14 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
     for (d, c) in max_degree_hist {
         hist.insert(d.to_string(), json!(c));
     }
+    let map_sizes: Vec<Value> = lights
+        .iter()
+        .map(|l| json!({"light": l["light"].clone(), "vertices": l["visibility_map"]["vertices"].clone(),
+            "edges": l["visibility_map"]["edges"].clone(), "faces": l["visibility_map"]["faces"].clone()}))
+        .collect();
     let mut stats = json!({
         "predicates": s.stats.to_json(),
+        "visibility_maps": map_sizes,
         "shadow_edges": s.edges.len(),
         "receivers_with_shadow_edges": s.receivers.iter().filter(|r| !r.shadow.is_empty()).count(),
         "matched_endpoints": matched,
