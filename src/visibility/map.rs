@@ -19,7 +19,7 @@ use crate::scene::{EdgeId, Scene, VertexId};
 use std::collections::{BTreeMap, HashMap};
 
 /// What defines a vertex of the visibility map.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum VertexKind {
     /// The projection of a scene vertex.
     Real(VertexId),
@@ -147,7 +147,7 @@ impl VisibilityMap {
             .iter()
             .map(|&s| Sector::build(&view, &frame, s))
             .collect::<Result<Vec<_>, _>>()?;
-        let pieces = collect_pieces(&frame, &sectors)?;
+        let pieces = collect_pieces(scene, &frame, &sectors)?;
         let (vertices, edges) = chain(&view, &frame, &sectors, &pieces)?;
         let (faces, _) = glue_faces(&frame, &sectors)?;
         let components = {
@@ -176,6 +176,43 @@ impl VisibilityMap {
             components,
             front_polygons: view.front.len(),
         })
+    }
+
+    /// The map's combinatorial signature: every edge as (scene edges, definition of its first
+    /// end, of its second end, label on the left, label on the right), ends ordered so that the
+    /// first definition is the smaller (labels swapped with them), sorted. Two maps seen from
+    /// different points with equal signatures are combinatorially the same labelled map — the
+    /// test of visibility-map constancy between critical points.
+    pub fn signature(&self) -> Vec<(Vec<EdgeId>, VertexKind, VertexKind, Label, Label)> {
+        let mut v: Vec<_> = self
+            .edges
+            .iter()
+            .map(|e| {
+                let (k0, k1) = (
+                    &self.vertices[e.ends[0]].kind,
+                    &self.vertices[e.ends[1]].kind,
+                );
+                if k0 <= k1 {
+                    (
+                        e.curves.clone(),
+                        k0.clone(),
+                        k1.clone(),
+                        e.left.clone(),
+                        e.right.clone(),
+                    )
+                } else {
+                    (
+                        e.curves.clone(),
+                        k1.clone(),
+                        k0.clone(),
+                        e.right.clone(),
+                        e.left.clone(),
+                    )
+                }
+            })
+            .collect();
+        v.sort();
+        v
     }
 
     /// The label seen in direction `d` (exact point location in the sector charts), or
@@ -215,7 +252,11 @@ fn canonical_direction(v: &[Q; 3]) -> [Q; 3] {
     v.clone().map(|c| c / s.clone())
 }
 
-fn collect_pieces(frame: &Frame, sectors: &[Sector]) -> Result<Vec<Piece>, VisibilityError> {
+fn collect_pieces(
+    scene: &Scene,
+    frame: &Frame,
+    sectors: &[Sector],
+) -> Result<Vec<Piece>, VisibilityError> {
     let mut pieces = Vec::new();
     for (si, s) in sectors.iter().enumerate() {
         let arr = &s.arrangement;
@@ -228,10 +269,27 @@ fn collect_pieces(frame: &Frame, sectors: &[Sector]) -> Result<Vec<Piece>, Visib
             if ll == rl {
                 continue;
             }
-            let curves = s.scene_curves(e);
-            if curves.is_empty() || s.is_seam(e) {
+            let all = s.scene_curves(e);
+            if all.is_empty() || s.is_seam(e) {
                 return Err(VisibilityError::Inconsistent(format!(
                     "labels change across a non-scene edge in sector {si}"
+                )));
+            }
+            // Only the edges of polygons seen beside the edge generate it: a hidden edge that
+            // happens to project onto it (coplanar with the eye) is not part of the map.
+            let curves: Vec<EdgeId> = all
+                .iter()
+                .copied()
+                .filter(|&c| {
+                    scene.edges[c]
+                        .polygons
+                        .iter()
+                        .any(|q| ll.contains(q) || rl.contains(q))
+                })
+                .collect();
+            if curves.is_empty() {
+                return Err(VisibilityError::Inconsistent(format!(
+                    "labels change across hidden edges only in sector {si}"
                 )));
             }
             let (u, v) = arr.edge_endpoints(e);

@@ -12,11 +12,13 @@
 //!   between different labels, map vertices are real (projected scene vertices) or apparent
 //!   (crossings), each with its symbolic definition; faces may be multiply connected.
 
+mod critical;
 mod frame;
 mod map;
 mod sector;
 mod view;
 
+pub use critical::{critical_points, rational_between, CriticalKind, CriticalPoint, CriticalStats};
 pub use frame::{Frame, SectorId};
 pub use map::{MapEdge, MapVertex, VertexKind, VisibilityMap};
 pub use sector::{Curve, Label, Sector};

@@ -1,0 +1,593 @@
+//! Critical points along a linear light (paper §3.1): the parameters where the visibility map
+//! seen from a point moving along the light changes, found by brute force (the oracle for a
+//! faster sweep).
+//!
+//! With the light `L(t) = a + t (b − a)`, `t ∈ [0, 1]`:
+//! * **EV events** — a vertex `v` and an edge `e` aligned with `L(t)`: `t` is where the light
+//!   meets the plane through `v` and `e` (rational);
+//! * **EEE events** — three edges aligned with `L(t)`: a line through the light and the three
+//!   edges, from the exact four-line stabber (`t` in `Q(√D)`);
+//! * **face critical points** — the light crosses a polygon's plane (rational).
+//!
+//! An EV or EEE candidate is a real visibility event when the labelled visibility map differs
+//! on its two sides; candidates are first filtered by necessary conditions — its critical line
+//! meets every generator within its extent, ahead of `L(t)`, and the segment from `L(t)` to
+//! the farthest generator is free — it crosses no polygon through its relative interior and
+//! runs through no solid's interior (tested exactly between consecutive contacts, in `Q` or in
+//! `Q(√D)`) — and then compared: exact map signatures at rational parameters on both sides. Degenerate configurations that give no isolated parameter (the light in the plane
+//! of `v` and `e`, the light parallel to a critical line, infinite families of transversals)
+//! are counted, not listed.
+
+use crate::kernel::{stab_flats, vec3, Flat, Line, Point3, Transversals};
+use crate::num::{cmp_surds, ExactRing, RationalBackend, Sign, Surd, Q};
+use crate::scene::{EdgeId, PolygonId, Scene, SolidKind, VertexId};
+use std::cmp::Ordering;
+
+/// What generates a critical point.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum CriticalKind {
+    /// A vertex and an edge aligned with the light point.
+    Ev {
+        /// The vertex.
+        vertex: VertexId,
+        /// The edge.
+        edge: EdgeId,
+    },
+    /// Three edges aligned with the light point (sorted).
+    Eee {
+        /// The edges.
+        edges: [EdgeId; 3],
+    },
+    /// The light crosses the polygon's plane.
+    Face {
+        /// The polygon.
+        polygon: PolygonId,
+    },
+}
+
+/// A critical point: its parameter on the light and its generators.
+#[derive(Clone, Debug)]
+pub struct CriticalPoint {
+    /// The parameter `t ∈ [0, 1]` (exact; rational for EV and face events).
+    pub t: Surd<Q>,
+    /// The generators.
+    pub kind: CriticalKind,
+    /// Whether the labelled visibility map differs on the two sides of `t` (at an endpoint of
+    /// the light: between the map at `t` and the map just inside). Always true for the EV and
+    /// EEE points returned; a face critical point may leave the map unchanged (the polygon is
+    /// hidden there).
+    pub changes_map: bool,
+}
+
+/// What the enumerator found and skipped.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct CriticalStats {
+    /// EV candidates (vertex–edge pairs whose plane the light crosses in `[0, 1]`).
+    pub ev_candidates: usize,
+    /// EEE candidates (transversals of the light and three edges meeting the light in `[0, 1]`).
+    pub eee_candidates: usize,
+    /// Four-line stabber problems solved.
+    pub stabbers: usize,
+    /// Degenerate configurations without an isolated parameter.
+    pub degenerate: usize,
+    /// Candidates whose critical line is free but across which the map does not change
+    /// (tangencies seen only at the instant, lines sandwiched between two solids...).
+    pub no_change: usize,
+    /// Visibility maps computed to validate the candidates.
+    pub maps: usize,
+}
+
+/// Exact comparisons for the rings used here (`Q` and `Q(√D)`).
+trait Exact: ExactRing {
+    fn cmp_exact(&self, o: &Self) -> Ordering {
+        match (self.clone() - o.clone()).exact_sign() {
+            Sign::Negative => Ordering::Less,
+            Sign::Zero => Ordering::Equal,
+            Sign::Positive => Ordering::Greater,
+        }
+    }
+    fn from_q(q: &Q) -> Self;
+}
+impl Exact for Q {
+    fn from_q(q: &Q) -> Self {
+        q.clone()
+    }
+}
+impl Exact for Surd<Q> {
+    fn from_q(q: &Q) -> Self {
+        Surd::rational(q.clone())
+    }
+}
+
+fn lift<F: Exact>(p: &[Q; 3]) -> [F; 3] {
+    [F::from_q(&p[0]), F::from_q(&p[1]), F::from_q(&p[2])]
+}
+
+fn lerp<F: Exact>(p: &[F; 3], q: &[F; 3], s: &F) -> [F; 3] {
+    [0, 1, 2].map(|k| p[k].clone() + s.clone() * (q[k].clone() - p[k].clone()))
+}
+
+#[derive(PartialEq, Eq)]
+enum Where {
+    Inside,
+    Boundary,
+    Outside,
+}
+
+/// Point-in-polygon for a point of the polygon's plane, in any exact ring.
+fn in_polygon<F: Exact>(scene: &Scene, p: PolygonId, x: &[F; 3]) -> Where {
+    let k = crate::kernel::dominant_axis(&scene.polygons[p].normal);
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let pts: Vec<[F; 2]> = scene
+        .polygon_points(p)
+        .map(|v| [F::from_q(&v.coords()[i]), F::from_q(&v.coords()[j])])
+        .collect();
+    let q = [x[i].clone(), x[j].clone()];
+    let mut winding = 0i64;
+    for a in 0..pts.len() {
+        let (u, v) = (&pts[a], &pts[(a + 1) % pts.len()]);
+        let o = crate::kernel::orient2d_in(u, v, &q).expect("exact ring");
+        if o == Sign::Zero {
+            let within = (0..2).all(|c| {
+                let (lo, hi) = if u[c].cmp_exact(&v[c]) != Ordering::Greater {
+                    (&u[c], &v[c])
+                } else {
+                    (&v[c], &u[c])
+                };
+                lo.cmp_exact(&q[c]) != Ordering::Greater && q[c].cmp_exact(hi) != Ordering::Greater
+            });
+            if within {
+                return Where::Boundary;
+            }
+        }
+        let (uy, vy) = (&u[1], &v[1]);
+        let up =
+            uy.cmp_exact(&q[1]) != Ordering::Greater && vy.cmp_exact(&q[1]) == Ordering::Greater;
+        let down =
+            vy.cmp_exact(&q[1]) != Ordering::Greater && uy.cmp_exact(&q[1]) == Ordering::Greater;
+        if up && o == Sign::Positive {
+            winding += 1;
+        } else if down && o == Sign::Negative {
+            winding -= 1;
+        }
+    }
+    if winding != 0 {
+        Where::Inside
+    } else {
+        Where::Outside
+    }
+}
+
+fn plane_value<F: Exact>(scene: &Scene, p: PolygonId, x: &[F; 3]) -> F {
+    let poly = &scene.polygons[p];
+    vec3::dot(&lift::<F>(&poly.normal), x) - F::from_q(&poly.offset)
+}
+
+/// Strictly inside a closed solid (exact ray parity, directions `(1, k, k²)`).
+fn inside_solid<F: Exact>(scene: &Scene, s: usize, x: &[F; 3]) -> bool {
+    if scene.solids[s].kind == SolidKind::Lamina {
+        return false;
+    }
+    'dirs: for k in 2i64..64 {
+        let d = [F::from_i64(1), F::from_i64(k), F::from_i64(k * k)];
+        let mut inside = false;
+        for p in scene.solids[s].polygons.clone() {
+            let v = plane_value(scene, p, x);
+            let nd = vec3::dot(&lift::<F>(&scene.polygons[p].normal), &d);
+            if v.is_zero() && in_polygon(scene, p, x) != Where::Outside {
+                return false;
+            }
+            if nd.is_zero() {
+                if v.is_zero() {
+                    continue 'dirs;
+                }
+                continue;
+            }
+            let t = -(v * nd.inv().expect("nonzero"));
+            if t.exact_sign() != Sign::Positive {
+                continue;
+            }
+            let h = [0, 1, 2].map(|c| x[c].clone() + t.clone() * d[c].clone());
+            match in_polygon(scene, p, &h) {
+                Where::Inside => inside = !inside,
+                Where::Boundary => continue 'dirs,
+                Where::Outside => {}
+            }
+        }
+        return inside;
+    }
+    false
+}
+
+/// Parameters `s ∈ [0, 1]` where the segment `s0 → s1`, lying in the plane of polygon `p`,
+/// meets the polygon's boundary edges at single points (in the dominant-axis projection).
+fn in_plane_cuts<F: Exact>(
+    scene: &Scene,
+    p: PolygonId,
+    s0: &[F; 3],
+    s1: &[F; 3],
+    cuts: &mut Vec<F>,
+) {
+    let k = crate::kernel::dominant_axis(&scene.polygons[p].normal);
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let pts: Vec<[F; 2]> = scene
+        .polygon_points(p)
+        .map(|v| [F::from_q(&v.coords()[i]), F::from_q(&v.coords()[j])])
+        .collect();
+    let a = [s0[i].clone(), s0[j].clone()];
+    let d = [s1[i].clone() - s0[i].clone(), s1[j].clone() - s0[j].clone()];
+    let cross = |x: &[F; 2], y: &[F; 2]| x[0].clone() * y[1].clone() - x[1].clone() * y[0].clone();
+    for e in 0..pts.len() {
+        let (u, v) = (&pts[e], &pts[(e + 1) % pts.len()]);
+        let w = [v[0].clone() - u[0].clone(), v[1].clone() - u[1].clone()];
+        let den = cross(&d, &w);
+        if den.is_zero() {
+            continue; // parallel: running along an edge is boundary contact
+        }
+        let au = [u[0].clone() - a[0].clone(), u[1].clone() - a[1].clone()];
+        let inv = den.inv().expect("nonzero");
+        let sv = cross(&au, &w) * inv.clone();
+        let ev = cross(&au, &d) * inv;
+        if in_unit(&sv) && in_unit(&ev) {
+            cuts.push(sv);
+        }
+    }
+}
+
+/// Whether the segment `s0 → s1` is free: it crosses no polygon through its relative interior
+/// and, between consecutive contacts (including where it crosses the boundary of a polygon in
+/// whose plane it runs), runs through no solid's interior. Grazing a face within its plane is
+/// not blocking: whether such a line of sight changes the map is decided by the maps.
+fn free<F: Exact>(scene: &Scene, s0: &[F; 3], s1: &[F; 3]) -> bool {
+    let two = F::from_i64(2);
+    let half = two.inv().expect("2 != 0");
+    // Parameters of contacts along the segment (0 and 1 included).
+    let mut cuts: Vec<F> = vec![F::zero(), F::one()];
+    for p in 0..scene.polygons.len() {
+        let v0 = plane_value(scene, p, s0);
+        let v1 = plane_value(scene, p, s1);
+        let (a, b) = (v0.exact_sign(), v1.exact_sign());
+        if a == Sign::Zero && b == Sign::Zero {
+            in_plane_cuts(scene, p, s0, s1, &mut cuts);
+            continue;
+        }
+        if a == Sign::Zero || b == Sign::Zero || a == b {
+            continue;
+        }
+        let s = v0.clone() * (v0 - v1).inv().expect("opposite signs");
+        let h = lerp(s0, s1, &s);
+        match in_polygon(scene, p, &h) {
+            Where::Inside => return false,
+            Where::Boundary => cuts.push(s),
+            Where::Outside => {}
+        }
+    }
+    cuts.sort_by(|x, y| x.cmp_exact(y));
+    for w in cuts.windows(2) {
+        if w[0].cmp_exact(&w[1]) == Ordering::Equal {
+            continue;
+        }
+        let m = lerp(s0, s1, &((w[0].clone() + w[1].clone()) * half.clone()));
+        if (0..scene.solids.len()).any(|s| inside_solid(scene, s, &m)) {
+            return false;
+        }
+    }
+    true
+}
+
+/// Parameter along the line through `p` with direction `w` where it meets the line `(d, m)`
+/// (`(p + s w) × d = m`), if they meet at one affine point.
+fn meet_param<F: Exact>(p: &[F; 3], w: &[F; 3], d: &[F; 3], m: &[F; 3]) -> Option<F> {
+    let wd = vec3::cross(w, d);
+    let k = (0..3).find(|&k| !wd[k].is_zero())?;
+    let pd = vec3::cross(p, d);
+    let num = m[k].clone() - pd[k].clone();
+    let s = num * wd[k].inv()?;
+    // Check all three components (the lines must really meet).
+    let x = [0, 1, 2].map(|c| p[c].clone() + s.clone() * w[c].clone());
+    let r = vec3::cross(&x, d);
+    (0..3)
+        .all(|c| (r[c].clone() - m[c].clone()).is_zero())
+        .then_some(s)
+}
+
+fn in_unit<F: Exact>(s: &F) -> bool {
+    s.exact_sign() != Sign::Negative && s.cmp_exact(&F::one()) != Ordering::Greater
+}
+
+/// Checks a critical line `(d, m)` through `L(t)`: it meets every generator (given as points
+/// or segments) ahead of `L(t)`, and the segment to the farthest is free.
+fn real_event<F: Exact>(scene: &Scene, light: &[F; 3], d: &[F; 3], contacts: &[[F; 3]]) -> bool {
+    let mut far: Option<(F, &[F; 3])> = None;
+    for c in contacts {
+        let lam = vec3::dot(&vec3::sub(c, light), d);
+        if lam.exact_sign() != Sign::Positive {
+            return false;
+        }
+        if far
+            .as_ref()
+            .is_none_or(|(f, _)| lam.cmp_exact(f) == Ordering::Greater)
+        {
+            far = Some((lam, c));
+        }
+    }
+    match far {
+        Some((_, f)) => free(scene, light, f),
+        None => false,
+    }
+}
+
+/// All critical points of the light segment `a b` in the scene, sorted by exact parameter
+/// (ties by generators), by brute force over vertex–edge pairs, edge triples and polygons
+/// (`O(V·E·P + E³·P)`: small scenes, and the oracle of a faster sweep). The segment must not
+/// pass through a solid's interior — scene validation guarantees it for the scene's lights.
+pub fn critical_points(
+    scene: &Scene,
+    a: &Point3<Q>,
+    b: &Point3<Q>,
+) -> (Vec<CriticalPoint>, CriticalStats) {
+    let mut out = Vec::new();
+    let mut st = CriticalStats::default();
+    let (a, b) = (a.coords().clone(), b.coords().clone());
+    let u = vec3::sub(&b, &a);
+    let on_light = |x: &[Q; 3]| {
+        vec3::cross(&vec3::sub(x, &a), &u)
+            .iter()
+            .all(|c| c.is_zero())
+    };
+    // Face critical points.
+    for (p, poly) in scene.polygons.iter().enumerate() {
+        let nu = vec3::dot(&poly.normal, &u);
+        let va = poly.offset.clone() - vec3::dot(&poly.normal, &a);
+        if nu.is_zero() {
+            if va.is_zero() {
+                st.degenerate += 1; // the light lies in the polygon's plane
+            }
+            continue;
+        }
+        let t = va / nu;
+        if in_unit(&t) {
+            out.push(CriticalPoint {
+                t: Surd::rational(t),
+                kind: CriticalKind::Face { polygon: p },
+                changes_map: false,
+            });
+        }
+    }
+    // EV events.
+    for (v, vp) in scene.vertices.iter().enumerate() {
+        let x = vp.coords();
+        if on_light(x) {
+            continue;
+        }
+        for (e, ed) in scene.edges.iter().enumerate() {
+            if ed.a == v || ed.b == v {
+                continue;
+            }
+            let (p, q) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+            let n = vec3::cross(&vec3::sub(p, x), &vec3::sub(q, x));
+            if n.iter().all(|c| c.is_zero()) {
+                continue; // v on the edge's line
+            }
+            let nu = vec3::dot(&n, &u);
+            let num = vec3::dot(&n, &vec3::sub(x, &a));
+            if nu.is_zero() {
+                if num.is_zero() {
+                    st.degenerate += 1; // the light in the plane of v and e
+                }
+                continue;
+            }
+            let t = num / nu;
+            if !in_unit(&t) {
+                continue;
+            }
+            st.ev_candidates += 1;
+            let l = [0, 1, 2].map(|k| a[k].clone() + t.clone() * u[k].clone());
+            let d = vec3::sub(x, &l);
+            let m = vec3::cross(&l, &d);
+            let w = vec3::sub(q, p);
+            let Some(s) = meet_param(p, &w, &d, &m) else {
+                st.degenerate += 1; // the critical line is parallel to the edge
+                continue;
+            };
+            if !in_unit(&s) {
+                continue;
+            }
+            let hit = [0, 1, 2].map(|k| p[k].clone() + s.clone() * w[k].clone());
+            if real_event::<Q>(scene, &l, &d, &[x.clone(), hit]) {
+                out.push(CriticalPoint {
+                    t: Surd::rational(t),
+                    kind: CriticalKind::Ev { vertex: v, edge: e },
+                    changes_map: false,
+                });
+            }
+        }
+    }
+    // EEE events.
+    let light_line =
+        Line::through(&Point3::new(a.clone()), &Point3::new(b.clone())).expect("a != b");
+    let ne = scene.edges.len();
+    let edge_line = |e: EdgeId| {
+        let ed = &scene.edges[e];
+        Line::through(&scene.vertices[ed.a], &scene.vertices[ed.b]).expect("edge has length")
+    };
+    let touches_light = |e: EdgeId| {
+        let ed = &scene.edges[e];
+        on_light(scene.vertices[ed.a].coords()) || on_light(scene.vertices[ed.b].coords())
+    };
+    for e1 in 0..ne {
+        for e2 in e1 + 1..ne {
+            for e3 in e2 + 1..ne {
+                let es = [e1, e2, e3];
+                // Edges sharing a vertex give EV events (the shared vertex), not EEE events.
+                let verts: Vec<VertexId> = es
+                    .iter()
+                    .flat_map(|&e| [scene.edges[e].a, scene.edges[e].b])
+                    .collect();
+                let mut vs = verts.clone();
+                vs.sort_unstable();
+                vs.dedup();
+                if vs.len() < 6 || es.iter().any(|&e| touches_light(e)) {
+                    continue;
+                }
+                st.stabbers += 1;
+                let flats = [
+                    Flat::Line(light_line.clone()),
+                    Flat::Line(edge_line(e1)),
+                    Flat::Line(edge_line(e2)),
+                    Flat::Line(edge_line(e3)),
+                ];
+                let lines = match stab_flats(&flats) {
+                    Ok(Transversals::Finite(v)) => v,
+                    Ok(Transversals::Infinite(_)) => {
+                        st.degenerate += 1;
+                        continue;
+                    }
+                    Err(_) => continue,
+                };
+                for l in lines {
+                    let (d, m) = (l.d.clone(), l.m.clone());
+                    let a_s = lift::<Surd<Q>>(&a);
+                    let u_s = lift::<Surd<Q>>(&u);
+                    let Some(t) = meet_param(&a_s, &u_s, &d, &m) else {
+                        st.degenerate += 1;
+                        continue;
+                    };
+                    if !in_unit(&t) {
+                        continue;
+                    }
+                    st.eee_candidates += 1;
+                    let lp = lerp(&a_s, &lift(&b), &t);
+                    let mut contacts = Vec::new();
+                    let mut ok = true;
+                    for &e in &es {
+                        let ed = &scene.edges[e];
+                        let p = lift::<Surd<Q>>(scene.vertices[ed.a].coords());
+                        let q = lift::<Surd<Q>>(scene.vertices[ed.b].coords());
+                        let w = vec3::sub(&q, &p);
+                        match meet_param(&p, &w, &d, &m) {
+                            Some(s) if in_unit(&s) => contacts.push(lerp(&p, &q, &s)),
+                            _ => {
+                                ok = false;
+                                break;
+                            }
+                        }
+                    }
+                    if ok && real_event(scene, &lp, &d, &contacts) {
+                        out.push(CriticalPoint {
+                            t,
+                            kind: CriticalKind::Eee { edges: es },
+                            changes_map: false,
+                        });
+                    }
+                }
+            }
+        }
+    }
+    out.sort_by(|x, y| cmp_surds(&x.t, &y.t).then_with(|| x.kind.cmp(&y.kind)));
+    let out = validate_by_maps(scene, &a, &b, out, &mut st);
+    (out, st)
+}
+
+/// Keeps the EV and EEE candidates across which the labelled visibility map changes (the
+/// definition of a visibility event), comparing exact map signatures at rational parameters
+/// strictly between consecutive candidate parameters; face critical points are all kept,
+/// flagged. One map per interval: candidates form a superset of the events, so maps inside an
+/// interval are all the same.
+fn validate_by_maps(
+    scene: &Scene,
+    a: &[Q; 3],
+    b: &[Q; 3],
+    cps: Vec<CriticalPoint>,
+    st: &mut CriticalStats,
+) -> Vec<CriticalPoint> {
+    use super::VisibilityMap;
+    let zero = Surd::rational(Q::from_i64_exact(0));
+    let one = Surd::rational(Q::from_i64_exact(1));
+    let at = |t: &Q| -> [Q; 3] {
+        [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
+    };
+    let sig = |t: &Q, st: &mut CriticalStats| {
+        st.maps += 1;
+        VisibilityMap::build(scene, &at(t))
+            .map(|m| m.signature())
+            .ok()
+    };
+    // Distinct parameters, in order.
+    let mut ts: Vec<Surd<Q>> = Vec::new();
+    for c in &cps {
+        if ts
+            .last()
+            .is_none_or(|t| cmp_surds(t, &c.t) != Ordering::Equal)
+        {
+            ts.push(c.t.clone());
+        }
+    }
+    // Signature of every open interval between consecutive parameters (0 and 1 included).
+    let mut bounds = vec![zero.clone()];
+    bounds.extend(
+        ts.iter()
+            .filter(|t| {
+                cmp_surds(t, &zero) == Ordering::Greater && cmp_surds(t, &one) == Ordering::Less
+            })
+            .cloned(),
+    );
+    bounds.push(one.clone());
+    let inner: Vec<_> = bounds
+        .windows(2)
+        .map(|w| sig(&rational_between(&w[0], &w[1]), st))
+        .collect();
+    let changes = |t: &Surd<Q>, st: &mut CriticalStats| -> bool {
+        if cmp_surds(t, &zero) == Ordering::Equal {
+            return sig(&Q::from_i64_exact(0), st) != inner[0];
+        }
+        if cmp_surds(t, &one) == Ordering::Equal {
+            return sig(&Q::from_i64_exact(1), st) != inner[inner.len() - 1];
+        }
+        let i = bounds
+            .iter()
+            .position(|x| cmp_surds(x, t) == Ordering::Equal)
+            .expect("a bound");
+        inner[i - 1] != inner[i]
+    };
+    let mut out = Vec::with_capacity(cps.len());
+    let mut memo: Option<(Surd<Q>, bool)> = None;
+    for mut c in cps {
+        let ch = match &memo {
+            Some((t, v)) if cmp_surds(t, &c.t) == Ordering::Equal => *v,
+            _ => {
+                let v = changes(&c.t, st);
+                memo = Some((c.t.clone(), v));
+                v
+            }
+        };
+        c.changes_map = ch;
+        match c.kind {
+            CriticalKind::Face { .. } => out.push(c),
+            _ if ch => out.push(c),
+            _ => st.no_change += 1,
+        }
+    }
+    out
+}
+
+/// A rational strictly between two exact parameters `lo < hi`.
+pub fn rational_between(lo: &Surd<Q>, hi: &Surd<Q>) -> Q {
+    assert_eq!(cmp_surds(lo, hi), Ordering::Less, "lo < hi");
+    let (mut x, mut y) = (
+        Q::from_f64_exact(lo.enclose().lo()).unwrap_or_else(|| Q::from_i64_exact(-1)),
+        Q::from_f64_exact(hi.enclose().hi()).unwrap_or_else(|| Q::from_i64_exact(2)),
+    );
+    let two = Q::from_i64_exact(2);
+    loop {
+        let m = (x.clone() + y.clone()) / two.clone();
+        let ms = Surd::rational(m.clone());
+        if cmp_surds(&ms, lo) != Ordering::Greater {
+            x = m;
+        } else if cmp_surds(&ms, hi) != Ordering::Less {
+            y = m;
+        } else {
+            return m;
+        }
+    }
+}

@@ -1,0 +1,228 @@
+//! Critical points along a linear light, checked by visibility-map constancy: at rational
+//! parameters strictly between two consecutive critical points the labelled maps seen from the
+//! light point are identical; across every EV or EEE critical point they differ.
+
+use penumbra::kernel::Point3;
+use penumbra::num::{cmp_surds, RationalBackend, Surd, Q};
+use penumbra::scene::{Light, Scene};
+use penumbra::visibility::{
+    critical_points, rational_between, CriticalKind, CriticalPoint, VisibilityMap,
+};
+use std::cmp::Ordering;
+
+fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
+    Point3::from_i64(x, y, z)
+}
+fn pq(x: (i64, i64), y: (i64, i64), z: (i64, i64)) -> Point3<Q> {
+    Point3::new([
+        Q::from_ratio(x.0, x.1),
+        Q::from_ratio(y.0, y.1),
+        Q::from_ratio(z.0, z.1),
+    ])
+}
+
+type Sig = Vec<(
+    Vec<usize>,
+    penumbra::visibility::VertexKind,
+    penumbra::visibility::VertexKind,
+    Vec<usize>,
+    Vec<usize>,
+)>;
+
+fn map_at(scene: &Scene, a: &Point3<Q>, b: &Point3<Q>, t: &Q) -> Sig {
+    let eye = [0, 1, 2].map(|k| {
+        a.coords()[k].clone() + t.clone() * (b.coords()[k].clone() - a.coords()[k].clone())
+    });
+    VisibilityMap::build(scene, &eye).unwrap().signature()
+}
+
+/// Groups critical points by equal parameter.
+fn groups(cps: &[CriticalPoint]) -> Vec<(Surd<Q>, Vec<&CriticalPoint>)> {
+    let mut out: Vec<(Surd<Q>, Vec<&CriticalPoint>)> = Vec::new();
+    for c in cps {
+        match out.last_mut() {
+            Some((t, v)) if cmp_surds(t, &c.t) == Ordering::Equal => v.push(c),
+            _ => out.push((c.t.clone(), vec![c])),
+        }
+    }
+    out
+}
+
+/// Returns (EV events, EEE events) checked.
+fn check_constancy(scene: &Scene, a: &Point3<Q>, b: &Point3<Q>) -> (usize, usize) {
+    let (cps, _stats) = critical_points(scene, a, b);
+    let zero = Surd::rational(Q::from_i64_exact(0));
+    let one = Surd::rational(Q::from_i64_exact(1));
+    let inner: Vec<_> = groups(&cps)
+        .into_iter()
+        .filter(|(t, _)| {
+            cmp_surds(t, &zero) == Ordering::Greater && cmp_surds(t, &one) == Ordering::Less
+        })
+        .collect();
+    let mut bounds = vec![zero];
+    bounds.extend(inner.iter().map(|(t, _)| t.clone()));
+    bounds.push(one);
+    let mut sigs = Vec::new();
+    for w in bounds.windows(2) {
+        let m = rational_between(&w[0], &w[1]);
+        let m1 = rational_between(&w[0], &Surd::rational(m.clone()));
+        let m2 = rational_between(&Surd::rational(m.clone()), &w[1]);
+        let s = map_at(scene, a, b, &m);
+        assert_eq!(
+            map_at(scene, a, b, &m1),
+            s,
+            "map changes inside ({:.6}, {:.6})",
+            w[0].to_f64(),
+            w[1].to_f64()
+        );
+        assert_eq!(
+            map_at(scene, a, b, &m2),
+            s,
+            "map changes inside ({:.6}, {:.6})",
+            w[0].to_f64(),
+            w[1].to_f64()
+        );
+        sigs.push(s);
+    }
+    let (mut ev, mut eee) = (0, 0);
+    for (i, (t, g)) in inner.iter().enumerate() {
+        let visual = g
+            .iter()
+            .any(|c| !matches!(c.kind, CriticalKind::Face { .. }));
+        ev += g
+            .iter()
+            .filter(|c| matches!(c.kind, CriticalKind::Ev { .. }))
+            .count();
+        eee += g
+            .iter()
+            .filter(|c| matches!(c.kind, CriticalKind::Eee { .. }))
+            .count();
+        if visual {
+            assert_ne!(
+                sigs[i],
+                sigs[i + 1],
+                "no change across the critical point at {:.6}: {:?}",
+                t.to_f64(),
+                g.iter().map(|c| &c.kind).collect::<Vec<_>>()
+            );
+        }
+    }
+    (ev, eee)
+}
+
+fn floor_and_boxes() -> Scene {
+    Scene::builder()
+        .add_lamina(vec![p(-6, -6, 0), p(6, -6, 0), p(6, 6, 0), p(-6, 6, 0)])
+        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_box(p(2, -2, 0), p(3, -1, 2))
+        .add_light(Light::Point(p(0, 0, 9)))
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn constancy_between_critical_points_generic_light() {
+    let scene = floor_and_boxes();
+    let (ev, eee) = check_constancy(
+        &scene,
+        &pq((-3, 1), (-2, 1), (4, 1)),
+        &pq((4, 1), (3, 1), (5, 1)),
+    );
+    assert!(ev > 0, "some EV events (EEE: {eee})");
+}
+
+#[test]
+fn constancy_light_crossing_face_planes() {
+    // From beside the boxes at half their height to above them (missing both boxes, by hand):
+    // the light crosses the planes z = 1 and z = 2 of the boxes' tops at t = 1/7 and 3/7.
+    let scene = floor_and_boxes();
+    let (ev, eee) = check_constancy(
+        &scene,
+        &pq((5, 1), (1, 1), (1, 2)),
+        &pq((-2, 1), (3, 1), (4, 1)),
+    );
+    assert!(ev > 0 && eee > 0, "EV {ev}, EEE {eee}");
+}
+
+#[test]
+fn constancy_light_along_a_scene_edge() {
+    // The light is an edge of a lamina panel above the scene (the paper's usual case).
+    let scene = Scene::builder()
+        .add_lamina(vec![p(-6, -6, 0), p(6, -6, 0), p(6, 6, 0), p(-6, 6, 0)])
+        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_box(p(2, -2, 0), p(3, -1, 2))
+        .add_lamina(vec![p(-2, 3, 4), p(2, 3, 4), p(2, 4, 5), p(-2, 4, 5)])
+        .add_light(Light::Point(p(0, 0, 9)))
+        .build()
+        .unwrap();
+    let (ev, _) = check_constancy(&scene, &p(-2, 3, 4), &p(2, 3, 4));
+    assert!(ev > 0);
+}
+
+#[test]
+fn parameters_are_exact_and_sorted() {
+    let scene = floor_and_boxes();
+    let (cps, stats) = critical_points(
+        &scene,
+        &pq((-3, 1), (-2, 1), (4, 1)),
+        &pq((4, 1), (3, 1), (5, 1)),
+    );
+    for w in cps.windows(2) {
+        assert_ne!(cmp_surds(&w[0].t, &w[1].t), Ordering::Greater);
+    }
+    assert!(stats.stabbers > 0);
+    // Face critical points of this light: it rises from z = 4 to 5 and crosses no horizontal
+    // plane; it crosses the vertical planes x = 0, 1, 2, 3 and y = 0, 1, -1, -2 (by hand:
+    // x = -3 + 7t, y = -2 + 5t), each carrying one or two box faces.
+    let faces: Vec<f64> = cps
+        .iter()
+        .filter(|c| matches!(c.kind, CriticalKind::Face { .. }))
+        .map(|c| c.t.to_f64())
+        .collect();
+    for t in [
+        3.0 / 7.0,
+        4.0 / 7.0,
+        5.0 / 7.0,
+        6.0 / 7.0,
+        2.0 / 5.0,
+        3.0 / 5.0,
+        1.0 / 5.0,
+        0.0,
+    ] {
+        assert!(
+            faces.iter().any(|f| (f - t).abs() < 1e-15),
+            "plane crossing at t = {t}"
+        );
+    }
+}
+
+mod props {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 6, .. ProptestConfig::default() })]
+
+        /// Lattice boxes and a lattice light segment (degenerate on purpose: the light often
+        /// runs along box edges, ends at critical points or lies in face planes).
+        #[test]
+        fn constancy_on_lattice_scenes(
+            boxes in prop::collection::vec((0i64..4, 0i64..4, 1i64..3), 1..3),
+            a in (-2i64..6, -2i64..6, 1i64..5),
+            b in (-2i64..6, -2i64..6, 1i64..5),
+        ) {
+            prop_assume!(a != b);
+            let mut sb = Scene::builder();
+            sb.add_lamina(vec![p(-5, -5, 0), p(9, -5, 0), p(9, 9, 0), p(-5, 9, 0)]);
+            for &(x, y, h) in &boxes {
+                sb.add_box(p(x, y, 0), p(x + 1, y + 1, h));
+            }
+            let (pa, pb) = (p(a.0, a.1, a.2), p(b.0, b.1, b.2));
+            sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
+            // Invalid scenes (overlapping boxes, a light through a box) are refused by
+            // validation with a typed error: nothing to check then.
+            let Ok(scene) = sb.build() else { return Ok(()) };
+            check_constancy(&scene, &pa, &pb);
+        }
+    }
+}
