@@ -6,7 +6,8 @@
 use libfuzzer_sys::fuzz_target;
 use penumbra::io::stab_json::run_stab;
 use penumbra::kernel::{
-    meets_flat, meets_segment, stab_flats, stab_segments, Flat, Line, Point3, Segment, SegmentTransversals, Transversals,
+    meets_flat, meets_segment, stab_flats, stab_segments, Flat, Line, Point3, Segment,
+    SegmentTransversals, Transversals,
 };
 use penumbra::num::Q;
 
@@ -30,7 +31,10 @@ fuzz_target!(|data: &[u8]| {
         }
         let t = stab_flats(&flats).expect("no internal error on lattice input");
         if let Transversals::Finite(ls) = t {
-            assert!(ls.len() <= 2, "more than two isolated transversals of four lines");
+            assert!(
+                ls.len() <= 2,
+                "more than two isolated transversals of four lines"
+            );
             for l in &ls {
                 assert!(!l.is_at_infinity());
                 for f in &flats {
@@ -39,7 +43,12 @@ fuzz_target!(|data: &[u8]| {
             }
         }
     } else {
-        let segs: Vec<Segment<Q>> = (0..4).map(|k| Segment { p: pt(2 * k), q: pt(2 * k + 1) }).collect();
+        let segs: Vec<Segment<Q>> = (0..4)
+            .map(|k| Segment {
+                p: pt(2 * k),
+                q: pt(2 * k + 1),
+            })
+            .collect();
         let t = stab_segments(&segs).expect("no internal error on lattice input");
         if let SegmentTransversals::Finite(ls) = t {
             for l in &ls {

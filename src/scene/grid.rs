@@ -3,7 +3,7 @@
 
 use super::build::SceneBuilder;
 use super::error::SceneError;
-use super::mesh::parse_obj;
+use super::mesh::{parse_obj, parse_off};
 use crate::kernel::Point3;
 use crate::num::{RationalBackend, Q};
 
@@ -14,6 +14,19 @@ pub type Mesh = (Vec<Point3<Q>>, Vec<Vec<usize>>);
 /// scene's `{"mesh": ...}` loader does.
 pub fn read_obj(text: &str, file: &str) -> Result<Mesh, SceneError> {
     parse_obj(text, file)
+}
+
+/// Reads OFF text into exact vertices and 0-based faces (`file` names it in errors), as the
+/// scene's `{"mesh": ...}` loader does for `.off` files.
+///
+/// ```
+/// use penumbra::scene::grid::read_off;
+/// let (v, f) = read_off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off").unwrap();
+/// assert_eq!((v.len(), f), (3, vec![vec![0, 1, 2]]));
+/// assert!(read_off("OFF\n1 0\n0 0\n", "bad.off").is_err());
+/// ```
+pub fn read_off(text: &str, file: &str) -> Result<Mesh, SceneError> {
+    parse_off(text, file)
 }
 
 /// Adds the benchmark's grid of step `n` to `builder`: `n × n` copies of the mesh, copy
