@@ -22,6 +22,8 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod arrangement;
+#[cfg(feature = "proptest")]
+pub mod generators;
 pub mod io;
 pub mod kernel;
 pub mod num;

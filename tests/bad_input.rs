@@ -45,6 +45,11 @@ fn refused_with(name: &str, scene: &[u8], files: &[(&str, &[u8])], expect: &str)
         "{name}: {stderr:?} lacks {expect:?}"
     );
     assert!(!out.exists(), "{name}: output directory created");
+    // Shown with `--nocapture`: the catalogue of docs/bad-input.md.
+    println!(
+        "{name}: {}",
+        stderr.trim_end().replace(&*dir.to_string_lossy(), "DIR")
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -1,0 +1,83 @@
+//! Every degenerate scene family of `penumbra::generators` through the point-light pipeline,
+//! checked against exact ray casting (receiver faces and visibility-map faces); the regulus
+//! family through the stabber.
+#![cfg(feature = "proptest")]
+
+mod common;
+
+use common::raycast::{check_faces_by_ray_casting, check_map_faces};
+use penumbra::generators::{
+    degenerate_lights, generic_scene, grid_boxes, regulus_segments, stacked_boxes, touching_laminae,
+};
+use penumbra::kernel::{meets_segment, stab_flats, stab_segments, Flat, Line};
+use penumbra::kernel::{SegmentTransversals, Transversals};
+use penumbra::scene::Scene;
+use penumbra::shadow::{point_light_shadows, Options};
+use proptest::prelude::*;
+
+fn check(scene: &Scene) {
+    let s = point_light_shadows(scene, &Options { threads: Some(1) }).expect("pipeline");
+    for ra in &s.receivers {
+        ra.arrangement.map().validate().expect("receiver map valid");
+    }
+    assert!(check_faces_by_ray_casting(scene, &s) > 0);
+    check_map_faces(scene, &s);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn grid_boxes_match_ray_casting(scene in grid_boxes()) {
+        check(&scene);
+    }
+
+    #[test]
+    fn stacked_boxes_match_ray_casting(scene in stacked_boxes()) {
+        check(&scene);
+    }
+
+    #[test]
+    fn touching_laminae_match_ray_casting(scene in touching_laminae()) {
+        check(&scene);
+    }
+
+    #[test]
+    fn degenerate_lights_match_ray_casting(scene in degenerate_lights()) {
+        check(&scene);
+    }
+
+    #[test]
+    fn generic_scenes_match_ray_casting(scene in generic_scene()) {
+        check(&scene);
+    }
+
+    #[test]
+    fn regulus_has_a_family_of_transversals(segs in regulus_segments()) {
+        let flats: Vec<Flat<_>> = segs
+            .iter()
+            .map(|s| Flat::Line(Line::through(&s.p, &s.q).unwrap()))
+            .collect();
+        let t = stab_flats(&flats).expect("stab four lines");
+        prop_assert!(matches!(t, Transversals::Infinite(_)), "four lines of one regulus");
+        // The other ruling y = b, z = b x stabs the segments iff b is in every [t0, t1].
+        let lo = segs.iter().map(|s| s.p.coord(1).clone()).max().unwrap();
+        let hi = segs.iter().map(|s| s.q.coord(1).clone()).min().unwrap();
+        let st = stab_segments(&segs).expect("stab four segments");
+        match &st {
+            SegmentTransversals::Finite(ls) => {
+                prop_assert!(lo >= hi, "a range of transversals but finitely many found");
+                prop_assert_eq!(ls.is_empty(), lo > hi);
+                for l in ls {
+                    for s in &segs {
+                        prop_assert!(meets_segment(l, s));
+                    }
+                }
+            }
+            SegmentTransversals::Infinite(c) => {
+                prop_assert!(lo < hi, "infinitely many transversals of disjoint ranges");
+                prop_assert!(!c.is_empty());
+            }
+        }
+    }
+}
