@@ -1,0 +1,15 @@
+// The plain interface seen by cxx: no CGAL types here (CGAL lives in the .cc files).
+#pragma once
+#include "rust/cxx.h"
+
+namespace penumbra_cgal {
+struct ArrangementOut;
+struct PolygonsOut;
+
+ArrangementOut cgal_arrange_segments(const rust::Vec<rust::String> &segments,
+                                     const rust::Vec<rust::String> &points);
+
+PolygonsOut cgal_lit_region(const rust::Vec<rust::String> &receiver,
+                            const rust::Vec<rust::String> &occluders,
+                            const rust::Vec<size_t> &occluder_sizes);
+} // namespace penumbra_cgal

@@ -1,0 +1,278 @@
+//! CGAL 5.5 (`Exact_predicates_exact_constructions_kernel`) behind a plain-data bridge, for
+//! comparing penumbra against CGAL. Nothing here knows penumbra: rationals go in and come out
+//! as decimal strings `"p"` or `"p/q"` (outputs are canonical: lowest terms, `q > 0`, always
+//! written `p/q`), everything else is integers.
+//!
+//! Every call returns `Result`: a C++ exception — a failed CGAL precondition (CGAL is compiled
+//! with its assertions on, so preconditions throw `CGAL::Precondition_exception`), an
+//! unparsable number, a rejected input — arrives as `Err` with the exception's message; it
+//! never aborts the process.
+//!
+//! * [`arrange_segments`]: `Arrangement_2` of `Arr_segment_traits_2<Epeck>` with curve data
+//!   counting multiplicities (overlapping curves add), built by aggregate `insert` of all
+//!   segments and `insert_point` of the isolated points.
+//! * [`lit_region`]: the Atherton–Weiler–Greenberg baseline on one receiver — the receiver
+//!   polygon minus the union of the given occluder polygons, in a `Polygon_set_2<Epeck>`
+//!   (`join` of all occluders, `intersection` with the receiver, receiver `difference` that).
+
+/// A rational given or returned as a string (`"p"` or `"p/q"`).
+pub type RatStr = String;
+
+#[cxx::bridge(namespace = "penumbra_cgal")]
+mod ffi {
+    /// Flat result of an arrangement construction.
+    struct ArrangementOut {
+        vertices: usize,
+        edges: usize,
+        faces: usize,
+        isolated: usize,
+        /// Per vertex: x numerator, x denominator, y numerator, y denominator.
+        coords: Vec<String>,
+        /// Per vertex: its degree (number of incident edges).
+        degrees: Vec<usize>,
+        /// Per edge: the indices of its two end vertices.
+        edge_ends: Vec<usize>,
+        /// Per edge: the number of input curves covering it.
+        multiplicity: Vec<usize>,
+    }
+
+    /// Flat list of polygons with holes: rings of `"p/q"` coordinates (x, y, x, y, ...).
+    struct PolygonsOut {
+        coords: Vec<String>,
+        /// Number of vertices of each ring.
+        ring_sizes: Vec<usize>,
+        /// Whether the ring is a hole of the last outer ring before it.
+        ring_is_hole: Vec<bool>,
+    }
+
+    unsafe extern "C++" {
+        include!("bridge.h");
+
+        fn cgal_arrange_segments(
+            segments: &Vec<String>,
+            points: &Vec<String>,
+        ) -> Result<ArrangementOut>;
+
+        fn cgal_lit_region(
+            receiver: &Vec<String>,
+            occluders: &Vec<String>,
+            occluder_sizes: &Vec<usize>,
+        ) -> Result<PolygonsOut>;
+    }
+}
+
+/// An exact point: `(x, y)` as canonical `"p/q"` strings.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PointStr {
+    /// `"p/q"`.
+    pub x: RatStr,
+    /// `"p/q"`.
+    pub y: RatStr,
+}
+
+/// A vertex of CGAL's arrangement.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Vertex {
+    /// Its exact coordinates.
+    pub point: PointStr,
+    /// Number of incident edges (0 for an isolated vertex).
+    pub degree: usize,
+}
+
+/// An edge of CGAL's arrangement.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Edge {
+    /// Indices into [`ArrangementResult::vertices`].
+    pub ends: [usize; 2],
+    /// Number of input segments covering it.
+    pub multiplicity: usize,
+}
+
+/// CGAL's arrangement of segments and isolated points.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ArrangementResult {
+    /// `number_of_vertices()` (isolated vertices included).
+    pub num_vertices: usize,
+    /// `number_of_edges()`.
+    pub num_edges: usize,
+    /// `number_of_faces()`, the unbounded face counted.
+    pub num_faces: usize,
+    /// `number_of_isolated_vertices()`.
+    pub num_isolated: usize,
+    /// Every vertex, in CGAL's iteration order.
+    pub vertices: Vec<Vertex>,
+    /// Every edge, in CGAL's iteration order.
+    pub edges: Vec<Edge>,
+}
+
+/// A C++ exception (CGAL precondition, parse error, rejected input) as a Rust error.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CgalError(pub String);
+
+impl std::fmt::Display for CgalError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "CGAL: {}", self.0)
+    }
+}
+
+impl std::error::Error for CgalError {}
+
+impl From<cxx::Exception> for CgalError {
+    fn from(e: cxx::Exception) -> Self {
+        CgalError(e.what().to_string())
+    }
+}
+
+fn check_rational(s: &str) -> Result<(), CgalError> {
+    let ok_int = |t: &str| {
+        let t = t.strip_prefix('-').unwrap_or(t);
+        !t.is_empty() && t.bytes().all(|b| b.is_ascii_digit())
+    };
+    let ok = match s.split_once('/') {
+        Some((n, d)) => {
+            ok_int(n)
+                && !d.is_empty()
+                && d.bytes().all(|b| b.is_ascii_digit())
+                && d.bytes().any(|b| b != b'0')
+        }
+        None => ok_int(s),
+    };
+    if ok {
+        Ok(())
+    } else {
+        Err(CgalError(format!("not a rational \"p\" or \"p/q\": {s:?}")))
+    }
+}
+
+fn flatten<'a>(pts: impl Iterator<Item = &'a PointStr>) -> Result<Vec<String>, CgalError> {
+    let mut v = Vec::new();
+    for p in pts {
+        check_rational(&p.x)?;
+        check_rational(&p.y)?;
+        v.push(p.x.clone());
+        v.push(p.y.clone());
+    }
+    Ok(v)
+}
+
+/// CGAL's arrangement of `segments` (endpoints must differ; a zero-length segment is an
+/// error) and isolated `points`.
+pub fn arrange_segments(
+    segments: &[[PointStr; 2]],
+    points: &[PointStr],
+) -> Result<ArrangementResult, CgalError> {
+    let segs = flatten(segments.iter().flatten())?;
+    let pts = flatten(points.iter())?;
+    let out = ffi::cgal_arrange_segments(&segs, &pts)?;
+    let n = out.degrees.len();
+    if out.coords.len() != 4 * n
+        || out.edge_ends.len() != 2 * out.multiplicity.len()
+        || n != out.vertices
+        || out.multiplicity.len() != out.edges
+    {
+        return Err(CgalError("malformed arrangement output".into()));
+    }
+    let vertices = (0..n)
+        .map(|i| Vertex {
+            point: PointStr {
+                x: format!("{}/{}", out.coords[4 * i], out.coords[4 * i + 1]),
+                y: format!("{}/{}", out.coords[4 * i + 2], out.coords[4 * i + 3]),
+            },
+            degree: out.degrees[i],
+        })
+        .collect();
+    let edges = (0..out.edges)
+        .map(|e| Edge {
+            ends: [out.edge_ends[2 * e], out.edge_ends[2 * e + 1]],
+            multiplicity: out.multiplicity[e],
+        })
+        .collect();
+    Ok(ArrangementResult {
+        num_vertices: out.vertices,
+        num_edges: out.edges,
+        num_faces: out.faces,
+        num_isolated: out.isolated,
+        vertices,
+        edges,
+    })
+}
+
+/// A polygon with holes: the outer boundary (counter-clockwise) and the holes (clockwise).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PolygonWithHoles {
+    /// Outer boundary.
+    pub outer: Vec<PointStr>,
+    /// Holes.
+    pub holes: Vec<Vec<PointStr>>,
+}
+
+/// `receiver` minus the union of `occluders`, by CGAL's `Polygon_set_2<Epeck>`. Every polygon
+/// must be simple and counter-clockwise (CGAL's precondition; a violation is an `Err`).
+pub fn lit_region(
+    receiver: &[PointStr],
+    occluders: &[Vec<PointStr>],
+) -> Result<Vec<PolygonWithHoles>, CgalError> {
+    let r = flatten(receiver.iter())?;
+    let o = flatten(occluders.iter().flatten())?;
+    let sizes: Vec<usize> = occluders.iter().map(Vec::len).collect();
+    let out = ffi::cgal_lit_region(&r, &o, &sizes)?;
+    let mut res: Vec<PolygonWithHoles> = Vec::new();
+    let mut at = 0;
+    for (k, &n) in out.ring_sizes.iter().enumerate() {
+        let ring: Vec<PointStr> = (0..n)
+            .map(|i| PointStr {
+                x: out.coords[at + 2 * i].clone(),
+                y: out.coords[at + 2 * i + 1].clone(),
+            })
+            .collect();
+        at += 2 * n;
+        if out.ring_is_hole[k] {
+            res.last_mut()
+                .ok_or_else(|| CgalError("hole before outer boundary".into()))?
+                .holes
+                .push(ring);
+        } else {
+            res.push(PolygonWithHoles {
+                outer: ring,
+                holes: Vec::new(),
+            });
+        }
+    }
+    Ok(res)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    fn p(x: &str, y: &str) -> PointStr {
+        PointStr {
+            x: x.into(),
+            y: y.into(),
+        }
+    }
+
+    #[test]
+    fn cross() {
+        let a = arrange_segments(
+            &[[p("0", "0"), p("2", "2")], [p("0", "2"), p("2", "0")]],
+            &[p("5", "1/2")],
+        )
+        .unwrap();
+        assert_eq!(
+            (a.num_vertices, a.num_edges, a.num_faces, a.num_isolated),
+            (6, 4, 1, 1)
+        );
+        assert!(a
+            .vertices
+            .iter()
+            .any(|v| v.point == p("1/1", "1/1") && v.degree == 4));
+    }
+
+    #[test]
+    fn errors_are_results() {
+        assert!(arrange_segments(&[[p("0", "0"), p("0", "0")]], &[]).is_err());
+        assert!(arrange_segments(&[[p("x", "0"), p("1", "0")]], &[]).is_err());
+        let bowtie = [p("0", "0"), p("1", "1"), p("1", "0"), p("0", "1")];
+        assert!(lit_region(&bowtie, &[]).is_err());
+    }
+}
