@@ -22,6 +22,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod arrangement;
+pub mod compare;
 pub mod io;
 pub mod kernel;
 pub mod num;

@@ -58,6 +58,28 @@ impl ReceiverArrangement {
     pub fn lift(&self, scene: &Scene, p: &Point2<Q>) -> [Q; 3] {
         lift(scene, self.polygon, self.axis, p)
     }
+
+    /// The segments the arrangement was built from, curve by curve: the receiver's boundary
+    /// edges, then its shadow edges (`edges` is the full shadow-edge list the receiver's
+    /// `shadow` indices point into, e.g. `Shadows::edges`), in the arrangement's 2D coordinates.
+    pub fn input_segments(&self, scene: &Scene, edges: &[ShadowEdge]) -> Vec<[Point2<Q>; 2]> {
+        let pts: Vec<Point2<Q>> = scene
+            .polygon_points(self.polygon)
+            .map(|p| drop_axis(p.coords(), self.axis))
+            .collect();
+        let n = pts.len();
+        let mut segments: Vec<[Point2<Q>; 2]> = (0..n)
+            .map(|i| [pts[i].clone(), pts[(i + 1) % n].clone()])
+            .collect();
+        for &i in &self.shadow {
+            let e = &edges[i];
+            segments.push([
+                drop_axis(e.endpoints[0].coords(), self.axis),
+                drop_axis(e.endpoints[1].coords(), self.axis),
+            ]);
+        }
+        segments
+    }
 }
 
 fn lift(scene: &Scene, r: PolygonId, k: usize, p: &Point2<Q>) -> [Q; 3] {

@@ -1,0 +1,308 @@
+//! penumbra against CGAL 5.5 through the `penumbra-cgal` bridge (feature `cgal`):
+//! (1) CGAL's own construction-test data, (2) random segment sets, (3) the per-receiver
+//! arrangements of point-light scenes, (4) lit regions against the Atherton–Weiler–Greenberg
+//! baseline in CGAL's `Polygon_set_2`, (5) CGAL precondition failures arrive as `Err`.
+#![cfg(feature = "cgal")]
+
+use penumbra::arrangement::Arrangement;
+use penumbra::compare::cgal as cg;
+use penumbra::compare::{ArrangementSummary, Region};
+use penumbra::kernel::{Point2, Point3};
+use penumbra::num::{parse_rational, RationalBackend, Q};
+use penumbra::scene::{Light, Scene};
+use penumbra::shadow::{point_light_shadows, Options};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::path::Path;
+
+type P = Point2<Q>;
+
+const DATA: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../shared/testdata/cgal-arrangement-segments/segments"
+);
+
+fn compare(segs: &[[P; 2]], pts: &[P]) -> Result<ArrangementSummary, String> {
+    let ours = ArrangementSummary::of(&Arrangement::build(segs, pts));
+    let theirs = cg::arrangement(segs, pts).map_err(|e| e.to_string())?;
+    match ours.first_difference(&theirs) {
+        None => Ok(ours),
+        Some(d) => Err(d),
+    }
+}
+
+// ---- (1) CGAL's construction-test data -------------------------------------------------
+
+struct Case {
+    segs: Vec<[P; 2]>,
+    pts: Vec<P>,
+    vef: (usize, usize, usize),
+    vertices: Vec<P>,
+    edges: Vec<(P, P, usize)>,
+}
+
+fn parse_case(text: &str) -> Case {
+    let mut t = text.split_ascii_whitespace();
+    let mut word = move || t.next().expect("unexpected end of file").to_string();
+    let int = |w: &mut dyn FnMut() -> String| -> usize { w().parse().unwrap() };
+    let pt = |w: &mut dyn FnMut() -> String| -> P {
+        let x = parse_rational::<Q>(&w()).unwrap();
+        let y = parse_rational::<Q>(&w()).unwrap();
+        P::new([x, y])
+    };
+    let n = int(&mut word);
+    let segs: Vec<[P; 2]> = (0..n).map(|_| [pt(&mut word), pt(&mut word)]).collect();
+    let m = int(&mut word);
+    let pts: Vec<P> = (0..m).map(|_| pt(&mut word)).collect();
+    let (v, e, f) = (int(&mut word), int(&mut word), int(&mut word));
+    let vertices = (0..v).map(|_| pt(&mut word)).collect();
+    let edges = (0..e)
+        .map(|_| {
+            let a = pt(&mut word);
+            let b = pt(&mut word);
+            (a, b, int(&mut word))
+        })
+        .collect();
+    Case {
+        segs,
+        pts,
+        vef: (v, e, f),
+        vertices,
+        edges,
+    }
+}
+
+#[test]
+fn cgal_test_data_both_implementations() {
+    let dir = Path::new(DATA);
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        println!("NOTICE: {DATA} is absent; skipped");
+        return;
+    };
+    let mut files: Vec<_> = rd
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "txt"))
+        .collect();
+    files.sort();
+    assert_eq!(files.len(), 38);
+    for f in files {
+        let c = parse_case(&std::fs::read_to_string(&f).unwrap());
+        let mut exp_v = c.vertices.clone();
+        exp_v.sort_by(penumbra::arrangement::cmp_points);
+        let mut exp_edges: Vec<(P, P, usize)> = c
+            .edges
+            .iter()
+            .map(|(a, b, k)| {
+                if penumbra::arrangement::cmp_points(a, b).is_gt() {
+                    (b.clone(), a.clone(), *k)
+                } else {
+                    (a.clone(), b.clone(), *k)
+                }
+            })
+            .collect();
+        exp_edges.sort_by(|x, y| {
+            penumbra::arrangement::cmp_points(&x.0, &y.0)
+                .then_with(|| penumbra::arrangement::cmp_points(&x.1, &y.1))
+                .then(x.2.cmp(&y.2))
+        });
+        let ours = ArrangementSummary::of(&Arrangement::build(&c.segs, &c.pts));
+        let theirs = cg::arrangement(&c.segs, &c.pts).unwrap();
+        for (who, s) in [("ours", &ours), ("cgal", &theirs)] {
+            assert_eq!(
+                (s.vertices, s.edges, s.faces),
+                c.vef,
+                "{who} {}",
+                f.display()
+            );
+            let v: Vec<P> = s.points.iter().map(|p| p.0.clone()).collect();
+            assert_eq!(v, exp_v, "{who} vertices {}", f.display());
+            assert_eq!(s.edge_list, exp_edges, "{who} edges {}", f.display());
+        }
+        assert_eq!(ours.first_difference(&theirs), None, "{}", f.display());
+    }
+}
+
+// ---- (2) random segment sets -----------------------------------------------------------
+
+fn grid_case(rng: &mut ChaCha8Rng, n: usize, g: i64) -> (Vec<[P; 2]>, Vec<P>) {
+    let pt = |rng: &mut ChaCha8Rng| P::from_i64(rng.gen_range(0..=g), rng.gen_range(0..=g));
+    let mut segs = Vec::new();
+    while segs.len() < n {
+        let a = pt(rng);
+        // many axis-parallel and diagonal segments: overlaps, collinear chains, T-junctions
+        let b = match rng.gen_range(0..4) {
+            0 => P::from_i64(rng.gen_range(0..=g), 0),
+            _ => pt(rng),
+        };
+        let b = if rng.gen_bool(0.3) {
+            P::new([a.coords()[0].clone(), b.coords()[1].clone()])
+        } else {
+            b
+        };
+        if a != b {
+            segs.push([a, b]);
+        }
+    }
+    let pts = (0..rng.gen_range(0..4)).map(|_| pt(rng)).collect();
+    (segs, pts)
+}
+
+#[test]
+fn random_grid_segments_agree() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for case in 0..300 {
+        let n = rng.gen_range(1..30);
+        let g = rng.gen_range(2..8);
+        let (segs, pts) = grid_case(&mut rng, n, g);
+        if let Err(d) = compare(&segs, &pts) {
+            panic!("grid case {case}: {d}\nsegments {segs:?}\npoints {pts:?}");
+        }
+    }
+}
+
+#[test]
+fn random_general_segments_agree() {
+    let mut rng = ChaCha8Rng::seed_from_u64(55);
+    for case in 0..20 {
+        let n = rng.gen_range(10..200);
+        let c = |rng: &mut ChaCha8Rng| {
+            Q::from_ratio(rng.gen_range(-1_000_000..1_000_000), rng.gen_range(1..1000))
+        };
+        let segs: Vec<[P; 2]> = (0..n)
+            .map(|_| {
+                [
+                    P::new([c(&mut rng), c(&mut rng)]),
+                    P::new([c(&mut rng), c(&mut rng)]),
+                ]
+            })
+            .collect();
+        if let Err(d) = compare(&segs, &[]) {
+            panic!("general case {case}: {d}");
+        }
+    }
+}
+
+// ---- (3), (4) point-light scenes -------------------------------------------------------
+
+fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
+    Point3::from_i64(x, y, z)
+}
+
+fn scenes() -> Vec<(&'static str, Scene)> {
+    let floor = || vec![p(-6, -6, 0), p(6, -6, 0), p(6, 6, 0), p(-6, 6, 0)];
+    let mut out = Vec::new();
+    let mut b = Scene::builder();
+    b.add_lamina(floor())
+        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_light(Light::Point(p(3, 2, 5)));
+    out.push(("box on floor", b.build().unwrap()));
+    let mut b = Scene::builder();
+    b.add_lamina(floor())
+        .add_box(p(0, 0, 0), p(2, 2, 1))
+        .add_box(p(0, 0, 1), p(1, 1, 2))
+        .add_box(p(1, 0, 1), p(2, 1, 3))
+        .add_light(Light::Point(p(4, 3, 7)))
+        .add_light(Light::Point(p(-2, 1, 5)));
+    out.push(("stacked boxes, two lights", b.build().unwrap()));
+    let mut b = Scene::builder();
+    b.add_lamina(floor())
+        .add_box(p(0, 0, 0), p(2, 2, 1))
+        .add_box(p(0, 0, 1), p(1, 1, 2))
+        .add_light(Light::Point(p(2, 2, 1)));
+    out.push(("light at a box vertex", b.build().unwrap()));
+    let mut b = Scene::builder();
+    b.add_lamina(floor())
+        .add_box(p(-1, -1, 0), p(0, 0, 2))
+        .add_light(Light::Point(p(0, 0, 3)));
+    out.push(("light above a top corner", b.build().unwrap()));
+    let mut b = Scene::builder();
+    b.add_lamina(floor())
+        .add_lamina(vec![p(-2, -1, 2), p(1, -1, 3), p(0, 2, 2)])
+        .add_lamina(vec![
+            p(-3, 0, 1),
+            p(0, 0, 1),
+            p(0, 1, 1),
+            p(-2, 1, 1),
+            p(-2, 3, 1),
+            p(-3, 3, 1),
+        ])
+        .add_light(Light::Point(p(1, 1, 6)));
+    out.push(("laminae (one non-convex)", b.build().unwrap()));
+    out
+}
+
+#[test]
+fn receiver_arrangements_agree_with_cgal() {
+    for (name, scene) in scenes() {
+        let s = point_light_shadows(&scene, &Options::default()).unwrap();
+        for (r, rec) in s.receivers.iter().enumerate() {
+            let segs = rec.input_segments(&scene, &s.edges);
+            let ours = ArrangementSummary::of(&rec.arrangement);
+            assert_eq!(
+                ours,
+                ArrangementSummary::of(&Arrangement::build(&segs, &[]))
+            );
+            let theirs = cg::arrangement(&segs, &[]).unwrap();
+            if let Some(d) = ours.first_difference(&theirs) {
+                panic!("{name}, receiver {r}: {d}");
+            }
+        }
+    }
+}
+
+#[test]
+fn lit_regions_equal_awg_baseline() {
+    let mut compared = 0;
+    for (name, scene) in scenes() {
+        let s = point_light_shadows(&scene, &Options::default()).unwrap();
+        for (li, l) in scene.lights.iter().enumerate() {
+            let Light::Point(eye) = l else { unreachable!() };
+            for (r, rec) in s.receivers.iter().enumerate() {
+                let Some(awg) = cg::awg_lit_region(&scene, eye.coords(), r).unwrap() else {
+                    assert!(rec.faces.iter().all(|f| !f.lights_seen.contains(&li)));
+                    continue;
+                };
+                let ours = Region::lit(rec, li);
+                assert_eq!(
+                    ours.area2, awg.area2,
+                    "{name}: light {li}, receiver {r}: area"
+                );
+                assert_eq!(
+                    ours.corners, awg.corners,
+                    "{name}: light {li}, receiver {r}: corners"
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 20, "{compared}");
+}
+
+// ---- (5) errors ------------------------------------------------------------------------
+
+#[test]
+fn cgal_precondition_failure_is_err() {
+    let s = |x: &str, y: &str| penumbra_cgal_point(x, y);
+    let bowtie = vec![s("0", "0"), s("2", "2"), s("2", "0"), s("0", "2")];
+    let e = penumbra_cgal::lit_region(&bowtie, &[]).unwrap_err();
+    assert!(
+        e.0.contains("precondition") || e.0.contains("simple"),
+        "{e}"
+    );
+    // clockwise occluder: also CGAL's precondition
+    let sq = vec![s("0", "0"), s("4", "0"), s("4", "4"), s("0", "4")];
+    let cw = vec![s("1", "1"), s("1", "2"), s("2", "2"), s("2", "1")];
+    assert!(penumbra_cgal::lit_region(&sq, &[cw]).is_err());
+    // a rejected number and a degenerate segment
+    assert!(penumbra_cgal::arrange_segments(&[[s("1/0", "0"), s("1", "1")]], &[]).is_err());
+    assert!(penumbra_cgal::arrange_segments(&[[s("1", "1"), s("2/2", "1")]], &[]).is_err());
+    // and the process is still fine
+    assert!(penumbra_cgal::lit_region(&sq, &[]).is_ok());
+}
+
+fn penumbra_cgal_point(x: &str, y: &str) -> penumbra_cgal::PointStr {
+    penumbra_cgal::PointStr {
+        x: x.into(),
+        y: y.into(),
+    }
+}
