@@ -15,6 +15,8 @@ const USAGE: &str = "usage:
                                  exact point-light shadows: DIR/report.json and SVG pictures
   penumbra demo [--out DIR]      the built-in scenes of the paper's figures (default DIR: demo-out)
   penumbra stab FILE             lines through four lines or segments (JSON in, JSON out)
+  penumbra arrange FILE [--compare cgal]
+                                 exact segment arrangement counts (JSON), optionally vs CGAL
   penumbra --help";
 
 struct Flags {
@@ -60,6 +62,7 @@ fn main() -> ExitCode {
     };
     match cmd.as_str() {
         "stab" if args.len() == 2 => stab(&args[1]),
+        "arrange" => arrange(&args[1..]),
         "shadows" => {
             let f = match flags(&args[1..]) {
                 Ok(f) => f,
@@ -122,6 +125,29 @@ fn stab(file: &str) -> ExitCode {
         return fail(&format!("{file}: not UTF-8 text"));
     };
     match run_stab::<Q>(&text) {
+        Ok(v) => {
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&v).expect("serializable")
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(&format!("{file}: {e}")),
+    }
+}
+
+fn arrange(args: &[String]) -> ExitCode {
+    use penumbra::io::arrange_json::{run_arrange, CompareWith};
+    let (file, cmp) = match args {
+        [f] => (f, None),
+        [f, c, w] | [c, w, f] if c == "--compare" && w == "cgal" => (f, Some(CompareWith::Cgal)),
+        _ => return fail(USAGE),
+    };
+    let text = match std::fs::read_to_string(file) {
+        Ok(t) => t,
+        Err(e) => return fail(&format!("cannot read {file}: {e}")),
+    };
+    match run_arrange(&text, cmp) {
         Ok(v) => {
             println!(
                 "{}",

@@ -1,4 +1,5 @@
 //! Layer 7 — input/output of the command-line tool.
+pub mod arrange_json;
 pub mod demo;
 pub mod report;
 pub mod shadows_cli;
