@@ -164,7 +164,8 @@ pub struct Region {
 impl Region {
     /// From boundary segments (each boundary piece once) and the twice-area.
     pub fn from_boundary(area2: Q, boundary: &[(Point2<Q>, Point2<Q>)]) -> Region {
-        let mut inc: BTreeMap<Vec<Q>, (Point2<Q>, Vec<Point2<Q>>)> = BTreeMap::new();
+        type Incidence = BTreeMap<Vec<Q>, (Point2<Q>, Vec<Point2<Q>>)>;
+        let mut inc: Incidence = BTreeMap::new();
         for (a, b) in boundary {
             for (p, q) in [(a, b), (b, a)] {
                 inc.entry(p.coords().to_vec())
@@ -187,7 +188,7 @@ impl Region {
         let mut area = Q::from_i64_exact(0);
         let mut boundary = Vec::new();
         for r in rings {
-            area = area + awg::area2(r);
+            area += awg::area2(r);
             for i in 0..r.len() {
                 boundary.push((r[i].clone(), r[(i + 1) % r.len()].clone()));
             }
@@ -213,10 +214,10 @@ impl Region {
                 continue;
             }
             if let Some(o) = arr.face_outer(f) {
-                area = area + awg::area2(&ring(o));
+                area += awg::area2(&ring(o));
             }
             for h in arr.face_holes(f) {
-                area = area + awg::area2(&ring(h));
+                area += awg::area2(&ring(h));
             }
         }
         let boundary: Vec<(Point2<Q>, Point2<Q>)> = (0..arr.num_edges())

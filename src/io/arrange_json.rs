@@ -5,7 +5,7 @@ use crate::arrangement::Arrangement;
 use crate::compare::ArrangementSummary;
 use crate::kernel::Point2;
 use crate::num::{rational_from_json, Q};
-use serde_json::{json, Map, Value};
+use serde_json::{Map, Value};
 
 /// Which implementation to compare with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -85,9 +85,9 @@ fn compare_cgal(
     let theirs = crate::compare::cgal::arrangement(segs, pts).map_err(|e| e.to_string())?;
     out.insert("cgal".into(), theirs.counts_json());
     let diff = ours.first_difference(&theirs);
-    out.insert("agree".into(), json!(diff.is_none()));
+    out.insert("agree".into(), serde_json::json!(diff.is_none()));
     if let Some(d) = diff {
-        out.insert("first_difference".into(), json!(d));
+        out.insert("first_difference".into(), serde_json::json!(d));
     }
     Ok(())
 }
@@ -105,6 +105,7 @@ fn compare_cgal(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use serde_json::json;
 
     #[test]
     fn counts_and_errors() {
