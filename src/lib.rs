@@ -22,6 +22,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod arrangement;
+pub mod compare;
 #[cfg(feature = "proptest")]
 pub mod generators;
 pub mod io;
