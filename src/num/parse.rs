@@ -38,7 +38,8 @@ impl fmt::Display for NumberError {
             NumberError::TooLarge(t) => write!(
                 f,
                 "number too large for exact input (limits: {MAX_DIGITS} digits, exponent ±{MAX_EXPONENT}): {}",
-                if t.len() > 40 { format!("{}…", &t[..40]) } else { t.clone() }
+                // Truncated by characters: byte 40 may fall inside a multi-byte character.
+                if t.chars().count() > 40 { format!("{}…", t.chars().take(40).collect::<String>()) } else { t.clone() }
             ),
         }
     }
