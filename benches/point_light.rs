@@ -2,39 +2,24 @@
 //! (`../shared/testdata/discontinuitymesh/`), filtered vs always-exact, side by side.
 //!
 //! The benchmark's light is a distant sun; penumbra's point-light pipeline uses a point light
-//! placed along the sun direction (azimuth 210°, elevation 65°) 200 units above the grid's
-//! centre. Report: `docs/bench/point-light.md`.
+//! placed along the sun direction (azimuth 210°, elevation 65°) 200 units from the grid's
+//! centre (`scene::grid::box_stack_benchmark`). Report: `docs/bench/point-light.md`.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use penumbra::kernel::Point3;
-use penumbra::num::{filter, RationalBackend, Q};
-use penumbra::scene::grid::{add_box_stack_grid, read_obj};
-use penumbra::scene::{Light, Scene};
+use penumbra::num::filter;
+use penumbra::scene::grid::box_stack_benchmark;
+use penumbra::scene::Scene;
 use penumbra::shadow::{point_light_shadows, Options};
 use std::time::Duration;
 
-/// The grid of step `n` (the benchmark's recipe) with a point light towards the sun.
+/// The benchmark scene of step `n` (`penumbra::scene::grid::box_stack_benchmark`).
 pub fn grid(n: usize) -> Scene {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../shared/testdata/discontinuitymesh/box-stack.obj"
     );
     let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
-    let (vs, fs) = read_obj(&text, path).expect("valid OBJ");
-    let mut b = Scene::builder();
-    add_box_stack_grid(&mut b, &vs, &fs, n);
-    // Towards the sun: (cos e sin a, sin e, -cos e cos a), a = 210°, e = 65°, to 3 decimals,
-    // 200 units from the grid's centre.
-    let c = 5.0 * (n as f64 - 1.0);
-    let at = |v: f64, d: f64| {
-        Q::from_f64_exact(((c * d + 200.0 * v) * 1000.0).round() / 1000.0).unwrap()
-    };
-    b.add_light(Light::Point(Point3::new([
-        at(-0.211, 1.0),
-        at(0.906, 0.0),
-        at(0.366, 1.0),
-    ])));
-    b.build().expect("valid grid")
+    box_stack_benchmark(&text, n).expect("valid grid")
 }
 
 fn bench(c: &mut Criterion) {

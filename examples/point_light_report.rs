@@ -7,7 +7,7 @@
 use penumbra::kernel::Point3;
 use penumbra::num::filter::{self, Pred};
 use penumbra::num::{RationalBackend, Q};
-use penumbra::scene::grid::{add_box_stack_grid, read_obj};
+use penumbra::scene::grid::box_stack_benchmark;
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{point_light_shadows, Options, Shadows};
 use std::time::Instant;
@@ -18,19 +18,7 @@ fn grid(n: usize) -> Scene {
         "/../shared/testdata/discontinuitymesh/box-stack.obj"
     );
     let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
-    let (vs, fs) = read_obj(&text, path).expect("valid OBJ");
-    let mut b = Scene::builder();
-    add_box_stack_grid(&mut b, &vs, &fs, n);
-    let c = 5.0 * (n as f64 - 1.0);
-    let at = |v: f64, d: f64| {
-        Q::from_f64_exact(((c * d + 200.0 * v) * 1000.0).round() / 1000.0).unwrap()
-    };
-    b.add_light(Light::Point(Point3::new([
-        at(-0.211, 1.0),
-        at(0.906, 0.0),
-        at(0.366, 1.0),
-    ])));
-    b.build().expect("valid grid")
+    box_stack_benchmark(&text, n).expect("valid grid")
 }
 
 /// `count` random triangles, each inside its own unit cell of a k × k × 3 block (so none

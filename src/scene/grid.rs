@@ -75,3 +75,23 @@ pub fn add_box_stack_grid(
         }
     }
 }
+
+/// The benchmark scene of step `n` built from `box-stack.obj`'s text: the grid, and a point
+/// light standing in for the benchmark's distant sun — along the sun direction (azimuth 210°,
+/// elevation 65°: `(cos e sin a, sin e, −cos e cos a)` ≈ (−0.211, 0.906, 0.366), to three
+/// decimals) 200 units from the grid's centre.
+pub fn box_stack_benchmark(obj_text: &str, n: usize) -> Result<super::Scene, SceneError> {
+    let (vs, fs) = read_obj(obj_text, "box-stack.obj")?;
+    let mut b = super::Scene::builder();
+    add_box_stack_grid(&mut b, &vs, &fs, n);
+    let c = 5 * (n as i64 - 1);
+    // Exact decimals: centre (c, 0, c) + 200 · (−0.211, 0.906, 0.366).
+    let q =
+        |whole: i64, thousandths: i64| Q::from_i64_exact(whole) + Q::from_ratio(thousandths, 1000);
+    b.add_light(super::Light::Point(Point3::new([
+        q(c, -42200),
+        q(0, 181200),
+        q(c, 73200),
+    ])));
+    b.build()
+}
