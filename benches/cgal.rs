@@ -163,7 +163,12 @@ fn shadows(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(5))
         .warm_up_time(Duration::from_millis(500));
     let opts = Options { threads: Some(1) };
-    for n in [1usize, 2] {
+    // Grid steps 1 and 2; `PENUMBRA_BENCH_AWG_MAX=N` goes up to step N.
+    let max: usize = std::env::var("PENUMBRA_BENCH_AWG_MAX")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(2);
+    for n in 1..=max {
         let scene = grid(n);
         // identical lit regions before timing
         let sh = point_light_shadows(&scene, &opts).unwrap();
