@@ -117,14 +117,21 @@ fn main() -> ExitCode {
 }
 
 fn stab(file: &str) -> ExitCode {
-    let bytes = match std::fs::read(file) {
-        Ok(b) => b,
-        Err(e) => return fail(&format!("cannot read {file}: {e}")),
-    };
-    let Ok(text) = String::from_utf8(bytes) else {
-        return fail(&format!("{file}: not UTF-8 text"));
-    };
-    match run_stab::<Q>(&text) {
+    match read_text(file) {
+        Ok(text) => print_json(file, run_stab::<Q>(&text)),
+        Err(code) => code,
+    }
+}
+
+/// The UTF-8 text of `file`, or the exit code of the message printed.
+fn read_text(file: &str) -> Result<String, ExitCode> {
+    let bytes = std::fs::read(file).map_err(|e| fail(&format!("cannot read {file}: {e}")))?;
+    String::from_utf8(bytes).map_err(|_| fail(&format!("{file}: not UTF-8 text")))
+}
+
+/// Prints a command's JSON result, or its error (exit code 2).
+fn print_json<E: std::fmt::Display>(file: &str, r: Result<serde_json::Value, E>) -> ExitCode {
+    match r {
         Ok(v) => {
             println!(
                 "{}",
@@ -143,19 +150,9 @@ fn arrange(args: &[String]) -> ExitCode {
         [f, c, w] | [c, w, f] if c == "--compare" && w == "cgal" => (f, Some(CompareWith::Cgal)),
         _ => return fail(USAGE),
     };
-    let text = match std::fs::read_to_string(file) {
-        Ok(t) => t,
-        Err(e) => return fail(&format!("cannot read {file}: {e}")),
-    };
-    match run_arrange(&text, cmp) {
-        Ok(v) => {
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&v).expect("serializable")
-            );
-            ExitCode::SUCCESS
-        }
-        Err(e) => fail(&format!("{file}: {e}")),
+    match read_text(file) {
+        Ok(text) => print_json(file, run_arrange(&text, cmp)),
+        Err(code) => code,
     }
 }
 

@@ -385,30 +385,13 @@ fn metamorphic_permuted_solids_and_faces() {
         .add_light(light)
         .build()
         .unwrap();
-    let (sa, sb) = (run(&a), run(&b));
-    let key = |scene: &Scene, s: &Shadows| {
-        let mut v: Vec<(usize, usize, usize, usize)> = s
-            .receivers
-            .iter()
-            .map(|r| {
-                (
-                    r.arrangement.num_vertices(),
-                    r.arrangement.num_edges(),
-                    r.arrangement.num_faces(),
-                    r.shadow.len(),
-                )
-            })
-            .collect();
-        v.sort();
-        let _ = scene;
-        (
-            v,
-            s.lights[0].map.vertices.len(),
-            s.lights[0].map.edges.len(),
-            s.lights[0].map.faces.len(),
-        )
+    // Receivers come in another order: compare their fingerprints as sorted lists.
+    let key = |scene: &Scene| {
+        let (maps, mut recv) = fingerprint(scene);
+        recv.sort();
+        (maps, recv)
     };
-    assert_eq!(key(&a, &sa), key(&b, &sb));
+    assert_eq!(key(&a), key(&b));
 }
 
 #[test]

@@ -6,10 +6,11 @@
 //! Scenes that fail validation are skipped (a typed error). Otherwise asserts: no panic; no
 //! internal inconsistency; every receiver arrangement's planar map validates; every
 //! visibility map satisfies `V − E + F = 1 + C`; and for three faces of every receiver, the
-//! face's `lights_seen` equals exact ray casting at its sample point (`oracle/raycast.rs`).
+//! face's `lights_seen` equals exact ray casting at its sample point (`tests/common/raycast.rs`).
 #![no_main]
 
-#[path = "../oracle/raycast.rs"]
+// The test suite's exact ray-casting oracle, shared rather than copied.
+#[path = "../../tests/common/raycast.rs"]
 mod raycast;
 
 use libfuzzer_sys::fuzz_target;

@@ -114,14 +114,20 @@ enum Where {
     Outside,
 }
 
-/// Point-in-polygon for a point of the polygon's plane, in any exact ring.
-fn in_polygon<F: Exact>(scene: &Scene, p: PolygonId, x: &[F; 3]) -> Where {
+/// Polygon `p` in its dominant-axis projection: the kept axes `(i, j)` and its vertices.
+fn projected<F: Exact>(scene: &Scene, p: PolygonId) -> (usize, usize, Vec<[F; 2]>) {
     let k = crate::kernel::dominant_axis(&scene.polygons[p].normal);
     let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-    let pts: Vec<[F; 2]> = scene
+    let pts = scene
         .polygon_points(p)
         .map(|v| [F::from_q(&v.coords()[i]), F::from_q(&v.coords()[j])])
         .collect();
+    (i, j, pts)
+}
+
+/// Point-in-polygon for a point of the polygon's plane, in any exact ring.
+fn in_polygon<F: Exact>(scene: &Scene, p: PolygonId, x: &[F; 3]) -> Where {
+    let (i, j, pts) = projected::<F>(scene, p);
     let q = [x[i].clone(), x[j].clone()];
     let mut winding = 0i64;
     for a in 0..pts.len() {
@@ -208,12 +214,7 @@ fn in_plane_cuts<F: Exact>(
     s1: &[F; 3],
     cuts: &mut Vec<F>,
 ) {
-    let k = crate::kernel::dominant_axis(&scene.polygons[p].normal);
-    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-    let pts: Vec<[F; 2]> = scene
-        .polygon_points(p)
-        .map(|v| [F::from_q(&v.coords()[i]), F::from_q(&v.coords()[j])])
-        .collect();
+    let (i, j, pts) = projected::<F>(scene, p);
     let a = [s0[i].clone(), s0[j].clone()];
     let d = [s1[i].clone() - s0[i].clone(), s1[j].clone() - s0[j].clone()];
     let cross = |x: &[F; 2], y: &[F; 2]| x[0].clone() * y[1].clone() - x[1].clone() * y[0].clone();

@@ -359,7 +359,6 @@ fn chain(
     type Walk = (Vec<(usize, bool)>, [Q; 3], [Q; 3]);
     let mut raw_edges: Vec<Walk> = Vec::new();
     loop {
-        let mut progressed = false;
         let starts: Vec<[Q; 3]> = is_vertex
             .iter()
             .filter(|(_, &v)| v)
@@ -389,14 +388,12 @@ fn chain(
                     from = nend;
                 };
                 raw_edges.push((walk, key.clone(), last_key));
-                progressed = true;
             }
         }
         match (0..pieces.len()).find(|&i| !visited[i]) {
             None => break,
             Some(i) => {
                 // A closed loop of pass-through points: promote its smallest point.
-                let _ = progressed;
                 is_vertex.insert(pieces[i].keys[0].clone(), true);
             }
         }
