@@ -2,8 +2,8 @@
 //! random, near-degenerate (a few ulps off) and exactly degenerate inputs, with each backend.
 
 use penumbra::kernel::{
-    orient2d, orient2d_exact, orient3d, orient3d_adaptive, orient3d_doubles, orient3d_exact, Line,
-    Point2, Point3,
+    orient2d, orient2d_exact, orient3d, orient3d_adaptive, orient3d_doubles, orient3d_exact,
+    orient3d_fixed, Line, Point2, Point3,
 };
 use penumbra::num::{filter, NumQ, RationalBackend, Sign};
 use proptest::prelude::*;
@@ -31,6 +31,9 @@ fn check3<R: RationalBackend>(p: [[f64; 3]; 4]) {
     );
     if let Some(a) = orient3d_adaptive(p[0], p[1], p[2], p[3]) {
         assert_eq!(a, e, "adaptive stage != exact on {p:?}");
+    }
+    if let Some(a) = orient3d_fixed(p[0], p[1], p[2], p[3]) {
+        assert_eq!(a, e, "fixed-point stage != exact on {p:?}");
     }
     // permutation antisymmetry (metamorphic)
     assert_eq!(orient3d(&pts[1], &pts[0], &pts[2], &pts[3]), e.flip());
@@ -85,8 +88,36 @@ fn coplanar() -> impl Strategy<Value = [[f64; 3]; 4]> {
         })
 }
 
+/// Coordinates at the edges of the fixed-point stage's 60-bit grid: the largest magnitudes it
+/// accepts (`(2^53 - 1)·2^7 < 2^60` next to `1`, with both signs, so that differences, minors
+/// and products reach their bounds), and values just past it.
+fn extreme() -> impl Strategy<Value = f64> {
+    let big = ((1u64 << 53) - 1) as f64 * 128.0;
+    prop_oneof![
+        Just(big),
+        Just(-big),
+        Just(2f64.powi(59)),
+        Just(-(2f64.powi(59))),
+        Just(1.0),
+        Just(-1.0),
+        Just(3.0),
+        Just(0.0),
+        Just(big - 128.0),
+        Just(0.5), // with `big`: a 61-bit spread, left to the adaptive stage
+    ]
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
+    #[test]
+    fn orient3d_fixed_point_bounds(p in prop::array::uniform4(prop::array::uniform3(extreme()))) {
+        check3::<penumbra::num::Q>(p);
+        let xs: Vec<f64> = p.iter().flatten().copied().filter(|x| *x != 0.0).collect();
+        let big = xs.iter().any(|x| x.abs() > 1e17);
+        let half = xs.contains(&0.5);
+        // the stage declines exactly when the spread exceeds 60 bits
+        prop_assert_eq!(orient3d_fixed(p[0], p[1], p[2], p[3]).is_none(), big && half);
+    }
     #[test]
     fn orient3d_random(p in prop::array::uniform4(prop::array::uniform3(coord()))) {
         check3::<penumbra::num::Q>(p);

@@ -17,7 +17,7 @@ pub use point::{is_zero_vec, vec3, Point3};
 pub use polygon::{dominant_axis, drop_axis, point_in_polygon, point_in_polygon_3d, Containment};
 pub use predicates::{
     orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d,
-    orient3d_adaptive, orient3d_doubles, orient3d_exact, orient3d_f64, orient3d_in,
+    orient3d_adaptive, orient3d_doubles, orient3d_exact, orient3d_f64, orient3d_fixed, orient3d_in,
     orient3d_static, Point2,
 };
 pub use stab::{

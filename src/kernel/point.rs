@@ -16,12 +16,15 @@ use crate::num::{rational_from_f64, Interval, NumberError, RationalBackend, Ring
 /// assert!(Point3::<Q>::from_i64(1, 2, 3).is_f64_exact());
 /// ```
 #[derive(Clone, Debug)]
+// The filters read `approx` and `f64_exact` first: `repr(C)` keeps them side by side at the
+// start of the point (one cache line), not after the rationals.
+#[repr(C)]
 pub struct Point3<R = Q> {
-    c: [R; 3],
     approx: [f64; 3],
+    f64_exact: bool,
     /// Enclosing intervals of the coordinates, computed once.
     enc: [Interval; 3],
-    f64_exact: bool,
+    c: [R; 3],
 }
 
 impl<R: PartialEq> PartialEq for Point3<R> {

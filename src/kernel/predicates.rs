@@ -126,38 +126,166 @@ pub fn orient2d_static(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> Option<Sign> {
 /// finite.
 #[inline]
 pub fn orient3d_static(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Option<Sign> {
+    let (strict, sign, zero_column) = semi_static3(p, q, r, s);
+    if strict {
+        Some(sign)
+    } else if zero_column {
+        // the three difference vectors span at most a plane
+        Some(Sign::Zero)
+    } else {
+        None
+    }
+}
+
+/// CGAL's semi-static `orient3d` filter: `(decided, sign, zero_column)`, `sign` meaningful
+/// when `decided` (then nonzero). Written with no branch on the sign, which on random input
+/// is a coin toss: callers branch once, on `decided`, which is almost always true.
+#[inline(always)]
+fn semi_static3(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> (bool, Sign, bool) {
     let (pqx, pqy, pqz) = (q[0] - p[0], q[1] - p[1], q[2] - p[2]);
     let (prx, pry, prz) = (r[0] - p[0], r[1] - p[1], r[2] - p[2]);
     let (psx, psy, psz) = (s[0] - p[0], s[1] - p[1], s[2] - p[2]);
-    let mut maxx = pqx.abs().max(prx.abs()).max(psx.abs());
-    let mut maxy = pqy.abs().max(pry.abs()).max(psy.abs());
-    let mut maxz = pqz.abs().max(prz.abs()).max(psz.abs());
+    let maxx = fmax(fmax(pqx.abs(), prx.abs()), psx.abs());
+    let maxy = fmax(fmax(pqy.abs(), pry.abs()), psy.abs());
+    let maxz = fmax(fmax(pqz.abs(), prz.abs()), psz.abs());
     let m01 = pqx * pry - prx * pqy;
     let m02 = pqx * psy - psx * pqy;
     let m12 = prx * psy - psx * pry;
     let det = m01 * psz - m02 * prz + m12 * pqz;
     let eps = 5.110_712_782_997_33e-15 * maxx * maxy * maxz;
-    if maxx > maxz {
-        std::mem::swap(&mut maxx, &mut maxz);
+    // The bound holds when no intermediate underflows or overflows: each column maximum at
+    // least 1e-97 and below 1e102 (CGAL's thresholds). Positive doubles order like their bit
+    // patterns, so each range test is one subtraction and one unsigned comparison (NaN's
+    // patterns lie above the range: never decided).
+    const LO: u64 = 1e-97f64.to_bits();
+    const SPAN: u64 = 1e102f64.to_bits() - LO;
+    let in_range = |m: f64| m.to_bits().wrapping_sub(LO) < SPAN;
+    let decided = (det.abs() > eps) & in_range(maxx) & in_range(maxy) & in_range(maxz);
+    let sign = if det > 0.0 {
+        Sign::Positive
+    } else {
+        Sign::Negative
+    };
+    let zero_column = (maxx == 0.0) | (maxy == 0.0) | (maxz == 0.0);
+    (decided, sign, zero_column)
+}
+
+/// `max` of two doubles as one instruction (`f64::max` also orders NaN, which costs three or
+/// four more; the filters meet NaN only on non-finite input, which their callers reject).
+#[inline(always)]
+fn fmax(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
     }
-    if maxy > maxz {
-        std::mem::swap(&mut maxy, &mut maxz);
-    } else if maxy < maxx {
-        std::mem::swap(&mut maxx, &mut maxy);
+}
+
+/// Mantissa bits of an f64 (without the implicit leading one).
+const MANTISSA: u64 = (1 << 52) - 1;
+
+/// Exact `orient3d` of doubles in 128-bit integer arithmetic, when the twelve coordinates fit
+/// one fixed-point grid of at most 60 bits; `None` otherwise (a zero point set is `Zero`).
+///
+/// Every nonzero normal double is `m·2^k` with an odd integer `m`; with `lo` the least such `k`
+/// and `|x| < 2^hi` for all coordinates, `x / 2^lo` is an integer below `2^60` when
+/// `hi - lo <= 60`. Differences are then below `2^61`, the 2×2 minors below `2^123` (`i128`),
+/// and each term `d·minor` is split as `d·low64 + d·high64·2^64`, both `i128` without
+/// overflow (`< 2^125` and `< 2^120`); the three-term sums and the final carry fit as well, so
+/// the sign is exact. Typical coordinates (same-magnitude doubles, integers) pass; a spread of
+/// magnitudes (or subnormals) leaves the decision to [`orient3d_adaptive`].
+///
+/// # Example
+/// ```
+/// use penumbra::kernel::orient3d_fixed;
+/// use penumbra::num::Sign;
+/// let o = [0.0, 0.0, 0.0];
+/// // 0.1 + 0.2 is one ulp above 0.3 in doubles: the fourth point is just above z = x + y
+/// let s = orient3d_fixed(o, [1.0, 0.0, 1.0], [0.0, 1.0, 1.0], [0.1, 0.2, 0.1 + 0.2]);
+/// assert_eq!(s, Some(Sign::Positive));
+/// assert_eq!(orient3d_fixed(o, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [3.0, 5.0, 0.0]), Some(Sign::Zero));
+/// // 1 and 2^-80 do not fit one 60-bit grid
+/// assert_eq!(orient3d_fixed(o, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 2f64.powi(-80)]), None);
+/// ```
+pub fn orient3d_fixed(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Option<Sign> {
+    // Branch-free over the coordinates (their signs and magnitudes are data, often random):
+    // one pass for the grid, one to convert.
+    let xs = [
+        p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2], s[0], s[1], s[2],
+    ];
+    // Exponent fields: the largest, and the smallest of the nonzero coordinates.
+    let mut emax = 0i32;
+    let mut emin = 0x7ffi32;
+    let mut bad = false;
+    for &x in &xs {
+        let b = x.to_bits();
+        let e = ((b >> 52) & 0x7ff) as i32;
+        bad |= (e == 0x7ff) | ((e == 0) & (b << 1 != 0)); // non-finite or subnormal
+        emax = emax.max(e);
+        emin = emin.min(if e == 0 { 0x7ff } else { e });
     }
-    if maxx < 1e-97 {
-        if maxx == 0.0 {
-            return Some(Sign::Zero);
-        }
-    } else if maxz < 1e102 {
-        if det > eps {
-            return Some(Sign::Positive);
-        }
-        if det < -eps {
-            return Some(Sign::Negative);
+    if bad {
+        return None;
+    }
+    if emax == 0 {
+        return Some(Sign::Zero); // all coordinates zero
+    }
+    // |x| < 2^(e - 1022) and x is a multiple of 2^(e - 1075 + tz), tz the trailing zeros of
+    // its 53-bit significand: hi bounds all magnitudes, lo is the finest grid step. A spread of
+    // exponents up to 7 fits 60 bits with tz ignored; wider ones need the trailing zeros
+    // (integers of different sizes, for example).
+    let hi = emax - 1022;
+    let mut lo = emin - 1075;
+    if hi - lo > 60 {
+        lo = i32::MAX;
+        for &x in &xs {
+            let b = x.to_bits();
+            let e = ((b >> 52) & 0x7ff) as i32;
+            let tz = ((b & MANTISSA) | (1 << 52)).trailing_zeros() as i32;
+            lo = lo.min(if e == 0 { i32::MAX } else { e - 1075 + tz });
         }
     }
-    None
+    // x / 2^lo is an integer below 2^60 (and no rounding: a power-of-two scaling of a double
+    // with at most 53 significant bits), so the product by 2^-lo and the conversion are exact;
+    // 2^-lo must itself be a normal double
+    if hi - lo > 60 || !(-1022..=1022).contains(&lo) {
+        return None;
+    }
+    let scale = f64::from_bits(((1023 - lo) as u64) << 52);
+    let mut v = [0i64; 12];
+    for (vi, &x) in v.iter_mut().zip(&xs) {
+        *vi = (x * scale) as i64;
+    }
+    // differences below 2^61, so every product below is i64 × i64
+    let d = |i: usize| v[i] - v[i % 3];
+    let (a00, a01, a02) = (d(3), d(4), d(5));
+    let (a10, a11, a12) = (d(6), d(7), d(8));
+    let (a20, a21, a22) = (d(9), d(10), d(11));
+    let w = |x: i64, y: i64| x as i128 * y as i128;
+    let m01 = w(a00, a11) - w(a10, a01);
+    let m02 = w(a00, a21) - w(a20, a01);
+    let m12 = w(a10, a21) - w(a20, a11);
+    // each minor m = h·2^64 + l with l = the low word read as signed, |h| <= 2^59
+    let split = |m: i128| {
+        let l = m as i64;
+        (((m - l as i128) >> 64) as i64, l)
+    };
+    let (h01, l01) = split(m01);
+    let (h02, l02) = split(m02);
+    let (h12, l12) = split(m12);
+    // det = m01·a22 - m02·a12 + m12·a02 = high·2^64 + low, |low| < 3·2^124, |high| < 2^122
+    let low = w(l01, a22) - w(l02, a12) + w(l12, a02);
+    let high = w(h01, a22) - w(h02, a12) + w(h12, a02);
+    let (low_h, low_l) = split(low);
+    // det = top·2^64 + low_l with |low_l| <= 2^63: the sign of top unless top is 0
+    let top = high + low_h as i128;
+    Some(if top > 0 {
+        Sign::Positive
+    } else if top < 0 {
+        Sign::Negative
+    } else {
+        Sign::of_i32(low_l.signum() as i32)
+    })
 }
 
 /// Filtered orientation of three points of the plane.
@@ -218,17 +346,42 @@ pub fn orient3d<R: RationalBackend>(
     r: &Point3<R>,
     s: &Point3<R>,
 ) -> Sign {
+    // Hot path: points that are doubles, decided by the semi-static filter. Everything else
+    // is out of line, so that the common case stays a few dozen instructions.
+    let doubles = p.is_f64_exact() && q.is_f64_exact() && r.is_f64_exact() && s.is_f64_exact();
+    let mut zero_column = false;
+    if doubles {
+        let (decided, sign, zero) = semi_static3(p.approx(), q.approx(), r.approx(), s.approx());
+        if decided & !crate::num::filter::always_exact() {
+            record(Pred::Orient3d, true);
+            return sign;
+        }
+        zero_column = zero;
+    }
+    orient3d_slow(p, q, r, s, doubles, zero_column)
+}
+
+#[cold]
+#[inline(never)]
+fn orient3d_slow<R: RationalBackend>(
+    p: &Point3<R>,
+    q: &Point3<R>,
+    r: &Point3<R>,
+    s: &Point3<R>,
+    doubles: bool,
+    zero_column: bool,
+) -> Sign {
     if crate::num::filter::always_exact() {
         record(Pred::Orient3d, false);
         return orient3d_exact(p, q, r, s);
     }
-    if p.is_f64_exact() && q.is_f64_exact() && r.is_f64_exact() && s.is_f64_exact() {
+    if zero_column {
+        record(Pred::Orient3d, true);
+        return Sign::Zero;
+    }
+    if doubles {
         let (a, b, c, d) = (p.approx(), q.approx(), r.approx(), s.approx());
-        if let Some(o) = orient3d_static(a, b, c, d) {
-            record(Pred::Orient3d, true);
-            return o;
-        }
-        if let Some(o) = orient3d_adaptive(a, b, c, d) {
+        if let Some(o) = orient3d_fixed(a, b, c, d).or_else(|| orient3d_adaptive(a, b, c, d)) {
             record(Pred::Orient3d, false);
             return o;
         }
@@ -277,9 +430,21 @@ pub fn orient3d_adaptive(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> 
     })
 }
 
+/// A coordinate given to [`orient3d_doubles`] was NaN or infinite.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct NonFiniteInput;
+
+impl std::fmt::Display for NonFiniteInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "a coordinate is NaN or infinite: not a point of space")
+    }
+}
+
+impl std::error::Error for NonFiniteInput {}
+
 /// Filtered exact orientation of four points given by doubles: the semi-static filter, then
-/// the adaptive exact stage, then exact rationals. Non-finite input is an error, never a
-/// silently wrong sign.
+/// the exact stages [`orient3d_fixed`] and [`orient3d_adaptive`], then exact rationals.
+/// Non-finite input is an error, never a silently wrong sign.
 ///
 /// # Example
 /// ```
@@ -291,44 +456,57 @@ pub fn orient3d_adaptive(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> 
 /// assert_eq!(orient3d_doubles(o, [1.0, 0.0, 1.0], [0.0, 1.0, 1.0], [0.1, 0.2, 0.1 + 0.2]), Ok(Sign::Positive));
 /// assert!(orient3d_doubles(o, o, o, [f64::NAN, 0.0, 0.0]).is_err());
 /// ```
-#[inline]
+#[inline(always)]
 pub fn orient3d_doubles(
     p: [f64; 3],
     q: [f64; 3],
     r: [f64; 3],
     s: [f64; 3],
-) -> Result<Sign, crate::num::NumberError> {
+) -> Result<Sign, NonFiniteInput> {
     // The static filter presumes finite input: with a NaN or an infinity it never returns a
-    // strict sign (every comparison with the NaN or infinite bound fails), but its `maxx == 0`
-    // shortcut may answer Zero; so a Zero is trusted only for finite input, and non-finite
-    // input reaches the erroring exact conversion of the slow path.
-    match orient3d_static(p, q, r, s) {
-        Some(o) if o != Sign::Zero => {
-            record(Pred::Orient3d, true);
-            Ok(o)
-        }
-        _ => orient3d_doubles_slow(p, q, r, s),
+    // strict sign (every comparison with the NaN or infinite bound fails), but its zero-column
+    // shortcut may answer Zero; so a Zero is trusted only for finite input, checked on the
+    // slow path.
+    let (decided, sign, zero_column) = semi_static3(p, q, r, s);
+    if decided {
+        record(Pred::Orient3d, true);
+        Ok(sign)
+    } else {
+        // by reference: the caller's coordinates are not copied out for the rare call
+        orient3d_doubles_slow(&p, &q, &r, &s, zero_column)
     }
 }
 
 #[cold]
 #[inline(never)]
 fn orient3d_doubles_slow(
-    p: [f64; 3],
-    q: [f64; 3],
-    r: [f64; 3],
-    s: [f64; 3],
-) -> Result<Sign, crate::num::NumberError> {
-    let finite = [p, q, r, s].iter().flatten().all(|x| x.is_finite());
-    if finite && orient3d_static(p, q, r, s) == Some(Sign::Zero) {
+    p: &[f64; 3],
+    q: &[f64; 3],
+    r: &[f64; 3],
+    s: &[f64; 3],
+    zero_column: bool,
+) -> Result<Sign, NonFiniteInput> {
+    let (p, q, r, s) = (*p, *q, *r, *s);
+    let finite = || [p, q, r, s].iter().flatten().all(|x| x.is_finite());
+    if zero_column && finite() {
         record(Pred::Orient3d, true);
         return Ok(Sign::Zero);
+    }
+    // the fixed-point stage declines non-finite input itself
+    if let Some(o) = orient3d_fixed(p, q, r, s) {
+        record(Pred::Orient3d, false);
+        return Ok(o);
+    }
+    if !finite() {
+        return Err(NonFiniteInput);
     }
     record(Pred::Orient3d, false);
     if let Some(o) = orient3d_adaptive(p, q, r, s) {
         return Ok(o);
     }
-    let pt = |a: [f64; 3]| Point3::<crate::num::Q>::from_f64(a[0], a[1], a[2]);
+    let pt = |a: [f64; 3]| {
+        Point3::<crate::num::Q>::from_f64(a[0], a[1], a[2]).map_err(|_| NonFiniteInput)
+    };
     Ok(orient3d_exact(&pt(p)?, &pt(q)?, &pt(r)?, &pt(s)?))
 }
 
