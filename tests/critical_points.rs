@@ -201,8 +201,8 @@ mod props {
     use proptest::prelude::*;
 
     proptest! {
-        // A fixed seed: the runs are reproducible (a random seed found the known miss below,
-        // which then made the suite fail at random).
+        // A fixed seed: the runs are reproducible. Random seeds are run by hand with more
+        // cases (see `eee_event_behind_the_stabber_direction`, which one of them found).
         #![proptest_config(ProptestConfig {
             cases: 6,
             rng_seed: proptest::test_runner::RngSeed::Fixed(0x5eed_c21c),
@@ -233,13 +233,14 @@ mod props {
     }
 }
 
-/// A known miss of the brute-force enumerator, found by the lattice proptest with a random
-/// seed: between t = 0.86 and 0.87 the map changes (the projections of floor edge 1, box edge 4
-/// and box edge 25 become concurrent — an EEE event whose four-line stabber returns two lines
-/// in Q(√8112)), but no critical point is reported there. Not yet diagnosed.
+/// Found by the lattice proptest with a random seed: between t = 0.86 and 0.87 the map
+/// changes — the projections of floor edge 1, box edge 4 and box edge 25 become concurrent at
+/// t = √3/2, an EEE event whose four-line stabber returns two lines in Q(√8112) = Q(√3) — but
+/// the enumerator dropped it: the stabber's direction pointed away from the three contacts
+/// (every λ negative) and the event test wanted them ahead. A line has no preferred
+/// orientation; contacts all on one side of the light point, either side, are aligned.
 #[test]
-#[ignore = "known miss: concurrent projections of edges 1, 4, 25 not reported (issue 4)"]
-fn known_miss_eee_concurrency() {
+fn eee_event_behind_the_stabber_direction() {
     let mut sb = Scene::builder();
     sb.add_lamina(vec![p(-5, -5, 0), p(9, -5, 0), p(9, 9, 0), p(-5, 9, 0)]);
     sb.add_box(p(3, 1, 0), p(4, 2, 2));
@@ -248,4 +249,15 @@ fn known_miss_eee_concurrency() {
     sb.add_light(Light::Linear([a.clone(), b.clone()]));
     let scene = sb.build().unwrap();
     check_constancy(&scene, &a, &b);
+    let (cps, _) = critical_points(&scene, &a, &b);
+    // t = √3/2 exactly: t² = 3/4 with t > 0
+    let three_quarters = Surd::rational(Q::from_ratio(3, 4));
+    let at = cps
+        .iter()
+        .find(|c| matches!(c.kind, CriticalKind::Eee { edges: [1, 4, 25] }))
+        .expect("the EEE event of edges 1, 4, 25");
+    assert_eq!(
+        cmp_surds(&(at.t.clone() * at.t.clone()), &three_quarters),
+        Ordering::Equal
+    );
 }

@@ -297,18 +297,31 @@ fn in_unit<F: Exact>(s: &F) -> bool {
 }
 
 /// Checks a critical line `(d, m)` through `L(t)`: it meets every generator (given as points
-/// or segments) ahead of `L(t)`, and the segment to the farthest is free.
+/// or segments) on one side of `L(t)` — all ahead along `d` or all behind (a stabber's
+/// direction has no preferred orientation) — and the segment to the farthest is free.
 fn real_event<F: Exact>(scene: &Scene, light: &[F; 3], d: &[F; 3], contacts: &[[F; 3]]) -> bool {
-    let mut far: Option<(F, &[F; 3])> = None;
-    for c in contacts {
-        let lam = vec3::dot(&vec3::sub(c, light), d);
-        if lam.exact_sign() != Sign::Positive {
-            return false;
-        }
-        if far
-            .as_ref()
-            .is_none_or(|(f, _)| lam.cmp_exact(f) == Ordering::Greater)
-        {
+    let lams: Vec<F> = contacts
+        .iter()
+        .map(|c| vec3::dot(&vec3::sub(c, light), d))
+        .collect();
+    let Some(side) = lams.first().map(|l| l.exact_sign()) else {
+        return false;
+    };
+    if side == Sign::Zero || lams.iter().any(|l| l.exact_sign() != side) {
+        return false;
+    }
+    let mut far: Option<(&F, &[F; 3])> = None;
+    for (lam, c) in lams.iter().zip(contacts) {
+        // the farthest contact: the largest |λ|, all λ of one sign
+        let farther = far.as_ref().is_none_or(|(f, _)| {
+            let o = lam.cmp_exact(f);
+            if side == Sign::Positive {
+                o == Ordering::Greater
+            } else {
+                o == Ordering::Less
+            }
+        });
+        if farther {
             far = Some((lam, c));
         }
     }
