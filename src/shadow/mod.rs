@@ -10,12 +10,21 @@
 //! 3. one arrangement per receiving polygon holding the shadow edges of all lights, every face
 //!    labelled by the lights it sees ([`ReceiverArrangement`]).
 //!
+//! [`linear_light_shadows`] computes the shadow edges of one linear light (§3.1–3.2): its
+//! endpoints' point-light edges and the edges traced between critical points, segments and
+//! conic arcs ([`TracedEdge`]).
+//!
 //! Effects on demand: a light contributes nothing to a polygon facing away from it, and only
 //! polygons with shadow edges or seen by a light get more than their boundary.
 
+mod linear;
 mod point;
 mod receiver;
 
+pub use linear::{
+    linear_light_shadows, on_conic, LinearShadows, LinearStats, TraceCurve, TraceEnd,
+    TraceGenerator, TracedEdge,
+};
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
 pub use receiver::{degree_histogram, LightView, ReceiverArrangement, ReceiverFace};
 

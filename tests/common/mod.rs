@@ -1,3 +1,4 @@
 //! Helpers shared by integration tests.
+pub mod backproj;
 pub mod kernel_inputs;
 pub mod raycast;

@@ -1,0 +1,490 @@
+//! Shadow edges under a linear light (paper §3.1–3.2): the point-light shadow edges of its two
+//! endpoints, and the edges traced by the vertices of the visibility map as the eye moves
+//! along the light between consecutive critical points.
+//!
+//! With the light `L(t) = a + t (b − a)`, `t ∈ [0, 1]`, and the critical points
+//! `0 < t1 < … < tk < 1` ([`critical_points`]), the labelled visibility map is the same for all
+//! `t` strictly between two consecutive bounds of `0, t1, …, tk, 1`. In that map:
+//!
+//! * a **real vertex** `v` casts when an adjacent map face shows a polygon `P` that is not
+//!   adjacent to `v` in the scene; as the eye moves, the ray `L(t) → v` draws on `P`'s plane
+//!   the segment from its point at one bound to its point at the other (the plane through `v`
+//!   and the light, cut by `P`'s plane);
+//! * an **apparent vertex**, the crossing of the projections of two contour edges `e2`, `e3`,
+//!   casts on the adjacent polygon `P` adjacent to neither edge; the line through `L(t)`
+//!   meeting `e2` and `e3` draws on `P`'s plane an arc of the conic in which the swath of the
+//!   light, `e2` and `e3` (the quadric of the lines meeting all three) cuts the plane —
+//!   straight when the swath degenerates (the light meets or is parallel to an edge) or cuts
+//!   the plane in a directrix.
+//!
+//! A vertex that keeps casting on the same polygon across a critical point draws one edge:
+//! traces are merged over consecutive intervals, and end where the vertex stops casting there
+//! (at a critical point) or at an end of the light. Endpoints are exact, in `Q` or in the field
+//! `Q(√D)` of their critical point's parameter.
+//!
+//! Not here yet (issue 4): the shadow edges cast at *planar* critical points — where the light
+//! crosses a plane holding two or more scene edges: a polygon's plane (the paper's face
+//! critical points, §3.3), or the plane of two parallel or otherwise coplanar edges of
+//! different polygons (a degenerate case the paper does not mention; boxes have many) — and the
+//! receiver arrangements of segments and conic arcs.
+
+use super::point::{shadow_edges, ShadowEdge};
+use super::ShadowError;
+use crate::kernel::{
+    point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line, Plane,
+};
+use crate::num::{cmp_surds, ExactRing, Ring, Sign, Surd, Q};
+use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
+use crate::visibility::{
+    critical_points, rational_between, CriticalKind, CriticalPoint, CriticalStats, VertexKind,
+    View, VisibilityMap,
+};
+use std::cmp::Ordering;
+use std::collections::BTreeMap;
+
+/// What traces a shadow edge under a linear light: a vertex of the visibility map.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum TraceGenerator {
+    /// A real vertex: the projection of this scene vertex.
+    Vertex(VertexId),
+    /// An apparent vertex: the crossing of the projections of these two scene edges (sorted).
+    Edges([EdgeId; 2]),
+}
+
+/// Where a traced shadow edge ends along the light.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum TraceEnd {
+    /// An end of the light: `end` 0 for `a` (t = 0), 1 for `b` (t = 1), with the critical
+    /// points that fall exactly there (usually none: then the map at the end is the map just
+    /// inside).
+    LightEnd {
+        /// 0 or 1.
+        end: u8,
+        /// Events at the end itself.
+        events: Vec<CriticalKind>,
+    },
+    /// A critical point: the events at that parameter (several when they coincide).
+    Critical(Vec<CriticalKind>),
+}
+
+/// The curve a traced shadow edge lies on.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum TraceCurve {
+    /// A straight segment between the endpoints.
+    Segment,
+    /// An arc of this conic (rational coefficients in the frame of the receiver's plane given
+    /// with it, [`crate::kernel::plane_frame`]) from one endpoint to the other through
+    /// [`TracedEdge::through`].
+    Conic(Box<Conic<Q>>),
+}
+
+/// A shadow edge traced by a vertex of the visibility map while the eye moves along the light.
+#[derive(Clone, Debug)]
+pub struct TracedEdge {
+    /// The light (index into the scene's lights).
+    pub light: usize,
+    /// The polygon it falls on.
+    pub receiver: PolygonId,
+    /// The map vertex that traces it.
+    pub generator: TraceGenerator,
+    /// The parameters of its two ends along the light, `interval[0] < interval[1]`.
+    pub interval: [Surd<Q>; 2],
+    /// What ends it at each end.
+    pub ends: [TraceEnd; 2],
+    /// Its exact endpoints on the receiver's plane (all coordinates of one endpoint in one
+    /// field `Q(√D)`, the field of its parameter).
+    pub endpoints: [[Surd<Q>; 3]; 2],
+    /// A rational parameter strictly inside the interval, and the point traced there.
+    pub through_t: Q,
+    /// The point traced at [`TracedEdge::through_t`] (rational).
+    pub through: [Q; 3],
+    /// Its curve.
+    pub curve: TraceCurve,
+}
+
+/// Counts of what the linear-light computation did and skipped.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LinearStats {
+    /// Intervals between consecutive critical points (each with one visibility map).
+    pub intervals: usize,
+    /// Traces kept (after merging across critical points).
+    pub traced: usize,
+    /// Traced edges on conic arcs.
+    pub conics: usize,
+    /// Apparent vertices of three or more edges (degenerate crossings), not traced.
+    pub degenerate_vertices: usize,
+    /// Casting vertices whose ray meets the receiver on its boundary (the trace runs along the
+    /// receiver's edge and separates nothing on it), not traced.
+    pub on_receiver_boundary: usize,
+    /// Casting vertices lying on the receiver, or apparent vertices with an edge lying on it
+    /// (contact: the trace is a point, or runs along that edge, where the endpoints' contact
+    /// shadow edges already are), not traced.
+    pub contacts: usize,
+}
+
+/// Everything computed for one linear light.
+#[derive(Debug)]
+pub struct LinearShadows {
+    /// The light (index into the scene's lights).
+    pub light: usize,
+    /// Its ends `a`, `b`.
+    pub ends: [[Q; 3]; 2],
+    /// Its critical points (brute force), sorted.
+    pub critical: Vec<CriticalPoint>,
+    /// What the critical-point search did.
+    pub critical_stats: CriticalStats,
+    /// The point-light shadow edges of `a` and of `b`.
+    pub endpoint_edges: [Vec<ShadowEdge>; 2],
+    /// The traced shadow edges, sorted by receiver, generator and interval.
+    pub traced: Vec<TracedEdge>,
+    /// Counts.
+    pub stats: LinearStats,
+}
+
+fn lerp_q(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
+    [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
+}
+
+fn lift(p: &[Q; 3]) -> [Surd<Q>; 3] {
+    p.clone().map(Surd::rational)
+}
+
+/// The receiver's plane `normal · x = offset` met by the line `l + s·dir`.
+fn on_plane<F: ExactRing>(
+    scene: &Scene,
+    p: PolygonId,
+    l: &[F; 3],
+    dir: &[F; 3],
+    lift: impl Fn(&Q) -> F,
+) -> Option<[F; 3]> {
+    let poly = &scene.polygons[p];
+    let n = poly.normal.clone().map(|c| lift(&c));
+    let den = vec3::dot(&n, dir);
+    let s = (lift(&poly.offset) - vec3::dot(&n, l)) * den.inv()?;
+    Some([0, 1, 2].map(|k| l[k].clone() + s.clone() * dir[k].clone()))
+}
+
+/// The point traced by `g` on polygon `p`'s plane when the eye is at `l`.
+fn traced_point<F: ExactRing>(
+    scene: &Scene,
+    g: &TraceGenerator,
+    p: PolygonId,
+    l: &[F; 3],
+    lift: impl Fn(&Q) -> F + Copy,
+) -> Option<[F; 3]> {
+    let pt = |v: VertexId| scene.vertices[v].coords().clone().map(|c| lift(&c));
+    let dir = match g {
+        TraceGenerator::Vertex(v) => vec3::sub(&pt(*v), l),
+        TraceGenerator::Edges([e2, e3]) => {
+            // the line through l meeting both edges: the two planes through l and an edge meet
+            let plane_normal = |e: EdgeId| {
+                let ed = &scene.edges[e];
+                let (p0, p1) = (pt(ed.a), pt(ed.b));
+                vec3::cross(&vec3::sub(&p0, l), &vec3::sub(&p1, &p0))
+            };
+            vec3::cross(&plane_normal(*e2), &plane_normal(*e3))
+        }
+    };
+    if dir.iter().all(|c| c.is_zero()) {
+        return None;
+    }
+    on_plane(scene, p, l, &dir, lift)
+}
+
+/// Whether scene edge `e` is a contour seen from the view's eye: exactly one of its two
+/// polygons faces the eye.
+fn is_contour(scene: &Scene, view: &View, e: EdgeId) -> bool {
+    let [p, q] = scene.edges[e].polygons;
+    view.is_front(p) != view.is_front(q)
+}
+
+/// The casting vertices of one map and their receivers.
+fn casters(
+    scene: &Scene,
+    map: &VisibilityMap,
+    view: &View,
+    eye: &[Q; 3],
+    st: &mut LinearStats,
+) -> Vec<(TraceGenerator, PolygonId)> {
+    let mut out = Vec::new();
+    for mv in &map.vertices {
+        let mut labels: Vec<PolygonId> = mv
+            .edges
+            .iter()
+            .flat_map(|&e| map.edges[e].left.iter().chain(&map.edges[e].right).copied())
+            .collect();
+        labels.sort_unstable();
+        labels.dedup();
+        let (g, excluded): (TraceGenerator, Vec<PolygonId>) = match &mv.kind {
+            VertexKind::Real(v) => {
+                let adjacent: Vec<PolygonId> = (0..scene.polygons.len())
+                    .filter(|&p| scene.polygons[p].vertices.contains(v))
+                    .collect();
+                (TraceGenerator::Vertex(*v), adjacent)
+            }
+            VertexKind::Apparent(es) => {
+                if es.len() != 2 {
+                    st.degenerate_vertices += 1;
+                    continue;
+                }
+                if !es.iter().all(|&e| is_contour(scene, view, e)) {
+                    continue;
+                }
+                let adjacent = es.iter().flat_map(|&e| scene.edges[e].polygons).collect();
+                (TraceGenerator::Edges([es[0], es[1]]), adjacent)
+            }
+        };
+        for &p in labels
+            .iter()
+            .filter(|p| !excluded.contains(p) && view.is_front(**p))
+        {
+            // contact: a generating vertex, or a generating edge, lies on the receiver (the
+            // trace is a point, or runs along that edge: the endpoints' contact shadow edges)
+            let poly = &scene.polygons[p];
+            let on_plane =
+                |v: VertexId| vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset;
+            let contact = match &g {
+                TraceGenerator::Vertex(v) => on_plane(*v),
+                TraceGenerator::Edges(es) => es
+                    .iter()
+                    .any(|&e| on_plane(scene.edges[e].a) && on_plane(scene.edges[e].b)),
+            };
+            if contact {
+                st.contacts += 1;
+                continue;
+            }
+            let Some(x) = traced_point(scene, &g, p, eye, |q: &Q| q.clone()) else {
+                continue;
+            };
+            let pts: Vec<_> = scene.polygon_points(p).collect();
+            match point_in_polygon_3d(&x, &pts, &scene.polygons[p].normal) {
+                Containment::Inside => out.push((g.clone(), p)),
+                Containment::Boundary => st.on_receiver_boundary += 1,
+                Containment::Outside => {}
+            }
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// Exact shadow edges of the linear light `light` of `scene`: its endpoints' point-light
+/// shadow edges and the edges traced between critical points (see the module docs).
+///
+/// # Example
+/// ```
+/// use penumbra::scene::{Light, Scene};
+/// use penumbra::shadow::{linear_light_shadows, TraceCurve};
+/// use penumbra::kernel::Point3;
+/// use penumbra::num::Q;
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// // A unit box on a floor under a short light: no critical point (the paper's Fig. 10).
+/// let scene = Scene::builder()
+///     .add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)])
+///     .add_box(p(0, 0, 0), p(1, 1, 1))
+///     .add_light(Light::Linear([p(3, 2, 5), p(4, 2, 5)]))
+///     .build()
+///     .unwrap();
+/// let s = linear_light_shadows(&scene, 0).unwrap();
+/// assert_eq!(s.stats.intervals, 1);
+/// // every traced edge is a segment drawn by a box vertex on the floor
+/// assert!(!s.traced.is_empty());
+/// assert!(s.traced.iter().all(|e| e.curve == TraceCurve::Segment));
+/// ```
+pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows, ShadowError> {
+    let Some(Light::Linear([pa, pb])) = scene.lights.get(light) else {
+        return Err(ShadowError::Inconsistent(format!(
+            "light {light} is not a linear light of the scene"
+        )));
+    };
+    let (a, b) = (pa.coords().clone(), pb.coords().clone());
+    let (critical, critical_stats) = critical_points(scene, pa, pb);
+    let zero = Surd::rational(Q::zero());
+    let one = Surd::rational(Q::one());
+    // Bounds 0 < t1 < ... < tk < 1 with the events at each.
+    let at_end = |t: &Surd<Q>| {
+        critical
+            .iter()
+            .filter(|c| cmp_surds(&c.t, t) == Ordering::Equal)
+            .map(|c| c.kind.clone())
+            .collect::<Vec<_>>()
+    };
+    let mut bounds: Vec<(Surd<Q>, TraceEnd)> = vec![(
+        zero.clone(),
+        TraceEnd::LightEnd {
+            end: 0,
+            events: at_end(&zero),
+        },
+    )];
+    for c in &critical {
+        if cmp_surds(&c.t, &zero) != Ordering::Greater || cmp_surds(&c.t, &one) != Ordering::Less {
+            continue;
+        }
+        match bounds.last_mut() {
+            Some((t, TraceEnd::Critical(ks))) if cmp_surds(t, &c.t) == Ordering::Equal => {
+                ks.push(c.kind.clone())
+            }
+            _ => bounds.push((c.t.clone(), TraceEnd::Critical(vec![c.kind.clone()]))),
+        }
+    }
+    let events = at_end(&one);
+    bounds.push((one, TraceEnd::LightEnd { end: 1, events }));
+
+    let mut stats = LinearStats {
+        intervals: bounds.len() - 1,
+        ..LinearStats::default()
+    };
+    // (generator, receiver) -> (first interval, interior parameter of it)
+    let mut open: BTreeMap<(TraceGenerator, PolygonId), (usize, Q)> = BTreeMap::new();
+    let mut spans: Vec<(TraceGenerator, PolygonId, usize, usize, Q)> = Vec::new();
+    for i in 0..bounds.len() - 1 {
+        let m = rational_between(&bounds[i].0, &bounds[i + 1].0);
+        let eye = lerp_q(&a, &b, &m);
+        let map = VisibilityMap::build(scene, &eye)?;
+        let view = View::new(scene, &eye);
+        let now = casters(scene, &map, &view, &eye, &mut stats);
+        let keys: Vec<_> = open.keys().cloned().collect();
+        for k in keys {
+            if now.binary_search(&k).is_err() {
+                let (s, mq) = open.remove(&k).expect("open key");
+                spans.push((k.0, k.1, s, i, mq));
+            }
+        }
+        for k in now {
+            open.entry(k).or_insert((i, m.clone()));
+        }
+    }
+    let last = bounds.len() - 1;
+    for (k, (s, mq)) in open {
+        spans.push((k.0, k.1, s, last, mq));
+    }
+
+    let light_line = Line::through(pa, pb)
+        .ok_or_else(|| ShadowError::Inconsistent(format!("light {light} has zero length")))?;
+    let a_s = lift(&a);
+    let b_s = lift(&b);
+    let mut traced = Vec::with_capacity(spans.len());
+    for (g, p, s, e, mq) in spans {
+        let at = |t: &Surd<Q>| -> Result<[Surd<Q>; 3], ShadowError> {
+            let l =
+                [0, 1, 2].map(|k| a_s[k].clone() + t.clone() * (b_s[k].clone() - a_s[k].clone()));
+            traced_point(scene, &g, p, &l, |q: &Q| Surd::rational(q.clone())).ok_or_else(|| {
+                ShadowError::Inconsistent(format!(
+                    "light {light}: the trace of {g:?} misses polygon {p}'s plane"
+                ))
+            })
+        };
+        let endpoints = [at(&bounds[s].0)?, at(&bounds[e].0)?];
+        let eye = lerp_q(&a, &b, &mq);
+        let through = traced_point(scene, &g, p, &eye, |q: &Q| q.clone()).ok_or_else(|| {
+            ShadowError::Inconsistent(format!("light {light}: trace of {g:?} on {p}"))
+        })?;
+        let curve = match &g {
+            TraceGenerator::Vertex(_) => TraceCurve::Segment,
+            TraceGenerator::Edges([e2, e3]) => {
+                let line = |e: EdgeId| {
+                    let ed = &scene.edges[e];
+                    Line::through(&scene.vertices[ed.a], &scene.vertices[ed.b])
+                        .expect("edges have length")
+                };
+                let poly = &scene.polygons[p];
+                let plane = Plane {
+                    n: poly.normal.clone(),
+                    n0: -poly.offset.clone(),
+                };
+                let conic = swath(&light_line, &line(*e2), &line(*e3))
+                    .ok()
+                    .and_then(|q| section(&q, &plane));
+                let straight = collinear(&endpoints[0], &endpoints[1], &lift(&through));
+                match conic {
+                    Some(c) if !(straight && is_line_kind(c.kind)) => {
+                        TraceCurve::Conic(Box::new(c))
+                    }
+                    _ if straight => TraceCurve::Segment,
+                    _ => {
+                        return Err(ShadowError::Inconsistent(format!(
+                            "light {light}: degenerate swath of {g:?} but a curved trace on {p}"
+                        )))
+                    }
+                }
+            }
+        };
+        if matches!(curve, TraceCurve::Conic(_)) {
+            stats.conics += 1;
+        }
+        traced.push(TracedEdge {
+            light,
+            receiver: p,
+            generator: g,
+            interval: [bounds[s].0.clone(), bounds[e].0.clone()],
+            ends: [bounds[s].1.clone(), bounds[e].1.clone()],
+            endpoints,
+            through_t: mq,
+            through,
+            curve,
+        });
+    }
+    traced.sort_by(|x, y| {
+        (x.receiver, &x.generator)
+            .cmp(&(y.receiver, &y.generator))
+            .then_with(|| cmp_surds(&x.interval[0], &y.interval[0]))
+    });
+    stats.traced = traced.len();
+
+    let mut endpoint_edges = [Vec::new(), Vec::new()];
+    for (k, eye) in [&a, &b].into_iter().enumerate() {
+        let map = VisibilityMap::build(scene, eye)?;
+        endpoint_edges[k] = shadow_edges(scene, light, eye, &map)?;
+    }
+    Ok(LinearShadows {
+        light,
+        ends: [a, b],
+        critical,
+        critical_stats,
+        endpoint_edges,
+        traced,
+        stats,
+    })
+}
+
+fn is_line_kind(k: ConicKind) -> bool {
+    matches!(
+        k,
+        ConicKind::CrossingLines | ConicKind::ParallelLines | ConicKind::OneLine
+    )
+}
+
+/// Whether three points are collinear (exactly).
+fn collinear(p: &[Surd<Q>; 3], q: &[Surd<Q>; 3], r: &[Surd<Q>; 3]) -> bool {
+    vec3::cross(&vec3::sub(q, p), &vec3::sub(r, p))
+        .iter()
+        .all(|c| c.exact_sign() == Sign::Zero)
+}
+
+/// Whether a point with surd coordinates lies on a conic of the receiver's plane: its frame
+/// coordinates `(u, v)` with `x = origin + u·e1 + v·e2` satisfy the conic's equation exactly.
+/// `None` if the point is not on the frame's plane.
+pub fn on_conic(c: &Conic<Q>, x: &[Surd<Q>; 3]) -> Option<bool> {
+    let o = lift(&c.origin);
+    let (e1, e2) = (lift(&c.e1), lift(&c.e2));
+    let d = vec3::sub(x, &o);
+    // solve d = u e1 + v e2 by Cramer on the normal n = e1 × e2
+    let n = vec3::cross(&e1, &e2);
+    let nn = vec3::dot(&n, &n).inv()?;
+    let u = vec3::dot(&vec3::cross(&d, &e2), &n) * nn.clone();
+    let v = vec3::dot(&vec3::cross(&e1, &d), &n) * nn;
+    let back: [Surd<Q>; 3] =
+        [0, 1, 2].map(|k| o[k].clone() + u.clone() * e1[k].clone() + v.clone() * e2[k].clone());
+    if (0..3).any(|k| !(back[k].clone() - x[k].clone()).is_zero()) {
+        return None;
+    }
+    let k = c.coefficients.clone().map(Surd::rational);
+    let val = k[0].clone() * u.clone() * u.clone()
+        + k[1].clone() * u.clone() * v.clone()
+        + k[2].clone() * v.clone() * v.clone()
+        + k[3].clone() * u
+        + k[4].clone() * v
+        + k[5].clone();
+    Some(val.is_zero())
+}

@@ -1,0 +1,144 @@
+//! Independent oracle for linear lights: the backprojection of a point, the exact parts of the
+//! light segment it sees and what delimits them, from nothing but the scene's polygons (no
+//! visibility map, no critical point, no shadow edge).
+//!
+//! For a point `x` and the light `L(t) = a + t (b − a)`, polygon `Q` hides `L(t)` from `x` when
+//! the segment `x → L(t)` crosses `Q`'s plane strictly between its ends at a point inside `Q`.
+//! As `t` moves, that crossing point moves along the line where the plane of `x, a, b` cuts
+//! `Q`'s plane, and enters or leaves `Q` exactly where the plane through `x` and an edge of `Q`
+//! meets the light. So the candidate parameters are those (one rational per edge) and where
+//! the light crosses `Q`'s plane; between consecutive candidates a midpoint test decides.
+#![allow(dead_code)]
+
+use penumbra::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
+use penumbra::num::{ExactRing, RationalBackend, Sign, Q};
+use penumbra::scene::Scene;
+
+/// What delimits a visible part of the light.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Delim {
+    /// An end of the light (0: `a`, 1: `b`).
+    End(u8),
+    /// Scene edges whose plane with `x` meets the light there (one generically; two at a
+    /// vertex).
+    Edges(Vec<usize>),
+    /// Where the light crosses a polygon's plane (the polygon sees `x` edge-on there).
+    Plane(usize),
+}
+
+/// The visible parts of the light from `x`, in order, each with its two delimiters.
+pub type Backprojection = Vec<(Delim, Delim)>;
+
+fn lerp(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
+    [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
+}
+
+/// Whether polygon `q` hides `L(t)` from `x`.
+fn hides(scene: &Scene, q: usize, x: &[Q; 3], l: &[Q; 3]) -> bool {
+    let poly = &scene.polygons[q];
+    let side = |p: &[Q; 3]| (vec3::dot(&poly.normal, p) - poly.offset.clone()).exact_sign();
+    let (sx, sl) = (side(x), side(l));
+    if sx == Sign::Zero || sl == Sign::Zero || sx == sl {
+        return false;
+    }
+    let vx = vec3::dot(&poly.normal, x) - poly.offset.clone();
+    let vl = vec3::dot(&poly.normal, l) - poly.offset.clone();
+    let s = vx.clone() / (vx - vl);
+    let h = [0, 1, 2].map(|k| x[k].clone() + s.clone() * (l[k].clone() - x[k].clone()));
+    let pts: Vec<&Point3<Q>> = scene.polygon_points(q).collect();
+    point_in_polygon_3d(&h, &pts, &poly.normal) != Containment::Outside
+}
+
+/// The parameter where the plane through `x`, `p`, `r` meets the light, if at one point.
+fn plane_meets_light(x: &[Q; 3], p: &[Q; 3], r: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> Option<Q> {
+    let n = vec3::cross(&vec3::sub(p, x), &vec3::sub(r, x));
+    let den = vec3::dot(&n, &vec3::sub(b, a));
+    if den.is_zero() {
+        return None;
+    }
+    Some(vec3::dot(&n, &vec3::sub(x, a)) / den)
+}
+
+/// The backprojection of `x` (a point not on the light's line) onto the light `a b`.
+pub fn backprojection(scene: &Scene, x: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> Backprojection {
+    let zero = Q::from_i64_exact(0);
+    let one = Q::from_i64_exact(1);
+    let mut cand: Vec<(Q, Delim)> =
+        vec![(zero.clone(), Delim::End(0)), (one.clone(), Delim::End(1))];
+    let within = |t: &Q| *t > zero && *t < one;
+    for (q, poly) in scene.polygons.iter().enumerate() {
+        let vx = vec3::dot(&poly.normal, x) - poly.offset.clone();
+        if vx.is_zero() {
+            continue; // x on the plane: q never hides the light from it
+        }
+        let va = vec3::dot(&poly.normal, a) - poly.offset.clone();
+        let vb = vec3::dot(&poly.normal, b) - poly.offset.clone();
+        if va != vb {
+            let t = va.clone() / (va - vb);
+            if within(&t) {
+                cand.push((t, Delim::Plane(q)));
+            }
+        }
+        for &e in &poly.edges {
+            let ed = &scene.edges[e];
+            let (p, r) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+            if let Some(t) = plane_meets_light(x, p, r, a, b) {
+                if within(&t) {
+                    cand.push((t, Delim::Edges(vec![e])));
+                }
+            }
+        }
+    }
+    cand.sort();
+    // merge equal parameters: their delimiters together
+    let mut ts: Vec<(Q, Vec<Delim>)> = Vec::new();
+    for (t, d) in cand {
+        match ts.last_mut() {
+            Some((u, ds)) if *u == t => ds.push(d),
+            _ => ts.push((t, vec![d])),
+        }
+    }
+    let two = Q::from_i64_exact(2);
+    let visible: Vec<bool> = ts
+        .windows(2)
+        .map(|w| {
+            let m = (w[0].0.clone() + w[1].0.clone()) / two.clone();
+            let l = lerp(a, b, &m);
+            !(0..scene.polygons.len()).any(|q| hides(scene, q, x, &l))
+        })
+        .collect();
+    // the delimiter at a boundary: the edges (and planes, ends) there, edges merged
+    let delim = |ds: &[Delim]| -> Delim {
+        if let Some(Delim::End(k)) = ds.iter().find(|d| matches!(d, Delim::End(_))) {
+            return Delim::End(*k);
+        }
+        let mut es: Vec<usize> = ds
+            .iter()
+            .flat_map(|d| match d {
+                Delim::Edges(v) => v.clone(),
+                _ => vec![],
+            })
+            .collect();
+        es.sort_unstable();
+        es.dedup();
+        if es.is_empty() {
+            ds[0].clone()
+        } else {
+            Delim::Edges(es)
+        }
+    };
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < visible.len() {
+        if !visible[i] {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < visible.len() && visible[i] {
+            i += 1;
+        }
+        out.push((delim(&ts[start].1), delim(&ts[i].1)));
+    }
+    out
+}
