@@ -667,6 +667,7 @@ fn check_completeness(
             .endpoint_edges
             .iter()
             .flatten()
+            .chain(s.planar.iter().map(|pe| &pe.edge))
             .filter(|se| se.receiver == fl)
             .any(|se| segment_crosses(se, &n, &p1, &p2))
             || s.traced
@@ -784,20 +785,27 @@ fn backprojection_changes_only_across_shadow_edges() {
     }
 }
 
-/// The known gap: under the vertical light the light crosses, at t = 1/5, the plane
-/// y − 2z = −6 holding the parallel top edges 13 (box 1) and 25 (box 2). Floor points on
-/// either side of that plane's trace see the light's visible part start at the plane of edge
-/// 13 or of edge 25 — a discontinuity no map vertex traces (parallel edges never cross in a
-/// view), cast at the instant t = 1/5 like a face critical point's.
+/// Under the vertical light the light crosses, at t = 1/5, the plane y − 2z = −6 holding the
+/// parallel top edges 13 (box 1) and 25 (box 2). Floor points on either side of that plane's
+/// trace see the light's visible part start at the plane of edge 13 or of edge 25 — a
+/// discontinuity no map vertex traces (parallel edges never cross in a view), cast at the
+/// instant t = 1/5 like a face critical point's: a planar shadow edge with partner 25 (or 13).
 #[test]
-#[ignore = "known gap: shadow edges of planar critical points (issue 4)"]
-fn known_gap_parallel_edge_plane() {
+fn parallel_edge_plane_casts_a_planar_edge() {
     let (scene, a, b) = vertical();
     assert!(planar_crossings(&scene, &a, &b)
         .iter()
         .any(|c| (c.1, c.2) == (13, 25)));
+    let s = linear_light_shadows(&scene, 0).unwrap();
+    let fl = upper_floor(&scene);
+    assert!(s.planar.iter().any(|pe| {
+        pe.t == q(1, 5)
+            && pe.edge.receiver == fl
+            && ((pe.edge.casting == vec![13] && pe.partner == 25)
+                || (pe.edge.casting == vec![25] && pe.partner == 13))
+    }));
     let mut rng = common::raycast::Rng(0x11ea_5eed);
-    check_completeness(
+    let n = check_completeness(
         "vertical",
         &scene,
         &a,
@@ -807,6 +815,51 @@ fn known_gap_parallel_edge_plane() {
         8,
         &mut rng,
     );
+    assert!(n > 20);
+}
+
+/// Points on either side of every planar shadow edge (off its midpoint, inside the receiver)
+/// see qualitatively different parts of the light.
+#[test]
+fn backprojection_changes_across_every_planar_edge() {
+    let mut checked = 0;
+    for (name, scene, a, b) in scenes() {
+        let s = linear_light_shadows(&scene, 0).unwrap();
+        for pe in &s.planar {
+            let se = &pe.edge;
+            let (x0, x1) = (se.endpoints[0].coords(), se.endpoints[1].coords());
+            let half = q(1, 2);
+            let mid = [0, 1, 2].map(|k| (x0[k].clone() + x1[k].clone()) * half.clone());
+            let n = &scene.polygons[se.receiver].normal;
+            let w = vec3::cross(n, &vec3::sub(x1, x0));
+            let norm = w
+                .iter()
+                .map(|c| {
+                    if c.exact_sign() == penumbra::num::Sign::Negative {
+                        -c.clone()
+                    } else {
+                        c.clone()
+                    }
+                })
+                .fold(Q::from_i64_exact(0), |x, y| if y > x { y } else { x });
+            let delta = q(1, 1000) / norm;
+            let side = |sg: i64| {
+                let f = delta.clone() * Q::from_i64_exact(sg);
+                [0, 1, 2].map(|i| mid[i].clone() + f.clone() * w[i].clone())
+            };
+            let (bp1, bp2) = (
+                backprojection(&scene, &side(1), &a, &b),
+                backprojection(&scene, &side(-1), &a, &b),
+            );
+            assert_ne!(
+                bp1, bp2,
+                "{name}: planar edge at t = {:?} (casting {:?}, partner {}) separates nothing",
+                pe.t, se.casting, pe.partner
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 0);
 }
 
 /// Every traced conic agrees with SymPy's independent elimination of the swath of its

@@ -1,6 +1,7 @@
-//! Shadow edges under a linear light (paper §3.1–3.2): the point-light shadow edges of its two
-//! endpoints, and the edges traced by the vertices of the visibility map as the eye moves
-//! along the light between consecutive critical points.
+//! Shadow edges under a linear light (paper §3): the point-light shadow edges of its two
+//! endpoints, the edges traced by the vertices of the visibility map as the eye moves along
+//! the light between consecutive critical points, and the edges cast at planar critical
+//! points.
 //!
 //! With the light `L(t) = a + t (b − a)`, `t ∈ [0, 1]`, and the critical points
 //! `0 < t1 < … < tk < 1` ([`critical_points`]), the labelled visibility map is the same for all
@@ -22,16 +23,24 @@
 //! (at a critical point) or at an end of the light. Endpoints are exact, in `Q` or in the field
 //! `Q(√D)` of their critical point's parameter.
 //!
-//! Not here yet (issue 4): the shadow edges cast at *planar* critical points — where the light
-//! crosses a plane holding two or more scene edges: a polygon's plane (the paper's face
-//! critical points, §3.3), or the plane of two parallel or otherwise coplanar edges of
-//! different polygons (a degenerate case the paper does not mention; boxes have many) — and the
-//! receiver arrangements of segments and conic arcs.
+//! At a **planar critical point** `t` — the light crosses a plane holding two or more scene
+//! edges: a polygon's plane (the paper's face critical points, §3.3) or the plane of two
+//! parallel or crossing edges of different polygons (a degenerate case the paper does not
+//! mention, and boxes have many) — receiver points on either side of the plane see the parts
+//! of the light delimited by those edges in opposite orders. These shadow edges are cast at the
+//! instant `t`: the parts of the point-light shadow edges from `L(t)` whose rays also meet a
+//! *partner* edge of that plane between the light and the receiver ([`PlanarEdge`]). They
+//! overlap one another (several edges of one plane cast along one line).
+//!
+//! Not here yet (issue 4): planar shadow edges in the configuration where the two edges bound
+//! occluders on opposite sides of their common plane (the receiver is then seen from `L(t)`
+//! only exactly along the plane, not beside it, and the point-light edges miss it — not met in
+//! the test scenes); the receiver arrangements of segments and conic arcs.
 
 use super::point::{shadow_edges, ShadowEdge};
 use super::ShadowError;
 use crate::kernel::{
-    point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line, Plane,
+    point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line, Plane, Point3,
 };
 use crate::num::{cmp_surds, ExactRing, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
@@ -102,6 +111,24 @@ pub struct TracedEdge {
     pub curve: TraceCurve,
 }
 
+/// A shadow edge cast at a planar critical point `t`: the light point `L(t)` lies in a plane
+/// holding the casting edge and another scene edge, the *partner* (a face's plane — the
+/// paper's face critical points — or the plane of two parallel or crossing edges of different
+/// polygons). Points of the receiver just beside the edge see the parts of the light delimited
+/// by the casting edge and by the partner in opposite orders. It is the part of the point-light
+/// shadow edge from `L(t)` whose rays also meet the partner between the light and the receiver.
+#[derive(Clone, Debug)]
+pub struct PlanarEdge {
+    /// The critical parameter (rational: a plane through scene edges meets the light at a
+    /// rational point).
+    pub t: Q,
+    /// The partner edge.
+    pub partner: EdgeId,
+    /// The shadow edge from `L(t)`, its endpoints clipped to the partner's extent (its
+    /// delimiters are those of the unclipped edge).
+    pub edge: ShadowEdge,
+}
+
 /// Counts of what the linear-light computation did and skipped.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct LinearStats {
@@ -111,6 +138,8 @@ pub struct LinearStats {
     pub traced: usize,
     /// Traced edges on conic arcs.
     pub conics: usize,
+    /// Shadow edges cast at planar critical points.
+    pub planar: usize,
     /// Apparent vertices of three or more edges (degenerate crossings), not traced.
     pub degenerate_vertices: usize,
     /// Casting vertices whose ray meets the receiver on its boundary (the trace runs along the
@@ -137,6 +166,8 @@ pub struct LinearShadows {
     pub endpoint_edges: [Vec<ShadowEdge>; 2],
     /// The traced shadow edges, sorted by receiver, generator and interval.
     pub traced: Vec<TracedEdge>,
+    /// Shadow edges cast at planar critical points (see [`PlanarEdge`]).
+    pub planar: Vec<PlanarEdge>,
     /// Counts.
     pub stats: LinearStats,
 }
@@ -432,6 +463,17 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     });
     stats.traced = traced.len();
 
+    let mut planar = Vec::new();
+    for (t, _) in &bounds[1..bounds.len() - 1] {
+        let Some(t) = t.as_rational() else { continue }; // EEE events: three skew edges
+        let eye = lerp_q(&a, &b, t);
+        let map = VisibilityMap::build(scene, &eye)?;
+        for se in shadow_edges(scene, light, &eye, &map)? {
+            planar.extend(planar_pieces(scene, &eye, t, &se));
+        }
+    }
+    stats.planar = planar.len();
+
     let mut endpoint_edges = [Vec::new(), Vec::new()];
     for (k, eye) in [&a, &b].into_iter().enumerate() {
         let map = VisibilityMap::build(scene, eye)?;
@@ -444,8 +486,68 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         critical_stats,
         endpoint_edges,
         traced,
+        planar,
         stats,
     })
+}
+
+/// The parts of the point-light shadow edge `se` from `eye` whose rays also meet a partner
+/// edge: an edge other than the casting ones, in the plane of the eye and a casting edge,
+/// strictly between the eye and the receiver's plane.
+fn planar_pieces(scene: &Scene, eye: &[Q; 3], t: &Q, se: &ShadowEdge) -> Vec<PlanarEdge> {
+    let mut out = Vec::new();
+    let poly = &scene.polygons[se.receiver];
+    let pt = |v: VertexId| scene.vertices[v].coords();
+    let (x0, x1) = (se.endpoints[0].coords(), se.endpoints[1].coords());
+    let dx = vec3::sub(x1, x0);
+    let len2 = vec3::dot(&dx, &dx);
+    if len2.is_zero() {
+        return out;
+    }
+    // where the ray from the eye through v meets the receiver's plane, as a parameter along
+    // x0 -> x1; None unless v lies strictly between the eye and the plane
+    let along = |v: &[Q; 3]| -> Option<Q> {
+        let d = vec3::sub(v, eye);
+        let den = vec3::dot(&poly.normal, &d);
+        let s = (poly.offset.clone() - vec3::dot(&poly.normal, eye)) * den.inv()?;
+        if s <= Q::one() {
+            return None;
+        }
+        let x = [0, 1, 2].map(|k| eye[k].clone() + s.clone() * d[k].clone());
+        Some(vec3::dot(&vec3::sub(&x, x0), &dx) / len2.clone())
+    };
+    for &ei in &se.casting {
+        let (p, q) = (pt(scene.edges[ei].a), pt(scene.edges[ei].b));
+        let n = vec3::cross(&vec3::sub(p, eye), &vec3::sub(q, eye));
+        for (ej, ed) in scene.edges.iter().enumerate() {
+            if se.casting.contains(&ej) {
+                continue;
+            }
+            let on = |v: VertexId| vec3::dot(&n, &vec3::sub(pt(v), eye)).is_zero();
+            if !(on(ed.a) && on(ed.b)) {
+                continue;
+            }
+            let (Some(sa), Some(sb)) = (along(pt(ed.a)), along(pt(ed.b))) else {
+                continue;
+            };
+            let (lo, hi) = if sa <= sb { (sa, sb) } else { (sb, sa) };
+            let lo = if lo > Q::zero() { lo } else { Q::zero() };
+            let hi = if hi < Q::one() { hi } else { Q::one() };
+            if lo >= hi {
+                continue;
+            }
+            let at =
+                |u: &Q| Point3::new([0, 1, 2].map(|k| x0[k].clone() + u.clone() * dx[k].clone()));
+            let mut edge = se.clone();
+            edge.endpoints = [at(&lo), at(&hi)];
+            out.push(PlanarEdge {
+                t: t.clone(),
+                partner: ej,
+                edge,
+            });
+        }
+    }
+    out
 }
 
 fn is_line_kind(k: ConicKind) -> bool {

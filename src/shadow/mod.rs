@@ -22,7 +22,7 @@ mod point;
 mod receiver;
 
 pub use linear::{
-    linear_light_shadows, on_conic, LinearShadows, LinearStats, TraceCurve, TraceEnd,
+    linear_light_shadows, on_conic, LinearShadows, LinearStats, PlanarEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge,
 };
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
