@@ -980,3 +980,180 @@ fn traced_conics_agree_with_sympy() {
     let _ = std::fs::remove_file(&path);
     println!("{} traced conics agree with SymPy\n{stdout}", cases.len());
 }
+
+mod props {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Soundness across every trace and planar edge (backprojection differs on the two sides).
+    fn check_sound(scene: &Scene, a: &[Q; 3], b: &[Q; 3], s: &LinearShadows) {
+        for pe in &s.planar {
+            let se = &pe.edge;
+            let (x0, x1) = (se.endpoints[0].coords(), se.endpoints[1].coords());
+            let mid = [0, 1, 2].map(|k| (x0[k].clone() + x1[k].clone()) * q(1, 2));
+            let w = vec3::cross(&scene.polygons[se.receiver].normal, &vec3::sub(x1, x0));
+            let m = w
+                .iter()
+                .map(|c| {
+                    if c.exact_sign() == penumbra::num::Sign::Negative {
+                        -c.clone()
+                    } else {
+                        c.clone()
+                    }
+                })
+                .fold(Q::from_i64_exact(0), |x, y| if y > x { y } else { x });
+            let d = q(1, 1000) / m;
+            let side = |sg: i64| {
+                [0, 1, 2].map(|i| mid[i].clone() + d.clone() * Q::from_i64_exact(sg) * w[i].clone())
+            };
+            assert_ne!(
+                backprojection(scene, &side(1), a, b),
+                backprojection(scene, &side(-1), a, b),
+                "planar edge t = {:?} casting {:?} partner {} on {}",
+                pe.t,
+                se.casting,
+                pe.partner,
+                se.receiver
+            );
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig {
+            cases: 8,
+            rng_seed: proptest::test_runner::RngSeed::Fixed(0x11ea_0004),
+            .. ProptestConfig::default()
+        })]
+
+        /// Lattice boxes on a floor and a lattice light (degenerate on purpose: along box
+        /// edges' directions, in face planes, ending at critical points, with many coplanar
+        /// and parallel edges): every planar edge separates, and floor points seeing different
+        /// parts of the light are separated. The boxes sit on a lattice of pitch 2, so they
+        /// never touch: solids in contact are a known gap (`known_gap_touching_solids`).
+        #[test]
+        #[ignore = "known gaps in degenerate families (issue 4): see the known_gap_* tests"]
+        fn lattice_scenes(
+            boxes in prop::collection::vec((0i64..3, 0i64..3, 1i64..4), 1..3),
+            a in (-1i64..7, -1i64..7, 4i64..7),
+            b in (-1i64..7, -1i64..7, 4i64..7),
+        ) {
+            prop_assume!(a != b);
+            let mut sb = Scene::builder();
+            sb.add_lamina(vec![p(-12, -12, 0), p(12, -12, 0), p(12, 12, 0), p(-12, 12, 0)]);
+            let mut cells = boxes.clone();
+            cells.sort();
+            cells.dedup_by_key(|c| (c.0, c.1));
+            for (x, y, h) in &cells {
+                sb.add_box(p(2 * x, 2 * y, 0), p(2 * x + 1, 2 * y + 1, *h));
+            }
+            let (pa, pb) = (p(a.0, a.1, a.2), p(b.0, b.1, b.2));
+            sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
+            let Ok(scene) = sb.build() else { return Ok(()) };
+            // a light lying in a polygon's plane is a known gap (`known_gap_light_in_face_plane`)
+            let in_plane = scene.polygons.iter().any(|poly| {
+                vec3::dot(&poly.normal, pa.coords()) == poly.offset
+                    && vec3::dot(&poly.normal, pb.coords()) == poly.offset
+            });
+            prop_assume!(!in_plane);
+            let s = linear_light_shadows(&scene, 0).unwrap();
+            check_sound(&scene, pa.coords(), pb.coords(), &s);
+            let mut rng = common::raycast::Rng(0x5eed ^ (a.0 as u64) << 8 ^ (b.1 as u64));
+            check_completeness("lattice", &scene, pa.coords(), pb.coords(), (q(2, 1), q(2, 1), q(9, 1)), q(1, 1), 12, &mut rng);
+        }
+    }
+}
+/// Known gap: a light lying in polygon planes. The light from (6,0,4) to (0,0,4) lies in the
+/// plane y = 0 of both boxes' front faces, which it sees edge-on all along: floor points
+/// between the boxes see a sliver of the light between edges 17 and 10 or none, and the
+/// sliver's closing is not cast (found by the lattice property test).
+#[test]
+#[ignore = "known gap: light lying in a polygon's plane (issue 4)"]
+fn known_gap_light_in_face_plane() {
+    let mut sb = Scene::builder();
+    sb.add_lamina(vec![
+        p(-12, -12, 0),
+        p(12, -12, 0),
+        p(12, 12, 0),
+        p(-12, 12, 0),
+    ]);
+    sb.add_box(p(2, 0, 0), p(3, 1, 1));
+    sb.add_box(p(0, 0, 0), p(1, 1, 1));
+    let (pa, pb) = (p(6, 0, 4), p(0, 0, 4));
+    sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
+    let scene = sb.build().unwrap();
+    let mut rng = common::raycast::Rng(0x5eed);
+    check_completeness(
+        "in-plane",
+        &scene,
+        pa.coords(),
+        pb.coords(),
+        (q(2, 1), q(2, 1), q(9, 1)),
+        q(1, 1),
+        12,
+        &mut rng,
+    );
+}
+
+/// Known gap found by the lattice property test with a random seed: two spaced boxes of one
+/// height, the light from (6,0,4) to (0,1,4) (its end b in the boxes' face planes y = 1):
+/// floor points between the boxes see a sliver of the light between edges 17 and 10 or
+/// nothing, with no shadow edge between them. Not yet diagnosed.
+#[test]
+#[ignore = "known gap: sliver between aligned boxes (issue 4), undiagnosed"]
+fn known_gap_sliver_between_aligned_boxes() {
+    let mut sb = Scene::builder();
+    sb.add_lamina(vec![
+        p(-12, -12, 0),
+        p(12, -12, 0),
+        p(12, 12, 0),
+        p(-12, 12, 0),
+    ]);
+    sb.add_box(p(2, 0, 0), p(3, 1, 1));
+    sb.add_box(p(0, 0, 0), p(1, 1, 1));
+    let (pa, pb) = (p(6, 0, 4), p(0, 1, 4));
+    sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
+    let scene = sb.build().unwrap();
+    let mut rng = common::raycast::Rng(0x5eed);
+    check_completeness(
+        "sliver",
+        &scene,
+        pa.coords(),
+        pb.coords(),
+        (q(2, 1), q(2, 1), q(9, 1)),
+        q(1, 1),
+        12,
+        &mut rng,
+    );
+}
+
+/// Known gap: solids in contact. Two boxes touching along a vertical edge line
+/// ([1,2]×[1,2]×[0,1] and [2,3]×[0,1]×[0,3]): floor points near the contact see a sliver of the
+/// light between the boxes or none, and the sliver's closing is not yet cast (found by the
+/// lattice property test before its boxes were spaced out).
+#[test]
+#[ignore = "known gap: solids in contact (issue 4)"]
+fn known_gap_touching_solids() {
+    let mut sb = Scene::builder();
+    sb.add_lamina(vec![
+        p(-12, -12, 0),
+        p(12, -12, 0),
+        p(12, 12, 0),
+        p(-12, 12, 0),
+    ]);
+    sb.add_box(p(1, 1, 0), p(2, 2, 1));
+    sb.add_box(p(2, 0, 0), p(3, 1, 3));
+    let (pa, pb) = (p(0, 3, 4), p(3, 0, 4));
+    sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
+    let scene = sb.build().unwrap();
+    let mut rng = common::raycast::Rng(0x5eed);
+    check_completeness(
+        "touching",
+        &scene,
+        pa.coords(),
+        pb.coords(),
+        (q(2, 1), q(2, 1), q(9, 1)),
+        q(1, 1),
+        12,
+        &mut rng,
+    );
+}

@@ -32,10 +32,12 @@
 //! *partner* edge of that plane between the light and the receiver ([`PlanarEdge`]). They
 //! overlap one another (several edges of one plane cast along one line).
 //!
-//! Not here yet (issue 4): planar shadow edges in the configuration where the two edges bound
-//! occluders on opposite sides of their common plane (the receiver is then seen from `L(t)`
-//! only exactly along the plane, not beside it, and the point-light edges miss it — not met in
-//! the test scenes); the receiver arrangements of segments and conic arcs.
+//! Not here yet (issue 4): planar shadow edges when the two edges bound occluders on opposite
+//! sides of their common plane (the receiver is then seen from `L(t)` only exactly along the
+//! plane, through the closing gap, and the point-light edges miss it); degenerate families
+//! the property test finds failing (`tests/linear_light.rs`, the `known_gap_*` tests: solids
+//! in contact, a light lying in polygon planes, slivers between aligned boxes); the receiver
+//! arrangements of segments and conic arcs.
 
 use super::point::{shadow_edges, ShadowEdge};
 use super::ShadowError;
@@ -505,7 +507,9 @@ fn planar_pieces(scene: &Scene, eye: &[Q; 3], t: &Q, se: &ShadowEdge) -> Vec<Pla
         return out;
     }
     // where the ray from the eye through v meets the receiver's plane, as a parameter along
-    // x0 -> x1; None unless v lies strictly between the eye and the plane
+    // x0 -> x1; None unless v lies strictly between the eye and the plane (a partner standing
+    // on the receiver is left out: allowing it casts edges that separate nothing in the
+    // `vertical` test scene, and misses none there)
     let along = |v: &[Q; 3]| -> Option<Q> {
         let d = vec3::sub(v, eye);
         let den = vec3::dot(&poly.normal, &d);
@@ -524,7 +528,7 @@ fn planar_pieces(scene: &Scene, eye: &[Q; 3], t: &Q, se: &ShadowEdge) -> Vec<Pla
                 continue;
             }
             let on = |v: VertexId| vec3::dot(&n, &vec3::sub(pt(v), eye)).is_zero();
-            if !(on(ed.a) && on(ed.b)) {
+            if !(on(ed.a) && on(ed.b)) || touches_other_solid(scene, ej) {
                 continue;
             }
             let (Some(sa), Some(sb)) = (along(pt(ed.a)), along(pt(ed.b))) else {
@@ -548,6 +552,21 @@ fn planar_pieces(scene: &Scene, eye: &[Q; 3], t: &Q, se: &ShadowEdge) -> Vec<Pla
         }
     }
     out
+}
+
+/// Whether edge `e` lies on a polygon of another solid (its midpoint on that polygon, closed):
+/// a seam where two solids touch, never a silhouette of their union.
+fn touches_other_solid(scene: &Scene, e: EdgeId) -> bool {
+    let ed = &scene.edges[e];
+    let own = scene.polygons[ed.polygons[0]].solid;
+    let (p, q) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+    let mid = [0, 1, 2].map(|k| (p[k].clone() + q[k].clone()) / Q::from_i64(2));
+    scene.polygons.iter().enumerate().any(|(i, poly)| {
+        poly.solid != own && vec3::dot(&poly.normal, &mid) == poly.offset && {
+            let pts: Vec<_> = scene.polygon_points(i).collect();
+            point_in_polygon_3d(&mid, &pts, &poly.normal) != Containment::Outside
+        }
+    })
 }
 
 fn is_line_kind(k: ConicKind) -> bool {
