@@ -96,12 +96,11 @@ fn short_light_hand_derived() {
     }
 }
 
-/// Two boxes on a floor and a light above them, crossing no polygon plane, with EV/EEE events
-/// and apparent vertices casting conics.
-fn two_boxes() -> (Scene, [Q; 3], [Q; 3]) {
-    let (a, b) = (p(4, 5, 6), p(7, 6, 6));
+/// The two boxes [0,1]²×[0,3] and [-3,-1]×[-2,2]×[0,2] on the floor [-h, h]² under the light
+/// `a b`.
+fn two_boxes_under(h: i64, a: Point3<Q>, b: Point3<Q>) -> (Scene, [Q; 3], [Q; 3]) {
     let scene = Scene::builder()
-        .add_lamina(floor())
+        .add_lamina(vec![p(-h, -h, 0), p(h, -h, 0), p(h, h, 0), p(-h, h, 0)])
         .add_box(p(0, 0, 0), p(1, 1, 3))
         .add_box(p(-3, -2, 0), p(-1, 2, 2))
         .add_light(Light::Linear([a.clone(), b.clone()]))
@@ -110,19 +109,18 @@ fn two_boxes() -> (Scene, [Q; 3], [Q; 3]) {
     (scene, a.coords().clone(), b.coords().clone())
 }
 
+/// The two boxes under a light above them, crossing no polygon's plane (but, at t = 1/3, the
+/// plane of two parallel edges of different boxes), with EV/EEE events and apparent vertices
+/// casting conics; the light's end b is itself critical (ten EV events there).
+fn two_boxes() -> (Scene, [Q; 3], [Q; 3]) {
+    two_boxes_under(8, p(4, 5, 6), p(7, 6, 6))
+}
+
 /// The same boxes under a vertical light above them: six critical points inside the light
 /// (EV and EEE), none a face critical point (no polygon plane is crossed), so traces are
 /// merged across critical points and end at critical points.
 fn vertical() -> (Scene, [Q; 3], [Q; 3]) {
-    let (a, b) = (p(5, 4, 4), p(5, 4, 9));
-    let scene = Scene::builder()
-        .add_lamina(floor())
-        .add_box(p(0, 0, 0), p(1, 1, 3))
-        .add_box(p(-3, -2, 0), p(-1, 2, 2))
-        .add_light(Light::Linear([a.clone(), b.clone()]))
-        .build()
-        .unwrap();
-    (scene, a.coords().clone(), b.coords().clone())
+    two_boxes_under(8, p(5, 4, 4), p(5, 4, 9))
 }
 
 /// The eee regression scene of `tests/critical_points.rs` (light crossing face planes).
@@ -313,16 +311,7 @@ fn backprojection_changes_across_every_trace() {
                     [0, 1, 2].map(|i| gu.clone() * c.e1[i].clone() + gv.clone() * c.e2[i].clone())
                 }
             };
-            let norm: Q = w
-                .iter()
-                .map(|c| {
-                    if c.exact_sign() == penumbra::num::Sign::Negative {
-                        -c.clone()
-                    } else {
-                        c.clone()
-                    }
-                })
-                .fold(Q::from_i64_exact(0), |x, y| if y > x { y } else { x });
+            let norm = max_abs(&w);
             assert!(
                 norm.exact_sign() == penumbra::num::Sign::Positive,
                 "{name}: zero transverse direction"
@@ -702,16 +691,7 @@ fn backprojection_changes_only_across_shadow_edges() {
         q(8212517, 2000006),
         q(19185395, 4000012),
     ];
-    let generic = Scene::builder()
-        .add_lamina(floor())
-        .add_box(p(0, 0, 0), p(1, 1, 3))
-        .add_box(p(-3, -2, 0), p(-1, 2, 2))
-        .add_light(Light::Linear([
-            Point3::new(ga.clone()),
-            Point3::new(gb.clone()),
-        ]))
-        .build()
-        .unwrap();
+    let (generic, _, _) = two_boxes_under(8, Point3::new(ga.clone()), Point3::new(gb.clone()));
     let gs = linear_light_shadows(&generic, 0).unwrap();
     assert!(
         gs.stats.conics > 0 && gs.stats.intervals > 1,
@@ -723,21 +703,7 @@ fn backprojection_changes_only_across_shadow_edges() {
         [q(39, 8), q(35, 8), q(225, 32)],
         [q(9, 2), q(135, 32), q(105, 16)],
     );
-    let wide = Scene::builder()
-        .add_lamina(vec![
-            p(-30, -30, 0),
-            p(30, -30, 0),
-            p(30, 30, 0),
-            p(-30, 30, 0),
-        ])
-        .add_box(p(0, 0, 0), p(1, 1, 3))
-        .add_box(p(-3, -2, 0), p(-1, 2, 2))
-        .add_light(Light::Linear([
-            Point3::new(wa.clone()),
-            Point3::new(wb.clone()),
-        ]))
-        .build()
-        .unwrap();
+    let (wide, _, _) = two_boxes_under(30, Point3::new(wa.clone()), Point3::new(wb.clone()));
     let ws = linear_light_shadows(&wide, 0).unwrap();
     assert!(
         ws.stats.conics > 0 && ws.stats.traced >= 6,
@@ -818,6 +784,44 @@ fn parallel_edge_plane_casts_a_planar_edge() {
     assert!(n > 20);
 }
 
+/// The largest absolute coordinate.
+fn max_abs(w: &[Q; 3]) -> Q {
+    w.iter()
+        .map(|c| {
+            if c.exact_sign() == penumbra::num::Sign::Negative {
+                -c.clone()
+            } else {
+                c.clone()
+            }
+        })
+        .fold(Q::from_i64_exact(0), |x, y| if y > x { y } else { x })
+}
+
+/// The backprojections of the two receiver points just off the midpoint of a planar edge, on
+/// either side of it (1/1000 away in the max norm).
+fn planar_sides(
+    scene: &Scene,
+    a: &[Q; 3],
+    b: &[Q; 3],
+    pe: &penumbra::shadow::PlanarEdge,
+) -> (
+    common::backproj::Backprojection,
+    common::backproj::Backprojection,
+) {
+    let se = &pe.edge;
+    let (x0, x1) = (se.endpoints[0].coords(), se.endpoints[1].coords());
+    let mid = [0, 1, 2].map(|k| (x0[k].clone() + x1[k].clone()) * q(1, 2));
+    let w = vec3::cross(&scene.polygons[se.receiver].normal, &vec3::sub(x1, x0));
+    let d = q(1, 1000) / max_abs(&w);
+    let side = |sg: i64| {
+        [0, 1, 2].map(|i| mid[i].clone() + d.clone() * Q::from_i64_exact(sg) * w[i].clone())
+    };
+    (
+        backprojection(scene, &side(1), a, b),
+        backprojection(scene, &side(-1), a, b),
+    )
+}
+
 /// Points on either side of every planar shadow edge (off its midpoint, inside the receiver)
 /// see qualitatively different parts of the light.
 #[test]
@@ -827,30 +831,7 @@ fn backprojection_changes_across_every_planar_edge() {
         let s = linear_light_shadows(&scene, 0).unwrap();
         for pe in &s.planar {
             let se = &pe.edge;
-            let (x0, x1) = (se.endpoints[0].coords(), se.endpoints[1].coords());
-            let half = q(1, 2);
-            let mid = [0, 1, 2].map(|k| (x0[k].clone() + x1[k].clone()) * half.clone());
-            let n = &scene.polygons[se.receiver].normal;
-            let w = vec3::cross(n, &vec3::sub(x1, x0));
-            let norm = w
-                .iter()
-                .map(|c| {
-                    if c.exact_sign() == penumbra::num::Sign::Negative {
-                        -c.clone()
-                    } else {
-                        c.clone()
-                    }
-                })
-                .fold(Q::from_i64_exact(0), |x, y| if y > x { y } else { x });
-            let delta = q(1, 1000) / norm;
-            let side = |sg: i64| {
-                let f = delta.clone() * Q::from_i64_exact(sg);
-                [0, 1, 2].map(|i| mid[i].clone() + f.clone() * w[i].clone())
-            };
-            let (bp1, bp2) = (
-                backprojection(&scene, &side(1), &a, &b),
-                backprojection(&scene, &side(-1), &a, &b),
-            );
+            let (bp1, bp2) = planar_sides(&scene, &a, &b, pe);
             assert_ne!(
                 bp1, bp2,
                 "{name}: planar edge at t = {:?} (casting {:?}, partner {}) separates nothing",
@@ -901,21 +882,7 @@ fn traced_conics_agree_with_sympy() {
         ([q(3, 1), q(4, 1), q(7, 1)], [q(7, 1), q(5, 1), q(4, 1)]),
     ];
     for (i, (a, b)) in lights.iter().enumerate() {
-        let scene = Scene::builder()
-            .add_lamina(vec![
-                p(-30, -30, 0),
-                p(30, -30, 0),
-                p(30, 30, 0),
-                p(-30, 30, 0),
-            ])
-            .add_box(p(0, 0, 0), p(1, 1, 3))
-            .add_box(p(-3, -2, 0), p(-1, 2, 2))
-            .add_light(Light::Linear([
-                Point3::new(a.clone()),
-                Point3::new(b.clone()),
-            ]))
-            .build()
-            .unwrap();
+        let (scene, _, _) = two_boxes_under(30, Point3::new(a.clone()), Point3::new(b.clone()));
         all.push((format!("wide{i}"), scene));
     }
     let mut cases = Vec::new();
@@ -989,31 +956,11 @@ mod props {
     fn check_sound(scene: &Scene, a: &[Q; 3], b: &[Q; 3], s: &LinearShadows) {
         for pe in &s.planar {
             let se = &pe.edge;
-            let (x0, x1) = (se.endpoints[0].coords(), se.endpoints[1].coords());
-            let mid = [0, 1, 2].map(|k| (x0[k].clone() + x1[k].clone()) * q(1, 2));
-            let w = vec3::cross(&scene.polygons[se.receiver].normal, &vec3::sub(x1, x0));
-            let m = w
-                .iter()
-                .map(|c| {
-                    if c.exact_sign() == penumbra::num::Sign::Negative {
-                        -c.clone()
-                    } else {
-                        c.clone()
-                    }
-                })
-                .fold(Q::from_i64_exact(0), |x, y| if y > x { y } else { x });
-            let d = q(1, 1000) / m;
-            let side = |sg: i64| {
-                [0, 1, 2].map(|i| mid[i].clone() + d.clone() * Q::from_i64_exact(sg) * w[i].clone())
-            };
+            let (bp1, bp2) = planar_sides(scene, a, b, pe);
             assert_ne!(
-                backprojection(scene, &side(1), a, b),
-                backprojection(scene, &side(-1), a, b),
+                bp1, bp2,
                 "planar edge t = {:?} casting {:?} partner {} on {}",
-                pe.t,
-                se.casting,
-                pe.partner,
-                se.receiver
+                pe.t, se.casting, pe.partner, se.receiver
             );
         }
     }
@@ -1038,17 +985,15 @@ mod props {
             b in (-1i64..7, -1i64..7, 4i64..7),
         ) {
             prop_assume!(a != b);
-            let mut sb = Scene::builder();
-            sb.add_lamina(vec![p(-12, -12, 0), p(12, -12, 0), p(12, 12, 0), p(-12, 12, 0)]);
             let mut cells = boxes.clone();
             cells.sort();
             cells.dedup_by_key(|c| (c.0, c.1));
-            for (x, y, h) in &cells {
-                sb.add_box(p(2 * x, 2 * y, 0), p(2 * x + 1, 2 * y + 1, *h));
-            }
+            let corners: Vec<_> = cells
+                .iter()
+                .map(|(x, y, h)| (p(2 * x, 2 * y, 0), p(2 * x + 1, 2 * y + 1, *h)))
+                .collect();
             let (pa, pb) = (p(a.0, a.1, a.2), p(b.0, b.1, b.2));
-            sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
-            let Ok(scene) = sb.build() else { return Ok(()) };
+            let Ok(scene) = boxes_scene(&corners, &pa, &pb) else { return Ok(()) };
             // a light lying in a polygon's plane is a known gap (`known_gap_light_in_face_plane`)
             let in_plane = scene.polygons.iter().any(|poly| {
                 vec3::dot(&poly.normal, pa.coords()) == poly.offset
@@ -1062,6 +1007,44 @@ mod props {
         }
     }
 }
+/// Boxes (corner pairs) on a floor [-12, 12]² under the linear light `a b`, or the scene
+/// validation error.
+fn boxes_scene(
+    boxes: &[(Point3<Q>, Point3<Q>)],
+    a: &Point3<Q>,
+    b: &Point3<Q>,
+) -> Result<Scene, penumbra::scene::SceneError> {
+    let mut sb = Scene::builder();
+    sb.add_lamina(vec![
+        p(-12, -12, 0),
+        p(12, -12, 0),
+        p(12, 12, 0),
+        p(-12, 12, 0),
+    ]);
+    for (lo, hi) in boxes {
+        sb.add_box(lo.clone(), hi.clone());
+    }
+    sb.add_light(Light::Linear([a.clone(), b.clone()]));
+    sb.build()
+}
+
+/// Completeness on boxes under a light, for the known-gap cases below.
+fn check_gap_case(name: &str, boxes: &[(Point3<Q>, Point3<Q>)], a: Point3<Q>, b: Point3<Q>) {
+    let scene = boxes_scene(boxes, &a, &b).unwrap();
+    let mut rng = common::raycast::Rng(0x5eed);
+    let window = (q(2, 1), q(2, 1), q(9, 1));
+    check_completeness(
+        name,
+        &scene,
+        a.coords(),
+        b.coords(),
+        window,
+        q(1, 1),
+        12,
+        &mut rng,
+    );
+}
+
 /// Known gap: a light lying in polygon planes. The light from (6,0,4) to (0,0,4) lies in the
 /// plane y = 0 of both boxes' front faces, which it sees edge-on all along: floor points
 /// between the boxes see a sliver of the light between edges 17 and 10 or none, and the
@@ -1069,61 +1052,19 @@ mod props {
 #[test]
 #[ignore = "known gap: light lying in a polygon's plane (issue 4)"]
 fn known_gap_light_in_face_plane() {
-    let mut sb = Scene::builder();
-    sb.add_lamina(vec![
-        p(-12, -12, 0),
-        p(12, -12, 0),
-        p(12, 12, 0),
-        p(-12, 12, 0),
-    ]);
-    sb.add_box(p(2, 0, 0), p(3, 1, 1));
-    sb.add_box(p(0, 0, 0), p(1, 1, 1));
-    let (pa, pb) = (p(6, 0, 4), p(0, 0, 4));
-    sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
-    let scene = sb.build().unwrap();
-    let mut rng = common::raycast::Rng(0x5eed);
-    check_completeness(
-        "in-plane",
-        &scene,
-        pa.coords(),
-        pb.coords(),
-        (q(2, 1), q(2, 1), q(9, 1)),
-        q(1, 1),
-        12,
-        &mut rng,
-    );
+    let boxes = [(p(2, 0, 0), p(3, 1, 1)), (p(0, 0, 0), p(1, 1, 1))];
+    check_gap_case("in-plane", &boxes, p(6, 0, 4), p(0, 0, 4));
 }
 
-/// Known gap found by the lattice property test with a random seed: two spaced boxes of one
-/// height, the light from (6,0,4) to (0,1,4) (its end b in the boxes' face planes y = 1):
-/// floor points between the boxes see a sliver of the light between edges 17 and 10 or
-/// nothing, with no shadow edge between them. Not yet diagnosed.
+/// Known gap found by the lattice property test with a random seed: the same two boxes, the
+/// light from (6,0,4) to (0,1,4) (its end b in the boxes' face planes y = 1): floor points
+/// between the boxes see a sliver of the light between edges 17 and 10 or nothing, with no
+/// shadow edge between them. Not yet diagnosed.
 #[test]
 #[ignore = "known gap: sliver between aligned boxes (issue 4), undiagnosed"]
 fn known_gap_sliver_between_aligned_boxes() {
-    let mut sb = Scene::builder();
-    sb.add_lamina(vec![
-        p(-12, -12, 0),
-        p(12, -12, 0),
-        p(12, 12, 0),
-        p(-12, 12, 0),
-    ]);
-    sb.add_box(p(2, 0, 0), p(3, 1, 1));
-    sb.add_box(p(0, 0, 0), p(1, 1, 1));
-    let (pa, pb) = (p(6, 0, 4), p(0, 1, 4));
-    sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
-    let scene = sb.build().unwrap();
-    let mut rng = common::raycast::Rng(0x5eed);
-    check_completeness(
-        "sliver",
-        &scene,
-        pa.coords(),
-        pb.coords(),
-        (q(2, 1), q(2, 1), q(9, 1)),
-        q(1, 1),
-        12,
-        &mut rng,
-    );
+    let boxes = [(p(2, 0, 0), p(3, 1, 1)), (p(0, 0, 0), p(1, 1, 1))];
+    check_gap_case("sliver", &boxes, p(6, 0, 4), p(0, 1, 4));
 }
 
 /// Known gap: solids in contact. Two boxes touching along a vertical edge line
@@ -1133,27 +1074,6 @@ fn known_gap_sliver_between_aligned_boxes() {
 #[test]
 #[ignore = "known gap: solids in contact (issue 4)"]
 fn known_gap_touching_solids() {
-    let mut sb = Scene::builder();
-    sb.add_lamina(vec![
-        p(-12, -12, 0),
-        p(12, -12, 0),
-        p(12, 12, 0),
-        p(-12, 12, 0),
-    ]);
-    sb.add_box(p(1, 1, 0), p(2, 2, 1));
-    sb.add_box(p(2, 0, 0), p(3, 1, 3));
-    let (pa, pb) = (p(0, 3, 4), p(3, 0, 4));
-    sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
-    let scene = sb.build().unwrap();
-    let mut rng = common::raycast::Rng(0x5eed);
-    check_completeness(
-        "touching",
-        &scene,
-        pa.coords(),
-        pb.coords(),
-        (q(2, 1), q(2, 1), q(9, 1)),
-        q(1, 1),
-        12,
-        &mut rng,
-    );
+    let boxes = [(p(1, 1, 0), p(2, 2, 1)), (p(2, 0, 0), p(3, 1, 3))];
+    check_gap_case("touching", &boxes, p(0, 3, 4), p(3, 0, 4));
 }
