@@ -209,7 +209,8 @@ const MANTISSA: u64 = (1 << 52) - 1;
 /// ```
 pub fn orient3d_fixed(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Option<Sign> {
     // Branch-free over the coordinates (their signs and magnitudes are data, often random):
-    // one pass for the grid, one to convert.
+    // one pass over the exponents for the grid (a second, with trailing zeros, only when the
+    // exponents spread too far), one to convert.
     let xs = [
         p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2], s[0], s[1], s[2],
     ];

@@ -274,13 +274,13 @@ fn casters(
             // contact: a generating vertex, or a generating edge, lies on the receiver (the
             // trace is a point, or runs along that edge: the endpoints' contact shadow edges)
             let poly = &scene.polygons[p];
-            let on_plane =
+            let lies_on =
                 |v: VertexId| vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset;
             let contact = match &g {
-                TraceGenerator::Vertex(v) => on_plane(*v),
+                TraceGenerator::Vertex(v) => lies_on(*v),
                 TraceGenerator::Edges(es) => es
                     .iter()
-                    .any(|&e| on_plane(scene.edges[e].a) && on_plane(scene.edges[e].b)),
+                    .any(|&e| lies_on(scene.edges[e].a) && lies_on(scene.edges[e].b)),
             };
             if contact {
                 st.contacts += 1;
@@ -466,12 +466,17 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     stats.traced = traced.len();
 
     let mut planar = Vec::new();
+    // edges lying on another solid (seams of touching solids) are never partners; decided
+    // once per scene edge, not per shadow edge
+    let seams: Vec<bool> = (0..scene.edges.len())
+        .map(|e| touches_other_solid(scene, e))
+        .collect();
     for (t, _) in &bounds[1..bounds.len() - 1] {
         let Some(t) = t.as_rational() else { continue }; // EEE events: three skew edges
         let eye = lerp_q(&a, &b, t);
         let map = VisibilityMap::build(scene, &eye)?;
         for se in shadow_edges(scene, light, &eye, &map)? {
-            planar.extend(planar_pieces(scene, &eye, t, &se));
+            planar.extend(planar_pieces(scene, &eye, t, &se, &seams));
         }
     }
     stats.planar = planar.len();
@@ -495,8 +500,15 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
 
 /// The parts of the point-light shadow edge `se` from `eye` whose rays also meet a partner
 /// edge: an edge other than the casting ones, in the plane of the eye and a casting edge,
-/// strictly between the eye and the receiver's plane.
-fn planar_pieces(scene: &Scene, eye: &[Q; 3], t: &Q, se: &ShadowEdge) -> Vec<PlanarEdge> {
+/// strictly between the eye and the receiver's plane, and no seam (`seams[e]`: edge `e` lies on
+/// another solid).
+fn planar_pieces(
+    scene: &Scene,
+    eye: &[Q; 3],
+    t: &Q,
+    se: &ShadowEdge,
+    seams: &[bool],
+) -> Vec<PlanarEdge> {
     let mut out = Vec::new();
     let poly = &scene.polygons[se.receiver];
     let pt = |v: VertexId| scene.vertices[v].coords();
@@ -528,7 +540,7 @@ fn planar_pieces(scene: &Scene, eye: &[Q; 3], t: &Q, se: &ShadowEdge) -> Vec<Pla
                 continue;
             }
             let on = |v: VertexId| vec3::dot(&n, &vec3::sub(pt(v), eye)).is_zero();
-            if !(on(ed.a) && on(ed.b)) || touches_other_solid(scene, ej) {
+            if seams[ej] || !(on(ed.a) && on(ed.b)) {
                 continue;
             }
             let (Some(sa), Some(sb)) = (along(pt(ed.a)), along(pt(ed.b))) else {

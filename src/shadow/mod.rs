@@ -10,9 +10,9 @@
 //! 3. one arrangement per receiving polygon holding the shadow edges of all lights, every face
 //!    labelled by the lights it sees ([`ReceiverArrangement`]).
 //!
-//! [`linear_light_shadows`] computes the shadow edges of one linear light (§3.1–3.2): its
-//! endpoints' point-light edges and the edges traced between critical points, segments and
-//! conic arcs ([`TracedEdge`]).
+//! [`linear_light_shadows`] computes the shadow edges of one linear light (§3): its
+//! endpoints' point-light edges, the edges traced between critical points, segments and conic
+//! arcs ([`TracedEdge`]), and the edges cast at planar critical points ([`PlanarEdge`]).
 //!
 //! Effects on demand: a light contributes nothing to a polygon facing away from it, and only
 //! polygons with shadow edges or seen by a light get more than their boundary.

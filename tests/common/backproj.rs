@@ -7,11 +7,12 @@
 //! As `t` moves, that crossing point moves along the line where the plane of `x, a, b` cuts
 //! `Q`'s plane, and enters or leaves `Q` exactly where the plane through `x` and an edge of `Q`
 //! meets the light. So the candidate parameters are those (one rational per edge) and where
-//! the light crosses `Q`'s plane; between consecutive candidates a midpoint test decides.
+//! the light crosses `Q`'s plane; between consecutive candidates a midpoint test decides
+//! (`raycast::crosses`).
 #![allow(dead_code)]
 
-use penumbra::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
-use penumbra::num::{ExactRing, RationalBackend, Sign, Q};
+use penumbra::kernel::vec3;
+use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::Scene;
 
 /// What delimits a visible part of the light.
@@ -31,22 +32,6 @@ pub type Backprojection = Vec<(Delim, Delim)>;
 
 fn lerp(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
     [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
-}
-
-/// Whether polygon `q` hides `L(t)` from `x`.
-fn hides(scene: &Scene, q: usize, x: &[Q; 3], l: &[Q; 3]) -> bool {
-    let poly = &scene.polygons[q];
-    let side = |p: &[Q; 3]| (vec3::dot(&poly.normal, p) - poly.offset.clone()).exact_sign();
-    let (sx, sl) = (side(x), side(l));
-    if sx == Sign::Zero || sl == Sign::Zero || sx == sl {
-        return false;
-    }
-    let vx = vec3::dot(&poly.normal, x) - poly.offset.clone();
-    let vl = vec3::dot(&poly.normal, l) - poly.offset.clone();
-    let s = vx.clone() / (vx - vl);
-    let h = [0, 1, 2].map(|k| x[k].clone() + s.clone() * (l[k].clone() - x[k].clone()));
-    let pts: Vec<&Point3<Q>> = scene.polygon_points(q).collect();
-    point_in_polygon_3d(&h, &pts, &poly.normal) != Containment::Outside
 }
 
 /// The parameter where the plane through `x`, `p`, `r` meets the light, if at one point.
@@ -104,7 +89,7 @@ pub fn backprojection(scene: &Scene, x: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> Back
         .map(|w| {
             let m = (w[0].0.clone() + w[1].0.clone()) / two.clone();
             let l = lerp(a, b, &m);
-            !(0..scene.polygons.len()).any(|q| hides(scene, q, x, &l))
+            !super::raycast::crosses(scene, x, &l)
         })
         .collect();
     // the delimiter at a boundary: the edges (and planes, ends) there, edges merged

@@ -70,7 +70,9 @@ pub fn blocked(scene: &Scene, x: &[Q; 3], light: &[Q; 3]) -> bool {
     false
 }
 
-fn crosses(scene: &Scene, x: &[Q; 3], light: &[Q; 3]) -> bool {
+/// Whether the open segment from `x` to `light` crosses a (closed) polygon of the scene: it
+/// meets the polygon's plane strictly between its ends, at a point of the polygon.
+pub fn crosses(scene: &Scene, x: &[Q; 3], light: &[Q; 3]) -> bool {
     for (p, poly) in scene.polygons.iter().enumerate() {
         let sx = vec3::dot(&poly.normal, x) - poly.offset.clone();
         let sl = vec3::dot(&poly.normal, light) - poly.offset.clone();
