@@ -10,6 +10,17 @@ use proptest::prelude::*;
 use std::cmp::Ordering;
 
 #[test]
+fn decimal_inputs_print_back_as_themselves() {
+    // 11/5 lies 2.66e-16 above the double below it and 1.78e-16 below the one above
+    // (the trait method: rug's inherent `Rational::to_f64` truncates, as GMP's mpq_get_d)
+    let f = |x: Q| RationalBackend::to_f64(&x);
+    assert_eq!(f(Q::from_ratio(11, 5)), 2.2);
+    assert_eq!(RationalBackend::to_f64(&NumQ::from_ratio(11, 5)), 2.2);
+    assert_eq!(f(Q::from_ratio(-1, 10)), -0.1);
+    assert_eq!(f(Q::from_ratio(1, 3)), 1.0 / 3.0);
+}
+
+#[test]
 fn decimals_are_exact() {
     let q = |n, d| Q::from_ratio(n, d);
     assert_eq!(parse_rational::<Q>("0.1").unwrap(), q(1, 10));
@@ -71,6 +82,25 @@ proptest! {
         prop_assert_eq!(convert::<Q, NumQ>(&a), b.clone());
         prop_assert_eq!(a.to_f64(), x);
         prop_assert_eq!(b.to_f64(), x);
+    }
+
+    /// Both backends round a rational to the nearest double: no double lies strictly closer
+    /// (checked exactly against the two neighbours of the result), ties to even.
+    #[test]
+    fn to_f64_rounds_to_nearest(n in -(1i64 << 62)..(1i64 << 62), d in 1i64..(1i64 << 40), e in -60i32..60) {
+        let mut x = Q::from_ratio(n, d);
+        let two = Q::from_i64_exact(2);
+        for _ in 0..e.abs() {
+            x = if e > 0 { x * two.clone() } else { x / two.clone() };
+        }
+        let f = RationalBackend::to_f64(&x);
+        prop_assert_eq!(f, RationalBackend::to_f64(&convert::<Q, NumQ>(&x)), "backends differ on {}", x);
+        let err = |g: f64| (Q::from_f64_exact(g).unwrap() - x.clone()).abs();
+        let e0 = err(f);
+        for g in [f.next_up(), f.next_down()] {
+            let eg = err(g);
+            prop_assert!(e0 < eg || (e0 == eg && f.to_bits() % 2 == 0), "{} rounds to {} not {}", x, f, g);
+        }
     }
 
     /// Interval arithmetic encloses the exact result of a random expression.

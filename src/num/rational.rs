@@ -43,7 +43,9 @@ pub trait RationalBackend:
     fn from_bigints(n: &BigInt, d: &BigInt) -> Self;
     /// Numerator and denominator (denominator > 0, lowest terms) as `num_bigint` values.
     fn to_bigints(&self) -> (BigInt, BigInt);
-    /// The nearest `f64` (ties to even), or ±inf/0 on overflow/underflow.
+    /// The nearest `f64` (ties to even), or ±inf/0 on overflow/underflow. On `rug::Rational`
+    /// call it as `RationalBackend::to_f64(&x)` outside generic code: the inherent
+    /// `Rational::to_f64` takes precedence and truncates (GMP's `mpq_get_d`).
     fn to_f64(&self) -> f64;
     /// The absolute value.
     fn abs(&self) -> Self {
@@ -153,7 +155,8 @@ impl RationalBackend for num_rational::BigRational {
     }
 }
 
-/// Correctly rounded n/d for big integers (d > 0).
+/// Correctly rounded n/d for big integers (d > 0) (results in the subnormal range may be
+/// rounded twice).
 fn bigratio_to_f64(n: &BigInt, d: &BigInt) -> f64 {
     if Zero::is_zero(n) {
         return 0.0;
@@ -256,7 +259,34 @@ mod rug_impl {
             (n, d)
         }
         fn to_f64(&self) -> f64 {
-            Rational::to_f64(self)
+            // GMP's mpq_get_d truncates; round to nearest like the num backend (2.2 reads
+            // back as 2.2, and both backends give the same doubles)
+            let (n, d) = (self.numer(), self.denom());
+            if n.cmp0() == Ordering::Equal {
+                return 0.0;
+            }
+            if n.significant_bits() <= 53 && d.is_power_of_two() {
+                return Rational::to_f64(self); // a dyadic of 53 bits: exact (up to underflow)
+            }
+            let neg = n.cmp0() == Ordering::Less;
+            let n = n.clone().abs();
+            let shift = 65 - (n.significant_bits() as i64 - d.significant_bits() as i64);
+            let (num, den) = if shift >= 0 {
+                (n << shift as u32, d.clone())
+            } else {
+                (n, d.clone() << (-shift) as u32)
+            };
+            let (q, r) = num.div_rem(den);
+            let mut qi = q.to_u128().unwrap_or(u128::MAX);
+            if r.cmp0() != Ordering::Equal {
+                qi |= 1; // sticky bit: ties stay honest
+            }
+            let f = super::scale_pow2(qi as f64, -shift);
+            if neg {
+                -f
+            } else {
+                f
+            }
         }
         fn sqrt_exact(&self) -> Option<Self> {
             if self.cmp0() == Ordering::Less {
