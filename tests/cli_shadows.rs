@@ -93,41 +93,139 @@ fn shadows_writes_report_and_pictures() {
 
 #[test]
 fn report_is_byte_identical_across_runs_and_threads() {
-    let a = tmp("det-a");
-    let b = tmp("det-b");
-    assert_eq!(
-        penumbra(&[
-            "shadows",
-            &example("boxes.json"),
-            "--out",
-            a.to_str().unwrap(),
-            "--threads",
-            "1"
-        ])
-        .0,
-        0
-    );
-    assert_eq!(
-        penumbra(&[
-            "shadows",
-            &example("boxes.json"),
-            "--out",
-            b.to_str().unwrap(),
-            "--threads",
-            "2"
-        ])
-        .0,
-        0
-    );
-    for f in ["report.json", "light-0.svg", "receiver-0-0.svg"] {
-        assert_eq!(
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-            "{f}"
-        );
+    for scene in ["boxes.json", "linear-face.json"] {
+        let a = tmp("det-a");
+        let b = tmp("det-b");
+        for (dir, threads) in [(&a, "1"), (&b, "2")] {
+            let (code, _, stderr) = penumbra(&[
+                "shadows",
+                &example(scene),
+                "--out",
+                dir.to_str().unwrap(),
+                "--threads",
+                threads,
+            ]);
+            assert_eq!(code, 0, "{scene}: {stderr}");
+        }
+        let mut files: Vec<_> = std::fs::read_dir(&a)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        files.sort();
+        assert!(files.len() >= 2, "{scene}: {files:?}");
+        for f in files {
+            assert_eq!(
+                std::fs::read(a.join(&f)).unwrap(),
+                std::fs::read(b.join(&f)).unwrap(),
+                "{scene}: {f:?}"
+            );
+        }
+        let _ = std::fs::remove_dir_all(&a);
+        let _ = std::fs::remove_dir_all(&b);
     }
-    let _ = std::fs::remove_dir_all(&a);
-    let _ = std::fs::remove_dir_all(&b);
+}
+
+/// The linear-light scenes: every claim of the report about a linear light (critical points,
+/// endpoint, traced, conic and planar shadow edges) checked exactly by an independent SymPy
+/// script reading the scene file itself (`tests/oracle/linear_report_oracle.py`), and the
+/// report's counts consistent with its lists.
+#[test]
+fn linear_light_report_agrees_with_sympy() {
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/oracle/linear_report_oracle.py"
+    );
+    let mut conics = 0;
+    let mut planar = 0;
+    let mut critical = 0;
+    for scene in [
+        "linear-short.json",
+        "linear-tetrahedra.json",
+        "linear-face.json",
+    ] {
+        let out = tmp(scene);
+        let (code, stdout, stderr) =
+            penumbra(&["shadows", &example(scene), "--out", out.to_str().unwrap()]);
+        assert_eq!(code, 0, "{scene}: {stderr}");
+        assert!(stdout.contains("1 linear light"), "{stdout}");
+        let r = report(&out);
+        let lights = r["lights"].as_array().unwrap();
+        assert_eq!(lights.len(), 1);
+        let l = &lights[0];
+        assert_eq!(l["kind"], "linear");
+        let cps = l["critical_points"].as_array().unwrap();
+        assert_eq!(l["intervals"].as_u64().unwrap() as usize, {
+            // coincident critical points share one bound; the ends are bounds already
+            let mut ts: Vec<&str> = cps
+                .iter()
+                .map(|c| c["t"]["exact"].as_str().unwrap())
+                .filter(|t| *t != "0" && *t != "1")
+                .collect();
+            ts.dedup();
+            ts.len() + 1
+        });
+        for kind in ["ev", "eee", "face"] {
+            let n = cps.iter().filter(|c| c["kind"] == kind).count();
+            assert_eq!(
+                r["stats"]["critical_points"][kind].as_u64().unwrap() as usize,
+                n
+            );
+        }
+        critical += cps.len();
+        assert_eq!(r["stats"]["stabbers"], l["search"]["stabbers"]);
+        let mut listed = 0;
+        let mut conic_edges = 0;
+        for rc in r["receivers"].as_array().unwrap() {
+            let lin: Vec<_> = rc["shadow_edges"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .filter(|e| e.get("source").is_some())
+                .collect();
+            assert_eq!(
+                rc["arrangement"]["omitted_shadow_edges"].as_u64().unwrap() as usize,
+                lin.len()
+            );
+            listed += lin.len();
+            conic_edges += lin.iter().filter(|e| e["kind"] == "conic").count();
+            planar += lin
+                .iter()
+                .filter(|e| e["source"].get("planar").is_some())
+                .count();
+            if !lin.is_empty() {
+                let (s, f) = (&rc["solid"], &rc["face"]);
+                assert!(out.join(format!("receiver-{s}-{f}.svg")).exists());
+            }
+        }
+        assert_eq!(
+            r["stats"]["linear_light_shadow_edges"].as_u64().unwrap() as usize,
+            listed
+        );
+        assert_eq!(r["stats"]["conics"].as_u64().unwrap() as usize, conic_edges);
+        assert_eq!(
+            l["shadow_edges"]["conics"].as_u64().unwrap() as usize,
+            conic_edges
+        );
+        conics += conic_edges;
+        let o = std::process::Command::new("python3")
+            .arg(script)
+            .arg(example(scene))
+            .arg(out.join("report.json"))
+            .output()
+            .expect("run python3 (pip install sympy)");
+        assert!(
+            o.status.success(),
+            "{scene}: SymPy disagrees:\n{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let _ = std::fs::remove_dir_all(&out);
+    }
+    // the scenes exercise every kind of edge the report can hold
+    assert!(
+        conics >= 1 && planar >= 1 && critical >= 10,
+        "{conics} {planar} {critical}"
+    );
 }
 
 #[test]
@@ -157,6 +255,13 @@ fn demo_writes_every_scene() {
         assert!(stdout.contains(name));
         assert!(out.join(name).join("report.json").exists());
         assert!(out.join(name).join("light-0.svg").exists());
+    }
+    // the linear-light figures: a receiver picture with the light's edges on the floor
+    for name in ["linear-short", "linear-tetrahedra", "linear-face"] {
+        assert!(stdout.contains(name), "{stdout}");
+        let r = report(&out.join(name));
+        assert_eq!(r["lights"][0]["kind"], "linear");
+        assert!(out.join(name).join("receiver-0-0.svg").exists());
     }
     let _ = std::fs::remove_dir_all(&out);
 }
@@ -197,8 +302,8 @@ fn bad_input_writes_nothing() {
         "colour",
     );
     refused(
-        "linear-light",
-        format!(r#"{{"solids": [{floor}], "lights": [{{"linear": [[0,0,1],[1,0,1]]}}]}}"#)
+        "area-light",
+        format!(r#"{{"solids": [{floor}], "lights": [{{"area": [[0,0,1],[1,0,1],[1,1,1]]}}]}}"#)
             .as_bytes(),
         "not supported",
     );

@@ -6,7 +6,7 @@
 mod common;
 
 use common::backproj::backprojection;
-use penumbra::kernel::{vec3, Point3};
+use penumbra::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Ring, Surd, Q};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{
@@ -138,11 +138,21 @@ fn scenes() -> Vec<(&'static str, Scene, [Q; 3], [Q; 3])> {
     let (s1, a1, b1) = two_boxes();
     let (s2, a2, b2) = regression_scene();
     let (s3, a3, b3) = vertical();
-    vec![
+    let mut v = vec![
         ("two_boxes", s1, a1, b1),
         ("regression", s2, a2, b2),
         ("vertical", s3, a3, b3),
-    ]
+    ];
+    // and the linear-light demo scenes (the paper's Figs. 10-18)
+    for d in penumbra::io::demo::DEMOS {
+        let scene = Scene::from_json_str(d.json, std::path::Path::new(".")).unwrap();
+        if let [Light::Linear([a, b])] = scene.lights.as_slice() {
+            let (a, b) = (a.coords().clone(), b.coords().clone());
+            v.push((d.name, scene, a, b));
+        }
+    }
+    assert_eq!(v.len(), 6);
+    v
 }
 
 fn eval_light(a: &[Q; 3], b: &[Q; 3], t: &Surd<Q>) -> [Surd<Q>; 3] {
@@ -252,8 +262,17 @@ fn traces_meet_the_endpoint_shadows() {
                             && along.exact_sign() != penumbra::num::Sign::Negative
                             && (along - len).exact_sign() != penumbra::num::Sign::Positive
                     });
+                    // or the end lies on the receiver's boundary (linear-face: at b the box's
+                    // vertex 6 is aligned with the lamina's edge it falls on, and b casts
+                    // nothing inside the lamina)
+                    let xq = x
+                        .clone()
+                        .map(|c| c.as_rational().cloned().expect("rational end"));
+                    let pts: Vec<_> = scene.polygon_points(e.receiver).collect();
+                    let rim = point_in_polygon_3d(&xq, &pts, &scene.polygons[e.receiver].normal)
+                        == Containment::Boundary;
                     assert!(
-                        on,
+                        on || rim,
                         "{name}: trace of vertex {v} at end {k} is on no endpoint edge"
                     );
                 }
@@ -1076,4 +1095,25 @@ fn known_gap_sliver_between_aligned_boxes() {
 fn known_gap_touching_solids() {
     let boxes = [(p(1, 1, 0), p(2, 2, 1)), (p(2, 0, 0), p(3, 1, 3))];
     check_gap_case("touching", &boxes, p(0, 3, 4), p(3, 0, 4));
+}
+
+/// The linear-light demo scenes (boxes and tetrahedra standing on, or above, the floor; lights
+/// crossing face planes, EEE events, conic traces): floor points that see different parts of
+/// the light are separated by a shadow edge.
+#[test]
+fn demo_scenes_are_complete() {
+    let mut rng = common::raycast::Rng(0xde30);
+    for (name, scene, a, b) in scenes().into_iter().skip(3) {
+        let n = check_completeness(
+            name,
+            &scene,
+            &a,
+            &b,
+            (q(0, 1), q(0, 1), q(5, 1)),
+            q(1, 1),
+            6,
+            &mut rng,
+        );
+        assert!(n > 20, "{name}: only {n} separated pairs");
+    }
 }

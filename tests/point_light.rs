@@ -400,6 +400,9 @@ fn demo_scenes_agree_with_ray_casting() {
     let mut rng = Rng(5);
     for d in penumbra::io::demo::DEMOS {
         let scene = Scene::from_json_str(d.json, std::path::Path::new(".")).unwrap();
+        if scene.lights.iter().any(|l| l.kind() != "point") {
+            continue; // the linear-light demos: tests/linear_light.rs
+        }
         let s = run(&scene);
         assert!(check_map_faces(&scene, &s) > 0);
         assert!(check_faces_by_ray_casting(&scene, &s) > 0, "{}", d.name);

@@ -1,4 +1,5 @@
-//! The built-in demonstration scenes of `penumbra demo`, after the paper's point-light figures.
+//! The built-in demonstration scenes of `penumbra demo`, after the paper's point- and
+//! linear-light figures.
 
 /// A built-in scene: its name (the output sub-directory) and its JSON text.
 pub struct DemoScene {
@@ -21,5 +22,20 @@ pub const DEMOS: &[DemoScene] = &[
         name: "boxes",
         about: "Figs. 5 and 9: boxes stacked face to face on a floor and a tilted lamina; one light at a box's top vertex (the paper's favourite place), one above",
         json: include_str!("../../examples/scenes/boxes.json"),
+    },
+    DemoScene {
+        name: "linear-short",
+        about: "Fig. 10: a short linear light with no critical point; the endpoints' edges and the segments traced by the box's vertices",
+        json: include_str!("../../examples/scenes/linear-short.json"),
+    },
+    DemoScene {
+        name: "linear-tetrahedra",
+        about: "Figs. 11-14 and 17: the two tetrahedra of Fig. 7 under a linear light; EV and face critical points, the endpoints' edges, traced edges, edges cast at planar critical points",
+        json: include_str!("../../examples/scenes/linear-tetrahedra.json"),
+    },
+    DemoScene {
+        name: "linear-face",
+        about: "Figs. 15 and 18: EEE critical points (four-edge stabbers), conic arcs traced by apparent vertices, and a face critical point where the light crosses the box's top plane",
+        json: include_str!("../../examples/scenes/linear-face.json"),
     },
 ];

@@ -2,5 +2,6 @@
 pub mod arrange_json;
 pub mod demo;
 pub mod report;
+pub mod report_linear;
 pub mod shadows_cli;
 pub mod stab_json;

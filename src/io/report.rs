@@ -3,6 +3,7 @@
 //! The report is deterministic: the same scene gives the same bytes whatever the thread count
 //! (wall-clock times are added only on request).
 
+use super::report_linear;
 use crate::kernel::Point2;
 use crate::num::{to_ratio_string, RationalBackend, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
@@ -13,18 +14,18 @@ use serde_json::{json, Map, Value};
 /// Upper bound on the distance between exact points and their f64 rendering, kept while
 /// writing.
 #[derive(Default)]
-struct Tolerance(f64);
+pub(super) struct Tolerance(pub(super) f64);
 
 impl Tolerance {
     /// The f64 point of an exact one, recording the rounding distance (an upper bound: the sum
     /// of the per-coordinate errors, rounded up).
-    fn point(&mut self, x: &[Q; 3]) -> Value {
+    pub(super) fn point(&mut self, x: &[Q; 3]) -> Value {
         let mut err = 0.0f64;
         let mut out = Vec::with_capacity(3);
         for c in x {
-            let f = c.to_f64();
+            let f = RationalBackend::to_f64(c);
             let e = match Q::from_f64_exact(f) {
-                Some(q) => (q - c.clone()).abs().to_f64().next_up(),
+                Some(q) => RationalBackend::to_f64(&(q - c.clone()).abs()).next_up(),
                 None => f64::INFINITY,
             };
             err = (err + e).next_up();
@@ -37,11 +38,15 @@ impl Tolerance {
     }
 }
 
-fn f64_point(x: &[Q; 3]) -> Value {
-    json!([x[0].to_f64(), x[1].to_f64(), x[2].to_f64()])
+pub(super) fn f64_point(x: &[Q; 3]) -> Value {
+    Value::Array(
+        x.iter()
+            .map(|c| json!(RationalBackend::to_f64(c)))
+            .collect(),
+    )
 }
 
-fn exact_point(x: &[Q; 3]) -> Value {
+pub(super) fn exact_point(x: &[Q; 3]) -> Value {
     json!([
         to_ratio_string(&x[0]),
         to_ratio_string(&x[1]),
@@ -49,7 +54,7 @@ fn exact_point(x: &[Q; 3]) -> Value {
     ])
 }
 
-fn vertex_ref(scene: &Scene, v: VertexId) -> Value {
+pub(super) fn vertex_ref(scene: &Scene, v: VertexId) -> Value {
     let s = scene
         .solids
         .iter()
@@ -58,14 +63,14 @@ fn vertex_ref(scene: &Scene, v: VertexId) -> Value {
     json!({"solid": s, "vertex": v - scene.solids[s].vertices.start})
 }
 
-fn edge_ref(scene: &Scene, e: EdgeId) -> Value {
+pub(super) fn edge_ref(scene: &Scene, e: EdgeId) -> Value {
     let ed = &scene.edges[e];
     let s = scene.polygons[ed.polygons[0]].solid;
     let base = scene.solids[s].vertices.start;
     json!({"solid": s, "vertices": [ed.a - base, ed.b - base]})
 }
 
-fn polygon_ref(scene: &Scene, p: PolygonId) -> Value {
+pub(super) fn polygon_ref(scene: &Scene, p: PolygonId) -> Value {
     json!({"solid": scene.polygons[p].solid, "face": scene.polygons[p].face})
 }
 
@@ -79,7 +84,7 @@ fn delimiter(scene: &Scene, d: &Delimiter) -> Value {
     json!({"vertex": vertex, "lambda": d.lambda.map(|e| edge_ref(scene, e))})
 }
 
-fn shadow_edge(scene: &Scene, e: &ShadowEdge, tol: &mut Tolerance) -> Value {
+pub(super) fn shadow_edge(scene: &Scene, e: &ShadowEdge, tol: &mut Tolerance) -> Value {
     json!({
         "kind": "segment",
         "light": e.light,
@@ -94,14 +99,25 @@ fn shadow_edge(scene: &Scene, e: &ShadowEdge, tol: &mut Tolerance) -> Value {
 }
 
 fn unit_normal(n: &[Q; 3]) -> Value {
-    let v = glam::DVec3::new(n[0].to_f64(), n[1].to_f64(), n[2].to_f64()).normalize();
+    let f = |c: &Q| RationalBackend::to_f64(c);
+    let v = glam::DVec3::new(f(&n[0]), f(&n[1]), f(&n[2])).normalize();
     json!([v.x, v.y, v.z])
 }
 
-/// The report of a point-light run. `timings` adds wall-clock times (which makes the report
+fn linear_count(linear: &[crate::shadow::LinearShadows]) -> usize {
+    linear
+        .iter()
+        .map(|l| {
+            l.endpoint_edges[0].len() + l.endpoint_edges[1].len() + l.traced.len() + l.planar.len()
+        })
+        .sum()
+}
+
+/// The report of a run (point and linear lights). `timings` adds wall-clock times (which makes the report
 /// differ between runs).
 pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
     let mut tol = Tolerance::default();
+    let mut linear_edges = report_linear::edges_by_receiver(scene, &s.linear, &mut tol);
     let mut receivers = Vec::with_capacity(s.receivers.len());
     let mut max_degree_hist: std::collections::BTreeMap<usize, usize> = Default::default();
     let mut matched = 0;
@@ -135,13 +151,21 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         for (d, c) in hist {
             h.insert(d.to_string(), json!(c));
         }
+        let mut shadow: Vec<Value> = ra
+            .shadow
+            .iter()
+            .map(|&i| shadow_edge(scene, &s.edges[i], &mut tol))
+            .collect();
+        let omitted = linear_edges[r].len();
+        shadow.append(&mut linear_edges[r]);
         receivers.push(json!({
             "solid": poly.solid,
             "face": poly.face,
             "normal": unit_normal(&poly.normal),
             "polygon": scene.polygon_points(r).map(|p| f64_point(p.coords())).collect::<Vec<_>>(),
-            "shadow_edges": ra.shadow.iter().map(|&i| shadow_edge(scene, &s.edges[i], &mut tol)).collect::<Vec<_>>(),
+            "shadow_edges": shadow,
             "arrangement": {
+                "omitted_shadow_edges": omitted,
                 "vertices": arr.num_vertices(),
                 "edges": arr.num_edges(),
                 "faces": arr.num_faces(),
@@ -151,7 +175,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
             "faces": faces,
         }));
     }
-    let lights: Vec<Value> = s
+    let mut lights: Vec<Value> = s
         .lights
         .iter()
         .map(|l| {
@@ -175,6 +199,13 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
             })
         })
         .collect();
+    let map_sizes: Vec<Value> = lights
+        .iter()
+        .map(|l| json!({"light": l["light"].clone(), "vertices": l["visibility_map"]["vertices"].clone(),
+            "edges": l["visibility_map"]["edges"].clone(), "faces": l["visibility_map"]["faces"].clone()}))
+        .collect();
+    lights.extend(s.linear.iter().map(|l| report_linear::light_json(l, scene)));
+    lights.sort_by_key(|l| l["light"].as_u64());
     let tied = s
         .lights
         .iter()
@@ -203,11 +234,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
     for (d, c) in max_degree_hist {
         hist.insert(d.to_string(), json!(c));
     }
-    let map_sizes: Vec<Value> = lights
-        .iter()
-        .map(|l| json!({"light": l["light"].clone(), "vertices": l["visibility_map"]["vertices"].clone(),
-            "edges": l["visibility_map"]["edges"].clone(), "faces": l["visibility_map"]["faces"].clone()}))
-        .collect();
+    let linear_edge_count: usize = linear_count(&s.linear);
     let mut stats = json!({
         "predicates": s.stats.to_json(),
         "visibility_maps": map_sizes,
@@ -215,8 +242,10 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         "receivers_with_shadow_edges": s.receivers.iter().filter(|r| !r.shadow.is_empty()).count(),
         "matched_endpoints": matched,
         "arrangement_vertex_degrees": Value::Object(hist),
-        "stabbers": 0,
-        "conics": 0,
+        "linear_light_shadow_edges": linear_edge_count,
+        "critical_points": report_linear::critical_counts(&s.linear),
+        "stabbers": s.linear.iter().map(|l| l.critical_stats.stabbers).sum::<usize>(),
+        "conics": s.linear.iter().map(|l| l.stats.conics).sum::<usize>(),
         "degeneracies": {
             "polygons_edge_on_to_a_light": edge_on,
             "map_faces_with_coplanar_ties": tied,
@@ -229,6 +258,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
             "visibility_maps": s.timings.visibility.as_secs_f64() * 1e3,
             "shadow_edges": s.timings.shadow_edges.as_secs_f64() * 1e3,
             "arrangements": s.timings.arrangements.as_secs_f64() * 1e3,
+            "linear_lights": s.timings.linear.as_secs_f64() * 1e3,
         });
     }
     json!({

@@ -1,11 +1,11 @@
-//! `penumbra shadows` and `penumbra demo`: run the point-light pipeline and write the report
+//! `penumbra shadows` and `penumbra demo`: run the point- and linear-light pipeline and write the report
 //! and pictures. Everything is computed before anything is written, so bad input writes
 //! nothing.
 
 use super::report::report;
 use crate::render::{overview_svg, receiver_svg};
 use crate::scene::{Scene, SceneError};
-use crate::shadow::{point_light_shadows, Options, ShadowError};
+use crate::shadow::{scene_shadows, Options, ShadowError};
 use std::fmt;
 use std::path::Path;
 
@@ -41,6 +41,8 @@ pub struct Summary {
     pub shadow_edges: usize,
     /// Point lights.
     pub lights: usize,
+    /// Linear lights.
+    pub linear_lights: usize,
     /// SVG files written.
     pub svgs: usize,
 }
@@ -49,8 +51,8 @@ impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} receivers, {} shadow edges from {} point light(s); report.json and {} SVG file(s)",
-            self.receivers, self.shadow_edges, self.lights, self.svgs
+            "{} receivers, {} shadow edges from {} point light(s) and {} linear light(s); report.json and {} SVG file(s)",
+            self.receivers, self.shadow_edges, self.lights, self.linear_lights, self.svgs
         )
     }
 }
@@ -63,7 +65,7 @@ pub fn run_scene(
     opts: &Options,
     timings: bool,
 ) -> Result<Summary, RunError> {
-    let s = point_light_shadows(scene, opts).map_err(RunError::Shadow)?;
+    let s = scene_shadows(scene, opts).map_err(RunError::Shadow)?;
     let rep = report(scene, &s, timings);
     let mut files: Vec<(String, String)> = Vec::new();
     files.push((
@@ -74,8 +76,20 @@ pub fn run_scene(
         files.push((format!("light-{}.svg", l.index), overview_svg(&l.map)));
     }
     let mut svgs = s.lights.len();
+    let mut linear_on = vec![false; scene.polygons.len()];
+    for l in &s.linear {
+        for e in l.endpoint_edges.iter().flatten() {
+            linear_on[e.receiver] = true;
+        }
+        for e in &l.traced {
+            linear_on[e.receiver] = true;
+        }
+        for e in &l.planar {
+            linear_on[e.edge.receiver] = true;
+        }
+    }
     for ra in &s.receivers {
-        if ra.shadow.is_empty() {
+        if ra.shadow.is_empty() && !linear_on[ra.polygon] {
             continue;
         }
         let p = &scene.polygons[ra.polygon];
@@ -91,10 +105,18 @@ pub fn run_scene(
         std::fs::write(&path, text)
             .map_err(|e| RunError::Write(format!("{}: {e}", path.display())))?;
     }
+    let linear_edges: usize = s
+        .linear
+        .iter()
+        .map(|l| {
+            l.endpoint_edges[0].len() + l.endpoint_edges[1].len() + l.traced.len() + l.planar.len()
+        })
+        .sum();
     Ok(Summary {
         receivers: s.receivers.len(),
-        shadow_edges: s.edges.len(),
+        shadow_edges: s.edges.len() + linear_edges,
         lights: s.lights.len(),
+        linear_lights: s.linear.len(),
         svgs,
     })
 }

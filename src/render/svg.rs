@@ -1,10 +1,12 @@
 //! SVG output.
 
 use crate::kernel::Point2;
+use crate::num::{cmp_surds, Surd};
 use crate::num::{RationalBackend, Q};
 use crate::scene::Scene;
-use crate::shadow::{ReceiverArrangement, Shadows};
+use crate::shadow::{ReceiverArrangement, Shadows, TraceCurve};
 use crate::visibility::VisibilityMap;
+use std::cmp::Ordering;
 use std::fmt::Write;
 
 const SIZE: f64 = 480.0;
@@ -53,7 +55,10 @@ fn path(fit: &Fit, cycles: &[Vec<[f64; 2]>]) -> String {
 }
 
 fn approx(p: &Point2<Q>) -> [f64; 2] {
-    [p.coords()[0].to_f64(), p.coords()[1].to_f64()]
+    [
+        RationalBackend::to_f64(&p.coords()[0]),
+        RationalBackend::to_f64(&p.coords()[1]),
+    ]
 }
 
 /// The drawing of one receiver in its own plane: faces shaded by how many lights they see
@@ -91,7 +96,12 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
         for h in arr.face_holes(f.face) {
             cycles.push(h.iter().map(|&v| pts[v]).collect());
         }
-        let t = f.lights_seen.len() as f64 / nl;
+        // no point light: a neutral grey under the linear lights' edges
+        let t = if s.lights.is_empty() {
+            0.8
+        } else {
+            f.lights_seen.len() as f64 / nl
+        };
         let c = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
         let _ = writeln!(
             out,
@@ -121,8 +131,78 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
             "<line x1=\"{x0:.3}\" y1=\"{y0:.3}\" x2=\"{x1:.3}\" y2=\"{y1:.3}\" stroke=\"{stroke}\" stroke-width=\"{w}\"/>"
         );
     }
+    linear_overlay(&mut out, scene, s, ra, &fit);
     out.push_str("</svg>\n");
     out
+}
+
+/// Samples per conic arc drawn (exact trace points at rational parameters).
+const ARC_SAMPLES: usize = 48;
+
+/// The linear lights' shadow edges on this receiver, drawn over the point-light faces (they
+/// are not in the arrangement yet): endpoint edges orange, traced segments and conic arcs
+/// purple, planar critical edges blue. Conic arcs follow their curve: every drawn point is
+/// the exact trace at a rational parameter inside the edge's interval, rounded for display.
+fn linear_overlay(
+    out: &mut String,
+    scene: &Scene,
+    s: &Shadows,
+    ra: &ReceiverArrangement,
+    fit: &Fit,
+) {
+    let k = ra.axis;
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let flat = |x: [f64; 3]| [x[i], x[j]];
+    let q3 = |x: &[Q; 3]| flat(x.clone().map(|c| RationalBackend::to_f64(&c)));
+    let mut line = |pts: &[[f64; 2]], stroke: &str, title: &str| {
+        let d: Vec<String> = pts
+            .iter()
+            .map(|p| {
+                let (x, y) = fit.map(*p);
+                format!("{x:.3},{y:.3}")
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{stroke}\" stroke-width=\"2\"><title>{title}</title></polyline>",
+            d.join(" ")
+        );
+    };
+    for l in &s.linear {
+        for (end, es) in l.endpoint_edges.iter().enumerate() {
+            for e in es.iter().filter(|e| e.receiver == ra.polygon) {
+                let pts = [q3(e.endpoints[0].coords()), q3(e.endpoints[1].coords())];
+                line(&pts, "#e67e22", &format!("light {} end {end}", l.light));
+            }
+        }
+        for e in l.traced.iter().filter(|e| e.receiver == ra.polygon) {
+            let f = |x: &[crate::num::Surd<Q>; 3]| flat(x.clone().map(|c| c.to_f64()));
+            let mut pts = vec![f(&e.endpoints[0])];
+            if let TraceCurve::Conic(_) = e.curve {
+                let (lo, hi) = (e.interval[0].to_f64(), e.interval[1].to_f64());
+                for n in 1..ARC_SAMPLES {
+                    let t = lo + (hi - lo) * n as f64 / ARC_SAMPLES as f64;
+                    let inside = Q::from_f64_exact(t).filter(|q| {
+                        cmp_surds(&e.interval[0], &Surd::rational(q.clone())) == Ordering::Less
+                            && cmp_surds(&Surd::rational(q.clone()), &e.interval[1])
+                                == Ordering::Less
+                    });
+                    if let Some(x) = inside.and_then(|q| e.point_at(scene, &q)) {
+                        pts.push(q3(&x));
+                    }
+                }
+            }
+            pts.push(f(&e.endpoints[1]));
+            line(&pts, "#8e44ad", &format!("light {} traced", l.light));
+        }
+        for e in l.planar.iter().filter(|e| e.edge.receiver == ra.polygon) {
+            let pts = [
+                q3(e.edge.endpoints[0].coords()),
+                q3(e.edge.endpoints[1].coords()),
+            ];
+            line(&pts, "#2980b9", &format!("light {} planar", l.light));
+        }
+    }
 }
 
 fn ra_flip(scene: &Scene, ra: &ReceiverArrangement) -> bool {

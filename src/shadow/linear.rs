@@ -113,6 +113,39 @@ pub struct TracedEdge {
     pub curve: TraceCurve,
 }
 
+impl TracedEdge {
+    /// The point traced on the receiver's plane when the eye is at `L(t)`, for a rational `t`
+    /// (exact; `None` if `scene` does not hold this edge's light or the trace leaves the
+    /// plane there). Points at `t` inside [`TracedEdge::interval`] lie on the edge's curve:
+    /// that is how pictures follow conic arcs faithfully.
+    ///
+    /// ```
+    /// use penumbra::scene::{Light, Scene};
+    /// use penumbra::shadow::linear_light_shadows;
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::Q;
+    /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    /// let scene = Scene::builder()
+    ///     .add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)])
+    ///     .add_box(p(0, 0, 0), p(1, 1, 1))
+    ///     .add_light(Light::Linear([p(3, 2, 5), p(4, 2, 5)]))
+    ///     .build()
+    ///     .unwrap();
+    /// let s = linear_light_shadows(&scene, 0).unwrap();
+    /// let e = &s.traced[0];
+    /// assert_eq!(e.point_at(&scene, &e.through_t), Some(e.through.clone()));
+    /// ```
+    pub fn point_at(&self, scene: &Scene, t: &Q) -> Option<[Q; 3]> {
+        let Some(Light::Linear([a, b])) = scene.lights.get(self.light) else {
+            return None;
+        };
+        let eye = lerp_q(a.coords(), b.coords(), t);
+        traced_point(scene, &self.generator, self.receiver, &eye, |q: &Q| {
+            q.clone()
+        })
+    }
+}
+
 /// A shadow edge cast at a planar critical point `t`: the light point `L(t)` lies in a plane
 /// holding the casting edge and another scene edge, the *partner* (a face's plane — the
 /// paper's face critical points — or the plane of two parallel or crossing edges of different

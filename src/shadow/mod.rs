@@ -57,7 +57,7 @@ impl std::fmt::Display for ShadowError {
         match self {
             ShadowError::UnsupportedLight { light, kind } => write!(
                 f,
-                "light {light}: {kind} lights are not supported yet (only point lights)"
+                "light {light}: {kind} lights are not supported yet by this computation"
             ),
             ShadowError::Visibility(e) => write!(f, "{e}"),
             ShadowError::Inconsistent(m) => write!(f, "internal inconsistency: {m}"),
@@ -100,6 +100,8 @@ pub struct Timings {
     pub shadow_edges: Duration,
     /// Receiver arrangements.
     pub arrangements: Duration,
+    /// Linear lights (critical points, traces, planar and endpoint edges).
+    pub linear: Duration,
 }
 
 /// Everything the point-light pipeline computed.
@@ -111,7 +113,11 @@ pub struct Shadows {
     pub edges: Vec<ShadowEdge>,
     /// One arrangement per polygon of the scene (in polygon order).
     pub receivers: Vec<ReceiverArrangement>,
-    /// Filtered vs exact decisions made.
+    /// Per linear light, in scene order (empty from [`point_light_shadows`]). Their shadow
+    /// edges are not in the receiver arrangements yet (segments with endpoints in `Q(√D)` and
+    /// conic arcs need an arrangement over algebraic coordinates).
+    pub linear: Vec<LinearShadows>,
+    /// Filtered vs exact decisions made (point and linear lights).
     pub stats: Stats,
     /// Time per stage.
     pub timings: Timings,
@@ -143,10 +149,43 @@ fn harvest(acc: &Mutex<Stats>) {
 /// assert!(!floor.shadow.is_empty());
 /// ```
 pub fn point_light_shadows(scene: &Scene, opts: &Options) -> Result<Shadows, ShadowError> {
+    pipeline(scene, opts, false)
+}
+
+/// Exact shadows of every point and linear light of `scene`: [`point_light_shadows`] for the
+/// point lights (their receiver arrangements), and [`linear_light_shadows`] for each linear
+/// light, the lights computed in parallel. Area lights are refused
+/// ([`ShadowError::UnsupportedLight`]).
+///
+/// ```
+/// use penumbra::scene::{Light, Scene};
+/// use penumbra::shadow::{scene_shadows, Options};
+/// use penumbra::kernel::Point3;
+/// use penumbra::num::Q;
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// let scene = Scene::builder()
+///     .add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)])
+///     .add_box(p(0, 0, 0), p(1, 1, 1))
+///     .add_light(Light::Point(p(3, 2, 5)))
+///     .add_light(Light::Linear([p(3, 2, 5), p(4, 2, 5)]))
+///     .build()
+///     .unwrap();
+/// let s = scene_shadows(&scene, &Options::default()).unwrap();
+/// assert_eq!(s.lights.len(), 1); // the point light's map
+/// assert_eq!(s.linear.len(), 1);
+/// assert_eq!(s.linear[0].light, 1);
+/// ```
+pub fn scene_shadows(scene: &Scene, opts: &Options) -> Result<Shadows, ShadowError> {
+    pipeline(scene, opts, true)
+}
+
+fn pipeline(scene: &Scene, opts: &Options, with_linear: bool) -> Result<Shadows, ShadowError> {
     let mut eyes = Vec::new();
+    let mut linear = Vec::new();
     for (i, l) in scene.lights.iter().enumerate() {
         match l {
             Light::Point(p) => eyes.push((i, p.coords().clone())),
+            Light::Linear(_) if with_linear => linear.push(i),
             Light::Linear(_) => {
                 return Err(ShadowError::UnsupportedLight {
                     light: i,
@@ -172,12 +211,25 @@ pub fn point_light_shadows(scene: &Scene, opts: &Options) -> Result<Shadows, Sha
     filter::take();
     let out = pool.install(|| run(scene, &eyes, &acc));
     harvest(&acc);
-    let (lights, edges, receivers, timings) = out?;
+    let (lights, edges, receivers, mut timings) = out?;
+    let t = Instant::now();
+    let linear: Vec<LinearShadows> = pool.install(|| {
+        linear
+            .par_iter()
+            .map(|&i| {
+                let r = linear_light_shadows(scene, i);
+                harvest(&acc);
+                r
+            })
+            .collect::<Result<_, _>>()
+    })?;
+    timings.linear = t.elapsed();
     let stats = acc.into_inner().expect("stats lock");
     Ok(Shadows {
         lights,
         edges,
         receivers,
+        linear,
         stats,
         timings,
     })
