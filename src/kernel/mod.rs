@@ -1,6 +1,8 @@
 //! Layer 2 — geometry: points, lines (Plücker), planes, exact filtered predicates, the line
-//! through a point and two lines, lines through four lines or segments, and swaths.
+//! through a point and two lines, lines through four lines or segments, where a moving point
+//! sees three lines aligned, and swaths.
 
+mod aligned;
 pub mod linalg;
 mod line;
 mod point;
@@ -12,6 +14,7 @@ mod stab_segments;
 mod swath;
 mod through_point;
 
+pub use aligned::{aligned_parameters, Aligned};
 pub use line::{plane_frame, HPoint, Line, Plane};
 pub use point::{is_zero_vec, vec3, Point3};
 pub use polygon::{dominant_axis, drop_axis, point_in_polygon, point_in_polygon_3d, Containment};

@@ -6,7 +6,8 @@
 //! * **EV events** — a vertex `v` and an edge `e` aligned with `L(t)`: `t` is where the light
 //!   meets the plane through `v` and `e` (rational);
 //! * **EEE events** — three edges aligned with `L(t)`: a line through the light and the three
-//!   edges, from the exact four-line stabber (`t` in `Q(√D)`);
+//!   edges, the four-line problem solved as a quadratic in `t` ([`crate::kernel::aligned_parameters`]; `t`
+//!   in `Q(√D)`);
 //! * **face critical points** — the light crosses a polygon's plane (rational).
 //!
 //! An EV or EEE candidate is a real visibility event when the labelled visibility map differs
@@ -18,7 +19,7 @@
 //! of `v` and `e`, the light parallel to a critical line, infinite families of transversals)
 //! are counted, not listed.
 
-use crate::kernel::{stab_flats, vec3, Flat, Line, Point3, Transversals};
+use crate::kernel::{aligned_parameters, vec3, Aligned, Point3};
 use crate::num::{cmp_surds, ExactRing, RationalBackend, Sign, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, SolidKind, VertexId};
 use std::cmp::Ordering;
@@ -66,7 +67,7 @@ pub struct CriticalStats {
     pub ev_candidates: usize,
     /// EEE candidates (transversals of the light and three edges meeting the light in `[0, 1]`).
     pub eee_candidates: usize,
-    /// Four-line stabber problems solved.
+    /// Four-line problems (the light and three edges) solved, as quadratics in `t`.
     pub stabbers: usize,
     /// Degenerate configurations without an isolated parameter.
     pub degenerate: usize,
@@ -418,66 +419,71 @@ pub fn critical_points(
         }
     }
     // EEE events.
-    let light_line =
-        Line::through(&Point3::new(a.clone()), &Point3::new(b.clone())).expect("a != b");
     let ne = scene.edges.len();
-    let edge_line = |e: EdgeId| {
-        let ed = &scene.edges[e];
-        Line::through(&scene.vertices[ed.a], &scene.vertices[ed.b]).expect("edge has length")
-    };
     let touches_light = |e: EdgeId| {
         let ed = &scene.edges[e];
         on_light(scene.vertices[ed.a].coords()) || on_light(scene.vertices[ed.b].coords())
     };
+    let ends = |e: EdgeId| {
+        let ed = &scene.edges[e];
+        [scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords()]
+    };
+    let a_s = lift::<Surd<Q>>(&a);
+    let u_s = lift::<Surd<Q>>(&u);
     for e1 in 0..ne {
+        if touches_light(e1) {
+            continue;
+        }
         for e2 in e1 + 1..ne {
+            if touches_light(e2) {
+                continue;
+            }
             for e3 in e2 + 1..ne {
                 let es = [e1, e2, e3];
                 // Edges sharing a vertex give EV events (the shared vertex), not EEE events.
-                let verts: Vec<VertexId> = es
+                let mut vs: Vec<VertexId> = es
                     .iter()
                     .flat_map(|&e| [scene.edges[e].a, scene.edges[e].b])
                     .collect();
-                let mut vs = verts.clone();
                 vs.sort_unstable();
                 vs.dedup();
-                if vs.len() < 6 || es.iter().any(|&e| touches_light(e)) {
+                if vs.len() < 6 || touches_light(e3) {
                     continue;
                 }
                 st.stabbers += 1;
-                let flats = [
-                    Flat::Line(light_line.clone()),
-                    Flat::Line(edge_line(e1)),
-                    Flat::Line(edge_line(e2)),
-                    Flat::Line(edge_line(e3)),
-                ];
-                let lines = match stab_flats(&flats) {
-                    Ok(Transversals::Finite(v)) => v,
-                    Ok(Transversals::Infinite(_)) => {
+                let ts = match aligned_parameters(&a, &b, [ends(e1), ends(e2), ends(e3)]) {
+                    Aligned::Finite(ts) => ts,
+                    Aligned::Everywhere => {
                         st.degenerate += 1;
                         continue;
                     }
-                    Err(_) => continue,
                 };
-                for l in lines {
-                    let (d, m) = (l.d.clone(), l.m.clone());
-                    let a_s = lift::<Surd<Q>>(&a);
-                    let u_s = lift::<Surd<Q>>(&u);
-                    let Some(t) = meet_param(&a_s, &u_s, &d, &m) else {
-                        st.degenerate += 1;
-                        continue;
-                    };
+                for t in ts {
                     if !in_unit(&t) {
                         continue;
                     }
+                    let lp = [0, 1, 2].map(|k| a_s[k].clone() + t.clone() * u_s[k].clone());
+                    // the planes through L(t) and each edge share a line: its direction
+                    let normals = es.map(|e| {
+                        let [p, q] = ends(e);
+                        let (p, q) = (lift::<Surd<Q>>(p), lift::<Surd<Q>>(q));
+                        vec3::cross(&vec3::sub(&p, &lp), &vec3::sub(&q, &lp))
+                    });
+                    let Some(d) = [(1, 2), (0, 2), (0, 1)]
+                        .iter()
+                        .map(|&(i, j)| vec3::cross(&normals[i], &normals[j]))
+                        .find(|d| d.iter().any(|c| !c.is_zero()))
+                    else {
+                        st.degenerate += 1; // the light point and the three edges coplanar
+                        continue;
+                    };
+                    let m = vec3::cross(&lp, &d);
                     st.eee_candidates += 1;
-                    let lp = lerp(&a_s, &lift(&b), &t);
                     let mut contacts = Vec::new();
                     let mut ok = true;
                     for &e in &es {
-                        let ed = &scene.edges[e];
-                        let p = lift::<Surd<Q>>(scene.vertices[ed.a].coords());
-                        let q = lift::<Surd<Q>>(scene.vertices[ed.b].coords());
+                        let [p, q] = ends(e);
+                        let (p, q) = (lift::<Surd<Q>>(p), lift::<Surd<Q>>(q));
                         let w = vec3::sub(&q, &p);
                         match meet_param(&p, &w, &d, &m) {
                             Some(s) if in_unit(&s) => contacts.push(lerp(&p, &q, &s)),

@@ -1,0 +1,187 @@
+//! Linear-light shadows vs scene size, for `docs/bench/linear-light.md`: the box-stack grids of
+//! the public discontinuity-meshing benchmark and grids of boxes on a floor, each under a
+//! linear light; the time of the critical-point search (brute force) and of the whole
+//! computation, filtered and always-exact, and what was computed.
+//!
+//! `cargo run --release --example linear_light_report -- [GRID_STEPS] [BOX_GRIDS]`, each a
+//! comma-separated list (default `1,2` and `1,2,3`).
+
+use penumbra::kernel::Point3;
+use penumbra::num::filter;
+use penumbra::num::{RationalBackend, Q};
+use penumbra::scene::grid::{add_box_stack_grid, read_obj};
+use penumbra::scene::{Light, Scene};
+use penumbra::shadow::linear_light_shadows;
+use penumbra::visibility::critical_points;
+use std::time::Instant;
+
+/// The box-stack grid of step `n` under a linear light: the segment of length 10 along x
+/// centred where `scene::grid::box_stack_benchmark` puts its point light (200 units from the
+/// grid's centre along the sun direction).
+fn stack_grid(n: usize) -> Scene {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/testdata/discontinuitymesh/box-stack.obj"
+    );
+    let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
+    let (vs, fs) = read_obj(&text, "box-stack.obj").expect("valid obj");
+    let mut b = Scene::builder();
+    add_box_stack_grid(&mut b, &vs, &fs, n);
+    let c = 5 * (n as i64 - 1);
+    let q =
+        |whole: i64, thousandths: i64| Q::from_i64_exact(whole) + Q::from_ratio(thousandths, 1000);
+    let at = |dx: i64| Point3::new([q(c + dx, -42200), q(0, 181200), q(c, 73200)]);
+    b.add_light(Light::Linear([at(-5), at(5)]));
+    b.build().expect("valid grid")
+}
+
+/// `k × k` unit boxes of heights 1..3, 3 apart, on a floor, under a light of length 4 above
+/// the grid's corner, slanted so that it crosses no face plane.
+fn box_grid(k: i64) -> Scene {
+    let mut b = Scene::builder();
+    let e = 3 * k + 2;
+    b.add_lamina(vec![
+        Point3::from_i64(-4, -4, 0),
+        Point3::from_i64(e, -4, 0),
+        Point3::from_i64(e, e, 0),
+        Point3::from_i64(-4, e, 0),
+    ]);
+    for i in 0..k {
+        for j in 0..k {
+            let h = 1 + (i + 2 * j) % 3;
+            b.add_box(
+                Point3::from_i64(3 * i, 3 * j, 0),
+                Point3::from_i64(3 * i + 1, 3 * j + 1, h),
+            );
+        }
+    }
+    let p = |x: i64, y: i64, z: i64| {
+        Point3::new([
+            Q::from_ratio(x, 7),
+            Q::from_ratio(y, 7),
+            Q::from_ratio(z, 7),
+        ])
+    };
+    b.add_light(Light::Linear([p(-10, -17, 61), p(18, -3, 66)]));
+    b.build().expect("valid grid")
+}
+
+struct Row {
+    critical_ms: f64,
+    total_ms: f64,
+    exact_ms: f64,
+    line: String,
+}
+
+fn best<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
+    let mut best = f64::INFINITY;
+    let mut out = None;
+    for _ in 0..runs {
+        let t = Instant::now();
+        let r = f();
+        best = best.min(t.elapsed().as_secs_f64() * 1e3);
+        out = Some(r);
+    }
+    (best, out.expect("one run"))
+}
+
+fn measure(name: &str, scene: &Scene, runs: usize) -> Row {
+    let Light::Linear([a, b]) = &scene.lights[0] else {
+        unreachable!("a linear light")
+    };
+    filter::set_always_exact(false);
+    let (critical_ms, (cps, cs)) = best(runs, || critical_points(scene, a, b));
+    filter::take();
+    let (total_ms, s) = best(runs, || linear_light_shadows(scene, 0).expect("shadows"));
+    let st = filter::take();
+    filter::set_always_exact(true);
+    let (exact_ms, _) = best(runs, || linear_light_shadows(scene, 0).expect("shadows"));
+    filter::set_always_exact(false);
+    let count = |k: &str| {
+        cps.iter()
+            .filter(|c| format!("{:?}", c.kind).starts_with(k))
+            .count()
+    };
+    let (filtered, exact) = st.to_json()["predicates"]
+        .as_object()
+        .map(|o| {
+            o.values().fold((0, 0), |(f, e), v| {
+                (
+                    f + v["filtered"].as_u64().unwrap_or(0),
+                    e + v["exact"].as_u64().unwrap_or(0),
+                )
+            })
+        })
+        .unwrap_or((0, 0));
+    let ee = s.endpoint_edges[0].len() + s.endpoint_edges[1].len();
+    let line = format!(
+        "| {name} | {} | {} / {} / {} | {} / {} | {} | {} | {} | {} / {} / {} / {} | {:.1} | {:.1} | {:.1} | {:.2} | {} / {} |",
+        scene.polygons.len(),
+        count("Ev"),
+        count("Eee"),
+        count("Face"),
+        cs.ev_candidates,
+        cs.eee_candidates,
+        cs.stabbers,
+        cs.maps,
+        s.stats.intervals,
+        ee,
+        s.stats.traced,
+        s.stats.conics,
+        s.stats.planar,
+        critical_ms,
+        total_ms,
+        exact_ms,
+        exact_ms / total_ms,
+        filtered / runs as u64,
+        exact / runs as u64,
+    );
+    Row {
+        critical_ms,
+        total_ms,
+        exact_ms,
+        line,
+    }
+}
+
+fn list(arg: Option<String>, default: &[usize]) -> Vec<usize> {
+    match arg {
+        Some(s) => s
+            .split(',')
+            .map(|x| x.trim().parse().expect("a comma-separated list of sizes"))
+            .collect(),
+        None => default.to_vec(),
+    }
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let steps = list(args.next(), &[1, 2]);
+    let grids = list(args.next(), &[1, 2, 3]);
+    println!(
+        "| scene | faces | critical EV / EEE / face | candidates EV / EEE | stabbers | maps (search) | intervals | edges endpoint / traced / conic / planar | critical ms | total ms | always-exact ms | exact / filtered | decisions filtered / exact |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let mut rows = Vec::new();
+    for n in steps {
+        rows.push(measure(&format!("box-stack grid N={n}"), &stack_grid(n), 3));
+        println!("{}", rows.last().expect("row").line);
+    }
+    for k in grids {
+        rows.push(measure(&format!("{k}×{k} boxes"), &box_grid(k as i64), 3));
+        println!("{}", rows.last().expect("row").line);
+    }
+    let share: Vec<String> = rows
+        .iter()
+        .map(|r| format!("{:.0}%", 100.0 * r.critical_ms / r.total_ms))
+        .collect();
+    let exact: Vec<String> = rows
+        .iter()
+        .map(|r| format!("{:.2}", r.exact_ms / r.total_ms))
+        .collect();
+    println!(
+        "\ncritical-point search share of the total: {}",
+        share.join(", ")
+    );
+    println!("always-exact / filtered: {}", exact.join(", "));
+}
