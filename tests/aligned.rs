@@ -220,7 +220,7 @@ fn saddle_lines_hand_derived() {
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 3000,
-        rng_seed: proptest::test_runner::RngSeed::Fixed(0xa119_0ed),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x0a11_90ed),
         failure_persistence: None,
         .. ProptestConfig::default()
     })]
