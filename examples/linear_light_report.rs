@@ -1,7 +1,8 @@
 //! Linear-light shadows vs scene size, for `docs/bench/linear-light.md`: the box-stack grids of
 //! the public discontinuity-meshing benchmark and grids of boxes on a floor, each under a
-//! linear light; the time of the critical-point search (brute force) and of the whole
-//! computation, filtered and always-exact, and what was computed.
+//! linear light; the time of the critical-point search — the sweep, and the brute force on the
+//! smaller scenes — and of the whole computation, filtered and always-exact, and what was
+//! computed.
 //!
 //! `cargo run --release --example linear_light_report -- [GRID_STEPS] [BOX_GRIDS]`, each a
 //! comma-separated list (default `1,2` and `1,2,3`).
@@ -12,7 +13,7 @@ use penumbra::num::{RationalBackend, Q};
 use penumbra::scene::grid::{add_box_stack_grid, read_obj};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::linear_light_shadows;
-use penumbra::visibility::critical_points;
+use penumbra::visibility::{critical_points, critical_points_sweep};
 use std::time::Instant;
 
 /// The box-stack grid of step `n` under a linear light: the segment of length 10 along x
@@ -66,7 +67,11 @@ fn box_grid(k: i64) -> Scene {
     b.build().expect("valid grid")
 }
 
+/// Scenes with more edges are not run by the brute force (O(E³) edge triples).
+const BRUTE_MAX_EDGES: usize = 120;
+
 struct Row {
+    brute_ms: Option<f64>,
     critical_ms: f64,
     total_ms: f64,
     exact_ms: f64,
@@ -90,7 +95,22 @@ fn measure(name: &str, scene: &Scene, runs: usize) -> Row {
         unreachable!("a linear light")
     };
     filter::set_always_exact(false);
-    let (critical_ms, (cps, cs)) = best(runs, || critical_points(scene, a, b));
+    let (critical_ms, (cps, cs)) = best(runs, || critical_points_sweep(scene, a, b));
+    // the brute force is O(E^3): only on small scenes, once
+    let brute_ms = (scene.edges.len() <= BRUTE_MAX_EDGES).then(|| {
+        let (ms, (bps, _)) = best(1, || critical_points(scene, a, b));
+        let ts = |v: &[penumbra::visibility::CriticalPoint]| {
+            let mut t: Vec<_> = v.iter().map(|c| c.t.clone()).collect();
+            t.dedup();
+            t
+        };
+        assert_eq!(
+            ts(&bps),
+            ts(&cps),
+            "{name}: the sweep and the brute force differ"
+        );
+        ms
+    });
     filter::take();
     let (total_ms, s) = best(runs, || linear_light_shadows(scene, 0).expect("shadows"));
     let st = filter::take();
@@ -115,7 +135,7 @@ fn measure(name: &str, scene: &Scene, runs: usize) -> Row {
         .unwrap_or((0, 0));
     let ee = s.endpoint_edges[0].len() + s.endpoint_edges[1].len();
     let line = format!(
-        "| {name} | {} | {} / {} / {} | {} / {} | {} | {} | {} | {} / {} / {} / {} | {:.1} | {:.1} | {:.1} | {:.2} | {} / {} |",
+        "| {name} | {} | {} / {} / {} | {} / {} | {} | {} | {} | {} / {} / {} / {} | {} | {:.1} | {:.1} | {:.1} | {:.2} | {} / {} |",
         scene.polygons.len(),
         count("Ev"),
         count("Eee"),
@@ -129,6 +149,7 @@ fn measure(name: &str, scene: &Scene, runs: usize) -> Row {
         s.stats.traced,
         s.stats.conics,
         s.stats.planar,
+        brute_ms.map_or("—".to_string(), |b| format!("{b:.1}")),
         critical_ms,
         total_ms,
         exact_ms,
@@ -137,6 +158,7 @@ fn measure(name: &str, scene: &Scene, runs: usize) -> Row {
         exact / runs as u64,
     );
     Row {
+        brute_ms,
         critical_ms,
         total_ms,
         exact_ms,
@@ -159,16 +181,20 @@ fn main() {
     let steps = list(args.next(), &[1, 2]);
     let grids = list(args.next(), &[1, 2, 3]);
     println!(
-        "| scene | faces | critical EV / EEE / face | candidates EV / EEE | stabbers | maps (search) | intervals | edges endpoint / traced / conic / planar | critical ms | total ms | always-exact ms | exact / filtered | decisions filtered / exact |"
+        "| scene | faces | critical EV / EEE / face | candidates EV / EEE | quadratics | maps (sweep) | intervals | edges endpoint / traced / conic / planar | brute force ms | sweep ms | total ms | always-exact ms | exact / filtered | decisions filtered / exact |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let mut rows = Vec::new();
     for n in steps {
-        rows.push(measure(&format!("box-stack grid N={n}"), &stack_grid(n), 3));
+        let scene = stack_grid(n);
+        let runs = if scene.polygons.len() <= 200 { 3 } else { 1 };
+        rows.push(measure(&format!("box-stack grid N={n}"), &scene, runs));
         println!("{}", rows.last().expect("row").line);
     }
     for k in grids {
-        rows.push(measure(&format!("{k}×{k} boxes"), &box_grid(k as i64), 3));
+        let scene = box_grid(k as i64);
+        let runs = if scene.polygons.len() <= 200 { 3 } else { 1 };
+        rows.push(measure(&format!("{k}×{k} boxes"), &scene, runs));
         println!("{}", rows.last().expect("row").line);
     }
     let share: Vec<String> = rows
@@ -179,9 +205,11 @@ fn main() {
         .iter()
         .map(|r| format!("{:.2}", r.exact_ms / r.total_ms))
         .collect();
-    println!(
-        "\ncritical-point search share of the total: {}",
-        share.join(", ")
-    );
+    let speedup: Vec<String> = rows
+        .iter()
+        .filter_map(|r| r.brute_ms.map(|b| format!("{:.1}", b / r.critical_ms)))
+        .collect();
+    println!("\nbrute force / sweep: {}", speedup.join(", "));
+    println!("sweep share of the total: {}", share.join(", "));
     println!("always-exact / filtered: {}", exact.join(", "));
 }

@@ -5,9 +5,10 @@
 use penumbra::kernel::Point3;
 use penumbra::num::{cmp_surds, RationalBackend, Surd, Q};
 use penumbra::scene::{Light, Scene};
-use penumbra::visibility::{
-    critical_points, rational_between, CriticalKind, CriticalPoint, VisibilityMap,
-};
+mod common;
+
+use common::sweep::groups;
+use penumbra::visibility::{critical_points, rational_between, CriticalKind, VisibilityMap};
 use std::cmp::Ordering;
 
 fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
@@ -36,21 +37,10 @@ fn map_at(scene: &Scene, a: &Point3<Q>, b: &Point3<Q>, t: &Q) -> Sig {
     VisibilityMap::build(scene, &eye).unwrap().signature()
 }
 
-/// Groups critical points by equal parameter.
-fn groups(cps: &[CriticalPoint]) -> Vec<(Surd<Q>, Vec<&CriticalPoint>)> {
-    let mut out: Vec<(Surd<Q>, Vec<&CriticalPoint>)> = Vec::new();
-    for c in cps {
-        match out.last_mut() {
-            Some((t, v)) if cmp_surds(t, &c.t) == Ordering::Equal => v.push(c),
-            _ => out.push((c.t.clone(), vec![c])),
-        }
-    }
-    out
-}
-
 /// Returns (EV events, EEE events) checked.
 fn check_constancy(scene: &Scene, a: &Point3<Q>, b: &Point3<Q>) -> (usize, usize) {
     let (cps, _stats) = critical_points(scene, a, b);
+    common::sweep::check_sweep(scene, a, b, &cps);
     let zero = Surd::rational(Q::from_i64_exact(0));
     let one = Surd::rational(Q::from_i64_exact(1));
     let inner: Vec<_> = groups(&cps)

@@ -1117,3 +1117,18 @@ fn demo_scenes_are_complete() {
         assert!(n > 20, "{name}: only {n} separated pairs");
     }
 }
+
+/// The sweep (which `linear_light_shadows` uses) finds exactly the brute force's critical
+/// parameters on every linear-light test scene and demo scene.
+#[test]
+fn sweep_matches_the_brute_force() {
+    for (name, scene, a, b) in scenes() {
+        let (pa, pb) = (Point3::new(a), Point3::new(b));
+        let (brute, _) = penumbra::visibility::critical_points(&scene, &pa, &pb);
+        let n = common::sweep::check_sweep(&scene, &pa, &pb, &brute);
+        assert!(
+            n > 0 || name == "linear-short",
+            "{name}: no critical point compared"
+        );
+    }
+}

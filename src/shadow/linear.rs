@@ -4,7 +4,7 @@
 //! points.
 //!
 //! With the light `L(t) = a + t (b − a)`, `t ∈ [0, 1]`, and the critical points
-//! `0 < t1 < … < tk < 1` ([`critical_points`]), the labelled visibility map is the same for all
+//! `0 < t1 < … < tk < 1` ([`critical_points_sweep`]), the labelled visibility map is the same for all
 //! `t` strictly between two consecutive bounds of `0, t1, …, tk, 1`. In that map:
 //!
 //! * a **real vertex** `v` casts when an adjacent map face shows a polygon `P` that is not
@@ -47,8 +47,8 @@ use crate::kernel::{
 use crate::num::{cmp_surds, ExactRing, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
 use crate::visibility::{
-    critical_points, rational_between, CriticalKind, CriticalPoint, CriticalStats, VertexKind,
-    View, VisibilityMap,
+    critical_points_sweep, rational_between, CriticalKind, CriticalPoint, CriticalStats,
+    VertexKind, View, VisibilityMap,
 };
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
@@ -193,7 +193,7 @@ pub struct LinearShadows {
     pub light: usize,
     /// Its ends `a`, `b`.
     pub ends: [[Q; 3]; 2],
-    /// Its critical points (brute force), sorted.
+    /// Its critical points (by the sweep, [`critical_points_sweep`]), sorted.
     pub critical: Vec<CriticalPoint>,
     /// What the critical-point search did.
     pub critical_stats: CriticalStats,
@@ -365,7 +365,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         )));
     };
     let (a, b) = (pa.coords().clone(), pb.coords().clone());
-    let (critical, critical_stats) = critical_points(scene, pa, pb);
+    let (critical, critical_stats) = critical_points_sweep(scene, pa, pb);
     let zero = Surd::rational(Q::zero());
     let one = Surd::rational(Q::one());
     // Bounds 0 < t1 < ... < tk < 1 with the events at each.

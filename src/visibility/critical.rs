@@ -1,6 +1,6 @@
 //! Critical points along a linear light (paper §3.1): the parameters where the visibility map
-//! seen from a point moving along the light changes, found by brute force (the oracle for a
-//! faster sweep).
+//! seen from a point moving along the light changes, found by brute force (the oracle of the
+//! sweep, `visibility::sweep`, which shares its per-candidate tests).
 //!
 //! With the light `L(t) = a + t (b − a)`, `t ∈ [0, 1]`:
 //! * **EV events** — a vertex `v` and an edge `e` aligned with `L(t)`: `t` is where the light
@@ -332,28 +332,41 @@ fn real_event<F: Exact>(scene: &Scene, light: &[F; 3], d: &[F; 3], contacts: &[[
     }
 }
 
-/// All critical points of the light segment `a b` in the scene, sorted by exact parameter
-/// (ties by generators), by brute force over vertex–edge pairs, edge triples and polygons
-/// (`O(V·E·P + E³·P)`: small scenes, and the oracle of a faster sweep). The segment must not
-/// pass through a solid's interior — scene validation guarantees it for the scene's lights.
-pub fn critical_points(
-    scene: &Scene,
-    a: &Point3<Q>,
-    b: &Point3<Q>,
-) -> (Vec<CriticalPoint>, CriticalStats) {
-    let mut out = Vec::new();
-    let mut st = CriticalStats::default();
-    let (a, b) = (a.coords().clone(), b.coords().clone());
-    let u = vec3::sub(&b, &a);
-    let on_light = |x: &[Q; 3]| {
-        vec3::cross(&vec3::sub(x, &a), &u)
+/// The light `L(t) = a + t u`, `u = b − a`.
+pub(super) struct LightSeg {
+    pub(super) a: [Q; 3],
+    pub(super) b: [Q; 3],
+    pub(super) u: [Q; 3],
+}
+
+impl LightSeg {
+    pub(super) fn new(a: &Point3<Q>, b: &Point3<Q>) -> LightSeg {
+        let (a, b) = (a.coords().clone(), b.coords().clone());
+        let u = vec3::sub(&b, &a);
+        LightSeg { a, b, u }
+    }
+    fn on_light(&self, x: &[Q; 3]) -> bool {
+        vec3::cross(&vec3::sub(x, &self.a), &self.u)
             .iter()
             .all(|c| c.is_zero())
-    };
-    // Face critical points.
+    }
+    fn touches(&self, scene: &Scene, e: EdgeId) -> bool {
+        let ed = &scene.edges[e];
+        self.on_light(scene.vertices[ed.a].coords()) || self.on_light(scene.vertices[ed.b].coords())
+    }
+}
+
+/// The face critical points: every polygon plane the light crosses at one parameter of `[0, 1]`
+/// (a light lying in a plane is counted as degenerate).
+pub(super) fn face_points(
+    scene: &Scene,
+    l: &LightSeg,
+    st: &mut CriticalStats,
+) -> Vec<CriticalPoint> {
+    let mut out = Vec::new();
     for (p, poly) in scene.polygons.iter().enumerate() {
-        let nu = vec3::dot(&poly.normal, &u);
-        let va = poly.offset.clone() - vec3::dot(&poly.normal, &a);
+        let nu = vec3::dot(&poly.normal, &l.u);
+        let va = poly.offset.clone() - vec3::dot(&poly.normal, &l.a);
         if nu.is_zero() {
             if va.is_zero() {
                 st.degenerate += 1; // the light lies in the polygon's plane
@@ -369,143 +382,181 @@ pub fn critical_points(
             });
         }
     }
-    // EV events.
-    for (v, vp) in scene.vertices.iter().enumerate() {
-        let x = vp.coords();
-        if on_light(x) {
-            continue;
-        }
-        for (e, ed) in scene.edges.iter().enumerate() {
-            if ed.a == v || ed.b == v {
-                continue;
-            }
-            let (p, q) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
-            let n = vec3::cross(&vec3::sub(p, x), &vec3::sub(q, x));
-            if n.iter().all(|c| c.is_zero()) {
-                continue; // v on the edge's line
-            }
-            let nu = vec3::dot(&n, &u);
-            let num = vec3::dot(&n, &vec3::sub(x, &a));
-            if nu.is_zero() {
-                if num.is_zero() {
-                    st.degenerate += 1; // the light in the plane of v and e
-                }
-                continue;
-            }
-            let t = num / nu;
-            if !in_unit(&t) {
-                continue;
-            }
-            st.ev_candidates += 1;
-            let l = [0, 1, 2].map(|k| a[k].clone() + t.clone() * u[k].clone());
-            let d = vec3::sub(x, &l);
-            let m = vec3::cross(&l, &d);
-            let w = vec3::sub(q, p);
-            let Some(s) = meet_param(p, &w, &d, &m) else {
-                st.degenerate += 1; // the critical line is parallel to the edge
-                continue;
-            };
-            if !in_unit(&s) {
-                continue;
-            }
-            let hit = [0, 1, 2].map(|k| p[k].clone() + s.clone() * w[k].clone());
-            if real_event::<Q>(scene, &l, &d, &[x.clone(), hit]) {
-                out.push(CriticalPoint {
-                    t: Surd::rational(t),
-                    kind: CriticalKind::Ev { vertex: v, edge: e },
-                    changes_map: false,
-                });
-            }
-        }
+    out
+}
+
+/// The EV candidate of vertex `v` and edge `e`: the parameter where the light meets their
+/// plane, kept when the critical line meets the edge within its extent and passes the
+/// necessary conditions of [`real_event`].
+pub(super) fn ev_candidate(
+    scene: &Scene,
+    l: &LightSeg,
+    v: VertexId,
+    e: EdgeId,
+    st: &mut CriticalStats,
+) -> Option<CriticalPoint> {
+    let ed = &scene.edges[e];
+    let x = scene.vertices[v].coords();
+    if ed.a == v || ed.b == v || l.on_light(x) {
+        return None;
     }
-    // EEE events.
-    let ne = scene.edges.len();
-    let touches_light = |e: EdgeId| {
-        let ed = &scene.edges[e];
-        on_light(scene.vertices[ed.a].coords()) || on_light(scene.vertices[ed.b].coords())
+    let (p, q) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+    let n = vec3::cross(&vec3::sub(p, x), &vec3::sub(q, x));
+    if n.iter().all(|c| c.is_zero()) {
+        return None; // v on the edge's line
+    }
+    let nu = vec3::dot(&n, &l.u);
+    let num = vec3::dot(&n, &vec3::sub(x, &l.a));
+    if nu.is_zero() {
+        if num.is_zero() {
+            st.degenerate += 1; // the light in the plane of v and e
+        }
+        return None;
+    }
+    let t = num / nu;
+    if !in_unit(&t) {
+        return None;
+    }
+    st.ev_candidates += 1;
+    let lt = [0, 1, 2].map(|k| l.a[k].clone() + t.clone() * l.u[k].clone());
+    let d = vec3::sub(x, &lt);
+    let m = vec3::cross(&lt, &d);
+    let w = vec3::sub(q, p);
+    let Some(s) = meet_param(p, &w, &d, &m) else {
+        st.degenerate += 1; // the critical line is parallel to the edge
+        return None;
     };
+    if !in_unit(&s) {
+        return None;
+    }
+    let hit = [0, 1, 2].map(|k| p[k].clone() + s.clone() * w[k].clone());
+    real_event::<Q>(scene, &lt, &d, &[x.clone(), hit]).then_some(CriticalPoint {
+        t: Surd::rational(t),
+        kind: CriticalKind::Ev { vertex: v, edge: e },
+        changes_map: false,
+    })
+}
+
+/// The EEE candidates of three edges (sorted): the parameters where the light point sees
+/// them along one line ([`aligned_parameters`]), kept when that line meets each edge within
+/// its extent and passes [`real_event`]. Edges sharing a vertex (EV events of that vertex) or
+/// touching the light give none.
+pub(super) fn eee_candidates(
+    scene: &Scene,
+    l: &LightSeg,
+    es: [EdgeId; 3],
+    st: &mut CriticalStats,
+) -> Vec<CriticalPoint> {
+    let mut out = Vec::new();
+    let mut vs: Vec<VertexId> = es
+        .iter()
+        .flat_map(|&e| [scene.edges[e].a, scene.edges[e].b])
+        .collect();
+    vs.sort_unstable();
+    vs.dedup();
+    if vs.len() < 6 || es.iter().any(|&e| l.touches(scene, e)) {
+        return out;
+    }
     let ends = |e: EdgeId| {
         let ed = &scene.edges[e];
         [scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords()]
     };
-    let a_s = lift::<Surd<Q>>(&a);
-    let u_s = lift::<Surd<Q>>(&u);
+    st.stabbers += 1;
+    let ts = match aligned_parameters(&l.a, &l.b, [ends(es[0]), ends(es[1]), ends(es[2])]) {
+        Aligned::Finite(ts) => ts,
+        Aligned::Everywhere => {
+            st.degenerate += 1;
+            return out;
+        }
+    };
+    let a_s = lift::<Surd<Q>>(&l.a);
+    let u_s = lift::<Surd<Q>>(&l.u);
+    for t in ts {
+        if !in_unit(&t) {
+            continue;
+        }
+        let lp = [0, 1, 2].map(|k| a_s[k].clone() + t.clone() * u_s[k].clone());
+        // the planes through L(t) and each edge share a line: its direction
+        let normals = es.map(|e| {
+            let [p, q] = ends(e);
+            let (p, q) = (lift::<Surd<Q>>(p), lift::<Surd<Q>>(q));
+            vec3::cross(&vec3::sub(&p, &lp), &vec3::sub(&q, &lp))
+        });
+        let Some(d) = [(1, 2), (0, 2), (0, 1)]
+            .iter()
+            .map(|&(i, j)| vec3::cross(&normals[i], &normals[j]))
+            .find(|d| d.iter().any(|c| !c.is_zero()))
+        else {
+            st.degenerate += 1; // the light point and the three edges coplanar
+            continue;
+        };
+        let m = vec3::cross(&lp, &d);
+        st.eee_candidates += 1;
+        let mut contacts = Vec::new();
+        let mut ok = true;
+        for &e in &es {
+            let [p, q] = ends(e);
+            let (p, q) = (lift::<Surd<Q>>(p), lift::<Surd<Q>>(q));
+            let w = vec3::sub(&q, &p);
+            match meet_param(&p, &w, &d, &m) {
+                Some(s) if in_unit(&s) => contacts.push(lerp(&p, &q, &s)),
+                _ => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if ok && real_event(scene, &lp, &d, &contacts) {
+            out.push(CriticalPoint {
+                t,
+                kind: CriticalKind::Eee { edges: es },
+                changes_map: false,
+            });
+        }
+    }
+    out
+}
+
+/// Sorts critical points by exact parameter, ties by generators, and drops repeats.
+pub(super) fn sort_points(out: &mut Vec<CriticalPoint>) {
+    out.sort_by(|x, y| cmp_surds(&x.t, &y.t).then_with(|| x.kind.cmp(&y.kind)));
+    out.dedup_by(|x, y| cmp_surds(&x.t, &y.t) == Ordering::Equal && x.kind == y.kind);
+}
+
+/// All critical points of the light segment `a b` in the scene, sorted by exact parameter
+/// (ties by generators), by brute force over vertex–edge pairs, edge triples and polygons
+/// (`O(V·E·P + E³·P)`: small scenes, and the oracle of the sweep
+/// [`critical_points_sweep`](super::critical_points_sweep)). The segment must not pass
+/// through a solid's interior — scene validation guarantees it for the scene's lights.
+pub fn critical_points(
+    scene: &Scene,
+    a: &Point3<Q>,
+    b: &Point3<Q>,
+) -> (Vec<CriticalPoint>, CriticalStats) {
+    let mut st = CriticalStats::default();
+    let l = LightSeg::new(a, b);
+    let mut out = face_points(scene, &l, &mut st);
+    for v in 0..scene.vertices.len() {
+        for e in 0..scene.edges.len() {
+            out.extend(ev_candidate(scene, &l, v, e, &mut st));
+        }
+    }
+    let ne = scene.edges.len();
     for e1 in 0..ne {
-        if touches_light(e1) {
+        if l.touches(scene, e1) {
             continue;
         }
         for e2 in e1 + 1..ne {
-            if touches_light(e2) {
+            if l.touches(scene, e2) {
                 continue;
             }
             for e3 in e2 + 1..ne {
-                let es = [e1, e2, e3];
-                // Edges sharing a vertex give EV events (the shared vertex), not EEE events.
-                let mut vs: Vec<VertexId> = es
-                    .iter()
-                    .flat_map(|&e| [scene.edges[e].a, scene.edges[e].b])
-                    .collect();
-                vs.sort_unstable();
-                vs.dedup();
-                if vs.len() < 6 || touches_light(e3) {
-                    continue;
-                }
-                st.stabbers += 1;
-                let ts = match aligned_parameters(&a, &b, [ends(e1), ends(e2), ends(e3)]) {
-                    Aligned::Finite(ts) => ts,
-                    Aligned::Everywhere => {
-                        st.degenerate += 1;
-                        continue;
-                    }
-                };
-                for t in ts {
-                    if !in_unit(&t) {
-                        continue;
-                    }
-                    let lp = [0, 1, 2].map(|k| a_s[k].clone() + t.clone() * u_s[k].clone());
-                    // the planes through L(t) and each edge share a line: its direction
-                    let normals = es.map(|e| {
-                        let [p, q] = ends(e);
-                        let (p, q) = (lift::<Surd<Q>>(p), lift::<Surd<Q>>(q));
-                        vec3::cross(&vec3::sub(&p, &lp), &vec3::sub(&q, &lp))
-                    });
-                    let Some(d) = [(1, 2), (0, 2), (0, 1)]
-                        .iter()
-                        .map(|&(i, j)| vec3::cross(&normals[i], &normals[j]))
-                        .find(|d| d.iter().any(|c| !c.is_zero()))
-                    else {
-                        st.degenerate += 1; // the light point and the three edges coplanar
-                        continue;
-                    };
-                    let m = vec3::cross(&lp, &d);
-                    st.eee_candidates += 1;
-                    let mut contacts = Vec::new();
-                    let mut ok = true;
-                    for &e in &es {
-                        let [p, q] = ends(e);
-                        let (p, q) = (lift::<Surd<Q>>(p), lift::<Surd<Q>>(q));
-                        let w = vec3::sub(&q, &p);
-                        match meet_param(&p, &w, &d, &m) {
-                            Some(s) if in_unit(&s) => contacts.push(lerp(&p, &q, &s)),
-                            _ => {
-                                ok = false;
-                                break;
-                            }
-                        }
-                    }
-                    if ok && real_event(scene, &lp, &d, &contacts) {
-                        out.push(CriticalPoint {
-                            t,
-                            kind: CriticalKind::Eee { edges: es },
-                            changes_map: false,
-                        });
-                    }
-                }
+                out.extend(eee_candidates(scene, &l, [e1, e2, e3], &mut st));
             }
         }
     }
-    out.sort_by(|x, y| cmp_surds(&x.t, &y.t).then_with(|| x.kind.cmp(&y.kind)));
-    let out = validate_by_maps(scene, &a, &b, out, &mut st);
+    sort_points(&mut out);
+    let out = validate_by_maps(scene, &l.a, &l.b, out, &mut st);
     (out, st)
 }
 

@@ -16,12 +16,14 @@ mod critical;
 mod frame;
 mod map;
 mod sector;
+mod sweep;
 mod view;
 
 pub use critical::{critical_points, rational_between, CriticalKind, CriticalPoint, CriticalStats};
 pub use frame::{Frame, SectorId};
 pub use map::{MapEdge, MapVertex, VertexKind, VisibilityMap};
 pub use sector::{Curve, Label, Sector};
+pub use sweep::critical_points_sweep;
 pub use view::View;
 
 /// Why a visibility map could not be built.

@@ -2,3 +2,4 @@
 pub mod backproj;
 pub mod kernel_inputs;
 pub mod raycast;
+pub mod sweep;
