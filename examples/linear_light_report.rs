@@ -7,64 +7,20 @@
 //! `cargo run --release --example linear_light_report -- [GRID_STEPS] [BOX_GRIDS]`, each a
 //! comma-separated list (default `1,2` and `1,2,3`).
 
-use penumbra::kernel::Point3;
 use penumbra::num::filter;
-use penumbra::num::{RationalBackend, Q};
-use penumbra::scene::grid::{add_box_stack_grid, read_obj};
+use penumbra::scene::grid::{box_stack_linear_benchmark, boxes_under_linear_light};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::linear_light_shadows;
 use penumbra::visibility::{critical_points, critical_points_sweep};
 use std::time::Instant;
 
-/// The box-stack grid of step `n` under a linear light: the segment of length 10 along x
-/// centred where `scene::grid::box_stack_benchmark` puts its point light (200 units from the
-/// grid's centre along the sun direction).
 fn stack_grid(n: usize) -> Scene {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../shared/testdata/discontinuitymesh/box-stack.obj"
     );
     let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
-    let (vs, fs) = read_obj(&text, "box-stack.obj").expect("valid obj");
-    let mut b = Scene::builder();
-    add_box_stack_grid(&mut b, &vs, &fs, n);
-    let c = 5 * (n as i64 - 1);
-    let q =
-        |whole: i64, thousandths: i64| Q::from_i64_exact(whole) + Q::from_ratio(thousandths, 1000);
-    let at = |dx: i64| Point3::new([q(c + dx, -42200), q(0, 181200), q(c, 73200)]);
-    b.add_light(Light::Linear([at(-5), at(5)]));
-    b.build().expect("valid grid")
-}
-
-/// `k × k` unit boxes of heights 1..3, 3 apart, on a floor, under a light of length 4 above
-/// the grid's corner, slanted so that it crosses no face plane.
-fn box_grid(k: i64) -> Scene {
-    let mut b = Scene::builder();
-    let e = 3 * k + 2;
-    b.add_lamina(vec![
-        Point3::from_i64(-4, -4, 0),
-        Point3::from_i64(e, -4, 0),
-        Point3::from_i64(e, e, 0),
-        Point3::from_i64(-4, e, 0),
-    ]);
-    for i in 0..k {
-        for j in 0..k {
-            let h = 1 + (i + 2 * j) % 3;
-            b.add_box(
-                Point3::from_i64(3 * i, 3 * j, 0),
-                Point3::from_i64(3 * i + 1, 3 * j + 1, h),
-            );
-        }
-    }
-    let p = |x: i64, y: i64, z: i64| {
-        Point3::new([
-            Q::from_ratio(x, 7),
-            Q::from_ratio(y, 7),
-            Q::from_ratio(z, 7),
-        ])
-    };
-    b.add_light(Light::Linear([p(-10, -17, 61), p(18, -3, 66)]));
-    b.build().expect("valid grid")
+    box_stack_linear_benchmark(&text, n).expect("valid grid")
 }
 
 /// Scenes with more edges are not run by the brute force (O(E³) edge triples).
@@ -192,7 +148,7 @@ fn main() {
         println!("{}", rows.last().expect("row").line);
     }
     for k in grids {
-        let scene = box_grid(k as i64);
+        let scene = boxes_under_linear_light(k as i64).expect("valid grid");
         let runs = if scene.polygons.len() <= 200 { 3 } else { 1 };
         rows.push(measure(&format!("{k}×{k} boxes"), &scene, runs));
         println!("{}", rows.last().expect("row").line);

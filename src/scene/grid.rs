@@ -1,5 +1,6 @@
 //! The public discontinuity-meshing benchmark's scene recipe (`testdata/discontinuitymesh/`):
-//! an N × N grid of box stacks.
+//! an N × N grid of box stacks, under a point or a linear light; and a grid of boxes under a
+//! linear light (the linear-light benchmarks, `docs/bench/linear-light.md`).
 
 use super::build::SceneBuilder;
 use super::error::SceneError;
@@ -81,17 +82,69 @@ pub fn add_box_stack_grid(
 /// elevation 65°: `(cos e sin a, sin e, −cos e cos a)` ≈ (−0.211, 0.906, 0.366), to three
 /// decimals) 200 units from the grid's centre.
 pub fn box_stack_benchmark(obj_text: &str, n: usize) -> Result<super::Scene, SceneError> {
-    let (vs, fs) = read_obj(obj_text, "box-stack.obj")?;
     let mut b = super::Scene::builder();
-    add_box_stack_grid(&mut b, &vs, &fs, n);
+    let at = box_stack_grid_and_sun(&mut b, obj_text, n)?;
+    b.add_light(super::Light::Point(at(0)));
+    b.build()
+}
+
+/// The box-stack grid of step `n` under a linear light: the segment of length 10 along x
+/// centred where [`box_stack_benchmark`] puts its point light.
+pub fn box_stack_linear_benchmark(obj_text: &str, n: usize) -> Result<super::Scene, SceneError> {
+    let mut b = super::Scene::builder();
+    let at = box_stack_grid_and_sun(&mut b, obj_text, n)?;
+    b.add_light(super::Light::Linear([at(-5), at(5)]));
+    b.build()
+}
+
+/// Adds the grid; returns the sun point shifted by `dx` along x.
+fn box_stack_grid_and_sun(
+    b: &mut SceneBuilder,
+    obj_text: &str,
+    n: usize,
+) -> Result<impl Fn(i64) -> Point3<Q>, SceneError> {
+    let (vs, fs) = read_obj(obj_text, "box-stack.obj")?;
+    add_box_stack_grid(b, &vs, &fs, n);
     let c = 5 * (n as i64 - 1);
     // Exact decimals: centre (c, 0, c) + 200 · (−0.211, 0.906, 0.366).
     let q =
         |whole: i64, thousandths: i64| Q::from_i64_exact(whole) + Q::from_ratio(thousandths, 1000);
-    b.add_light(super::Light::Point(Point3::new([
-        q(c, -42200),
-        q(0, 181200),
-        q(c, 73200),
-    ])));
+    Ok(move |dx: i64| Point3::new([q(c + dx, -42200), q(0, 181200), q(c, 73200)]))
+}
+
+/// `k × k` unit boxes of heights 1 to 3, 3 apart, on a floor, under a slanted linear light
+/// of length about 4 above the grid's corner (crossing some face planes).
+///
+/// ```
+/// use penumbra::scene::grid::boxes_under_linear_light;
+/// let s = boxes_under_linear_light(2).unwrap();
+/// assert_eq!(s.polygons.len(), 2 + 4 * 6);
+/// ```
+pub fn boxes_under_linear_light(k: i64) -> Result<super::Scene, SceneError> {
+    let mut b = super::Scene::builder();
+    let e = 3 * k + 2;
+    b.add_lamina(vec![
+        Point3::from_i64(-4, -4, 0),
+        Point3::from_i64(e, -4, 0),
+        Point3::from_i64(e, e, 0),
+        Point3::from_i64(-4, e, 0),
+    ]);
+    for i in 0..k {
+        for j in 0..k {
+            let h = 1 + (i + 2 * j) % 3;
+            b.add_box(
+                Point3::from_i64(3 * i, 3 * j, 0),
+                Point3::from_i64(3 * i + 1, 3 * j + 1, h),
+            );
+        }
+    }
+    let p = |x: i64, y: i64, z: i64| {
+        Point3::new([
+            Q::from_ratio(x, 7),
+            Q::from_ratio(y, 7),
+            Q::from_ratio(z, 7),
+        ])
+    };
+    b.add_light(super::Light::Linear([p(-10, -17, 61), p(18, -3, 66)]));
     b.build()
 }
