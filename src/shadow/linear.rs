@@ -508,8 +508,9 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         let Some(t) = t.as_rational() else { continue }; // EEE events: three skew edges
         let eye = lerp_q(&a, &b, t);
         let map = VisibilityMap::build(scene, &eye)?;
+        let planes = EyePlanes::new(scene, &eye);
         for se in shadow_edges(scene, light, &eye, &map)? {
-            planar.extend(planar_pieces(scene, &eye, t, &se, &seams));
+            planar.extend(planar_pieces(scene, &eye, t, &se, &seams, &planes));
         }
     }
     stats.planar = planar.len();
@@ -531,6 +532,64 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     })
 }
 
+/// The scene edges grouped by their plane through an eye: the edges a casting edge may have
+/// as partners (those coplanar with it and the eye) without scanning every edge.
+struct EyePlanes {
+    /// Each edge's plane through the eye, its normal scaled to a first nonzero component of
+    /// 1 (`None`: the eye is on the edge's line).
+    key: Vec<Option<[Q; 3]>>,
+    /// Edges by plane, in index order.
+    by_plane: BTreeMap<[Q; 3], Vec<EdgeId>>,
+    /// Edges whose line passes through the eye (in many planes through it).
+    through_eye: Vec<EdgeId>,
+}
+
+impl EyePlanes {
+    fn new(scene: &Scene, eye: &[Q; 3]) -> EyePlanes {
+        let mut by_plane: BTreeMap<[Q; 3], Vec<EdgeId>> = BTreeMap::new();
+        let mut through_eye = Vec::new();
+        let key: Vec<Option<[Q; 3]>> = scene
+            .edges
+            .iter()
+            .enumerate()
+            .map(|(e, ed)| {
+                let (p, q) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+                let n = vec3::cross(&vec3::sub(p, eye), &vec3::sub(q, eye));
+                let Some(k) = n.iter().position(|c| !c.is_zero()) else {
+                    through_eye.push(e);
+                    return None;
+                };
+                let inv = n[k].inv().expect("nonzero");
+                let n = n.map(|c| c * inv.clone());
+                by_plane.entry(n.clone()).or_default().push(e);
+                Some(n)
+            })
+            .collect();
+        EyePlanes {
+            key,
+            by_plane,
+            through_eye,
+        }
+    }
+
+    /// The edges other than `e` that may lie in the plane of `e` and the eye, in index order
+    /// (a superset: the caller checks their endpoints exactly).
+    fn coplanar_with(&self, e: EdgeId) -> Vec<EdgeId> {
+        let Some(k) = &self.key[e] else {
+            // the eye on e's line: every plane through the eye and e holds it (as before)
+            return (0..self.key.len()).filter(|&x| x != e).collect();
+        };
+        let mut out: Vec<EdgeId> = self.by_plane[k]
+            .iter()
+            .chain(&self.through_eye)
+            .copied()
+            .filter(|&x| x != e)
+            .collect();
+        out.sort_unstable();
+        out
+    }
+}
+
 /// The parts of the point-light shadow edge `se` from `eye` whose rays also meet a partner
 /// edge: an edge other than the casting ones, in the plane of the eye and a casting edge,
 /// strictly between the eye and the receiver's plane, and no seam (`seams[e]`: edge `e` lies on
@@ -541,6 +600,7 @@ fn planar_pieces(
     t: &Q,
     se: &ShadowEdge,
     seams: &[bool],
+    planes: &EyePlanes,
 ) -> Vec<PlanarEdge> {
     let mut out = Vec::new();
     let poly = &scene.polygons[se.receiver];
@@ -568,7 +628,8 @@ fn planar_pieces(
     for &ei in &se.casting {
         let (p, q) = (pt(scene.edges[ei].a), pt(scene.edges[ei].b));
         let n = vec3::cross(&vec3::sub(p, eye), &vec3::sub(q, eye));
-        for (ej, ed) in scene.edges.iter().enumerate() {
+        for ej in planes.coplanar_with(ei) {
+            let ed = &scene.edges[ej];
             if se.casting.contains(&ej) {
                 continue;
             }
