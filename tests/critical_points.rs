@@ -220,6 +220,32 @@ mod props {
             let Ok(scene) = sb.build() else { return Ok(()) };
             check_constancy(&scene, &pa, &pb);
         }
+
+        /// The paper's usual case: the light lies along a scene edge — here the line of a
+        /// top edge of the last box (one of its four, chosen by `side`), from `s0` to `s1`
+        /// edge lengths along it (so it may cover the edge, stick out of it, or only touch
+        /// its end). Constancy, and the sweep equal to the brute force.
+        #[test]
+        fn constancy_light_along_a_box_edge(
+            boxes in prop::collection::vec((0i64..4, 0i64..4, 1i64..3), 1..3),
+            side in 0usize..4,
+            (s0, s1) in (-2i64..2, -1i64..3),
+        ) {
+            prop_assume!(s0 < s1);
+            let mut sb = Scene::builder();
+            sb.add_lamina(vec![p(-5, -5, 0), p(9, -5, 0), p(9, 9, 0), p(-5, 9, 0)]);
+            for &(x, y, h) in &boxes {
+                sb.add_box(p(x, y, 0), p(x + 1, y + 1, h));
+            }
+            let &(x, y, h) = boxes.last().expect("one box");
+            // the top edge's start and direction (unit length: boxes are unit squares)
+            let (o, d) = [((x, y), (1, 0)), ((x + 1, y), (0, 1)), ((x + 1, y + 1), (-1, 0)), ((x, y + 1), (0, -1))][side];
+            let at = |s: i64| p(o.0 + s * d.0, o.1 + s * d.1, h);
+            let (pa, pb) = (at(s0), at(s1));
+            sb.add_light(Light::Linear([pa.clone(), pb.clone()]));
+            let Ok(scene) = sb.build() else { return Ok(()) };
+            check_constancy(&scene, &pa, &pb);
+        }
     }
 }
 
