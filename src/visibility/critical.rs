@@ -19,6 +19,7 @@
 //! of `v` and `e`, the light parallel to a critical line, infinite families of transversals)
 //! are counted, not listed.
 
+use super::{Label, VertexKind, VisibilityMap};
 use crate::kernel::{aligned_parameters, vec3, Aligned, Point3};
 use crate::num::{cmp_surds, ExactRing, RationalBackend, Sign, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, SolidKind, VertexId};
@@ -332,6 +333,9 @@ fn real_event<F: Exact>(scene: &Scene, light: &[F; 3], d: &[F; 3], contacts: &[[
     }
 }
 
+/// A visibility map's signature, `None` when the map could not be built.
+pub(super) type MapSignature = Option<Vec<(Vec<EdgeId>, VertexKind, VertexKind, Label, Label)>>;
+
 /// The light `L(t) = a + t u`, `u = b − a`.
 pub(super) struct LightSeg {
     pub(super) a: [Q; 3],
@@ -344,6 +348,23 @@ impl LightSeg {
         let (a, b) = (a.coords().clone(), b.coords().clone());
         let u = vec3::sub(&b, &a);
         LightSeg { a, b, u }
+    }
+    /// The light point `L(t)`.
+    pub(super) fn at(&self, t: &Q) -> [Q; 3] {
+        [0, 1, 2].map(|k| self.a[k].clone() + t.clone() * self.u[k].clone())
+    }
+    /// The signature of the visibility map from `L(t)` (`None` if it cannot be built),
+    /// counted in `st.maps`.
+    pub(super) fn signature_at(
+        &self,
+        scene: &Scene,
+        t: &Q,
+        st: &mut CriticalStats,
+    ) -> MapSignature {
+        st.maps += 1;
+        VisibilityMap::build(scene, &self.at(t))
+            .ok()
+            .map(|m| m.signature())
     }
     fn on_light(&self, x: &[Q; 3]) -> bool {
         vec3::cross(&vec3::sub(x, &self.a), &self.u)
@@ -388,7 +409,7 @@ pub(super) fn face_points(
 /// The EV candidate of vertex `v` and edge `e`: the parameter where the light meets their
 /// plane, kept when the critical line meets the edge within its extent and passes the
 /// necessary conditions of [`real_event`].
-pub(super) fn ev_candidate(
+fn ev_candidate(
     scene: &Scene,
     l: &LightSeg,
     v: VertexId,
@@ -435,6 +456,17 @@ pub(super) fn ev_candidate(
         kind: CriticalKind::Ev { vertex: v, edge: e },
         changes_map: false,
     })
+}
+
+/// The EV candidates of every vertex–edge pair of the scene.
+pub(super) fn ev_points(scene: &Scene, l: &LightSeg, st: &mut CriticalStats) -> Vec<CriticalPoint> {
+    let mut out = Vec::new();
+    for v in 0..scene.vertices.len() {
+        for e in 0..scene.edges.len() {
+            out.extend(ev_candidate(scene, l, v, e, st));
+        }
+    }
+    out
 }
 
 /// The EEE candidates of three edges (sorted): the parameters where the light point sees
@@ -536,11 +568,7 @@ pub fn critical_points(
     let mut st = CriticalStats::default();
     let l = LightSeg::new(a, b);
     let mut out = face_points(scene, &l, &mut st);
-    for v in 0..scene.vertices.len() {
-        for e in 0..scene.edges.len() {
-            out.extend(ev_candidate(scene, &l, v, e, &mut st));
-        }
-    }
+    out.extend(ev_points(scene, &l, &mut st));
     let ne = scene.edges.len();
     for e1 in 0..ne {
         if l.touches(scene, e1) {
@@ -556,7 +584,7 @@ pub fn critical_points(
         }
     }
     sort_points(&mut out);
-    let out = validate_by_maps(scene, &l.a, &l.b, out, &mut st);
+    let out = validate_by_maps(scene, &l, out, &mut st);
     (out, st)
 }
 
@@ -567,23 +595,13 @@ pub fn critical_points(
 /// interval are all the same.
 fn validate_by_maps(
     scene: &Scene,
-    a: &[Q; 3],
-    b: &[Q; 3],
+    l: &LightSeg,
     cps: Vec<CriticalPoint>,
     st: &mut CriticalStats,
 ) -> Vec<CriticalPoint> {
-    use super::VisibilityMap;
     let zero = Surd::rational(Q::from_i64_exact(0));
     let one = Surd::rational(Q::from_i64_exact(1));
-    let at = |t: &Q| -> [Q; 3] {
-        [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
-    };
-    let sig = |t: &Q, st: &mut CriticalStats| {
-        st.maps += 1;
-        VisibilityMap::build(scene, &at(t))
-            .map(|m| m.signature())
-            .ok()
-    };
+    let sig = |t: &Q, st: &mut CriticalStats| l.signature_at(scene, t, st);
     // Distinct parameters, in order.
     let mut ts: Vec<Surd<Q>> = Vec::new();
     for c in &cps {
@@ -621,6 +639,17 @@ fn validate_by_maps(
             .expect("a bound");
         inner[i - 1] != inner[i]
     };
+    keep_changes(cps, st, changes)
+}
+
+/// Keeps the face critical points (flagged) and the EV and EEE candidates at parameters
+/// where `changes` says the map changes; the others are counted in `st.no_change`.
+/// `changes` is asked once per distinct parameter (`cps` is sorted).
+pub(super) fn keep_changes(
+    cps: Vec<CriticalPoint>,
+    st: &mut CriticalStats,
+    mut changes: impl FnMut(&Surd<Q>, &mut CriticalStats) -> bool,
+) -> Vec<CriticalPoint> {
     let mut out = Vec::with_capacity(cps.len());
     let mut memo: Option<(Surd<Q>, bool)> = None;
     for mut c in cps {

@@ -11,7 +11,7 @@
 //! apparent vertex of that map with **any** third edge. EV events are taken from every
 //! vertex–edge pair of the scene, as in the brute force: a vertex emerging from behind a
 //! contour is in no map before it appears. Each candidate is evaluated once, with the brute
-//! force's exact tests ([`ev_candidate`], [`eee_candidates`]).
+//! force's exact tests ([`ev_points`], [`eee_candidates`]).
 //!
 //! Hence an interval `(lo, hi)` whose map at an interior rational has no candidate strictly
 //! inside holds no event: the event nearest to that parameter would be one. The sweep keeps a
@@ -28,8 +28,8 @@
 //! vertex met — instead of `O(E³)` triples.
 
 use super::critical::{
-    eee_candidates, ev_candidate, face_points, rational_between, sort_points, CriticalKind,
-    CriticalPoint, CriticalStats, LightSeg,
+    eee_candidates, ev_points, face_points, keep_changes, rational_between, sort_points,
+    CriticalPoint, CriticalStats, LightSeg, MapSignature,
 };
 use super::{VertexKind, VisibilityMap};
 use crate::kernel::Point3;
@@ -89,13 +89,8 @@ pub fn critical_points_sweep(
     let l = LightSeg::new(a, b);
     let zero = Surd::rational(Q::from_i64_exact(0));
     let one = Surd::rational(Q::from_i64_exact(1));
-    let at = |t: &Q| -> [Q; 3] { [0, 1, 2].map(|k| l.a[k].clone() + t.clone() * l.u[k].clone()) };
     let mut cands = face_points(scene, &l, &mut st);
-    for v in 0..scene.vertices.len() {
-        for e in 0..scene.edges.len() {
-            cands.extend(ev_candidate(scene, &l, v, e, &mut st));
-        }
-    }
+    cands.extend(ev_points(scene, &l, &mut st));
     // EEE candidates of the apparent vertices met, by triple
     let mut memo: BTreeMap<[EdgeId; 3], Vec<CriticalPoint>> = BTreeMap::new();
     let mut pairs_done: BTreeSet<[EdgeId; 2]> = BTreeSet::new();
@@ -116,13 +111,12 @@ pub fn critical_points_sweep(
         pending.push((prev, c.clone()));
         prev = c;
     }
-    type Sig = Option<Vec<(Vec<EdgeId>, VertexKind, VertexKind, Vec<usize>, Vec<usize>)>>;
-    let mut certified: Vec<(Surd<Q>, Surd<Q>, Sig)> = Vec::new();
+    let mut certified: Vec<(Surd<Q>, Surd<Q>, MapSignature)> = Vec::new();
     while let Some((lo, hi)) = pending.pop() {
         let m = rational_between(&lo, &hi);
         st.maps += 1;
-        let map = VisibilityMap::build(scene, &at(&m));
-        let sig: Sig = map.as_ref().ok().map(|mp| mp.signature());
+        let map = VisibilityMap::build(scene, &l.at(&m));
+        let sig: MapSignature = map.as_ref().ok().map(|mp| mp.signature());
         let mut split: Vec<Surd<Q>> = Vec::new();
         if let Ok(map) = &map {
             for pair in apparent_pairs(map) {
@@ -164,7 +158,7 @@ pub fn critical_points_sweep(
     cands.extend(memo.into_values().flatten());
     sort_points(&mut cands);
     // the certified interval holding the open interval just left (or right) of t
-    let sig_near = |t: &Surd<Q>, left: bool| -> &Sig {
+    let sig_near = |t: &Surd<Q>, left: bool| -> &MapSignature {
         let i = certified
             .iter()
             .position(|(lo, hi, _)| {
@@ -177,35 +171,14 @@ pub fn critical_points_sweep(
             .expect("the certified intervals partition [0, 1]");
         &certified[i].2
     };
-    let end_sig = |t: &Q, st: &mut CriticalStats| -> Sig {
-        st.maps += 1;
-        VisibilityMap::build(scene, &at(t))
-            .ok()
-            .map(|m| m.signature())
-    };
-    let mut out = Vec::with_capacity(cands.len());
-    let mut memo_t: Option<(Surd<Q>, bool)> = None;
-    for mut c in cands {
-        let ch = match &memo_t {
-            Some((t, v)) if cmp_surds(t, &c.t) == Ordering::Equal => *v,
-            _ => {
-                let v = if cmp_surds(&c.t, &zero) == Ordering::Equal {
-                    end_sig(&Q::from_i64_exact(0), &mut st) != *sig_near(&zero, false)
-                } else if cmp_surds(&c.t, &one) == Ordering::Equal {
-                    end_sig(&Q::from_i64_exact(1), &mut st) != *sig_near(&one, true)
-                } else {
-                    sig_near(&c.t, true) != sig_near(&c.t, false)
-                };
-                memo_t = Some((c.t.clone(), v));
-                v
-            }
-        };
-        c.changes_map = ch;
-        match c.kind {
-            CriticalKind::Face { .. } => out.push(c),
-            _ if ch => out.push(c),
-            _ => st.no_change += 1,
+    let out = keep_changes(cands, &mut st, |t, st| {
+        if cmp_surds(t, &zero) == Ordering::Equal {
+            l.signature_at(scene, &Q::from_i64_exact(0), st) != *sig_near(&zero, false)
+        } else if cmp_surds(t, &one) == Ordering::Equal {
+            l.signature_at(scene, &Q::from_i64_exact(1), st) != *sig_near(&one, true)
+        } else {
+            sig_near(t, true) != sig_near(t, false)
         }
-    }
+    });
     (out, st)
 }
