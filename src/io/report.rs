@@ -5,7 +5,7 @@
 
 use super::report_linear;
 use crate::kernel::Point2;
-use crate::num::{to_ratio_string, RationalBackend, Q};
+use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 use crate::shadow::{degree_histogram, Delimiter, ShadowEdge, Shadows};
 use crate::visibility::VertexKind;
@@ -14,23 +14,50 @@ use serde_json::{json, Map, Value};
 /// Upper bound on the distance between exact points and their f64 rendering, kept while
 /// writing.
 #[derive(Default)]
-pub(super) struct Tolerance(pub(super) f64);
+pub(super) struct Tolerance(f64);
 
 impl Tolerance {
     /// The f64 point of an exact one, recording the rounding distance (an upper bound: the sum
     /// of the per-coordinate errors, rounded up).
     pub(super) fn point(&mut self, x: &[Q; 3]) -> Value {
-        let mut err = 0.0f64;
-        let mut out = Vec::with_capacity(3);
-        for c in x {
+        self.record(x.iter().map(|c| {
             let f = RationalBackend::to_f64(c);
             let e = match Q::from_f64_exact(f) {
                 Some(q) => RationalBackend::to_f64(&(q - c.clone()).abs()).next_up(),
                 None => f64::INFINITY,
             };
-            err = (err + e).next_up();
-            out.push(json!(f));
-        }
+            (f, e)
+        }))
+    }
+
+    /// The f64 point of an exact surd point, recording an upper bound on the rounding
+    /// distance (from the surds' enclosing intervals).
+    pub(super) fn surd_point(&mut self, x: &[Surd<Q>; 3]) -> Value {
+        self.record(x.iter().map(|c| {
+            let f = c.to_f64();
+            let iv = c.enclose();
+            let e = (f - iv.lo()).abs().max((iv.hi() - f).abs());
+            (
+                f,
+                if e.is_finite() {
+                    e.next_up()
+                } else {
+                    f64::INFINITY
+                },
+            )
+        }))
+    }
+
+    /// The coordinates `(value, error bound)` as a JSON point; their summed bound (rounded up)
+    /// raises the tolerance.
+    fn record(&mut self, coords: impl Iterator<Item = (f64, f64)>) -> Value {
+        let mut err = 0.0f64;
+        let out: Vec<Value> = coords
+            .map(|(f, e)| {
+                err = (err + e).next_up();
+                json!(f)
+            })
+            .collect();
         if err > self.0 {
             self.0 = err;
         }
@@ -102,15 +129,6 @@ fn unit_normal(n: &[Q; 3]) -> Value {
     let f = |c: &Q| RationalBackend::to_f64(c);
     let v = glam::DVec3::new(f(&n[0]), f(&n[1]), f(&n[2])).normalize();
     json!([v.x, v.y, v.z])
-}
-
-fn linear_count(linear: &[crate::shadow::LinearShadows]) -> usize {
-    linear
-        .iter()
-        .map(|l| {
-            l.endpoint_edges[0].len() + l.endpoint_edges[1].len() + l.traced.len() + l.planar.len()
-        })
-        .sum()
 }
 
 /// The report of a run (point and linear lights). `timings` adds wall-clock times (which makes the report
@@ -234,7 +252,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
     for (d, c) in max_degree_hist {
         hist.insert(d.to_string(), json!(c));
     }
-    let linear_edge_count: usize = linear_count(&s.linear);
+    let linear_edge_count: usize = s.linear.iter().map(|l| l.edge_count()).sum();
     let mut stats = json!({
         "predicates": s.stats.to_json(),
         "visibility_maps": map_sizes,

@@ -35,29 +35,6 @@ pub fn surd_string(s: &Surd<Q>) -> String {
     format!("{}{sep}{b}*sqrt({d})", to_ratio_string(s.a()))
 }
 
-/// The f64 point of an exact surd point, recording in `tol` an upper bound on the rounding
-/// distance (from the surds' enclosing intervals).
-fn surd_point(tol: &mut Tolerance, x: &[Surd<Q>; 3]) -> Value {
-    let mut err = 0.0f64;
-    let mut out = Vec::with_capacity(3);
-    for c in x {
-        let f = c.to_f64();
-        let iv = c.enclose();
-        let e = (f - iv.lo()).abs().max((iv.hi() - f).abs());
-        let e = if e.is_finite() {
-            e.next_up()
-        } else {
-            f64::INFINITY
-        };
-        err = (err + e).next_up();
-        out.push(json!(f));
-    }
-    if err > tol.0 {
-        tol.0 = err;
-    }
-    Value::Array(out)
-}
-
 fn exact_surd_point(x: &[Surd<Q>; 3]) -> Value {
     Value::Array(x.iter().map(|c| json!(surd_string(c))).collect())
 }
@@ -114,7 +91,7 @@ fn traced_json(scene: &Scene, e: &TracedEdge, tol: &mut Tolerance) -> Value {
         "ends": [end_json(scene, &e.ends[0]), end_json(scene, &e.ends[1])],
         "endpoints": {
             "exact": [exact_surd_point(&e.endpoints[0]), exact_surd_point(&e.endpoints[1])],
-            "f64": [surd_point(tol, &e.endpoints[0]), surd_point(tol, &e.endpoints[1])],
+            "f64": [tol.surd_point(&e.endpoints[0]), tol.surd_point(&e.endpoints[1])],
         },
         "through": {"t": to_ratio_string(&e.through_t), "exact": exact_point(&e.through),
                     "f64": tol.point(&e.through)},

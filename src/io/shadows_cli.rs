@@ -77,16 +77,8 @@ pub fn run_scene(
     }
     let mut svgs = s.lights.len();
     let mut linear_on = vec![false; scene.polygons.len()];
-    for l in &s.linear {
-        for e in l.endpoint_edges.iter().flatten() {
-            linear_on[e.receiver] = true;
-        }
-        for e in &l.traced {
-            linear_on[e.receiver] = true;
-        }
-        for e in &l.planar {
-            linear_on[e.edge.receiver] = true;
-        }
+    for r in s.linear.iter().flat_map(|l| l.receivers()) {
+        linear_on[r] = true;
     }
     for ra in &s.receivers {
         if ra.shadow.is_empty() && !linear_on[ra.polygon] {
@@ -105,13 +97,7 @@ pub fn run_scene(
         std::fs::write(&path, text)
             .map_err(|e| RunError::Write(format!("{}: {e}", path.display())))?;
     }
-    let linear_edges: usize = s
-        .linear
-        .iter()
-        .map(|l| {
-            l.endpoint_edges[0].len() + l.endpoint_edges[1].len() + l.traced.len() + l.planar.len()
-        })
-        .sum();
+    let linear_edges: usize = s.linear.iter().map(|l| l.edge_count()).sum();
     Ok(Summary {
         receivers: s.receivers.len(),
         shadow_edges: s.edges.len() + linear_edges,

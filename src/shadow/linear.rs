@@ -207,6 +207,24 @@ pub struct LinearShadows {
     pub stats: LinearStats,
 }
 
+impl LinearShadows {
+    /// The receiving polygon of each of its shadow edges — the endpoint edges of `a`, of `b`,
+    /// the traced edges, the planar edges, in that order (a polygon once per edge).
+    pub fn receivers(&self) -> impl Iterator<Item = PolygonId> + '_ {
+        self.endpoint_edges
+            .iter()
+            .flatten()
+            .map(|e| e.receiver)
+            .chain(self.traced.iter().map(|e| e.receiver))
+            .chain(self.planar.iter().map(|e| e.edge.receiver))
+    }
+
+    /// Its number of shadow edges (endpoint, traced and planar).
+    pub fn edge_count(&self) -> usize {
+        self.receivers().count()
+    }
+}
+
 fn lerp_q(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
     [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
 }
