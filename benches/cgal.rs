@@ -9,6 +9,9 @@
 //! Every pair is checked for identical output before it is timed. Report: `docs/bench/cgal.md`.
 //! Run: `cargo bench --features cgal --bench cgal -- --quick`.
 
+#[path = "support/box_stack.rs"]
+mod box_stack;
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use penumbra::arrangement::Arrangement;
 use penumbra::compare::{cgal as cg, ArrangementSummary, Region};
@@ -25,12 +28,7 @@ type P = Point2<Q>;
 
 /// The benchmark scene of step `n` (`penumbra::scene::grid::box_stack_benchmark`).
 fn grid(n: usize) -> Scene {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/testdata/discontinuitymesh/box-stack.obj"
-    );
-    let text = std::fs::read_to_string(path).expect("box-stack.obj next to the repository");
-    box_stack_benchmark(&text, n).expect("valid grid")
+    box_stack_benchmark(&box_stack::box_stack_obj(), n).expect("valid grid")
 }
 
 /// `n` random segments in a square of side 2^24 with lengths for about `n` crossings, plus

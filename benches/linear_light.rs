@@ -4,6 +4,9 @@
 //! `docs/bench/linear-light.md` (scene sizes and counts there come from
 //! `examples/linear_light_report.rs`).
 
+#[path = "support/box_stack.rs"]
+mod box_stack;
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use penumbra::scene::grid::{box_stack_linear_benchmark, boxes_under_linear_light};
 use penumbra::scene::{Light, Scene};
@@ -12,12 +15,7 @@ use penumbra::visibility::{critical_points, critical_points_sweep};
 use std::time::Duration;
 
 fn stack(n: usize) -> Scene {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/testdata/discontinuitymesh/box-stack.obj"
-    );
-    let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
-    box_stack_linear_benchmark(&text, n).expect("valid grid")
+    box_stack_linear_benchmark(&box_stack::box_stack_obj(), n).expect("valid grid")
 }
 
 fn bench(c: &mut Criterion) {

@@ -5,6 +5,9 @@
 //! placed along the sun direction (azimuth 210°, elevation 65°) 200 units from the grid's
 //! centre (`scene::grid::box_stack_benchmark`). Report: `docs/bench/point-light.md`.
 
+#[path = "support/box_stack.rs"]
+mod box_stack;
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use penumbra::num::filter;
 use penumbra::scene::grid::box_stack_benchmark;
@@ -14,12 +17,7 @@ use std::time::Duration;
 
 /// The benchmark scene of step `n` (`penumbra::scene::grid::box_stack_benchmark`).
 pub fn grid(n: usize) -> Scene {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/testdata/discontinuitymesh/box-stack.obj"
-    );
-    let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
-    box_stack_benchmark(&text, n).expect("valid grid")
+    box_stack_benchmark(&box_stack::box_stack_obj(), n).expect("valid grid")
 }
 
 fn bench(c: &mut Criterion) {

@@ -7,6 +7,9 @@
 //! `cargo run --release --example linear_light_report -- [GRID_STEPS] [BOX_GRIDS]`, each a
 //! comma-separated list (default `1,2` and `1,2,3`).
 
+#[path = "../benches/support/box_stack.rs"]
+mod box_stack;
+
 use penumbra::num::filter;
 use penumbra::scene::grid::{box_stack_linear_benchmark, boxes_under_linear_light};
 use penumbra::scene::{Light, Scene};
@@ -15,12 +18,7 @@ use penumbra::visibility::{critical_points, critical_points_sweep};
 use std::time::Instant;
 
 fn stack_grid(n: usize) -> Scene {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/testdata/discontinuitymesh/box-stack.obj"
-    );
-    let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
-    box_stack_linear_benchmark(&text, n).expect("valid grid")
+    box_stack_linear_benchmark(&box_stack::box_stack_obj(), n).expect("valid grid")
 }
 
 /// Scenes with more edges are not run by the brute force (O(E³) edge triples).

@@ -4,6 +4,9 @@
 //! `cargo run --release --example point_light_report -- [GRID_STEPS] [SOUP_SIZES]`, each a
 //! comma-separated list (default `1,2,3` and `50,200`).
 
+#[path = "../benches/support/box_stack.rs"]
+mod box_stack;
+
 use penumbra::kernel::Point3;
 use penumbra::num::filter::{self, Pred};
 use penumbra::num::{RationalBackend, Q};
@@ -13,12 +16,7 @@ use penumbra::shadow::{point_light_shadows, Options, Shadows};
 use std::time::Instant;
 
 fn grid(n: usize) -> Scene {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/testdata/discontinuitymesh/box-stack.obj"
-    );
-    let text = std::fs::read_to_string(path).expect("box-stack.obj in ../shared/testdata");
-    box_stack_benchmark(&text, n).expect("valid grid")
+    box_stack_benchmark(&box_stack::box_stack_obj(), n).expect("valid grid")
 }
 
 /// `count` random triangles, each inside its own unit cell of a k × k × 3 block (so none

@@ -15,6 +15,11 @@ fn qv(v: [i64; 3]) -> [Q; 3] {
     v.map(Q::from_i64_exact)
 }
 
+/// `aligned_parameters` for the light `a b` and the lines through `lq[i][0]`, `lq[i][1]`.
+fn aligned(a: &[Q; 3], b: &[Q; 3], lq: &[[[Q; 3]; 2]; 3]) -> Aligned<Q> {
+    aligned_parameters(a, b, lq.each_ref().map(|[p, q]| [p, q]))
+}
+
 fn sv(v: &[Q; 3]) -> [Surd<Q>; 3] {
     v.clone().map(Surd::rational)
 }
@@ -61,15 +66,7 @@ fn check(
 ) -> Result<(), TestCaseError> {
     let (aq, bq) = (qv(a), qv(b));
     let lq = ls.map(|[p, q]| [qv(p), qv(q)]);
-    let got = aligned_parameters(
-        &aq,
-        &bq,
-        [
-            [&lq[0][0], &lq[0][1]],
-            [&lq[1][0], &lq[1][1]],
-            [&lq[2][0], &lq[2][1]],
-        ],
-    );
+    let got = aligned(&aq, &bq, &lq);
     let line = |p: &[Q; 3], q: &[Q; 3]| {
         Line::through(&Point3::new(p.clone()), &Point3::new(q.clone())).unwrap()
     };
@@ -165,30 +162,14 @@ fn saddle_lines_hand_derived() {
     // light from (0, 0, 1) to (2, 2, 1): x = y = 2t, z = 1 → 4t² = 1 → t = 1/2 (t = -1/2 too)
     let (aq, bq) = (qv([0, 0, 1]), qv([2, 2, 1]));
     let lq = ls.map(|[p, q]| [qv(p), qv(q)]);
-    let got = aligned_parameters(
-        &aq,
-        &bq,
-        [
-            [&lq[0][0], &lq[0][1]],
-            [&lq[1][0], &lq[1][1]],
-            [&lq[2][0], &lq[2][1]],
-        ],
-    );
+    let got = aligned(&aq, &bq, &lq);
     let h = Q::from_ratio(1, 2);
     assert_eq!(
         got,
         Aligned::Finite(vec![Surd::rational(-h.clone()), Surd::rational(h)])
     );
     // light from (0, 0, 2) to (1, 1, 2): t² = 2 → t = ±√2
-    let got = aligned_parameters(
-        &qv([0, 0, 2]),
-        &qv([1, 1, 2]),
-        [
-            [&lq[0][0], &lq[0][1]],
-            [&lq[1][0], &lq[1][1]],
-            [&lq[2][0], &lq[2][1]],
-        ],
-    );
+    let got = aligned(&qv([0, 0, 2]), &qv([1, 1, 2]), &lq);
     let z = Q::from_i64_exact(0);
     let one = Q::from_i64_exact(1);
     let want = [
@@ -205,15 +186,7 @@ fn saddle_lines_hand_derived() {
     // a light along a line of the other ruling (y = 0 axis direction... the line x = 0, z = 0
     // is one of the inputs' ruling; the line y = 0, z = 0 is of the other): every point of it
     // sees the three lines aligned (the light lies on their swath)
-    let got = aligned_parameters(
-        &qv([0, 0, 0]),
-        &qv([1, 0, 0]),
-        [
-            [&lq[0][0], &lq[0][1]],
-            [&lq[1][0], &lq[1][1]],
-            [&lq[2][0], &lq[2][1]],
-        ],
-    );
+    let got = aligned(&qv([0, 0, 0]), &qv([1, 0, 0]), &lq);
     assert_eq!(got, Aligned::Everywhere);
 }
 
