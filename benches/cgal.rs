@@ -109,7 +109,14 @@ fn arrangements(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500));
     for n in [1usize, 2] {
         let scene = grid(n);
-        let sh = point_light_shadows(&scene, &Options { threads: Some(1) }).unwrap();
+        let sh = point_light_shadows(
+            &scene,
+            &Options {
+                threads: Some(1),
+                ..Default::default()
+            },
+        )
+        .unwrap();
         let sets: Vec<Vec<[P; 2]>> = sh
             .receivers
             .iter()
@@ -160,7 +167,10 @@ fn shadows(c: &mut Criterion) {
     g.sample_size(10)
         .measurement_time(Duration::from_secs(5))
         .warm_up_time(Duration::from_millis(500));
-    let opts = Options { threads: Some(1) };
+    let opts = Options {
+        threads: Some(1),
+        ..Default::default()
+    };
     // Grid steps 1 and 2; `PENUMBRA_BENCH_AWG_MAX=N` goes up to step N.
     let max: usize = std::env::var("PENUMBRA_BENCH_AWG_MAX")
         .ok()

@@ -9,7 +9,7 @@
 mod box_stack;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use penumbra::num::filter;
+use penumbra::num::filter::Arithmetic;
 use penumbra::scene::grid::box_stack_benchmark;
 use penumbra::scene::Scene;
 use penumbra::shadow::{point_light_shadows, Options};
@@ -28,16 +28,20 @@ fn bench(c: &mut Criterion) {
     for n in [1usize, 2, 3] {
         let scene = grid(n);
         let faces = scene.polygons.len();
-        let opts = Options { threads: Some(1) };
-        g.bench_with_input(BenchmarkId::new("filtered", faces), &scene, |b, s| {
-            filter::set_always_exact(false);
-            b.iter(|| point_light_shadows(s, &opts).unwrap())
-        });
-        g.bench_with_input(BenchmarkId::new("always_exact", faces), &scene, |b, s| {
-            filter::set_always_exact(true);
-            b.iter(|| point_light_shadows(s, &opts).unwrap());
-            filter::set_always_exact(false);
-        });
+        for mode in [Arithmetic::Filtered, Arithmetic::Exact] {
+            let opts = Options {
+                threads: Some(1),
+                arithmetic: mode,
+            };
+            let name = if mode == Arithmetic::Exact {
+                "always_exact"
+            } else {
+                mode.name()
+            };
+            g.bench_with_input(BenchmarkId::new(name, faces), &scene, |b, s| {
+                b.iter(|| point_light_shadows(s, &opts).unwrap())
+            });
+        }
     }
     g.finish();
 }

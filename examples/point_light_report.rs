@@ -8,7 +8,7 @@
 mod box_stack;
 
 use penumbra::kernel::Point3;
-use penumbra::num::filter::{self, Pred};
+use penumbra::num::filter::{Arithmetic, Pred};
 use penumbra::num::{RationalBackend, Q};
 use penumbra::scene::grid::box_stack_benchmark;
 use penumbra::scene::{Light, Scene};
@@ -68,12 +68,16 @@ fn soup(count: usize, seed: u64) -> Scene {
     b.build().expect("valid soup")
 }
 
-fn best_of(scene: &Scene, runs: usize) -> (Shadows, f64) {
+fn best_of(scene: &Scene, runs: usize, arithmetic: Arithmetic) -> (Shadows, f64) {
     let mut best = f64::INFINITY;
     let mut last = None;
     for _ in 0..runs {
         let t = Instant::now();
-        let s = point_light_shadows(scene, &Options { threads: Some(1) }).unwrap();
+        let opts = Options {
+            threads: Some(1),
+            arithmetic,
+        };
+        let s = point_light_shadows(scene, &opts).unwrap();
         best = best.min(t.elapsed().as_secs_f64());
         last = Some(s);
     }
@@ -81,11 +85,8 @@ fn best_of(scene: &Scene, runs: usize) -> (Shadows, f64) {
 }
 
 fn row(name: &str, scene: &Scene) {
-    filter::set_always_exact(false);
-    let (s, t) = best_of(scene, 3);
-    filter::set_always_exact(true);
-    let (_, te) = best_of(scene, 3);
-    filter::set_always_exact(false);
+    let (s, t) = best_of(scene, 3, Arithmetic::Filtered);
+    let (_, te) = best_of(scene, 3, Arithmetic::Exact);
     let m = &s.lights[0].map;
     let chart_edges: usize = m.sectors.iter().map(|x| x.arrangement.num_edges()).sum();
     println!(

@@ -21,8 +21,9 @@ use crate::num::{RationalBackend, Q};
 use crate::scene::{Light, Scene, SceneBuilder, SceneError};
 use proptest::prelude::*;
 
-/// Scene data ready for a [`SceneBuilder`]: laminae first, then boxes, then point lights.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// Scene data ready for a [`SceneBuilder`]: laminae first, then boxes, then point lights,
+/// then linear lights.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct SceneSpec {
     /// Laminae (simple planar polygons, two-sided).
     pub laminae: Vec<Vec<Point3<Q>>>,
@@ -30,6 +31,8 @@ pub struct SceneSpec {
     pub boxes: Vec<[Point3<Q>; 2]>,
     /// Point lights.
     pub lights: Vec<Point3<Q>>,
+    /// Linear lights (segments `[a, b]`).
+    pub linear: Vec<[Point3<Q>; 2]>,
 }
 
 impl SceneSpec {
@@ -45,7 +48,36 @@ impl SceneSpec {
         for l in &self.lights {
             b.add_light(Light::Point(l.clone()));
         }
+        for [p, q] in &self.linear {
+            b.add_light(Light::Linear([p.clone(), q.clone()]));
+        }
         b
+    }
+
+    /// Every coordinate multiplied by `f` (exactly): the same scene up to scale, with the
+    /// same degeneracies. With `f = 1/10` its coordinates are decimals like `0.3`, which are
+    /// not doubles.
+    ///
+    /// ```
+    /// use penumbra::generators::SceneSpec;
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::{RationalBackend, Q};
+    /// let s = SceneSpec { lights: vec![Point3::from_i64(3, 0, 5)], ..SceneSpec::default() };
+    /// let t = s.scaled(&Q::from_ratio(1, 10));
+    /// assert_eq!(t.lights[0].coord(0), &Q::from_ratio(3, 10));
+    /// ```
+    pub fn scaled(&self, f: &Q) -> SceneSpec {
+        let s = |p: &Point3<Q>| Point3::new([0, 1, 2].map(|k| p.coord(k).clone() * f.clone()));
+        SceneSpec {
+            laminae: self
+                .laminae
+                .iter()
+                .map(|l| l.iter().map(s).collect())
+                .collect(),
+            boxes: self.boxes.iter().map(|[a, b]| [s(a), s(b)]).collect(),
+            lights: self.lights.iter().map(s).collect(),
+            linear: self.linear.iter().map(|[a, b]| [s(a), s(b)]).collect(),
+        }
     }
 
     /// The validated scene (see `docs/scene.md` for the checks).
@@ -107,6 +139,7 @@ pub fn grid_boxes_spec() -> impl Strategy<Value = SceneSpec> {
             .map(|((x, y, z), (dx, dy, dz))| [pt(x, y, z), pt(x + dx, y + dy, z + dz)])
             .collect(),
         lights,
+        linear: Vec::new(),
     })
 }
 
@@ -142,6 +175,7 @@ pub fn stacked_boxes_spec() -> impl Strategy<Value = SceneSpec> {
                 laminae: vec![floor()],
                 boxes,
                 lights,
+                linear: Vec::new(),
             }
         })
 }
@@ -178,6 +212,7 @@ pub fn touching_laminae_spec() -> impl Strategy<Value = SceneSpec> {
                 laminae,
                 boxes: Vec::new(),
                 lights,
+                linear: Vec::new(),
             }
         })
 }
@@ -246,6 +281,7 @@ pub fn degenerate_lights_spec() -> impl Strategy<Value = SceneSpec> {
                     laminae: vec![floor(), wall.clone()],
                     boxes: vec![[pt(lo[0], lo[1], lo[2]), pt(hi[0], hi[1], hi[2])]],
                     lights,
+                    linear: Vec::new(),
                 }
             })
         })
@@ -306,10 +342,72 @@ pub fn generic_scene_spec() -> impl Strategy<Value = SceneSpec> {
                 })
                 .collect(),
             lights,
+            linear: Vec::new(),
         })
 }
 
 /// [`generic_scene_spec`], validated.
 pub fn generic_scene() -> impl Strategy<Value = Scene> {
     valid(generic_scene_spec())
+}
+
+/// **Decimal lattice**: [`grid_boxes_spec`] scaled by `1/10` — the same touching boxes and
+/// lattice lights, at coordinates such as `0.3` that no double represents. Floating point
+/// sees these degeneracies only up to rounding.
+pub fn decimal_boxes_spec() -> impl Strategy<Value = SceneSpec> {
+    grid_boxes_spec().prop_map(|s| s.scaled(&q(1, 10)))
+}
+
+/// [`decimal_boxes_spec`], validated.
+pub fn decimal_boxes() -> impl Strategy<Value = Scene> {
+    valid(decimal_boxes_spec())
+}
+
+/// **Linear lights along edges**: the floor and 1–2 unit lattice boxes (`x, y` in -3..=2,
+/// heights 1 or 2), lit by one linear light placed on one of the four top edges of the last
+/// box, chosen by `side`, from `s0` to `s1` edge lengths along it (`-2 <= s0 < s1 <= 2`):
+/// the light lies along the edge, covers it, sticks out of it or only touches its end
+/// (critical points at the light's ends). Variants move it off the edge: raised by one
+/// unit (parallel to the edge), or tilted from above the edge down to beside the box, so
+/// that it crosses the plane of the box's top face and may end in the floor's plane (face
+/// critical points).
+pub fn linear_lights_spec() -> impl Strategy<Value = SceneSpec> {
+    (
+        prop::collection::vec((-3i64..=2, -3i64..=2, 1i64..=2), 1..=2),
+        0usize..4,
+        (-2i64..=1).prop_flat_map(|s0| (Just(s0), s0 + 1..=2)),
+        0usize..3,
+    )
+        .prop_map(|(bs, side, (s0, s1), variant)| {
+            let &(x, y, h) = bs.last().expect("one box");
+            // the top edge's start, direction and the outward normal of its side face
+            let (o, d, out) = [
+                ((x, y), (1, 0), (0, -1)),
+                ((x + 1, y), (0, 1), (1, 0)),
+                ((x + 1, y + 1), (-1, 0), (0, 1)),
+                ((x, y + 1), (0, -1), (-1, 0)),
+            ][side];
+            let at = |s: i64, off: i64, z: i64| {
+                pt(o.0 + s * d.0 + off * out.0, o.1 + s * d.1 + off * out.1, z)
+            };
+            let light = match variant {
+                0 => [at(s0, 0, h), at(s1, 0, h)],
+                1 => [at(s0, 0, h + 1), at(s1, 0, h + 1)],
+                _ => [at(s0, 0, h + 1), at(s1, 1, h - 1)],
+            };
+            SceneSpec {
+                laminae: vec![floor()],
+                boxes: bs
+                    .iter()
+                    .map(|&(x, y, h)| [pt(x, y, 0), pt(x + 1, y + 1, h)])
+                    .collect(),
+                lights: Vec::new(),
+                linear: vec![light],
+            }
+        })
+}
+
+/// [`linear_lights_spec`], validated.
+pub fn linear_lights() -> impl Strategy<Value = Scene> {
+    valid(linear_lights_spec())
 }

@@ -4,6 +4,7 @@
 use penumbra::io::demo::DEMOS;
 use penumbra::io::shadows_cli::{run_file, run_scene};
 use penumbra::io::stab_json::run_stab;
+use penumbra::num::filter::Arithmetic;
 use penumbra::num::Q;
 use penumbra::scene::Scene;
 use penumbra::shadow::Options;
@@ -11,17 +12,23 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const USAGE: &str = "usage:
-  penumbra shadows SCENE --out DIR [--threads N] [--timings]
-                                 exact point-light shadows: DIR/report.json and SVG pictures
+  penumbra shadows SCENE --out DIR [--threads N] [--timings] [--arithmetic MODE]
+                                 exact point- and linear-light shadows: DIR/report.json and SVGs
+                                 (MODE: filtered, the default; exact; f64, uncertified)
   penumbra demo [--out DIR]      the built-in scenes of the paper's figures (default DIR: demo-out)
   penumbra stab FILE             lines through four lines or segments (JSON in, JSON out)
   penumbra arrange FILE [--compare cgal]
                                  exact segment arrangement counts (JSON), optionally vs CGAL
+  penumbra bench accuracy [--quick] [--json] [--cases N] [--family NAME]... [--out DIR]
+                                 time and wrong results per arithmetic mode and scene family;
+                                 the full run (no --quick, no --json) writes DIR (default
+                                 docs/bench)/accuracy.md and accuracy.svg (feature proptest)
   penumbra --help";
 
 struct Flags {
     out: Option<PathBuf>,
     threads: Option<usize>,
+    arithmetic: Arithmetic,
     timings: bool,
     rest: Vec<String>,
 }
@@ -30,6 +37,7 @@ fn flags(args: &[String]) -> Result<Flags, String> {
     let mut f = Flags {
         out: None,
         threads: None,
+        arithmetic: Arithmetic::Filtered,
         timings: false,
         rest: Vec::new(),
     };
@@ -46,6 +54,14 @@ fn flags(args: &[String]) -> Result<Flags, String> {
                     return Err("--threads must be at least 1".into());
                 }
                 f.threads = Some(n);
+            }
+            "--arithmetic" => {
+                let m = it
+                    .next()
+                    .ok_or("--arithmetic needs f64, filtered or exact")?;
+                f.arithmetic = Arithmetic::parse(m).ok_or_else(|| {
+                    format!("--arithmetic: {m:?} is not one of f64, filtered, exact")
+                })?;
             }
             "--timings" => f.timings = true,
             s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}")),
@@ -71,7 +87,10 @@ fn main() -> ExitCode {
             let (Some(out), [scene]) = (&f.out, f.rest.as_slice()) else {
                 return fail(USAGE);
             };
-            let opts = Options { threads: f.threads };
+            let opts = Options {
+                threads: f.threads,
+                arithmetic: f.arithmetic,
+            };
             match run_file(Path::new(scene), out, &opts, f.timings) {
                 Ok(s) => {
                     println!("penumbra: {s}, in {}", out.display());
@@ -89,7 +108,10 @@ fn main() -> ExitCode {
                 return fail(USAGE);
             }
             let out = f.out.unwrap_or_else(|| PathBuf::from("demo-out"));
-            let opts = Options { threads: f.threads };
+            let opts = Options {
+                threads: f.threads,
+                arithmetic: f.arithmetic,
+            };
             for d in DEMOS {
                 let scene = match Scene::from_json_str(d.json, Path::new(".")) {
                     Ok(s) => s,
@@ -107,6 +129,9 @@ fn main() -> ExitCode {
                 }
             }
             ExitCode::SUCCESS
+        }
+        "bench" if args.get(1).map(String::as_str) == Some("accuracy") => {
+            bench_accuracy(&args[2..])
         }
         "--help" | "-h" if args.len() == 1 => {
             println!("{USAGE}");
@@ -159,4 +184,78 @@ fn arrange(args: &[String]) -> ExitCode {
 fn fail(msg: &str) -> ExitCode {
     eprintln!("penumbra: {msg}");
     ExitCode::from(2)
+}
+
+#[cfg(feature = "proptest")]
+fn bench_accuracy(args: &[String]) -> ExitCode {
+    use penumbra::io::accuracy::{self, AccuracyOptions};
+    let mut opts = AccuracyOptions::full();
+    let (mut quick, mut json, mut out, mut cases, mut families) =
+        (false, false, None, None, Vec::new());
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--quick" => quick = true,
+            "--json" => json = true,
+            "--out" => match it.next() {
+                Some(d) => out = Some(PathBuf::from(d)),
+                None => return fail("--out needs a directory"),
+            },
+            "--cases" => match it.next().map(|n| n.parse::<usize>()) {
+                Some(Ok(n)) if n > 0 => cases = Some(n),
+                _ => return fail("--cases needs a positive number"),
+            },
+            "--family" => match it.next() {
+                Some(f) => families.push(f.clone()),
+                None => return fail("--family needs a name"),
+            },
+            s => return fail(&format!("bench accuracy: unknown argument {s:?}\n{USAGE}")),
+        }
+    }
+    if quick {
+        opts = AccuracyOptions::quick();
+    }
+    if let Some(n) = cases {
+        opts.cases = n;
+    }
+    if !families.is_empty() {
+        opts.families = Some(families);
+    }
+    // Plain f64 decisions may trip internal assertions; the pipeline turns those into errors
+    // of the f64 mode (counted in the table). Their panic messages are noise here.
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if !penumbra::num::filter::plain_f64() {
+            default_hook(info);
+        }
+    }));
+    let rows = match accuracy::run(&opts) {
+        Ok(r) => r,
+        Err(e) => return fail(&format!("bench accuracy: {e}")),
+    };
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&accuracy::rows_json(&rows)).expect("serializable")
+        );
+    } else {
+        print!("{}", accuracy::table(&rows));
+    }
+    if !quick && !json || out.is_some() {
+        let dir = out.unwrap_or_else(|| PathBuf::from("docs/bench"));
+        match accuracy::write_report(&dir, &rows, &opts) {
+            Ok(files) => {
+                for f in files {
+                    eprintln!("penumbra: wrote {}", f.display());
+                }
+            }
+            Err(e) => return fail(&format!("bench accuracy: {}: {e}", dir.display())),
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+#[cfg(not(feature = "proptest"))]
+fn bench_accuracy(_: &[String]) -> ExitCode {
+    fail("bench accuracy needs the scene generators: build with --features proptest")
 }

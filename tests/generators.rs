@@ -7,16 +7,27 @@ mod common;
 
 use common::raycast::{check_faces_by_ray_casting, check_map_faces};
 use penumbra::generators::{
-    degenerate_lights, generic_scene, grid_boxes, regulus_segments, stacked_boxes, touching_laminae,
+    decimal_boxes, degenerate_lights, generic_scene, grid_boxes, linear_lights, regulus_segments,
+    stacked_boxes, touching_laminae,
 };
 use penumbra::kernel::{meets_segment, stab_flats, stab_segments, Flat, Line};
 use penumbra::kernel::{SegmentTransversals, Transversals};
+use penumbra::scene::Light;
 use penumbra::scene::Scene;
+use penumbra::shadow::linear_light_shadows;
 use penumbra::shadow::{point_light_shadows, Options};
+use penumbra::visibility::critical_points;
 use proptest::prelude::*;
 
 fn check(scene: &Scene) {
-    let s = point_light_shadows(scene, &Options { threads: Some(1) }).expect("pipeline");
+    let s = point_light_shadows(
+        scene,
+        &Options {
+            threads: Some(1),
+            ..Default::default()
+        },
+    )
+    .expect("pipeline");
     for ra in &s.receivers {
         ra.arrangement.map().validate().expect("receiver map valid");
     }
@@ -53,6 +64,11 @@ proptest! {
     }
 
     #[test]
+    fn decimal_boxes_match_ray_casting(scene in decimal_boxes()) {
+        check(&scene);
+    }
+
+    #[test]
     fn regulus_has_a_family_of_transversals(segs in regulus_segments()) {
         let flats: Vec<Flat<_>> = segs
             .iter()
@@ -79,5 +95,21 @@ proptest! {
                 prop_assert!(!c.is_empty());
             }
         }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+
+    /// Linear lights along, above and across box edges: the sweep finds exactly the brute
+    /// force's critical points, and the linear-light pipeline completes.
+    #[test]
+    fn linear_lights_sweep_matches_the_brute_force(scene in linear_lights()) {
+        let Some(Light::Linear([a, b])) = scene.lights.first() else {
+            panic!("the family has one linear light");
+        };
+        let (brute, _) = critical_points(&scene, a, b);
+        common::sweep::check_sweep(&scene, a, b, &brute);
+        linear_light_shadows(&scene, 0).expect("linear-light shadows");
     }
 }

@@ -241,8 +241,22 @@ fn cyclic_overlap_needs_no_splitting() {
 #[test]
 fn report_is_deterministic_across_thread_counts() {
     let scene = cyclic_scene();
-    let one = point_light_shadows(&scene, &Options { threads: Some(1) }).unwrap();
-    let two = point_light_shadows(&scene, &Options { threads: Some(2) }).unwrap();
+    let one = point_light_shadows(
+        &scene,
+        &Options {
+            threads: Some(1),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let two = point_light_shadows(
+        &scene,
+        &Options {
+            threads: Some(2),
+            ..Default::default()
+        },
+    )
+    .unwrap();
     let a = serde_json::to_string(&report(&scene, &one, false)).unwrap();
     let b = serde_json::to_string(&report(&scene, &two, false)).unwrap();
     assert_eq!(a, b);

@@ -4,7 +4,7 @@
 //! See [`Arrangement`] and `docs/arrangement.md` for semantics, determinism and complexity.
 
 use crate::kernel::{orient2d, Point2};
-use crate::num::{RationalBackend, Sign, Q};
+use crate::num::{div_decided, RationalBackend, Sign, Q};
 use crate::topology::{FaceId, FaceSpec, HalfEdgeId, PlanarMap, RotationSystem, VertexId};
 use std::cmp::Ordering;
 
@@ -105,7 +105,7 @@ fn crossing(p: &Point2<Q>, q: &Point2<Q>, r: &Point2<Q>, s: &Point2<Q>) -> Point
     let rpy = r.coords()[1].clone() - py.clone();
     let den = d1x.clone() * d2y.clone() - d1y.clone() * d2x.clone();
     let num = rpx * d2y - rpy * d2x;
-    let t = num / den;
+    let t = div_decided(num, den);
     Point2::new([px + t.clone() * d1x, py + t * d1y])
 }
 
@@ -525,8 +525,10 @@ impl Arrangement {
                 }
                 let uy = &pu.coords()[1];
                 let y = uy.clone()
-                    + (pv.coords()[1].clone() - uy.clone()) * (px.clone() - ux.clone())
-                        / (vx.clone() - ux.clone());
+                    + div_decided(
+                        (pv.coords()[1].clone() - uy.clone()) * (px.clone() - ux.clone()),
+                        vx.clone() - ux.clone(),
+                    );
                 (y, Ok(e))
             };
             if best.as_ref().is_none_or(|b| hit.0 > b.0) {
@@ -725,8 +727,10 @@ impl Arrangement {
             } else {
                 let uk = &pu.coords()[k];
                 let t = uk.clone()
-                    + (pv.coords()[k].clone() - uk.clone()) * (mf.clone() - uf.clone())
-                        / (vf.clone() - uf.clone());
+                    + div_decided(
+                        (pv.coords()[k].clone() - uk.clone()) * (mf.clone() - uf.clone()),
+                        vf.clone() - uf.clone(),
+                    );
                 consider(t);
             }
         }

@@ -1,4 +1,6 @@
 //! Layer 7 — input/output of the command-line tool.
+#[cfg(feature = "proptest")]
+pub mod accuracy;
 pub mod arrange_json;
 pub mod demo;
 pub mod report;

@@ -20,7 +20,7 @@
 //! predicate decides ([`orient3d_adaptive`], within its proven range), before exact rationals.
 
 use super::point::Point3;
-use crate::num::filter::{record, Pred};
+use crate::num::filter::{record, record_unchecked, Arithmetic, Pred};
 use crate::num::{Interval, RationalBackend, Ring, Sign};
 
 /// A point of the plane with exact coordinates and an f64 shadow.
@@ -300,9 +300,16 @@ pub fn orient3d_fixed(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Opt
 /// assert_eq!(orient2d(&p(0, 0), &p(1, 1), &p(2, 2)), Sign::Zero);
 /// ```
 pub fn orient2d<R: RationalBackend>(p: &Point2<R>, q: &Point2<R>, r: &Point2<R>) -> Sign {
-    if crate::num::filter::always_exact() {
-        record(Pred::Orient2d, false);
-        return orient2d_exact(p, q, r);
+    match crate::num::filter::arithmetic() {
+        Arithmetic::Filtered => {}
+        Arithmetic::Exact => {
+            record(Pred::Orient2d, false);
+            return orient2d_exact(p, q, r);
+        }
+        Arithmetic::F64 => {
+            record_unchecked(Pred::Orient2d);
+            return orient2d_f64(p.approx, q.approx, r.approx);
+        }
     }
     if p.f64_exact && q.f64_exact && r.f64_exact {
         if let Some(s) = orient2d_static(p.approx, q.approx, r.approx) {
@@ -353,7 +360,7 @@ pub fn orient3d<R: RationalBackend>(
     let mut zero_column = false;
     if doubles {
         let (decided, sign, zero) = semi_static3(p.approx(), q.approx(), r.approx(), s.approx());
-        if decided & !crate::num::filter::always_exact() {
+        if decided & (crate::num::filter::arithmetic() == Arithmetic::Filtered) {
             record(Pred::Orient3d, true);
             return sign;
         }
@@ -372,9 +379,16 @@ fn orient3d_slow<R: RationalBackend>(
     doubles: bool,
     zero_column: bool,
 ) -> Sign {
-    if crate::num::filter::always_exact() {
-        record(Pred::Orient3d, false);
-        return orient3d_exact(p, q, r, s);
+    match crate::num::filter::arithmetic() {
+        Arithmetic::Filtered => {}
+        Arithmetic::Exact => {
+            record(Pred::Orient3d, false);
+            return orient3d_exact(p, q, r, s);
+        }
+        Arithmetic::F64 => {
+            record_unchecked(Pred::Orient3d);
+            return orient3d_f64(p.approx(), q.approx(), r.approx(), s.approx());
+        }
     }
     if zero_column {
         record(Pred::Orient3d, true);

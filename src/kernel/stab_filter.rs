@@ -202,6 +202,19 @@ pub fn stab_count_exact<R: RationalBackend>(lines: &[[Point3<R>; 2]; 4]) -> usiz
 /// assert!(matches!(stab_count(&gen), 0 | 2));
 /// ```
 pub fn stab_count<R: RationalBackend>(lines: &[[Point3<R>; 2]; 4]) -> usize {
+    match filter::arithmetic() {
+        filter::Arithmetic::Filtered => {}
+        filter::Arithmetic::Exact => return stab_count_exact(lines),
+        filter::Arithmetic::F64 => {
+            let approx: [[[f64; 3]; 2]; 4] =
+                [0, 1, 2, 3].map(|i| [lines[i][0].approx(), lines[i][1].approx()]);
+            if let Some(n) = stab_count_in::<f64>(&approx) {
+                filter::record_unchecked(Pred::Stab);
+                filter::built(Construction::Stabber);
+                return n;
+            }
+        }
+    }
     let enc: [[[Interval; 3]; 2]; 4] =
         [0, 1, 2, 3].map(|i| [lines[i][0].enclose(), lines[i][1].enclose()]);
     if let Some(n) = stab_count_in::<Interval>(&enc) {

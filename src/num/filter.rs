@@ -58,6 +58,7 @@ const NC: usize = 3;
 thread_local! {
     static FILTERED: [Cell<u64>; NP] = const { [const { Cell::new(0) }; NP] };
     static EXACT: [Cell<u64>; NP] = const { [const { Cell::new(0) }; NP] };
+    static UNCHECKED: [Cell<u64>; NP] = const { [const { Cell::new(0) }; NP] };
     static BUILT: [Cell<u64>; NC] = const { [const { Cell::new(0) }; NC] };
 }
 
@@ -70,6 +71,14 @@ pub fn record(p: Pred, filtered: bool) {
     } else {
         EXACT.with(|c| c[i].set(c[i].get() + 1));
     }
+}
+
+/// Records one decision of `p` taken by plain f64 evaluation ([`Arithmetic::F64`]): not
+/// certified.
+#[inline]
+pub fn record_unchecked(p: Pred) {
+    let i = p as usize;
+    UNCHECKED.with(|c| c[i].set(c[i].get() + 1));
 }
 
 /// Records one construction of kind `c`.
@@ -96,6 +105,7 @@ pub fn built(c: Construction) {
 pub struct Stats {
     filtered: [u64; NP],
     exact: [u64; NP],
+    unchecked: [u64; NP],
     built: [u64; NC],
 }
 
@@ -108,6 +118,10 @@ impl Stats {
     pub fn exact(&self, p: Pred) -> u64 {
         self.exact[p as usize]
     }
+    /// Decisions of `p` taken by uncertified f64 evaluation ([`Arithmetic::F64`] mode).
+    pub fn unchecked(&self, p: Pred) -> u64 {
+        self.unchecked[p as usize]
+    }
     /// Constructions of kind `c`.
     pub fn built(&self, c: Construction) -> u64 {
         self.built[c as usize]
@@ -117,19 +131,23 @@ impl Stats {
         for i in 0..NP {
             self.filtered[i] += o.filtered[i];
             self.exact[i] += o.exact[i];
+            self.unchecked[i] += o.unchecked[i];
         }
         for i in 0..NC {
             self.built[i] += o.built[i];
         }
     }
-    /// A JSON object `{"predicates": {name: {"filtered": n, "exact": m}}, "constructions": {..}}`.
+    /// A JSON object `{"predicates": {name: {"filtered": n, "exact": m}}, "constructions": {..}}`;
+    /// a predicate's entry also has `"unchecked": k` when `k > 0` decisions were taken in
+    /// plain f64 ([`Arithmetic::F64`]).
     pub fn to_json(&self) -> serde_json::Value {
         let mut preds = serde_json::Map::new();
         for p in Pred::ALL {
-            preds.insert(
-                p.name().to_string(),
-                serde_json::json!({"filtered": self.filtered(*p), "exact": self.exact(*p)}),
-            );
+            let mut e = serde_json::json!({"filtered": self.filtered(*p), "exact": self.exact(*p)});
+            if self.unchecked(*p) > 0 {
+                e["unchecked"] = self.unchecked(*p).into();
+            }
+            preds.insert(p.name().to_string(), e);
         }
         let mut cons = serde_json::Map::new();
         for c in Construction::ALL {
@@ -144,6 +162,7 @@ pub fn snapshot() -> Stats {
     let mut s = Stats::default();
     FILTERED.with(|c| (0..NP).for_each(|i| s.filtered[i] = c[i].get()));
     EXACT.with(|c| (0..NP).for_each(|i| s.exact[i] = c[i].get()));
+    UNCHECKED.with(|c| (0..NP).for_each(|i| s.unchecked[i] = c[i].get()));
     BUILT.with(|c| (0..NC).for_each(|i| s.built[i] = c[i].get()));
     s
 }
@@ -153,21 +172,114 @@ pub fn take() -> Stats {
     let s = snapshot();
     FILTERED.with(|c| c.iter().for_each(|x| x.set(0)));
     EXACT.with(|c| c.iter().for_each(|x| x.set(0)));
+    UNCHECKED.with(|c| c.iter().for_each(|x| x.set(0)));
     BUILT.with(|c| c.iter().for_each(|x| x.set(0)));
     s
 }
 
-static ALWAYS_EXACT: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+named_enum!(
+    /// How the counted predicates ([`Pred`]) decide a sign. The mode is per thread
+    /// ([`set_arithmetic`], [`with_arithmetic`]); the pipelines take it from their options and
+    /// set it on each of their worker threads.
+    ///
+    /// Only the *decisions* change with the mode: constructions (intersection points,
+    /// transversals, conics) stay exact rationals in every mode, and so do the comparisons of
+    /// already constructed numbers that no predicate filters.
+    Arithmetic {
+        /// Plain floating point, no guarantee: the predicates take the sign of their f64
+        /// evaluation on the coordinates' nearest doubles, never certified and never
+        /// recomputed. Exists to be measured (`penumbra bench accuracy`); a pipeline whose
+        /// decisions become inconsistent in this mode returns an error.
+        F64 => "f64",
+        /// The default: a proven floating-point filter decides when it can, exact arithmetic
+        /// otherwise. Results identical to [`Arithmetic::Exact`].
+        Filtered => "filtered",
+        /// Filters off: every decision in exact rationals (the backend [`crate::num::Q`] of
+        /// the build: GMP with feature `rug`, num-rational with `num` alone).
+        Exact => "exact",
+    }
+);
 
-/// Switches the filters off process-wide (`true`): every filtered predicate then decides in
-/// exact arithmetic, and counts the decision as exact. For measuring what the filters save
-/// (`benches/point_light.rs`); results are identical either way.
-pub fn set_always_exact(on: bool) {
-    ALWAYS_EXACT.store(on, std::sync::atomic::Ordering::Relaxed);
+impl Arithmetic {
+    /// The mode named `s` (`"f64"`, `"filtered"` or `"exact"`).
+    ///
+    /// ```
+    /// use penumbra::num::filter::Arithmetic;
+    /// assert_eq!(Arithmetic::parse("exact"), Some(Arithmetic::Exact));
+    /// assert_eq!(Arithmetic::parse("fast"), None);
+    /// ```
+    pub fn parse(s: &str) -> Option<Arithmetic> {
+        Arithmetic::ALL.iter().copied().find(|m| m.name() == s)
+    }
 }
 
-/// Whether the filters are switched off (see [`set_always_exact`]).
+#[allow(clippy::derivable_impls)] // the enum comes from a macro
+impl Default for Arithmetic {
+    fn default() -> Self {
+        Arithmetic::Filtered
+    }
+}
+
+thread_local! {
+    static MODE: Cell<Arithmetic> = const { Cell::new(Arithmetic::Filtered) };
+}
+
+/// The calling thread's arithmetic mode ([`Arithmetic::Filtered`] unless set).
+#[inline]
+pub fn arithmetic() -> Arithmetic {
+    MODE.with(|m| m.get())
+}
+
+/// Sets the calling thread's arithmetic mode; returns the previous one.
+///
+/// # Example
+/// ```
+/// use penumbra::kernel::{orient3d, Point3};
+/// use penumbra::num::filter::{self, Arithmetic, Pred};
+/// use penumbra::num::{Q, Sign};
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// let before = filter::set_arithmetic(Arithmetic::Exact);
+/// filter::take();
+/// let s = orient3d(&p(0, 0, 0), &p(1, 0, 0), &p(0, 1, 0), &p(0, 0, 1));
+/// assert_eq!(s, Sign::Positive);
+/// assert_eq!(filter::take().exact(Pred::Orient3d), 1); // no filter ran
+/// filter::set_arithmetic(before);
+/// ```
+pub fn set_arithmetic(mode: Arithmetic) -> Arithmetic {
+    MODE.with(|m| m.replace(mode))
+}
+
+/// Runs `f` with the calling thread's mode set to `mode`, then restores the previous mode
+/// (also when `f` panics).
+pub fn with_arithmetic<T>(mode: Arithmetic, f: impl FnOnce() -> T) -> T {
+    struct Restore(Arithmetic);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            set_arithmetic(self.0);
+        }
+    }
+    let _restore = Restore(set_arithmetic(mode));
+    f()
+}
+
+/// Switches the calling thread's filters off (`true`: [`Arithmetic::Exact`]) or back on
+/// (`false`: [`Arithmetic::Filtered`]). Results are identical either way.
+pub fn set_always_exact(on: bool) {
+    set_arithmetic(if on {
+        Arithmetic::Exact
+    } else {
+        Arithmetic::Filtered
+    });
+}
+
+/// Whether the calling thread decides everything exactly ([`Arithmetic::Exact`]).
 #[inline]
 pub fn always_exact() -> bool {
-    ALWAYS_EXACT.load(std::sync::atomic::Ordering::Relaxed)
+    arithmetic() == Arithmetic::Exact
+}
+
+/// Whether the calling thread decides in plain, uncertified f64 ([`Arithmetic::F64`]).
+#[inline]
+pub fn plain_f64() -> bool {
+    arithmetic() == Arithmetic::F64
 }

@@ -16,6 +16,6 @@ pub use parse::{
 };
 #[cfg(feature = "rug")]
 pub use rational::RugQ;
-pub use rational::{convert, to_ratio_string, NumQ, RationalBackend, Q};
+pub use rational::{convert, div_decided, to_ratio_string, NumQ, RationalBackend, BACKEND, Q};
 pub use ring::{ExactRing, Ring, Sign};
 pub use surd::{cmp_surds, Surd};

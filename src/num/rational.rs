@@ -90,6 +90,33 @@ pub trait RationalBackend:
     }
 }
 
+/// `a / b` where the caller's predicate decisions imply `b != 0`.
+///
+/// With exact decisions a zero `b` never gets here. Plain-f64 decisions
+/// ([`crate::num::filter::Arithmetic::F64`]) can contradict exact arithmetic, and then this
+/// panics with a message — a Rust panic, which the pipeline returns as an error of that mode
+/// — where GMP would raise `SIGFPE` and kill the process.
+///
+/// ```
+/// use penumbra::num::{div_decided, RationalBackend, Q};
+/// assert_eq!(div_decided(Q::from_i64_exact(3), Q::from_i64_exact(6)), Q::from_ratio(1, 2));
+/// assert!(std::panic::catch_unwind(|| div_decided(Q::from_i64_exact(1), Q::from_i64_exact(0))).is_err());
+/// ```
+pub fn div_decided<R: RationalBackend>(a: R, b: R) -> R {
+    assert!(
+        !b.is_zero(),
+        "division by zero: the sign decisions contradict exact arithmetic"
+    );
+    a / b
+}
+
+/// The name of [`Q`]'s backend: `"rug"` (GMP) or `"num"` (num-rational).
+#[cfg(all(feature = "rug", not(feature = "num")))]
+pub const BACKEND: &str = "rug";
+/// The name of [`Q`]'s backend: `"rug"` (GMP) or `"num"` (num-rational).
+#[cfg(not(all(feature = "rug", not(feature = "num"))))]
+pub const BACKEND: &str = "num";
+
 /// The default exact rational type selected by cargo features.
 #[cfg(all(feature = "rug", not(feature = "num")))]
 pub type Q = rug::Rational;

@@ -247,6 +247,17 @@ impl<R: RationalBackend> ExactRing for Surd<R> {
         if self.b.is_zero() {
             return self.a.exact_sign();
         }
+        match filter::arithmetic() {
+            filter::Arithmetic::Filtered => {}
+            filter::Arithmetic::Exact => {
+                filter::record(Pred::SurdSign, false);
+                return self.exact_sign_uncounted();
+            }
+            filter::Arithmetic::F64 => {
+                filter::record_unchecked(Pred::SurdSign);
+                return self.to_f64().sign().unwrap_or(Sign::Zero);
+            }
+        }
         if let Some(s) = self.enclose().sign() {
             filter::record(Pred::SurdSign, true);
             return s;
@@ -278,7 +289,17 @@ pub fn cmp_surds<R: RationalBackend>(x: &Surd<R>, y: &Surd<R>) -> Ordering {
             Sign::Positive => Ordering::Greater,
         };
     }
-    if let Some(s) = (x.enclose() - y.enclose()).sign() {
+    let decided = match filter::arithmetic() {
+        filter::Arithmetic::Filtered => (x.enclose() - y.enclose()).sign(),
+        filter::Arithmetic::Exact => None,
+        filter::Arithmetic::F64 => {
+            filter::record_unchecked(Pred::SurdCompare);
+            return (x.to_f64() - y.to_f64())
+                .partial_cmp(&0.0)
+                .unwrap_or(Ordering::Equal);
+        }
+    };
+    if let Some(s) = decided {
         filter::record(Pred::SurdCompare, true);
         return match s {
             Sign::Negative => Ordering::Less,

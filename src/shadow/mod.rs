@@ -28,7 +28,7 @@ pub use linear::{
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
 pub use receiver::{degree_histogram, LightView, ReceiverArrangement, ReceiverFace};
 
-use crate::num::filter::{self, Stats};
+use crate::num::filter::{self, Arithmetic, Stats};
 use crate::num::Q;
 use crate::scene::{Light, Scene};
 use crate::visibility::{VisibilityError, VisibilityMap};
@@ -50,6 +50,10 @@ pub enum ShadowError {
     Visibility(VisibilityError),
     /// An internal invariant failed (a bug, reported instead of a wrong answer).
     Inconsistent(String),
+    /// In [`Arithmetic::F64`] mode only: the uncertified floating-point decisions contradicted
+    /// each other (an invariant failed, or a step could not continue), so there is no answer.
+    /// Never happens in the exact modes.
+    F64Inconsistent(String),
 }
 
 impl std::fmt::Display for ShadowError {
@@ -61,6 +65,10 @@ impl std::fmt::Display for ShadowError {
             ),
             ShadowError::Visibility(e) => write!(f, "{e}"),
             ShadowError::Inconsistent(m) => write!(f, "internal inconsistency: {m}"),
+            ShadowError::F64Inconsistent(m) => write!(
+                f,
+                "plain f64 arithmetic gave inconsistent decisions (no answer in mode f64): {m}"
+            ),
         }
     }
 }
@@ -78,6 +86,9 @@ impl From<VisibilityError> for ShadowError {
 pub struct Options {
     /// Worker threads (`None`: rayon's default). The output does not depend on it.
     pub threads: Option<usize>,
+    /// How the predicates decide (default [`Arithmetic::Filtered`]). The exact modes give
+    /// identical results; [`Arithmetic::F64`] exists to measure what exactness costs.
+    pub arithmetic: Arithmetic,
 }
 
 /// One point light's results.
@@ -119,6 +130,8 @@ pub struct Shadows {
     pub linear: Vec<LinearShadows>,
     /// Filtered vs exact decisions made (point and linear lights).
     pub stats: Stats,
+    /// The arithmetic the predicates decided in ([`Options::arithmetic`]).
+    pub arithmetic: Arithmetic,
     /// Time per stage.
     pub timings: Timings,
 }
@@ -180,6 +193,36 @@ pub fn scene_shadows(scene: &Scene, opts: &Options) -> Result<Shadows, ShadowErr
 }
 
 fn pipeline(scene: &Scene, opts: &Options, with_linear: bool) -> Result<Shadows, ShadowError> {
+    if opts.arithmetic != Arithmetic::F64 {
+        return pipeline_in_mode(scene, opts, with_linear);
+    }
+    // Plain f64 decisions may contradict each other anywhere; whatever breaks (an invariant
+    // check or an internal assertion) becomes the typed error of this mode.
+    let run = std::panic::AssertUnwindSafe(|| pipeline_in_mode(scene, opts, with_linear));
+    match std::panic::catch_unwind(run) {
+        Ok(Ok(s)) => Ok(s),
+        Ok(Err(e @ ShadowError::UnsupportedLight { .. })) => Err(e),
+        Ok(Err(e)) => Err(ShadowError::F64Inconsistent(e.to_string())),
+        Err(panic) => Err(ShadowError::F64Inconsistent(panic_message(&*panic))),
+    }
+}
+
+/// The text of a caught panic's payload.
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "a step could not continue".to_string()
+    }
+}
+
+fn pipeline_in_mode(
+    scene: &Scene,
+    opts: &Options,
+    with_linear: bool,
+) -> Result<Shadows, ShadowError> {
     let mut eyes = Vec::new();
     let mut linear = Vec::new();
     for (i, l) in scene.lights.iter().enumerate() {
@@ -200,7 +243,10 @@ fn pipeline(scene: &Scene, opts: &Options, with_linear: bool) -> Result<Shadows,
             }
         }
     }
-    let mut builder = rayon::ThreadPoolBuilder::new();
+    let mode = opts.arithmetic;
+    let mut builder = rayon::ThreadPoolBuilder::new().start_handler(move |_| {
+        filter::set_arithmetic(mode);
+    });
     if let Some(t) = opts.threads {
         builder = builder.num_threads(t);
     }
@@ -231,6 +277,7 @@ fn pipeline(scene: &Scene, opts: &Options, with_linear: bool) -> Result<Shadows,
         receivers,
         linear,
         stats,
+        arithmetic: mode,
         timings,
     })
 }

@@ -12,7 +12,7 @@
 //! moved.
 
 use crate::kernel::vec3;
-use crate::num::{ExactRing, RationalBackend, Ring, Sign, Q};
+use crate::num::{div_decided, ExactRing, RationalBackend, Ring, Sign, Q};
 
 /// A sector of directions: the cone over one face of the frame's cube.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -234,7 +234,10 @@ impl Frame {
         };
         let chart = |f: [Q; 3]| -> [Q; 2] {
             let z = sg.clone() * f[s.axis].clone();
-            [f[i].clone() / z.clone(), f[j].clone() / z]
+            [
+                div_decided(f[i].clone(), z.clone()),
+                div_decided(f[j].clone(), z),
+            ]
         };
         Some([chart(at(&lo)), chart(at(&hi))])
     }

@@ -1,0 +1,147 @@
+//! Arithmetic modes (`num::filter::Arithmetic`) and `penumbra bench accuracy`.
+#![cfg(feature = "proptest")]
+
+use penumbra::io::accuracy::{run, AccuracyOptions, FAMILIES};
+use penumbra::kernel::{orient3d, Point3};
+use penumbra::num::filter::{self, Arithmetic, Pred};
+use penumbra::num::{RationalBackend, Sign, Q};
+use penumbra::scene::Scene;
+use penumbra::shadow::{scene_shadows, Options, ShadowError};
+use std::path::Path;
+
+/// `n / 10`.
+fn dec(n: i64) -> Q {
+    Q::from_ratio(n, 10)
+}
+
+/// Hand-derived: `(0.1, 0.2, 0.3)` lies exactly on the plane `z = x + y` through the other
+/// three points, but the nearest doubles of 0.1 and 0.2 sum to more than the nearest double
+/// of 0.3 — so plain f64 sees the point off the plane, and only f64 does.
+#[test]
+fn each_mode_decides_as_documented() {
+    let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    let d = Point3::new([dec(1), dec(2), dec(3)]);
+    let (o, a, b) = (p(0, 0, 0), p(1, 0, 1), p(0, 1, 1));
+    assert_ne!(0.1f64 + 0.2, 0.3, "the premise");
+    let mut got = Vec::new();
+    for mode in Arithmetic::ALL {
+        filter::take();
+        let s = filter::with_arithmetic(*mode, || orient3d(&o, &a, &b, &d));
+        got.push((*mode, s, filter::take()));
+    }
+    for (mode, s, st) in got {
+        match mode {
+            Arithmetic::F64 => {
+                assert_ne!(s, Sign::Zero, "f64 misses the exact coplanarity");
+                assert_eq!(st.unchecked(Pred::Orient3d), 1);
+            }
+            Arithmetic::Filtered => {
+                assert_eq!(s, Sign::Zero);
+                assert_eq!(
+                    st.exact(Pred::Orient3d),
+                    1,
+                    "the filter cannot decide a zero"
+                );
+            }
+            Arithmetic::Exact => {
+                assert_eq!(s, Sign::Zero);
+                assert_eq!(
+                    (st.filtered(Pred::Orient3d), st.exact(Pred::Orient3d)),
+                    (0, 1)
+                );
+            }
+        }
+    }
+    assert_eq!(filter::arithmetic(), Arithmetic::Filtered, "restored");
+}
+
+#[test]
+fn the_mode_is_restored_after_a_panic() {
+    let r = std::panic::catch_unwind(|| {
+        filter::with_arithmetic(Arithmetic::F64, || panic!("inside"));
+    });
+    assert!(r.is_err());
+    assert_eq!(filter::arithmetic(), Arithmetic::Filtered);
+}
+
+/// The pipeline's worker threads take the mode of the options, not of the caller's thread:
+/// the stats say which mode decided.
+#[test]
+fn the_pipeline_decides_in_the_mode_of_its_options() {
+    let scene = Scene::load(Path::new("examples/scenes/boxes.json")).expect("scene");
+    let run = |m| {
+        scene_shadows(
+            &scene,
+            &Options {
+                threads: Some(2),
+                arithmetic: m,
+            },
+        )
+    };
+    let exact = run(Arithmetic::Exact).expect("exact");
+    let filtered = run(Arithmetic::Filtered).expect("filtered");
+    assert_eq!(exact.arithmetic, Arithmetic::Exact);
+    let count = |s: &penumbra::shadow::Shadows, f: fn(&filter::Stats, Pred) -> u64| {
+        Pred::ALL.iter().map(|p| f(&s.stats, *p)).sum::<u64>()
+    };
+    assert_eq!(count(&exact, filter::Stats::filtered), 0);
+    assert!(count(&exact, filter::Stats::exact) > 0);
+    assert!(count(&filtered, filter::Stats::filtered) > 0);
+    assert_eq!(count(&filtered, filter::Stats::unchecked), 0);
+    // identical results
+    let key = |s: &penumbra::shadow::Shadows| {
+        let mut v = penumbra::io::report::report(&scene, s, false);
+        v.as_object_mut().unwrap().remove("stats");
+        v
+    };
+    assert_eq!(key(&exact), key(&filtered));
+    match run(Arithmetic::F64) {
+        Ok(s) => assert!(count(&s, filter::Stats::unchecked) > 0),
+        Err(e) => assert!(matches!(e, ShadowError::F64Inconsistent(_)), "{e}"),
+    }
+}
+
+/// Every family, a few cases: the filtered mode is never wrong (its results equal the
+/// always-exact ones on every degenerate family), the f64 mode returns (no panic escapes,
+/// no hang), and the counts add up.
+#[test]
+fn filtered_is_never_wrong_on_the_degenerate_families() {
+    let rows = run(&AccuracyOptions {
+        cases: 2,
+        families: None,
+    })
+    .expect("benchmark");
+    assert_eq!(rows.len(), 3 * FAMILIES.len());
+    for r in &rows {
+        assert_eq!(r.cases, 2, "{}: {}", r.family, r.mode);
+        assert!(r.wrong <= r.cases && r.errors <= r.wrong, "{r:?}");
+        assert!(r.wrong_edges + r.errors <= r.cases + r.wrong, "{r:?}");
+        if r.mode != "f64" {
+            assert_eq!(r.wrong, 0, "{r:?}");
+        }
+    }
+}
+
+/// The generic family has coordinates `n/97`, which are not doubles: the four corners of a
+/// box face are exactly coplanar, their nearest doubles in general are not, so plain f64
+/// takes wrong decisions there (found by the benchmark: most generic cases fail in f64).
+#[test]
+fn f64_goes_wrong_on_coordinates_that_are_not_doubles() {
+    let rows = run(&AccuracyOptions {
+        cases: 4,
+        families: Some(vec!["generic".into()]),
+    })
+    .expect("benchmark");
+    let f64_row = rows.iter().find(|r| r.mode == "f64").expect("f64 row");
+    assert!(f64_row.wrong > 0, "{f64_row:?}");
+}
+
+#[test]
+fn unknown_families_are_errors() {
+    let e = run(&AccuracyOptions {
+        cases: 1,
+        families: Some(vec!["nope".into()]),
+    })
+    .unwrap_err();
+    assert!(e.to_string().contains("unknown family \"nope\""), "{e}");
+}
