@@ -1,7 +1,8 @@
 //! penumbra against CGAL 5.5 through the `penumbra-cgal` bridge (feature `cgal`):
 //! (1) CGAL's own construction-test data, (2) random segment sets, (3) the per-receiver
 //! arrangements of point-light scenes, (4) lit regions against the Atherton–Weiler–Greenberg
-//! baseline in CGAL's `Polygon_set_2`, (5) CGAL precondition failures arrive as `Err`.
+//! baseline in CGAL's `Polygon_set_2`, (5) CGAL precondition failures arrive as `Err`,
+//! (6) the linear lights' receiver arrangements (overlapping shadow edges included).
 #![cfg(feature = "cgal")]
 
 use penumbra::arrangement::Arrangement;
@@ -248,6 +249,77 @@ fn receiver_arrangements_agree_with_cgal() {
             }
         }
     }
+}
+
+/// (6) The linear lights' receiver arrangements — endpoint, traced and planar shadow edges,
+/// overlaps merged with multiplicity — on the linear-light demo scenes and a seeded sample of
+/// the `linear_lights` generator family (lights along, above and across box edges: many
+/// overlaps): identical to CGAL's `Arrangement_2` with multiplicities.
+#[test]
+fn linear_receiver_arrangements_agree_with_cgal() {
+    use proptest::strategy::{Strategy, ValueTree};
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let mut scenes: Vec<(String, Scene)> = Vec::new();
+    for d in penumbra::io::demo::DEMOS {
+        let scene = Scene::from_json_str(d.json, Path::new(".")).unwrap();
+        if matches!(scene.lights.as_slice(), [Light::Linear(_)]) {
+            scenes.push((d.name.to_string(), scene));
+        }
+    }
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[6; 32]),
+    );
+    let family = penumbra::generators::linear_lights();
+    for k in 0..24 {
+        scenes.push((
+            format!("linear_lights #{k}"),
+            family.new_tree(&mut runner).unwrap().current(),
+        ));
+    }
+    let (mut compared, mut overlapping, mut planar_overlaps) = (0, 0, 0);
+    for (name, scene) in &scenes {
+        let s = penumbra::shadow::scene_shadows(scene, &Options::default()).unwrap();
+        for lr in &s.linear_receivers {
+            let (Some(arr), Some(segs)) = (lr.arrangement(), lr.input_segments(scene, &s.linear))
+            else {
+                continue;
+            };
+            let ours = ArrangementSummary::of(arr);
+            let theirs = cg::arrangement(&segs, &[]).unwrap();
+            if let Some(d) = ours.first_difference(&theirs) {
+                panic!("{name}, receiver {}: {d}", lr.polygon);
+            }
+            compared += 1;
+            let penumbra::shadow::LinearArrangement::Built { n_boundary, .. } = lr.outcome else {
+                unreachable!("built")
+            };
+            let planar = |c: u32| {
+                (c as usize) >= n_boundary
+                    && matches!(
+                        lr.edges[c as usize - n_boundary],
+                        penumbra::shadow::LinearEdgeRef::Planar { .. }
+                    )
+            };
+            for e in 0..arr.num_edges() {
+                let cs = arr.edge_curves(e);
+                if cs.len() > 1 {
+                    overlapping += 1;
+                    planar_overlaps += cs.iter().any(|&c| planar(c)) as usize;
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{compared} linear receiver arrangements, {overlapping} overlapping edges, \
+         {planar_overlaps} with a planar critical edge"
+    );
+    assert!(compared >= 30, "only {compared} arrangements compared");
+    assert!(overlapping > 0, "no overlapping shadow edges compared");
+    assert!(
+        planar_overlaps > 0,
+        "no overlap of a planar critical edge compared"
+    );
 }
 
 #[test]

@@ -4,10 +4,13 @@
 //! (wall-clock times are added only on request).
 
 use super::report_linear;
+use crate::arrangement::Arrangement;
 use crate::kernel::Point2;
 use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
-use crate::shadow::{degree_histogram, Delimiter, ShadowEdge, Shadows};
+use crate::shadow::{
+    degree_histogram, Delimiter, LinearArrangement, LinearReceiver, ShadowEdge, Shadows,
+};
 use crate::visibility::VertexKind;
 use serde_json::{json, Map, Value};
 
@@ -139,6 +142,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
     let mut receivers = Vec::with_capacity(s.receivers.len());
     let mut max_degree_hist: std::collections::BTreeMap<usize, usize> = Default::default();
     let mut matched = 0;
+    let mut linear_receivers = s.linear_receivers.iter().peekable();
     for ra in &s.receivers {
         let r = ra.polygon;
         let poly = &scene.polygons[r];
@@ -156,19 +160,10 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
                 json!({"outer": cycle(&outer, &mut tol), "holes": holes, "lights_seen": f.lights_seen})
             })
             .collect();
-        let hist = degree_histogram(arr);
-        for (d, c) in &hist {
+        for (d, c) in &degree_histogram(arr) {
             *max_degree_hist.entry(*d).or_insert(0) += c;
         }
         matched += ra.matched_endpoints;
-        let max_mult = (0..arr.num_edges())
-            .map(|e| arr.edge_curves(e).len())
-            .max()
-            .unwrap_or(0);
-        let mut h = Map::new();
-        for (d, c) in hist {
-            h.insert(d.to_string(), json!(c));
-        }
         let mut shadow: Vec<Value> = ra
             .shadow
             .iter()
@@ -176,22 +171,22 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
             .collect();
         let omitted = linear_edges[r].len();
         shadow.append(&mut linear_edges[r]);
-        receivers.push(json!({
+        let mut arrangement = counts(arr);
+        arrangement["omitted_shadow_edges"] = json!(omitted);
+        let mut rec = json!({
             "solid": poly.solid,
             "face": poly.face,
             "normal": unit_normal(&poly.normal),
             "polygon": scene.polygon_points(r).map(|p| f64_point(p.coords())).collect::<Vec<_>>(),
             "shadow_edges": shadow,
-            "arrangement": {
-                "omitted_shadow_edges": omitted,
-                "vertices": arr.num_vertices(),
-                "edges": arr.num_edges(),
-                "faces": arr.num_faces(),
-                "max_multiplicity": max_mult,
-                "vertex_degrees": Value::Object(h),
-            },
+            "arrangement": arrangement,
             "faces": faces,
-        }));
+        });
+        if let Some(lr) = linear_receivers.peek().filter(|lr| lr.polygon == r) {
+            rec["linear_arrangement"] = linear_arrangement_json(lr);
+            linear_receivers.next();
+        }
+        receivers.push(rec);
     }
     let mut lights: Vec<Value> = s
         .lights
@@ -263,6 +258,10 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         "arrangement_vertex_degrees": Value::Object(hist),
         "linear_light_shadow_edges": linear_edge_count,
         "critical_points": report_linear::critical_counts(&s.linear),
+        "linear_arrangements": {
+            "built": s.linear_receivers.iter().filter(|r| r.arrangement().is_some()).count(),
+            "omitted": s.linear_receivers.iter().filter(|r| r.arrangement().is_none()).count(),
+        },
         "stabbers": s.linear.iter().map(|l| l.critical_stats.stabbers).sum::<usize>(),
         "conics": s.linear.iter().map(|l| l.stats.conics).sum::<usize>(),
         "degeneracies": {
@@ -292,4 +291,46 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         "boundary_tolerance": tol.0,
         "stats": stats,
     })
+}
+
+/// `{"vertices", "edges", "faces", "max_multiplicity", "vertex_degrees"}` of an arrangement
+/// (faces count the unbounded one).
+fn counts(arr: &Arrangement) -> Value {
+    let max_mult = (0..arr.num_edges())
+        .map(|e| arr.edge_curves(e).len())
+        .max()
+        .unwrap_or(0);
+    let mut h = Map::new();
+    for (d, c) in degree_histogram(arr) {
+        h.insert(d.to_string(), json!(c));
+    }
+    json!({
+        "vertices": arr.num_vertices(),
+        "edges": arr.num_edges(),
+        "faces": arr.num_faces(),
+        "max_multiplicity": max_mult,
+        "vertex_degrees": Value::Object(h),
+    })
+}
+
+/// A receiver's `linear_arrangement`: the counts when built (plus `overlapping_edges`, the
+/// arrangement edges covered by two or more shadow edges), else why not.
+fn linear_arrangement_json(lr: &LinearReceiver) -> Value {
+    match &lr.outcome {
+        LinearArrangement::Built { arrangement, .. } => {
+            let mut v = counts(arrangement);
+            v["built"] = json!(true);
+            v["shadow_edges"] = json!(lr.edges.len());
+            v["overlapping_edges"] = json!((0..arrangement.num_edges())
+                .filter(|&e| arrangement.edge_curves(e).len() > 1)
+                .count());
+            v
+        }
+        LinearArrangement::Omitted { conics, irrational } => json!({
+            "built": false,
+            "shadow_edges": lr.edges.len(),
+            "conic_edges": conics,
+            "irrational_endpoint_edges": irrational,
+        }),
+    }
 }

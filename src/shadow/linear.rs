@@ -36,8 +36,10 @@
 //! sides of their common plane (the receiver is then seen from `L(t)` only exactly along the
 //! plane, through the closing gap, and the point-light edges miss it); degenerate families
 //! the property test finds failing (`tests/linear_light.rs`, the `known_gap_*` tests: solids
-//! in contact, a light lying in polygon planes, slivers between aligned boxes); the receiver
-//! arrangements of segments and conic arcs.
+//! in contact — also a contact edge that only the light's middle sees,
+//! `tests/linear_arrangement.rs` —, a light lying in polygon planes, slivers between aligned
+//! boxes); the receiver arrangements of conic arcs and of segments with endpoints in `Q(√D)`
+//! (the rational ones: [`super::linear_receivers`]).
 
 use super::point::{shadow_edges, ShadowEdge};
 use super::ShadowError;
@@ -630,14 +632,15 @@ fn planar_pieces(
         return out;
     }
     // where the ray from the eye through v meets the receiver's plane, as a parameter along
-    // x0 -> x1; None unless v lies strictly between the eye and the plane (a partner standing
-    // on the receiver is left out: allowing it casts edges that separate nothing in the
-    // `vertical` test scene, and misses none there)
+    // x0 -> x1; None unless v lies between the eye and the plane, or on the plane (a partner
+    // standing on the receiver, such as the vertical edge of a box face on the floor, bounds
+    // the planar edge at its foot; tests/linear_arrangement.rs found the edge missing when
+    // such partners were left out)
     let along = |v: &[Q; 3]| -> Option<Q> {
         let d = vec3::sub(v, eye);
         let den = vec3::dot(&poly.normal, &d);
         let s = (poly.offset.clone() - vec3::dot(&poly.normal, eye)) * den.inv()?;
-        if s <= Q::one() {
+        if s < Q::one() {
             return None;
         }
         let x = [0, 1, 2].map(|k| eye[k].clone() + s.clone() * d[k].clone());

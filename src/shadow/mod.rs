@@ -18,6 +18,7 @@
 //! polygons with shadow edges or seen by a light get more than their boundary.
 
 mod linear;
+mod linear_receiver;
 mod point;
 mod receiver;
 
@@ -25,6 +26,7 @@ pub use linear::{
     linear_light_shadows, on_conic, LinearShadows, LinearStats, PlanarEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge,
 };
+pub use linear_receiver::{linear_receivers, LinearArrangement, LinearEdgeRef, LinearReceiver};
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
 pub use receiver::{degree_histogram, LightView, ReceiverArrangement, ReceiverFace};
 
@@ -125,9 +127,11 @@ pub struct Shadows {
     /// One arrangement per polygon of the scene (in polygon order).
     pub receivers: Vec<ReceiverArrangement>,
     /// Per linear light, in scene order (empty from [`point_light_shadows`]). Their shadow
-    /// edges are not in the receiver arrangements yet (segments with endpoints in `Q(√D)` and
-    /// conic arcs need an arrangement over algebraic coordinates).
+    /// edges are not in [`Shadows::receivers`] but in [`Shadows::linear_receivers`].
     pub linear: Vec<LinearShadows>,
+    /// The arrangements of the linear lights' shadow edges, one per receiver that has any, in
+    /// polygon order ([`linear_receivers`]).
+    pub linear_receivers: Vec<LinearReceiver>,
     /// Filtered vs exact decisions made (point and linear lights).
     pub stats: Stats,
     /// The arithmetic the predicates decided in ([`Options::arithmetic`]).
@@ -269,6 +273,11 @@ fn pipeline_in_mode(
             })
             .collect::<Result<_, _>>()
     })?;
+    let linear_receivers = pool.install(|| {
+        let r = linear_receivers(scene, &linear);
+        harvest(&acc);
+        r
+    });
     timings.linear = t.elapsed();
     let stats = acc.into_inner().expect("stats lock");
     Ok(Shadows {
@@ -276,6 +285,7 @@ fn pipeline_in_mode(
         edges,
         receivers,
         linear,
+        linear_receivers,
         stats,
         arithmetic: mode,
         timings,

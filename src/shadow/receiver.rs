@@ -82,7 +82,7 @@ impl ReceiverArrangement {
     }
 }
 
-fn lift(scene: &Scene, r: PolygonId, k: usize, p: &Point2<Q>) -> [Q; 3] {
+pub(super) fn lift(scene: &Scene, r: PolygonId, k: usize, p: &Point2<Q>) -> [Q; 3] {
     let poly = &scene.polygons[r];
     let (i, j) = ((k + 1) % 3, (k + 2) % 3);
     let [a, b] = p.coords().clone();

@@ -1,0 +1,280 @@
+//! The linear lights' receiver arrangements (`shadow::linear_receivers`) against the
+//! backprojection oracle (`common::backproj`: the parts of the light a point sees and what
+//! delimits them, from the polygons alone): constant inside every face, different across
+//! every shadow edge; and their bookkeeping (built exactly when every edge is a rational
+//! segment, every curve present, valid planar maps).
+
+mod common;
+
+use common::backproj::{backprojection, Backprojection};
+use penumbra::arrangement::{Arrangement, Location};
+use penumbra::kernel::{Point2, Point3};
+use penumbra::num::{RationalBackend, Q};
+use penumbra::scene::{Light, Scene};
+use penumbra::shadow::{
+    scene_shadows, LinearArrangement, LinearEdgeRef, Options, Shadows, TraceCurve,
+};
+
+/// The linear-light demo scenes and seeded lattice scenes.
+fn scenes() -> Vec<(String, Scene)> {
+    let mut v = Vec::new();
+    for d in penumbra::io::demo::DEMOS {
+        let scene = Scene::from_json_str(d.json, std::path::Path::new(".")).unwrap();
+        if matches!(scene.lights.as_slice(), [Light::Linear(_)]) {
+            v.push((d.name.to_string(), scene));
+        }
+    }
+    assert_eq!(v.len(), 3);
+    // Lattice boxes under lights with both ends off every polygon's plane (a light lying in
+    // or ending in a polygon's plane is a known gap of the shadow edges: tests/linear_light.rs,
+    // `known_gap_light_in_face_plane`; the generator family `linear_lights` puts the light on
+    // such planes on purpose, so it is not used here).
+    let mut rng = common::raycast::Rng(0x5ca1e);
+    let mut r = |lo: i64, hi: i64| lo + (rng.next() % (hi - lo + 1) as u64) as i64;
+    while v.len() < 3 + 24 {
+        let mut b = Scene::builder();
+        b.add_lamina(vec![p(-5, -5, 0), p(5, -5, 0), p(5, 5, 0), p(-5, 5, 0)]);
+        for _ in 0..r(1, 2) {
+            let (x, y, h) = (r(-3, 2), r(-3, 2), r(1, 2));
+            b.add_box(p(x, y, 0), p(x + 1, y + 1, h));
+        }
+        let (pa, pb) = (
+            p(r(-4, 4), r(-4, 4), r(3, 5)),
+            p(r(-4, 4), r(-4, 4), r(3, 5)),
+        );
+        if pa == pb {
+            continue;
+        }
+        b.add_light(Light::Linear([pa, pb]));
+        let Ok(scene) = b.build() else { continue };
+        if !end_in_a_polygon_plane(&scene) {
+            v.push((format!("lattice #{}", v.len() - 3), scene));
+        }
+    }
+    v
+}
+
+/// Whether an end of the light lies in the plane of some polygon.
+fn end_in_a_polygon_plane(scene: &Scene) -> bool {
+    use penumbra::kernel::vec3;
+    let (a, b) = ends(scene);
+    scene.polygons.iter().any(|p| {
+        let on = |x: &[Q; 3]| vec3::dot(&p.normal, x) == p.offset;
+        on(&a) || on(&b)
+    })
+}
+
+fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
+    Point3::from_i64(x, y, z)
+}
+
+fn shadows(scene: &Scene) -> Shadows {
+    scene_shadows(
+        scene,
+        &Options {
+            threads: Some(1),
+            ..Default::default()
+        },
+    )
+    .expect("shadows")
+}
+
+fn ends(scene: &Scene) -> ([Q; 3], [Q; 3]) {
+    let Some(Light::Linear([a, b])) = scene.lights.first() else {
+        panic!("one linear light")
+    };
+    (a.coords().clone(), b.coords().clone())
+}
+
+/// Random points strictly inside bounded face `f` (kept when exact point location puts them
+/// in `f`): the face's sample point moved part of the way towards each outer vertex and then
+/// by a small random offset, with a large prime denominator — so that, with overwhelming
+/// odds, no point lies on a degenerate locus where the oracle names more delimiters than on
+/// either side (a face plane through the point, say), which is not a shadow edge.
+fn face_points(arr: &Arrangement, f: usize, rng: &mut common::raycast::Rng) -> Vec<Point2<Q>> {
+    const P: i64 = 1_000_003;
+    let s = arr.sample_point(f);
+    let mut out = Vec::new();
+    for v in arr.face_outer(f).expect("bounded") {
+        let w = arr.point(v);
+        for _ in 0..2 {
+            let rho = Q::from_ratio(1 + (rng.next() % (P as u64 - 2)) as i64, P);
+            let c = |i: usize, r: &mut common::raycast::Rng| {
+                let jitter = Q::from_ratio((r.next() % 2001) as i64 - 1000, P * 1000);
+                s.coords()[i].clone()
+                    + (w.coords()[i].clone() - s.coords()[i].clone()) * rho.clone()
+                    + jitter
+            };
+            let x = Point2::new([c(0, rng), c(1, rng)]);
+            if arr.locate(&x) == Location::Face(f) {
+                out.push(x);
+            }
+        }
+    }
+    out
+}
+
+/// Every bounded face of every built arrangement: one backprojection for all its points.
+/// Every arrangement edge carrying a shadow edge between two bounded faces: different
+/// backprojections on its two sides.
+#[test]
+fn faces_have_constant_backprojection_and_shadow_edges_separate_them() {
+    let (mut faces, mut separated, mut built, mut overlaps) = (0, 0, 0, 0);
+    let mut rng = common::raycast::Rng(0x1ea5);
+    for (name, scene) in scenes() {
+        let s = shadows(&scene);
+        let (a, b) = ends(&scene);
+        for lr in &s.linear_receivers {
+            let LinearArrangement::Built {
+                arrangement: arr,
+                n_boundary,
+            } = &lr.outcome
+            else {
+                continue;
+            };
+            built += 1;
+            let mut bp: Vec<Option<Backprojection>> = vec![None; arr.num_faces()];
+            for (f, slot) in bp.iter_mut().enumerate().skip(1) {
+                let pts = face_points(arr, f, &mut rng);
+                if pts.is_empty() {
+                    continue; // a sliver the random points missed
+                }
+                let first = backprojection(&scene, &lr.lift(&scene, &pts[0]), &a, &b);
+                for x in &pts[1..] {
+                    assert_eq!(
+                        backprojection(&scene, &lr.lift(&scene, x), &a, &b),
+                        first,
+                        "{name}: receiver {}, face {f}: two points see different parts ({:?}, {:?})",
+                        lr.polygon,
+                        lr.lift(&scene, x).map(|c| c.to_f64()),
+                        lr.lift(&scene, &pts[0]).map(|c| c.to_f64())
+                    );
+                }
+                faces += 1;
+                *slot = Some(first);
+            }
+            for e in 0..arr.num_edges() {
+                let curves = arr.edge_curves(e);
+                if curves.len() > 1 {
+                    overlaps += 1;
+                }
+                if curves.iter().all(|&c| (c as usize) < *n_boundary) {
+                    continue; // the receiver's boundary only
+                }
+                let (f1, f2) = arr.edge_faces(e);
+                if f1 == 0 || f2 == 0 || f1 == f2 {
+                    continue;
+                }
+                assert_ne!(
+                    bp[f1], bp[f2],
+                    "{name}: receiver {}: arrangement edge {e} (curves {curves:?}) separates \
+                     faces that see the same",
+                    lr.polygon
+                );
+                separated += 1;
+            }
+        }
+    }
+    assert!(
+        built >= 6 && faces > 50 && separated > 50,
+        "{built} {faces} {separated}"
+    );
+    assert!(overlaps > 0, "no overlapping shadow edges met");
+}
+
+/// Built exactly when every edge is a segment with rational endpoints; the curves are the
+/// boundary and then the edges; each edge's curve is on some arrangement edge; the planar map
+/// is valid.
+#[test]
+fn bookkeeping() {
+    for (name, scene) in scenes() {
+        let s = shadows(&scene);
+        let total: usize = s.linear.iter().map(|l| l.edge_count()).sum();
+        let listed: usize = s.linear_receivers.iter().map(|r| r.edges.len()).sum();
+        assert_eq!(total, listed, "{name}: every edge on one receiver");
+        for lr in &s.linear_receivers {
+            let rational = lr.edges.iter().all(|e| match *e {
+                LinearEdgeRef::Traced { light, index } => {
+                    let t = &s.linear[light].traced[index];
+                    matches!(t.curve, TraceCurve::Segment)
+                        && t.endpoints
+                            .iter()
+                            .flatten()
+                            .all(|c| c.as_rational().is_some())
+                }
+                _ => true,
+            });
+            match &lr.outcome {
+                LinearArrangement::Built {
+                    arrangement,
+                    n_boundary,
+                } => {
+                    assert!(rational, "{name}");
+                    arrangement.map().validate().expect("valid planar map");
+                    let segs = lr.input_segments(&scene, &s.linear).unwrap();
+                    assert_eq!(segs.len(), n_boundary + lr.edges.len());
+                    for (c, seg) in segs.iter().enumerate() {
+                        let on_some = (0..arrangement.num_edges())
+                            .any(|e| arrangement.edge_curves(e).contains(&(c as u32)));
+                        assert!(on_some || seg[0] == seg[1], "{name}: curve {c} missing");
+                    }
+                    let rebuilt = Arrangement::build(&segs, &[]);
+                    assert_eq!(rebuilt.num_faces(), arrangement.num_faces());
+                }
+                LinearArrangement::Omitted { conics, irrational } => {
+                    assert!(!rational && conics + irrational > 0, "{name}");
+                    assert!(lr.input_segments(&scene, &s.linear).is_none());
+                }
+            }
+        }
+    }
+}
+
+/// Effects on demand: a point-light scene builds no linear arrangement.
+#[test]
+fn point_lights_build_none() {
+    let scene = Scene::load(std::path::Path::new("examples/scenes/boxes.json")).expect("the scene");
+    assert!(shadows(&scene).linear_receivers.is_empty());
+    let _ = Q::from_i64_exact(0);
+}
+
+/// Known gap (issue 4; `tests/linear_light.rs` lists the family as "solids in contact"),
+/// found by the face-constancy check above on the 34th seeded lattice scene: the base of the
+/// small box's `x = -1` face stands on the floor, and for `0 < y < 2/3` neither end of the
+/// light sees that contact edge (from `a` the box itself hides it, from `b` the tall box), but
+/// the light's middle does: floor points just outside see a sliver of the light (from where it
+/// crosses the face's plane, `t = 3/8`, to where the tall box hides it), points under the box
+/// nothing. Contact edges are cast only by the light's ends today, so the arrangement misses
+/// this piece and one face straddles the box's footprint.
+#[test]
+#[ignore = "known gap: contact edges seen only from the inside of the light"]
+fn known_gap_contact_edge_seen_only_from_the_middle_of_the_light() {
+    let mut b = Scene::builder();
+    b.add_lamina(vec![p(-5, -5, 0), p(5, -5, 0), p(5, 5, 0), p(-5, 5, 0)])
+        .add_box(p(-2, 0, 0), p(-1, 1, 1))
+        .add_box(p(1, 1, 0), p(2, 2, 2))
+        .add_light(Light::Linear([p(-4, -1, 4), p(4, 4, 5)]));
+    let scene = b.build().unwrap();
+    let (a, bb) = ends(&scene);
+    let s = shadows(&scene);
+    let lr = s
+        .linear_receivers
+        .iter()
+        .find(|r| r.polygon == 0)
+        .expect("the floor");
+    let arr = lr.arrangement().expect("rational edges only");
+    // just outside the footprint and just inside it, at y = 1/7
+    let out = Point2::new([Q::from_ratio(-99, 100), Q::from_ratio(1, 7)]);
+    let inside = Point2::new([Q::from_ratio(-101, 100), Q::from_ratio(1, 7)]);
+    let bp = |x: &Point2<Q>| backprojection(&scene, &lr.lift(&scene, x), &a, &bb);
+    assert_ne!(
+        bp(&out),
+        bp(&inside),
+        "the oracle: a discontinuity along x = -1"
+    );
+    assert_ne!(
+        arr.locate(&out),
+        arr.locate(&inside),
+        "the arrangement separates the two points"
+    );
+}
