@@ -96,10 +96,21 @@ fn bench_accuracy_json_rows() {
     assert_eq!(rows.len(), 6, "two families × three modes");
     let backend = penumbra::num::BACKEND;
     for r in rows {
-        for k in ["family", "mode", "cases", "wrong", "seconds"] {
+        for k in ["family", "mode", "cases", "wrong", "seconds", "decisions"] {
             assert!(r.get(k).is_some(), "{k} in {r}");
         }
         assert_eq!(r["cases"], 1);
+        // an exact mode never decides by the filter or by plain f64; the f64 mode never by
+        // the filter (the stabber's exact null space still counts its one exact decision)
+        let d = &r["decisions"];
+        match r["mode"].as_str().unwrap() {
+            "f64" => assert_eq!(d["filtered"], 0),
+            "filtered" => assert_eq!(d["unchecked"], 0),
+            _ => assert_eq!(
+                (d["filtered"].as_u64(), d["unchecked"].as_u64()),
+                (Some(0), Some(0))
+            ),
+        }
         let m = r["mode"].as_str().unwrap();
         assert!(
             ["f64", "filtered", &format!("exact-{backend}")].contains(&m),

@@ -235,7 +235,6 @@ fn bookkeeping() {
 fn point_lights_build_none() {
     let scene = Scene::load(std::path::Path::new("examples/scenes/boxes.json")).expect("the scene");
     assert!(shadows(&scene).linear_receivers.is_empty());
-    let _ = Q::from_i64_exact(0);
 }
 
 /// Known gap (issue 4; `tests/linear_light.rs` lists the family as "solids in contact"),

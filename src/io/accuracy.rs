@@ -139,6 +139,9 @@ pub struct Row {
     pub wrong_topology: usize,
     /// Time in the computation, summed over the cases.
     pub seconds: f64,
+    /// Decisions of the counted predicates over the cases that returned:
+    /// `[filtered, exact, unchecked f64]`.
+    pub decisions: [u64; 3],
 }
 
 /// Errors of the benchmark itself (not of a mode: those are counted).
@@ -259,7 +262,21 @@ fn split_report(scene: &Scene, s: &crate::shadow::Shadows) -> (Value, Value, Val
     (Value::Array(edges), Value::Array(topology), rep)
 }
 
-fn scene_case(scene: &Scene, mode: Arithmetic) -> (Outcome, f64) {
+/// Decisions of the counted predicates: `[filtered, exact, unchecked f64]`.
+type Decisions = [u64; 3];
+
+fn decisions(st: &filter::Stats) -> Decisions {
+    let sum = |f: fn(&filter::Stats, filter::Pred) -> u64| {
+        filter::Pred::ALL.iter().map(|p| f(st, *p)).sum::<u64>()
+    };
+    [
+        sum(filter::Stats::filtered),
+        sum(filter::Stats::exact),
+        sum(filter::Stats::unchecked),
+    ]
+}
+
+fn scene_case(scene: &Scene, mode: Arithmetic) -> (Outcome, f64, Decisions) {
     let opts = Options {
         threads: Some(1),
         arithmetic: mode,
@@ -267,20 +284,25 @@ fn scene_case(scene: &Scene, mode: Arithmetic) -> (Outcome, f64) {
     let t = Instant::now();
     let r = scene_shadows(scene, &opts);
     let secs = t.elapsed().as_secs_f64();
-    let out = match r {
+    match r {
         Ok(s) => {
             let (e, t, rest) = split_report(scene, &s);
-            Outcome::Done(Box::new([e, t, rest]))
+            (
+                Outcome::Done(Box::new([e, t, rest])),
+                secs,
+                decisions(&s.stats),
+            )
         }
-        Err(_) => Outcome::Error,
-    };
-    (out, secs)
+        Err(_) => (Outcome::Error, secs, [0; 3]),
+    }
 }
 
-fn regulus_case(segs: &[crate::kernel::Segment<Q>], mode: Arithmetic) -> (Outcome, f64) {
+fn regulus_case(segs: &[crate::kernel::Segment<Q>], mode: Arithmetic) -> (Outcome, f64, Decisions) {
+    filter::take();
     let t = Instant::now();
     let r = filter::with_arithmetic(mode, || stab_segments(segs));
     let secs = t.elapsed().as_secs_f64();
+    let d = decisions(&filter::take());
     let out = match r {
         Ok(x) => Outcome::Done(Box::new([
             json!(format!("{x:?}")),
@@ -289,7 +311,7 @@ fn regulus_case(segs: &[crate::kernel::Segment<Q>], mode: Arithmetic) -> (Outcom
         ])),
         Err(_) => Outcome::Error,
     };
-    (out, secs)
+    (out, secs, d)
 }
 
 /// Runs the benchmark.
@@ -309,7 +331,7 @@ pub fn run(opts: &AccuracyOptions) -> Result<Vec<Row>, AccuracyError> {
     let mut rows = Vec::new();
     for fam in families {
         let mut rn = runner(fam.name);
-        let results: Vec<Vec<(Outcome, f64)>> = match fam.cases {
+        let results: Vec<Vec<(Outcome, f64, Decisions)>> = match fam.cases {
             CaseKind::Scenes(strategy) => {
                 let scenes = draw(&strategy(), &mut rn, opts.cases);
                 scenes
@@ -348,10 +370,14 @@ pub fn run(opts: &AccuracyOptions) -> Result<Vec<Row>, AccuracyError> {
                 wrong_edges: 0,
                 wrong_topology: 0,
                 seconds: 0.0,
+                decisions: [0; 3],
             };
             for r in &results {
-                let (reference, (out, secs)) = (&r[0].0, &r[k]);
+                let (reference, (out, secs, d)) = (&r[0].0, &r[k]);
                 row.seconds += secs;
+                for i in 0..3 {
+                    row.decisions[i] += d[i];
+                }
                 match (reference, out) {
                     (_, Outcome::Error) => {
                         row.errors += 1;
@@ -390,6 +416,8 @@ pub fn rows_json(rows: &[Row]) -> Value {
                     "wrong_edges": r.wrong_edges,
                     "wrong_topology": r.wrong_topology,
                     "seconds": r.seconds,
+                    "decisions": {"filtered": r.decisions[0], "exact": r.decisions[1],
+                                  "unchecked": r.decisions[2]},
                 })
             })
             .collect(),
@@ -429,6 +457,8 @@ struct Stored {
     wrong_edges: f64,
     wrong_topology: f64,
     seconds: f64,
+    /// `"filtered / exact / unchecked"` decision counts.
+    decisions: String,
 }
 
 fn stored(v: &Value) -> Option<Stored> {
@@ -444,6 +474,9 @@ fn stored(v: &Value) -> Option<Stored> {
         wrong_edges: n("wrong_edges")?,
         wrong_topology: n("wrong_topology")?,
         seconds: n("seconds")?,
+        decisions: ["filtered", "exact", "unchecked"]
+            .map(|k| v["decisions"][k].as_u64().unwrap_or(0).to_string())
+            .join(" / "),
     })
 }
 
@@ -580,7 +613,8 @@ fn markdown(all: &[Stored]) -> String {
          f64 mode is the uncertified decisions over the same exact constructions, not a\n\
          floating-point geometry library; its errors are inconsistencies the pipeline detected\n\
          (an invariant failed or a division by an exact zero was refused), its other wrong\n\
-         results are silent.\n\n",
+         results are silent. The last column counts the predicates' decisions (filtered,\n\
+         exact fallbacks, unchecked f64) over the cases that returned.\n\n",
     );
     s += &summary(all);
     for b in ["rug", "num"] {
@@ -590,8 +624,8 @@ fn markdown(all: &[Stored]) -> String {
         }
         s += &format!(
             "\n## Build with backend `{b}`\n\n\
-             | family | mode | cases | wrong | errors | wrong edges | wrong topology | ms per case | × filtered |\n\
-             |---|---|---:|---:|---:|---:|---:|---:|---:|\n"
+             | family | mode | cases | wrong | errors | wrong edges | wrong topology | ms per case | × filtered | decisions filtered / exact / f64 |\n\
+             |---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n"
         );
         for r in rows {
             let base = find(all, &r.family, "filtered", b).map(ms_per_case);
@@ -600,7 +634,7 @@ fn markdown(all: &[Stored]) -> String {
                 .map(|x| format!("{:.2}", ms_per_case(r) / x))
                 .unwrap_or_default();
             s += &format!(
-                "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} |\n",
+                "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} | {} |\n",
                 r.family,
                 r.mode,
                 r.cases,
@@ -609,7 +643,8 @@ fn markdown(all: &[Stored]) -> String {
                 r.wrong_edges,
                 r.wrong_topology,
                 ms_per_case(r),
-                ratio
+                ratio,
+                r.decisions
             );
         }
     }

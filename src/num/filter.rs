@@ -189,7 +189,8 @@ named_enum!(
         /// Plain floating point, no guarantee: the predicates take the sign of their f64
         /// evaluation on the coordinates' nearest doubles, never certified and never
         /// recomputed. Exists to be measured (`penumbra bench accuracy`); a pipeline whose
-        /// decisions become inconsistent in this mode returns an error.
+        /// decisions become inconsistent in this mode returns an error. (The stabber's exact
+        /// null space, a construction, still takes and counts its decision exactly.)
         F64 => "f64",
         /// The default: a proven floating-point filter decides when it can, exact arithmetic
         /// otherwise. Results identical to [`Arithmetic::Exact`].

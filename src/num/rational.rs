@@ -111,11 +111,7 @@ pub fn div_decided<R: RationalBackend>(a: R, b: R) -> R {
 }
 
 /// The name of [`Q`]'s backend: `"rug"` (GMP) or `"num"` (num-rational).
-#[cfg(all(feature = "rug", not(feature = "num")))]
-pub const BACKEND: &str = "rug";
-/// The name of [`Q`]'s backend: `"rug"` (GMP) or `"num"` (num-rational).
-#[cfg(not(all(feature = "rug", not(feature = "num"))))]
-pub const BACKEND: &str = "num";
+pub const BACKEND: &str = <Q as RationalBackend>::NAME;
 
 /// The default exact rational type selected by cargo features.
 #[cfg(all(feature = "rug", not(feature = "num")))]
