@@ -3,24 +3,13 @@
 //! written).
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+
+mod common;
+
+use common::cli::penumbra;
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("penumbra-shadows-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
-fn penumbra(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_penumbra"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
+    common::cli::tmp("shadows", name)
 }
 
 fn example(name: &str) -> String {

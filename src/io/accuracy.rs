@@ -689,9 +689,9 @@ fn summary(all: &[Stored]) -> String {
             },
             t("f64"),
             t("filtered"),
-            t("filtered") / t("f64").max(1e-12),
+            t("filtered") / t("f64"),
             t(&exact),
-            t(&exact) / t("filtered").max(1e-12)
+            t(&exact) / t("filtered")
         );
     }
     s

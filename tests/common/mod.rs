@@ -1,5 +1,6 @@
 //! Helpers shared by integration tests.
 pub mod backproj;
+pub mod cli;
 pub mod kernel_inputs;
 pub mod raycast;
 pub mod sweep;
