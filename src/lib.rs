@@ -34,6 +34,20 @@ pub mod shadow;
 pub mod topology;
 pub mod visibility;
 
+/// This library compiled a second time on the pure-Rust rational backend (`num-rational`):
+/// the whole pipeline always exact in `exact-num` while this build's own backend is GMP
+/// (feature `exact-num`, on by default; the package `exact-num/`). Its types are its own —
+/// a scene for it is read with `exact_num::scene::Scene` — and it links no GMP.
+/// [`io::mode::Mode::ExactNum`] runs through it.
+///
+/// ```
+/// use penumbra::exact_num;
+/// assert_eq!(penumbra::num::BACKEND, "rug");
+/// assert_eq!(exact_num::num::BACKEND, "num");
+/// ```
+#[cfg(all(feature = "exact-num", feature = "rug"))]
+pub use penumbra_exact_num as exact_num;
+
 /// The README's examples, compiled and run as doc tests.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]

@@ -2,19 +2,18 @@
 #![forbid(unsafe_code)]
 
 use penumbra::io::demo::DEMOS;
-use penumbra::io::shadows_cli::{run_file, run_scene};
+use penumbra::io::mode::Mode;
+use penumbra::io::shadows_cli::{run, RunOptions, Source};
 use penumbra::io::stab_json::run_stab;
-use penumbra::num::filter::Arithmetic;
 use penumbra::num::Q;
-use penumbra::scene::Scene;
-use penumbra::shadow::Options;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const USAGE: &str = "usage:
   penumbra shadows SCENE --out DIR [--threads N] [--timings] [--arithmetic MODE]
                                  exact point- and linear-light shadows: DIR/report.json and SVGs
-                                 (MODE: filtered, the default; exact; f64, uncertified)
+                                 (MODE: filtered, the default; exact, exact-rug or exact-num,
+                                 always exact; f64, uncertified)
   penumbra demo [--out DIR]      the built-in scenes of the paper's figures (default DIR: demo-out)
   penumbra stab FILE             lines through four lines or segments (JSON in, JSON out)
   penumbra arrange FILE [--compare cgal]
@@ -28,7 +27,7 @@ const USAGE: &str = "usage:
 struct Flags {
     out: Option<PathBuf>,
     threads: Option<usize>,
-    arithmetic: Arithmetic,
+    mode: Mode,
     timings: bool,
     rest: Vec<String>,
 }
@@ -37,7 +36,7 @@ fn flags(args: &[String]) -> Result<Flags, String> {
     let mut f = Flags {
         out: None,
         threads: None,
-        arithmetic: Arithmetic::Filtered,
+        mode: Mode::Filtered,
         timings: false,
         rest: Vec::new(),
     };
@@ -58,10 +57,8 @@ fn flags(args: &[String]) -> Result<Flags, String> {
             "--arithmetic" => {
                 let m = it
                     .next()
-                    .ok_or("--arithmetic needs f64, filtered or exact")?;
-                f.arithmetic = Arithmetic::parse(m).ok_or_else(|| {
-                    format!("--arithmetic: {m:?} is not one of f64, filtered, exact")
-                })?;
+                    .ok_or("--arithmetic needs f64, filtered, exact, exact-rug or exact-num")?;
+                f.mode = Mode::parse(m).map_err(|e| format!("--arithmetic: {e}"))?;
             }
             "--timings" => f.timings = true,
             s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}")),
@@ -87,11 +84,12 @@ fn main() -> ExitCode {
             let (Some(out), [scene]) = (&f.out, f.rest.as_slice()) else {
                 return fail(USAGE);
             };
-            let opts = Options {
+            let opts = RunOptions {
                 threads: f.threads,
-                arithmetic: f.arithmetic,
+                mode: f.mode,
+                timings: f.timings,
             };
-            match run_file(Path::new(scene), out, &opts, f.timings) {
+            match run(Source::File(Path::new(scene)), out, &opts) {
                 Ok(s) => {
                     println!("penumbra: {s}, in {}", out.display());
                     ExitCode::SUCCESS
@@ -108,17 +106,14 @@ fn main() -> ExitCode {
                 return fail(USAGE);
             }
             let out = f.out.unwrap_or_else(|| PathBuf::from("demo-out"));
-            let opts = Options {
+            let opts = RunOptions {
                 threads: f.threads,
-                arithmetic: f.arithmetic,
+                mode: f.mode,
+                timings: f.timings,
             };
             for d in DEMOS {
-                let scene = match Scene::from_json_str(d.json, Path::new(".")) {
-                    Ok(s) => s,
-                    Err(e) => return fail(&format!("demo {}: {e}", d.name)),
-                };
                 let dir = out.join(d.name);
-                match run_scene(&scene, &dir, &opts, f.timings) {
+                match run(Source::Json(d.json, Path::new(".")), &dir, &opts) {
                     Ok(s) => println!(
                         "penumbra demo {}: {s}, in {} — {}",
                         d.name,

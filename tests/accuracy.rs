@@ -102,7 +102,8 @@ fn the_pipeline_decides_in_the_mode_of_its_options() {
 }
 
 /// Every family, a few cases: the filtered mode is never wrong (its results equal the
-/// always-exact ones on every degenerate family), the f64 mode returns (no panic escapes,
+/// always-exact ones on every degenerate family), nor is the other exact backend (exact-num,
+/// the crate compiled on num-rational, against exact-rug), the f64 mode returns (no panic escapes,
 /// no hang), and the counts add up.
 #[test]
 fn filtered_is_never_wrong_on_the_degenerate_families() {
@@ -111,7 +112,8 @@ fn filtered_is_never_wrong_on_the_degenerate_families() {
         families: None,
     })
     .expect("benchmark");
-    assert_eq!(rows.len(), 3 * FAMILIES.len());
+    let modes = penumbra::io::mode::Mode::available_modes();
+    assert_eq!(rows.len(), modes.len() * FAMILIES.len());
     for r in &rows {
         assert_eq!(r.cases, 2, "{}: {}", r.family, r.mode);
         assert!(r.wrong <= r.cases && r.errors <= r.wrong, "{r:?}");

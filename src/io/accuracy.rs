@@ -2,30 +2,36 @@
 //! plain floating point gets wrong, family by family.
 //!
 //! For each scene family of [`crate::generators`] (and the four-segment regulus family of the
-//! kernel), a fixed seeded set of cases is computed in every [`Arithmetic`] mode: the always
-//! exact mode first — its result is the reference —, then the filtered default, then plain
-//! f64. A case is *wrong* in a mode when its result differs from the reference at all: an
-//! error, different shadow edges (a receiver's `shadow_edges` in `report.json`), a different
-//! receiver arrangement or faces (topology), or anything else in the report except the
-//! statistics. Only the pipeline calls are timed, one thread each, cases one after another.
+//! kernel), a fixed seeded set of cases is computed in every [`Mode`] the build carries —
+//! f64, filtered, exact-rug and, in the default build, exact-num (the crate compiled on the
+//! pure-Rust backend, [`crate::exact_num`], which draws the same cases itself; their
+//! [`Case::fingerprint`]s are checked equal). The build's own always-exact mode runs first:
+//! its result is the reference. A case is *wrong* in a mode when its result differs from the
+//! reference at all: an error, different shadow edges (a receiver's `shadow_edges` in
+//! `report.json`), a different receiver arrangement or faces (topology), or anything else in
+//! the report except the statistics. Only the pipeline calls are timed, one thread each, all
+//! modes of a case one after the other.
 //!
 //! Constructions are exact rationals in every mode (see [`Arithmetic`]): the f64 row measures
 //! uncertified *decisions*, not a floating-point geometry library.
 //!
 //! ```
 //! use penumbra::io::accuracy::{run, AccuracyOptions};
+//! use penumbra::io::mode::Mode;
 //! let rows = run(&AccuracyOptions { cases: 1, families: Some(vec!["regulus".into()]) }).unwrap();
-//! assert_eq!(rows.len(), 3); // one per mode
+//! assert_eq!(rows.len(), Mode::available_modes().len()); // one per mode
 //! assert!(rows.iter().all(|r| r.family == "regulus" && r.cases == 1));
 //! assert!(rows.iter().filter(|r| r.mode != "f64").all(|r| r.wrong == 0));
 //! ```
 
 use crate::generators::{self, regulus_segments};
+use crate::io::mode::Mode;
 use crate::io::report::report;
-use crate::kernel::stab_segments;
+use crate::io::stab_json::segments_output;
+use crate::kernel::{stab_segments, Point3, Segment};
 use crate::num::filter::{self, Arithmetic};
-use crate::num::{BACKEND, Q};
-use crate::scene::Scene;
+use crate::num::{to_ratio_string, BACKEND, Q};
+use crate::scene::{Light, Scene};
 use crate::shadow::{scene_shadows, Options};
 use proptest::strategy::{BoxedStrategy, Strategy, ValueTree};
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -123,9 +129,10 @@ impl AccuracyOptions {
 pub struct Row {
     /// The family's name.
     pub family: &'static str,
-    /// `"f64"`, `"filtered"` or `"exact-rug"` / `"exact-num"` (the build's backend).
+    /// The mode's name ([`Mode::name`]): `"f64"`, `"filtered"`, `"exact-rug"`, `"exact-num"`.
     pub mode: String,
-    /// The exact backend of the build (`"rug"` or `"num"`): the filtered mode's fallback.
+    /// The exact backend of the build (`"rug"` or `"num"`): the filtered mode's fallback
+    /// (`exact-num` runs in the pure-Rust compilation of the crate whatever this is).
     pub backend: &'static str,
     /// Cases run.
     pub cases: usize,
@@ -160,6 +167,8 @@ pub enum AccuracyError {
     },
     /// The family's generator found no valid case.
     NoCases(&'static str),
+    /// The `exact-num` compilation of the crate failed to draw the same cases.
+    Twin(String),
 }
 
 impl std::fmt::Display for AccuracyError {
@@ -178,29 +187,12 @@ impl std::fmt::Display for AccuracyError {
                 "{family} case {case}: the exact computation failed: {message}"
             ),
             AccuracyError::NoCases(n) => write!(f, "{n}: the generator produced no valid case"),
+            AccuracyError::Twin(m) => write!(f, "mode exact-num: {m}"),
         }
     }
 }
 
 impl std::error::Error for AccuracyError {}
-
-/// The modes in run order: the reference first.
-const MODES: [Arithmetic; 3] = [Arithmetic::Exact, Arithmetic::Filtered, Arithmetic::F64];
-
-fn mode_name(m: Arithmetic) -> String {
-    match m {
-        Arithmetic::Exact => format!("exact-{BACKEND}"),
-        _ => m.name().to_string(),
-    }
-}
-
-/// One case's outcome in one mode, reduced to what is compared.
-#[derive(PartialEq)]
-enum Outcome {
-    Error,
-    /// (shadow edges, topology, everything else).
-    Done(Box<[Value; 3]>),
-}
 
 /// The seeded generator of a family (the seed is the family's name).
 fn runner(name: &str) -> TestRunner {
@@ -231,9 +223,82 @@ fn draw<T: std::fmt::Debug>(
     out
 }
 
+/// One seeded case of a family: a scene, or four segments of the regulus family.
+#[derive(Clone, Debug)]
+pub enum Case {
+    /// A scene of a [`crate::generators`] family.
+    Scene(Box<Scene>),
+    /// Four segments on one regulus ([`regulus_segments`]).
+    Segments(Vec<Segment<Q>>),
+}
+
+impl Case {
+    /// The case's exact input as text, the same in every backend's compilation of this
+    /// crate: the benchmark checks with it that the `exact-num` build drew the same cases.
+    pub fn fingerprint(&self) -> String {
+        let p = |p: &Point3<Q>| {
+            p.coords()
+                .iter()
+                .map(to_ratio_string)
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        match self {
+            Case::Scene(s) => {
+                let mut t: Vec<String> = s.vertices.iter().map(p).collect();
+                t.extend(s.polygons.iter().map(|f| format!("{:?}", f.vertices)));
+                t.extend(s.lights.iter().map(|l| match l {
+                    Light::Point(a) => p(a),
+                    Light::Linear([a, b]) => format!("{} | {}", p(a), p(b)),
+                    Light::Area(v) => v.iter().map(p).collect::<Vec<_>>().join(" | "),
+                }));
+                t.join("\n")
+            }
+            Case::Segments(v) => v
+                .iter()
+                .map(|g| format!("{} | {}", p(&g.p), p(&g.q)))
+                .collect::<Vec<_>>()
+                .join("\n"),
+        }
+    }
+}
+
+/// The cases of family `name`: `n` seeded draws (fewer when the generator rejects too
+/// often), the same on every run and in every build.
+pub fn draw_family(name: &str, n: usize) -> Result<Vec<Case>, AccuracyError> {
+    let fam = FAMILIES
+        .iter()
+        .find(|f| f.name == name)
+        .ok_or_else(|| AccuracyError::UnknownFamily(name.to_string()))?;
+    let mut rn = runner(fam.name);
+    Ok(match fam.cases {
+        CaseKind::Scenes(strategy) => draw(&strategy(), &mut rn, n)
+            .into_iter()
+            .map(|s| Case::Scene(Box::new(s)))
+            .collect(),
+        CaseKind::Regulus => draw(&regulus_segments().boxed(), &mut rn, n)
+            .into_iter()
+            .map(Case::Segments)
+            .collect(),
+    })
+}
+
+/// One case computed in one mode: what is compared, the time, the decisions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseRun {
+    /// `None` on error; otherwise the receivers' shadow edges, their arrangements and faces
+    /// (topology), and the rest of the report except statistics — or, for the regulus
+    /// family, the kernel's answer as `penumbra stab` prints it.
+    pub result: Option<Box<[Value; 3]>>,
+    /// Seconds in the computation.
+    pub seconds: f64,
+    /// Decisions of the counted predicates: `[filtered, exact, unchecked f64]`.
+    pub decisions: [u64; 3],
+}
+
 /// The report of a scene's shadows split into (shadow edges, topology, the rest), statistics
 /// and search counters removed.
-fn split_report(scene: &Scene, s: &crate::shadow::Shadows) -> (Value, Value, Value) {
+fn split_report(scene: &Scene, s: &crate::shadow::Shadows) -> [Value; 3] {
     let mut rep = report(scene, s, false);
     let mut edges = Vec::new();
     let mut topology = Vec::new();
@@ -259,13 +324,10 @@ fn split_report(scene: &Scene, s: &crate::shadow::Shadows) -> (Value, Value, Val
             }
         }
     }
-    (Value::Array(edges), Value::Array(topology), rep)
+    [Value::Array(edges), Value::Array(topology), rep]
 }
 
-/// Decisions of the counted predicates: `[filtered, exact, unchecked f64]`.
-type Decisions = [u64; 3];
-
-fn decisions(st: &filter::Stats) -> Decisions {
+fn decisions(st: &filter::Stats) -> [u64; 3] {
     let sum = |f: fn(&filter::Stats, filter::Pred) -> u64| {
         filter::Pred::ALL.iter().map(|p| f(st, *p)).sum::<u64>()
     };
@@ -276,45 +338,103 @@ fn decisions(st: &filter::Stats) -> Decisions {
     ]
 }
 
-fn scene_case(scene: &Scene, mode: Arithmetic) -> (Outcome, f64, Decisions) {
-    let opts = Options {
-        threads: Some(1),
-        arithmetic: mode,
-    };
-    let t = Instant::now();
-    let r = scene_shadows(scene, &opts);
-    let secs = t.elapsed().as_secs_f64();
-    match r {
-        Ok(s) => {
-            let (e, t, rest) = split_report(scene, &s);
-            (
-                Outcome::Done(Box::new([e, t, rest])),
-                secs,
-                decisions(&s.stats),
-            )
+/// Computes a case in mode `a` of this build, on one thread.
+pub fn run_case(case: &Case, a: Arithmetic) -> CaseRun {
+    match case {
+        Case::Scene(scene) => {
+            let opts = Options {
+                threads: Some(1),
+                arithmetic: a,
+            };
+            let t = Instant::now();
+            let r = scene_shadows(scene, &opts);
+            let seconds = t.elapsed().as_secs_f64();
+            match r {
+                Ok(s) => CaseRun {
+                    result: Some(Box::new(split_report(scene, &s))),
+                    seconds,
+                    decisions: decisions(&s.stats),
+                },
+                Err(_) => CaseRun {
+                    result: None,
+                    seconds,
+                    decisions: [0; 3],
+                },
+            }
         }
-        Err(_) => (Outcome::Error, secs, [0; 3]),
+        Case::Segments(segs) => {
+            filter::take();
+            let t = Instant::now();
+            let r = filter::with_arithmetic(a, || stab_segments(segs));
+            let seconds = t.elapsed().as_secs_f64();
+            let d = decisions(&filter::take());
+            CaseRun {
+                result: r
+                    .ok()
+                    .map(|x| Box::new([segments_output(&x), Value::Null, Value::Null])),
+                seconds,
+                decisions: d,
+            }
+        }
     }
 }
 
-fn regulus_case(segs: &[crate::kernel::Segment<Q>], mode: Arithmetic) -> (Outcome, f64, Decisions) {
-    filter::take();
-    let t = Instant::now();
-    let r = filter::with_arithmetic(mode, || stab_segments(segs));
-    let secs = t.elapsed().as_secs_f64();
-    let d = decisions(&filter::take());
-    let out = match r {
-        Ok(x) => Outcome::Done(Box::new([
-            json!(format!("{x:?}")),
-            Value::Null,
-            Value::Null,
-        ])),
-        Err(_) => Outcome::Error,
-    };
-    (out, secs, d)
+/// A case as drawn by the other backend's compilation of this crate (mode `exact-num` of the
+/// GMP build); nothing in a build without it.
+#[cfg(all(feature = "exact-num", feature = "rug"))]
+type Twin = crate::exact_num::io::accuracy::Case;
+#[cfg(not(all(feature = "exact-num", feature = "rug")))]
+type Twin = ();
+
+/// The cases of a family in the other backend's compilation of this crate, checked to be
+/// the same cases as `own`.
+#[cfg(all(feature = "exact-num", feature = "rug"))]
+fn twin_cases(name: &'static str, own: &[Case]) -> Result<Vec<Twin>, AccuracyError> {
+    let twin = crate::exact_num::io::accuracy::draw_family(name, own.len())
+        .map_err(|e| AccuracyError::Twin(e.to_string()))?;
+    for (case, (a, b)) in own.iter().zip(&twin).enumerate() {
+        if a.fingerprint() != b.fingerprint() {
+            return Err(AccuracyError::Twin(format!(
+                "{name} case {case}: the exact-num build drew a different case"
+            )));
+        }
+    }
+    if twin.len() != own.len() {
+        return Err(AccuracyError::Twin(format!(
+            "{name}: the exact-num build drew {} cases, not {}",
+            twin.len(),
+            own.len()
+        )));
+    }
+    Ok(twin)
 }
 
-/// Runs the benchmark.
+/// Runs one case in every mode of `modes` (the reference, this build's exact mode, first).
+fn run_modes(modes: &[Mode], case: &Case, _twin: &Twin) -> Vec<CaseRun> {
+    modes
+        .iter()
+        .map(|m| match m.local() {
+            Some(a) => run_case(case, a),
+            None => {
+                #[cfg(all(feature = "exact-num", feature = "rug"))]
+                {
+                    use crate::exact_num::{io::accuracy as t, num::filter::Arithmetic as A};
+                    let r = t::run_case(_twin, A::Exact);
+                    CaseRun {
+                        result: r.result,
+                        seconds: r.seconds,
+                        decisions: r.decisions,
+                    }
+                }
+                #[cfg(not(all(feature = "exact-num", feature = "rug")))]
+                unreachable!("only available modes are run")
+            }
+        })
+        .collect()
+}
+
+/// Runs the benchmark: every family of the options in every mode this build carries
+/// ([`Mode::available_modes`]), rows in family order, modes in the order of [`Mode::ALL`].
 pub fn run(opts: &AccuracyOptions) -> Result<Vec<Row>, AccuracyError> {
     let families: Vec<&Family> = match &opts.families {
         None => FAMILIES.iter().collect(),
@@ -328,30 +448,31 @@ pub fn run(opts: &AccuracyOptions) -> Result<Vec<Row>, AccuracyError> {
             })
             .collect::<Result<_, _>>()?,
     };
+    // The reference first, then the other modes; cases one after another, all modes of a
+    // case together, so that slow drifts of the machine affect every mode alike.
+    let mut modes = vec![Mode::exact()];
+    modes.extend(
+        Mode::available_modes()
+            .into_iter()
+            .filter(|m| *m != Mode::exact()),
+    );
     let mut rows = Vec::new();
     for fam in families {
-        let mut rn = runner(fam.name);
-        let results: Vec<Vec<(Outcome, f64, Decisions)>> = match fam.cases {
-            CaseKind::Scenes(strategy) => {
-                let scenes = draw(&strategy(), &mut rn, opts.cases);
-                scenes
-                    .iter()
-                    .map(|s| MODES.iter().map(|&m| scene_case(s, m)).collect())
-                    .collect()
-            }
-            CaseKind::Regulus => {
-                let cases = draw(&regulus_segments().boxed(), &mut rn, opts.cases);
-                cases
-                    .iter()
-                    .map(|s| MODES.iter().map(|&m| regulus_case(s, m)).collect())
-                    .collect()
-            }
-        };
-        if results.is_empty() && opts.cases > 0 {
+        let cases = draw_family(fam.name, opts.cases)?;
+        if cases.is_empty() && opts.cases > 0 {
             return Err(AccuracyError::NoCases(fam.name));
         }
+        #[cfg(all(feature = "exact-num", feature = "rug"))]
+        let twin = twin_cases(fam.name, &cases)?;
+        #[cfg(not(all(feature = "exact-num", feature = "rug")))]
+        let twin: Vec<Twin> = vec![(); cases.len()];
+        let results: Vec<Vec<CaseRun>> = cases
+            .iter()
+            .zip(&twin)
+            .map(|(c, t)| run_modes(&modes, c, t))
+            .collect();
         for (case, r) in results.iter().enumerate() {
-            if r[0].0 == Outcome::Error {
+            if r[0].result.is_none() {
                 return Err(AccuracyError::Reference {
                     family: fam.name,
                     case,
@@ -359,10 +480,14 @@ pub fn run(opts: &AccuracyOptions) -> Result<Vec<Row>, AccuracyError> {
                 });
             }
         }
-        for (k, &mode) in MODES.iter().enumerate() {
+        for mode in Mode::available_modes() {
+            let k = modes
+                .iter()
+                .position(|m| *m == mode)
+                .expect("every mode runs");
             let mut row = Row {
                 family: fam.name,
-                mode: mode_name(mode),
+                mode: mode.name().to_string(),
                 backend: BACKEND,
                 cases: results.len(),
                 wrong: 0,
@@ -373,17 +498,17 @@ pub fn run(opts: &AccuracyOptions) -> Result<Vec<Row>, AccuracyError> {
                 decisions: [0; 3],
             };
             for r in &results {
-                let (reference, (out, secs, d)) = (&r[0].0, &r[k]);
-                row.seconds += secs;
+                let (reference, run) = (&r[0].result, &r[k]);
+                row.seconds += run.seconds;
                 for i in 0..3 {
-                    row.decisions[i] += d[i];
+                    row.decisions[i] += run.decisions[i];
                 }
-                match (reference, out) {
-                    (_, Outcome::Error) => {
+                match (reference, &run.result) {
+                    (_, None) => {
                         row.errors += 1;
                         row.wrong += 1;
                     }
-                    (Outcome::Done(r0), Outcome::Done(r)) => {
+                    (Some(r0), Some(r)) => {
                         let [e0, t0, x0] = &**r0;
                         let [e, t, x] = &**r;
                         let de = e != e0;
@@ -392,7 +517,7 @@ pub fn run(opts: &AccuracyOptions) -> Result<Vec<Row>, AccuracyError> {
                         row.wrong_topology += dt as usize;
                         row.wrong += (de || dt || x != x0) as usize;
                     }
-                    (Outcome::Error, _) => unreachable!("reference errors returned above"),
+                    (None, _) => unreachable!("reference errors returned above"),
                 }
             }
             rows.push(row);
@@ -446,131 +571,62 @@ pub fn table(rows: &[Row]) -> String {
     s
 }
 
-/// A row read back from an `accuracy-BACKEND.json` file (either build's).
-struct Stored {
-    family: String,
-    mode: String,
-    backend: String,
-    cases: f64,
-    wrong: f64,
-    errors: f64,
-    wrong_edges: f64,
-    wrong_topology: f64,
-    seconds: f64,
-    /// `"filtered / exact / unchecked"` decision counts.
-    decisions: String,
-}
-
-fn stored(v: &Value) -> Option<Stored> {
-    let s = |k: &str| v[k].as_str().map(str::to_string);
-    let n = |k: &str| v[k].as_f64();
-    Some(Stored {
-        family: s("family")?,
-        mode: s("mode")?,
-        backend: s("backend")?,
-        cases: n("cases")?,
-        wrong: n("wrong")?,
-        errors: n("errors")?,
-        wrong_edges: n("wrong_edges")?,
-        wrong_topology: n("wrong_topology")?,
-        seconds: n("seconds")?,
-        decisions: ["filtered", "exact", "unchecked"]
-            .map(|k| v["decisions"][k].as_u64().unwrap_or(0).to_string())
-            .join(" / "),
-    })
-}
-
-/// Writes `accuracy-BACKEND.json` (this build's rows) into `dir`, then `accuracy.md` and
-/// `accuracy.svg` from every `accuracy-*.json` there — so running the full benchmark in the
-/// default build (rug) and in the num build (`--no-default-features --features
-/// num,proptest`) gives all four modes: f64, filtered, exact-rug, exact-num. Returns the files
-/// written.
+/// Writes `accuracy.json` (the rows, as `--json` prints them), `accuracy.md` and
+/// `accuracy.svg` into `dir`; returns the files written. In the default build the rows hold
+/// all four modes, measured side by side in one run.
 pub fn write_report(
     dir: &std::path::Path,
     rows: &[Row],
     opts: &AccuracyOptions,
 ) -> std::io::Result<Vec<std::path::PathBuf>> {
     std::fs::create_dir_all(dir)?;
-    let own = dir.join(format!("accuracy-{BACKEND}.json"));
-    let doc = json!({"cases_per_family": opts.cases, "rows": rows_json(rows)});
+    let data = dir.join("accuracy.json");
+    let doc = json!({"cases_per_family": opts.cases, "backend": BACKEND, "rows": rows_json(rows)});
     std::fs::write(
-        &own,
+        &data,
         serde_json::to_string_pretty(&doc).expect("serializable") + "\n",
     )?;
-    let mut all: Vec<Stored> = Vec::new();
-    for b in ["rug", "num"] {
-        let p = dir.join(format!("accuracy-{b}.json"));
-        let Ok(text) = std::fs::read_to_string(&p) else {
-            continue;
-        };
-        let v: Value = serde_json::from_str(&text)
-            .map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidData, e))?;
-        all.extend(
-            v["rows"]
-                .as_array()
-                .into_iter()
-                .flatten()
-                .filter_map(stored),
-        );
-    }
     let md = dir.join("accuracy.md");
-    std::fs::write(&md, markdown(&all))?;
+    std::fs::write(&md, markdown(rows))?;
     let svg = dir.join("accuracy.svg");
-    std::fs::write(&svg, plot(&all))?;
-    Ok(vec![own, md, svg])
+    std::fs::write(&svg, plot(rows))?;
+    Ok(vec![data, md, svg])
 }
 
-/// The plot's series: f64 and filtered from the rug build when there is one, and both exact
-/// backends.
-fn series_of(all: &[Stored]) -> Vec<(String, String)> {
-    let base = if all.iter().any(|r| r.backend == "rug") {
-        "rug"
-    } else {
-        "num"
-    };
-    let mut s = vec![
-        ("f64".to_string(), base.to_string()),
-        ("filtered".to_string(), base.to_string()),
-    ];
-    for b in ["rug", "num"] {
-        if all.iter().any(|r| r.backend == b) {
-            s.push((format!("exact-{b}"), b.to_string()));
-        }
-    }
-    s
+/// The modes present, in the order of [`Mode::ALL`].
+fn modes_of(rows: &[Row]) -> Vec<&'static str> {
+    Mode::ALL
+        .iter()
+        .map(|m| m.name())
+        .filter(|m| rows.iter().any(|r| r.mode == *m))
+        .collect()
 }
 
-fn families_of(all: &[Stored]) -> Vec<String> {
-    let mut f: Vec<String> = Vec::new();
-    for r in all {
+fn families_of(rows: &[Row]) -> Vec<&'static str> {
+    let mut f: Vec<&'static str> = Vec::new();
+    for r in rows {
         if !f.contains(&r.family) {
-            f.push(r.family.clone());
+            f.push(r.family);
         }
     }
     f
 }
 
-fn find<'a>(all: &'a [Stored], family: &str, mode: &str, backend: &str) -> Option<&'a Stored> {
-    all.iter()
-        .find(|r| r.family == family && r.mode == mode && r.backend == backend)
+fn find<'a>(rows: &'a [Row], family: &str, mode: &str) -> Option<&'a Row> {
+    rows.iter().find(|r| r.family == family && r.mode == mode)
 }
 
-fn ms_per_case(r: &Stored) -> f64 {
-    1e3 * r.seconds / r.cases.max(1.0)
+fn ms_per_case(r: &Row) -> f64 {
+    1e3 * r.seconds / r.cases.max(1) as f64
 }
 
-fn plot(all: &[Stored]) -> String {
-    let series = series_of(all);
-    let families = families_of(all);
-    let values = |f: &dyn Fn(&Stored) -> f64| -> Vec<Vec<Option<f64>>> {
+fn plot(rows: &[Row]) -> String {
+    let modes = modes_of(rows);
+    let families = families_of(rows);
+    let values = |f: &dyn Fn(&Row) -> f64| -> Vec<Vec<Option<f64>>> {
         families
             .iter()
-            .map(|fam| {
-                series
-                    .iter()
-                    .map(|(m, b)| find(all, fam, m, b).map(f))
-                    .collect()
-            })
+            .map(|fam| modes.iter().map(|m| find(rows, fam, m).map(f)).collect())
             .collect()
     };
     let panels = [
@@ -582,117 +638,103 @@ fn plot(all: &[Stored]) -> String {
         crate::render::Panel {
             title: "wrong results (differ from exact, errors included)",
             log: false,
-            values: values(&|r: &Stored| r.wrong),
+            values: values(&|r: &Row| r.wrong as f64),
         },
     ];
-    let g: Vec<&str> = families.iter().map(String::as_str).collect();
-    let names: Vec<String> = series.iter().map(|(m, _)| m.clone()).collect();
-    let s: Vec<&str> = names.iter().map(String::as_str).collect();
-    crate::render::bar_chart(&g, &s, &panels)
+    crate::render::bar_chart(&families, &modes, &panels)
 }
 
-fn markdown(all: &[Stored]) -> String {
+fn markdown(rows: &[Row]) -> String {
     let mut s = String::from(
         "# What accuracy costs: arithmetic modes on degenerate scene families\n\n\
          Written by `penumbra bench accuracy` (the full run; see `docs/cli.md`): every family of\n\
          `penumbra::generators` plus the kernel's regulus family, a fixed seeded set of cases\n\
-         each, computed in every arithmetic mode, one thread, release build. A case is *wrong*\n\
-         when anything in its result differs from the always-exact result: an error, different\n\
-         shadow edges, a different receiver arrangement (topology), or any other part of\n\
-         `report.json` except statistics. Constructions are exact rationals in every mode; the\n\
-         modes differ in how the predicates decide signs (`Arithmetic` in `num::filter`).\n\
-         Regenerate with `cargo run --release -- bench accuracy` and, for the pure-Rust\n\
-         backend, `cargo run --release --no-default-features --features num,proptest -- bench\n\
-         accuracy`.\n\n![time and wrong results per mode](accuracy.svg)\n\n\
+         each, computed in every arithmetic mode, one thread, release build, all modes of a\n\
+         case one after the other. A case is *wrong* when anything in its result differs from\n\
+         the always-exact result of the build's backend: an error, different shadow edges, a\n\
+         different receiver arrangement (topology), or any other part of `report.json` except\n\
+         statistics. Constructions are exact rationals in every mode; the modes differ in how\n\
+         the predicates decide signs (`Arithmetic` in `num::filter`). `exact-num` runs the\n\
+         library compiled a second time on the pure-Rust backend (`penumbra::exact_num`), so\n\
+         its constructions are pure-Rust rationals too. Regenerate with\n\
+         `cargo run --release -- bench accuracy`.\n\n\
+         ![time and wrong results per mode](accuracy.svg)\n\n\
          Reading the times: every mode *constructs* exactly (intersection points, projections,\n\
          transversals, conics are rationals or surds in all of them), so the differences between\n\
-         modes are the decisions' share of the work only. Per predicate, certainty costs far more\n\
-         where the filter fails (`kernel.md`: filtered orient3d about 10× plain f64 on\n\
-         near-degenerate inputs, 1.3–1.5× on random ones); here most\n\
-         decisions are filtered, and exact constructions dominate the time of every mode. The\n\
-         f64 mode is the uncertified decisions over the same exact constructions, not a\n\
-         floating-point geometry library; its errors are inconsistencies the pipeline detected\n\
-         (an invariant failed or a division by an exact zero was refused), its other wrong\n\
-         results are silent. The last column counts the predicates' decisions (filtered,\n\
-         exact fallbacks, unchecked f64) over the cases that returned.\n\n",
+         f64, filtered and exact-rug are the decisions' share of the work only; exact-num also\n\
+         pays for pure-Rust constructions. Per predicate, certainty costs far more where the\n\
+         filter fails (`kernel.md`: filtered orient3d about 10× plain f64 on near-degenerate\n\
+         inputs, 1.3–1.5× on random ones); here most decisions are filtered, and exact\n\
+         constructions dominate the time of every mode. The f64 mode is the uncertified\n\
+         decisions over the same exact constructions, not a floating-point geometry library;\n\
+         its errors are inconsistencies the pipeline detected (an invariant failed or a\n\
+         division by an exact zero was refused), its other wrong results are silent. The last\n\
+         column counts the predicates' decisions (filtered, exact fallbacks, unchecked f64)\n\
+         over the cases that returned.\n\n",
     );
-    s += &summary(all);
-    for b in ["rug", "num"] {
-        let rows: Vec<&Stored> = all.iter().filter(|r| r.backend == b).collect();
-        if rows.is_empty() {
-            continue;
-        }
+    s += &summary(rows);
+    s += &format!(
+        "\n## Build with backend `{BACKEND}`\n\n\
+         | family | mode | cases | wrong | errors | wrong edges | wrong topology | ms per case | × filtered | decisions filtered / exact / f64 |\n\
+         |---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+    );
+    for r in rows {
+        let base = find(rows, r.family, "filtered").map(ms_per_case);
+        let ratio = base
+            .filter(|x| *x > 0.0)
+            .map(|x| format!("{:.2}", ms_per_case(r) / x))
+            .unwrap_or_default();
         s += &format!(
-            "\n## Build with backend `{b}`\n\n\
-             | family | mode | cases | wrong | errors | wrong edges | wrong topology | ms per case | × filtered | decisions filtered / exact / f64 |\n\
-             |---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} | {} / {} / {} |\n",
+            r.family,
+            r.mode,
+            r.cases,
+            r.wrong,
+            r.errors,
+            r.wrong_edges,
+            r.wrong_topology,
+            ms_per_case(r),
+            ratio,
+            r.decisions[0],
+            r.decisions[1],
+            r.decisions[2]
         );
-        for r in rows {
-            let base = find(all, &r.family, "filtered", b).map(ms_per_case);
-            let ratio = base
-                .filter(|x| *x > 0.0)
-                .map(|x| format!("{:.2}", ms_per_case(r) / x))
-                .unwrap_or_default();
-            s += &format!(
-                "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} | {} |\n",
-                r.family,
-                r.mode,
-                r.cases,
-                r.wrong,
-                r.errors,
-                r.wrong_edges,
-                r.wrong_topology,
-                ms_per_case(r),
-                ratio,
-                r.decisions
-            );
-        }
     }
     s
 }
 
 /// The shape of the results in sentences computed from the numbers.
-fn summary(all: &[Stored]) -> String {
-    let families = families_of(all);
-    let total = |mode: &str, b: &str, f: fn(&Stored) -> f64| -> f64 {
-        all.iter()
-            .filter(|r| r.mode == mode && r.backend == b)
-            .map(f)
-            .sum()
+fn summary(rows: &[Row]) -> String {
+    let total = |mode: &str, f: fn(&Row) -> f64| -> f64 {
+        rows.iter().filter(|r| r.mode == mode).map(f).sum()
     };
-    let mut s = String::from("## Shape\n\n");
-    for b in ["rug", "num"] {
-        if !all.iter().any(|r| r.backend == b) {
-            continue;
-        }
-        let cases = total("filtered", b, |r| r.cases);
-        let wrong_f64 = total("f64", b, |r| r.wrong);
-        let err_f64 = total("f64", b, |r| r.errors);
-        let wrong_filtered = total("filtered", b, |r| r.wrong);
-        let exact = format!("exact-{b}");
-        let t = |m: &str| total(m, b, |r| r.seconds);
-        let bad_families: Vec<&str> = families
-            .iter()
-            .filter(|f| find(all, f, "f64", b).is_some_and(|r| r.wrong > 0.0))
-            .map(String::as_str)
-            .collect();
-        s += &format!(
-            "* Build `{b}`, {cases} cases per mode: **f64** wrong on {wrong_f64} ({err_f64} \
-             inconsistencies detected and returned as errors, {} silently wrong answers), in \
-             families {}; **filtered** wrong on {wrong_filtered}; total time f64 \
-             {:.2} s, filtered {:.2} s ({:.2}× f64), {exact} {:.2} s ({:.2}× filtered).\n",
-            wrong_f64 - err_f64,
-            if bad_families.is_empty() {
-                "none".to_string()
-            } else {
-                bad_families.join(", ")
-            },
-            t("f64"),
-            t("filtered"),
-            t("filtered") / t("f64"),
-            t(&exact),
-            t(&exact) / t("filtered")
-        );
+    let cases = total("filtered", |r| r.cases as f64);
+    let wrong = |m: &str| total(m, |r| r.wrong as f64);
+    let t = |m: &str| total(m, |r| r.seconds);
+    let bad_families: Vec<&str> = families_of(rows)
+        .into_iter()
+        .filter(|f| find(rows, f, "f64").is_some_and(|r| r.wrong > 0))
+        .collect();
+    let mut s = format!(
+        "## Shape\n\n\
+         * {cases} cases per mode. **f64** wrong on {} ({} inconsistencies detected and \
+         returned as errors, {} silently wrong answers), in families {}.\n",
+        wrong("f64"),
+        total("f64", |r| r.errors as f64),
+        wrong("f64") - total("f64", |r| r.errors as f64),
+        if bad_families.is_empty() {
+            "none".to_string()
+        } else {
+            bad_families.join(", ")
+        },
+    );
+    for m in modes_of(rows).into_iter().filter(|m| *m != "f64") {
+        s += &format!("* **{m}** wrong on {}.\n", wrong(m));
     }
+    s += &format!("* Total time: f64 {:.2} s", t("f64"));
+    for m in modes_of(rows).into_iter().filter(|m| *m != "f64") {
+        s += &format!(", {m} {:.2} s ({:.2}× f64)", t(m), t(m) / t("f64"));
+    }
+    s += ".\n";
     s
 }

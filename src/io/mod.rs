@@ -3,6 +3,7 @@
 pub mod accuracy;
 pub mod arrange_json;
 pub mod demo;
+pub mod mode;
 pub mod report;
 pub mod report_linear;
 pub mod shadows_cli;

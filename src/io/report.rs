@@ -249,7 +249,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
     }
     let linear_edge_count: usize = s.linear.iter().map(|l| l.edge_count()).sum();
     let mut stats = json!({
-        "arithmetic": s.arithmetic.name(),
+        "arithmetic": super::mode::Mode::of(s.arithmetic).name(),
         "predicates": s.stats.to_json(),
         "visibility_maps": map_sizes,
         "shadow_edges": s.edges.len(),

@@ -2,6 +2,7 @@
 //! and pictures. Everything is computed before anything is written, so bad input writes
 //! nothing.
 
+use super::mode::{Mode, ModeError};
 use super::report::report;
 use crate::render::{overview_svg, receiver_svg};
 use crate::scene::{Scene, SceneError};
@@ -18,6 +19,11 @@ pub enum RunError {
     Shadow(ShadowError),
     /// The output could not be written.
     Write(String),
+    /// The arithmetic mode cannot be run by this build.
+    Mode(ModeError),
+    /// A run in mode `exact-num` (the library compiled on the pure-Rust backend) failed.
+    #[cfg(all(feature = "exact-num", feature = "rug"))]
+    ExactNum(crate::exact_num::io::shadows_cli::RunError),
 }
 
 impl fmt::Display for RunError {
@@ -26,6 +32,9 @@ impl fmt::Display for RunError {
             RunError::Scene(e) => write!(f, "{e}"),
             RunError::Shadow(e) => write!(f, "{e}"),
             RunError::Write(m) => write!(f, "cannot write output: {m}"),
+            RunError::Mode(e) => write!(f, "{e}"),
+            #[cfg(all(feature = "exact-num", feature = "rug"))]
+            RunError::ExactNum(e) => write!(f, "{e}"),
         }
     }
 }
@@ -107,13 +116,76 @@ pub fn run_scene(
     })
 }
 
-/// `penumbra shadows SCENE --out DIR`.
-pub fn run_file(
-    path: &Path,
-    out: &Path,
-    opts: &Options,
-    timings: bool,
-) -> Result<Summary, RunError> {
-    let scene = Scene::load(path).map_err(RunError::Scene)?;
-    run_scene(&scene, out, opts, timings)
+/// How to run: threads, mode and whether to record timings — [`Options`] with the four
+/// modes of [`Mode`] instead of this build's three.
+#[derive(Clone, Copy, Debug)]
+pub struct RunOptions {
+    /// Worker threads (`None`: all cores); the output does not depend on it.
+    pub threads: Option<usize>,
+    /// The arithmetic mode.
+    pub mode: Mode,
+    /// Record the stage times in `stats.time_ms`.
+    pub timings: bool,
+}
+
+/// Where a scene comes from.
+#[derive(Clone, Copy, Debug)]
+pub enum Source<'a> {
+    /// A scene file (meshes relative to its directory).
+    File(&'a Path),
+    /// Scene JSON text and the directory its mesh names are relative to.
+    Json(&'a str, &'a Path),
+}
+
+/// Runs a scene in any [`Mode`] this build carries, writing into `out` as [`run_scene`]
+/// does: `exact-num` in the GMP build runs in [`crate::exact_num`], which reads the scene
+/// itself (so the same validation applies).
+///
+/// ```
+/// use penumbra::io::mode::Mode;
+/// use penumbra::io::shadows_cli::{run, RunOptions, Source};
+/// let json = r#"{"solids": [{"lamina": [[0,0,0],[4,0,0],[4,4,0],[0,4,0]]},
+///                           {"lamina": [[1,1,1],[3,1,1],[2,3,1]]}],
+///                "lights": [{"point": [2,2,5]}]}"#;
+/// let dir = std::env::temp_dir().join(format!("penumbra-doc-run-{}", std::process::id()));
+/// let opts = RunOptions { threads: Some(1), mode: Mode::parse("exact").unwrap(), timings: false };
+/// let s = run(Source::Json(json, std::path::Path::new(".")), &dir, &opts).unwrap();
+/// assert_eq!(s.shadow_edges, 3);
+/// # std::fs::remove_dir_all(&dir).ok();
+/// ```
+pub fn run(src: Source<'_>, out: &Path, opts: &RunOptions) -> Result<Summary, RunError> {
+    if let Some(arithmetic) = opts.mode.local() {
+        let o = Options {
+            threads: opts.threads,
+            arithmetic,
+        };
+        let scene = match src {
+            Source::File(p) => Scene::load(p),
+            Source::Json(text, base) => Scene::from_json_str(text, base),
+        }
+        .map_err(RunError::Scene)?;
+        return run_scene(&scene, out, &o, opts.timings);
+    }
+    #[cfg(all(feature = "exact-num", feature = "rug"))]
+    if opts.mode == Mode::ExactNum {
+        use crate::exact_num as twin;
+        let src = match src {
+            Source::File(p) => twin::io::shadows_cli::Source::File(p),
+            Source::Json(t, b) => twin::io::shadows_cli::Source::Json(t, b),
+        };
+        let t = twin::io::shadows_cli::RunOptions {
+            threads: opts.threads,
+            mode: twin::io::mode::Mode::ExactNum,
+            timings: opts.timings,
+        };
+        let s = twin::io::shadows_cli::run(src, out, &t).map_err(RunError::ExactNum)?;
+        return Ok(Summary {
+            receivers: s.receivers,
+            shadow_edges: s.shadow_edges,
+            lights: s.lights,
+            linear_lights: s.linear_lights,
+            svgs: s.svgs,
+        });
+    }
+    Err(RunError::Mode(ModeError::Unavailable(opts.mode)))
 }

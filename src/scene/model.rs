@@ -93,6 +93,9 @@ impl SolidKind {
 
 /// A light source.
 #[derive(Clone, Debug, PartialEq, Eq)]
+// The variants' sizes depend on the backend (a pure-Rust rational is much larger than a GMP
+// handle); lights are few, and boxing would only obscure the plain data.
+#[allow(clippy::large_enum_variant)]
 pub enum Light {
     /// A point light.
     Point(Point3<Q>),
