@@ -147,3 +147,37 @@ fn unknown_families_are_errors() {
     .unwrap_err();
     assert!(e.to_string().contains("unknown family \"nope\""), "{e}");
 }
+
+/// Hand-derived: let d be the double nearest √2 (it rounds up: d − √2 ≈ 9.7e-17), e the
+/// next double, s the double nearest √3, and hi = (e − s) + √3 (e − s is a double: Sterbenz).
+/// Exactly √2 < d < hi (hi − e = √3 − s, below 1.2e-16 in size, while e − √2 ≈ 3.2e-16), and
+/// the bisection finds a rational in between. In plain f64, hi evaluates to e exactly; every
+/// midpoint near the end rounds to d or e, which f64 sees as *equal* to √2 or to hi: the
+/// bisection would never end. The step budget ends it with a panic, which the pipeline turns
+/// into `ShadowError::F64Inconsistent`.
+#[test]
+fn plain_f64_cannot_keep_a_bisection_running_forever() {
+    use penumbra::num::{cmp_surds, Surd};
+    use penumbra::visibility::rational_between;
+    use std::cmp::Ordering;
+    let d = 2f64.sqrt();
+    let e = f64::from_bits(d.to_bits() + 1);
+    let s = 3f64.sqrt();
+    assert!(s / 2.0 <= e && e <= 2.0 * s, "Sterbenz: e - s is exact");
+    let int = |n| Q::from_i64_exact(n);
+    let root2 = Surd::new(int(0), int(1), int(2));
+    let hi = Surd::new(Q::from_f64_exact(e - s).unwrap(), int(1), int(3));
+    assert_eq!(hi.to_f64(), e, "the premise");
+    for mode in [Arithmetic::Filtered, Arithmetic::Exact] {
+        let m = filter::with_arithmetic(mode, || rational_between(&root2, &hi));
+        let m = Surd::rational(m);
+        assert_eq!(cmp_surds(&root2, &m), Ordering::Less, "{mode:?}");
+        assert_eq!(cmp_surds(&m, &hi), Ordering::Less, "{mode:?}");
+    }
+    let r = std::panic::catch_unwind(|| {
+        filter::with_arithmetic(Arithmetic::F64, || rational_between(&root2, &hi))
+    });
+    let msg = r.expect_err("f64 cannot separate them");
+    let msg = msg.downcast_ref::<String>().cloned().unwrap_or_default();
+    assert!(msg.contains("plain f64 decisions keep"), "{msg}");
+}

@@ -120,14 +120,14 @@ proptest! {
     }
 }
 
-/// Known gap (issue 4), found by `linear_lights_sweep_matches_the_brute_force` with a random
-/// seed: two boxes touching along the vertical edge `x = y = 1`, and the light ending exactly at
-/// a top vertex `(1, 2, 1)` of one of them. `linear_light_shadows` reports an internal
-/// inconsistency — the trace of that vertex, the light's own end, "misses the floor's plane" —
-/// instead of the shadows (a typed error, not a wrong answer).
+/// Found by `linear_lights_sweep_matches_the_brute_force` with a random seed (a known gap
+/// until vertices on the light's line stopped casting): two boxes touching along the vertical
+/// edge `x = y = 1`, and the light ending exactly at a top vertex `(1, 2, 1)` of one of them.
+/// `linear_light_shadows` reported an internal inconsistency — the trace of that vertex, the
+/// light's own end, "misses the floor's plane"; now that vertex casts nothing (its trace is a
+/// point: `LinearStats::on_light_line`).
 #[test]
-#[ignore = "known gap: a linear light ending at a vertex of touching boxes"]
-fn known_gap_light_ending_at_a_vertex_of_touching_boxes() {
+fn a_light_ending_at_a_vertex_of_touching_boxes() {
     use penumbra::kernel::Point3;
     let p = |x, y, z| Point3::<penumbra::num::Q>::from_i64(x, y, z);
     let mut b = Scene::builder();
@@ -138,5 +138,6 @@ fn known_gap_light_ending_at_a_vertex_of_touching_boxes() {
     let scene = b.build().expect("a valid scene");
     let (brute, _) = critical_points(&scene, &p(2, 1, 3), &p(1, 2, 1));
     common::sweep::check_sweep(&scene, &p(2, 1, 3), &p(1, 2, 1), &brute);
-    linear_light_shadows(&scene, 0).expect("linear-light shadows");
+    let s = linear_light_shadows(&scene, 0).expect("linear-light shadows");
+    assert!(s.stats.on_light_line >= 1, "{:?}", s.stats);
 }

@@ -114,67 +114,113 @@ fn face_points(arr: &Arrangement, f: usize, rng: &mut common::raycast::Rng) -> V
     out
 }
 
-/// Every bounded face of every built arrangement: one backprojection for all its points.
-/// Every arrangement edge carrying a shadow edge between two bounded faces: different
-/// backprojections on its two sides.
-#[test]
-fn faces_have_constant_backprojection_and_shadow_edges_separate_them() {
-    let (mut faces, mut separated, mut built, mut overlaps) = (0, 0, 0, 0);
-    let mut rng = common::raycast::Rng(0x1ea5);
-    for (name, scene) in scenes() {
-        let s = shadows(&scene);
-        let (a, b) = ends(&scene);
-        for lr in &s.linear_receivers {
-            let LinearArrangement::Built {
-                arrangement: arr,
-                n_boundary,
-            } = &lr.outcome
-            else {
-                continue;
-            };
-            built += 1;
-            let mut bp: Vec<Option<Backprojection>> = vec![None; arr.num_faces()];
-            for (f, slot) in bp.iter_mut().enumerate().skip(1) {
-                let pts = face_points(arr, f, &mut rng);
-                if pts.is_empty() {
-                    continue; // a sliver the random points missed
-                }
-                let first = backprojection(&scene, &lr.lift(&scene, &pts[0]), &a, &b);
-                for x in &pts[1..] {
-                    assert_eq!(
-                        backprojection(&scene, &lr.lift(&scene, x), &a, &b),
-                        first,
-                        "{name}: receiver {}, face {f}: two points see different parts ({:?}, {:?})",
+/// Counts of what [`check_backprojection`] checked.
+#[derive(Default)]
+struct Checked {
+    built: usize,
+    faces: usize,
+    separated: usize,
+    overlaps: usize,
+}
+
+/// Every bounded face of every built arrangement of `scene`: one backprojection for all its
+/// points. Every arrangement edge carrying a shadow edge between two bounded faces: different
+/// backprojections on its two sides. Panics on the first failure.
+fn check_backprojection(
+    name: &str,
+    scene: &Scene,
+    rng: &mut common::raycast::Rng,
+    n: &mut Checked,
+) {
+    if let Err(m) = backprojection_failure(name, scene, rng, n) {
+        panic!("{m}");
+    }
+}
+
+/// [`check_backprojection`]'s checks, the first failure as a message.
+fn backprojection_failure(
+    name: &str,
+    scene: &Scene,
+    rng: &mut common::raycast::Rng,
+    n: &mut Checked,
+) -> Result<(), String> {
+    let s = shadows(scene);
+    let (a, b) = ends(scene);
+    let (faces, separated, built, overlaps) = (
+        &mut n.faces,
+        &mut n.separated,
+        &mut n.built,
+        &mut n.overlaps,
+    );
+    for lr in &s.linear_receivers {
+        let LinearArrangement::Built {
+            arrangement: arr,
+            n_boundary,
+        } = &lr.outcome
+        else {
+            continue;
+        };
+        *built += 1;
+        let mut bp: Vec<Option<Backprojection>> = vec![None; arr.num_faces()];
+        for (f, slot) in bp.iter_mut().enumerate().skip(1) {
+            let pts = face_points(arr, f, rng);
+            if pts.is_empty() {
+                continue; // a sliver the random points missed
+            }
+            let first = backprojection(scene, &lr.lift(scene, &pts[0]), &a, &b);
+            for x in &pts[1..] {
+                let other = backprojection(scene, &lr.lift(scene, x), &a, &b);
+                if other != first {
+                    return Err(format!(
+                        "{name}: receiver {}, face {f}: two points see different parts: {:?} \
+                         sees {other:?}, {:?} sees {first:?}",
                         lr.polygon,
-                        lr.lift(&scene, x).map(|c| c.to_f64()),
-                        lr.lift(&scene, &pts[0]).map(|c| c.to_f64())
-                    );
+                        lr.lift(scene, x).map(|c| c.to_f64()),
+                        lr.lift(scene, &pts[0]).map(|c| c.to_f64())
+                    ));
                 }
-                faces += 1;
-                *slot = Some(first);
             }
-            for e in 0..arr.num_edges() {
-                let curves = arr.edge_curves(e);
-                if curves.len() > 1 {
-                    overlaps += 1;
-                }
-                if curves.iter().all(|&c| (c as usize) < *n_boundary) {
-                    continue; // the receiver's boundary only
-                }
-                let (f1, f2) = arr.edge_faces(e);
-                if f1 == 0 || f2 == 0 || f1 == f2 {
-                    continue;
-                }
-                assert_ne!(
-                    bp[f1], bp[f2],
+            *faces += 1;
+            *slot = Some(first);
+        }
+        for e in 0..arr.num_edges() {
+            let curves = arr.edge_curves(e);
+            if curves.len() > 1 {
+                *overlaps += 1;
+            }
+            if curves.iter().all(|&c| (c as usize) < *n_boundary) {
+                continue; // the receiver's boundary only
+            }
+            let (f1, f2) = arr.edge_faces(e);
+            if f1 == 0 || f2 == 0 || f1 == f2 {
+                continue;
+            }
+            if bp[f1] == bp[f2] {
+                return Err(format!(
                     "{name}: receiver {}: arrangement edge {e} (curves {curves:?}) separates \
-                     faces that see the same",
-                    lr.polygon
-                );
-                separated += 1;
+                     faces that both see {:?}",
+                    lr.polygon, bp[f1]
+                ));
             }
+            *separated += 1;
         }
     }
+    Ok(())
+}
+
+#[test]
+fn faces_have_constant_backprojection_and_shadow_edges_separate_them() {
+    let mut n = Checked::default();
+    let mut rng = common::raycast::Rng(0x1ea5);
+    for (name, scene) in scenes() {
+        check_backprojection(&name, &scene, &mut rng, &mut n);
+    }
+    let Checked {
+        built,
+        faces,
+        separated,
+        overlaps,
+    } = n;
     assert!(
         built >= 6 && faces > 50 && separated > 50,
         "{built} {faces} {separated}"
@@ -237,17 +283,15 @@ fn point_lights_build_none() {
     assert!(shadows(&scene).linear_receivers.is_empty());
 }
 
-/// Known gap (issue 4; `tests/linear_light.rs` lists the family as "solids in contact"),
-/// found by the face-constancy check above on the 34th seeded lattice scene: the base of the
+/// Found by the face-constancy check above on the 34th seeded lattice scene (a known gap until
+/// the ends' edges became limits from inside the light, `shadow::limit`): the base of the
 /// small box's `x = -1` face stands on the floor, and for `0 < y < 2/3` neither end of the
 /// light sees that contact edge (from `a` the box itself hides it, from `b` the tall box), but
 /// the light's middle does: floor points just outside see a sliver of the light (from where it
 /// crosses the face's plane, `t = 3/8`, to where the tall box hides it), points under the box
-/// nothing. Contact edges are cast only by the light's ends today, so the arrangement misses
-/// this piece and one face straddles the box's footprint.
+/// nothing. The arrangement must separate them.
 #[test]
-#[ignore = "known gap: contact edges seen only from the inside of the light"]
-fn known_gap_contact_edge_seen_only_from_the_middle_of_the_light() {
+fn a_contact_edge_seen_only_from_the_middle_of_the_light() {
     let mut b = Scene::builder();
     b.add_lamina(vec![p(-5, -5, 0), p(5, -5, 0), p(5, 5, 0), p(-5, 5, 0)])
         .add_box(p(-2, 0, 0), p(-1, 1, 1))
@@ -275,5 +319,109 @@ fn known_gap_contact_edge_seen_only_from_the_middle_of_the_light() {
         arr.locate(&out),
         arr.locate(&inside),
         "the arrangement separates the two points"
+    );
+}
+
+/// Found by the fuzz target `pipeline_f64` (in the filtered mode): a linear light along the
+/// top edge of a box, ending at the box's vertex (−6/5, 1, 2). From every point of the light
+/// the ray through that vertex runs along the light's own line, so the vertex's "trace" on
+/// the box behind is the single point (−1/5, 1, 2) — and at the light's end, where the eye
+/// *is* the vertex, there is no ray at all: the pipeline reported an internal inconsistency
+/// ("the trace of Vertex(9) misses polygon 8's plane"). Such vertices now cast nothing
+/// (`skipped.on_light_line`); the receivers' arrangements pass the backprojection oracle.
+#[test]
+fn light_along_an_edge_ending_at_its_vertex() {
+    let json = r#"{"solids": [
+        {"lamina": [[-4, -4, 0], [4, -4, 0], [4, 4, 0], [-4, 4, 0]]},
+        {"box": {"min": ["-13/10", 1, 1], "max": ["-6/5", "11/10", 2]}},
+        {"box": {"min": ["-1/5", "4/5", 1], "max": ["13/10", "23/10", 3]}}],
+      "lights": [{"linear": [["-13/10", 1, 2], ["-6/5", 1, 2]]}]}"#;
+    let scene = Scene::from_json_str(json, std::path::Path::new(".")).unwrap();
+    let s = shadows(&scene);
+    // the light's two ends are the box's vertices (−13/10, 1, 2) and (−6/5, 1, 2); each is
+    // a real map vertex seen from the rest of the light, so both are skipped, in each of the
+    // intervals between critical points where they appear
+    assert!(
+        s.linear[0].stats.on_light_line >= 2,
+        "{:?}",
+        s.linear[0].stats
+    );
+    let mut n = Checked::default();
+    let mut rng = common::raycast::Rng(0xed9e);
+    check_backprojection("light along an edge", &scene, &mut rng, &mut n);
+    assert!(n.built >= 2 && n.faces >= 4, "{} {}", n.built, n.faces);
+}
+
+/// A vertical light ending on the floor beside a box (`tests/linear_ends.rs` derives its end's
+/// edges by hand): from the end itself the floor is edge-on, and only the limit from inside the
+/// light gives the shadow the box casts along the floor. The arrangements pass the oracle.
+#[test]
+fn light_ending_on_the_floor() {
+    let scene = Scene::builder()
+        .add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)])
+        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_light(Light::Linear([
+            Point3::new([
+                Q::from_i64_exact(-1),
+                Q::from_ratio(-1, 2),
+                Q::from_i64_exact(3),
+            ]),
+            Point3::new([
+                Q::from_i64_exact(-1),
+                Q::from_ratio(-1, 2),
+                Q::from_i64_exact(0),
+            ]),
+        ]))
+        .build()
+        .expect("a valid scene");
+    let mut n = Checked::default();
+    let mut rng = common::raycast::Rng(0xf100);
+    check_backprojection("light ending on the floor", &scene, &mut rng, &mut n);
+    // the floor: lit, the footprint, the wedge behind the box and the penumbrae beside it
+    assert!(
+        n.built >= 1 && n.faces >= 4 && n.separated >= 6,
+        "{} {} {}",
+        n.built,
+        n.faces,
+        n.separated
+    );
+}
+
+/// The generator family `linear_lights` (lights along, above and across box edges, ending at
+/// critical points, crossing face planes: degenerate on purpose), 60 deterministic cases,
+/// through the backprojection oracle. All pass but the listed known gaps (issue 4); a listed
+/// case that starts passing fails the test too, so that the list stays true.
+///
+/// * 5 — boxes touching face to face under a light starting above their common face: an edge
+///   separates two faces that see the same part.
+/// * 16, 19 — the light meets a box's corner inside the light and runs along the box's edge
+///   from there: points on one side see the light up to that point and nothing after, a
+///   discontinuity like an end's edge cast from the corner, missing.
+/// * 47 — a light starting at the corner of a box touching a lower box: one face where the
+///   edge delimiting the visible part changes.
+#[cfg(feature = "proptest")]
+#[test]
+fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
+    use proptest::strategy::{Strategy, ValueTree};
+    const KNOWN_GAPS: [usize; 4] = [5, 16, 19, 47];
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = penumbra::generators::linear_lights();
+    let mut rng = common::raycast::Rng(0x1ea5);
+    let mut n = Checked::default();
+    let mut failing = Vec::new();
+    for case in 0..60 {
+        let scene = strategy.new_tree(&mut runner).unwrap().current();
+        if let Err(m) = backprojection_failure(&format!("case {case}"), &scene, &mut rng, &mut n) {
+            failing.push((case, m));
+        }
+    }
+    let cases: Vec<usize> = failing.iter().map(|(c, _)| *c).collect();
+    assert_eq!(cases, KNOWN_GAPS, "{failing:#?}");
+    assert!(
+        n.built >= 60 && n.faces > 300 && n.separated > 300,
+        "{} {} {}",
+        n.built,
+        n.faces,
+        n.separated
     );
 }

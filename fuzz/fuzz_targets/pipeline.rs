@@ -89,7 +89,13 @@ fuzz_target!(|data: &[u8]| {
     let Ok(scene) = builder.build() else {
         return;
     };
-    let shadows = match point_light_shadows(&scene, &Options { threads: Some(1), ..Default::default() }) {
+    let shadows = match point_light_shadows(
+        &scene,
+        &Options {
+            threads: Some(1),
+            ..Default::default()
+        },
+    ) {
         Ok(s) => s,
         Err(
             e @ (ShadowError::Inconsistent(_)

@@ -184,6 +184,7 @@ pub(super) fn light_json(l: &LinearShadows, scene: &Scene) -> Value {
             "degenerate_vertices": st.degenerate_vertices,
             "on_receiver_boundary": st.on_receiver_boundary,
             "contacts": st.contacts,
+            "on_light_line": st.on_light_line,
         },
     })
 }

@@ -284,3 +284,57 @@ pub fn always_exact() -> bool {
 pub fn plain_f64() -> bool {
     arithmetic() == Arithmetic::F64
 }
+
+/// A bound on the steps of a loop whose end rests on its decisions being consistent.
+///
+/// In the certified modes such a loop provably ends (its code says why) and the budget is
+/// unlimited. Plain f64 decisions may contradict each other and keep it going forever, so in
+/// [`Arithmetic::F64`] the budget is the given number of steps, and running out panics with a
+/// message naming the loop — which the pipeline returns as `ShadowError::F64Inconsistent`.
+/// The f64 mode thus ends on every input.
+///
+/// ```
+/// use penumbra::num::filter::{self, Arithmetic, StepBudget};
+/// let mut b = StepBudget::new("a walk", 3);
+/// for _ in 0..10 {
+///     b.step(); // unlimited in the certified modes
+/// }
+/// let r = std::panic::catch_unwind(|| {
+///     filter::with_arithmetic(Arithmetic::F64, || {
+///         let mut b = StepBudget::new("a walk", 3);
+///         for _ in 0..10 {
+///             b.step();
+///         }
+///     })
+/// });
+/// assert!(r.is_err());
+/// ```
+#[derive(Debug)]
+pub struct StepBudget {
+    left: Option<u64>,
+    what: &'static str,
+}
+
+impl StepBudget {
+    /// A budget for the loop `what`: `f64_steps` steps in plain f64 mode, unlimited otherwise.
+    pub fn new(what: &'static str, f64_steps: u64) -> StepBudget {
+        StepBudget {
+            left: plain_f64().then_some(f64_steps),
+            what,
+        }
+    }
+
+    /// Takes one step; panics when an f64 budget is spent.
+    #[inline]
+    pub fn step(&mut self) {
+        if let Some(n) = &mut self.left {
+            if *n == 0 {
+                panic!(
+                    "plain f64 decisions keep {} from ending (inconsistent)",
+                    self.what
+                );
+            }
+            *n -= 1;
+        }
+    }
+}

@@ -1,5 +1,5 @@
-//! Shadow edges under a linear light (paper §3): the point-light shadow edges of its two
-//! endpoints, the edges traced by the vertices of the visibility map as the eye moves along
+//! Shadow edges under a linear light (paper §3): the shadow edges of its two endpoints (the
+//! point-light edges of each end as seen from inside the light: `limit`), the edges traced by the vertices of the visibility map as the eye moves along
 //! the light between consecutive critical points, and the edges cast at planar critical
 //! points.
 //!
@@ -32,15 +32,18 @@
 //! *partner* edge of that plane between the light and the receiver ([`PlanarEdge`]). They
 //! overlap one another (several edges of one plane cast along one line).
 //!
+//! A partner reaching above the eye's height (the plane through `L(t)` parallel to the
+//! receiver) casts to infinity: the planar edge then runs to the receiver's boundary.
+//!
 //! Not here yet (issue 4): planar shadow edges when the two edges bound occluders on opposite
 //! sides of their common plane (the receiver is then seen from `L(t)` only exactly along the
 //! plane, through the closing gap, and the point-light edges miss it); degenerate families
 //! the property test finds failing (`tests/linear_light.rs`, the `known_gap_*` tests: solids
-//! in contact — also a contact edge that only the light's middle sees,
-//! `tests/linear_arrangement.rs` —, a light lying in polygon planes, slivers between aligned
-//! boxes); the receiver arrangements of conic arcs and of segments with endpoints in `Q(√D)`
+//! in contact, a light lying in polygon planes, slivers between aligned boxes); the receiver
+//! arrangements of conic arcs and of segments with endpoints in `Q(√D)`
 //! (the rational ones: [`super::linear_receivers`]).
 
+use super::limit::end_edges;
 use super::point::{shadow_edges, ShadowEdge};
 use super::ShadowError;
 use crate::kernel::{
@@ -186,6 +189,10 @@ pub struct LinearStats {
     /// (contact: the trace is a point, or runs along that edge, where the endpoints' contact
     /// shadow edges already are), not traced.
     pub contacts: usize,
+    /// Real map vertices on the light's line (the light along an edge ending at the vertex):
+    /// every ray from the light through the vertex runs along that line, so the trace is a
+    /// single point, not an edge; not traced.
+    pub on_light_line: usize,
 }
 
 /// Everything computed for one linear light.
@@ -199,7 +206,9 @@ pub struct LinearShadows {
     pub critical: Vec<CriticalPoint>,
     /// What the critical-point search did.
     pub critical_stats: CriticalStats,
-    /// The point-light shadow edges of `a` and of `b`.
+    /// The shadow edges of `a` and of `b`: the point-light shadow edges cast from the
+    /// interval next to each end, in the limit as the eye reaches the end (in general position
+    /// the end's own point-light edges; their `map_edge` indexes that interval's map).
     pub endpoint_edges: [Vec<ShadowEdge>; 2],
     /// The traced shadow edges, sorted by receiver, generator and interval.
     pub traced: Vec<TracedEdge>,
@@ -287,6 +296,7 @@ fn is_contour(scene: &Scene, view: &View, e: EdgeId) -> bool {
 /// The casting vertices of one map and their receivers.
 fn casters(
     scene: &Scene,
+    light_line: &Line<Q>,
     map: &VisibilityMap,
     view: &View,
     eye: &[Q; 3],
@@ -303,6 +313,10 @@ fn casters(
         labels.dedup();
         let (g, excluded): (TraceGenerator, Vec<PolygonId>) = match &mv.kind {
             VertexKind::Real(v) => {
+                if light_line.contains(&scene.vertices[*v]) {
+                    st.on_light_line += 1;
+                    continue;
+                }
                 let adjacent: Vec<PolygonId> = (0..scene.polygons.len())
                     .filter(|&p| scene.polygons[p].vertices.contains(v))
                     .collect();
@@ -417,6 +431,8 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     let events = at_end(&one);
     bounds.push((one, TraceEnd::LightEnd { end: 1, events }));
 
+    let light_line = Line::through(pa, pb)
+        .ok_or_else(|| ShadowError::Inconsistent(format!("light {light} has zero length")))?;
     let mut stats = LinearStats {
         intervals: bounds.len() - 1,
         ..LinearStats::default()
@@ -424,12 +440,20 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     // (generator, receiver) -> (first interval, interior parameter of it)
     let mut open: BTreeMap<(TraceGenerator, PolygonId), (usize, Q)> = BTreeMap::new();
     let mut spans: Vec<(TraceGenerator, PolygonId, usize, usize, Q)> = Vec::new();
+    // the ends' shadow edges, from the maps of the intervals next to them (`limit`)
+    let mut endpoint_edges = [Vec::new(), Vec::new()];
     for i in 0..bounds.len() - 1 {
         let m = rational_between(&bounds[i].0, &bounds[i + 1].0);
         let eye = lerp_q(&a, &b, &m);
         let map = VisibilityMap::build(scene, &eye)?;
+        if i == 0 {
+            endpoint_edges[0] = end_edges(scene, light, &a, &b, &m, &map)?;
+        }
+        if i == bounds.len() - 2 {
+            endpoint_edges[1] = end_edges(scene, light, &b, &a, &(Q::one() - m.clone()), &map)?;
+        }
         let view = View::new(scene, &eye);
-        let now = casters(scene, &map, &view, &eye, &mut stats);
+        let now = casters(scene, &light_line, &map, &view, &eye, &mut stats);
         let keys: Vec<_> = open.keys().cloned().collect();
         for k in keys {
             if now.binary_search(&k).is_err() {
@@ -446,8 +470,6 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         spans.push((k.0, k.1, s, last, mq));
     }
 
-    let light_line = Line::through(pa, pb)
-        .ok_or_else(|| ShadowError::Inconsistent(format!("light {light} has zero length")))?;
     let a_s = lift(&a);
     let b_s = lift(&b);
     let mut traced = Vec::with_capacity(spans.len());
@@ -535,11 +557,6 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     }
     stats.planar = planar.len();
 
-    let mut endpoint_edges = [Vec::new(), Vec::new()];
-    for (k, eye) in [&a, &b].into_iter().enumerate() {
-        let map = VisibilityMap::build(scene, eye)?;
-        endpoint_edges[k] = shadow_edges(scene, light, eye, &map)?;
-    }
     Ok(LinearShadows {
         light,
         ends: [a, b],
@@ -632,19 +649,88 @@ fn planar_pieces(
         return out;
     }
     // where the ray from the eye through v meets the receiver's plane, as a parameter along
-    // x0 -> x1; None unless v lies between the eye and the plane, or on the plane (a partner
-    // standing on the receiver, such as the vertical edge of a box face on the floor, bounds
-    // the planar edge at its foot; tests/linear_arrangement.rs found the edge missing when
-    // such partners were left out)
+    // x0 -> x1 (v strictly below the eye's horizon: the plane through the eye parallel to the
+    // receiver's)
     let along = |v: &[Q; 3]| -> Option<Q> {
         let d = vec3::sub(v, eye);
         let den = vec3::dot(&poly.normal, &d);
         let s = (poly.offset.clone() - vec3::dot(&poly.normal, eye)) * den.inv()?;
-        if s < Q::one() {
-            return None;
-        }
         let x = [0, 1, 2].map(|k| eye[k].clone() + s.clone() * d[k].clone());
         Some(vec3::dot(&vec3::sub(&x, x0), &dx) / len2.clone())
+    };
+    // λ(v): 0 on the receiver's plane, 1 on the eye's horizon; the rays that meet the partner
+    // between the eye and the receiver are those through its part with 0 <= λ < 1 (a partner
+    // standing on the receiver, such as the vertical edge of a box face on the floor, bounds
+    // the planar edge at its foot; one reaching above the eye's height casts to infinity)
+    let f_eye = vec3::dot(&poly.normal, eye) - poly.offset.clone();
+    let Some(inv_f_eye) = f_eye.inv() else {
+        return out; // the eye on the receiver's plane casts no edge on it
+    };
+    let lam = |v: &[Q; 3]| (vec3::dot(&poly.normal, v) - poly.offset.clone()) * inv_f_eye.clone();
+    // The partner's shadow on the line of `se` as parameters along x0 -> x1: `None` for an end
+    // at infinity (its side given by the other end and an inner point: the central projection
+    // is monotone on the part below the horizon).
+    let partner_shadow = |pa: &[Q; 3], pb: &[Q; 3]| -> Option<(Q, Q)> {
+        let (la, lb) = (lam(pa), lam(pb));
+        let at_r =
+            |r: &Q| [0, 1, 2].map(|k| pa[k].clone() + r.clone() * (pb[k].clone() - pa[k].clone()));
+        // r in [0, 1] with 0 <= la + r (lb - la) < 1
+        let (mut r0, mut r1) = (Q::zero(), Q::one());
+        let mut open_end: Option<bool> = None; // which end (false: r0, true: r1) is at λ = 1
+        let dl = lb.clone() - la.clone();
+        if dl.is_zero() {
+            if la < Q::zero() || la >= Q::one() {
+                return None;
+            }
+        } else {
+            let r_at = |l: Q| (l - la.clone()) / dl.clone();
+            let (rz, rh) = (r_at(Q::zero()), r_at(Q::one()));
+            if dl > Q::zero() {
+                // λ grows with r: r >= rz, r < rh
+                if rz > r0 {
+                    r0 = rz;
+                }
+                if rh <= r1 {
+                    r1 = rh;
+                    open_end = Some(true);
+                }
+            } else {
+                if rz < r1 {
+                    r1 = rz;
+                }
+                if rh >= r0 {
+                    r0 = rh;
+                    open_end = Some(false);
+                }
+            }
+            if r0 >= r1 {
+                return None;
+            }
+        }
+        let mid = (r0.clone() + r1.clone()) / Q::from_i64(2);
+        let u_mid = along(&at_r(&mid))?;
+        let big = |toward: &Q, from: &Q| {
+            // an end at infinity: as far as needed beyond the receiver's parameter range
+            if toward > from {
+                Q::from_i64(2)
+            } else {
+                Q::from_i64(-1)
+            }
+        };
+        let (ua, ub) = match open_end {
+            None => (along(&at_r(&r0))?, along(&at_r(&r1))?),
+            Some(true) => {
+                let ua = along(&at_r(&r0))?;
+                let ub = big(&u_mid, &ua);
+                (ua, ub)
+            }
+            Some(false) => {
+                let ub = along(&at_r(&r1))?;
+                let ua = big(&u_mid, &ub);
+                (ua, ub)
+            }
+        };
+        Some((ua, ub))
     };
     for &ei in &se.casting {
         let (p, q) = (pt(scene.edges[ei].a), pt(scene.edges[ei].b));
@@ -658,7 +744,7 @@ fn planar_pieces(
             if seams[ej] || !(on(ed.a) && on(ed.b)) {
                 continue;
             }
-            let (Some(sa), Some(sb)) = (along(pt(ed.a)), along(pt(ed.b))) else {
+            let Some((sa, sb)) = partner_shadow(pt(ed.a), pt(ed.b)) else {
                 continue;
             };
             let (lo, hi) = if sa <= sb { (sa, sb) } else { (sb, sa) };

@@ -17,6 +17,7 @@
 //! Effects on demand: a light contributes nothing to a polygon facing away from it, and only
 //! polygons with shadow edges or seen by a light get more than their boundary.
 
+mod limit;
 mod linear;
 mod linear_receiver;
 mod point;

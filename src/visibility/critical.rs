@@ -21,7 +21,7 @@
 
 use super::{Label, VertexKind, VisibilityMap};
 use crate::kernel::{aligned_parameters, vec3, Aligned, Point3};
-use crate::num::{cmp_surds, ExactRing, RationalBackend, Sign, Surd, Q};
+use crate::num::{cmp_surds, filter, ExactRing, RationalBackend, Sign, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, SolidKind, VertexId};
 use std::cmp::Ordering;
 
@@ -679,7 +679,13 @@ pub fn rational_between(lo: &Surd<Q>, hi: &Surd<Q>) -> Q {
         Q::from_f64_exact(hi.enclose().hi()).unwrap_or_else(|| Q::from_i64_exact(2)),
     );
     let two = Q::from_i64_exact(2);
+    // Exactly, x <= lo < hi <= y throughout and y - x halves at each step, so the midpoint
+    // falls strictly between lo and hi within log2((y - x) / (hi - lo)) steps. Plain f64
+    // comparisons can keep it from ever doing so (two adjacent doubles), hence the budget:
+    // far more steps than the double range needs.
+    let mut budget = filter::StepBudget::new("the bisection between two critical points", 4096);
     loop {
+        budget.step();
         let m = (x.clone() + y.clone()) / two.clone();
         let ms = Surd::rational(m.clone());
         if cmp_surds(&ms, lo) != Ordering::Greater {

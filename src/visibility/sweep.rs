@@ -112,7 +112,19 @@ pub fn critical_points_sweep(
         prev = c;
     }
     let mut certified: Vec<(Surd<Q>, Surd<Q>, MapSignature)> = Vec::new();
+    // Exactly, the intervals ever pending form a tree whose leaves (the certified intervals)
+    // partition [0, 1] at distinct candidates and whose inner nodes split in two or more: with
+    // C candidates at most 2C + 2 intervals are ever popped. Plain f64 comparisons may not
+    // be consistent enough for that (a candidate inside an interval it bounds): the bound
+    // is checked, so that every mode ends.
+    let mut popped = 0usize;
     while let Some((lo, hi)) = pending.pop() {
+        popped += 1;
+        let known = cands.len() + memo.values().map(Vec::len).sum::<usize>();
+        assert!(
+            popped <= 2 * known + 2,
+            "more intervals than the critical-point candidates allow: inconsistent comparisons"
+        );
         let m = rational_between(&lo, &hi);
         st.maps += 1;
         let map = VisibilityMap::build(scene, &l.at(&m));

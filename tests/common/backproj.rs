@@ -8,7 +8,9 @@
 //! `Q`'s plane, and enters or leaves `Q` exactly where the plane through `x` and an edge of `Q`
 //! meets the light. So the candidate parameters are those (one rational per edge) and where
 //! the light crosses `Q`'s plane; between consecutive candidates a midpoint test decides
-//! (`raycast::crosses`).
+//! (`raycast::blocked`: the segment crosses a polygon, or runs inside a closed solid — from a
+//! receiver point under a box to a light along the box's edge it crosses no face strictly
+//! between its ends, yet is hidden).
 #![allow(dead_code)]
 
 use penumbra::kernel::vec3;
@@ -89,7 +91,7 @@ pub fn backprojection(scene: &Scene, x: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> Back
         .map(|w| {
             let m = (w[0].0.clone() + w[1].0.clone()) / two.clone();
             let l = lerp(a, b, &m);
-            !super::raycast::crosses(scene, x, &l)
+            !super::raycast::blocked(scene, x, &l)
         })
         .collect();
     // the delimiter at a boundary: the edges (and planes, ends) there, edges merged
