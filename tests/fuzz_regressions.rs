@@ -1,6 +1,6 @@
 //! Inputs found by the fuzz targets, kept as regression tests (the bytes inline).
 
-use penumbra::num::{parse_rational, Q};
+use penumbra::num::{parse_rational, RationalBackend, Q};
 use penumbra::scene::grid::read_obj;
 
 /// `scene_mesh` (CI run of 2026-12-14): an over-long number whose 40th byte falls inside a
@@ -27,4 +27,76 @@ fn too_large_number_message_with_multibyte_text() {
     if let Err(e) = parse_rational::<Q>(&t) {
         assert!(!e.to_string().is_empty());
     }
+}
+
+/// The fuzz target `pipeline_f64`'s assertions on a decoded scene: the filtered mode computes
+/// the shadows, and the f64 mode returns `Ok` or `F64Inconsistent` without a panic escaping.
+fn pipeline_f64_target(json: &str) -> penumbra::shadow::Shadows {
+    use penumbra::num::filter::{self, Arithmetic};
+    use penumbra::scene::Scene;
+    use penumbra::shadow::{scene_shadows, Options, ShadowError};
+    let scene = Scene::from_json_str(json, std::path::Path::new(".")).unwrap();
+    let run = |arithmetic| {
+        let opts = Options {
+            threads: Some(1),
+            arithmetic,
+        };
+        filter::with_arithmetic(arithmetic, || scene_shadows(&scene, &opts))
+    };
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run(Arithmetic::F64)));
+    match r.expect("no panic escapes the f64 mode") {
+        Ok(_) | Err(ShadowError::F64Inconsistent(_)) => {}
+        Err(e) => panic!("f64 mode: {e}"),
+    }
+    run(Arithmetic::Filtered).expect("the filtered mode computes the shadows")
+}
+
+/// `pipeline_f64` (2026-12-15), bytes `fe ff f7 8e 00 00 80 8e d6 d6 d6 d6 f7 8e 00 00 80 8e d6
+/// d6 ff ff 57 00 00 00 ff 8e` decoded by the target: three boxes at decimal coordinates and a
+/// linear light along a box's top edge, from one corner to the other. The *filtered* mode
+/// reported an internal inconsistency (a vertex at the light's end traced from the light's end
+/// itself); the receivers' arrangements are now checked against the backprojection oracle in
+/// `tests/linear_arrangement.rs` (`light_along_an_edge_ending_at_its_vertex`).
+#[test]
+fn pipeline_f64_light_along_a_box_edge() {
+    let s = pipeline_f64_target(
+        r#"{"solids": [
+        {"lamina": [[-4, -4, 0], [4, -4, 0], [4, 4, 0], [-4, 4, 0]]},
+        {"box": {"min": ["-13/10", 1, 1], "max": ["-6/5", "11/10", 2]}},
+        {"box": {"min": ["-1/5", "4/5", 1], "max": ["13/10", "23/10", 3]}},
+        {"box": {"min": ["-1/5", -2, 0], "max": ["7/10", "-17/10", 1]}}],
+      "lights": [{"point": ["1/10", "-19/10", 1]},
+                 {"linear": [["-13/10", 1, 2], ["-6/5", 1, 2]]}]}"#,
+    );
+    assert!(
+        s.linear[0].stats.on_light_line >= 2,
+        "{:?}",
+        s.linear[0].stats
+    );
+}
+
+/// `pipeline_f64` (2026-12-15), bytes `29 29 39 32 32 00 00 00 00 00 70 32 32 43 32 00 12 32 00
+/// 00 00 00 ed 81 01 32 32 32 29 32 32 32 30 32 32`: a light in the plane of a box's face,
+/// crossing the face's top edge. The filtered mode reported "the trace of Edges([13, 29])
+/// misses polygon 0's plane": at the crossing the eye is on the edge's line and the trace's
+/// construction degenerates; its end is now the limit from inside its span. (The arrangements
+/// still miss an edge: `known_gap_light_crossing_an_edge_in_its_face_plane` in
+/// `tests/linear_arrangement.rs`.)
+#[test]
+fn pipeline_f64_light_crossing_an_edge_in_its_face_plane() {
+    let s = pipeline_f64_target(
+        r#"{"solids": [
+        {"lamina": [[-4, -4, 0], [4, -4, 0], [4, 4, 0], [-4, 4, 0]]},
+        {"box": {"min": [-1, "3/5", 2], "max": ["1/10", "7/10", 3]}},
+        {"box": {"min": [-2, -2, 0], "max": ["-7/10", "-9/10", 1]}},
+        {"box": {"min": ["-3/2", "-1/10", 0], "max": ["2/5", 1, 1]}}],
+      "lights": [{"point": [-3, -3, 1]},
+                 {"linear": [["-3/2", "3/5", "18/5"], ["3/5", "3/5", "13/5"]]}]}"#,
+    );
+    // the trace of the apparent vertex of edges 13 and 29 that failed: present, ending where
+    // the light crosses edge 13 (t = 3/5)
+    let t = penumbra::num::Surd::rational(Q::from_ratio(3, 5));
+    assert!(s.linear[0].traced.iter().any(|e| e.generator
+        == penumbra::shadow::TraceGenerator::Edges([13, 29])
+        && e.interval.contains(&t)));
 }

@@ -425,3 +425,32 @@ fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
         n.separated
     );
 }
+
+/// Known gap (issue 4): a light lying in the plane `y = 3/5` of a box's face and crossing
+/// the face's top edge at `t = 3/5` — a case of "light in a polygon's plane" (see
+/// `tests/linear_light.rs`, `known_gap_light_in_face_plane`). The fuzz target `pipeline_f64`
+/// found it as an internal inconsistency (`tests/fuzz_regressions.rs`, now fixed: a trace's
+/// end where its construction degenerates is its limit from inside its span); the arrangements
+/// still miss an edge on the lower box's top, where the edge delimiting the second visible part
+/// changes.
+#[test]
+#[ignore = "known gap: a light lying in a face's plane, crossing the face's edge"]
+fn known_gap_light_crossing_an_edge_in_its_face_plane() {
+    let scene = Scene::from_json_str(CROSSING_AN_EDGE, std::path::Path::new(".")).unwrap();
+    let mut n = Checked::default();
+    let mut rng = common::raycast::Rng(0xc2);
+    check_backprojection(
+        "light crossing an edge in its face plane",
+        &scene,
+        &mut rng,
+        &mut n,
+    );
+}
+
+/// The scene of [`known_gap_light_crossing_an_edge_in_its_face_plane`].
+const CROSSING_AN_EDGE: &str = r#"{"solids": [
+    {"lamina": [[-4, -4, 0], [4, -4, 0], [4, 4, 0], [-4, 4, 0]]},
+    {"box": {"min": [-1, "3/5", 2], "max": ["1/10", "7/10", 3]}},
+    {"box": {"min": [-2, -2, 0], "max": ["-7/10", "-9/10", 1]}},
+    {"box": {"min": ["-3/2", "-1/10", 0], "max": ["2/5", 1, 1]}}],
+  "lights": [{"linear": [["-3/2", "3/5", "18/5"], ["3/5", "3/5", "13/5"]]}]}"#;

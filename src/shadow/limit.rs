@@ -206,3 +206,38 @@ fn limit(num: &PVec, den: &Poly) -> Option<[Q; 3]> {
     let d = den.coef(k);
     Some([0, 1, 2].map(|i| num[i].coef(k) / d.clone()))
 }
+
+/// The point traced on polygon `p`'s plane by a map vertex — a real vertex `v`
+/// (`Some(v)`, `edges` unused) or the apparent crossing of `edges` — as the eye
+/// `L(u) = at + u·w` reaches `at` (`u → 0+`): the trace's end at a bound of its span where the
+/// construction at the bound itself degenerates (the eye on one of the edges' lines, so that
+/// the line through the eye meeting both is not the meet of two planes). `None` if the limit
+/// is not finite.
+pub(super) fn trace_limit(
+    scene: &Scene,
+    vertex: Option<usize>,
+    edges: [usize; 2],
+    p: usize,
+    at: &[Q; 3],
+    w: &[Q; 3],
+) -> Option<[Q; 3]> {
+    let l: PVec = [0, 1, 2].map(|k| Poly::linear(at[k].clone(), w[k].clone()));
+    let pt = |v: usize| pconst(scene.vertices[v].coords());
+    let rel = |v: usize| {
+        let q = pt(v);
+        [0, 1, 2].map(|k| q[k].sub(&l[k]))
+    };
+    let dir = match vertex {
+        Some(v) => rel(v),
+        None => {
+            let plane = |e: usize| pcross(&rel(scene.edges[e].a), &rel(scene.edges[e].b));
+            pcross(&plane(edges[0]), &plane(edges[1]))
+        }
+    };
+    let poly = &scene.polygons[p];
+    let n = pconst(&poly.normal);
+    let den = pdot(&n, &dir);
+    let f = Poly::constant(poly.offset.clone()).sub(&pdot(&n, &l));
+    let num: PVec = [0, 1, 2].map(|k| l[k].mul(&den).add(&f.mul(&dir[k])));
+    limit(&num, &den)
+}

@@ -43,7 +43,7 @@
 //! arrangements of conic arcs and of segments with endpoints in `Q(√D)`
 //! (the rational ones: [`super::linear_receivers`]).
 
-use super::limit::end_edges;
+use super::limit::{end_edges, trace_limit};
 use super::point::{shadow_edges, ShadowEdge};
 use super::ShadowError;
 use crate::kernel::{
@@ -474,16 +474,31 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     let b_s = lift(&b);
     let mut traced = Vec::with_capacity(spans.len());
     for (g, p, s, e, mq) in spans {
-        let at = |t: &Surd<Q>| -> Result<[Surd<Q>; 3], ShadowError> {
+        // the trace's point at bound t, approached from inside the span (`forward`: from
+        // larger parameters)
+        let at = |t: &Surd<Q>, forward: bool| -> Result<[Surd<Q>; 3], ShadowError> {
             let l =
                 [0, 1, 2].map(|k| a_s[k].clone() + t.clone() * (b_s[k].clone() - a_s[k].clone()));
-            traced_point(scene, &g, p, &l, |q: &Q| Surd::rational(q.clone())).ok_or_else(|| {
-                ShadowError::Inconsistent(format!(
-                    "light {light}: the trace of {g:?} misses polygon {p}'s plane"
-                ))
-            })
+            traced_point(scene, &g, p, &l, |q: &Q| Surd::rational(q.clone()))
+                .or_else(|| {
+                    // degenerate at the bound itself (the eye on a generating edge's line):
+                    // the limit from inside the span
+                    let t = t.as_rational()?;
+                    let w = vec3::sub(&b, &a);
+                    let w = if forward { w } else { w.map(|c| -c) };
+                    let (v, es) = match &g {
+                        TraceGenerator::Vertex(v) => (Some(*v), [0, 0]),
+                        TraceGenerator::Edges(es) => (None, *es),
+                    };
+                    trace_limit(scene, v, es, p, &lerp_q(&a, &b, t), &w).map(|x| lift(&x))
+                })
+                .ok_or_else(|| {
+                    ShadowError::Inconsistent(format!(
+                        "light {light}: the trace of {g:?} misses polygon {p}'s plane"
+                    ))
+                })
         };
-        let endpoints = [at(&bounds[s].0)?, at(&bounds[e].0)?];
+        let endpoints = [at(&bounds[s].0, true)?, at(&bounds[e].0, false)?];
         let eye = lerp_q(&a, &b, &mq);
         let through = traced_point(scene, &g, p, &eye, |q: &Q| q.clone()).ok_or_else(|| {
             ShadowError::Inconsistent(format!("light {light}: trace of {g:?} on {p}"))
