@@ -454,3 +454,21 @@ const CROSSING_AN_EDGE: &str = r#"{"solids": [
     {"box": {"min": [-2, -2, 0], "max": ["-7/10", "-9/10", 1]}},
     {"box": {"min": ["-3/2", "-1/10", 0], "max": ["2/5", 1, 1]}}],
   "lights": [{"linear": [["-3/2", "3/5", "18/5"], ["3/5", "3/5", "13/5"]]}]}"#;
+
+/// The benchmark scene `scene::grid::boxes_under_linear_light(2)` (boxes of heights 1–3 under a
+/// slanted light above the grid's corner, crossing face planes: planar edges whose partners
+/// reach above the light cast to the receiver's boundary) through the oracle.
+#[test]
+fn boxes_under_a_slanted_linear_light() {
+    let scene = penumbra::scene::grid::boxes_under_linear_light(2).unwrap();
+    let mut n = Checked::default();
+    let mut rng = common::raycast::Rng(0xb0);
+    check_backprojection("2×2 boxes", &scene, &mut rng, &mut n);
+    assert!(
+        n.built >= 1 && n.faces >= 30 && n.separated >= 80,
+        "{} {} {}",
+        n.built,
+        n.faces,
+        n.separated
+    );
+}
