@@ -456,8 +456,7 @@ const CROSSING_AN_EDGE: &str = r#"{"solids": [
   "lights": [{"linear": [["-3/2", "3/5", "18/5"], ["3/5", "3/5", "13/5"]]}]}"#;
 
 /// The benchmark scene `scene::grid::boxes_under_linear_light(2)` (boxes of heights 1–3 under a
-/// slanted light above the grid's corner, crossing face planes: planar edges whose partners
-/// reach above the light cast to the receiver's boundary) through the oracle.
+/// slanted light above the grid's corner, crossing face planes) through the oracle.
 #[test]
 fn boxes_under_a_slanted_linear_light() {
     let scene = penumbra::scene::grid::boxes_under_linear_light(2).unwrap();
