@@ -4,7 +4,7 @@
 //! For each scene family of [`crate::generators`] (and the four-segment regulus family of the
 //! kernel), a fixed seeded set of cases is computed in every [`Mode`] the build carries —
 //! f64, filtered, exact-rug and, in the default build, exact-num (the crate compiled on the
-//! pure-Rust backend, [`crate::exact_num`], which draws the same cases itself; their
+//! pure-Rust backend, `penumbra::exact_num`, which draws the same cases itself; their
 //! [`Case::fingerprint`]s are checked equal). The build's own always-exact mode runs first:
 //! its result is the reference. A case is *wrong* in a mode when its result differs from the
 //! reference at all: an error, different shadow edges (a receiver's `shadow_edges` in

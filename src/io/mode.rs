@@ -3,7 +3,7 @@
 //!
 //! The library's own mode ([`Arithmetic`]) has three values, run in the build's exact backend
 //! ([`BACKEND`]). The fourth comes from the other backend: the default GMP build carries the
-//! library compiled a second time on the pure-Rust backend ([`crate::exact_num`], feature
+//! library compiled a second time on the pure-Rust backend (`penumbra::exact_num`, feature
 //! `exact-num`), and [`Mode::ExactNum`] runs the whole pipeline there. A build without it
 //! (the pure-Rust build, or the GMP build without the feature) reports the mode as
 //! [`ModeError::Unavailable`].
@@ -104,7 +104,7 @@ impl Mode {
     }
 
     /// The library mode this build runs `self` in, or `None` when it runs in the other
-    /// backend's compilation ([`crate::exact_num`]) or not at all.
+    /// backend's compilation (`penumbra::exact_num`) or not at all.
     pub fn local(self) -> Option<Arithmetic> {
         match self {
             Mode::F64 => Some(Arithmetic::F64),

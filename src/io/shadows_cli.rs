@@ -138,7 +138,7 @@ pub enum Source<'a> {
 }
 
 /// Runs a scene in any [`Mode`] this build carries, writing into `out` as [`run_scene`]
-/// does: `exact-num` in the GMP build runs in [`crate::exact_num`], which reads the scene
+/// does: `exact-num` in the GMP build runs in `penumbra::exact_num`, which reads the scene
 /// itself (so the same validation applies).
 ///
 /// ```
