@@ -357,23 +357,7 @@ fn light_along_an_edge_ending_at_its_vertex() {
 /// light gives the shadow the box casts along the floor. The arrangements pass the oracle.
 #[test]
 fn light_ending_on_the_floor() {
-    let scene = Scene::builder()
-        .add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)])
-        .add_box(p(0, 0, 0), p(1, 1, 1))
-        .add_light(Light::Linear([
-            Point3::new([
-                Q::from_i64_exact(-1),
-                Q::from_ratio(-1, 2),
-                Q::from_i64_exact(3),
-            ]),
-            Point3::new([
-                Q::from_i64_exact(-1),
-                Q::from_ratio(-1, 2),
-                Q::from_i64_exact(0),
-            ]),
-        ]))
-        .build()
-        .expect("a valid scene");
+    let scene = common::scenes::light_ending_on_the_floor();
     let mut n = Checked::default();
     let mut rng = common::raycast::Rng(0xf100);
     check_backprojection("light ending on the floor", &scene, &mut rng, &mut n);

@@ -4,6 +4,8 @@
 //! `shadow_edges` from the end); at an end lying in the receiver's plane they are the shadow
 //! the light just above the receiver casts (hand-derived).
 
+mod common;
+
 use penumbra::kernel::{vec3, Point3};
 use penumbra::num::{to_ratio_string, ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
@@ -102,23 +104,7 @@ fn ends_in_general_position_cast_their_own_point_light_edges() {
 /// (0, 0) to (1, 0) and to (0, 1)): nothing else, and all of each.
 #[test]
 fn a_light_ending_on_the_floor_casts_what_the_light_just_above_it_casts() {
-    let scene = Scene::builder()
-        .add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)])
-        .add_box(p(0, 0, 0), p(1, 1, 1))
-        .add_light(Light::Linear([
-            Point3::new([
-                Q::from_i64_exact(-1),
-                Q::from_ratio(-1, 2),
-                Q::from_i64_exact(3),
-            ]),
-            Point3::new([
-                Q::from_i64_exact(-1),
-                Q::from_ratio(-1, 2),
-                Q::from_i64_exact(0),
-            ]),
-        ]))
-        .build()
-        .expect("a valid scene");
+    let scene = common::scenes::light_ending_on_the_floor();
     let s = linear_light_shadows(&scene, 0).expect("shadows");
     let up = (0..2)
         .find(|&i| scene.polygons[i].normal[2] > Q::from_i64_exact(0))

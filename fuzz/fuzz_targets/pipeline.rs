@@ -13,25 +13,16 @@
 #[path = "../../tests/common/raycast.rs"]
 mod raycast;
 
+#[path = "../common/bytes.rs"]
+mod bytes;
+
+use bytes::Bytes;
 use libfuzzer_sys::fuzz_target;
 use penumbra::kernel::Point3;
 use penumbra::num::{RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{point_light_shadows, Options, ShadowError};
 use penumbra::visibility::VisibilityError;
-
-struct Bytes<'a>(&'a [u8], usize);
-impl Bytes<'_> {
-    fn next(&mut self) -> u8 {
-        let b = self.0.get(self.1).copied().unwrap_or(0);
-        self.1 += 1;
-        b
-    }
-    /// An integer in `lo..=hi`.
-    fn int(&mut self, lo: i64, hi: i64) -> i64 {
-        lo + (self.next() as i64) % (hi - lo + 1)
-    }
-}
 
 fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
     Point3::from_i64(x, y, z)

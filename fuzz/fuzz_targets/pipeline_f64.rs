@@ -10,6 +10,10 @@
 //! never reports an internal inconsistency.
 #![no_main]
 
+#[path = "../common/bytes.rs"]
+mod bytes;
+
+use bytes::Bytes;
 use libfuzzer_sys::fuzz_target;
 use penumbra::kernel::Point3;
 use penumbra::num::filter::{self, Arithmetic};
@@ -18,19 +22,6 @@ use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{scene_shadows, Options, ShadowError};
 use penumbra::visibility::VisibilityError;
 use std::sync::Once;
-
-struct Bytes<'a>(&'a [u8], usize);
-impl Bytes<'_> {
-    fn next(&mut self) -> u8 {
-        let b = self.0.get(self.1).copied().unwrap_or(0);
-        self.1 += 1;
-        b
-    }
-    /// An integer in `lo..=hi`.
-    fn int(&mut self, lo: i64, hi: i64) -> i64 {
-        lo + (self.next() as i64) % (hi - lo + 1)
-    }
-}
 
 /// The point `(x, y, z) / 10`.
 fn dec(x: i64, y: i64, z: i64) -> Point3<Q> {

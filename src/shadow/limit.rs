@@ -19,6 +19,7 @@
 //! Limits of zero length (a vertex on the light's line casts one point) are dropped. In general
 //! position the limits are exactly the end's own point-light edges.
 
+use super::linear::TraceGenerator;
 use super::point::{shadow_edges, ShadowEdge};
 use super::ShadowError;
 use crate::kernel::{vec3, Point3};
@@ -115,8 +116,6 @@ pub(super) fn end_edges(
     let l: PVec = [0, 1, 2].map(|k| Poly::linear(end[k].clone(), w[k].clone()));
     let mut out = Vec::new();
     for mut se in shadow_edges(scene, light, &eye, map)? {
-        let poly = &scene.polygons[se.receiver];
-        let n = pconst(&poly.normal);
         let me = &map.edges[se.map_edge];
         let mut dirs: Vec<PVec> = Vec::with_capacity(2);
         let mut ends: Vec<Point3<Q>> = Vec::with_capacity(2);
@@ -127,12 +126,7 @@ pub(super) fn end_edges(
                     "light {light}: map vertex {v} has no direction near the light's end"
                 ))
             })?;
-            // X(u) = L + s·dir with s = (offset − n·L) / (n·dir):
-            // X = (L (n·dir) + (offset − n·L) dir) / (n·dir)
-            let den = pdot(&n, &dir);
-            let f = Poly::constant(poly.offset.clone()).sub(&pdot(&n, &l));
-            let num: PVec = [0, 1, 2].map(|k| l[k].mul(&den).add(&f.mul(&dir[k])));
-            let x = limit(&num, &den).ok_or_else(|| {
+            let x = hit_limit(scene, se.receiver, &l, &dir).ok_or_else(|| {
                 ShadowError::Inconsistent(format!(
                     "light {light}: the shadow of map vertex {v} on polygon {} leaves it at the \
                      light's end",
@@ -162,27 +156,33 @@ pub(super) fn end_edges(
     Ok(out)
 }
 
+/// `v − L(u)` for scene vertex `v`.
+fn to_vertex(scene: &Scene, l: &PVec, v: usize) -> PVec {
+    let p = pconst(scene.vertices[v].coords());
+    [0, 1, 2].map(|k| p[k].sub(&l[k]))
+}
+
+/// A normal of the plane through `L(u)` and scene edge `e`.
+fn edge_plane(scene: &Scene, l: &PVec, e: usize) -> PVec {
+    let ed = &scene.edges[e];
+    pcross(&to_vertex(scene, l, ed.a), &to_vertex(scene, l, ed.b))
+}
+
 /// A map vertex's direction from `L(u)` as polynomials: `v − L` for a real vertex; for an
 /// apparent one the line where the planes through the eye and its two edges meet, oriented
 /// like the map's direction at `u_m`.
 fn direction(scene: &Scene, kind: &VertexKind, l: &PVec, u_m: &Q, at_m: &[Q; 3]) -> Option<PVec> {
-    let pt = |v: usize| pconst(scene.vertices[v].coords());
-    let rel = |v: usize| {
-        let p = pt(v);
-        [0, 1, 2].map(|k| p[k].sub(&l[k]))
-    };
     let d = match kind {
-        VertexKind::Real(v) => rel(*v),
+        VertexKind::Real(v) => to_vertex(scene, l, *v),
         VertexKind::Apparent(es) => {
             // two of its edges whose planes through the eye differ at u_m (three or more
             // edges cross at a degenerate apparent vertex)
-            let plane = |e: usize| pcross(&rel(scene.edges[e].a), &rel(scene.edges[e].b));
             let (d, s) = es
                 .iter()
                 .enumerate()
                 .flat_map(|(i, &e1)| es[i + 1..].iter().map(move |&e2| (e1, e2)))
                 .map(|(e1, e2)| {
-                    let d = pcross(&plane(e1), &plane(e2));
+                    let d = pcross(&edge_plane(scene, l, e1), &edge_plane(scene, l, e2));
                     let s = vec3::dot(&d.clone().map(|c| c.at(u_m)), at_m);
                     (d, s)
                 })
@@ -197,6 +197,19 @@ fn direction(scene: &Scene, kind: &VertexKind, l: &PVec, u_m: &Q, at_m: &[Q; 3])
     Some(d)
 }
 
+/// The limit as `u → 0+` of the point where the line through `L(u)` with direction `dir(u)`
+/// meets polygon `p`'s plane, when it is finite:
+/// `X = L + s·dir`, `s = (offset − n·L) / (n·dir)`, i.e.
+/// `X = (L (n·dir) + (offset − n·L) dir) / (n·dir)`.
+fn hit_limit(scene: &Scene, p: usize, l: &PVec, dir: &PVec) -> Option<[Q; 3]> {
+    let poly = &scene.polygons[p];
+    let n = pconst(&poly.normal);
+    let den = pdot(&n, dir);
+    let f = Poly::constant(poly.offset.clone()).sub(&pdot(&n, l));
+    let num: PVec = [0, 1, 2].map(|k| l[k].mul(&den).add(&f.mul(&dir[k])));
+    limit(&num, &den)
+}
+
 /// The limit of `num / den` as `u → 0+`, when it is finite.
 fn limit(num: &PVec, den: &Poly) -> Option<[Q; 3]> {
     let k = den.order()?;
@@ -207,37 +220,23 @@ fn limit(num: &PVec, den: &Poly) -> Option<[Q; 3]> {
     Some([0, 1, 2].map(|i| num[i].coef(k) / d.clone()))
 }
 
-/// The point traced on polygon `p`'s plane by a map vertex — a real vertex `v`
-/// (`Some(v)`, `edges` unused) or the apparent crossing of `edges` — as the eye
-/// `L(u) = at + u·w` reaches `at` (`u → 0+`): the trace's end at a bound of its span where the
-/// construction at the bound itself degenerates (the eye on one of the edges' lines, so that
-/// the line through the eye meeting both is not the meet of two planes). `None` if the limit
-/// is not finite.
+/// The point traced by `g` on polygon `p`'s plane as the eye `L(u) = at + u·w` reaches `at`
+/// (`u → 0+`): the trace's end at a bound of its span where the construction at the bound
+/// itself degenerates (the eye on one of the edges' lines, so that the line through the eye
+/// meeting both is not the meet of two planes). `None` if the limit is not finite.
 pub(super) fn trace_limit(
     scene: &Scene,
-    vertex: Option<usize>,
-    edges: [usize; 2],
+    g: &TraceGenerator,
     p: usize,
     at: &[Q; 3],
     w: &[Q; 3],
 ) -> Option<[Q; 3]> {
     let l: PVec = [0, 1, 2].map(|k| Poly::linear(at[k].clone(), w[k].clone()));
-    let pt = |v: usize| pconst(scene.vertices[v].coords());
-    let rel = |v: usize| {
-        let q = pt(v);
-        [0, 1, 2].map(|k| q[k].sub(&l[k]))
-    };
-    let dir = match vertex {
-        Some(v) => rel(v),
-        None => {
-            let plane = |e: usize| pcross(&rel(scene.edges[e].a), &rel(scene.edges[e].b));
-            pcross(&plane(edges[0]), &plane(edges[1]))
+    let dir = match g {
+        TraceGenerator::Vertex(v) => to_vertex(scene, &l, *v),
+        TraceGenerator::Edges([e2, e3]) => {
+            pcross(&edge_plane(scene, &l, *e2), &edge_plane(scene, &l, *e3))
         }
     };
-    let poly = &scene.polygons[p];
-    let n = pconst(&poly.normal);
-    let den = pdot(&n, &dir);
-    let f = Poly::constant(poly.offset.clone()).sub(&pdot(&n, &l));
-    let num: PVec = [0, 1, 2].map(|k| l[k].mul(&den).add(&f.mul(&dir[k])));
-    limit(&num, &den)
+    hit_limit(scene, p, &l, &dir)
 }

@@ -486,11 +486,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
                     let t = t.as_rational()?;
                     let w = vec3::sub(&b, &a);
                     let w = if forward { w } else { w.map(|c| -c) };
-                    let (v, es) = match &g {
-                        TraceGenerator::Vertex(v) => (Some(*v), [0, 0]),
-                        TraceGenerator::Edges(es) => (None, *es),
-                    };
-                    trace_limit(scene, v, es, p, &lerp_q(&a, &b, t), &w).map(|x| lift(&x))
+                    trace_limit(scene, &g, p, &lerp_q(&a, &b, t), &w).map(|x| lift(&x))
                 })
                 .ok_or_else(|| {
                     ShadowError::Inconsistent(format!(

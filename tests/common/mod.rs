@@ -3,4 +3,5 @@ pub mod backproj;
 pub mod cli;
 pub mod kernel_inputs;
 pub mod raycast;
+pub mod scenes;
 pub mod sweep;
