@@ -411,3 +411,38 @@ pub fn linear_lights_spec() -> impl Strategy<Value = SceneSpec> {
 pub fn linear_lights() -> impl Strategy<Value = Scene> {
     valid(linear_lights_spec())
 }
+
+/// **Coincident critical points**: the floor, 1–2 unit lattice boxes beside the vertical plane
+/// `y = 0` (`x` in -3..=2, `y` in 1..=2, heights 1 or 2) and their mirror images in it, lit by
+/// one linear light lying in that plane, from `(x0, 0, z0)` to `(x1, 0, z1)` (`x0` in -4..=-1,
+/// `x1` in 1..=4, heights 1..=3, so it may cross the boxes' top-face planes). The mirror
+/// `y ↦ -y` maps the scene and the light onto themselves, so every critical point of a box
+/// coincides with its mirror image's, at the same parameter exactly: two (or, with equal
+/// heights, more) EV, EEE or face critical points at one parameter, on every draw that has
+/// one. The shadows are mirror-symmetric as well.
+pub fn mirrored_boxes_spec() -> impl Strategy<Value = SceneSpec> {
+    (
+        prop::collection::vec((-3i64..=2, 1i64..=2, 1i64..=2), 1..=2),
+        (-4i64..=-1, 1i64..=4),
+        (1i64..=3, 1i64..=3),
+    )
+        .prop_map(|(bs, (x0, x1), (z0, z1))| SceneSpec {
+            laminae: vec![floor()],
+            boxes: bs
+                .iter()
+                .flat_map(|&(x, y, h)| {
+                    [
+                        [pt(x, y, 0), pt(x + 1, y + 1, h)],
+                        [pt(x, -y - 1, 0), pt(x + 1, -y, h)],
+                    ]
+                })
+                .collect(),
+            lights: Vec::new(),
+            linear: vec![[pt(x0, 0, z0), pt(x1, 0, z1)]],
+        })
+}
+
+/// [`mirrored_boxes_spec`], validated.
+pub fn mirrored_boxes() -> impl Strategy<Value = Scene> {
+    valid(mirrored_boxes_spec())
+}

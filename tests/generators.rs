@@ -7,8 +7,8 @@ mod common;
 
 use common::raycast::{check_faces_by_ray_casting, check_map_faces};
 use penumbra::generators::{
-    decimal_boxes, degenerate_lights, generic_scene, grid_boxes, linear_lights, regulus_segments,
-    stacked_boxes, touching_laminae,
+    decimal_boxes, degenerate_lights, generic_scene, grid_boxes, linear_lights, mirrored_boxes,
+    regulus_segments, stacked_boxes, touching_laminae,
 };
 use penumbra::kernel::{meets_segment, stab_flats, stab_segments, Flat, Line};
 use penumbra::kernel::{SegmentTransversals, Transversals};
@@ -120,6 +120,30 @@ proptest! {
     }
 }
 
+proptest! {
+    // Fewer cases: two to four boxes make the brute force's EEE triples many.
+    #![proptest_config(ProptestConfig {
+        cases: 8,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x0001_1ea7),
+        ..ProptestConfig::default()
+    })]
+
+    /// Boxes mirrored in the light's vertical plane: the sweep finds exactly the brute
+    /// force's critical points, coincident ones included, and both sets are their own mirror
+    /// images (`common::mirror`).
+    #[test]
+    fn mirrored_boxes_sweep_matches_the_brute_force(scene in mirrored_boxes()) {
+        let Some(Light::Linear([a, b])) = scene.lights.first() else {
+            panic!("the family has one linear light");
+        };
+        let (brute, _) = critical_points(&scene, a, b);
+        common::sweep::check_sweep(&scene, a, b, &brute);
+        common::mirror::check_critical_points(&scene, &brute);
+        let s = linear_light_shadows(&scene, 0).expect("linear-light shadows");
+        common::mirror::check_critical_points(&scene, &s.critical);
+    }
+}
+
 /// Found by `linear_lights_sweep_matches_the_brute_force` with a random seed (a known gap
 /// until vertices on the light's line stopped casting): two boxes touching along the vertical
 /// edge `x = y = 1`, and the light ending exactly at a top vertex `(1, 2, 1)` of one of them.
@@ -140,4 +164,21 @@ fn a_light_ending_at_a_vertex_of_touching_boxes() {
     common::sweep::check_sweep(&scene, &p(2, 1, 3), &p(1, 2, 1), &brute);
     let s = linear_light_shadows(&scene, 0).expect("linear-light shadows");
     assert!(s.stats.on_light_line >= 1, "{:?}", s.stats);
+}
+
+/// The mirror oracle can fail: one box beside the light's vertical plane, without its mirror
+/// image, has critical points whose mirror images are not critical points.
+#[test]
+#[should_panic(expected = "critical points at t")]
+fn the_mirror_oracle_rejects_a_scene_without_its_mirror_image() {
+    use penumbra::kernel::Point3;
+    let p = |x, y, z| Point3::<penumbra::num::Q>::from_i64(x, y, z);
+    let mut b = Scene::builder();
+    b.add_lamina(penumbra::generators::floor())
+        .add_box(p(0, 1, 0), p(1, 2, 1))
+        .add_light(Light::Linear([p(-2, 0, 2), p(2, 0, 2)]));
+    let scene = b.build().expect("a valid scene");
+    let (brute, _) = critical_points(&scene, &p(-2, 0, 2), &p(2, 0, 2));
+    assert!(!brute.is_empty());
+    common::mirror::check_critical_points(&scene, &brute);
 }

@@ -410,6 +410,59 @@ fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
     );
 }
 
+/// Coincident critical points (`generators::mirrored_boxes`: boxes and their mirror images
+/// in the vertical plane of the light), 24 deterministic draws, against two oracles: the
+/// backprojection oracle on every built arrangement, and the mirror `y ↦ -y` — the critical
+/// points at each parameter and the floor's arrangement map onto themselves (exact
+/// coordinates). The draws must really put two or more critical points at one parameter.
+///
+/// Known gap, by case number (a fix or a new failure both fail the test): case 16 has two
+/// boxes sharing the face `x = -2` and the light's end `(-2, 0, 3)` in that face's plane —
+/// touching solids and a light ending in a face plane at once (see the `linear_lights`
+/// family's cases 5 and 47 above): the floor's arrangement gets an edge between two faces
+/// that see the same parts of the light, with the same delimiters.
+#[cfg(feature = "proptest")]
+#[test]
+fn coincident_critical_points_of_mirrored_boxes() {
+    use proptest::strategy::{Strategy, ValueTree};
+    const KNOWN_GAPS: [usize; 1] = [16];
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = penumbra::generators::mirrored_boxes();
+    let mut rng = common::raycast::Rng(0x3177);
+    let mut n = Checked::default();
+    let (mut coincident, mut floors) = (0, 0);
+    let mut failing = Vec::new();
+    for case in 0..24 {
+        let scene = strategy.new_tree(&mut runner).unwrap().current();
+        let name = format!("mirrored case {case}");
+        if let Err(m) = backprojection_failure(&name, &scene, &mut rng, &mut n) {
+            failing.push((case, m));
+        }
+        let s = shadows(&scene);
+        for l in &s.linear {
+            coincident += common::mirror::check_critical_points(&scene, &l.critical);
+        }
+        for lr in &s.linear_receivers {
+            // the floor's faces (solid 0) are the receivers the mirror maps onto themselves
+            if scene.polygons[lr.polygon].solid == 0 {
+                if let Some(arr) = lr.arrangement() {
+                    common::mirror::check_arrangement(&name, arr);
+                    floors += 1;
+                }
+            }
+        }
+    }
+    let cases: Vec<usize> = failing.iter().map(|(c, _)| *c).collect();
+    assert_eq!(cases, KNOWN_GAPS, "{failing:#?}");
+    assert!(coincident >= 24 && floors >= 16, "{coincident} {floors}");
+    assert!(
+        n.faces > 100 && n.separated > 100,
+        "{} {}",
+        n.faces,
+        n.separated
+    );
+}
+
 /// Known gap (issue 4): a light lying in the plane `y = 3/5` of a box's face and crossing
 /// the face's top edge at `t = 3/5` — a case of "light in a polygon's plane" (see
 /// `tests/linear_light.rs`, `known_gap_light_in_face_plane`). The fuzz target `pipeline_f64`

@@ -86,6 +86,11 @@ pub const FAMILIES: &[Family] = &[
         cases: CaseKind::Scenes(|| generators::linear_lights().boxed()),
     },
     Family {
+        name: "mirrored-boxes",
+        about: "boxes mirrored in a linear light's plane: coincident critical points",
+        cases: CaseKind::Scenes(|| generators::mirrored_boxes().boxed()),
+    },
+    Family {
         name: "generic",
         about: "random boxes and a triangle at coordinates n/97, generic lights",
         cases: CaseKind::Scenes(|| generators::generic_scene().boxed()),
