@@ -446,3 +446,56 @@ pub fn mirrored_boxes_spec() -> impl Strategy<Value = SceneSpec> {
 pub fn mirrored_boxes() -> impl Strategy<Value = Scene> {
     valid(mirrored_boxes_spec())
 }
+
+/// The point `(a, y, a·y)` of the hyperbolic paraboloid `z = x·y`, with `a` and `y` in halves.
+fn on_saddle(a: i64, y: i64) -> Point3<Q> {
+    Point3::new([q(a, 2), q(y, 2), q(a * y, 4)])
+}
+
+/// **A linear light and edges on one regulus**: the floor, and 2–3 right triangles in the
+/// planes `x = a` (`a` in halves, distinct, from 1/2 to 5/2) whose hypotenuses run along the
+/// rulings `x = a, z = a·y` of the saddle `z = x·y`, lit by one linear light along the
+/// ruling `x = 3` or `x = 7/2` of the same family (`y` from 1/2 to 3, in halves). The light
+/// and every hypotenuse are lines of one regulus: every line `y = b, z = b·x` of the other
+/// family meets them all, so from each light point with such a line the hypotenuses appear
+/// concurrent (apparent vertices of three or more edges, at every point of an interval of the
+/// light rather than at isolated critical points), their swath is the saddle itself, and its
+/// section by the floor is the crossing line pair `x·y = 0` (the directrix case).
+pub fn regulus_light_spec() -> impl Strategy<Value = SceneSpec> {
+    let triangle = (
+        1i64..=5,
+        (1i64..=4).prop_flat_map(|y0| (Just(y0), y0 + 1..=6)),
+        any::<bool>(),
+    );
+    (
+        prop::collection::vec(triangle, 2..=3),
+        6i64..=7,
+        (1i64..=3).prop_flat_map(|y0| (Just(y0), y0 + 2..=6)),
+    )
+        .prop_filter("distinct planes", |(ts, _, _)| {
+            ts.iter()
+                .enumerate()
+                .all(|(i, t)| ts[..i].iter().all(|u| u.0 != t.0))
+        })
+        .prop_map(|(ts, a0, (y0, y1))| SceneSpec {
+            laminae: std::iter::once(floor())
+                .chain(ts.iter().map(|&(a, (t0, t1), up)| {
+                    // the right angle below or above the hypotenuse
+                    let corner = if up { (t0, t1) } else { (t1, t0) };
+                    vec![
+                        on_saddle(a, t0),
+                        on_saddle(a, t1),
+                        Point3::new([q(a, 2), q(corner.0, 2), q(a * corner.1, 4)]),
+                    ]
+                }))
+                .collect(),
+            boxes: Vec::new(),
+            lights: Vec::new(),
+            linear: vec![[on_saddle(a0, y0), on_saddle(a0, y1)]],
+        })
+}
+
+/// [`regulus_light_spec`], validated.
+pub fn regulus_light() -> impl Strategy<Value = Scene> {
+    valid(regulus_light_spec())
+}

@@ -8,7 +8,7 @@ mod common;
 use common::raycast::{check_faces_by_ray_casting, check_map_faces};
 use penumbra::generators::{
     decimal_boxes, degenerate_lights, generic_scene, grid_boxes, linear_lights, mirrored_boxes,
-    regulus_segments, stacked_boxes, touching_laminae,
+    regulus_light, regulus_segments, stacked_boxes, touching_laminae,
 };
 use penumbra::kernel::{meets_segment, stab_flats, stab_segments, Flat, Line};
 use penumbra::kernel::{SegmentTransversals, Transversals};
@@ -164,6 +164,77 @@ fn a_light_ending_at_a_vertex_of_touching_boxes() {
     common::sweep::check_sweep(&scene, &p(2, 1, 3), &p(1, 2, 1), &brute);
     let s = linear_light_shadows(&scene, 0).expect("linear-light shadows");
     assert!(s.stats.on_light_line >= 1, "{:?}", s.stats);
+}
+
+/// Whether scene edge `e` lies on the saddle `z = x·y` (both ends on it, in one plane
+/// `x = a`: then the whole edge is the ruling `x = a, z = a·y`).
+fn on_the_saddle(scene: &Scene, e: usize) -> bool {
+    let on = |v: usize| {
+        let c = scene.vertices[v].coords();
+        c[2] == c[0].clone() * c[1].clone()
+    };
+    let (a, b) = (scene.edges[e].a, scene.edges[e].b);
+    on(a) && on(b) && scene.vertices[a].coords()[0] == scene.vertices[b].coords()[0]
+}
+
+/// A linear light and triangle edges on one regulus (`regulus_light`), 16 deterministic draws:
+/// the sweep finds exactly the brute force's critical points (the light with three hypotenuses
+/// is a degenerate EEE configuration with no isolated parameter, counted, not an event), and
+/// every trace of an apparent vertex of two hypotenuses is straight and lies on the line
+/// `x = 0` of the floor — by hand: the lines through the light and both hypotenuses are the
+/// rulings `y = b, z = b·x` of the saddle's other family, which meet `z = 0` at `(0, b, 0)`.
+/// Exact ray casting (`common::backproj`) sees different parts of the light just on either
+/// side of each such trace's middle. The draws must contain such traces.
+#[test]
+fn a_light_and_hypotenuses_on_one_regulus() {
+    use common::backproj::backprojection;
+    use penumbra::num::{ExactRing, RationalBackend, Q};
+    use penumbra::shadow::{TraceCurve, TraceGenerator};
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let mut checked = 0;
+    for case in 0..16 {
+        let scene = regulus_light().new_tree(&mut runner).unwrap().current();
+        let Some(Light::Linear([a, b])) = scene.lights.first() else {
+            panic!("the family has one linear light");
+        };
+        let (brute, stats) = critical_points(&scene, a, b);
+        assert!(stats.degenerate >= 1, "case {case}: {stats:?}");
+        common::sweep::check_sweep(&scene, a, b, &brute);
+        let s = linear_light_shadows(&scene, 0).expect("linear-light shadows");
+        for t in &s.traced {
+            let TraceGenerator::Edges([e, f]) = t.generator else {
+                continue;
+            };
+            if !(on_the_saddle(&scene, e) && on_the_saddle(&scene, f)) || t.receiver > 1 {
+                continue;
+            }
+            assert!(
+                matches!(t.curve, TraceCurve::Segment),
+                "case {case}: {:?}",
+                t.curve
+            );
+            for p in &t.endpoints {
+                assert!(p[0].is_zero() && p[2].is_zero(), "case {case}: {p:?}");
+            }
+            // just beside the middle (the endpoints' y are rational here: x = z = 0)
+            let y: Vec<Q> = t
+                .endpoints
+                .iter()
+                .map(|p| p[1].as_rational().expect("rational y").clone())
+                .collect();
+            let mid = (y[0].clone() + y[1].clone()) / Q::from_i64_exact(2);
+            let side = |dx: i64| [Q::from_ratio(dx, 1000), mid.clone(), Q::from_i64_exact(0)];
+            let (ends_a, ends_b) = (a.coords(), b.coords());
+            assert_ne!(
+                backprojection(&scene, &side(1), ends_a, ends_b),
+                backprojection(&scene, &side(-1), ends_a, ends_b),
+                "case {case}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 8, "{checked} traces checked");
 }
 
 /// The mirror oracle can fail: one box beside the light's vertical plane, without its mirror

@@ -463,6 +463,37 @@ fn coincident_critical_points_of_mirrored_boxes() {
     );
 }
 
+/// A linear light and triangle edges on one regulus (`generators::regulus_light`), 24
+/// deterministic draws through the backprojection oracle.
+#[cfg(feature = "proptest")]
+#[test]
+fn a_light_and_edges_on_one_regulus() {
+    use proptest::strategy::{Strategy, ValueTree};
+    const KNOWN_GAPS: [usize; 0] = [];
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = penumbra::generators::regulus_light();
+    let mut rng = common::raycast::Rng(0x5add1e);
+    let mut n = Checked::default();
+    let mut failing = Vec::new();
+    for case in 0..24 {
+        let scene = strategy.new_tree(&mut runner).unwrap().current();
+        if let Err(m) =
+            backprojection_failure(&format!("regulus case {case}"), &scene, &mut rng, &mut n)
+        {
+            failing.push((case, m));
+        }
+    }
+    let cases: Vec<usize> = failing.iter().map(|(c, _)| *c).collect();
+    assert_eq!(cases, KNOWN_GAPS, "{failing:#?}");
+    assert!(
+        n.faces > 50 && n.separated > 50,
+        "{} {} {}",
+        n.built,
+        n.faces,
+        n.separated
+    );
+}
+
 /// Known gap (issue 4): a light lying in the plane `y = 3/5` of a box's face and crossing
 /// the face's top edge at `t = 3/5` — a case of "light in a polygon's plane" (see
 /// `tests/linear_light.rs`, `known_gap_light_in_face_plane`). The fuzz target `pipeline_f64`

@@ -91,6 +91,11 @@ pub const FAMILIES: &[Family] = &[
         cases: CaseKind::Scenes(|| generators::mirrored_boxes().boxed()),
     },
     Family {
+        name: "regulus-light",
+        about: "a linear light and triangle edges on one regulus",
+        cases: CaseKind::Scenes(|| generators::regulus_light().boxed()),
+    },
+    Family {
         name: "generic",
         about: "random boxes and a triangle at coordinates n/97, generic lights",
         cases: CaseKind::Scenes(|| generators::generic_scene().boxed()),
