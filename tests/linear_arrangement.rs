@@ -114,9 +114,75 @@ fn face_points(arr: &Arrangement, f: usize, rng: &mut common::raycast::Rng) -> V
     out
 }
 
+/// The library's own backprojection (`shadow::visible_parts`, computed by clipping polygon
+/// sections and projecting them back to the light) against the oracle's
+/// (`common::backproj`, by candidate parameters and ray casting) at the random point `x` of
+/// face `f`: the same visible parameter intervals, exactly. And the face's own
+/// `LinearReceiver::face_light_seen` (at its sample point) has as many parts, with the same
+/// kinds of delimiters (an end of the light or not) — the parameters themselves move with the
+/// point inside a face.
+fn light_seen_agrees(
+    scene: &Scene,
+    lr: &penumbra::shadow::LinearReceiver,
+    f: usize,
+    x: &Point2<Q>,
+    a: &[Q; 3],
+    b: &[Q; 3],
+) -> Result<(), String> {
+    use penumbra::shadow::{visible_parts, LightDelimiter, VisiblePart};
+    let x3 = lr.lift(scene, x);
+    let at_x = visible_parts(scene, lr.polygon, &x3, a, b);
+    let oracle = common::backproj::backprojection_parts(scene, &x3, a, b);
+    let params = |v: &[VisiblePart]| -> Vec<(Q, Q)> {
+        v.iter().map(|p| (p.from.clone(), p.to.clone())).collect()
+    };
+    let oracle_params: Vec<(Q, Q)> = oracle
+        .iter()
+        .map(|(p, q)| (p.0.clone(), q.0.clone()))
+        .collect();
+    let show = |v: &[(Q, Q)]| {
+        v.iter()
+            .map(|(p, q)| (p.to_f64(), q.to_f64()))
+            .collect::<Vec<_>>()
+    };
+    if params(&at_x) != oracle_params {
+        return Err(format!(
+            "receiver {}, face {f}: visible_parts {:?}, oracle {:?} at {:?}",
+            lr.polygon,
+            show(&params(&at_x)),
+            show(&oracle_params),
+            x3.map(|c| c.to_f64())
+        ));
+    }
+    let face = lr
+        .face_light_seen(scene, f, 0)
+        .expect("a built arrangement, a bounded face, a linear light");
+    let ends = |v: &[VisiblePart]| -> Vec<[bool; 2]> {
+        v.iter()
+            .map(|p| {
+                p.delimiters
+                    .clone()
+                    .map(|d| matches!(d, LightDelimiter::End(_)))
+            })
+            .collect()
+    };
+    if ends(&face) != ends(&at_x) {
+        return Err(format!(
+            "receiver {}, face {f}: face_light_seen {:?} at the sample point, {:?} at {:?}",
+            lr.polygon,
+            face,
+            at_x,
+            x3.map(|c| c.to_f64())
+        ));
+    }
+    Ok(())
+}
+
 /// Counts of what [`check_backprojection`] checked.
 #[derive(Default)]
 struct Checked {
+    /// Faces whose `face_light_seen` was compared with the oracle.
+    light_seen: usize,
     built: usize,
     faces: usize,
     separated: usize,
@@ -168,6 +234,8 @@ fn backprojection_failure(
                 continue; // a sliver the random points missed
             }
             let first = backprojection(scene, &lr.lift(scene, &pts[0]), &a, &b);
+            light_seen_agrees(scene, lr, f, &pts[0], &a, &b).map_err(|m| format!("{name}: {m}"))?;
+            n.light_seen += 1;
             for x in &pts[1..] {
                 let other = backprojection(scene, &lr.lift(scene, x), &a, &b);
                 if other != first {
@@ -220,12 +288,14 @@ fn faces_have_constant_backprojection_and_shadow_edges_separate_them() {
         faces,
         separated,
         overlaps,
+        light_seen,
     } = n;
     assert!(
         built >= 6 && faces > 50 && separated > 50,
         "{built} {faces} {separated}"
     );
     assert!(overlaps > 0, "no overlapping shadow edges met");
+    assert_eq!(light_seen, faces, "every face's light_seen compared");
 }
 
 /// Built exactly when every edge is a segment with rational endpoints; the curves are the

@@ -184,6 +184,9 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         });
         if let Some(lr) = linear_receivers.peek().filter(|lr| lr.polygon == r) {
             rec["linear_arrangement"] = linear_arrangement_json(lr);
+            if lr.arrangement().is_some() {
+                rec["linear_faces"] = report_linear::arrangement_faces(scene, lr, &mut tol);
+            }
             linear_receivers.next();
         }
         receivers.push(rec);

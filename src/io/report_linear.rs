@@ -6,8 +6,11 @@
 use super::report::{edge_ref, exact_point, polygon_ref, shadow_edge, vertex_ref, Tolerance};
 use crate::kernel::ConicKind;
 use crate::num::{to_ratio_string, ExactRing, RationalBackend, Surd, Q};
-use crate::scene::Scene;
-use crate::shadow::{LinearShadows, PlanarEdge, TraceCurve, TraceEnd, TraceGenerator, TracedEdge};
+use crate::scene::{Light, Scene};
+use crate::shadow::{
+    LightDelimiter, LinearReceiver, LinearShadows, PlanarEdge, TraceCurve, TraceEnd,
+    TraceGenerator, TracedEdge,
+};
 use crate::visibility::{CriticalKind, CriticalPoint};
 use serde_json::{json, Value};
 
@@ -203,4 +206,63 @@ pub(super) fn critical_counts(linear: &[LinearShadows]) -> Value {
         "eee": count(|k| matches!(k, CriticalKind::Eee { .. })),
         "face": count(|k| matches!(k, CriticalKind::Face { .. })),
     })
+}
+
+fn light_delimiter_json(scene: &Scene, d: &LightDelimiter) -> Value {
+    match d {
+        LightDelimiter::End(k) => json!({"end": k}),
+        LightDelimiter::Edges(es) => {
+            json!({"edges": es.iter().map(|&e| edge_ref(scene, e)).collect::<Vec<_>>()})
+        }
+        LightDelimiter::Plane(p) => json!({"plane": polygon_ref(scene, *p)}),
+    }
+}
+
+/// The bounded faces of a built linear-light arrangement: outer boundary and holes (f64
+/// points in space, within `boundary_tolerance`), and what part of each linear light the face
+/// sees (`LinearReceiver::face_light_seen`, exact parameters at the face's sample point).
+pub(super) fn arrangement_faces(scene: &Scene, lr: &LinearReceiver, tol: &mut Tolerance) -> Value {
+    let Some(arr) = lr.arrangement() else {
+        return Value::Null;
+    };
+    let lights: Vec<usize> = (0..scene.lights.len())
+        .filter(|&i| matches!(scene.lights[i], Light::Linear(_)))
+        .collect();
+    let cycle = |vs: &[usize], tol: &mut Tolerance| -> Value {
+        Value::Array(
+            vs.iter()
+                .map(|&v| tol.point(&lr.lift(scene, arr.point(v))))
+                .collect(),
+        )
+    };
+    let faces: Vec<Value> = (1..arr.num_faces())
+        .map(|f| {
+            let outer = arr.face_outer(f).expect("bounded face");
+            let holes: Vec<Value> = arr.face_holes(f).iter().map(|h| cycle(h, tol)).collect();
+            let seen: Vec<Value> = lights
+                .iter()
+                .map(|&l| {
+                    let parts = lr
+                        .face_light_seen(scene, f, l)
+                        .expect("built, bounded, linear");
+                    let parts: Vec<Value> = parts
+                        .iter()
+                        .map(|p| {
+                            json!({
+                                "t": [to_ratio_string(&p.from), to_ratio_string(&p.to)],
+                                "f64": [RationalBackend::to_f64(&p.from), RationalBackend::to_f64(&p.to)],
+                                "delimiters": [
+                                    light_delimiter_json(scene, &p.delimiters[0]),
+                                    light_delimiter_json(scene, &p.delimiters[1]),
+                                ],
+                            })
+                        })
+                        .collect();
+                    json!({"light": l, "parts": parts})
+                })
+                .collect();
+            json!({"outer": cycle(&outer, tol), "holes": holes, "light_seen": seen})
+        })
+        .collect();
+    Value::Array(faces)
 }

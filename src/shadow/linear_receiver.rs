@@ -87,6 +87,33 @@ impl LinearReceiver {
         super::receiver::lift(scene, self.polygon, self.axis, p)
     }
 
+    /// What part of linear light `light` the bounded face `f` of the built arrangement sees
+    /// ([`super::visible_parts`] at the face's sample point: on a face of a complete
+    /// arrangement every point sees the same parts, delimited alike). `None` when the
+    /// arrangement is not built, `f` is the unbounded face, or light `light` is not linear.
+    pub fn face_light_seen(
+        &self,
+        scene: &Scene,
+        f: usize,
+        light: usize,
+    ) -> Option<Vec<super::VisiblePart>> {
+        let arr = self.arrangement()?;
+        let Some(crate::scene::Light::Linear([a, b])) = scene.lights.get(light) else {
+            return None;
+        };
+        if f == 0 || f >= arr.num_faces() {
+            return None;
+        }
+        let x = self.lift(scene, &arr.sample_point(f));
+        Some(super::visible_parts(
+            scene,
+            self.polygon,
+            &x,
+            a.coords(),
+            b.coords(),
+        ))
+    }
+
     /// The arrangement, when built.
     pub fn arrangement(&self) -> Option<&Arrangement> {
         match &self.outcome {

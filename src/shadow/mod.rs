@@ -17,12 +17,14 @@
 //! Effects on demand: a light contributes nothing to a polygon facing away from it, and only
 //! polygons with shadow edges or seen by a light get more than their boundary.
 
+mod backprojection;
 mod limit;
 mod linear;
 mod linear_receiver;
 mod point;
 mod receiver;
 
+pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
 pub use linear::{
     linear_light_shadows, on_conic, LinearShadows, LinearStats, PlanarEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge,

@@ -48,6 +48,20 @@ fn plane_meets_light(x: &[Q; 3], p: &[Q; 3], r: &[Q; 3], a: &[Q; 3], b: &[Q; 3])
 
 /// The backprojection of `x` (a point not on the light's line) onto the light `a b`.
 pub fn backprojection(scene: &Scene, x: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> Backprojection {
+    backprojection_parts(scene, x, a, b)
+        .into_iter()
+        .map(|(p, q)| (p.1, q.1))
+        .collect()
+}
+
+/// [`backprojection`] with the parameter of every delimiter: the visible parts
+/// `[(t0, d0), (t1, d1)]` in order.
+pub fn backprojection_parts(
+    scene: &Scene,
+    x: &[Q; 3],
+    a: &[Q; 3],
+    b: &[Q; 3],
+) -> Vec<((Q, Delim), (Q, Delim))> {
     let zero = Q::from_i64_exact(0);
     let one = Q::from_i64_exact(1);
     let mut cand: Vec<(Q, Delim)> =
@@ -125,7 +139,10 @@ pub fn backprojection(scene: &Scene, x: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> Back
         while i < visible.len() && visible[i] {
             i += 1;
         }
-        out.push((delim(&ts[start].1), delim(&ts[i].1)));
+        out.push((
+            (ts[start].0.clone(), delim(&ts[start].1)),
+            (ts[i].0.clone(), delim(&ts[i].1)),
+        ));
     }
     out
 }

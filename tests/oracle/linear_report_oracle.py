@@ -272,6 +272,34 @@ def main():
                         errs.append("%s: class %s but B^2-4AC gives %s" % (where, cj["class"], want))
             else:
                 errs.append("%s: unknown source" % where)
+    # what each face of a built linear arrangement sees: ordered disjoint parts of [0, 1]; an
+    # end delimiter exactly at t = 0 or 1; a plane delimiter where the light crosses that
+    # polygon's plane (exactly)
+    counts["light_seen"] = 0
+    for rc in rep["receivers"]:
+        la = rc.get("linear_arrangement")
+        if not la or not la.get("built"):
+            continue
+        if len(rc["linear_faces"]) != la["faces"] - 1:
+            errs.append("receiver %d/%d: %d faces listed, %d bounded" % (rc["solid"], rc["face"], len(rc["linear_faces"]), la["faces"] - 1))
+        for fi, face in enumerate(rc["linear_faces"]):
+            for seen in face["light_seen"]:
+                i = seen["light"]
+                prev = None
+                where = "receiver %d/%d face %d, light %d" % (rc["solid"], rc["face"], fi, i)
+                for part in seen["parts"]:
+                    t0, t1 = (sp.Rational(Fraction(x)) for x in part["t"])
+                    if not (0 <= t0 < t1 <= 1) or (prev is not None and not prev < t0):
+                        errs.append("%s: parts not ordered and disjoint in [0, 1]" % where)
+                    prev = t1
+                    for t, dl in zip((t0, t1), part["delimiters"]):
+                        if "end" in dl and t != dl["end"]:
+                            errs.append("%s: end %s delimits at t = %s" % (where, dl["end"], t))
+                        if "plane" in dl:
+                            n, d = face_plane(dl["plane"])
+                            if not zero(n.dot(L(i, t)) - d):
+                                errs.append("%s: L(%s) not in the delimiting plane" % (where, t))
+                    counts["light_seen"] += 1
     print("checked: %s" % json.dumps(counts, sort_keys=True))
     if errs:
         print("\n".join(errs[:40]))
