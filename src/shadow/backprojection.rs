@@ -10,8 +10,14 @@
 //! from `x` grazes an edge of `P` (a section end), where the light crosses `P`'s plane, or an
 //! end of the light. Polygons whose plane contains `x` hide nothing, except that a point on
 //! the surface of a closed solid does not see through the solid (the light points in the
-//! solid's interior cone at `x`), and a receiver sees nothing behind its own plane. The
-//! visible parts are `[0, 1]` minus the union of the hidden intervals.
+//! solid's interior cone at `x`), and a receiver sees nothing strictly behind its own plane.
+//! The visible parts are `[0, 1]` minus the union of the hidden intervals.
+//!
+//! Occluders are open: a line of sight that only grazes a polygon's boundary, or runs along a
+//! solid's face, is not blocked. That decides only points on a critical surface — `x` in the
+//! plane of the light and a scene edge, where the edge grazes every line of sight it meets —
+//! which then see the larger of the two one-sided backprojections (`tests/backprojection.rs`
+//! checks this against a ray-casting oracle with closed occluders).
 //!
 //! The receivers' arrangements give this per face ([`super::LinearReceiver::face_light_seen`]):
 //! on the faces of a complete linear-light arrangement it is constant, which the tests check
@@ -152,13 +158,14 @@ pub fn visible_parts(
             }
         }
     };
-    // behind the receiver's own plane (on it: edge-on, nothing received)
+    // strictly behind the receiver's own plane (light points in the plane are seen edge-on:
+    // visible, as geometry goes, though they send the receiver no light)
     let r = &scene.polygons[receiver];
     let h = |p: &crate::scene::Polygon, y: &[Q; 3]| vec3::dot(&p.normal, y) - p.offset.clone();
     push(negative_part(
         &h(r, a),
         &h(r, b),
-        false,
+        true,
         &LightDelimiter::Plane(receiver),
     ));
     // closed solids whose surface x lies on: their faces through x
