@@ -68,23 +68,6 @@ fn lattice_points(scene: &Scene, r: usize) -> Vec<[Q; 3]> {
     out
 }
 
-/// Whether some scene edge lies in the plane through `x` and the light.
-fn grazes(scene: &Scene, x: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> bool {
-    use penumbra::kernel::vec3;
-    let n = vec3::cross(&vec3::sub(a, x), &vec3::sub(b, x));
-    scene.edges.iter().any(|e| {
-        let on = |v: usize| vec3::dot(&n, &vec3::sub(scene.vertices[v].coords(), x)).is_zero_q();
-        on(e.a) && on(e.b)
-    })
-}
-
-/// Whether the visible parts `big` contain the visible parts `small`.
-fn covers(big: &[(Q, Q)], small: &[(Q, Q)]) -> bool {
-    small
-        .iter()
-        .all(|(p, q)| big.iter().any(|(u, v)| u <= p && q <= v))
-}
-
 fn check_family(
     name: &str,
     family: BoxedStrategy<Scene>,
@@ -116,7 +99,13 @@ fn check_family(
                     continue; // on the light's line: no plane through x and the light
                 }
                 let ours = params_ours(&scene, r, &x, a, b);
-                let oracle = params_oracle(&scene, &x, a, b);
+                let oracle = common::backproj::in_front_of(
+                    &scene,
+                    r,
+                    a,
+                    b,
+                    &params_oracle(&scene, &x, a, b),
+                );
                 let f = |v: &[(Q, Q)]| {
                     v.iter()
                         .map(|(p, q)| (p.to_f64(), q.to_f64()))
@@ -127,7 +116,8 @@ fn check_family(
                     // lies in the plane of x and the light (x on a planar critical surface, a
                     // shadow edge) blocks for the oracle, not for visible_parts
                     assert!(
-                        grazes(&scene, &x, a, b) && covers(&ours, &oracle),
+                        common::backproj::grazes(&scene, &x, a, b)
+                            && common::backproj::covers(&ours, &oracle),
                         "{name} case {case}, receiver {r}, x = {:?}: ours {:?}, oracle {:?}",
                         x.clone().map(|c| c.to_f64()),
                         f(&ours),
@@ -186,4 +176,26 @@ fn regulus_light_family() {
         &mut grazing,
     );
     assert!(n > 300, "{n} {grazing}");
+}
+
+/// By hand: the floor's lower face (polygon 1 of the floor lamina, facing down) receives
+/// nothing from a light above it, though its points see the whole light; the upper face
+/// receives all of it. (The `backprojection` fuzz target's first find: a mistake of the
+/// target, which compared a receiver with a point's visibility.)
+#[test]
+fn a_receiver_gets_nothing_from_behind_its_plane() {
+    use penumbra::kernel::Point3;
+    let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    let mut b = Scene::builder();
+    b.add_lamina(penumbra::generators::floor())
+        .add_light(Light::Linear([p(-2, 0, 1), p(2, 0, 3)]));
+    let scene = b.build().expect("a valid scene");
+    let q = |v: i64| Q::from_i64_exact(v);
+    let x = [Q::from_ratio(-5, 2), q(0), q(0)];
+    let (a, l) = ([q(-2), q(0), q(1)], [q(2), q(0), q(3)]);
+    assert!(scene.polygons[1].normal[2] < q(0));
+    assert!(visible_parts(&scene, 1, &x, &a, &l).is_empty());
+    let up = visible_parts(&scene, 0, &x, &a, &l);
+    assert_eq!(up.len(), 1);
+    assert_eq!((up[0].from.clone(), up[0].to.clone()), (q(0), q(1)));
 }

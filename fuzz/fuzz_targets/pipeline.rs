@@ -16,6 +16,9 @@ mod raycast;
 #[path = "../common/bytes.rs"]
 mod bytes;
 
+#[path = "../common/lattice.rs"]
+mod lattice;
+
 use bytes::Bytes;
 use libfuzzer_sys::fuzz_target;
 use penumbra::kernel::Point3;
@@ -32,45 +35,7 @@ fuzz_target!(|data: &[u8]| {
     let mut b = Bytes(data, 0);
     let mut builder = Scene::builder();
     builder.add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)]);
-    let n_solids = b.int(1, 3);
-    for _ in 0..n_solids {
-        let kind = b.next() % 3;
-        let (x, y, z) = (b.int(-2, 1), b.int(-2, 1), b.int(0, 2));
-        let (dx, dy, dz) = (b.int(1, 2), b.int(1, 2), b.int(1, 2));
-        match kind {
-            0 => {
-                builder.add_box(p(x, y, z), p(x + dx, y + dy, z + dz));
-            }
-            1 => {
-                // horizontal lamina at height z + dz (on a box top when stacked)
-                let h = z + dz;
-                builder.add_lamina(vec![
-                    p(x, y, h),
-                    p(x + dx, y, h),
-                    p(x + dx, y + dy, h),
-                    p(x, y + dy, h),
-                ]);
-            }
-            _ => {
-                // vertical lamina, in a plane x = const or y = const
-                if b.next() % 2 == 0 {
-                    builder.add_lamina(vec![
-                        p(x, y, z),
-                        p(x + dx, y, z),
-                        p(x + dx, y, z + dz),
-                        p(x, y, z + dz),
-                    ]);
-                } else {
-                    builder.add_lamina(vec![
-                        p(x, y, z),
-                        p(x, y + dy, z),
-                        p(x, y + dy, z + dz),
-                        p(x, y, z + dz),
-                    ]);
-                }
-            }
-        }
-    }
+    lattice::add_solids(&mut b, &mut builder);
     let n_lights = b.int(1, 2);
     for _ in 0..n_lights {
         // half-lattice points: x, y in [-3, 3], z in [1/2, 5]

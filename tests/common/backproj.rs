@@ -146,3 +146,60 @@ pub fn backprojection_parts(
     }
     out
 }
+
+/// Whether some scene edge lies in the plane through `x` and the light: the one place where
+/// this oracle (closed occluders: a line of sight grazing an edge is blocked) and
+/// `shadow::visible_parts` (open occluders) part, `x` being on a planar critical surface.
+pub fn grazes(scene: &Scene, x: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> bool {
+    use penumbra::kernel::vec3;
+    let n = vec3::cross(&vec3::sub(a, x), &vec3::sub(b, x));
+    scene.edges.iter().any(|e| {
+        let on = |v: usize| vec3::dot(&n, &vec3::sub(scene.vertices[v].coords(), x)).is_zero();
+        on(e.a) && on(e.b)
+    })
+}
+
+/// Whether the visible parts `big` contain the visible parts `small`.
+pub fn covers(big: &[(Q, Q)], small: &[(Q, Q)]) -> bool {
+    small
+        .iter()
+        .all(|(p, q)| big.iter().any(|(u, v)| u <= p && q <= v))
+}
+
+/// The parameter intervals `parts` cut to the light points strictly in front of receiver `r`
+/// (`n · L(t) > offset`): this oracle is the visibility of a point, which knows no sides, while
+/// a receiver receives nothing from behind its own plane.
+pub fn in_front_of(
+    scene: &Scene,
+    r: usize,
+    a: &[Q; 3],
+    b: &[Q; 3],
+    parts: &[(Q, Q)],
+) -> Vec<(Q, Q)> {
+    let p = &scene.polygons[r];
+    let (ha, hb) = (
+        vec3::dot(&p.normal, a) - p.offset.clone(),
+        vec3::dot(&p.normal, b) - p.offset.clone(),
+    );
+    let (zero, one) = (Q::from_i64_exact(0), Q::from_i64_exact(1));
+    let pos = |h: &Q| *h > zero;
+    let (lo, hi) = match (pos(&ha), pos(&hb)) {
+        (true, true) => (zero, one),
+        (false, false) => return Vec::new(),
+        _ => {
+            let t = ha.clone() / (ha.clone() - hb.clone());
+            if pos(&ha) {
+                (zero, t)
+            } else {
+                (t, one)
+            }
+        }
+    };
+    parts
+        .iter()
+        .filter_map(|(u, v)| {
+            let (u, v) = (u.clone().max(lo.clone()), v.clone().min(hi.clone()));
+            (u < v).then_some((u, v))
+        })
+        .collect()
+}
