@@ -9,7 +9,7 @@
 
 mod common;
 
-use penumbra::num::{RationalBackend, Q};
+use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::visible_parts;
 use proptest::strategy::{BoxedStrategy, Strategy, ValueTree};
@@ -68,12 +68,10 @@ fn lattice_points(scene: &Scene, r: usize) -> Vec<[Q; 3]> {
     out
 }
 
-fn check_family(
-    name: &str,
-    family: BoxedStrategy<Scene>,
-    draws: usize,
-    grazing: &mut usize,
-) -> usize {
+/// Compares at every lattice point of `draws` draws of `family`; returns the points compared
+/// and how many of them were the grazing case.
+fn check_family(name: &str, family: BoxedStrategy<Scene>, draws: usize) -> (usize, usize) {
+    let mut grazing = 0;
     let mut runner = proptest::test_runner::TestRunner::deterministic();
     let mut checked = 0;
     for case in 0..draws {
@@ -86,7 +84,7 @@ fn check_family(
         let receivers: Vec<usize> = (0..scene.polygons.len())
             .filter(|&r| {
                 let n = &scene.polygons[r].normal;
-                n[0].is_zero_q() && n[1].is_zero_q() && n[2] > Q::from_i64_exact(0)
+                n[0].is_zero() && n[1].is_zero() && n[2] > Q::from_i64_exact(0)
             })
             .collect();
         for r in receivers {
@@ -95,7 +93,7 @@ fn check_family(
                     &penumbra::kernel::vec3::sub(a, &x),
                     &penumbra::kernel::vec3::sub(b, &x),
                 );
-                if line.iter().all(|c| c.is_zero_q()) {
+                if line.iter().all(|c| c.is_zero()) {
                     continue; // on the light's line: no plane through x and the light
                 }
                 let ours = params_ours(&scene, r, &x, a, b);
@@ -123,57 +121,41 @@ fn check_family(
                         f(&ours),
                         f(&oracle)
                     );
-                    *grazing += 1;
+                    grazing += 1;
                 }
                 checked += 1;
             }
         }
     }
-    checked
-}
-
-trait IsZero {
-    fn is_zero_q(&self) -> bool;
-}
-
-impl IsZero for Q {
-    fn is_zero_q(&self) -> bool {
-        *self == Q::from_i64_exact(0)
-    }
+    (checked, grazing)
 }
 
 #[test]
 fn linear_lights_family() {
-    let mut grazing = 0;
-    let n = check_family(
+    let (n, grazing) = check_family(
         "linear_lights",
         penumbra::generators::linear_lights().boxed(),
         12,
-        &mut grazing,
     );
     assert!(n > 500 && grazing > 0, "{n} {grazing}");
 }
 
 #[test]
 fn mirrored_boxes_family() {
-    let mut grazing = 0;
-    let n = check_family(
+    let (n, grazing) = check_family(
         "mirrored_boxes",
         penumbra::generators::mirrored_boxes().boxed(),
         6,
-        &mut grazing,
     );
     assert!(n > 300 && grazing > 0, "{n} {grazing}");
 }
 
 #[test]
 fn regulus_light_family() {
-    let mut grazing = 0;
-    let n = check_family(
+    let (n, grazing) = check_family(
         "regulus_light",
         penumbra::generators::regulus_light().boxed(),
         6,
-        &mut grazing,
     );
     assert!(n > 300, "{n} {grazing}");
 }

@@ -198,19 +198,20 @@ fn check_backprojection(
     rng: &mut common::raycast::Rng,
     n: &mut Checked,
 ) {
-    if let Err(m) = backprojection_failure(name, scene, rng, n) {
+    if let Err(m) = backprojection_failure(name, scene, &shadows(scene), rng, n) {
         panic!("{m}");
     }
 }
 
-/// [`check_backprojection`]'s checks, the first failure as a message.
+/// [`check_backprojection`]'s checks on the scene's shadows `s`, the first failure as a
+/// message.
 fn backprojection_failure(
     name: &str,
     scene: &Scene,
+    s: &Shadows,
     rng: &mut common::raycast::Rng,
     n: &mut Checked,
 ) -> Result<(), String> {
-    let s = shadows(scene);
     let (a, b) = ends(scene);
     let (faces, separated, built, overlaps) = (
         &mut n.faces,
@@ -441,6 +442,35 @@ fn light_ending_on_the_floor() {
     );
 }
 
+/// `draws` deterministic draws of a generator family, each through the backprojection oracle
+/// ([`backprojection_failure`]) and then `each(case, scene, shadows)`; asserts that exactly the
+/// draws `known_gaps` fail the oracle (so a fix or a new failure both fail the test).
+#[cfg(feature = "proptest")]
+fn family_through_the_oracle(
+    label: &str,
+    family: impl proptest::strategy::Strategy<Value = Scene>,
+    draws: usize,
+    rng: &mut common::raycast::Rng,
+    known_gaps: &[usize],
+    n: &mut Checked,
+    mut each: impl FnMut(usize, &Scene, &Shadows),
+) {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let mut failing = Vec::new();
+    for case in 0..draws {
+        let scene = family.new_tree(&mut runner).unwrap().current();
+        let s = shadows(&scene);
+        let name = format!("{label}case {case}");
+        if let Err(m) = backprojection_failure(&name, &scene, &s, rng, n) {
+            failing.push((case, m));
+        }
+        each(case, &scene, &s);
+    }
+    let cases: Vec<usize> = failing.iter().map(|(c, _)| *c).collect();
+    assert_eq!(cases, known_gaps, "{failing:#?}");
+}
+
 /// The generator family `linear_lights` (lights along, above and across box edges, ending at
 /// critical points, crossing face planes: degenerate on purpose), 60 deterministic cases,
 /// through the backprojection oracle. All pass but the listed known gaps (issue 4); a listed
@@ -456,21 +486,16 @@ fn light_ending_on_the_floor() {
 #[cfg(feature = "proptest")]
 #[test]
 fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
-    use proptest::strategy::{Strategy, ValueTree};
-    const KNOWN_GAPS: [usize; 4] = [5, 16, 19, 47];
-    let mut runner = proptest::test_runner::TestRunner::deterministic();
-    let strategy = penumbra::generators::linear_lights();
-    let mut rng = common::raycast::Rng(0x1ea5);
     let mut n = Checked::default();
-    let mut failing = Vec::new();
-    for case in 0..60 {
-        let scene = strategy.new_tree(&mut runner).unwrap().current();
-        if let Err(m) = backprojection_failure(&format!("case {case}"), &scene, &mut rng, &mut n) {
-            failing.push((case, m));
-        }
-    }
-    let cases: Vec<usize> = failing.iter().map(|(c, _)| *c).collect();
-    assert_eq!(cases, KNOWN_GAPS, "{failing:#?}");
+    family_through_the_oracle(
+        "",
+        penumbra::generators::linear_lights(),
+        60,
+        &mut common::raycast::Rng(0x1ea5),
+        &[5, 16, 19, 47],
+        &mut n,
+        |_, _, _| {},
+    );
     assert!(
         n.built >= 60 && n.faces > 300 && n.separated > 300,
         "{} {} {}",
@@ -494,36 +519,30 @@ fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
 #[cfg(feature = "proptest")]
 #[test]
 fn coincident_critical_points_of_mirrored_boxes() {
-    use proptest::strategy::{Strategy, ValueTree};
-    const KNOWN_GAPS: [usize; 1] = [16];
-    let mut runner = proptest::test_runner::TestRunner::deterministic();
-    let strategy = penumbra::generators::mirrored_boxes();
-    let mut rng = common::raycast::Rng(0x3177);
     let mut n = Checked::default();
     let (mut coincident, mut floors) = (0, 0);
-    let mut failing = Vec::new();
-    for case in 0..24 {
-        let scene = strategy.new_tree(&mut runner).unwrap().current();
-        let name = format!("mirrored case {case}");
-        if let Err(m) = backprojection_failure(&name, &scene, &mut rng, &mut n) {
-            failing.push((case, m));
-        }
-        let s = shadows(&scene);
-        for l in &s.linear {
-            coincident += common::mirror::check_critical_points(&scene, &l.critical);
-        }
-        for lr in &s.linear_receivers {
-            // the floor's faces (solid 0) are the receivers the mirror maps onto themselves
-            if scene.polygons[lr.polygon].solid == 0 {
-                if let Some(arr) = lr.arrangement() {
-                    common::mirror::check_arrangement(&name, arr);
-                    floors += 1;
+    family_through_the_oracle(
+        "mirrored ",
+        penumbra::generators::mirrored_boxes(),
+        24,
+        &mut common::raycast::Rng(0x3177),
+        &[16],
+        &mut n,
+        |case, scene, s| {
+            for l in &s.linear {
+                coincident += common::mirror::check_critical_points(scene, &l.critical);
+            }
+            for lr in &s.linear_receivers {
+                // the floor's faces (solid 0) are the receivers the mirror maps onto themselves
+                if scene.polygons[lr.polygon].solid == 0 {
+                    if let Some(arr) = lr.arrangement() {
+                        common::mirror::check_arrangement(&format!("mirrored case {case}"), arr);
+                        floors += 1;
+                    }
                 }
             }
-        }
-    }
-    let cases: Vec<usize> = failing.iter().map(|(c, _)| *c).collect();
-    assert_eq!(cases, KNOWN_GAPS, "{failing:#?}");
+        },
+    );
     assert!(coincident >= 24 && floors >= 16, "{coincident} {floors}");
     assert!(
         n.faces > 100 && n.separated > 100,
@@ -538,23 +557,16 @@ fn coincident_critical_points_of_mirrored_boxes() {
 #[cfg(feature = "proptest")]
 #[test]
 fn a_light_and_edges_on_one_regulus() {
-    use proptest::strategy::{Strategy, ValueTree};
-    const KNOWN_GAPS: [usize; 0] = [];
-    let mut runner = proptest::test_runner::TestRunner::deterministic();
-    let strategy = penumbra::generators::regulus_light();
-    let mut rng = common::raycast::Rng(0x5add1e);
     let mut n = Checked::default();
-    let mut failing = Vec::new();
-    for case in 0..24 {
-        let scene = strategy.new_tree(&mut runner).unwrap().current();
-        if let Err(m) =
-            backprojection_failure(&format!("regulus case {case}"), &scene, &mut rng, &mut n)
-        {
-            failing.push((case, m));
-        }
-    }
-    let cases: Vec<usize> = failing.iter().map(|(c, _)| *c).collect();
-    assert_eq!(cases, KNOWN_GAPS, "{failing:#?}");
+    family_through_the_oracle(
+        "regulus ",
+        penumbra::generators::regulus_light(),
+        24,
+        &mut common::raycast::Rng(0x5add1e),
+        &[],
+        &mut n,
+        |_, _, _| {},
+    );
     assert!(
         n.faces > 50 && n.separated > 50,
         "{} {} {}",

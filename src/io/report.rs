@@ -134,6 +134,22 @@ fn unit_normal(n: &[Q; 3]) -> Value {
     json!([v.x, v.y, v.z])
 }
 
+/// `{"outer": [...], "holes": [[...], ...]}` of bounded face `f` of an arrangement: its
+/// boundary cycles as f64 points in space (`lift` maps the arrangement's plane back).
+pub(super) fn face_boundary(
+    arr: &Arrangement,
+    f: usize,
+    lift: &dyn Fn(&Point2<Q>) -> [Q; 3],
+    tol: &mut Tolerance,
+) -> Value {
+    let mut cycle = |vs: &[usize]| -> Value {
+        Value::Array(vs.iter().map(|&v| tol.point(&lift(arr.point(v)))).collect())
+    };
+    let outer = cycle(&arr.face_outer(f).expect("bounded face"));
+    let holes: Vec<Value> = arr.face_holes(f).iter().map(|h| cycle(h)).collect();
+    json!({"outer": outer, "holes": holes})
+}
+
 /// The report of a run (point and linear lights). `timings` adds wall-clock times (which makes the report
 /// differ between runs).
 pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
@@ -148,16 +164,13 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         let poly = &scene.polygons[r];
         let arr = &ra.arrangement;
         let lift = |p: &Point2<Q>| ra.lift(scene, p);
-        let cycle = |vs: &[usize], tol: &mut Tolerance| -> Value {
-            Value::Array(vs.iter().map(|&v| tol.point(&lift(arr.point(v)))).collect())
-        };
         let faces: Vec<Value> = ra
             .faces
             .iter()
             .map(|f| {
-                let outer = arr.face_outer(f.face).expect("bounded face");
-                let holes: Vec<Value> = arr.face_holes(f.face).iter().map(|h| cycle(h, &mut tol)).collect();
-                json!({"outer": cycle(&outer, &mut tol), "holes": holes, "lights_seen": f.lights_seen})
+                let mut v = face_boundary(arr, f.face, &lift, &mut tol);
+                v["lights_seen"] = json!(f.lights_seen);
+                v
             })
             .collect();
         for (d, c) in &degree_histogram(arr) {

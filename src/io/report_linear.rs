@@ -3,13 +3,15 @@
 //! traced segments and conic arcs, the edges cast at planar critical points — exact, with
 //! coordinates in `Q` or `Q(√D)`.
 
-use super::report::{edge_ref, exact_point, polygon_ref, shadow_edge, vertex_ref, Tolerance};
+use super::report::{
+    edge_ref, exact_point, face_boundary, polygon_ref, shadow_edge, vertex_ref, Tolerance,
+};
 use crate::kernel::ConicKind;
 use crate::num::{to_ratio_string, ExactRing, RationalBackend, Surd, Q};
 use crate::scene::{Light, Scene};
 use crate::shadow::{
     LightDelimiter, LinearReceiver, LinearShadows, PlanarEdge, TraceCurve, TraceEnd,
-    TraceGenerator, TracedEdge,
+    TraceGenerator, TracedEdge, VisiblePart,
 };
 use crate::visibility::{CriticalKind, CriticalPoint};
 use serde_json::{json, Value};
@@ -218,6 +220,18 @@ fn light_delimiter_json(scene: &Scene, d: &LightDelimiter) -> Value {
     }
 }
 
+/// One visible part of a linear light: exact and f64 parameters, and its two delimiters.
+fn visible_part_json(scene: &Scene, p: &VisiblePart) -> Value {
+    json!({
+        "t": [to_ratio_string(&p.from), to_ratio_string(&p.to)],
+        "f64": [RationalBackend::to_f64(&p.from), RationalBackend::to_f64(&p.to)],
+        "delimiters": [
+            light_delimiter_json(scene, &p.delimiters[0]),
+            light_delimiter_json(scene, &p.delimiters[1]),
+        ],
+    })
+}
+
 /// The bounded faces of a built linear-light arrangement: outer boundary and holes (f64
 /// points in space, within `boundary_tolerance`), and what part of each linear light the face
 /// sees (`LinearReceiver::face_light_seen`, exact parameters at the face's sample point).
@@ -228,40 +242,23 @@ pub(super) fn arrangement_faces(scene: &Scene, lr: &LinearReceiver, tol: &mut To
     let lights: Vec<usize> = (0..scene.lights.len())
         .filter(|&i| matches!(scene.lights[i], Light::Linear(_)))
         .collect();
-    let cycle = |vs: &[usize], tol: &mut Tolerance| -> Value {
-        Value::Array(
-            vs.iter()
-                .map(|&v| tol.point(&lr.lift(scene, arr.point(v))))
-                .collect(),
-        )
-    };
+    let lift = |p: &crate::kernel::Point2<Q>| lr.lift(scene, p);
     let faces: Vec<Value> = (1..arr.num_faces())
         .map(|f| {
-            let outer = arr.face_outer(f).expect("bounded face");
-            let holes: Vec<Value> = arr.face_holes(f).iter().map(|h| cycle(h, tol)).collect();
+            let mut face = face_boundary(arr, f, &lift, tol);
             let seen: Vec<Value> = lights
                 .iter()
                 .map(|&l| {
                     let parts = lr
                         .face_light_seen(scene, f, l)
                         .expect("built, bounded, linear");
-                    let parts: Vec<Value> = parts
-                        .iter()
-                        .map(|p| {
-                            json!({
-                                "t": [to_ratio_string(&p.from), to_ratio_string(&p.to)],
-                                "f64": [RationalBackend::to_f64(&p.from), RationalBackend::to_f64(&p.to)],
-                                "delimiters": [
-                                    light_delimiter_json(scene, &p.delimiters[0]),
-                                    light_delimiter_json(scene, &p.delimiters[1]),
-                                ],
-                            })
-                        })
-                        .collect();
+                    let parts: Vec<Value> =
+                        parts.iter().map(|p| visible_part_json(scene, p)).collect();
                     json!({"light": l, "parts": parts})
                 })
                 .collect();
-            json!({"outer": cycle(&outer, tol), "holes": holes, "light_seen": seen})
+            face["light_seen"] = json!(seen);
+            face
         })
         .collect();
     Value::Array(faces)

@@ -23,10 +23,11 @@
 //! on the faces of a complete linear-light arrangement it is constant, which the tests check
 //! against an independent ray-casting oracle.
 
+use super::linear::lerp_q;
 use crate::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
 use crate::num::{ExactRing, Q};
 use crate::num::{RationalBackend, Sign};
-use crate::scene::{EdgeId, PolygonId, Scene};
+use crate::scene::{EdgeId, Polygon, PolygonId, Scene};
 use std::cmp::Ordering;
 
 /// What ends a visible part of a linear light, seen from a point.
@@ -80,10 +81,6 @@ struct Hidden {
     d_hi: LightDelimiter,
 }
 
-fn lerp(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
-    [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
-}
-
 /// The parameter interval where the affine function `h(t) = h0 + t (h1 − h0)` is negative
 /// (`strict`) or non-positive, within `[0, 1]`, with what ends it: the root (`at_root`) or an
 /// end of the light.
@@ -113,6 +110,11 @@ fn negative_part(
             }
         }
     }
+}
+
+/// The signed offset `n · y − offset` of `y` from polygon `p`'s plane (positive in front).
+fn h(p: &Polygon, y: &[Q; 3]) -> Q {
+    vec3::dot(&p.normal, y) - p.offset.clone()
 }
 
 /// The parts of the light `a b` that the point `x` of polygon `receiver` sees; empty when it
@@ -161,7 +163,6 @@ pub fn visible_parts(
     // strictly behind the receiver's own plane (light points in the plane are seen edge-on:
     // visible, as geometry goes, though they send the receiver no light)
     let r = &scene.polygons[receiver];
-    let h = |p: &crate::scene::Polygon, y: &[Q; 3]| vec3::dot(&p.normal, y) - p.offset.clone();
     push(negative_part(
         &h(r, a),
         &h(r, b),
@@ -228,7 +229,7 @@ fn section_hidden(
     hx: &Q,
 ) -> Vec<(Q, LightDelimiter, Q, LightDelimiter)> {
     let p = &scene.polygons[pid];
-    let off = |y: &[Q; 3]| vec3::dot(&p.normal, y) - p.offset.clone();
+    let off = |y: &[Q; 3]| h(p, y);
     // light points strictly beyond P's plane, seen from x: h(t) · sign(hx) < 0
     let (ha, hb) = (off(a), off(b));
     let beyond = if hx.exact_sign() == Sign::Positive {
@@ -270,7 +271,7 @@ fn section_hidden(
         } else {
             let s = sigma[i].clone() / (sigma[i].clone() - sigma[j].clone());
             (
-                lerp(verts[i], verts[j], &s),
+                lerp_q(verts[i], verts[j], &s),
                 LightDelimiter::Edges(vec![p.edges[i]]),
             )
         });
@@ -282,9 +283,9 @@ fn section_hidden(
     // the image of the light points beyond P: from C(t1) to C(t2), C(t) the point of the line
     // x L(t) on P's plane (at t = t_P it is L(t_P) itself)
     let image = |t: &Q| {
-        let l = lerp(a, b, t);
+        let l = lerp_q(a, b, t);
         let s = hx.clone() / (hx.clone() - off(&l));
-        key(&lerp(x, &l, &s))
+        key(&lerp_q(x, &l, &s))
     };
     let (k1, k2) = (image(&t1), image(&t2));
     let increasing = k1 <= k2;

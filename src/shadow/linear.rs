@@ -236,7 +236,8 @@ impl LinearShadows {
     }
 }
 
-fn lerp_q(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
+/// The point `a + t (b − a)`.
+pub(super) fn lerp_q(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
     [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
 }
 
