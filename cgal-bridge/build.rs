@@ -15,7 +15,10 @@ fn main() {
         // CGAL's own warnings are not ours.
         .flag_if_supported("-Wno-unused-parameter")
         .flag_if_supported("-Wno-deprecated-declarations")
-        .opt_level(2);
+        .opt_level(2)
+        // No debug info: `-g` on CGAL's templates nearly doubles the compile time (arrangement.cc:
+        // 46 s with it, 25 s without, on the 2-core CI machine's kind).
+        .debug(false);
     b.compile("penumbra_cgal");
     println!("cargo:rustc-link-lib=mpfr");
     println!("cargo:rustc-link-lib=gmp");

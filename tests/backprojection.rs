@@ -7,7 +7,7 @@
 //! families.
 #![cfg(feature = "proptest")]
 
-mod common;
+use crate::common;
 
 use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};

@@ -832,7 +832,7 @@ fn n20_lines() {
 }
 
 #[test]
-#[ignore = "C(21,4) = 5985 subsets take ~18 s of CPU in a debug build; passes: cargo test --test cgal_lines_through_segments -- --ignored"]
+#[ignore = "C(21,4) = 5985 subsets take ~18 s of CPU in a debug build; passes: cargo test --test integration cgal_lines_through_segments:: -- --ignored"]
 fn n21_lines() {
     // C(21, 4) = 5985 subsets, ~18 s of CPU in a debug build
     generic("21_lines.tst", None, 1269);

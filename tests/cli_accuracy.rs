@@ -2,9 +2,9 @@
 
 use std::path::PathBuf;
 
-mod common;
+use crate::common;
 
-use common::cli::penumbra;
+use crate::common::cli::penumbra;
 
 fn tmp(name: &str) -> PathBuf {
     common::cli::tmp("acc", name)

@@ -4,9 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-mod common;
+use crate::common;
 
-use common::cli::penumbra;
+use crate::common::cli::penumbra;
 
 fn tmp(name: &str) -> PathBuf {
     common::cli::tmp("shadows", name)

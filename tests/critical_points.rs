@@ -2,12 +2,12 @@
 //! parameters strictly between two consecutive critical points the labelled maps seen from the
 //! light point are identical; across every EV or EEE critical point they differ.
 
+use crate::common;
 use penumbra::kernel::Point3;
 use penumbra::num::{cmp_surds, RationalBackend, Surd, Q};
 use penumbra::scene::{Light, Scene};
-mod common;
 
-use common::sweep::groups;
+use crate::common::sweep::groups;
 use penumbra::visibility::{critical_points, rational_between, CriticalKind, VisibilityMap};
 use std::cmp::Ordering;
 

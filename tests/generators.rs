@@ -3,9 +3,9 @@
 //! family through the stabber.
 #![cfg(feature = "proptest")]
 
-mod common;
+use crate::common;
 
-use common::raycast::{check_faces_by_ray_casting, check_map_faces};
+use crate::common::raycast::{check_faces_by_ray_casting, check_map_faces};
 use penumbra::generators::{
     decimal_boxes, degenerate_lights, generic_scene, grid_boxes, linear_lights, mirrored_boxes,
     regulus_light, regulus_segments, stacked_boxes, touching_laminae,
@@ -187,7 +187,7 @@ fn on_the_saddle(scene: &Scene, e: usize) -> bool {
 /// side of each such trace's middle. The draws must contain such traces.
 #[test]
 fn a_light_and_hypotenuses_on_one_regulus() {
-    use common::backproj::backprojection;
+    use crate::common::backproj::backprojection;
     use penumbra::num::{ExactRing, RationalBackend, Q};
     use penumbra::shadow::{TraceCurve, TraceGenerator};
     use proptest::strategy::ValueTree;

@@ -3,9 +3,7 @@
 //! (negated: its sign convention is the opposite of ours) equals the exact sign on the random
 //! and near-degenerate inputs.
 
-mod common;
-
-use common::kernel_inputs::*;
+use crate::common::kernel_inputs::*;
 use penumbra::kernel::{
     orient3d, orient3d_exact, orient3d_f64, stab_count, stab_count_exact, Point3,
 };

@@ -4,9 +4,9 @@
 //! every shadow edge; and their bookkeeping (built exactly when every edge is a rational
 //! segment, every curve present, valid planar maps).
 
-mod common;
+use crate::common;
 
-use common::backproj::{backprojection, Backprojection};
+use crate::common::backproj::{backprojection, Backprojection};
 use penumbra::arrangement::{Arrangement, Location};
 use penumbra::kernel::{Point2, Point3};
 use penumbra::num::{RationalBackend, Q};

@@ -4,7 +4,7 @@
 //! `shadow_edges` from the end); at an end lying in the receiver's plane they are the shadow
 //! the light just above the receiver casts (hand-derived).
 
-mod common;
+use crate::common;
 
 use penumbra::kernel::{vec3, Point3};
 use penumbra::num::{to_ratio_string, ExactRing, RationalBackend, Q};

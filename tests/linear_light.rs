@@ -3,9 +3,9 @@
 //! of the light a receiver point sees, from the polygons alone) — it must change across every
 //! traced shadow edge.
 
-mod common;
+use crate::common;
 
-use common::backproj::backprojection;
+use crate::common::backproj::backprojection;
 use penumbra::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Ring, Surd, Q};
 use penumbra::scene::{Light, Scene};

@@ -1,8 +1,6 @@
 //! The point-light pipeline against hand-derived values and exact ray casting.
 
-mod common;
-
-use common::raycast::{
+use crate::common::raycast::{
     check_faces_by_ray_casting, check_map_directions, check_map_faces, check_random_points, Rng,
 };
 use penumbra::io::report::report;

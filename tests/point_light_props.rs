@@ -2,9 +2,9 @@
 //! casting: grid-snapped boxes stacked face to face, touching and coplanar laminae, lights at
 //! scene vertices, on edges and in polygon planes.
 
-mod common;
-
-use common::raycast::{check_faces_by_ray_casting, check_map_directions, check_map_faces, Rng};
+use crate::common::raycast::{
+    check_faces_by_ray_casting, check_map_directions, check_map_faces, Rng,
+};
 use penumbra::kernel::Point3;
 use penumbra::num::{RationalBackend, Q};
 use penumbra::scene::{Light, Scene, SceneError};

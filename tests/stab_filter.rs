@@ -1,9 +1,7 @@
 //! The filtered four-line transversal count agrees with the exact solver `stab_flats`, and
 //! the generic-case count over exact rationals agrees whenever it answers.
 
-mod common;
-
-use common::kernel_inputs::*;
+use crate::common::kernel_inputs::*;
 use penumbra::kernel::{
     stab_count, stab_count_exact, stab_count_in, Point3, INFINITE_TRANSVERSALS,
 };
