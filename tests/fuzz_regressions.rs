@@ -80,8 +80,8 @@ fn pipeline_f64_light_along_a_box_edge() {
 /// crossing the face's top edge. The filtered mode reported "the trace of Edges([13, 29])
 /// misses polygon 0's plane": at the crossing the eye is on the edge's line and the trace's
 /// construction degenerates; its end is now the limit from inside its span. (The arrangements
-/// still miss an edge: `known_gap_light_crossing_an_edge_in_its_face_plane` in
-/// `tests/linear_arrangement.rs`.)
+/// then missed an edge, cast where the light runs onto the face: touch points now cast it,
+/// `a_light_crossing_an_edge_in_its_face_plane` in `tests/linear_arrangement.rs`.)
 #[test]
 fn pipeline_f64_light_crossing_an_edge_in_its_face_plane() {
     let s = pipeline_f64_target(

@@ -37,3 +37,4 @@ mod scene_proptest;
 mod stab_cases;
 mod stab_filter;
 mod sympy_oracle;
+mod touch;

@@ -478,11 +478,10 @@ fn family_through_the_oracle(
 ///
 /// * 5 — boxes touching face to face under a light starting above their common face: an edge
 ///   separates two faces that see the same part.
-/// * 16, 19 — the light meets a box's corner inside the light and runs along the box's edge
-///   from there: points on one side see the light up to that point and nothing after, a
-///   discontinuity like an end's edge cast from the corner, missing.
-/// * 47 — a light starting at the corner of a box touching a lower box: one face where the
-///   edge delimiting the visible part changes.
+///
+/// Cases 16 and 19 (the light meets a box's corner inside the light and runs along the box's
+/// edge from there) and 47 (a light starting at the corner of a box touching a lower box) were
+/// known gaps until touch points (`shadow::touch`) cast the corner's edges as an end's.
 #[cfg(feature = "proptest")]
 #[test]
 fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
@@ -492,7 +491,7 @@ fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
         penumbra::generators::linear_lights(),
         60,
         &mut common::raycast::Rng(0x1ea5),
-        &[5, 16, 19, 47],
+        &[5],
         &mut n,
         |_, _, _| {},
     );
@@ -576,28 +575,53 @@ fn a_light_and_edges_on_one_regulus() {
     );
 }
 
-/// Known gap (issue 4): a light lying in the plane `y = 3/5` of a box's face and crossing
-/// the face's top edge at `t = 3/5` — a case of "light in a polygon's plane" (see
-/// `tests/linear_light.rs`, `known_gap_light_in_face_plane`). The fuzz target `pipeline_f64`
-/// found it as an internal inconsistency (`tests/fuzz_regressions.rs`, now fixed: a trace's
-/// end where its construction degenerates is its limit from inside its span); the arrangements
-/// still miss an edge on the lower box's top, where the edge delimiting the second visible part
-/// changes.
+/// A light lying in the plane `y = 3/5` of a box's face and crossing the face's top edge at
+/// `t = 3/5` — a light in a polygon's plane running onto the polygon. The fuzz target
+/// `pipeline_f64` found it as an internal inconsistency (`tests/fuzz_regressions.rs`: a trace's
+/// end where its construction degenerates is its limit from inside its span); the lower box's
+/// top then missed an edge where the edge delimiting the second visible part changes, until
+/// touch points (`shadow::touch`) cast the crossing point's edges as an end's.
 #[test]
-#[ignore = "known gap: a light lying in a face's plane, crossing the face's edge"]
-fn known_gap_light_crossing_an_edge_in_its_face_plane() {
+fn a_light_crossing_an_edge_in_its_face_plane() {
     let scene = Scene::from_json_str(CROSSING_AN_EDGE, std::path::Path::new(".")).unwrap();
+    let s = shadows(&scene);
+    assert!(s.linear[0].stats.touch_points >= 1 && !s.linear[0].touch.is_empty());
     let mut n = Checked::default();
     let mut rng = common::raycast::Rng(0xc2);
-    check_backprojection(
+    if let Err(m) = backprojection_failure(
         "light crossing an edge in its face plane",
         &scene,
+        &s,
         &mut rng,
         &mut n,
+    ) {
+        panic!("{m}");
+    }
+    assert!(n.built >= 1 && n.faces >= 10, "{} {}", n.built, n.faces);
+}
+
+/// A light along the line of a box's top edge, starting before the box and running onto its
+/// corner (the hand-derived scene of `tests/touch.rs`), through the backprojection oracle.
+#[test]
+fn a_light_running_onto_a_box_corner() {
+    let scene = Scene::builder()
+        .add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)])
+        .add_box(p(0, 0, 0), p(1, 1, 1))
+        .add_light(Light::Linear([p(-2, 0, 1), p(1, 0, 1)]))
+        .build()
+        .unwrap();
+    let mut n = Checked::default();
+    let mut rng = common::raycast::Rng(0xc0);
+    check_backprojection("onto the corner", &scene, &mut rng, &mut n);
+    assert!(
+        n.built >= 1 && n.separated >= 5,
+        "{} {}",
+        n.built,
+        n.separated
     );
 }
 
-/// The scene of [`known_gap_light_crossing_an_edge_in_its_face_plane`].
+/// The scene of [`a_light_crossing_an_edge_in_its_face_plane`].
 const CROSSING_AN_EDGE: &str = r#"{"solids": [
     {"lamina": [[-4, -4, 0], [4, -4, 0], [4, 4, 0], [-4, 4, 0]]},
     {"box": {"min": [-1, "3/5", 2], "max": ["1/10", "7/10", 3]}},

@@ -676,6 +676,7 @@ fn check_completeness(
             .iter()
             .flatten()
             .chain(s.planar.iter().map(|pe| &pe.edge))
+            .chain(s.touch.iter().map(|te| &te.edge))
             .filter(|se| se.receiver == fl)
             .any(|se| segment_crosses(se, &n, &p1, &p2))
             || s.traced

@@ -10,7 +10,7 @@ use crate::kernel::ConicKind;
 use crate::num::{to_ratio_string, ExactRing, RationalBackend, Surd, Q};
 use crate::scene::{Light, Scene};
 use crate::shadow::{
-    LightDelimiter, LinearReceiver, LinearShadows, PlanarEdge, TraceCurve, TraceEnd,
+    LightDelimiter, LinearReceiver, LinearShadows, PlanarEdge, TouchEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge, VisiblePart,
 };
 use crate::visibility::{CriticalKind, CriticalPoint};
@@ -133,8 +133,15 @@ fn planar_json(scene: &Scene, e: &PlanarEdge, tol: &mut Tolerance) -> Value {
     v
 }
 
+fn touch_json(scene: &Scene, e: &TouchEdge, tol: &mut Tolerance) -> Value {
+    let mut v = shadow_edge(scene, &e.edge, tol);
+    v["source"] = json!({"touch": {"t": to_ratio_string(&e.t), "side": e.side}});
+    v
+}
+
 /// The shadow edges of the linear lights, per polygon of the scene (in polygon order): for each
-/// light in scene order, the endpoint edges of `a` then `b`, the traced edges, the planar edges.
+/// light in scene order, the endpoint edges of `a` then `b`, the traced edges, the planar edges,
+/// the touch edges.
 pub(super) fn edges_by_receiver(
     scene: &Scene,
     linear: &[LinearShadows],
@@ -154,6 +161,9 @@ pub(super) fn edges_by_receiver(
         }
         for e in &l.planar {
             out[e.edge.receiver].push(planar_json(scene, e, tol));
+        }
+        for e in &l.touch {
+            out[e.edge.receiver].push(touch_json(scene, e, tol));
         }
     }
     out
@@ -176,7 +186,9 @@ pub(super) fn light_json(l: &LinearShadows, scene: &Scene) -> Value {
             "traced": st.traced,
             "conics": st.conics,
             "planar": st.planar,
+            "touch": st.touch,
         },
+        "touch_points": st.touch_points,
         "search": {
             "ev_candidates": cs.ev_candidates,
             "eee_candidates": cs.eee_candidates,

@@ -140,8 +140,8 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
 const ARC_SAMPLES: usize = 48;
 
 /// The linear lights' shadow edges on this receiver, drawn over the point-light faces (they
-/// are not in the arrangement yet): endpoint edges orange, traced segments and conic arcs
-/// purple, planar critical edges blue. Conic arcs follow their curve: every drawn point is
+/// are not in the arrangement yet): endpoint and touch edges orange, traced segments and conic
+/// arcs purple, planar critical edges blue. Conic arcs follow their curve: every drawn point is
 /// the exact trace at a rational parameter inside the edge's interval, rounded for display.
 fn linear_overlay(
     out: &mut String,
@@ -201,6 +201,13 @@ fn linear_overlay(
                 q3(e.edge.endpoints[1].coords()),
             ];
             line(&pts, "#2980b9", &format!("light {} planar", l.light));
+        }
+        for e in l.touch.iter().filter(|e| e.edge.receiver == ra.polygon) {
+            let pts = [
+                q3(e.edge.endpoints[0].coords()),
+                q3(e.edge.endpoints[1].coords()),
+            ];
+            line(&pts, "#e67e22", &format!("light {} touch", l.light));
         }
     }
 }

@@ -35,16 +35,22 @@
 //! A partner reaching above the eye's height (the plane through `L(t)` parallel to the
 //! receiver) casts to infinity: the planar edge then runs to the receiver's boundary.
 //!
+//! At a **touch point** — the light, lying in a polygon's plane, runs onto the polygon — the
+//! light point is an end for the receiver points behind that surface: the parts of the
+//! one-sided limit edges there that the other side's limits do not cover ([`TouchEdge`],
+//! `super::touch`).
+//!
 //! Not here yet (issue 4): planar shadow edges when the two edges bound occluders on opposite
 //! sides of their common plane (the receiver is then seen from `L(t)` only exactly along the
 //! plane, through the closing gap, and the point-light edges miss it); degenerate families
 //! the property test finds failing (`tests/linear_light.rs`, the `known_gap_*` tests: solids
-//! in contact, a light lying in polygon planes, slivers between aligned boxes); the receiver
+//! in contact, a light lying in polygon planes all along, slivers between aligned boxes); the receiver
 //! arrangements of conic arcs and of segments with endpoints in `Q(√D)`
 //! (the rational ones: [`super::linear_receivers`]).
 
 use super::limit::{end_edges, trace_limit};
 use super::point::{shadow_edges, ShadowEdge};
+use super::touch::{touch_points, uncovered, TouchEdge};
 use super::ShadowError;
 use crate::kernel::{
     point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line, Plane, Point3,
@@ -193,6 +199,11 @@ pub struct LinearStats {
     /// every ray from the light through the vertex runs along that line, so the trace is a
     /// single point, not an edge; not traced.
     pub on_light_line: usize,
+    /// Touch points that are critical points: where the light runs onto a polygon lying in
+    /// its plane (`super::touch`); both one-sided limits computed at each.
+    pub touch_points: usize,
+    /// Shadow edges cast at touch points ([`TouchEdge`]).
+    pub touch: usize,
 }
 
 /// Everything computed for one linear light.
@@ -214,13 +225,17 @@ pub struct LinearShadows {
     pub traced: Vec<TracedEdge>,
     /// Shadow edges cast at planar critical points (see [`PlanarEdge`]).
     pub planar: Vec<PlanarEdge>,
+    /// Shadow edges cast where the light runs onto a polygon (see [`TouchEdge`]), by touch
+    /// parameter, side, then the order of that side's limit edges.
+    pub touch: Vec<TouchEdge>,
     /// Counts.
     pub stats: LinearStats,
 }
 
 impl LinearShadows {
     /// The receiving polygon of each of its shadow edges — the endpoint edges of `a`, of `b`,
-    /// the traced edges, the planar edges, in that order (a polygon once per edge).
+    /// the traced edges, the planar edges, the touch edges, in that order (a polygon once per
+    /// edge).
     pub fn receivers(&self) -> impl Iterator<Item = PolygonId> + '_ {
         self.endpoint_edges
             .iter()
@@ -228,9 +243,10 @@ impl LinearShadows {
             .map(|e| e.receiver)
             .chain(self.traced.iter().map(|e| e.receiver))
             .chain(self.planar.iter().map(|e| e.edge.receiver))
+            .chain(self.touch.iter().map(|e| e.edge.receiver))
     }
 
-    /// Its number of shadow edges (endpoint, traced and planar).
+    /// Its number of shadow edges (endpoint, traced, planar and touch).
     pub fn edge_count(&self) -> usize {
         self.receivers().count()
     }
@@ -443,6 +459,14 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     let mut spans: Vec<(TraceGenerator, PolygonId, usize, usize, Q)> = Vec::new();
     // the ends' shadow edges, from the maps of the intervals next to them (`limit`)
     let mut endpoint_edges = [Vec::new(), Vec::new()];
+    // touch points (`touch`): the limits from the intervals before and after each
+    let touches = touch_points(scene, &a, &b);
+    let touch_at = |t: &Surd<Q>| {
+        t.as_rational()
+            .filter(|q| touches.binary_search(q).is_ok())
+            .cloned()
+    };
+    let mut touch_limits: BTreeMap<Q, [Vec<ShadowEdge>; 2]> = BTreeMap::new();
     for i in 0..bounds.len() - 1 {
         let m = rational_between(&bounds[i].0, &bounds[i + 1].0);
         let eye = lerp_q(&a, &b, &m);
@@ -452,6 +476,18 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         }
         if i == bounds.len() - 2 {
             endpoint_edges[1] = end_edges(scene, light, &b, &a, &(Q::one() - m.clone()), &map)?;
+        }
+        if let Some(t0) = touch_at(&bounds[i + 1].0) {
+            // the part before t0: the eye moves to L(t0) from a
+            let u = Q::one() - m.clone() / t0.clone();
+            let end = lerp_q(&a, &b, &t0);
+            touch_limits.entry(t0).or_default()[0] = end_edges(scene, light, &end, &a, &u, &map)?;
+        }
+        if let Some(t0) = touch_at(&bounds[i].0) {
+            // the part after t0: the eye moves to L(t0) from b
+            let u = (m.clone() - t0.clone()) / (Q::one() - t0.clone());
+            let end = lerp_q(&a, &b, &t0);
+            touch_limits.entry(t0).or_default()[1] = end_edges(scene, light, &end, &b, &u, &map)?;
         }
         let view = View::new(scene, &eye);
         let now = casters(scene, &light_line, &map, &view, &eye, &mut stats);
@@ -569,6 +605,14 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     }
     stats.planar = planar.len();
 
+    let mut touch = Vec::new();
+    for (t, [before, after]) in &touch_limits {
+        touch.extend(uncovered(t, 0, before, after));
+        touch.extend(uncovered(t, 1, after, before));
+    }
+    stats.touch_points = touch_limits.len();
+    stats.touch = touch.len();
+
     Ok(LinearShadows {
         light,
         ends: [a, b],
@@ -577,6 +621,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         endpoint_edges,
         traced,
         planar,
+        touch,
         stats,
     })
 }

@@ -1,6 +1,6 @@
 //! The arrangement of the linear lights' shadow edges on one receiving polygon: its boundary
 //! and every linear-light shadow edge on it — the endpoints' edges, the traced edges, the
-//! edges cast at planar critical points — with overlaps merged and counted (the planar edges
+//! edges cast at planar critical points and at touch points — with overlaps merged and counted (the planar edges
 //! of one face critical point always overlap).
 //!
 //! Built exactly when every one of those edges is a segment with rational endpoints, which is
@@ -43,6 +43,13 @@ pub enum LinearEdgeRef {
         /// Index into `Shadows::linear`.
         light: usize,
         /// Index into its planar edges.
+        index: usize,
+    },
+    /// `linear[light].touch[index]`.
+    Touch {
+        /// Index into `Shadows::linear`.
+        light: usize,
+        /// Index into its touch edges.
         index: usize,
     },
 }
@@ -174,6 +181,9 @@ fn rational_segment(
         LinearEdgeRef::Planar { light, index } => {
             Some(point_segment(&linear[light].planar[index].edge, k))
         }
+        LinearEdgeRef::Touch { light, index } => {
+            Some(point_segment(&linear[light].touch[index].edge, k))
+        }
         LinearEdgeRef::Traced { light, index } => {
             let t = &linear[light].traced[index];
             if !matches!(t.curve, TraceCurve::Segment) {
@@ -201,6 +211,9 @@ pub fn linear_receivers(scene: &Scene, linear: &[LinearShadows]) -> Vec<LinearRe
         }
         for (index, e) in l.planar.iter().enumerate() {
             by_receiver[e.edge.receiver].push(LinearEdgeRef::Planar { light, index });
+        }
+        for (index, e) in l.touch.iter().enumerate() {
+            by_receiver[e.edge.receiver].push(LinearEdgeRef::Touch { light, index });
         }
     }
     by_receiver

@@ -23,6 +23,7 @@ mod linear;
 mod linear_receiver;
 mod point;
 mod receiver;
+mod touch;
 
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
 pub use linear::{
@@ -32,6 +33,7 @@ pub use linear::{
 pub use linear_receiver::{linear_receivers, LinearArrangement, LinearEdgeRef, LinearReceiver};
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
 pub use receiver::{degree_histogram, LightView, ReceiverArrangement, ReceiverFace};
+pub use touch::TouchEdge;
 
 use crate::num::filter::{self, Arithmetic, Stats};
 use crate::num::Q;
