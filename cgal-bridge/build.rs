@@ -1,6 +1,14 @@
 //! Compiles the CGAL side (`src/*.cc`, one translation unit per file so they build in
 //! parallel) and links GMP and MPFR. CGAL 5.5 is header-only (Debian `libcgal-dev`).
 fn main() {
+    // A lint run (`cargo clippy` wraps the workspace's rustc in clippy-driver) links nothing:
+    // it needs the cxx-generated Rust side only, not the C++ objects. Skipping them saves the
+    // CGAL compile (about a minute on two cores) in every lint run; a build reruns this script
+    // (its fingerprint differs without the wrapper) and compiles them.
+    if std::env::var("RUSTC_WORKSPACE_WRAPPER").is_ok_and(|w| w.contains("clippy-driver")) {
+        println!("cargo:rerun-if-env-changed=RUSTC_WORKSPACE_WRAPPER");
+        return;
+    }
     let mut sources: Vec<std::path::PathBuf> = std::fs::read_dir("src")
         .expect("src/")
         .map(|e| e.expect("dir entry").path())
