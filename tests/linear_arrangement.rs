@@ -9,10 +9,10 @@ use crate::common;
 use crate::common::backproj::{backprojection, Backprojection};
 use penumbra::arrangement::{Arrangement, Location};
 use penumbra::kernel::{Point2, Point3};
-use penumbra::num::{RationalBackend, Q};
+use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{
-    scene_shadows, LinearArrangement, LinearEdgeRef, Options, Shadows, TraceCurve,
+    scene_shadows, LinearArrangement, LinearEdgeRef, Options, Shadows, TraceCurve, TraceGenerator,
 };
 
 /// The linear-light demo scenes and seeded lattice scenes.
@@ -473,15 +473,14 @@ fn family_through_the_oracle(
 
 /// The generator family `linear_lights` (lights along, above and across box edges, ending at
 /// critical points, crossing face planes: degenerate on purpose), 60 deterministic cases,
-/// through the backprojection oracle. All pass but the listed known gaps (issue 4); a listed
-/// case that starts passing fails the test too, so that the list stays true.
-///
-/// * 5 — boxes touching face to face under a light starting above their common face: an edge
-///   separates two faces that see the same part.
+/// through the backprojection oracle. All pass (the list of known gaps is empty; a listed case
+/// that starts passing would fail the test too, so that the list stays true).
 ///
 /// Cases 16 and 19 (the light meets a box's corner inside the light and runs along the box's
 /// edge from there) and 47 (a light starting at the corner of a box touching a lower box) were
-/// known gaps until touch points (`shadow::touch`) cast the corner's edges as an end's.
+/// known gaps until touch points (`shadow::touch`) cast the corner's edges as an end's; case 5
+/// (boxes touching face to face: the trace of a T-vertex separated two faces that see the same
+/// part) until straight contours stopped casting ([`touching_boxes_side_by_side`]).
 #[cfg(feature = "proptest")]
 #[test]
 fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
@@ -491,7 +490,7 @@ fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
         penumbra::generators::linear_lights(),
         60,
         &mut common::raycast::Rng(0x1ea5),
-        &[5],
+        &[],
         &mut n,
         |_, _, _| {},
     );
@@ -510,11 +509,10 @@ fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
 /// points at each parameter and the floor's arrangement map onto themselves (exact
 /// coordinates). The draws must really put two or more critical points at one parameter.
 ///
-/// Known gap, by case number (a fix or a new failure both fail the test): case 16 has two
-/// boxes sharing the face `x = -2` and the light's end `(-2, 0, 3)` in that face's plane —
-/// touching solids and a light ending in a face plane at once (see the `linear_lights`
-/// family's cases 5 and 47 above): the floor's arrangement gets an edge between two faces
-/// that see the same parts of the light, with the same delimiters.
+/// No known gap (a listed case that passes, or a new failure, would fail the test). Case 16
+/// (two boxes sharing the face `x = -2`, the light's end `(-2, 0, 3)` in that face's plane) was
+/// one: the trace of a T-vertex of the touching boxes separated two faces seeing the same parts,
+/// until straight contours stopped casting ([`touching_boxes_side_by_side`]).
 #[cfg(feature = "proptest")]
 #[test]
 fn coincident_critical_points_of_mirrored_boxes() {
@@ -525,7 +523,7 @@ fn coincident_critical_points_of_mirrored_boxes() {
         penumbra::generators::mirrored_boxes(),
         24,
         &mut common::raycast::Rng(0x3177),
-        &[16],
+        &[],
         &mut n,
         |case, scene, s| {
             for l in &s.linear {
@@ -642,6 +640,48 @@ fn boxes_under_a_slanted_linear_light() {
         "{} {} {}",
         n.built,
         n.faces,
+        n.separated
+    );
+}
+
+/// Two boxes touching face to face (`[-2, -1] × [-1, 0] × [0, 2]` and `[-1, 0] × [-1, 0] ×
+/// [0, 2]`) under a light from `(-3, -1, 3)` to `(-2, -2, 1)` (the `linear_lights` family's case
+/// 5). Hand-derived: the vertices `(-1, 0, 2)` of both boxes are T-vertices of the union's
+/// straight top back edge `y = 0, z = 2`; the light the floor behind it sees is delimited by
+/// that line on both sides of their traces, so they must not cast (`straight_contours`), and the
+/// floor's faces pass the backprojection oracle (before, a trace of `(-1, 0, 2)` from `(3, 2, 0)`
+/// to `(4, 3, 0)` separated two faces that both see `[0, …]` delimited by those edges).
+#[test]
+fn touching_boxes_side_by_side() {
+    let scene = Scene::builder()
+        .add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)])
+        .add_box(p(-1, -1, 0), p(0, 0, 2))
+        .add_box(p(-2, -1, 0), p(-1, 0, 2))
+        .add_light(Light::Linear([p(-3, -1, 3), p(-2, -2, 1)]))
+        .build()
+        .unwrap();
+    let s = shadows(&scene);
+    let l = &s.linear[0];
+    assert!(l.stats.straight_contours >= 1, "{:?}", l.stats);
+    let t_vertex = |v: usize| {
+        let c = scene.vertices[v].coords();
+        c[0] == Q::from_i64_exact(-1) && c[1].is_zero() && c[2] == Q::from_i64_exact(2)
+    };
+    assert!(
+        !l.traced
+            .iter()
+            .any(|e| matches!(e.generator, TraceGenerator::Vertex(v) if t_vertex(v))),
+        "a T-vertex casts"
+    );
+    let mut n = Checked::default();
+    let mut rng = common::raycast::Rng(0x5e);
+    if let Err(m) = backprojection_failure("side by side", &scene, &s, &mut rng, &mut n) {
+        panic!("{m}");
+    }
+    assert!(
+        n.built >= 1 && n.separated >= 10,
+        "{} {}",
+        n.built,
         n.separated
     );
 }

@@ -202,6 +202,7 @@ pub(super) fn light_json(l: &LinearShadows, scene: &Scene) -> Value {
             "on_receiver_boundary": st.on_receiver_boundary,
             "contacts": st.contacts,
             "on_light_line": st.on_light_line,
+            "straight_contours": st.straight_contours,
         },
     })
 }

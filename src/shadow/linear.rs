@@ -199,6 +199,10 @@ pub struct LinearStats {
     /// every ray from the light through the vertex runs along that line, so the trace is a
     /// single point, not an edge; not traced.
     pub on_light_line: usize,
+    /// Real map vertices on a straight contour against the receiver (T-vertices of touching
+    /// solids: the two contour edges at the vertex lie on one line), whose trace separates
+    /// nothing; not traced.
+    pub straight_contours: usize,
     /// Touch points that are critical points: where the light runs onto a polygon lying in
     /// its plane (`super::touch`); both one-sided limits computed at each.
     pub touch_points: usize,
@@ -370,6 +374,12 @@ fn casters(
                 st.contacts += 1;
                 continue;
             }
+            if let TraceGenerator::Vertex(v) = &g {
+                if straight_contour(scene, map, mv, p, *v) {
+                    st.straight_contours += 1;
+                    continue;
+                }
+            }
             let Some(x) = traced_point(scene, &g, p, eye, |q: &Q| q.clone()) else {
                 continue;
             };
@@ -384,6 +394,47 @@ fn casters(
     out.sort();
     out.dedup();
     out
+}
+
+/// Whether the map vertex `mv` (the real vertex `v`) is a point of a straight contour against
+/// the receiver `p`: exactly two map edges at `mv` have `p` on one side, and all their scene
+/// edges lie on one line through `v`. Touching solids make such T-vertices (two boxes side by
+/// side: the top back edges of both meet at a vertex of each, in one line). The visible part of
+/// the light is then delimited by that line on both sides of the vertex's trace, which
+/// separates nothing and is not traced.
+fn straight_contour(
+    scene: &Scene,
+    map: &VisibilityMap,
+    mv: &crate::visibility::MapVertex,
+    p: PolygonId,
+    v: VertexId,
+) -> bool {
+    let bounding: Vec<_> = mv
+        .edges
+        .iter()
+        .map(|&e| &map.edges[e])
+        .filter(|me| me.left.contains(&p) != me.right.contains(&p))
+        .collect();
+    if bounding.len() != 2 {
+        return false;
+    }
+    let pv = scene.vertices[v].coords();
+    let mut dir: Option<[Q; 3]> = None;
+    for &e in bounding.iter().flat_map(|me| &me.curves) {
+        let ed = &scene.edges[e];
+        let a = scene.vertices[ed.a].coords();
+        let d = vec3::sub(scene.vertices[ed.b].coords(), a);
+        let zero = |w: [Q; 3]| w.iter().all(|c| c.is_zero());
+        if !zero(vec3::cross(&d, &vec3::sub(pv, a))) {
+            return false;
+        }
+        match &dir {
+            Some(d0) if !zero(vec3::cross(d0, &d)) => return false,
+            Some(_) => {}
+            None => dir = Some(d),
+        }
+    }
+    true
 }
 
 /// Exact shadow edges of the linear light `light` of `scene`: its endpoints' point-light
