@@ -191,16 +191,18 @@ struct Checked {
 
 /// Every bounded face of every built arrangement of `scene`: one backprojection for all its
 /// points. Every arrangement edge carrying a shadow edge between two bounded faces: different
-/// backprojections on its two sides. Panics on the first failure.
+/// backprojections on its two sides. Panics on the first failure; returns the shadows checked.
 fn check_backprojection(
     name: &str,
     scene: &Scene,
     rng: &mut common::raycast::Rng,
     n: &mut Checked,
-) {
-    if let Err(m) = backprojection_failure(name, scene, &shadows(scene), rng, n) {
+) -> Shadows {
+    let s = shadows(scene);
+    if let Err(m) = backprojection_failure(name, scene, &s, rng, n) {
         panic!("{m}");
     }
+    s
 }
 
 /// [`check_backprojection`]'s checks on the scene's shadows `s`, the first failure as a
@@ -483,7 +485,7 @@ fn family_through_the_oracle(
 /// part) until straight contours stopped casting ([`touching_boxes_side_by_side`]).
 #[cfg(feature = "proptest")]
 #[test]
-fn the_linear_lights_family_passes_the_oracle_but_for_known_gaps() {
+fn the_linear_lights_family_passes_the_oracle() {
     let mut n = Checked::default();
     family_through_the_oracle(
         "",
@@ -582,19 +584,15 @@ fn a_light_and_edges_on_one_regulus() {
 #[test]
 fn a_light_crossing_an_edge_in_its_face_plane() {
     let scene = Scene::from_json_str(CROSSING_AN_EDGE, std::path::Path::new(".")).unwrap();
-    let s = shadows(&scene);
-    assert!(s.linear[0].stats.touch_points >= 1 && !s.linear[0].touch.is_empty());
     let mut n = Checked::default();
     let mut rng = common::raycast::Rng(0xc2);
-    if let Err(m) = backprojection_failure(
+    let s = check_backprojection(
         "light crossing an edge in its face plane",
         &scene,
-        &s,
         &mut rng,
         &mut n,
-    ) {
-        panic!("{m}");
-    }
+    );
+    assert!(s.linear[0].stats.touch_points >= 1 && !s.linear[0].touch.is_empty());
     assert!(n.built >= 1 && n.faces >= 10, "{} {}", n.built, n.faces);
 }
 
@@ -660,7 +658,9 @@ fn touching_boxes_side_by_side() {
         .add_light(Light::Linear([p(-3, -1, 3), p(-2, -2, 1)]))
         .build()
         .unwrap();
-    let s = shadows(&scene);
+    let mut n = Checked::default();
+    let mut rng = common::raycast::Rng(0x5e);
+    let s = check_backprojection("side by side", &scene, &mut rng, &mut n);
     let l = &s.linear[0];
     assert!(l.stats.straight_contours >= 1, "{:?}", l.stats);
     let t_vertex = |v: usize| {
@@ -673,11 +673,6 @@ fn touching_boxes_side_by_side() {
             .any(|e| matches!(e.generator, TraceGenerator::Vertex(v) if t_vertex(v))),
         "a T-vertex casts"
     );
-    let mut n = Checked::default();
-    let mut rng = common::raycast::Rng(0x5e);
-    if let Err(m) = backprojection_failure("side by side", &scene, &s, &mut rng, &mut n) {
-        panic!("{m}");
-    }
     assert!(
         n.built >= 1 && n.separated >= 10,
         "{} {}",

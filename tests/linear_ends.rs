@@ -7,7 +7,7 @@
 use crate::common;
 
 use penumbra::kernel::{vec3, Point3};
-use penumbra::num::{to_ratio_string, ExactRing, RationalBackend, Q};
+use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{linear_light_shadows, shadow_edges, ShadowEdge};
 use penumbra::visibility::VisibilityMap;
@@ -18,14 +18,7 @@ fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
 
 /// An edge as (receiver, casting edges, endpoints as exact text, unordered).
 fn key(e: &ShadowEdge) -> (usize, Vec<usize>, [String; 2]) {
-    let t = |x: &Point3<Q>| {
-        x.coords()
-            .iter()
-            .map(to_ratio_string)
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
-    let mut ends = [t(&e.endpoints[0]), t(&e.endpoints[1])];
+    let mut ends = e.endpoints.clone().map(|x| common::point_text(&x));
     ends.sort();
     (e.receiver, e.casting.clone(), ends)
 }

@@ -4,6 +4,7 @@
 //! and visible parts, a scene without touch points, and the metamorphic reversal of the light
 //! (touch parameters `t ↦ 1 − t`, sides swapped, the same edges).
 
+use crate::common::point_text;
 use penumbra::kernel::Point3;
 use penumbra::num::{to_ratio_string, ExactRing, Ring, Q};
 use penumbra::scene::{Light, Scene};
@@ -49,13 +50,7 @@ fn a_light_running_onto_a_box_corner() {
     assert!(s.touch.iter().all(|e| e.t == q(2, 3)));
     let expected = ["0 1 0", "0 8 0"];
     let found = s.touch.iter().find(|e| {
-        let mut ends = e.edge.endpoints.clone().map(|x| {
-            x.coords()
-                .iter()
-                .map(to_ratio_string)
-                .collect::<Vec<_>>()
-                .join(" ")
-        });
+        let mut ends = e.edge.endpoints.clone().map(|x| point_text(&x));
         ends.sort();
         e.edge.receiver == 0 && ends == expected
     });
@@ -118,14 +113,7 @@ fn a_light_in_general_position_has_no_touch_points() {
 type Key = (String, usize, usize, Vec<usize>, [String; 2]);
 
 fn key(e: &TouchEdge, reversed: bool) -> Key {
-    let text = |x: &Point3<Q>| {
-        x.coords()
-            .iter()
-            .map(to_ratio_string)
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
-    let mut ends = e.edge.endpoints.clone().map(|x| text(&x));
+    let mut ends = e.edge.endpoints.clone().map(|x| point_text(&x));
     ends.sort();
     let (t, side) = if reversed {
         (Q::from_i64(1) - e.t.clone(), 1 - e.side)

@@ -49,6 +49,27 @@ pub struct Polygon {
     pub offset: Q,
 }
 
+impl Polygon {
+    /// `normal · x − offset`: positive when `x` is strictly on the outer side of the polygon's
+    /// plane, zero in the plane (a multiple of the signed distance).
+    ///
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::{ExactRing, Sign, Q};
+    /// use penumbra::scene::Scene;
+    /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    /// let scene = Scene::builder().add_box(p(0, 0, 0), p(1, 1, 1)).build().unwrap();
+    /// // the box's top face z = 1 (outward normal +z)
+    /// let up = |f: &&penumbra::scene::Polygon| f.normal[2].exact_sign() == Sign::Positive;
+    /// let top = scene.polygons.iter().find(up).unwrap();
+    /// assert_eq!(top.signed_offset(p(0, 0, 3).coords()).exact_sign(), Sign::Positive);
+    /// assert!(top.signed_offset(p(5, 7, 1).coords()).is_zero());
+    /// ```
+    pub fn signed_offset(&self, x: &[Q; 3]) -> Q {
+        vec3::dot(&self.normal, x) - self.offset.clone()
+    }
+}
+
 /// An undirected edge and its two polygons (its two half-edges).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SceneEdge {
@@ -154,8 +175,7 @@ impl Scene {
     /// The sign of `normal · eye - offset`: `Positive` when `eye` is strictly on the outer side
     /// of polygon `p`'s plane, `Zero` when it lies in the plane.
     pub fn is_front_facing(&self, p: PolygonId, eye: &Point3<Q>) -> Sign {
-        let poly = &self.polygons[p];
-        (vec3::dot(&poly.normal, eye.coords()) - poly.offset.clone()).exact_sign()
+        self.polygons[p].signed_offset(eye.coords()).exact_sign()
     }
 
     /// The polygons of solid `s`.

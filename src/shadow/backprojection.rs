@@ -27,7 +27,7 @@ use super::linear::lerp_q;
 use crate::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
 use crate::num::{ExactRing, Q};
 use crate::num::{RationalBackend, Sign};
-use crate::scene::{EdgeId, Polygon, PolygonId, Scene};
+use crate::scene::{EdgeId, PolygonId, Scene};
 use std::cmp::Ordering;
 
 /// What ends a visible part of a linear light, seen from a point.
@@ -112,11 +112,6 @@ fn negative_part(
     }
 }
 
-/// The signed offset `n · y − offset` of `y` from polygon `p`'s plane (positive in front).
-fn h(p: &Polygon, y: &[Q; 3]) -> Q {
-    vec3::dot(&p.normal, y) - p.offset.clone()
-}
-
 /// The parts of the light `a b` that the point `x` of polygon `receiver` sees; empty when it
 /// sees none (or when `x` lies on the light's line).
 ///
@@ -164,15 +159,15 @@ pub fn visible_parts(
     // visible, as geometry goes, though they send the receiver no light)
     let r = &scene.polygons[receiver];
     push(negative_part(
-        &h(r, a),
-        &h(r, b),
+        &r.signed_offset(a),
+        &r.signed_offset(b),
         true,
         &LightDelimiter::Plane(receiver),
     ));
     // closed solids whose surface x lies on: their faces through x
     let mut touching: Vec<(usize, Vec<PolygonId>)> = Vec::new();
     for (pid, p) in scene.polygons.iter().enumerate() {
-        let hx = h(p, x);
+        let hx = p.signed_offset(x);
         if hx.is_zero() {
             if scene.solids[p.solid].kind.is_closed_volume() {
                 let pts: Vec<&Point3<Q>> = scene.polygon_points(pid).collect();
@@ -197,7 +192,12 @@ pub fn visible_parts(
         for &f in faces {
             let p = &scene.polygons[f];
             // n · (L(t) − x) < 0, with n · x = offset
-            match negative_part(&h(p, a), &h(p, b), true, &LightDelimiter::Plane(f)) {
+            match negative_part(
+                &p.signed_offset(a),
+                &p.signed_offset(b),
+                true,
+                &LightDelimiter::Plane(f),
+            ) {
                 None => empty = true,
                 Some((l, dl, u, du)) => {
                     if l > lo.0 {
@@ -229,9 +229,8 @@ fn section_hidden(
     hx: &Q,
 ) -> Vec<(Q, LightDelimiter, Q, LightDelimiter)> {
     let p = &scene.polygons[pid];
-    let off = |y: &[Q; 3]| h(p, y);
     // light points strictly beyond P's plane, seen from x: h(t) · sign(hx) < 0
-    let (ha, hb) = (off(a), off(b));
+    let (ha, hb) = (p.signed_offset(a), p.signed_offset(b));
     let beyond = if hx.exact_sign() == Sign::Positive {
         negative_part(&ha, &hb, true, &LightDelimiter::Plane(pid))
     } else {
@@ -284,7 +283,7 @@ fn section_hidden(
     // x L(t) on P's plane (at t = t_P it is L(t_P) itself)
     let image = |t: &Q| {
         let l = lerp_q(a, b, t);
-        let s = hx.clone() / (hx.clone() - off(&l));
+        let s = hx.clone() / (hx.clone() - p.signed_offset(&l));
         key(&lerp_q(x, &l, &s))
     };
     let (k1, k2) = (image(&t1), image(&t2));

@@ -53,7 +53,8 @@ use super::point::{shadow_edges, ShadowEdge};
 use super::touch::{touch_points, uncovered, TouchEdge};
 use super::ShadowError;
 use crate::kernel::{
-    point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line, Plane, Point3,
+    is_zero_vec, point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line,
+    Plane, Point3,
 };
 use crate::num::{cmp_surds, ExactRing, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
@@ -424,7 +425,7 @@ fn straight_contour(
         let ed = &scene.edges[e];
         let a = scene.vertices[ed.a].coords();
         let d = vec3::sub(scene.vertices[ed.b].coords(), a);
-        let zero = |w: [Q; 3]| w.iter().all(|c| c.is_zero());
+        let zero = |w: [Q; 3]| is_zero_vec(&w) == Some(true);
         if !zero(vec3::cross(&d, &vec3::sub(pv, a))) {
             return false;
         }

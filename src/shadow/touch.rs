@@ -20,8 +20,9 @@
 //! Effects on demand: only polygons whose plane holds the light are examined, and only touch
 //! points that are critical points (bounds of the sweep's intervals) get limits computed.
 
+use super::linear::lerp_q;
 use super::point::ShadowEdge;
-use crate::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
+use crate::kernel::{is_zero_vec, point_in_polygon_3d, vec3, Containment, Point3};
 use crate::num::{ExactRing, Ring, Q};
 use crate::scene::Scene;
 
@@ -45,12 +46,10 @@ pub struct TouchEdge {
 /// lying on some polygon (its closure) whose plane holds the whole light.
 pub(super) fn touch_points(scene: &Scene, a: &[Q; 3], b: &[Q; 3]) -> Vec<Q> {
     let d = vec3::sub(b, a);
-    let at = |t: &Q| [0, 1, 2].map(|k| a[k].clone() + t.clone() * d[k].clone());
     let (zero, one) = (Q::zero(), Q::one());
     let mut out: Vec<Q> = Vec::new();
     for p in &scene.polygons {
-        let h = |x: &[Q; 3]| vec3::dot(&p.normal, x) - p.offset.clone();
-        if !h(a).is_zero() || !h(b).is_zero() {
+        if !p.signed_offset(a).is_zero() || !p.signed_offset(b).is_zero() {
             continue;
         }
         let pts: Vec<&Point3<Q>> = p.vertices.iter().map(|&v| &scene.vertices[v]).collect();
@@ -67,7 +66,8 @@ pub(super) fn touch_points(scene: &Scene, a: &[Q; 3], b: &[Q; 3]) -> Vec<Q> {
         }
         cand.sort();
         cand.dedup();
-        let on = |t: &Q| point_in_polygon_3d(&at(t), &pts, &p.normal) != Containment::Outside;
+        let on =
+            |t: &Q| point_in_polygon_3d(&lerp_q(a, b, t), &pts, &p.normal) != Containment::Outside;
         let inside: Vec<bool> = cand
             .windows(2)
             .map(|w| on(&((w[0].clone() + w[1].clone()) / Q::from_i64(2))))
@@ -126,10 +126,7 @@ pub(super) fn uncovered(
         let d = vec3::sub(p1, p0);
         let dd = vec3::dot(&d, &d);
         let param = |x: &[Q; 3]| vec3::dot(&vec3::sub(x, p0), &d) / dd.clone();
-        let collinear = |x: &[Q; 3]| {
-            let c = vec3::cross(&d, &vec3::sub(x, p0));
-            c.iter().all(|v| v.is_zero())
-        };
+        let collinear = |x: &[Q; 3]| is_zero_vec(&vec3::cross(&d, &vec3::sub(x, p0))) == Some(true);
         // covered parameter intervals of [0, 1], from the other side's collinear edges
         let mut covered: Vec<(Q, Q)> = other
             .iter()
@@ -171,8 +168,8 @@ pub(super) fn uncovered(
             }
             let mut edge = e.clone();
             edge.endpoints = [
-                Point3::new([0, 1, 2].map(|k| p0[k].clone() + u.clone() * d[k].clone())),
-                Point3::new([0, 1, 2].map(|k| p0[k].clone() + v.clone() * d[k].clone())),
+                Point3::new(lerp_q(p0, p1, &u)),
+                Point3::new(lerp_q(p0, p1, &v)),
             ];
             out.push(TouchEdge {
                 t: t.clone(),
