@@ -48,17 +48,17 @@ impl Tokens<'_> {
     }
 }
 
-struct Case {
-    curves: Vec<Vec<P>>, // each curve as a point chain (a segment has two points)
-    isolated: Vec<P>,
-    v: usize,
-    e: usize,
-    f: usize,
+pub(crate) struct Case {
+    pub(crate) curves: Vec<Vec<P>>, // each curve as a point chain (a segment has two points)
+    pub(crate) isolated: Vec<P>,
+    pub(crate) v: usize,
+    pub(crate) e: usize,
+    pub(crate) f: usize,
     vertices: Vec<P>,
     edges: Vec<(Vec<P>, usize)>,
 }
 
-fn parse(text: &str, polyline: bool) -> Case {
+pub(crate) fn parse(text: &str, polyline: bool) -> Case {
     let mut t = Tokens(text.split_ascii_whitespace());
     let n = t.int();
     let mut curves = Vec::new();
@@ -269,7 +269,7 @@ fn cgal_view_with(arr: &Arrangement, curves: &[Vec<u32>], case: &Case) -> View {
     (vertices, edges, dissolved)
 }
 
-fn cases(sub: &str) -> Option<Vec<PathBuf>> {
+pub(crate) fn cases(sub: &str) -> Option<Vec<PathBuf>> {
     let dir = Path::new(DIR).join(sub);
     let rd = std::fs::read_dir(&dir).ok()?;
     let mut v: Vec<PathBuf> = rd

@@ -9,6 +9,7 @@
 mod common;
 
 mod accuracy;
+mod algebraic;
 mod aligned;
 mod arrangement_cgal;
 mod arrangement_props;
@@ -20,6 +21,7 @@ mod cli;
 mod cli_accuracy;
 mod cli_shadows;
 mod critical_points;
+mod curve_arrangement;
 mod fuzz_regressions;
 mod generators;
 mod kernel_inputs;

@@ -2,6 +2,11 @@
 //! curve data recording which input segments cover each edge).
 //!
 //! See [`Arrangement`] and `docs/arrangement.md` for semantics, determinism and complexity.
+//! Curves with irrational ends and conic arcs: [`CurveArrangement`] (counted exactly, `curves`).
+
+mod curves;
+
+pub use curves::{CurveArrangement, CurveEdge, CurveError, CurveVertex, ParamCurve};
 
 use crate::kernel::{orient2d, Point2};
 use crate::num::{div_decided, RationalBackend, Sign, Q};

@@ -1,0 +1,350 @@
+//! Real algebraic numbers: a rational, or the only root of a square-free rational polynomial
+//! in an open rational interval. Exact comparison (equality by the gcd of the two
+//! polynomials), exact signs of polynomials at them, refinement by bisection.
+
+use super::poly::{roots_between, Poly};
+use super::{RationalBackend, Sign, Surd};
+use std::cmp::Ordering;
+
+/// A real algebraic number.
+///
+/// ```
+/// use penumbra::num::{Algebraic, Poly, RationalBackend, Surd, Q};
+/// let q = |v| Q::from_i64_exact(v);
+/// // the roots of x² - 2, in increasing order
+/// let r = Algebraic::real_roots(&Poly::new(vec![q(-2), q(0), q(1)]));
+/// assert_eq!(r.len(), 2);
+/// // the larger one is 0 + 1·√2
+/// let s = Algebraic::from_surd(&Surd::new(q(0), q(1), q(2)));
+/// assert_eq!(r[1].cmp(&s), std::cmp::Ordering::Equal);
+/// assert_eq!(r[0].cmp(&Algebraic::Rational(q(-1))), std::cmp::Ordering::Less);
+/// ```
+#[derive(Clone, Debug)]
+pub enum Algebraic<R> {
+    /// A rational number.
+    Rational(R),
+    /// The only root of `poly` (square-free, monic, degree ≥ 2 or not known to be rational)
+    /// in the open interval `(lo, hi)`, where `poly(lo)` and `poly(hi)` are nonzero.
+    Root {
+        /// The square-free defining polynomial.
+        poly: Poly<R>,
+        /// Lower end of the isolating interval.
+        lo: R,
+        /// Upper end.
+        hi: R,
+    },
+}
+
+impl<R: RationalBackend> Algebraic<R> {
+    /// The distinct real roots of a nonzero polynomial, in increasing order.
+    ///
+    /// # Panics
+    /// When `p` is the zero polynomial (every number is a root).
+    pub fn real_roots(p: &Poly<R>) -> Vec<Algebraic<R>> {
+        assert!(!p.is_zero(), "Algebraic::real_roots of the zero polynomial");
+        let p = p.square_free();
+        match p.degree() {
+            Some(0) => return Vec::new(),
+            Some(1) => {
+                let c = p.coeffs();
+                return vec![Algebraic::Rational(-c[0].clone() / c[1].clone())];
+            }
+            _ => {}
+        }
+        let seq = p.sturm();
+        let b = p.root_bound();
+        let mut out = Vec::new();
+        // (lo, hi, roots inside), ends never roots
+        let mut stack = vec![(-b.clone(), b.clone())];
+        while let Some((lo, hi)) = stack.pop() {
+            let n = roots_between(&seq, &lo, &hi);
+            if n == 0 {
+                continue;
+            }
+            if n == 1 {
+                out.push(Algebraic::Root {
+                    poly: p.clone(),
+                    lo,
+                    hi,
+                });
+                continue;
+            }
+            let m = split_point(&p, &lo, &hi, &mut out);
+            stack.push((lo, m.clone()));
+            stack.push((m, hi));
+        }
+        out.sort_by(|a, b| a.cmp(b));
+        out.dedup_by(|a, b| a.cmp(b) == Ordering::Equal);
+        out
+    }
+
+    /// The real roots of `p` in the closed interval `[lo, hi]`, increasing.
+    pub fn real_roots_in(p: &Poly<R>, lo: &Algebraic<R>, hi: &Algebraic<R>) -> Vec<Algebraic<R>> {
+        Algebraic::real_roots(p)
+            .into_iter()
+            .filter(|r| r.cmp(lo) != Ordering::Less && r.cmp(hi) != Ordering::Greater)
+            .collect()
+    }
+
+    /// The surd `a + b√d` as an algebraic number.
+    pub fn from_surd(s: &Surd<R>) -> Algebraic<R> {
+        if let Some(r) = s.as_rational() {
+            return Algebraic::Rational(r.clone());
+        }
+        let (a, b, d) = (s.a().clone(), s.b().clone(), s.d().clone());
+        // (x - a)² - b² d: two simple roots a ∓ |b|√d
+        let p = Poly::new(vec![
+            a.clone() * a.clone() - b.clone() * b.clone() * d,
+            R::from_i64_exact(-2) * a,
+            R::one(),
+        ]);
+        let mut roots = Algebraic::real_roots(&p);
+        debug_assert_eq!(roots.len(), 2);
+        if b.exact_sign() == Sign::Positive {
+            roots.pop().expect("two roots")
+        } else {
+            roots.swap_remove(0)
+        }
+    }
+
+    /// The value, when it is rational (known to be: a `Root` whose bisection hit it exactly
+    /// becomes `Rational`).
+    pub fn as_rational(&self) -> Option<&R> {
+        match self {
+            Algebraic::Rational(r) => Some(r),
+            Algebraic::Root { .. } => None,
+        }
+    }
+
+    /// Rational bounds `lo <= self <= hi` (equal for a rational).
+    pub fn bounds(&self) -> (R, R) {
+        match self {
+            Algebraic::Rational(r) => (r.clone(), r.clone()),
+            Algebraic::Root { lo, hi, .. } => (lo.clone(), hi.clone()),
+        }
+    }
+
+    /// An f64 approximation (the midpoint of the isolating interval after refining it to a
+    /// relative width below 2⁻⁶⁰).
+    pub fn to_f64(&self) -> f64 {
+        let mut x = self.clone();
+        for _ in 0..400 {
+            let (lo, hi) = x.bounds();
+            let w = hi.clone() - lo.clone();
+            let scale = lo.abs().max(hi.abs()).max(R::from_ratio(1, 1 << 30));
+            if w * R::from_i64_exact(1 << 60) <= scale {
+                break;
+            }
+            x.refine();
+        }
+        let (lo, hi) = x.bounds();
+        RationalBackend::to_f64(&((lo + hi) / R::from_i64_exact(2)))
+    }
+
+    /// Halves the isolating interval (a root hit exactly becomes `Rational`).
+    pub fn refine(&mut self) {
+        let Algebraic::Root { poly, lo, hi } = self else {
+            return;
+        };
+        let m = (lo.clone() + hi.clone()) / R::from_i64_exact(2);
+        let sm = poly.sign_at(&m);
+        if sm == Sign::Zero {
+            *self = Algebraic::Rational(m);
+        } else if sm == poly.sign_at(lo) {
+            *lo = m;
+        } else {
+            *hi = m;
+        }
+    }
+
+    /// The exact sign of `q(self)`.
+    pub fn sign_of(&self, q: &Poly<R>) -> Sign {
+        match self {
+            Algebraic::Rational(r) => q.sign_at(r),
+            Algebraic::Root { poly, lo, hi } => {
+                if q.is_zero() {
+                    return Sign::Zero;
+                }
+                let g = poly.gcd(q);
+                if g.degree().unwrap_or(0) > 0 && roots_between(&g.sturm(), lo, hi) == 1 {
+                    return Sign::Zero;
+                }
+                // q has no root at self: shrink until it has none in the interval either
+                let qs = q.square_free().sturm();
+                let mut x = self.clone();
+                loop {
+                    match &x {
+                        Algebraic::Rational(r) => return q.sign_at(r),
+                        Algebraic::Root { lo, hi, .. } => {
+                            let (sl, sh) = (q.sign_at(lo), q.sign_at(hi));
+                            if sl != Sign::Zero
+                                && sh != Sign::Zero
+                                && roots_between(&qs, lo, hi) == 0
+                            {
+                                return sl;
+                            }
+                        }
+                    }
+                    x.refine();
+                }
+            }
+        }
+    }
+
+    /// The exact sign of `u(self) + v(self)·√d` (`d >= 0`).
+    pub fn sign_of_surd(&self, u: &Poly<R>, v: &Poly<R>, d: &R) -> Sign {
+        let su = self.sign_of(u);
+        let sv = if d.is_zero() {
+            Sign::Zero
+        } else {
+            self.sign_of(v)
+        };
+        if sv == Sign::Zero {
+            return su;
+        }
+        if su == Sign::Zero || su == sv {
+            return if su == Sign::Zero { sv } else { su };
+        }
+        // opposite signs: the sign of u² − v²d decides which part is larger
+        let n = u.mul(u).sub(&v.mul(v).scale(d));
+        match self.sign_of(&n) {
+            Sign::Zero => Sign::Zero,
+            Sign::Positive => su,
+            Sign::Negative => sv,
+        }
+    }
+
+    /// Exact comparison.
+    pub fn cmp(&self, o: &Algebraic<R>) -> Ordering {
+        match (self, o) {
+            (Algebraic::Rational(a), Algebraic::Rational(b)) => a.cmp(b),
+            (Algebraic::Root { .. }, Algebraic::Rational(r)) => cmp_root_rational(self, r),
+            (Algebraic::Rational(r), Algebraic::Root { .. }) => {
+                cmp_root_rational(o, r).reverse()
+            }
+            (
+                Algebraic::Root {
+                    poly: p,
+                    lo: pl,
+                    hi: ph,
+                },
+                Algebraic::Root {
+                    poly: q,
+                    lo: ql,
+                    hi: qh,
+                },
+            ) => {
+                if ph <= ql {
+                    return Ordering::Less;
+                }
+                if qh <= pl {
+                    return Ordering::Greater;
+                }
+                // overlapping intervals: equal exactly when a common root lies in both
+                let g = p.gcd(q);
+                if g.degree().unwrap_or(0) > 0 {
+                    let lo = pl.clone().max(ql.clone());
+                    let hi = ph.clone().min(qh.clone());
+                    if roots_between(&g.sturm(), &lo, &hi) == 1 {
+                        return Ordering::Equal;
+                    }
+                }
+                let (mut a, mut b) = (self.clone(), o.clone());
+                loop {
+                    a.refine();
+                    b.refine();
+                    let (al, ah) = a.bounds();
+                    let (bl, bh) = b.bounds();
+                    if ah < bl || (ah == bl && !(a.is_rational() && b.is_rational())) {
+                        return Ordering::Less;
+                    }
+                    if bh < al || (bh == al && !(a.is_rational() && b.is_rational())) {
+                        return Ordering::Greater;
+                    }
+                    if let (Some(x), Some(y)) = (a.as_rational(), b.as_rational()) {
+                        return x.cmp(y);
+                    }
+                    if a.is_rational() || b.is_rational() {
+                        return a.cmp(&b);
+                    }
+                }
+            }
+        }
+    }
+
+    fn is_rational(&self) -> bool {
+        matches!(self, Algebraic::Rational(_))
+    }
+
+    /// A rational strictly between `self` and a larger `o`.
+    ///
+    /// # Panics
+    /// When `o <= self`.
+    pub fn rational_between(&self, o: &Algebraic<R>) -> R {
+        assert_eq!(self.cmp(o), Ordering::Less, "rational_between: not increasing");
+        let (mut a, mut b) = (self.clone(), o.clone());
+        loop {
+            let (_, ah) = a.bounds();
+            let (bl, _) = b.bounds();
+            if ah < bl {
+                return (ah + bl) / R::from_i64_exact(2);
+            }
+            if ah == bl && !a.is_rational() && !b.is_rational() {
+                return ah;
+            }
+            a.refine();
+            b.refine();
+        }
+    }
+}
+
+/// `self` (a root) against a rational.
+fn cmp_root_rational<R: RationalBackend>(a: &Algebraic<R>, r: &R) -> Ordering {
+    let Algebraic::Root { poly, lo, hi } = a else {
+        unreachable!("cmp_root_rational of a rational");
+    };
+    if r <= lo {
+        return Ordering::Greater;
+    }
+    if r >= hi {
+        return Ordering::Less;
+    }
+    let sr = poly.sign_at(r);
+    if sr == Sign::Zero {
+        Ordering::Equal
+    } else if sr == poly.sign_at(lo) {
+        // no sign change on (lo, r]: the root is above r
+        Ordering::Greater
+    } else {
+        Ordering::Less
+    }
+}
+
+/// A rational in `(lo, hi)` that is not a root of `p`, splitting the interval; roots hit on
+/// the way are recorded in `out` (they are rational).
+fn split_point<R: RationalBackend>(
+    p: &Poly<R>,
+    lo: &R,
+    hi: &R,
+    out: &mut Vec<Algebraic<R>>,
+) -> R {
+    let w = hi.clone() - lo.clone();
+    for (n, d) in [(1, 2), (1, 3), (2, 3), (1, 5), (2, 5), (3, 5), (4, 5), (1, 7)] {
+        let m = lo.clone() + w.clone() * R::from_ratio(n, d);
+        if p.sign_at(&m) != Sign::Zero {
+            return m;
+        }
+        out.push(Algebraic::Rational(m));
+    }
+    // more rational roots in one interval than the degree allows cannot happen for degree < 8;
+    // keep trying finer points
+    let mut k = 11;
+    loop {
+        let m = lo.clone() + w.clone() * R::from_ratio(1, k);
+        if p.sign_at(&m) != Sign::Zero {
+            return m;
+        }
+        out.push(Algebraic::Rational(m));
+        k += 2;
+    }
+}
