@@ -29,9 +29,12 @@ fn surd() -> impl Strategy<Value = Surd<Q>> {
 
 /// `p(x)` evaluated in `Q(√d)`.
 fn eval_surd(p: &Poly<Q>, x: &Surd<Q>) -> Surd<Q> {
-    p.coeffs().iter().rev().fold(Surd::rational(q(0, 1)), |acc, c| {
-        acc * x.clone() + Surd::rational(c.clone())
-    })
+    p.coeffs()
+        .iter()
+        .rev()
+        .fold(Surd::rational(q(0, 1)), |acc, c| {
+            acc * x.clone() + Surd::rational(c.clone())
+        })
 }
 
 proptest! {

@@ -255,8 +255,8 @@ fn receiver_arrangements_agree_with_cgal() {
 /// overlaps merged with multiplicity — on the linear-light demo scenes and a seeded sample of
 /// the `linear_lights` generator family (lights along, above and across box edges: many
 /// overlaps): identical to CGAL's `Arrangement_2` with multiplicities.
-#[test]
-fn linear_receiver_arrangements_agree_with_cgal() {
+/// The linear-light demo scenes and 24 seeded draws of the `linear_lights` family.
+fn linear_scenes() -> Vec<(String, Scene)> {
     use proptest::strategy::{Strategy, ValueTree};
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
     let mut scenes: Vec<(String, Scene)> = Vec::new();
@@ -277,6 +277,12 @@ fn linear_receiver_arrangements_agree_with_cgal() {
             family.new_tree(&mut runner).unwrap().current(),
         ));
     }
+    scenes
+}
+
+#[test]
+fn linear_receiver_arrangements_agree_with_cgal() {
+    let scenes = linear_scenes();
     let (mut compared, mut overlapping, mut planar_overlaps) = (0, 0, 0);
     for (name, scene) in &scenes {
         let s = penumbra::shadow::scene_shadows(scene, &Options::default()).unwrap();
@@ -376,5 +382,251 @@ fn penumbra_cgal_point(x: &str, y: &str) -> penumbra_cgal::PointStr {
     penumbra_cgal::PointStr {
         x: x.into(),
         y: y.into(),
+    }
+}
+
+// ---- (7) conic-arc arrangements -------------------------------------------------------------
+
+/// Hand-made conic configurations (tests/curve_arrangement.rs) through CGAL's conic traits.
+#[test]
+fn conic_cases_agree_with_cgal() {
+    use crate::curve_arrangement::{circle_halves, ellipse_halves};
+    use penumbra::arrangement::{CurveArrangement, ParamCurve};
+    let q = |n: i64, d: i64| Q::from_ratio(n, d);
+    let seg = |a: (i64, i64), b: (i64, i64)| {
+        ParamCurve::segment(&P::from_i64(a.0, a.1), &P::from_i64(b.0, b.1)).unwrap()
+    };
+    let circle = circle_halves(q(0, 1), q(0, 1), q(1, 1));
+    let shifted = circle_halves(q(1, 2), q(1, 3), q(1, 1));
+    let ellipse = ellipse_halves(q(2, 1), q(1, 2));
+    let cases: Vec<(&str, Vec<ParamCurve>)> = vec![
+        ("circle", circle.to_vec()),
+        (
+            "circle and ellipse",
+            [circle.to_vec(), ellipse.to_vec()].concat(),
+        ),
+        ("two circles", [circle.to_vec(), shifted.to_vec()].concat()),
+        (
+            "circle, diameter, tangent",
+            [
+                circle.to_vec(),
+                vec![seg((-2, 0), (2, 0)), seg((-2, 1), (2, 1))],
+            ]
+            .concat(),
+        ),
+        (
+            "all",
+            [
+                circle.to_vec(),
+                shifted.to_vec(),
+                ellipse.to_vec(),
+                vec![seg((-2, -1), (3, 2))],
+            ]
+            .concat(),
+        ),
+    ];
+    for (name, curves) in cases {
+        let plain = CurveArrangement::build(&curves, &[]);
+        assert!(
+            !check_against_cgal(name, &curves, &plain),
+            "{name}: CGAL failed"
+        );
+    }
+}
+
+/// Splitting arcs at vertical tangents adds as many vertices as edges and no face.
+fn same_up_to_splits(
+    name: &str,
+    plain: &penumbra::arrangement::CurveArrangement,
+    split: &penumbra::arrangement::CurveArrangement,
+) {
+    assert_eq!(plain.num_faces(), split.num_faces(), "{name}");
+    assert_eq!(
+        split.num_vertices() - plain.num_vertices(),
+        split.num_edges() - plain.num_edges(),
+        "{name}"
+    );
+}
+
+/// `curves` turned by the rotation `(c, s) = (a/h, b/h)` of a Pythagorean triple and moved by
+/// `(1/3, −2/7)`: the same arrangement (counts, multiplicities, degrees), in a position where
+/// no piece is vertical.
+fn rotated(
+    curves: &[penumbra::arrangement::ParamCurve],
+    (a, b, h): (i64, i64, i64),
+) -> Vec<penumbra::arrangement::ParamCurve> {
+    let (c, s) = (Q::from_ratio(a, h), Q::from_ratio(b, h));
+    let (dx, dy) = (Q::from_ratio(1, 3), Q::from_ratio(-2, 7));
+    curves
+        .iter()
+        .map(|k| {
+            let [x, y, w] = k.coords();
+            let nx = x.scale(&c).sub(&y.scale(&s)).add(&w.scale(&dx));
+            let ny = x.scale(&s).add(&y.scale(&c)).add(&w.scale(&dy));
+            let [lo, hi] = k.interval();
+            penumbra::arrangement::ParamCurve::new([nx, ny, w.clone()], lo.clone(), hi.clone())
+                .expect("a rigid motion keeps a curve a curve")
+        })
+        .collect()
+}
+
+/// Our counted arrangement of `curves` against CGAL's conic traits. Where CGAL fails an
+/// assertion of its own (seen on the `regulus_light` family; see
+/// `cgal_fails_on_two_hyperbolic_arcs_sharing_an_end`), the verdict comes from rotated copies
+/// — CGAL must agree with us on one of them, and our arrangement of that copy must count as
+/// the original (rigid motions keep the arrangement) — or, when CGAL fails on all of them, from
+/// the SymPy oracle (`tests/oracle/curve_arrangement_oracle.py`). Returns whether CGAL failed
+/// on the original.
+fn check_against_cgal(
+    where_: &str,
+    curves: &[penumbra::arrangement::ParamCurve],
+    ours: &penumbra::arrangement::CurveArrangement,
+) -> bool {
+    use penumbra::arrangement::CurveArrangement;
+    let counts = |a: &CurveArrangement| {
+        let mut m: Vec<usize> = a.edges.iter().map(|e| e.curves.len()).collect();
+        let mut d: Vec<usize> = a.vertices.iter().map(|v| v.degree).collect();
+        m.sort_unstable();
+        d.sort_unstable();
+        (a.num_vertices(), a.num_edges(), a.num_faces(), m, d)
+    };
+    let first = match cg::compare_conic(curves) {
+        Ok(split) => {
+            same_up_to_splits(where_, ours, &split);
+            return false;
+        }
+        Err(e) => e,
+    };
+    assert!(first.starts_with("CGAL"), "{where_}: {first}");
+    for triple in [(3, 4, 5), (5, 12, 13), (8, 15, 17), (7, 24, 25)] {
+        let moved = rotated(curves, triple);
+        let plain = CurveArrangement::build(&moved, &[]);
+        assert_eq!(counts(&plain), counts(ours), "{where_}: rotated {triple:?}");
+        if let Ok(split) = cg::compare_conic(&moved) {
+            same_up_to_splits(where_, &plain, &split);
+            return true;
+        }
+    }
+    // CGAL fails on every copy: the SymPy oracle decides
+    let o = (
+        ours.num_vertices(),
+        ours.num_edges(),
+        ours.num_faces(),
+        ours.max_multiplicity(),
+    );
+    assert_eq!(
+        crate::common::curve_oracle::sympy_counts(curves),
+        o,
+        "{where_}: CGAL failed ({first}) and SymPy disagrees"
+    );
+    true
+}
+
+/// Every linear receiver's arrangement counted from the edges' own curves (conic arcs, ends in
+/// `Q(√D)`; for rational receivers the same edges again, through their traced maps) against
+/// CGAL's conic-traits arrangement of those curves: the linear-light scenes above and seeded
+/// draws of the `regulus_light` and `mirrored_boxes` families (where the conic arcs are).
+#[test]
+fn counted_linear_arrangements_agree_with_cgal_conics() {
+    use penumbra::arrangement::CurveArrangement;
+    use penumbra::shadow::LinearArrangement;
+    use proptest::strategy::{Strategy, ValueTree};
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let mut scenes = linear_scenes();
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]),
+    );
+    for (family, f, n) in [
+        (
+            "regulus_light",
+            penumbra::generators::regulus_light().boxed(),
+            16,
+        ),
+        (
+            "mirrored_boxes",
+            penumbra::generators::mirrored_boxes().boxed(),
+            8,
+        ),
+    ] {
+        for k in 0..n {
+            scenes.push((
+                format!("{family} #{k}"),
+                f.new_tree(&mut runner).unwrap().current(),
+            ));
+        }
+    }
+    let (mut counted, mut conics, mut rational, mut failed) = (0, 0, 0, 0);
+    for (name, scene) in &scenes {
+        let s = penumbra::shadow::scene_shadows(scene, &Options::default()).unwrap();
+        for lr in &s.linear_receivers {
+            let c = lr.curves(scene, &s.linear).expect("curves");
+            let ours = match &lr.outcome {
+                LinearArrangement::Counted { arrangement, .. } => {
+                    counted += 1;
+                    arrangement.as_ref().clone()
+                }
+                _ => {
+                    rational += 1;
+                    CurveArrangement::build(&c.curves, &c.points)
+                }
+            };
+            if !c.points.is_empty() {
+                continue; // CGAL's conic traits take no isolated points here
+            }
+            conics += c.curves.iter().filter(|k| k.is_conic()).count();
+            let where_ = format!("{name}, receiver {}", lr.polygon);
+            failed += check_against_cgal(&where_, &c.curves, &ours) as usize;
+        }
+    }
+    eprintln!(
+        "{counted} counted and {rational} rational receivers, {conics} conic arcs; \
+         CGAL failed on {failed} (decided on a rotated copy or by SymPy)"
+    );
+    assert!(
+        counted >= 15 && conics >= 40,
+        "{counted} counted, {conics} conics"
+    );
+}
+
+/// Peer data can be wrong, and here the peer fails: CGAL 5.5.1's conic sweep fails an
+/// assertion (`sl_iter != m_statusLine.end()`) on two hyperbolic arcs, from the
+/// `regulus_light` family, that start at one point (6/19, 221/133) with different tangents
+/// and meet nowhere else: SymPy (the resultants of the two parametrizations against the other
+/// support, `(2t + 3)(2t + 11)(14t − 13)` and `(2t + 3)(4t + 7)(14t − 13)`, exact roots) puts
+/// their only common point in range at `t = 13/14` on both. V 3, E 2, F 1 — ours, and SymPy's.
+/// Each arc alone CGAL accepts (and rejects the opposite orientation as unbounded, so the
+/// orientations given are CGAL's).
+#[test]
+fn cgal_fails_on_two_hyperbolic_arcs_sharing_an_end() {
+    use penumbra::arrangement::{CurveArrangement, ParamCurve};
+    use penumbra::num::{Poly, Surd};
+    let pl = |c: &[i64]| Poly::new(c.iter().map(|&v| Q::from_i64_exact(v)).collect());
+    let arc = |x: &[i64], y: &[i64], w: &[i64]| {
+        ParamCurve::new(
+            [pl(x), pl(y), pl(w)],
+            Surd::rational(Q::from_ratio(13, 14)),
+            Surd::rational(Q::from_i64_exact(1)),
+        )
+        .unwrap()
+    };
+    let curves = [
+        arc(&[1440, -2880], &[-4680, -2400, 480], &[-1680, -2400]),
+        arc(&[-324, -648], &[-4212, -1512, 864], &[-1728, -1296]),
+    ];
+    let ours = CurveArrangement::build(&curves, &[]);
+    let counts = (ours.num_vertices(), ours.num_edges(), ours.num_faces());
+    assert_eq!(counts, (3, 2, 1));
+    let sympy = crate::common::curve_oracle::sympy_counts(&curves);
+    assert_eq!((sympy.0, sympy.1, sympy.2), counts);
+    for c in &curves {
+        assert!(cg::conic_arrangement(std::slice::from_ref(c)).is_ok());
+    }
+    match cg::conic_arrangement(&curves) {
+        // a CGAL that no longer fails must then agree
+        Ok(_) => {
+            cg::compare_conic(&curves).expect("agree");
+        }
+        Err(e) => assert!(e.0.contains("assertion violation"), "{e}"),
     }
 }

@@ -29,7 +29,13 @@ fn curve_counts(a: &CurveArrangement) -> Counts {
     for v in &a.vertices {
         *h.entry(v.degree).or_insert(0) += 1;
     }
-    (a.num_vertices(), a.num_edges(), a.num_faces(), a.max_multiplicity(), h)
+    (
+        a.num_vertices(),
+        a.num_edges(),
+        a.num_faces(),
+        a.max_multiplicity(),
+        h,
+    )
 }
 
 fn segment_counts(a: &Arrangement) -> Counts {
@@ -37,23 +43,28 @@ fn segment_counts(a: &Arrangement) -> Counts {
     for v in 0..a.num_vertices() {
         *h.entry(a.degree(v)).or_insert(0) += 1;
     }
-    let m = (0..a.num_edges()).map(|e| a.edge_curves(e).len()).max().unwrap_or(0);
+    let m = (0..a.num_edges())
+        .map(|e| a.edge_curves(e).len())
+        .max()
+        .unwrap_or(0);
     (a.num_vertices(), a.num_edges(), a.num_faces(), m, h)
 }
 
 /// The circle `x² + y² = rad²` around `(cx, cy)` as its right and left halves:
 /// `(cx·W ± rad(1 − t²), cy·W + 2 rad t, W = 1 + t²)`, `t ∈ [−1, 1]`.
-fn circle_halves(cx: Q, cy: Q, rad: Q) -> [ParamCurve; 2] {
+pub(crate) fn circle_halves(cx: Q, cy: Q, rad: Q) -> [ParamCurve; 2] {
     [1i64, -1].map(|s| {
         let w = pl(&[q(1, 1), q(0, 1), q(1, 1)]);
-        let x = w.scale(&cx).add(&pl(&[rad.clone(), q(0, 1), -rad.clone()]).scale(&q(s, 1)));
+        let x = w
+            .scale(&cx)
+            .add(&pl(&[rad.clone(), q(0, 1), -rad.clone()]).scale(&q(s, 1)));
         let y = w.scale(&cy).add(&pl(&[q(0, 1), q(2, 1) * rad.clone()]));
         ParamCurve::new([x, y, w], r(q(-1, 1)), r(q(1, 1))).unwrap()
     })
 }
 
 /// The ellipse `(x/a)² + (y/b)² = 1` as two halves.
-fn ellipse_halves(a: Q, b: Q) -> [ParamCurve; 2] {
+pub(crate) fn ellipse_halves(a: Q, b: Q) -> [ParamCurve; 2] {
     [1i64, -1].map(|s| {
         let w = pl(&[q(1, 1), q(0, 1), q(1, 1)]);
         let x = pl(&[a.clone(), q(0, 1), -a.clone()]).scale(&q(s, 1));
@@ -67,8 +78,13 @@ fn seg(ax: i64, ay: i64, bx: i64, by: i64) -> ParamCurve {
 }
 
 fn vef(curves: &[ParamCurve]) -> (usize, usize, usize, usize) {
-    let a = CurveArrangement::build(curves);
-    (a.num_vertices(), a.num_edges(), a.num_faces(), a.max_multiplicity())
+    let a = CurveArrangement::build(curves, &[]);
+    (
+        a.num_vertices(),
+        a.num_edges(),
+        a.num_faces(),
+        a.max_multiplicity(),
+    )
 }
 
 #[test]
@@ -97,8 +113,11 @@ fn a_circle_and_an_ellipse_meet_in_four_irrational_points() {
     // two caps of each, and the common lens)
     let [a, b] = circle_halves(q(0, 1), q(0, 1), q(1, 1));
     let [c, d] = ellipse_halves(q(2, 1), q(1, 2));
-    let arr = CurveArrangement::build(&[a, b, c, d]);
-    assert_eq!((arr.num_vertices(), arr.num_edges(), arr.num_faces()), (8, 12, 6));
+    let arr = CurveArrangement::build(&[a, b, c, d], &[]);
+    assert_eq!(
+        (arr.num_vertices(), arr.num_edges(), arr.num_faces()),
+        (8, 12, 6)
+    );
     // the crossings, approximately: |x| = 2/√5, |y| = 1/√5
     let deg4: Vec<[f64; 2]> = (0..arr.num_vertices())
         .filter(|&v| arr.vertices[v].degree == 4)
@@ -126,8 +145,11 @@ fn a_segment_with_an_irrational_end() {
     // the segment ending on the circle instead: its end is a vertex of degree 3
     let [a, b] = circle_halves(q(0, 1), q(0, 1), q(1, 1));
     let s = seg(0, 0, 1, 0);
-    let arr = CurveArrangement::build(&[a, b, s]);
-    assert_eq!((arr.num_vertices(), arr.num_edges(), arr.num_faces()), (4, 4, 2));
+    let arr = CurveArrangement::build(&[a, b, s], &[]);
+    assert_eq!(
+        (arr.num_vertices(), arr.num_edges(), arr.num_faces()),
+        (4, 4, 2)
+    );
     assert_eq!(arr.vertices.iter().filter(|v| v.degree == 3).count(), 1);
 }
 
@@ -189,19 +211,26 @@ fn overlapping_arcs_of_one_circle_in_different_parameters() {
 fn grid_segments() -> impl Strategy<Value = Vec<[P; 2]>> {
     let c = || (0i64..=4).prop_map(|k| q(k, 2));
     let p = move || (c(), c()).prop_map(|(x, y)| P::new([x, y]));
-    prop::collection::vec((p(), p()).prop_filter("distinct ends", |(a, b)| a != b), 1..9)
-        .prop_map(|v| v.into_iter().map(|(a, b)| [a, b]).collect())
+    prop::collection::vec(
+        (p(), p()).prop_filter("distinct ends", |(a, b)| a != b),
+        1..9,
+    )
+    .prop_map(|v| v.into_iter().map(|(a, b)| [a, b]).collect())
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(120))]
 
     #[test]
-    fn segments_count_as_in_the_half_edge_arrangement(segs in grid_segments()) {
+    fn segments_count_as_in_the_half_edge_arrangement(
+        segs in grid_segments(),
+        pts in prop::collection::vec((0i64..=4, 0i64..=4), 0..3),
+    ) {
+        let pts: Vec<P> = pts.into_iter().map(|(x, y)| P::new([q(x, 2), q(y, 2)])).collect();
         let curves: Vec<ParamCurve> =
             segs.iter().map(|[a, b]| ParamCurve::segment(a, b).unwrap()).collect();
-        let ours = curve_counts(&CurveArrangement::build(&curves));
-        let theirs = segment_counts(&Arrangement::build(&segs, &[]));
+        let ours = curve_counts(&CurveArrangement::build(&curves, &pts));
+        let theirs = segment_counts(&Arrangement::build(&segs, &pts));
         prop_assert_eq!(ours, theirs);
     }
 
@@ -227,8 +256,8 @@ proptest! {
             segs.iter().map(|[a, b]| ParamCurve::segment(a, b).unwrap()).collect();
         let moved: Vec<ParamCurve> = segs.iter().map(|[a, b]| curve(a, b)).collect();
         prop_assert_eq!(
-            curve_counts(&CurveArrangement::build(&plain)),
-            curve_counts(&CurveArrangement::build(&moved))
+            curve_counts(&CurveArrangement::build(&plain, &[])),
+            curve_counts(&CurveArrangement::build(&moved, &[]))
         );
     }
 }
@@ -239,25 +268,71 @@ fn cgal_segment_cases_count_as_cgal() {
         println!("NOTICE: CGAL arrangement data absent; skipped");
         return;
     };
-    let mut checked = 0;
     for f in &files {
         let case = crate::arrangement_cgal::parse(&std::fs::read_to_string(f).unwrap(), false);
-        if !case.isolated.is_empty() || case.curves.iter().any(|c| c[0] == c[1]) {
-            continue; // isolated points and point curves are not curves
+        // a segment of length zero is a point
+        let mut points = case.isolated.clone();
+        let mut curves = Vec::new();
+        for c in &case.curves {
+            match ParamCurve::segment(&c[0], &c[1]) {
+                Ok(s) => curves.push(s),
+                Err(_) => points.push(c[0].clone()),
+            }
         }
-        let curves: Vec<ParamCurve> = case
-            .curves
-            .iter()
-            .map(|c| ParamCurve::segment(&c[0], &c[1]).unwrap())
-            .collect();
-        let a = CurveArrangement::build(&curves);
+        let a = CurveArrangement::build(&curves, &points);
         assert_eq!(
             (a.num_vertices(), a.num_edges(), a.num_faces()),
             (case.v, case.e, case.f),
             "{}",
             f.display()
         );
-        checked += 1;
     }
-    assert!(checked >= 20, "only {checked} cases without isolated points");
+}
+
+/// The hand-made cases and the counted receivers of linear-light scenes (conic arcs, ends in
+/// `Q(√D)`: the `regulus_light` family, the face demo) against the SymPy oracle.
+#[test]
+fn counted_arrangements_agree_with_sympy() {
+    use crate::common::curve_oracle::sympy_counts;
+    use penumbra::scene::Scene;
+    use penumbra::shadow::{scene_shadows, LinearArrangement, Options};
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let [a, b] = circle_halves(q(0, 1), q(0, 1), q(1, 1));
+    let [c, d] = ellipse_halves(q(2, 1), q(1, 2));
+    let hand = vec![a, b, c, d, seg(-2, -1, 3, 2)];
+    assert_eq!(sympy_counts(&hand), vef(&hand));
+    let mut scenes: Vec<Scene> = penumbra::io::demo::DEMOS
+        .iter()
+        .filter(|d| d.name == "linear-face")
+        .map(|d| Scene::from_json_str(d.json, std::path::Path::new(".")).unwrap())
+        .collect();
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]),
+    );
+    let family = penumbra::generators::regulus_light();
+    for _ in 0..6 {
+        scenes.push(family.new_tree(&mut runner).unwrap().current());
+    }
+    let mut checked = 0;
+    for scene in &scenes {
+        let s = scene_shadows(scene, &Options::default()).unwrap();
+        for lr in &s.linear_receivers {
+            let LinearArrangement::Counted { arrangement, .. } = &lr.outcome else {
+                continue;
+            };
+            let c = lr.curves(scene, &s.linear).unwrap();
+            assert!(c.points.is_empty());
+            let ours = (
+                arrangement.num_vertices(),
+                arrangement.num_edges(),
+                arrangement.num_faces(),
+                arrangement.max_multiplicity(),
+            );
+            assert_eq!(sympy_counts(&c.curves), ours, "receiver {}", lr.polygon);
+            checked += 1;
+        }
+    }
+    assert!(checked >= 5, "only {checked} counted receivers");
 }

@@ -7,7 +7,7 @@
 use crate::common;
 
 use crate::common::backproj::{backprojection, Backprojection};
-use penumbra::arrangement::{Arrangement, Location};
+use penumbra::arrangement::{Arrangement, CurveArrangement, Location};
 use penumbra::kernel::{Point2, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
@@ -339,10 +339,39 @@ fn bookkeeping() {
                     }
                     let rebuilt = Arrangement::build(&segs, &[]);
                     assert_eq!(rebuilt.num_faces(), arrangement.num_faces());
+                    // the same arrangement by the other route: traced edges as their maps in
+                    // the light's parameter, decided by parameters, not coordinates
+                    let c = lr.curves(&scene, &s.linear).expect("curves");
+                    let counted = CurveArrangement::build(&c.curves, &c.points);
+                    let mult = (0..arrangement.num_edges())
+                        .map(|e| arrangement.edge_curves(e).len())
+                        .max()
+                        .unwrap_or(0);
+                    assert_eq!(
+                        (
+                            counted.num_vertices(),
+                            counted.num_edges(),
+                            counted.num_faces(),
+                            counted.max_multiplicity()
+                        ),
+                        (
+                            arrangement.num_vertices(),
+                            arrangement.num_edges(),
+                            arrangement.num_faces(),
+                            mult
+                        ),
+                        "{name}: receiver {}",
+                        lr.polygon
+                    );
                 }
-                LinearArrangement::Omitted { conics, irrational } => {
+                LinearArrangement::Counted {
+                    conics, irrational, ..
+                } => {
                     assert!(!rational && conics + irrational > 0, "{name}");
                     assert!(lr.input_segments(&scene, &s.linear).is_none());
+                }
+                LinearArrangement::Omitted { failure, .. } => {
+                    panic!("{name}: receiver {} not counted: {failure:?}", lr.polygon)
                 }
             }
         }

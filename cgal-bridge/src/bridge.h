@@ -5,6 +5,7 @@
 namespace penumbra_cgal {
 struct ArrangementOut;
 struct PolygonsOut;
+struct ConicArrangementOut;
 
 ArrangementOut cgal_arrange_segments(const rust::Vec<rust::String> &segments,
                                      const rust::Vec<rust::String> &points);
@@ -12,4 +13,5 @@ ArrangementOut cgal_arrange_segments(const rust::Vec<rust::String> &segments,
 PolygonsOut cgal_lit_region(const rust::Vec<rust::String> &receiver,
                             const rust::Vec<rust::String> &occluders,
                             const rust::Vec<size_t> &occluder_sizes);
+ConicArrangementOut cgal_arrange_conics(const rust::Vec<rust::String> &arcs);
 } // namespace penumbra_cgal

@@ -11,6 +11,10 @@
 //! * [`arrange_segments`]: `Arrangement_2` of `Arr_segment_traits_2<Epeck>` with curve data
 //!   counting multiplicities (overlapping curves add), built by aggregate `insert` of all
 //!   segments and `insert_point` of the isolated points.
+//! * [`arrange_conics`]: `Arrangement_2` of `Arr_conic_traits_2` (CORE's exact algebraic
+//!   numbers; CGAL 5.5's `Curve_2` constructor from coefficients, orientation and ends) with
+//!   the same multiplicity data; arc ends given exactly as quadratic surds, vertices returned
+//!   as enclosing double intervals.
 //! * [`lit_region`]: the Atherton–Weiler–Greenberg baseline on one receiver — the receiver
 //!   polygon minus the union of the given occluder polygons, in a `Polygon_set_2<Epeck>`
 //!   (`join` of all occluders, `intersection` with the receiver, receiver `difference` that).
@@ -36,6 +40,23 @@ mod ffi {
         multiplicity: Vec<usize>,
     }
 
+    /// Flat result of a conic-arc arrangement.
+    struct ConicArrangementOut {
+        vertices: usize,
+        edges: usize,
+        faces: usize,
+        isolated: usize,
+        /// Per vertex: x_lo, x_hi, y_lo, y_hi (doubles enclosing the exact coordinates: CORE's
+        /// intervals widened by two ulps each way, see conic.cc).
+        boxes: Vec<f64>,
+        /// Per vertex: its degree.
+        degrees: Vec<usize>,
+        /// Per edge: the indices of its two end vertices.
+        edge_ends: Vec<usize>,
+        /// Per edge: the number of input arcs covering it.
+        multiplicity: Vec<usize>,
+    }
+
     /// Flat list of polygons with holes: rings of `"p/q"` coordinates (x, y, x, y, ...).
     struct PolygonsOut {
         coords: Vec<String>,
@@ -52,6 +73,8 @@ mod ffi {
             segments: &Vec<String>,
             points: &Vec<String>,
         ) -> Result<ArrangementOut>;
+
+        fn cgal_arrange_conics(arcs: &Vec<String>) -> Result<ConicArrangementOut>;
 
         fn cgal_lit_region(
             receiver: &Vec<String>,
@@ -197,6 +220,110 @@ pub fn arrange_segments(
     })
 }
 
+/// `a + b·√d` with rational `a`, `b`, `d >= 0` (canonical or plain `"p"`/`"p/q"` strings).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SurdStr {
+    /// Rational part.
+    pub a: RatStr,
+    /// Coefficient of the root.
+    pub b: RatStr,
+    /// Radicand.
+    pub d: RatStr,
+}
+
+/// A conic arc `r x² + s y² + t xy + u x + v y + w = 0` from `source` to `target`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ConicArcStr {
+    /// `[r, s, t, u, v, w]`.
+    pub coeffs: [RatStr; 6],
+    /// 1 counterclockwise, −1 clockwise, 0 a segment (`r = s = t = 0`).
+    pub orientation: i32,
+    /// `[x, y]` of the source.
+    pub source: [SurdStr; 2],
+    /// `[x, y]` of the target.
+    pub target: [SurdStr; 2],
+}
+
+/// A vertex of CGAL's conic arrangement.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConicVertex {
+    /// `[[x_lo, x_hi], [y_lo, y_hi]]`: doubles enclosing the exact coordinates.
+    pub bounds: [[f64; 2]; 2],
+    /// Number of incident edges.
+    pub degree: usize,
+}
+
+/// CGAL's arrangement of conic arcs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConicArrangementResult {
+    /// `number_of_vertices()`.
+    pub num_vertices: usize,
+    /// `number_of_edges()`.
+    pub num_edges: usize,
+    /// `number_of_faces()`, the unbounded face counted.
+    pub num_faces: usize,
+    /// `number_of_isolated_vertices()`.
+    pub num_isolated: usize,
+    /// Every vertex, in CGAL's iteration order.
+    pub vertices: Vec<ConicVertex>,
+    /// Every edge (indices into `vertices`, multiplicity), in CGAL's iteration order.
+    pub edges: Vec<Edge>,
+}
+
+/// CGAL's arrangement of conic arcs (each end must lie exactly on its conic, and hyperbolic
+/// or parabolic arcs be bounded; otherwise `Err`).
+pub fn arrange_conics(arcs: &[ConicArcStr]) -> Result<ConicArrangementResult, CgalError> {
+    let mut flat = Vec::with_capacity(19 * arcs.len());
+    for a in arcs {
+        for c in &a.coeffs {
+            check_rational(c)?;
+            flat.push(c.clone());
+        }
+        if !(-1..=1).contains(&a.orientation) {
+            return Err(CgalError(format!("orientation {}", a.orientation)));
+        }
+        flat.push(a.orientation.to_string());
+        for s in a.source.iter().chain(&a.target) {
+            for x in [&s.a, &s.b, &s.d] {
+                check_rational(x)?;
+                flat.push(x.clone());
+            }
+        }
+    }
+    let out = ffi::cgal_arrange_conics(&flat)?;
+    let n = out.degrees.len();
+    if out.boxes.len() != 4 * n
+        || out.edge_ends.len() != 2 * out.multiplicity.len()
+        || n != out.vertices
+        || out.multiplicity.len() != out.edges
+    {
+        return Err(CgalError("malformed conic arrangement output".into()));
+    }
+    let vertices = (0..n)
+        .map(|i| ConicVertex {
+            bounds: [
+                [out.boxes[4 * i], out.boxes[4 * i + 1]],
+                [out.boxes[4 * i + 2], out.boxes[4 * i + 3]],
+            ],
+            degree: out.degrees[i],
+        })
+        .collect();
+    let edges = (0..out.edges)
+        .map(|e| Edge {
+            ends: [out.edge_ends[2 * e], out.edge_ends[2 * e + 1]],
+            multiplicity: out.multiplicity[e],
+        })
+        .collect();
+    Ok(ConicArrangementResult {
+        num_vertices: out.vertices,
+        num_edges: out.edges,
+        num_faces: out.faces,
+        num_isolated: out.isolated,
+        vertices,
+        edges,
+    })
+}
+
 /// A polygon with holes: the outer boundary (counter-clockwise) and the holes (clockwise).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct PolygonWithHoles {
@@ -266,6 +393,58 @@ mod tests {
             .vertices
             .iter()
             .any(|v| v.point == p("1/1", "1/1") && v.degree == 4));
+    }
+
+    fn rat(v: &str) -> SurdStr {
+        SurdStr {
+            a: v.into(),
+            b: "0".into(),
+            d: "0".into(),
+        }
+    }
+
+    #[test]
+    fn a_unit_circle_of_two_arcs_and_a_diameter() {
+        // x² + y² − 1 = 0: right half counterclockwise from (0, −1) to (0, 1), left half
+        // counterclockwise from (0, 1) to (0, −1); the diameter y = 0 from (−2, 0) to (2, 0)
+        let circle = |src: (&str, &str), tgt: (&str, &str)| ConicArcStr {
+            coeffs: ["1", "1", "0", "0", "0", "-1"].map(String::from),
+            orientation: 1,
+            source: [rat(src.0), rat(src.1)],
+            target: [rat(tgt.0), rat(tgt.1)],
+        };
+        let diameter = ConicArcStr {
+            coeffs: ["0", "0", "0", "0", "1", "0"].map(String::from),
+            orientation: 0,
+            source: [rat("-2"), rat("0")],
+            target: [rat("2"), rat("0")],
+        };
+        let a = arrange_conics(&[
+            circle(("0", "-1"), ("0", "1")),
+            circle(("0", "1"), ("0", "-1")),
+            diameter,
+        ])
+        .unwrap();
+        assert_eq!((a.num_vertices, a.num_edges, a.num_faces), (6, 7, 3));
+        // an end off its conic is an error, not an abort
+        let off = circle(("0", "-1"), ("1", "1"));
+        assert!(arrange_conics(&[off]).is_err());
+        // an end at √2/2 on both axes, on the circle; the second arc runs counterclockwise
+        // from (0, 1) over (−1, 0), (0, −1) and (1, 0) there: CGAL's vertices are the arcs'
+        // ends and the ends of their x-monotone pieces, (±1, 0)
+        let h = SurdStr {
+            a: "0".into(),
+            b: "1/2".into(),
+            d: "2".into(),
+        };
+        let a = arrange_conics(&[circle(("0", "-1"), ("0", "1")), {
+            let mut c = circle(("0", "1"), ("0", "-1"));
+            c.target = [h.clone(), h];
+            c
+        }])
+        .unwrap();
+        assert_eq!((a.num_vertices, a.num_edges, a.num_faces), (5, 5, 2));
+        assert_eq!(a.edges.iter().filter(|e| e.multiplicity == 2).count(), 2);
     }
 
     #[test]

@@ -201,6 +201,80 @@ impl ParamCurve {
         [&self.lo, &self.hi]
     }
 
+    /// The support's implicit equation `r x² + s y² + t xy + u x + v y + w = 0` as
+    /// `[r, s, t, u, v, w]` (CGAL's conic order; `r = s = t = 0` for a segment).
+    pub fn implicit(&self) -> [Q; 6] {
+        if self.forms.len() == 1 {
+            let n = &self.forms[0];
+            return [
+                Q::zero(),
+                Q::zero(),
+                Q::zero(),
+                n[0].clone(),
+                n[1].clone(),
+                n[2].clone(),
+            ];
+        }
+        let [a, b, c] = [&self.forms[0], &self.forms[1], &self.forms[2]];
+        // (a·p)² − (b·p)(c·p) with p = (x, y, 1)
+        let sq = |i: usize, j: usize| {
+            let two = if i == j {
+                Q::one()
+            } else {
+                Q::from_i64_exact(2)
+            };
+            two * a[i].clone() * a[j].clone()
+                - if i == j {
+                    b[i].clone() * c[i].clone()
+                } else {
+                    b[i].clone() * c[j].clone() + b[j].clone() * c[i].clone()
+                }
+        };
+        [sq(0, 0), sq(1, 1), sq(0, 1), sq(0, 2), sq(1, 2), sq(2, 2)]
+    }
+
+    /// Which way the curve turns going from its `lo` end to its `hi` end: `Positive`
+    /// counterclockwise (to the left), `Negative` clockwise, `Zero` for a segment. A conic arc
+    /// turns one way throughout: the affine curvature's numerator `det(P, P', P'') / W³` is
+    /// `2 det(P₀, P₁, P₂) / W³` for `P = P₀ + P₁t + P₂t²`.
+    pub fn orientation(&self) -> Sign {
+        if self.forms.len() == 1 {
+            return Sign::Zero;
+        }
+        let coef = |k: usize| -> [Q; 3] {
+            [0, 1, 2].map(|i| self.h[i].coeffs().get(k).cloned().unwrap_or_else(Q::zero))
+        };
+        let det = dot(&coef(0), &cross(&coef(1), &coef(2)));
+        let w = Algebraic::from_surd(&self.lo).sign_of(&self.h[2]);
+        det.exact_sign().times(w)
+    }
+
+    /// The two ends `[x, y]` (at `lo`, at `hi`), exactly in the fields of the parameters.
+    pub fn ends(&self) -> [[Surd<Q>; 2]; 2] {
+        [&self.lo, &self.hi].map(|t| {
+            let p = self.at_surd(t);
+            let w = p[2].inv().expect("W has no root on the interval");
+            [p[0].clone() * w.clone(), p[1].clone() * w]
+        })
+    }
+
+    /// The parameters strictly inside the interval where a conic arc has a vertical tangent
+    /// (`dx/dt = (X'W − XW')/W² = 0`), increasing; none for a segment.
+    pub fn vertical_tangents(&self) -> Vec<Algebraic<Q>> {
+        if !self.is_conic() {
+            return Vec::new();
+        }
+        let [x, _, w] = &self.h;
+        let d = x.derivative().mul(w).sub(&x.mul(&w.derivative()));
+        if d.is_zero() {
+            return Vec::new();
+        }
+        Algebraic::real_roots_in(&d, &self.lo_a, &self.hi_a)
+            .into_iter()
+            .filter(|t| *t != self.lo_a && *t != self.hi_a)
+            .collect()
+    }
+
     /// `ℓ · P(t)` as a polynomial in `t`.
     fn form_along(&self, l: &[Q; 3]) -> Poly<Q> {
         self.h[0]
@@ -262,7 +336,14 @@ impl ParamCurve {
 
     /// Whether `u(α) = N(α)/D(α)` (with `D(α)` of sign `sd`, nonzero) is `>= s` (`upper`
     /// false) or `<= s` (`upper` true).
-    fn ratio_vs_surd(alpha: &Algebraic<Q>, n: &Poly<Q>, d: &Poly<Q>, sd: Sign, s: &Surd<Q>, upper: bool) -> bool {
+    fn ratio_vs_surd(
+        alpha: &Algebraic<Q>,
+        n: &Poly<Q>,
+        d: &Poly<Q>,
+        sd: Sign,
+        s: &Surd<Q>,
+        upper: bool,
+    ) -> bool {
         // sign of N − s·D = (N − a D) + (−b D)√d
         let u = n.sub(&d.scale(s.a()));
         let v = d.scale(&-s.b().clone());
@@ -275,13 +356,34 @@ impl ParamCurve {
     }
 }
 
-/// A vertex of a [`CurveArrangement`]: one curve and parameter that reach it.
+/// Options of [`CurveArrangement::build_with`].
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct CurveOptions {
+    /// Split conic arcs at their vertical tangents into x-monotone pieces, each split point a
+    /// vertex (CGAL's `Arrangement_2` semantics: its vertices include them). Each split adds
+    /// one vertex and one edge; the faces do not change.
+    pub x_monotone: bool,
+}
+
+/// Where a vertex of a [`CurveArrangement`] is given.
+#[derive(Clone, Debug)]
+pub enum VertexSite {
+    /// On this curve at this parameter (one of the curves through it).
+    OnCurve {
+        /// The curve.
+        curve: usize,
+        /// Its parameter there.
+        param: Algebraic<Q>,
+    },
+    /// An input point on no curve (an isolated vertex).
+    Isolated([Q; 2]),
+}
+
+/// A vertex of a [`CurveArrangement`].
 #[derive(Clone, Debug)]
 pub struct CurveVertex {
-    /// A curve through the vertex.
-    pub curve: usize,
-    /// Its parameter there.
-    pub param: Algebraic<Q>,
+    /// Where it is.
+    pub site: VertexSite,
     /// Number of arrangement edges at it.
     pub degree: usize,
 }
@@ -339,8 +441,18 @@ impl Dsu {
 type Event = (Algebraic<Q>, usize);
 
 impl CurveArrangement {
-    /// Builds the arrangement of `curves` (curve `i` of the input is curve `i` here).
-    pub fn build(curves: &[ParamCurve]) -> CurveArrangement {
+    /// Builds the arrangement of `curves` (curve `i` of the input is curve `i` here) and the
+    /// points `isolated` (each a vertex: isolated, or splitting the curves through it).
+    pub fn build(curves: &[ParamCurve], isolated: &[Point2<Q>]) -> CurveArrangement {
+        CurveArrangement::build_with(curves, isolated, &CurveOptions::default())
+    }
+
+    /// [`CurveArrangement::build`] with options.
+    pub fn build_with(
+        curves: &[ParamCurve],
+        isolated: &[Point2<Q>],
+        options: &CurveOptions,
+    ) -> CurveArrangement {
         let n = curves.len();
         let mut nodes = Dsu(Vec::new());
         let mut support = Dsu((0..n).collect());
@@ -350,6 +462,14 @@ impl CurveArrangement {
             let (a, b) = (nodes.add(), nodes.add());
             ends.push([a, b]);
             events.push(vec![(c.lo_a.clone(), a), (c.hi_a.clone(), b)]);
+        }
+        if options.x_monotone {
+            for (k, c) in curves.iter().enumerate() {
+                for t in c.vertical_tangents() {
+                    let v = nodes.add();
+                    events[k].push((t, v));
+                }
+            }
         }
         for i in 0..n {
             for j in i + 1..n {
@@ -388,6 +508,32 @@ impl CurveArrangement {
                 }
             }
         }
+        // input points: on the curves through them, or isolated
+        let mut point_nodes = Vec::with_capacity(isolated.len());
+        for p in isolated {
+            let node = nodes.add();
+            point_nodes.push(node);
+            let c = p.coords();
+            let hp = [c[0].clone(), c[1].clone(), Q::one()];
+            for (k, cv) in curves.iter().enumerate() {
+                let on = if cv.forms.len() == 1 {
+                    dot(&cv.forms[0], &hp).is_zero()
+                } else {
+                    let f = |i: usize| dot(&cv.forms[i], &hp);
+                    (f(0) * f(0) - f(1) * f(2)).is_zero()
+                };
+                if !on {
+                    continue;
+                }
+                let Some(u) = cv.param_of(&hp.clone().map(Surd::rational)) else {
+                    continue;
+                };
+                let ua = Algebraic::from_surd(&u);
+                if ua.cmp(&cv.lo_a) != Ordering::Less && ua.cmp(&cv.hi_a) != Ordering::Greater {
+                    events[k].push((ua, node));
+                }
+            }
+        }
         // sort each curve's points; equal parameters are one vertex
         let mut pieces: Vec<(usize, usize, usize, usize)> = Vec::new(); // (curve, k, a, b)
         let mut sorted: Vec<Vec<Event>> = Vec::with_capacity(n);
@@ -420,13 +566,34 @@ impl CurveArrangement {
                 let r = nodes.find(*v);
                 vid.entry(r).or_insert_with(|| {
                     vertices.push(CurveVertex {
-                        curve: c,
-                        param: p.clone(),
+                        site: VertexSite::OnCurve {
+                            curve: c,
+                            param: p.clone(),
+                        },
                         degree: 0,
                     });
                     vertices.len() - 1
                 });
             }
+        }
+        // isolated points (equal ones are one vertex)
+        let mut seen: HashMap<[Q; 2], usize> = HashMap::new();
+        for (p, &node) in isolated.iter().zip(&point_nodes) {
+            let r = nodes.find(node);
+            if vid.contains_key(&r) {
+                continue;
+            }
+            let c = p.coords().clone();
+            if let Some(&v) = seen.get(&c) {
+                vid.insert(r, v);
+                continue;
+            }
+            vertices.push(CurveVertex {
+                site: VertexSite::Isolated(c.clone()),
+                degree: 0,
+            });
+            seen.insert(c, vertices.len() - 1);
+            vid.insert(r, vertices.len() - 1);
         }
         // edges: pieces with the same support and ends are one edge (for conics, when the
         // one's midpoint lies on the other)
@@ -497,9 +664,10 @@ impl CurveArrangement {
     /// A rational box `[[x_lo, x_hi], [y_lo, y_hi]]` holding vertex `v`, of width at most
     /// `2^-bits` (relative to the coordinates' size when they exceed 1).
     pub fn vertex_box(&self, v: usize, bits: u32) -> [[Q; 2]; 2] {
-        let vx = &self.vertices[v];
-        let c = &self.curves[vx.curve];
-        let mut t = vx.param.clone();
+        let (c, mut t) = match &self.vertices[v].site {
+            VertexSite::OnCurve { curve, param } => (&self.curves[*curve], param.clone()),
+            VertexSite::Isolated(p) => return p.clone().map(|x| [x.clone(), x]),
+        };
         let tol = (0..bits).fold(Q::one(), |a, _| a / Q::from_i64_exact(2));
         loop {
             let (lo, hi) = t.bounds();
@@ -559,7 +727,12 @@ fn overlap_ends(
 }
 
 /// The root of `roots` equal to `N(α) / D(α)` (known to be one of them).
-fn match_root(alpha: &Algebraic<Q>, num: &Poly<Q>, den: &Poly<Q>, roots: &[Algebraic<Q>]) -> Algebraic<Q> {
+fn match_root(
+    alpha: &Algebraic<Q>,
+    num: &Poly<Q>,
+    den: &Poly<Q>,
+    roots: &[Algebraic<Q>],
+) -> Algebraic<Q> {
     for r in roots {
         if let Some(b) = r.as_rational() {
             if alpha.sign_of(&num.sub(&den.scale(b))) == Sign::Zero {
@@ -586,13 +759,15 @@ fn match_root(alpha: &Algebraic<Q>, num: &Poly<Q>, den: &Poly<Q>, roots: &[Algeb
             // α became rational: u(α) is rational, compare exactly
             let u = num.eval(t) / den.eval(t);
             let ua = Algebraic::Rational(u);
-            if let Some(r) = roots.iter().find(|r| r.cmp(&ua) == Ordering::Equal) {
+            if let Some(r) = roots.iter().find(|r| **r == ua) {
                 return r.clone();
             }
         }
         a.refine();
     }
-    panic!("internal: an intersection's parameter on the other curve was not found among its roots");
+    panic!(
+        "internal: an intersection's parameter on the other curve was not found among its roots"
+    );
 }
 
 /// Whether piece `k` of curve `c` (between its sorted points `k` and `k + 1`) is the same

@@ -6,7 +6,9 @@
 
 mod curves;
 
-pub use curves::{CurveArrangement, CurveEdge, CurveError, CurveVertex, ParamCurve};
+pub use curves::{
+    CurveArrangement, CurveEdge, CurveError, CurveOptions, CurveVertex, ParamCurve, VertexSite,
+};
 
 use crate::kernel::{orient2d, Point2};
 use crate::num::{div_decided, RationalBackend, Sign, Q};

@@ -2,11 +2,12 @@
 //! CGAL's answers read back exactly.
 
 use super::{awg, ArrangementSummary, Region};
+use crate::arrangement::{CurveArrangement, CurveOptions, ParamCurve};
 use crate::kernel::Point2;
-use crate::num::{parse_rational, to_ratio_string, Q};
+use crate::num::{parse_rational, to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::{PolygonId, Scene};
-pub use penumbra_cgal::CgalError;
-use penumbra_cgal::PointStr;
+pub use penumbra_cgal::{CgalError, ConicArrangementResult};
+use penumbra_cgal::{ConicArcStr, PointStr, SurdStr};
 
 /// A point as the bridge's strings.
 pub fn point_str(p: &Point2<Q>) -> PointStr {
@@ -93,4 +94,98 @@ pub fn awg_lit_region(
     r: PolygonId,
 ) -> Result<Option<Region>, CgalError> {
     Ok(awg_lit_rings(scene, light, r)?.map(|rings| Region::from_rings(&rings)))
+}
+
+fn surd_str(s: &Surd<Q>) -> SurdStr {
+    SurdStr {
+        a: to_ratio_string(s.a()),
+        b: to_ratio_string(s.b()),
+        d: to_ratio_string(s.d()),
+    }
+}
+
+/// CGAL's arrangement (conic traits over CORE) of the same curves as a
+/// [`CurveArrangement`]: each curve as its support's implicit equation, its orientation and its
+/// exact ends.
+pub fn conic_arrangement(curves: &[ParamCurve]) -> Result<ConicArrangementResult, CgalError> {
+    let arcs: Vec<ConicArcStr> = curves
+        .iter()
+        .map(|c| {
+            let [s, t] = c.ends();
+            ConicArcStr {
+                coeffs: c.implicit().map(|x| to_ratio_string(&x)),
+                orientation: c.orientation().as_i32(),
+                source: s.map(|x| surd_str(&x)),
+                target: t.map(|x| surd_str(&x)),
+            }
+        })
+        .collect();
+    penumbra_cgal::arrange_conics(&arcs)
+}
+
+/// Whether an exact interval `[lo, hi]` meets the double interval `[a, b]`.
+fn meets(lo: &Q, hi: &Q, ab: [f64; 2]) -> bool {
+    let (Some(a), Some(b)) = (Q::from_f64_exact(ab[0]), Q::from_f64_exact(ab[1])) else {
+        return true; // an infinite bound meets everything
+    };
+    lo <= &b && &a <= hi
+}
+
+/// Our counted arrangement of `curves` against CGAL's ([`conic_arrangement`]). CGAL's
+/// vertices include the points where its x-monotone pieces of a conic arc end, so ours is
+/// built with [`CurveOptions::x_monotone`]; then: the same V, E, F, the same multiset of edge
+/// multiplicities, and a one-to-one matching of vertices in which each of our exact vertex
+/// boxes (2⁻⁶⁰ wide) meets its CGAL vertex's double interval, with equal degrees. Returns our
+/// (x-monotone) arrangement; `Err` names the first difference or CGAL's error.
+pub fn compare_conic(curves: &[ParamCurve]) -> Result<CurveArrangement, String> {
+    let opts = CurveOptions { x_monotone: true };
+    let ours = CurveArrangement::build_with(curves, &[], &opts);
+    let cgal = conic_arrangement(curves).map_err(|e| e.to_string())?;
+    compare_counted(&ours, &cgal)?;
+    Ok(ours)
+}
+
+fn compare_counted(ours: &CurveArrangement, cgal: &ConicArrangementResult) -> Result<(), String> {
+    let ov = (ours.num_vertices(), ours.num_edges(), ours.num_faces());
+    let cv = (cgal.num_vertices, cgal.num_edges, cgal.num_faces);
+    if ov != cv {
+        return Err(format!("V E F: ours {ov:?}, CGAL {cv:?}"));
+    }
+    let mut om: Vec<usize> = ours.edges.iter().map(|e| e.curves.len()).collect();
+    let mut cm: Vec<usize> = cgal.edges.iter().map(|e| e.multiplicity).collect();
+    om.sort_unstable();
+    cm.sort_unstable();
+    if om != cm {
+        return Err(format!("edge multiplicities: ours {om:?}, CGAL {cm:?}"));
+    }
+    let mut taken = vec![false; cgal.vertices.len()];
+    for v in 0..ours.num_vertices() {
+        let b = ours.vertex_box(v, 60);
+        let hits: Vec<usize> = (0..cgal.vertices.len())
+            .filter(|&k| {
+                let cb = cgal.vertices[k].bounds;
+                meets(&b[0][0], &b[0][1], cb[0]) && meets(&b[1][0], &b[1][1], cb[1])
+            })
+            .collect();
+        let [k] = hits[..] else {
+            return Err(format!(
+                "our vertex {v} near {:?} meets {} CGAL vertices",
+                ours.vertex_f64(v),
+                hits.len()
+            ));
+        };
+        if taken[k] {
+            return Err(format!("CGAL vertex {k} matched twice"));
+        }
+        taken[k] = true;
+        if cgal.vertices[k].degree != ours.vertices[v].degree {
+            return Err(format!(
+                "vertex near {:?}: degree ours {}, CGAL {}",
+                ours.vertex_f64(v),
+                ours.vertices[v].degree,
+                cgal.vertices[k].degree
+            ));
+        }
+    }
+    Ok(())
 }

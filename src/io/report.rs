@@ -13,6 +13,7 @@ use crate::shadow::{
 };
 use crate::visibility::VertexKind;
 use serde_json::{json, Map, Value};
+use std::collections::BTreeMap;
 
 /// Upper bound on the distance between exact points and their f64 rendering, kept while
 /// writing.
@@ -276,7 +277,8 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         "critical_points": report_linear::critical_counts(&s.linear),
         "linear_arrangements": {
             "built": s.linear_receivers.iter().filter(|r| r.arrangement().is_some()).count(),
-            "omitted": s.linear_receivers.iter().filter(|r| r.arrangement().is_none()).count(),
+            "counted": s.linear_receivers.iter().filter(|r| matches!(r.outcome, LinearArrangement::Counted { .. })).count(),
+            "omitted": s.linear_receivers.iter().filter(|r| matches!(r.outcome, LinearArrangement::Omitted { .. })).count(),
         },
         "stabbers": s.linear.iter().map(|l| l.critical_stats.stabbers).sum::<usize>(),
         "conics": s.linear.iter().map(|l| l.stats.conics).sum::<usize>(),
@@ -330,7 +332,9 @@ fn counts(arr: &Arrangement) -> Value {
 }
 
 /// A receiver's `linear_arrangement`: the counts when built (plus `overlapping_edges`, the
-/// arrangement edges covered by two or more shadow edges), else why not.
+/// arrangement edges covered by two or more shadow edges); when counted (conic arcs, `Q(√D)`
+/// ends: `"built": false, "counted": true`) the same counts without faces' boundaries; else why
+/// not.
 fn linear_arrangement_json(lr: &LinearReceiver) -> Value {
     match &lr.outcome {
         LinearArrangement::Built { arrangement, .. } => {
@@ -342,11 +346,45 @@ fn linear_arrangement_json(lr: &LinearReceiver) -> Value {
                 .count());
             v
         }
-        LinearArrangement::Omitted { conics, irrational } => json!({
+        LinearArrangement::Counted {
+            arrangement,
+            conics,
+            irrational,
+            ..
+        } => {
+            let mut h = Map::new();
+            let mut degrees: BTreeMap<usize, usize> = BTreeMap::new();
+            for v in &arrangement.vertices {
+                *degrees.entry(v.degree).or_insert(0) += 1;
+            }
+            for (d, c) in degrees {
+                h.insert(d.to_string(), json!(c));
+            }
+            json!({
+                "built": false,
+                "counted": true,
+                "vertices": arrangement.num_vertices(),
+                "edges": arrangement.num_edges(),
+                "faces": arrangement.num_faces(),
+                "max_multiplicity": arrangement.max_multiplicity(),
+                "vertex_degrees": Value::Object(h),
+                "shadow_edges": lr.edges.len(),
+                "overlapping_edges": arrangement.edges.iter().filter(|e| e.curves.len() > 1).count(),
+                "conic_edges": conics,
+                "irrational_endpoint_edges": irrational,
+            })
+        }
+        LinearArrangement::Omitted {
+            conics,
+            irrational,
+            failure,
+        } => json!({
             "built": false,
+            "counted": false,
             "shadow_edges": lr.edges.len(),
             "conic_edges": conics,
             "irrational_endpoint_edges": irrational,
+            "failure": {"edge": failure.0, "reason": failure.1.to_string()},
         }),
     }
 }

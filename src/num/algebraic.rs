@@ -73,8 +73,8 @@ impl<R: RationalBackend> Algebraic<R> {
             stack.push((lo, m.clone()));
             stack.push((m, hi));
         }
-        out.sort_by(|a, b| a.cmp(b));
-        out.dedup_by(|a, b| a.cmp(b) == Ordering::Equal);
+        out.sort();
+        out.dedup_by(|a, b| *a == *b);
         out
     }
 
@@ -214,14 +214,12 @@ impl<R: RationalBackend> Algebraic<R> {
         }
     }
 
-    /// Exact comparison.
-    pub fn cmp(&self, o: &Algebraic<R>) -> Ordering {
+    /// Exact comparison (the [`Ord`] implementation).
+    fn compare(&self, o: &Algebraic<R>) -> Ordering {
         match (self, o) {
             (Algebraic::Rational(a), Algebraic::Rational(b)) => a.cmp(b),
             (Algebraic::Root { .. }, Algebraic::Rational(r)) => cmp_root_rational(self, r),
-            (Algebraic::Rational(r), Algebraic::Root { .. }) => {
-                cmp_root_rational(o, r).reverse()
-            }
+            (Algebraic::Rational(r), Algebraic::Root { .. }) => cmp_root_rational(o, r).reverse(),
             (
                 Algebraic::Root {
                     poly: p,
@@ -281,7 +279,11 @@ impl<R: RationalBackend> Algebraic<R> {
     /// # Panics
     /// When `o <= self`.
     pub fn rational_between(&self, o: &Algebraic<R>) -> R {
-        assert_eq!(self.cmp(o), Ordering::Less, "rational_between: not increasing");
+        assert_eq!(
+            self.cmp(o),
+            Ordering::Less,
+            "rational_between: not increasing"
+        );
         let (mut a, mut b) = (self.clone(), o.clone());
         loop {
             let (_, ah) = a.bounds();
@@ -295,6 +297,27 @@ impl<R: RationalBackend> Algebraic<R> {
             a.refine();
             b.refine();
         }
+    }
+}
+
+impl<R: RationalBackend> PartialEq for Algebraic<R> {
+    fn eq(&self, o: &Algebraic<R>) -> bool {
+        self.compare(o) == Ordering::Equal
+    }
+}
+
+impl<R: RationalBackend> Eq for Algebraic<R> {}
+
+impl<R: RationalBackend> PartialOrd for Algebraic<R> {
+    fn partial_cmp(&self, o: &Algebraic<R>) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// Exact: equal numbers compare `Equal` whatever their polynomials and intervals.
+impl<R: RationalBackend> Ord for Algebraic<R> {
+    fn cmp(&self, o: &Algebraic<R>) -> Ordering {
+        self.compare(o)
     }
 }
 
@@ -322,14 +345,18 @@ fn cmp_root_rational<R: RationalBackend>(a: &Algebraic<R>, r: &R) -> Ordering {
 
 /// A rational in `(lo, hi)` that is not a root of `p`, splitting the interval; roots hit on
 /// the way are recorded in `out` (they are rational).
-fn split_point<R: RationalBackend>(
-    p: &Poly<R>,
-    lo: &R,
-    hi: &R,
-    out: &mut Vec<Algebraic<R>>,
-) -> R {
+fn split_point<R: RationalBackend>(p: &Poly<R>, lo: &R, hi: &R, out: &mut Vec<Algebraic<R>>) -> R {
     let w = hi.clone() - lo.clone();
-    for (n, d) in [(1, 2), (1, 3), (2, 3), (1, 5), (2, 5), (3, 5), (4, 5), (1, 7)] {
+    for (n, d) in [
+        (1, 2),
+        (1, 3),
+        (2, 3),
+        (1, 5),
+        (2, 5),
+        (3, 5),
+        (4, 5),
+        (1, 7),
+    ] {
         let m = lo.clone() + w.clone() * R::from_ratio(n, d);
         if p.sign_at(&m) != Sign::Zero {
             return m;

@@ -17,9 +17,9 @@ pub use interval::Interval;
 pub use parse::{
     parse_rational, rational_from_f64, rational_from_json, NumberError, MAX_DIGITS, MAX_EXPONENT,
 };
+pub use poly::Poly;
 #[cfg(feature = "rug")]
 pub use rational::RugQ;
 pub use rational::{convert, div_decided, to_ratio_string, NumQ, RationalBackend, BACKEND, Q};
-pub use poly::Poly;
 pub use ring::{ExactRing, Ring, Sign};
 pub use surd::{cmp_surds, Surd};

@@ -119,7 +119,9 @@ impl<R: RationalBackend> Poly<R> {
     /// # Panics
     /// When `d` is the zero polynomial.
     pub fn div_rem(&self, d: &Poly<R>) -> (Poly<R>, Poly<R>) {
-        let dn = d.degree().expect("Poly::div_rem: division by the zero polynomial");
+        let dn = d
+            .degree()
+            .expect("Poly::div_rem: division by the zero polynomial");
         let lead = d.c[dn].clone();
         let mut r = self.c.clone();
         let mut q = vec![R::zero(); self.c.len().saturating_sub(dn)];

@@ -44,9 +44,9 @@
 //! sides of their common plane (the receiver is then seen from `L(t)` only exactly along the
 //! plane, through the closing gap, and the point-light edges miss it); degenerate families
 //! the property test finds failing (`tests/linear_light.rs`, the `known_gap_*` tests: solids
-//! in contact, a light lying in polygon planes all along, slivers between aligned boxes); the receiver
-//! arrangements of conic arcs and of segments with endpoints in `Q(√D)`
-//! (the rational ones: [`super::linear_receivers`]).
+//! in contact, a light lying in polygon planes all along, slivers between aligned boxes); face boundaries of the
+//! receiver arrangements with conic arcs or `Q(√D)` ends (they are counted exactly, not yet
+//! built as faces: [`super::linear_receivers`]).
 
 use super::limit::{end_edges, trace_limit};
 use super::point::{shadow_edges, ShadowEdge};
@@ -56,7 +56,7 @@ use crate::kernel::{
     is_zero_vec, point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line,
     Plane, Point3,
 };
-use crate::num::{cmp_surds, ExactRing, Ring, Sign, Surd, Q};
+use crate::num::{cmp_surds, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
 use crate::visibility::{
     critical_points_sweep, rational_between, CriticalKind, CriticalPoint, CriticalStats,
@@ -155,6 +155,33 @@ impl TracedEdge {
         traced_point(scene, &self.generator, self.receiver, &eye, |q: &Q| {
             q.clone()
         })
+    }
+
+    /// The trace as homogeneous polynomials in the light's parameter: the point traced at
+    /// `L(t)` is `X(t) / W(t)` (`X` three coordinates), for every `t` where `W(t) ≠ 0` —
+    /// `X = l·(n·d) + d·(offset − n·l)`, `W = n·d` with `l = L(t)`, `d` the ray's direction and
+    /// `n · x = offset` the receiver's plane: degree ≤ 2 for a vertex, ≤ 3 for two edges
+    /// (common factors not removed). `None` if `scene` does not hold this edge's light.
+    pub fn trace_polys(&self, scene: &Scene) -> Option<([Poly<Q>; 3], Poly<Q>)> {
+        let Some(Light::Linear([a, b])) = scene.lights.get(self.light) else {
+            return None;
+        };
+        let poly = &scene.polygons[self.receiver];
+        let ts: Vec<Q> = (0..4).map(Q::from_i64_exact).collect();
+        let mut xs: [Vec<Q>; 3] = Default::default();
+        let mut ws = Vec::new();
+        for t in &ts {
+            let l = lerp_q(a.coords(), b.coords(), t);
+            let d = trace_dir(scene, &self.generator, &l, |q: &Q| q.clone());
+            let w = vec3::dot(&poly.normal, &d);
+            let s = poly.offset.clone() - vec3::dot(&poly.normal, &l);
+            for k in 0..3 {
+                xs[k].push(l[k].clone() * w.clone() + d[k].clone() * s.clone());
+            }
+            ws.push(w);
+        }
+        let x = xs.map(|v| Poly::interpolate(&ts, &v));
+        Some((x, Poly::interpolate(&ts, &ws)))
     }
 }
 
@@ -281,16 +308,16 @@ fn on_plane<F: ExactRing>(
     Some([0, 1, 2].map(|k| l[k].clone() + s.clone() * dir[k].clone()))
 }
 
-/// The point traced by `g` on polygon `p`'s plane when the eye is at `l`.
-fn traced_point<F: ExactRing>(
+/// The direction of the ray from the eye at `l` through what `g` is: the vertex, or the
+/// line meeting both edges.
+fn trace_dir<F: ExactRing>(
     scene: &Scene,
     g: &TraceGenerator,
-    p: PolygonId,
     l: &[F; 3],
     lift: impl Fn(&Q) -> F + Copy,
-) -> Option<[F; 3]> {
+) -> [F; 3] {
     let pt = |v: VertexId| scene.vertices[v].coords().clone().map(|c| lift(&c));
-    let dir = match g {
+    match g {
         TraceGenerator::Vertex(v) => vec3::sub(&pt(*v), l),
         TraceGenerator::Edges([e2, e3]) => {
             // the line through l meeting both edges: the two planes through l and an edge meet
@@ -301,7 +328,18 @@ fn traced_point<F: ExactRing>(
             };
             vec3::cross(&plane_normal(*e2), &plane_normal(*e3))
         }
-    };
+    }
+}
+
+/// The point traced by `g` on polygon `p`'s plane when the eye is at `l`.
+fn traced_point<F: ExactRing>(
+    scene: &Scene,
+    g: &TraceGenerator,
+    p: PolygonId,
+    l: &[F; 3],
+    lift: impl Fn(&Q) -> F + Copy,
+) -> Option<[F; 3]> {
+    let dir = trace_dir(scene, g, l, lift);
     if dir.iter().all(|c| c.is_zero()) {
         return None;
     }

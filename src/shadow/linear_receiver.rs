@@ -3,17 +3,17 @@
 //! edges cast at planar critical points and at touch points — with overlaps merged and counted (the planar edges
 //! of one face critical point always overlap).
 //!
-//! Built exactly when every one of those edges is a segment with rational endpoints, which is
-//! the case whenever the receiver's traces start and end at rational critical parameters (EV
-//! events, planar critical points, the light's ends) and no apparent vertex casts a conic
-//! there. A receiver with a conic arc or an endpoint in `Q(√D)` (an EEE event) keeps
-//! [`LinearArrangement::Omitted`]: the arrangement of conic arcs and of segments with
-//! algebraic endpoints is not built yet (issue 4). Faces are not labelled by what part of the
-//! light they see yet.
+//! When every one of those edges is a segment with rational endpoints (the receiver's traces
+//! start and end at rational critical parameters — EV events, planar critical points, the
+//! light's ends — and no apparent vertex casts a conic there) the arrangement is built in full
+//! ([`LinearArrangement::Built`]: faces, point location, what each face sees). Otherwise —
+//! conic arcs, or ends in `Q(√D)` at EEE events — it is built exactly in the edges' own
+//! parameters and counted ([`LinearArrangement::Counted`], [`CurveArrangement`]): vertices,
+//! edges, faces, multiplicities and degrees, not yet face boundaries (issue 4).
 
 use super::linear::{LinearShadows, TraceCurve};
 use super::point::ShadowEdge;
-use crate::arrangement::Arrangement;
+use crate::arrangement::{Arrangement, CurveArrangement, CurveError, ParamCurve};
 use crate::kernel::{dominant_axis, drop_axis, Point2};
 use crate::num::{Surd, Q};
 use crate::scene::{PolygonId, Scene};
@@ -66,12 +66,28 @@ pub enum LinearArrangement {
         /// Number of boundary edges.
         n_boundary: usize,
     },
-    /// Not built: some edges are conic arcs or have endpoints with irrational coordinates.
+    /// Some edges are conic arcs or have endpoints with irrational coordinates: the exact
+    /// arrangement of the same curves (the boundary, then the edges; zero-length edges as
+    /// points), counted in the curves' parameters; no face boundaries yet.
+    Counted {
+        /// The counted arrangement.
+        arrangement: Box<CurveArrangement>,
+        /// The input of each of its curves ([`ReceiverCurves::inputs`]).
+        curve_inputs: Vec<usize>,
+        /// Edges on conic arcs.
+        conics: usize,
+        /// Straight edges with an endpoint in `Q(√D)`, `D` not a square.
+        irrational: usize,
+    },
+    /// Not built: a traced edge's map is not a segment or conic arc of this plane (its
+    /// reason), which the pipeline does not produce; kept as a value, not a panic.
     Omitted {
         /// Edges on conic arcs.
         conics: usize,
         /// Straight edges with an endpoint in `Q(√D)`, `D` not a square.
         irrational: usize,
+        /// Which edge (index into [`LinearReceiver::edges`]) and why.
+        failure: (usize, CurveError),
     },
 }
 
@@ -125,8 +141,20 @@ impl LinearReceiver {
     pub fn arrangement(&self) -> Option<&Arrangement> {
         match &self.outcome {
             LinearArrangement::Built { arrangement, .. } => Some(arrangement),
-            LinearArrangement::Omitted { .. } => None,
+            _ => None,
         }
+    }
+
+    /// The curves of this receiver's arrangement as [`ParamCurve`]s — boundary, then edges, traced
+    /// edges as their maps in the light's parameter — whether or not the arrangement is built
+    /// from segments (an independent route to the same arrangement); `Err` names the first
+    /// edge that is not a curve of the plane.
+    pub fn curves(
+        &self,
+        scene: &Scene,
+        linear: &[LinearShadows],
+    ) -> Result<ReceiverCurves, (usize, CurveError)> {
+        curves_of(scene, linear, self.polygon, self.axis, &self.edges)
     }
 
     /// The segments the arrangement was built from (boundary, then edges), when built.
@@ -196,6 +224,27 @@ fn rational_segment(
     }
 }
 
+/// The edge as a curve of the receiver's plane with coordinate `k` dropped: a rational
+/// segment, or a traced edge's map in the light's parameter over its interval.
+pub fn edge_curve(
+    scene: &Scene,
+    linear: &[LinearShadows],
+    e: &LinearEdgeRef,
+    k: usize,
+) -> Result<ParamCurve, CurveError> {
+    if let LinearEdgeRef::Traced { light, index } = *e {
+        let t = &linear[light].traced[index];
+        let (x, w) = t.trace_polys(scene).ok_or(CurveError::Constant)?;
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let [x0, x1, x2] = x;
+        let mut x = [Some(x0), Some(x1), Some(x2)];
+        let (xi, xj) = (x[i].take().expect("i != j"), x[j].take().expect("i != j"));
+        return ParamCurve::new([xi, xj, w], t.interval[0].clone(), t.interval[1].clone());
+    }
+    let s = rational_segment(linear, e, k).expect("rational unless traced");
+    ParamCurve::segment(&s[0], &s[1])
+}
+
 /// The linear lights' arrangement of every receiver that has linear-light shadow edges, in
 /// polygon order (effects on demand: receivers without any are skipped).
 pub fn linear_receivers(scene: &Scene, linear: &[LinearShadows]) -> Vec<LinearReceiver> {
@@ -247,7 +296,7 @@ pub fn linear_receivers(scene: &Scene, linear: &[LinearShadows]) -> Vec<LinearRe
                     n_boundary,
                 }
             } else {
-                LinearArrangement::Omitted { conics, irrational }
+                counted(scene, linear, polygon, axis, &edges, conics, irrational)
             };
             LinearReceiver {
                 polygon,
@@ -257,4 +306,75 @@ pub fn linear_receivers(scene: &Scene, linear: &[LinearShadows]) -> Vec<LinearRe
             }
         })
         .collect()
+}
+
+/// The curves of a receiver's arrangement ([`LinearReceiver::curves`]).
+#[derive(Clone, Debug)]
+pub struct ReceiverCurves {
+    /// The boundary's segments, then the edges' curves.
+    pub curves: Vec<ParamCurve>,
+    /// For each curve, its input: `i < n_boundary` a boundary edge, else edge `i − n_boundary`.
+    pub inputs: Vec<usize>,
+    /// Rational edges of length zero (points, not curves).
+    pub points: Vec<Point2<Q>>,
+}
+
+/// The curves of a receiver's arrangement: its boundary, then its edges' curves
+/// ([`edge_curve`]); the first edge that is not a curve, with why.
+fn curves_of(
+    scene: &Scene,
+    linear: &[LinearShadows],
+    polygon: PolygonId,
+    axis: usize,
+    edges: &[LinearEdgeRef],
+) -> Result<ReceiverCurves, (usize, CurveError)> {
+    let boundary = boundary(scene, polygon, axis);
+    let nb = boundary.len();
+    let mut out = ReceiverCurves {
+        curves: Vec::with_capacity(nb + edges.len()),
+        inputs: Vec::with_capacity(nb + edges.len()),
+        points: Vec::new(),
+    };
+    for (i, s) in boundary.iter().enumerate() {
+        out.curves
+            .push(ParamCurve::segment(&s[0], &s[1]).expect("a polygon's edges have length"));
+        out.inputs.push(i);
+    }
+    for (i, e) in edges.iter().enumerate() {
+        if let Some(s) = rational_segment(linear, e, axis) {
+            if s[0] == s[1] {
+                out.points.push(s[0].clone());
+                continue;
+            }
+        }
+        out.curves
+            .push(edge_curve(scene, linear, e, axis).map_err(|err| (i, err))?);
+        out.inputs.push(nb + i);
+    }
+    Ok(out)
+}
+
+/// The counted arrangement of a receiver's boundary and edges (some not rational segments).
+fn counted(
+    scene: &Scene,
+    linear: &[LinearShadows],
+    polygon: PolygonId,
+    axis: usize,
+    edges: &[LinearEdgeRef],
+    conics: usize,
+    irrational: usize,
+) -> LinearArrangement {
+    match curves_of(scene, linear, polygon, axis, edges) {
+        Ok(c) => LinearArrangement::Counted {
+            arrangement: Box::new(CurveArrangement::build(&c.curves, &c.points)),
+            curve_inputs: c.inputs,
+            conics,
+            irrational,
+        },
+        Err(failure) => LinearArrangement::Omitted {
+            conics,
+            irrational,
+            failure,
+        },
+    }
 }

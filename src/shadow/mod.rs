@@ -30,7 +30,9 @@ pub use linear::{
     linear_light_shadows, on_conic, LinearShadows, LinearStats, PlanarEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge,
 };
-pub use linear_receiver::{linear_receivers, LinearArrangement, LinearEdgeRef, LinearReceiver};
+pub use linear_receiver::{
+    edge_curve, linear_receivers, LinearArrangement, LinearEdgeRef, LinearReceiver, ReceiverCurves,
+};
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
 pub use receiver::{degree_histogram, LightView, ReceiverArrangement, ReceiverFace};
 pub use touch::TouchEdge;

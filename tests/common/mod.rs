@@ -1,6 +1,7 @@
 //! Helpers shared by integration tests.
 pub mod backproj;
 pub mod cli;
+pub mod curve_oracle;
 pub mod kernel_inputs;
 pub mod mirror;
 pub mod raycast;
