@@ -336,3 +336,37 @@ fn counted_arrangements_agree_with_sympy() {
     }
     assert!(checked >= 5, "only {checked} counted receivers");
 }
+
+/// `penumbra arrange` with arcs: the circle of two halves and its diameter (hand-derived
+/// V 6, E 7, F 3), and a bad arc (exit code 2, a message).
+#[test]
+fn the_arrange_command_takes_arcs() {
+    use crate::common::cli::{penumbra, tmp};
+    let f = tmp("arcs", "circle.json");
+    std::fs::write(
+        &f,
+        r#"{"segments": [[[-2, 0], [2, 0]]], "arcs": [
+            {"x": [1, 0, -1], "y": [0, 2], "w": [1, 0, 1], "t": [-1, 1]},
+            {"x": [-1, 0, 1], "y": [0, 2], "w": [1, 0, 1], "t": ["-1", "1"]}]}"#,
+    )
+    .unwrap();
+    let (code, out, _) = penumbra(&["arrange", f.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(
+        (
+            v["ours"]["vertices"].as_u64(),
+            v["ours"]["edges"].as_u64(),
+            v["ours"]["faces"].as_u64()
+        ),
+        (Some(6), Some(7), Some(3))
+    );
+    std::fs::write(
+        &f,
+        r#"{"arcs": [{"x": [1], "y": [2], "w": [1], "t": [0, 1]}]}"#,
+    )
+    .unwrap();
+    let (code, _, err) = penumbra(&["arrange", f.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("constant"), "{err}");
+}
