@@ -181,3 +181,22 @@ fn interval_sign_of_exact_zero() {
     let hi = NumQ::from_f64_exact(t.hi()).unwrap();
     assert!(lo <= ex && ex <= hi);
 }
+
+proptest! {
+    /// `enclose` holds the value and is tight: a point exactly when the value is a double,
+    /// else two neighbouring doubles around it (checked exactly), in both backends.
+    #[test]
+    fn enclosures_are_tight(n in -(1i64 << 62)..(1i64 << 62), d in 1i64..(1i64 << 56), small in any::<bool>()) {
+        let (n, d) = if small { (n >> 20, (d >> 20).max(1)) } else { (n, d) };
+        let x = Q::from_ratio(n, d);
+        for (lo, hi) in [x.enclose(), convert::<Q, NumQ>(&x).enclose()] {
+            let (l, h) = (Q::from_f64_exact(lo).unwrap(), Q::from_f64_exact(hi).unwrap());
+            prop_assert!(l <= x && x <= h, "{} not in [{}, {}]", x, lo, hi);
+            if lo == hi {
+                prop_assert_eq!(l, x.clone());
+            } else {
+                prop_assert_eq!(lo.next_up(), hi, "{} loose: [{}, {}]", x, lo, hi);
+            }
+        }
+    }
+}

@@ -69,9 +69,16 @@ pub trait RationalBackend:
             None
         }
     }
-    /// An f64 interval `[lo, hi]` guaranteed to contain the value.
+    /// An f64 interval `[lo, hi]` guaranteed to contain the value: `[f, f]` when the nearest
+    /// double `f` is the value, else `f` and its neighbour on the value's side.
     fn enclose(&self) -> (f64, f64) {
-        let f = self.to_f64();
+        enclose_around(self, self.to_f64())
+    }
+}
+
+/// The enclosure of `x` around its nearest double `f` (exact comparison).
+fn enclose_around<R: RationalBackend>(x: &R, f: f64) -> (f64, f64) {
+    {
         if !f.is_finite() {
             return if f > 0.0 {
                 (f64::MAX, f64::INFINITY)
@@ -79,8 +86,8 @@ pub trait RationalBackend:
                 (f64::NEG_INFINITY, -f64::MAX)
             };
         }
-        match Self::from_f64_exact(f) {
-            Some(e) => match e.cmp(self) {
+        match R::from_f64_exact(f) {
+            Some(e) => match e.cmp(x) {
                 Ordering::Equal => (f, f),
                 Ordering::Less => (f, f.next_up()),
                 Ordering::Greater => (f.next_down(), f),
@@ -88,6 +95,22 @@ pub trait RationalBackend:
             None => (f.next_down(), f.next_up()),
         }
     }
+}
+
+/// `a · b = p + e` exactly, `p` the rounded product (Dekker's algorithm with Veltkamp's split;
+/// exact when nothing overflows or underflows, as for the moderate magnitudes it is used on).
+#[cfg_attr(not(feature = "rug"), allow(dead_code))]
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let split = |x: f64| {
+        let c = 134_217_729.0 * x; // 2^27 + 1
+        let hi = c - (c - x);
+        (hi, x - hi)
+    };
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    let e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    (p, e)
 }
 
 /// `a / b` where the caller's predicate decisions imply `b != 0`.
@@ -291,6 +314,11 @@ mod rug_impl {
             if n.significant_bits() <= 53 && d.is_power_of_two() {
                 return Rational::to_f64(self); // a dyadic of 53 bits: exact (up to underflow)
             }
+            if n.significant_bits() <= 53 && d.significant_bits() <= 53 {
+                // both exact as doubles: IEEE division rounds the exact quotient to nearest,
+                // ties to even
+                return n.to_f64() / d.to_f64();
+            }
             let neg = n.cmp0() == Ordering::Less;
             let n = n.clone().abs();
             let shift = 65 - (n.significant_bits() as i64 - d.significant_bits() as i64);
@@ -310,6 +338,30 @@ mod rug_impl {
             } else {
                 f
             }
+        }
+        fn enclose(&self) -> (f64, f64) {
+            let (n, d) = (self.numer(), self.denom());
+            if n.cmp0() != Ordering::Equal
+                && n.significant_bits() <= 53
+                && d.significant_bits() <= 53
+            {
+                let (nf, df) = (n.to_f64(), d.to_f64()); // exact
+                let f = nf / df; // nearest
+                                 // the sign of f·df − nf, exactly: f·df = p + e (Dekker), and p − nf is exact
+                                 // (Sterbenz: p is within a factor 1 ± 2⁻⁵² of nf); the rounded sum of the two
+                                 // exact terms has the sign of their exact sum
+                let (p, e) = super::two_prod(f, df);
+                let r = (p - nf) + e;
+                return if r > 0.0 {
+                    (f.next_down(), f)
+                } else if r < 0.0 {
+                    (f, f.next_up())
+                } else {
+                    (f, f)
+                };
+            }
+            let f = RationalBackend::to_f64(self);
+            super::enclose_around(self, f)
         }
         fn sqrt_exact(&self) -> Option<Self> {
             if self.cmp0() == Ordering::Less {
