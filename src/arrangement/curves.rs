@@ -275,6 +275,36 @@ impl ParamCurve {
             .collect()
     }
 
+    /// A box `[x_lo, x_hi, y_lo, y_hi]` of doubles holding the whole curve (interval Horner
+    /// over four pieces of an interval holding `[lo, hi]`, outward), or `None` when `W` may
+    /// vanish on a piece. A filter only: disjoint boxes mean no common point.
+    fn bbox(&self) -> Option<[f64; 4]> {
+        let (a, _) = self.lo_a.bounds();
+        let (_, b) = self.hi_a.bounds();
+        let mut out = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        let step = (b - a.clone()) / Q::from_i64_exact(4);
+        for k in 0..4 {
+            let s0 = a.clone() + step.clone() * Q::from_i64_exact(k);
+            let s1 = s0.clone() + step.clone();
+            let w = self.h[2].enclose(&s0, &s1);
+            let (sl, sh) = (w.0.exact_sign(), w.1.exact_sign());
+            if sl == Sign::Zero || sl != sh {
+                return None;
+            }
+            for (i, p) in self.h[..2].iter().enumerate() {
+                let [l, h] = quotient_box(&p.enclose(&s0, &s1), &w);
+                out[2 * i] = out[2 * i].min(l.enclose().0);
+                out[2 * i + 1] = out[2 * i + 1].max(h.enclose().1);
+            }
+        }
+        Some(out)
+    }
+
     /// `ℓ · P(t)` as a polynomial in `t`.
     fn form_along(&self, l: &[Q; 3]) -> Poly<Q> {
         self.h[0]
@@ -471,8 +501,16 @@ impl CurveArrangement {
                 }
             }
         }
+        let boxes: Vec<Option<[f64; 4]>> = curves.iter().map(ParamCurve::bbox).collect();
+        let apart = |a: &Option<[f64; 4]>, b: &Option<[f64; 4]>| match (a, b) {
+            (Some(a), Some(b)) => a[1] < b[0] || b[1] < a[0] || a[3] < b[2] || b[3] < a[2],
+            _ => false,
+        };
         for i in 0..n {
             for j in i + 1..n {
+                if apart(&boxes[i], &boxes[j]) {
+                    continue;
+                }
                 let (ci, cj) = (&curves[i], &curves[j]);
                 let f = ci.implicit_of(cj);
                 if f.is_zero() {
