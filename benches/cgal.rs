@@ -3,6 +3,8 @@
 //!   with multiplicity curve data, on random segment sets with many crossings and overlaps
 //!   (10^3, 10^4; 10^5 with `PENUMBRA_BENCH_BIG=1`) and on the receivers' segment sets
 //!   (boundary + shadow edges) of the box-stack grid;
+//! * conic-arc arrangements: the linear lights' counted receivers, ours (`CurveArrangement`)
+//!   vs CGAL's `Arr_conic_traits_2` over CORE;
 //! * point-light shadows (`point_light_shadows`, one thread) vs the Atherton–Weiler–Greenberg
 //!   baseline (our exact projections + CGAL `Polygon_set_2` per receiver and light).
 //!
@@ -148,6 +150,78 @@ fn arrangements(c: &mut Criterion) {
     g.finish();
 }
 
+/// Conic-arc arrangements: the counted receivers (conic arcs, `Q(√D)` ends) of linear-light
+/// scenes, ours (`CurveArrangement`, split x-monotone as CGAL's) vs CGAL's `Arr_conic_traits_2`
+/// over CORE; each set checked to agree first (sets CGAL fails on are left out and counted).
+fn conic_arrangements(c: &mut Criterion) {
+    use penumbra::arrangement::{CurveArrangement, CurveOptions, ParamCurve};
+    use penumbra::scene::grid::{box_stack_linear_benchmark, boxes_under_linear_light};
+    use penumbra::shadow::{linear_light_shadows, linear_receivers, LinearArrangement};
+    let mut g = c.benchmark_group("cgal/conic_arrangements");
+    g.sample_size(10)
+        .measurement_time(Duration::from_secs(5))
+        .warm_up_time(Duration::from_millis(500));
+    let scenes = [
+        (
+            "box-stack linear N=1",
+            box_stack_linear_benchmark(&box_stack::box_stack_obj(), 1).expect("valid grid"),
+        ),
+        (
+            "3x3 boxes",
+            boxes_under_linear_light(3).expect("valid grid"),
+        ),
+        (
+            "4x4 boxes",
+            boxes_under_linear_light(4).expect("valid grid"),
+        ),
+    ];
+    let opts = CurveOptions { x_monotone: true };
+    for (name, scene) in &scenes {
+        let l = linear_light_shadows(scene, 0).unwrap();
+        let mut sets: Vec<Vec<ParamCurve>> = Vec::new();
+        let mut failed = 0;
+        for r in linear_receivers(scene, std::slice::from_ref(&l)) {
+            if !matches!(r.outcome, LinearArrangement::Counted { .. }) {
+                continue;
+            }
+            let curves = r.curves(scene, std::slice::from_ref(&l)).unwrap();
+            if !curves.points.is_empty() {
+                continue;
+            }
+            match cg::compare_conic(&curves.curves) {
+                Ok(_) => sets.push(curves.curves),
+                Err(e) if e.starts_with("CGAL") => failed += 1,
+                Err(e) => panic!("{name}: {e}"),
+            }
+        }
+        let total: usize = sets.iter().map(Vec::len).sum();
+        let conics: usize = sets.iter().flatten().filter(|c| c.is_conic()).count();
+        eprintln!(
+            "{name}: {} counted receivers agree ({total} curves, {conics} conic arcs); \
+             CGAL failed on {failed}",
+            sets.len()
+        );
+        if sets.is_empty() {
+            continue;
+        }
+        g.bench_with_input(BenchmarkId::new("ours", total), &sets, |b, sets| {
+            b.iter(|| {
+                sets.iter()
+                    .map(|s| CurveArrangement::build_with(s, &[], &opts).num_faces())
+                    .sum::<usize>()
+            })
+        });
+        g.bench_with_input(BenchmarkId::new("cgal", total), &sets, |b, sets| {
+            b.iter(|| {
+                sets.iter()
+                    .map(|s| cg::conic_arrangement(s).unwrap().num_faces)
+                    .sum::<usize>()
+            })
+        });
+    }
+    g.finish();
+}
+
 /// The AWG baseline for every point light and receiver: lit rings per (light, receiver).
 fn awg_all(scene: &Scene) -> usize {
     let mut n = 0;
@@ -204,5 +278,5 @@ fn shadows(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, arrangements, shadows);
+criterion_group!(benches, arrangements, conic_arrangements, shadows);
 criterion_main!(benches);
