@@ -5,10 +5,10 @@
 //! Curves with irrational ends and conic arcs: [`CurveArrangement`] (counted exactly, `curves`).
 
 mod curves;
+mod param_curve;
 
-pub use curves::{
-    CurveArrangement, CurveEdge, CurveError, CurveOptions, CurveVertex, ParamCurve, VertexSite,
-};
+pub use curves::{CurveArrangement, CurveEdge, CurveOptions, CurveVertex, VertexSite};
+pub use param_curve::{CurveError, ParamCurve};
 
 use crate::kernel::{orient2d, Point2};
 use crate::num::{div_decided, RationalBackend, Sign, Q};
