@@ -33,6 +33,12 @@ fn main() {
     for s in &sources {
         println!("cargo:rerun-if-changed={}", s.display());
     }
-    println!("cargo:rerun-if-changed=src/bridge.h");
+    // every header (bridge.h, exact.h, arr_out.h): a change must rebuild the C++
+    for e in std::fs::read_dir("src").expect("src/") {
+        let p = e.expect("dir entry").path();
+        if p.extension().is_some_and(|e| e == "h") {
+            println!("cargo:rerun-if-changed={}", p.display());
+        }
+    }
     println!("cargo:rerun-if-changed=src/lib.rs");
 }

@@ -1,6 +1,7 @@
 // CGAL Arrangement_2 of segments with curve data counting multiplicities (as in CGAL's
 // construction test): overlapping curves merge by adding their counts.
 #include "exact.h"
+#include "arr_out.h"
 
 #include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
@@ -53,11 +54,7 @@ ArrangementOut cgal_arrange_segments(const rust::Vec<rust::String> &segments,
     out.coords.push_back(rust::String(yd));
     out.degrees.push_back(v->degree());
   }
-  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    out.edge_ends.push_back(index.at(&*e->source()));
-    out.edge_ends.push_back(index.at(&*e->target()));
-    out.multiplicity.push_back(e->curve().data());
-  }
+  write_edges(arr, index, out.edge_ends, out.multiplicity);
   return out;
 }
 } // namespace penumbra_cgal

@@ -13,6 +13,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "arr_out.h"
+
 #include "penumbra-cgal/src/lib.rs.h"
 
 namespace penumbra_cgal {
@@ -108,11 +110,7 @@ ConicArrangementOut cgal_arrange_conics(const rust::Vec<rust::String> &arcs) {
     out.boxes.push_back(y.second);
     out.degrees.push_back(v->degree());
   }
-  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    out.edge_ends.push_back(index.at(&*e->source()));
-    out.edge_ends.push_back(index.at(&*e->target()));
-    out.multiplicity.push_back(e->curve().data());
-  }
+  write_edges(arr, index, out.edge_ends, out.multiplicity);
   return out;
 }
 } // namespace penumbra_cgal

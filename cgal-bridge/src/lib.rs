@@ -178,6 +178,18 @@ fn flatten<'a>(pts: impl Iterator<Item = &'a PointStr>) -> Result<Vec<String>, C
     Ok(v)
 }
 
+/// Edges from the bridge's flat lists: end vertex pairs and multiplicities.
+fn edges(ends: &[usize], multiplicity: &[usize]) -> Vec<Edge> {
+    multiplicity
+        .iter()
+        .enumerate()
+        .map(|(e, &m)| Edge {
+            ends: [ends[2 * e], ends[2 * e + 1]],
+            multiplicity: m,
+        })
+        .collect()
+}
+
 /// CGAL's arrangement of `segments` (endpoints must differ; a zero-length segment is an
 /// error) and isolated `points`.
 pub fn arrange_segments(
@@ -204,12 +216,7 @@ pub fn arrange_segments(
             degree: out.degrees[i],
         })
         .collect();
-    let edges = (0..out.edges)
-        .map(|e| Edge {
-            ends: [out.edge_ends[2 * e], out.edge_ends[2 * e + 1]],
-            multiplicity: out.multiplicity[e],
-        })
-        .collect();
+    let edges = edges(&out.edge_ends, &out.multiplicity);
     Ok(ArrangementResult {
         num_vertices: out.vertices,
         num_edges: out.edges,
@@ -308,12 +315,7 @@ pub fn arrange_conics(arcs: &[ConicArcStr]) -> Result<ConicArrangementResult, Cg
             degree: out.degrees[i],
         })
         .collect();
-    let edges = (0..out.edges)
-        .map(|e| Edge {
-            ends: [out.edge_ends[2 * e], out.edge_ends[2 * e + 1]],
-            multiplicity: out.multiplicity[e],
-        })
-        .collect();
+    let edges = edges(&out.edge_ends, &out.multiplicity);
     Ok(ConicArrangementResult {
         num_vertices: out.vertices,
         num_edges: out.edges,

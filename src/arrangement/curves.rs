@@ -17,9 +17,10 @@
 //! Face boundaries and point location are not built here (the rational segment arrangement,
 //! [`super::Arrangement`], has them).
 
-use super::param_curve::{dot, quotient_box, ParamCurve};
+use super::param_curve::{ratio_box, ParamCurve};
 use crate::kernel::Point2;
-use crate::num::{Algebraic, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
+use crate::num::{Algebraic, Poly, RationalBackend, Ring, Sign, Surd, Q};
+use crate::topology::UnionFind;
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
@@ -76,34 +77,6 @@ pub struct CurveArrangement {
     curves: Vec<ParamCurve>,
 }
 
-struct Dsu(Vec<usize>);
-
-impl Dsu {
-    fn add(&mut self) -> usize {
-        self.0.push(self.0.len());
-        self.0.len() - 1
-    }
-    fn find(&mut self, x: usize) -> usize {
-        let mut r = x;
-        while self.0[r] != r {
-            r = self.0[r];
-        }
-        let mut y = x;
-        while self.0[y] != r {
-            let n = self.0[y];
-            self.0[y] = r;
-            y = n;
-        }
-        r
-    }
-    fn union(&mut self, a: usize, b: usize) {
-        let (a, b) = (self.find(a), self.find(b));
-        if a != b {
-            self.0[a.max(b)] = a.min(b);
-        }
-    }
-}
-
 /// One point on one curve: its parameter and its node.
 type Event = (Algebraic<Q>, usize);
 
@@ -121,8 +94,8 @@ impl CurveArrangement {
         options: &CurveOptions,
     ) -> CurveArrangement {
         let n = curves.len();
-        let mut nodes = Dsu(Vec::new());
-        let mut support = Dsu((0..n).collect());
+        let mut nodes = UnionFind::new(0);
+        let mut support = UnionFind::new(n);
         let mut ends = Vec::with_capacity(n);
         let mut events: Vec<Vec<Event>> = Vec::with_capacity(n);
         for c in curves {
@@ -191,20 +164,14 @@ impl CurveArrangement {
             let c = p.coords();
             let hp = [c[0].clone(), c[1].clone(), Q::one()];
             for (k, cv) in curves.iter().enumerate() {
-                let on = if cv.forms.len() == 1 {
-                    dot(&cv.forms[0], &hp).is_zero()
-                } else {
-                    let f = |i: usize| dot(&cv.forms[i], &hp);
-                    (f(0) * f(0) - f(1) * f(2)).is_zero()
-                };
-                if !on {
+                if !cv.on_support(&hp) {
                     continue;
                 }
                 let Some(u) = cv.param_of(&hp.clone().map(Surd::rational)) else {
                     continue;
                 };
                 let ua = Algebraic::from_surd(&u);
-                if ua.cmp(&cv.lo_a) != Ordering::Less && ua.cmp(&cv.hi_a) != Ordering::Greater {
+                if cv.covers(&ua) {
                     events[k].push((ua, node));
                 }
             }
@@ -212,8 +179,7 @@ impl CurveArrangement {
         // sort each curve's points; equal parameters are one vertex
         let mut pieces: Vec<(usize, usize, usize, usize)> = Vec::new(); // (curve, k, a, b)
         let mut sorted: Vec<Vec<Event>> = Vec::with_capacity(n);
-        for evs in events {
-            let mut evs = evs;
+        for mut evs in events {
             evs.sort_by(|a, b| a.0.cmp(&b.0));
             let mut merged: Vec<Event> = Vec::new();
             for (p, v) in evs {
@@ -301,7 +267,7 @@ impl CurveArrangement {
             e.curves.sort_unstable();
             e.curves.dedup();
         }
-        let mut comp = Dsu((0..vertices.len()).collect());
+        let mut comp = UnionFind::new(vertices.len());
         for e in &edges {
             vertices[e.ends[0]].degree += 1;
             vertices[e.ends[1]].degree += 1;
@@ -346,10 +312,10 @@ impl CurveArrangement {
         let tol = (0..bits).fold(Q::one(), |a, _| a / Q::from_i64_exact(2));
         loop {
             let (lo, hi) = t.bounds();
-            let enc: Vec<(Q, Q)> = c.h.iter().map(|p| p.enclose(&lo, &hi)).collect();
-            let (wl, wh) = enc[2].clone();
-            if wl.exact_sign() == wh.exact_sign() && wl.exact_sign() != Sign::Zero {
-                let b = [0, 1].map(|i| quotient_box(&enc[i], &enc[2]));
+            let x = ratio_box(&c.h[0], &c.h[2], &lo, &hi);
+            let y = ratio_box(&c.h[1], &c.h[2], &lo, &hi);
+            if let (Some(x), Some(y)) = (x, y) {
+                let b = [x, y];
                 let ok = b.iter().all(|[l, h]| {
                     let scale = l.abs().max(h.abs()).max(Q::one());
                     h.clone() - l.clone() <= tol.clone() * scale
@@ -382,7 +348,7 @@ fn overlap_ends(
         let p = ci.at_surd(s);
         let Some(u) = cj.param_of(&p) else { continue };
         let ua = Algebraic::from_surd(&u);
-        if ua.cmp(&cj.lo_a) != Ordering::Less && ua.cmp(&cj.hi_a) != Ordering::Greater {
+        if cj.covers(&ua) {
             events[j].push((ua, ends[i][k]));
         }
     }
@@ -405,10 +371,7 @@ fn match_root(
     let mut a = alpha.clone();
     for _ in 0..10_000 {
         let (lo, hi) = a.bounds();
-        let (nl, nh) = num.enclose(&lo, &hi);
-        let (dl, dh) = den.enclose(&lo, &hi);
-        if dl.exact_sign() == dh.exact_sign() && dl.exact_sign() != Sign::Zero {
-            let [ul, uh] = quotient_box(&(nl, nh), &(dl, dh));
+        if let Some([ul, uh]) = ratio_box(num, den, &lo, &hi) {
             for r in roots {
                 if let Algebraic::Root { lo, hi, .. } = r {
                     if lo < &ul && &uh < hi {

@@ -260,6 +260,21 @@ impl ParamCurve {
             .collect()
     }
 
+    /// Whether the parameter `u` lies in the closed interval `[lo, hi]`.
+    pub(super) fn covers(&self, u: &Algebraic<Q>) -> bool {
+        *u >= self.lo_a && *u <= self.hi_a
+    }
+
+    /// Whether the homogeneous rational point `p` lies on the support (its implicit equation).
+    pub(super) fn on_support(&self, p: &[Q; 3]) -> bool {
+        let f = |i: usize| dot(&self.forms[i], p);
+        if self.forms.len() == 1 {
+            f(0).is_zero()
+        } else {
+            (f(0) * f(0) - f(1) * f(2)).is_zero()
+        }
+    }
+
     /// A box `[x_lo, x_hi, y_lo, y_hi]` of doubles holding the whole curve (interval Horner
     /// over four pieces of an interval holding `[lo, hi]`, outward), or `None` when `W` may
     /// vanish on a piece. A filter only: disjoint boxes mean no common point.
@@ -276,13 +291,8 @@ impl ParamCurve {
         for k in 0..4 {
             let s0 = a.clone() + step.clone() * Q::from_i64_exact(k);
             let s1 = s0.clone() + step.clone();
-            let w = self.h[2].enclose(&s0, &s1);
-            let (sl, sh) = (w.0.exact_sign(), w.1.exact_sign());
-            if sl == Sign::Zero || sl != sh {
-                return None;
-            }
             for (i, p) in self.h[..2].iter().enumerate() {
-                let [l, h] = quotient_box(&p.enclose(&s0, &s1), &w);
+                let [l, h] = ratio_box(p, &self.h[2], &s0, &s1)?;
                 out[2 * i] = out[2 * i].min(l.enclose().0);
                 out[2 * i + 1] = out[2 * i + 1].max(h.enclose().1);
             }
@@ -371,15 +381,22 @@ impl ParamCurve {
     }
 }
 
-/// `x / w` over boxes (`w` of one strict sign).
-pub(super) fn quotient_box(x: &(Q, Q), w: &(Q, Q)) -> [Q; 2] {
+/// An enclosure `[lo, hi]` of `n(t) / d(t)` for all `t ∈ [a, b]` (interval Horner), or `None`
+/// when `d`'s enclosure there may contain 0.
+pub(super) fn ratio_box(n: &Poly<Q>, d: &Poly<Q>, a: &Q, b: &Q) -> Option<[Q; 2]> {
+    let w = d.enclose(a, b);
+    let s = w.0.exact_sign();
+    if s == Sign::Zero || s != w.1.exact_sign() {
+        return None;
+    }
+    let x = n.enclose(a, b);
     let q = [
         x.0.clone() / w.0.clone(),
-        x.0.clone() / w.1.clone(),
-        x.1.clone() / w.0.clone(),
-        x.1.clone() / w.1.clone(),
+        x.0 / w.1.clone(),
+        x.1.clone() / w.0,
+        x.1 / w.1,
     ];
     let lo = q.iter().min().cloned().expect("four");
     let hi = q.iter().max().cloned().expect("four");
-    [lo, hi]
+    Some([lo, hi])
 }

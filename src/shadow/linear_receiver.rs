@@ -235,11 +235,10 @@ pub fn edge_curve(
     if let LinearEdgeRef::Traced { light, index } = *e {
         let t = &linear[light].traced[index];
         let (x, w) = t.trace_polys(scene).ok_or(CurveError::Constant)?;
+        // the two coordinates `drop_axis` keeps
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let [x0, x1, x2] = x;
-        let mut x = [Some(x0), Some(x1), Some(x2)];
-        let (xi, xj) = (x[i].take().expect("i != j"), x[j].take().expect("i != j"));
-        return ParamCurve::new([xi, xj, w], t.interval[0].clone(), t.interval[1].clone());
+        let h = [x[i].clone(), x[j].clone(), w];
+        return ParamCurve::new(h, t.interval[0].clone(), t.interval[1].clone());
     }
     let s = rational_segment(linear, e, k).expect("rational unless traced");
     ParamCurve::segment(&s[0], &s[1])

@@ -16,6 +16,7 @@ use super::VisibilityError;
 use crate::kernel::vec3;
 use crate::num::{ExactRing, RationalBackend, Sign, Q};
 use crate::scene::{EdgeId, Scene, VertexId};
+use crate::topology::UnionFind;
 use std::collections::{BTreeMap, HashMap};
 
 /// What defines a vertex of the visibility map.
@@ -85,32 +86,6 @@ struct Piece {
     right: Label,
 }
 
-struct Dsu(Vec<usize>);
-impl Dsu {
-    fn new(n: usize) -> Dsu {
-        Dsu((0..n).collect())
-    }
-    fn find(&mut self, x: usize) -> usize {
-        let mut r = x;
-        while self.0[r] != r {
-            r = self.0[r];
-        }
-        let mut y = x;
-        while self.0[y] != r {
-            let n = self.0[y];
-            self.0[y] = r;
-            y = n;
-        }
-        r
-    }
-    fn union(&mut self, a: usize, b: usize) {
-        let (a, b) = (self.find(a), self.find(b));
-        if a != b {
-            self.0[a.max(b)] = a.min(b);
-        }
-    }
-}
-
 impl VisibilityMap {
     /// The visibility map of `scene` from `eye` (outside every solid's interior).
     ///
@@ -151,7 +126,7 @@ impl VisibilityMap {
         let (vertices, edges) = chain(&view, &frame, &sectors, &pieces)?;
         let (faces, _) = glue_faces(&frame, &sectors)?;
         let components = {
-            let mut d = Dsu::new(vertices.len());
+            let mut d = UnionFind::new(vertices.len());
             for e in &edges {
                 d.union(e.ends[0], e.ends[1]);
             }
@@ -493,7 +468,7 @@ fn glue_faces(
         base.push(off);
         off += s.arrangement.num_faces();
     }
-    let mut d = Dsu::new(off);
+    let mut d = UnionFind::new(off);
     // Seam pieces grouped by cube edge: (fixed axes and values) -> (lo, hi, global face, sector).
     let mut seams: BTreeMap<(usize, [Q; 3]), Vec<(Q, Q, usize, usize)>> = BTreeMap::new();
     for (si, s) in sectors.iter().enumerate() {
