@@ -115,7 +115,7 @@ fn report_is_byte_identical_across_runs_and_threads() {
 }
 
 /// The linear-light scenes: every claim of the report about a linear light (critical points,
-/// endpoint, traced, conic and planar shadow edges) checked exactly by an independent SymPy
+/// endpoint, traced, conic, planar and contact shadow edges) checked exactly by an independent SymPy
 /// script reading the scene file itself (`tests/oracle/linear_report_oracle.py`), and the
 /// report's counts consistent with its lists.
 #[test]
@@ -126,6 +126,7 @@ fn linear_light_report_agrees_with_sympy() {
     );
     let mut conics = 0;
     let mut planar = 0;
+    let mut contact = 0;
     let mut critical = 0;
     for scene in [
         "linear-short.json",
@@ -181,6 +182,7 @@ fn linear_light_report_agrees_with_sympy() {
                 .iter()
                 .filter(|e| e["source"].get("planar").is_some())
                 .count();
+            contact += lin.iter().filter(|e| e["source"] == "contact").count();
             if !lin.is_empty() {
                 let (s, f) = (&rc["solid"], &rc["face"]);
                 assert!(out.join(format!("receiver-{s}-{f}.svg")).exists());
@@ -212,8 +214,8 @@ fn linear_light_report_agrees_with_sympy() {
     }
     // the scenes exercise every kind of edge the report can hold
     assert!(
-        conics >= 1 && planar >= 1 && critical >= 10,
-        "{conics} {planar} {critical}"
+        conics >= 1 && planar >= 1 && contact >= 2 && critical >= 10,
+        "{conics} {planar} {contact} {critical}"
     );
 }
 

@@ -308,9 +308,16 @@ fn faces_have_constant_backprojection_and_shadow_edges_separate_them() {
 fn bookkeeping() {
     for (name, scene) in scenes() {
         let s = shadows(&scene);
+        // the endpoints' contact edges are inside the contact edges, not arranged again
         let total: usize = s.linear.iter().map(|l| l.edge_count()).sum();
+        let inside: usize = s
+            .linear
+            .iter()
+            .flat_map(|l| l.endpoint_edges.iter().flatten())
+            .filter(|e| e.lies_on_receiver(&scene))
+            .count();
         let listed: usize = s.linear_receivers.iter().map(|r| r.edges.len()).sum();
-        assert_eq!(total, listed, "{name}: every edge on one receiver");
+        assert_eq!(total - inside, listed, "{name}: every edge on one receiver");
         for lr in &s.linear_receivers {
             let rational = lr.edges.iter().all(|e| match *e {
                 LinearEdgeRef::Traced { light, index } => {

@@ -522,9 +522,43 @@ fn segment_crosses(
     p1: &[Q; 3],
     p2: &[Q; 3],
 ) -> bool {
+    crosses(
+        se.endpoints[0].coords(),
+        se.endpoints[1].coords(),
+        n,
+        p1,
+        p2,
+    )
+}
+
+/// Whether the contact edge `c` (a segment with ends in `Q(√D)` on the same plane) crosses or
+/// touches the segment `p1 p2`.
+fn contact_crosses(
+    c: &penumbra::shadow::ContactEdge,
+    n: &[Q; 3],
+    p1: &[Q; 3],
+    p2: &[Q; 3],
+) -> bool {
+    let lift = |v: &[Q; 3]| v.clone().map(Surd::rational);
+    crosses(
+        &c.endpoints[0],
+        &c.endpoints[1],
+        &lift(n),
+        &lift(p1),
+        &lift(p2),
+    )
+}
+
+/// Whether the segments `s0 s1` and `p1 p2` of the plane with normal `n` cross or touch.
+fn crosses<F: penumbra::num::ExactRing>(
+    s0: &[F; 3],
+    s1: &[F; 3],
+    n: &[F; 3],
+    p1: &[F; 3],
+    p2: &[F; 3],
+) -> bool {
     use penumbra::num::Sign;
-    let (s0, s1) = (se.endpoints[0].coords(), se.endpoints[1].coords());
-    let o = |a: &[Q; 3], b: &[Q; 3], c: &[Q; 3]| {
+    let o = |a: &[F; 3], b: &[F; 3], c: &[F; 3]| {
         vec3::dot(&vec3::cross(&vec3::sub(b, a), &vec3::sub(c, a)), n).exact_sign()
     };
     let (d1, d2) = (o(p1, p2, s0), o(p1, p2, s1));
@@ -682,7 +716,11 @@ fn check_completeness(
             || s.traced
                 .iter()
                 .filter(|e| e.receiver == fl)
-                .any(|e| trace_crosses(scene, e, a, b, &p1, &p2));
+                .any(|e| trace_crosses(scene, e, a, b, &p1, &p2))
+            || s.contact
+                .iter()
+                .filter(|c| c.receiver == fl)
+                .any(|c| contact_crosses(c, &n, &p1, &p2));
         assert!(
             crossed,
             "{name}: {p1:?} sees {bp1:?}, {p2:?} sees {bp2:?}, but no shadow edge separates them"
@@ -996,9 +1034,13 @@ mod props {
         /// edges' directions, in face planes, ending at critical points, with many coplanar
         /// and parallel edges): every planar edge separates, and floor points seeing different
         /// parts of the light are separated. The boxes sit on a lattice of pitch 2, so they
-        /// never touch: solids in contact are a known gap (`known_gap_touching_solids`).
+        /// never touch (touching solids: `complete_with_touching_solids`). Still failing (the
+        /// saved regression boxes [2,3]×[0,1]×[0,2] and [0,1]³ under (5,3,4)–(0,2,4)): at
+        /// t = 1/4 the light crosses the plane x − y = 1 of the vertical edges (1,0) and (2,1)
+        /// of boxes on opposite sides of it, whose gap closes there; that planar edge is not
+        /// cast yet.
         #[test]
-        #[ignore = "known gaps in degenerate families (issue 4): see the known_gap_* tests"]
+        #[ignore = "known gap (issue 4): planar edges of occluders on opposite sides of their plane"]
         fn lattice_scenes(
             boxes in prop::collection::vec((0i64..3, 0i64..3, 1i64..4), 1..3),
             a in (-1i64..7, -1i64..7, 4i64..7),
@@ -1065,37 +1107,154 @@ fn check_gap_case(name: &str, boxes: &[(Point3<Q>, Point3<Q>)], a: Point3<Q>, b:
     );
 }
 
-/// Known gap: a light lying in polygon planes. The light from (6,0,4) to (0,0,4) lies in the
-/// plane y = 0 of both boxes' front faces, which it sees edge-on all along: floor points
-/// between the boxes see a sliver of the light between edges 17 and 10 or none, and the
-/// sliver's closing is not cast (found by the lattice property test).
+/// Found by the lattice property test: the light from (6,0,4) to (0,0,4) lies in the plane
+/// y = 0 of both boxes' front faces. Floor points just outside the foot x = 1 of the box
+/// [0,1]³ see a part of the light; points under the box see none. That foot is hidden from
+/// `a` by the other box and faces away from `b`, so only the contact edges (the feet seen
+/// from some point of the light) separate them.
 #[test]
-#[ignore = "known gap: light lying in a polygon's plane (issue 4)"]
-fn known_gap_light_in_face_plane() {
+fn complete_with_the_light_in_face_planes() {
     let boxes = [(p(2, 0, 0), p(3, 1, 1)), (p(0, 0, 0), p(1, 1, 1))];
     check_gap_case("in-plane", &boxes, p(6, 0, 4), p(0, 0, 4));
 }
 
-/// Known gap found by the lattice property test with a random seed: the same two boxes, the
-/// light from (6,0,4) to (0,1,4) (its end b in the boxes' face planes y = 1): floor points
-/// between the boxes see a sliver of the light between edges 17 and 10 or nothing, with no
-/// shadow edge between them. Not yet diagnosed.
+/// Found by the lattice property test: the same boxes, the light from (6,0,4) to (0,1,4) (its
+/// end `b` in the boxes' back face planes y = 1). Floor points beside the foot x = 1 of the box
+/// [0,1]³, between the boxes, see the light between edges of the two boxes; points under the
+/// box see nothing: separated by that foot's contact edge only.
 #[test]
-#[ignore = "known gap: sliver between aligned boxes (issue 4), undiagnosed"]
-fn known_gap_sliver_between_aligned_boxes() {
+fn complete_with_a_foot_seen_from_the_light_s_middle_only() {
     let boxes = [(p(2, 0, 0), p(3, 1, 1)), (p(0, 0, 0), p(1, 1, 1))];
     check_gap_case("sliver", &boxes, p(6, 0, 4), p(0, 1, 4));
 }
 
-/// Known gap: solids in contact. Two boxes touching along a vertical edge line
-/// ([1,2]×[1,2]×[0,1] and [2,3]×[0,1]×[0,3]): floor points near the contact see a sliver of the
-/// light between the boxes or none, and the sliver's closing is not yet cast (found by the
-/// lattice property test before its boxes were spaced out).
+/// Found by the lattice property test: two boxes touching along a vertical edge line
+/// ([1,2]×[1,2]×[0,1] and [2,3]×[0,1]×[0,3]); floor points near the contact see a sliver of
+/// the light between the boxes, points under the low box see none: separated by its foot's
+/// contact edge.
 #[test]
-#[ignore = "known gap: solids in contact (issue 4)"]
-fn known_gap_touching_solids() {
+fn complete_with_touching_solids() {
     let boxes = [(p(1, 1, 0), p(2, 2, 1)), (p(2, 0, 0), p(3, 1, 3))];
     check_gap_case("touching", &boxes, p(0, 3, 4), p(3, 0, 4));
+}
+
+/// Hand-derived: boxes [2,3]×[0,1]×[0,1] and [0,1]³ under the light `L(s) = (6 − 6s, s, 4)`.
+/// A foot x = c of a box faces the light when `6 − 6s` is beyond `c` on the outside; the feet
+/// y = 0 and y = 1 never do (`0 ≤ s ≤ 1`, edge-on at most). The foot x = 1 of [0,1]³ faces
+/// the light for `s < 5/6`, and the ray from `L(s)` to `(1, y, 0)` is at `x = 1 + (5 − 6s)/4`
+/// at the other box's height 1, clear of it for `s > 1/6`: seen whole, from the middle of the
+/// light only (from `a` the other box hides it, from `b` it faces away). The feet x = 3
+/// (`s < 1/2`) and x = 2 (`s > 2/3`, the ray at `x = 2 + (4 − 6s)/4 > 1` over the low box) are
+/// seen whole. So the floor's contact edges are exactly those three feet, whole, and no end
+/// casts the foot x = 1.
+#[test]
+fn contact_edges_hand_derived() {
+    let (a, b) = (p(6, 0, 4), p(0, 1, 4));
+    let boxes = [(p(2, 0, 0), p(3, 1, 1)), (p(0, 0, 0), p(1, 1, 1))];
+    let scene = boxes_scene(&boxes, &a, &b).unwrap();
+    let s = linear_light_shadows(&scene, 0).unwrap();
+    let fl = upper_floor(&scene);
+    let seg = |x: i64| {
+        let mut e = [
+            qs(p(x, 0, 0).coords().clone()),
+            qs(p(x, 1, 0).coords().clone()),
+        ];
+        e.sort_by(|u, v| penumbra::num::cmp_surds(&u[1], &v[1]));
+        e
+    };
+    let mut got: Vec<_> = s
+        .contact
+        .iter()
+        .filter(|c| c.receiver == fl)
+        .map(|c| {
+            let mut e = c.endpoints.clone();
+            e.sort_by(|u, v| penumbra::num::cmp_surds(&u[1], &v[1]));
+            (c.endpoints[0][0].clone(), e)
+        })
+        .collect();
+    got.sort_by(|x, y| penumbra::num::cmp_surds(&x.0, &y.0));
+    let got: Vec<_> = got.into_iter().map(|(_, e)| e).collect();
+    assert_eq!(got, vec![seg(1), seg(2), seg(3)]);
+    assert_eq!(s.stats.contact, s.contact.len());
+    let foot_x1 = |se: &&penumbra::shadow::ShadowEdge| {
+        se.receiver == fl
+            && se.lies_on_receiver(&scene)
+            && se.endpoints.iter().all(|x| x.coords()[0] == q(1, 1))
+    };
+    for k in 0..2 {
+        assert_eq!(
+            s.endpoint_edges[k].iter().filter(foot_x1).count(),
+            0,
+            "end {k}"
+        );
+    }
+}
+
+/// Every contact edge separates: floor points just beside the middle of its extent, on either
+/// side of it, see different parts of the light (the backprojection oracle) — on the test
+/// scenes, the demo scenes and the lattice cases above.
+#[test]
+fn backprojection_changes_across_every_contact_edge() {
+    let mut cases: Vec<(String, Scene, [Q; 3], [Q; 3])> = scenes()
+        .into_iter()
+        .map(|(n, s, a, b)| (n.to_string(), s, a, b))
+        .collect();
+    for (name, boxes, a, b) in [
+        (
+            "in-plane",
+            [(p(2, 0, 0), p(3, 1, 1)), (p(0, 0, 0), p(1, 1, 1))],
+            p(6, 0, 4),
+            p(0, 0, 4),
+        ),
+        (
+            "sliver",
+            [(p(2, 0, 0), p(3, 1, 1)), (p(0, 0, 0), p(1, 1, 1))],
+            p(6, 0, 4),
+            p(0, 1, 4),
+        ),
+        (
+            "touching",
+            [(p(1, 1, 0), p(2, 2, 1)), (p(2, 0, 0), p(3, 1, 3))],
+            p(0, 3, 4),
+            p(3, 0, 4),
+        ),
+    ] {
+        let scene = boxes_scene(&boxes, &a, &b).unwrap();
+        cases.push((
+            name.to_string(),
+            scene,
+            a.coords().clone(),
+            b.coords().clone(),
+        ));
+    }
+    let mut checked = 0;
+    for (name, scene, a, b) in &cases {
+        let s = linear_light_shadows(scene, 0).unwrap();
+        for c in &s.contact {
+            let mu = penumbra::visibility::rational_between(&c.range[0], &c.range[1]);
+            let ed = &scene.edges[c.edge];
+            let (o, e) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+            let d = vec3::sub(e, o);
+            let x: [Q; 3] = [0, 1, 2].map(|k| o[k].clone() + mu.clone() * d[k].clone());
+            let w = vec3::cross(&scene.polygons[c.receiver].normal, &d);
+            let delta = q(1, 1000) / max_abs(&w);
+            let side = |sg: i64| {
+                let f = delta.clone() * Q::from_i64_exact(sg);
+                [0, 1, 2].map(|i| x[i].clone() + f.clone() * w[i].clone())
+            };
+            let (bp1, bp2) = (
+                backprojection(scene, &side(1), a, b),
+                backprojection(scene, &side(-1), a, b),
+            );
+            assert_ne!(
+                bp1, bp2,
+                "{name}: contact edge {} on {} separates nothing",
+                c.edge, c.receiver
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 20, "only {checked} contact edges");
 }
 
 /// The linear-light demo scenes (boxes and tetrahedra standing on, or above, the floor; lights

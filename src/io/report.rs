@@ -105,14 +105,18 @@ pub(super) fn polygon_ref(scene: &Scene, p: PolygonId) -> Value {
     json!({"solid": scene.polygons[p].solid, "face": scene.polygons[p].face})
 }
 
-fn delimiter(scene: &Scene, d: &Delimiter) -> Value {
-    let vertex = match &d.vertex {
+/// A map vertex's definition: `{"real": vertex}` or `{"apparent": [edges]}`.
+pub(super) fn vertex_kind(scene: &Scene, k: &VertexKind) -> Value {
+    match k {
         VertexKind::Real(v) => json!({"real": vertex_ref(scene, *v)}),
         VertexKind::Apparent(es) => {
             json!({"apparent": es.iter().map(|&e| edge_ref(scene, e)).collect::<Vec<_>>()})
         }
-    };
-    json!({"vertex": vertex, "lambda": d.lambda.map(|e| edge_ref(scene, e))})
+    }
+}
+
+fn delimiter(scene: &Scene, d: &Delimiter) -> Value {
+    json!({"vertex": vertex_kind(scene, &d.vertex), "lambda": d.lambda.map(|e| edge_ref(scene, e))})
 }
 
 pub(super) fn shadow_edge(scene: &Scene, e: &ShadowEdge, tol: &mut Tolerance) -> Value {

@@ -4,14 +4,15 @@
 //! coordinates in `Q` or `Q(√D)`.
 
 use super::report::{
-    edge_ref, exact_point, face_boundary, polygon_ref, shadow_edge, vertex_ref, Tolerance,
+    edge_ref, exact_point, face_boundary, polygon_ref, shadow_edge, vertex_kind, vertex_ref,
+    Tolerance,
 };
 use crate::kernel::ConicKind;
 use crate::num::{to_ratio_string, ExactRing, RationalBackend, Surd, Q};
 use crate::scene::{Light, Scene};
 use crate::shadow::{
-    LightDelimiter, LinearReceiver, LinearShadows, PlanarEdge, TouchEdge, TraceCurve, TraceEnd,
-    TraceGenerator, TracedEdge, VisiblePart,
+    ContactEdge, LightDelimiter, LinearReceiver, LinearShadows, PlanarEdge, TouchEdge, TraceCurve,
+    TraceEnd, TraceGenerator, TracedEdge, VisiblePart,
 };
 use crate::visibility::{CriticalKind, CriticalPoint};
 use serde_json::{json, Value};
@@ -139,9 +140,26 @@ fn touch_json(scene: &Scene, e: &TouchEdge, tol: &mut Tolerance) -> Value {
     v
 }
 
+fn contact_json(scene: &Scene, e: &ContactEdge, tol: &mut Tolerance) -> Value {
+    let end = |c: &crate::shadow::ContactEnd| json!({"vertex": vertex_kind(scene, &c.vertex), "t": surd_value(&c.t)});
+    json!({
+        "kind": "segment",
+        "source": "contact",
+        "light": e.light,
+        "edge": edge_ref(scene, e.edge),
+        "occluders": e.occluders.iter().map(|&p| polygon_ref(scene, p)).collect::<Vec<_>>(),
+        "range": [surd_value(&e.range[0]), surd_value(&e.range[1])],
+        "ends": [end(&e.ends[0]), end(&e.ends[1])],
+        "endpoints": {
+            "exact": [exact_surd_point(&e.endpoints[0]), exact_surd_point(&e.endpoints[1])],
+            "f64": [tol.surd_point(&e.endpoints[0]), tol.surd_point(&e.endpoints[1])],
+        },
+    })
+}
+
 /// The shadow edges of the linear lights, per polygon of the scene (in polygon order): for each
 /// light in scene order, the endpoint edges of `a` then `b`, the traced edges, the planar edges,
-/// the touch edges.
+/// the touch edges, the contact edges.
 pub(super) fn edges_by_receiver(
     scene: &Scene,
     linear: &[LinearShadows],
@@ -165,6 +183,9 @@ pub(super) fn edges_by_receiver(
         for e in &l.touch {
             out[e.edge.receiver].push(touch_json(scene, e, tol));
         }
+        for e in &l.contact {
+            out[e.receiver].push(contact_json(scene, e, tol));
+        }
     }
     out
 }
@@ -187,6 +208,7 @@ pub(super) fn light_json(l: &LinearShadows, scene: &Scene) -> Value {
             "conics": st.conics,
             "planar": st.planar,
             "touch": st.touch,
+            "contact": st.contact,
         },
         "touch_points": st.touch_points,
         "search": {

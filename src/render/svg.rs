@@ -195,6 +195,11 @@ fn linear_overlay(
             pts.push(f(&e.endpoints[1]));
             line(&pts, "#8e44ad", &format!("light {} traced", l.light));
         }
+        for e in l.contact.iter().filter(|e| e.receiver == ra.polygon) {
+            let f = |x: &[crate::num::Surd<Q>; 3]| flat(x.clone().map(|c| c.to_f64()));
+            let pts = [f(&e.endpoints[0]), f(&e.endpoints[1])];
+            line(&pts, "#16a085", &format!("light {} contact", l.light));
+        }
         for e in l.planar.iter().filter(|e| e.edge.receiver == ra.polygon) {
             let pts = [
                 q3(e.edge.endpoints[0].coords()),

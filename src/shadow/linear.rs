@@ -40,14 +40,18 @@
 //! one-sided limit edges there that the other side's limits do not cover ([`TouchEdge`],
 //! `super::touch`).
 //!
+//! A scene edge lying on a receiver (a solid's foot) is a shadow edge wherever some light
+//! point sees it: the **contact edges** ([`ContactEdge`], `super::contact`), the union over the
+//! light of the parts each light point sees.
+//!
 //! Not here yet (issue 4): planar shadow edges when the two edges bound occluders on opposite
 //! sides of their common plane (the receiver is then seen from `L(t)` only exactly along the
-//! plane, through the closing gap, and the point-light edges miss it); degenerate families
-//! the property test finds failing (`tests/linear_light.rs`, the `known_gap_*` tests: solids
-//! in contact, a light lying in polygon planes all along, slivers between aligned boxes); face boundaries of the
+//! plane, through the closing gap, and the point-light edges miss it; the ignored lattice
+//! property test in `tests/linear_light.rs` finds such a case); face boundaries of the
 //! receiver arrangements with conic arcs or `Q(√D)` ends (they are counted exactly, not yet
 //! built as faces: [`super::linear_receivers`]).
 
+use super::contact::{has_contact, ContactEdge, ContactPieces};
 use super::limit::{end_edges, trace_limit};
 use super::point::{shadow_edges, ShadowEdge};
 use super::touch::{touch_points, uncovered, TouchEdge};
@@ -220,8 +224,8 @@ pub struct LinearStats {
     /// receiver's edge and separates nothing on it), not traced.
     pub on_receiver_boundary: usize,
     /// Casting vertices lying on the receiver, or apparent vertices with an edge lying on it
-    /// (contact: the trace is a point, or runs along that edge, where the endpoints' contact
-    /// shadow edges already are), not traced.
+    /// (contact: the trace is a point, or runs along that edge, where the contact edges
+    /// are), not traced.
     pub contacts: usize,
     /// Real map vertices on the light's line (the light along an edge ending at the vertex):
     /// every ray from the light through the vertex runs along that line, so the trace is a
@@ -236,6 +240,9 @@ pub struct LinearStats {
     pub touch_points: usize,
     /// Shadow edges cast at touch points ([`TouchEdge`]).
     pub touch: usize,
+    /// Contact shadow edges ([`ContactEdge`]); none computed when no scene edge lies in the
+    /// plane of another polygon.
+    pub contact: usize,
 }
 
 /// Everything computed for one linear light.
@@ -260,14 +267,19 @@ pub struct LinearShadows {
     /// Shadow edges cast where the light runs onto a polygon (see [`TouchEdge`]), by touch
     /// parameter, side, then the order of that side's limit edges.
     pub touch: Vec<TouchEdge>,
+    /// Contact shadow edges: scene edges lying on a receiver, where some light point sees
+    /// them (see [`ContactEdge`]), by receiver, edge and extent. They contain the endpoint
+    /// edges that are contact edges ([`ContactEdge`]'s parts seen from the ends), which the
+    /// receivers' arrangements therefore leave out.
+    pub contact: Vec<ContactEdge>,
     /// Counts.
     pub stats: LinearStats,
 }
 
 impl LinearShadows {
     /// The receiving polygon of each of its shadow edges — the endpoint edges of `a`, of `b`,
-    /// the traced edges, the planar edges, the touch edges, in that order (a polygon once per
-    /// edge).
+    /// the traced edges, the planar edges, the touch edges, the contact edges, in that order (a
+    /// polygon once per edge).
     pub fn receivers(&self) -> impl Iterator<Item = PolygonId> + '_ {
         self.endpoint_edges
             .iter()
@@ -276,9 +288,10 @@ impl LinearShadows {
             .chain(self.traced.iter().map(|e| e.receiver))
             .chain(self.planar.iter().map(|e| e.edge.receiver))
             .chain(self.touch.iter().map(|e| e.edge.receiver))
+            .chain(self.contact.iter().map(|e| e.receiver))
     }
 
-    /// Its number of shadow edges (endpoint, traced, planar and touch).
+    /// Its number of shadow edges (endpoint, traced, planar, touch and contact).
     pub fn edge_count(&self) -> usize {
         self.receivers().count()
     }
@@ -344,6 +357,29 @@ fn traced_point<F: ExactRing>(
         return None;
     }
     on_plane(scene, p, l, &dir, lift)
+}
+
+/// The point traced by `g` on polygon `p`'s plane at the light's parameter `t` (the light
+/// `a b`), approached from inside a span of parameters (`forward`: from larger ones): the
+/// trace at `L(t)` itself or, where that degenerates (the eye on a generating edge's line, at
+/// a rational `t`), the limit from inside the span. `None` if neither is a point.
+pub(super) fn trace_at(
+    scene: &Scene,
+    g: &TraceGenerator,
+    p: PolygonId,
+    a: &[Q; 3],
+    b: &[Q; 3],
+    t: &Surd<Q>,
+    forward: bool,
+) -> Option<[Surd<Q>; 3]> {
+    let (a_s, b_s) = (lift(a), lift(b));
+    let l = [0, 1, 2].map(|k| a_s[k].clone() + t.clone() * (b_s[k].clone() - a_s[k].clone()));
+    traced_point(scene, g, p, &l, |q: &Q| Surd::rational(q.clone())).or_else(|| {
+        let t = t.as_rational()?;
+        let w = vec3::sub(b, a);
+        let w = if forward { w } else { w.map(|c| -c) };
+        trace_limit(scene, g, p, &lerp_q(a, b, t), &w).map(|x| lift(&x))
+    })
 }
 
 /// Whether scene edge `e` is a contour seen from the view's eye: exactly one of its two
@@ -557,10 +593,21 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
             .cloned()
     };
     let mut touch_limits: BTreeMap<Q, [Vec<ShadowEdge>; 2]> = BTreeMap::new();
+    let mut contact = has_contact(scene).then(ContactPieces::default);
     for i in 0..bounds.len() - 1 {
         let m = rational_between(&bounds[i].0, &bounds[i + 1].0);
         let eye = lerp_q(&a, &b, &m);
         let map = VisibilityMap::build(scene, &eye)?;
+        if let Some(c) = contact.as_mut() {
+            c.add_interval(
+                scene,
+                light,
+                (&a, &b),
+                &eye,
+                &map,
+                [&bounds[i].0, &bounds[i + 1].0],
+            )?;
+        }
         if i == 0 {
             endpoint_edges[0] = end_edges(scene, light, &a, &b, &m, &map)?;
         }
@@ -597,29 +644,14 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         spans.push((k.0, k.1, s, last, mq));
     }
 
-    let a_s = lift(&a);
-    let b_s = lift(&b);
     let mut traced = Vec::with_capacity(spans.len());
     for (g, p, s, e, mq) in spans {
-        // the trace's point at bound t, approached from inside the span (`forward`: from
-        // larger parameters)
-        let at = |t: &Surd<Q>, forward: bool| -> Result<[Surd<Q>; 3], ShadowError> {
-            let l =
-                [0, 1, 2].map(|k| a_s[k].clone() + t.clone() * (b_s[k].clone() - a_s[k].clone()));
-            traced_point(scene, &g, p, &l, |q: &Q| Surd::rational(q.clone()))
-                .or_else(|| {
-                    // degenerate at the bound itself (the eye on a generating edge's line):
-                    // the limit from inside the span
-                    let t = t.as_rational()?;
-                    let w = vec3::sub(&b, &a);
-                    let w = if forward { w } else { w.map(|c| -c) };
-                    trace_limit(scene, &g, p, &lerp_q(&a, &b, t), &w).map(|x| lift(&x))
-                })
-                .ok_or_else(|| {
-                    ShadowError::Inconsistent(format!(
-                        "light {light}: the trace of {g:?} misses polygon {p}'s plane"
-                    ))
-                })
+        let at = |t: &Surd<Q>, forward: bool| {
+            trace_at(scene, &g, p, &a, &b, t, forward).ok_or_else(|| {
+                ShadowError::Inconsistent(format!(
+                    "light {light}: the trace of {g:?} misses polygon {p}'s plane"
+                ))
+            })
         };
         let endpoints = [at(&bounds[s].0, true)?, at(&bounds[e].0, false)?];
         let eye = lerp_q(&a, &b, &mq);
@@ -702,6 +734,8 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     }
     stats.touch_points = touch_limits.len();
     stats.touch = touch.len();
+    let contact = contact.map_or_else(Vec::new, |c| c.finish(scene, light));
+    stats.contact = contact.len();
 
     Ok(LinearShadows {
         light,
@@ -712,6 +746,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         traced,
         planar,
         touch,
+        contact,
         stats,
     })
 }

@@ -1,7 +1,8 @@
 //! The arrangement of the linear lights' shadow edges on one receiving polygon: its boundary
 //! and every linear-light shadow edge on it — the endpoints' edges, the traced edges, the
-//! edges cast at planar critical points and at touch points — with overlaps merged and counted (the planar edges
-//! of one face critical point always overlap).
+//! edges cast at planar critical points and at touch points, the contact edges — with overlaps
+//! merged and counted (the planar edges of one face critical point always overlap). The
+//! endpoints' contact edges are left out: the contact edges contain them.
 //!
 //! When every one of those edges is a segment with rational endpoints (the receiver's traces
 //! start and end at rational critical parameters — EV events, planar critical points, the
@@ -15,7 +16,7 @@ use super::linear::{LinearShadows, TraceCurve};
 use super::point::ShadowEdge;
 use crate::arrangement::{Arrangement, CurveArrangement, CurveError, ParamCurve};
 use crate::kernel::{dominant_axis, drop_axis, Point2};
-use crate::num::{Surd, Q};
+use crate::num::{Poly, Ring, Surd, Q};
 use crate::scene::{PolygonId, Scene};
 
 /// Which linear-light shadow edge a curve of the arrangement is (indices into
@@ -50,6 +51,13 @@ pub enum LinearEdgeRef {
         /// Index into `Shadows::linear`.
         light: usize,
         /// Index into its touch edges.
+        index: usize,
+    },
+    /// `linear[light].contact[index]`.
+    Contact {
+        /// Index into `Shadows::linear`.
+        light: usize,
+        /// Index into its contact edges.
         index: usize,
     },
 }
@@ -217,11 +225,19 @@ fn rational_segment(
             if !matches!(t.curve, TraceCurve::Segment) {
                 return None;
             }
-            let a = rational_point(&t.endpoints[0])?;
-            let b = rational_point(&t.endpoints[1])?;
-            Some([drop_axis(&a, k), drop_axis(&b, k)])
+            surd_segment(&t.endpoints, k)
+        }
+        LinearEdgeRef::Contact { light, index } => {
+            surd_segment(&linear[light].contact[index].endpoints, k)
         }
     }
+}
+
+/// The segment between two surd points as a rational 2D segment, when both are rational.
+fn surd_segment(e: &[[Surd<Q>; 3]; 2], k: usize) -> Option<[Point2<Q>; 2]> {
+    let a = rational_point(&e[0])?;
+    let b = rational_point(&e[1])?;
+    Some([drop_axis(&a, k), drop_axis(&b, k)])
 }
 
 /// The edge as a curve of the receiver's plane with coordinate `k` dropped: a rational
@@ -240,6 +256,16 @@ pub fn edge_curve(
         let h = [x[i].clone(), x[j].clone(), w];
         return ParamCurve::new(h, t.interval[0].clone(), t.interval[1].clone());
     }
+    if let LinearEdgeRef::Contact { light, index } = *e {
+        // the edge's line in its parameter μ over the contact's range
+        let c = &linear[light].contact[index];
+        let ed = &scene.edges[c.edge];
+        let (o, w) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+        let lin = |i: usize| Poly::new(vec![o[i].clone(), w[i].clone() - o[i].clone()]);
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let h = [lin(i), lin(j), Poly::constant(Q::one())];
+        return ParamCurve::new(h, c.range[0].clone(), c.range[1].clone());
+    }
     let s = rational_segment(linear, e, k).expect("rational unless traced");
     ParamCurve::segment(&s[0], &s[1])
 }
@@ -251,7 +277,9 @@ pub fn linear_receivers(scene: &Scene, linear: &[LinearShadows]) -> Vec<LinearRe
     for (light, l) in linear.iter().enumerate() {
         for (end, edges) in l.endpoint_edges.iter().enumerate() {
             for (index, e) in edges.iter().enumerate() {
-                by_receiver[e.receiver].push(LinearEdgeRef::Endpoint { light, end, index });
+                if !e.lies_on_receiver(scene) {
+                    by_receiver[e.receiver].push(LinearEdgeRef::Endpoint { light, end, index });
+                }
             }
         }
         for (index, e) in l.traced.iter().enumerate() {
@@ -262,6 +290,9 @@ pub fn linear_receivers(scene: &Scene, linear: &[LinearShadows]) -> Vec<LinearRe
         }
         for (index, e) in l.touch.iter().enumerate() {
             by_receiver[e.edge.receiver].push(LinearEdgeRef::Touch { light, index });
+        }
+        for (index, e) in l.contact.iter().enumerate() {
+            by_receiver[e.receiver].push(LinearEdgeRef::Contact { light, index });
         }
     }
     by_receiver

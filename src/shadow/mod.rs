@@ -18,6 +18,7 @@
 //! polygons with shadow edges or seen by a light get more than their boundary.
 
 mod backprojection;
+mod contact;
 mod limit;
 mod linear;
 mod linear_receiver;
@@ -26,6 +27,7 @@ mod receiver;
 mod touch;
 
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
+pub use contact::{ContactEdge, ContactEnd};
 pub use linear::{
     linear_light_shadows, on_conic, LinearShadows, LinearStats, PlanarEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge,

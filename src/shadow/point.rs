@@ -132,6 +132,36 @@ pub fn shadow_edges(
     Ok(out)
 }
 
+impl ShadowEdge {
+    /// Whether it is a contact edge: a casting edge lies on the receiver's plane (the foot of
+    /// a solid standing on the receiver, the side of a polygon lying on it), so that the shadow
+    /// edge is part of that scene edge.
+    ///
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::{Ring, Q};
+    /// use penumbra::scene::{Light, Scene};
+    /// use penumbra::shadow::{point_light_shadows, Options};
+    /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    /// let scene = Scene::builder()
+    ///     .add_lamina(vec![p(-9, -9, 0), p(9, -9, 0), p(9, 9, 0), p(-9, 9, 0)])
+    ///     .add_box(p(0, 0, 0), p(1, 1, 1))
+    ///     .add_light(Light::Point(p(3, 2, 5)))
+    ///     .build()
+    ///     .unwrap();
+    /// let s = point_light_shadows(&scene, &Options::default()).unwrap();
+    /// // the feet x = 1 and y = 1 face the light; the box's shadow ends at the feet
+    /// assert_eq!(s.edges.iter().filter(|e| e.lies_on_receiver(&scene)).count(), 2);
+    /// ```
+    pub fn lies_on_receiver(&self, scene: &Scene) -> bool {
+        let poly = &scene.polygons[self.receiver];
+        let on = |v: VertexId| vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset;
+        self.casting
+            .iter()
+            .any(|&e| on(scene.edges[e].a) && on(scene.edges[e].b))
+    }
+}
+
 /// Whether the point `x` (on the receiver of `e`) lies strictly on the lit side of `e`'s plane.
 pub fn lit_side(e: &ShadowEdge, eye: &[Q; 3], x: &[Q; 3]) -> Sign {
     vec3::dot(&e.lit_normal, &vec3::sub(x, eye)).exact_sign()

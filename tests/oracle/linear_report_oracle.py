@@ -95,7 +95,7 @@ def main():
     with open(sys.argv[2]) as f:
         rep = json.load(f)
     errs = []
-    counts = {"critical": 0, "endpoint": 0, "traced": 0, "conic": 0, "planar": 0}
+    counts = {"critical": 0, "endpoint": 0, "traced": 0, "conic": 0, "planar": 0, "contact": 0}
 
     vert = lambda r: solids[r["solid"]][0][r["vertex"]]
     edge = lambda r: (solids[r["solid"]][0][r["vertices"][0]], solids[r["solid"]][0][r["vertices"][1]])
@@ -270,6 +270,30 @@ def main():
                         want = cj["class"] if want == "degenerate" else want
                     if cj["class"] != want:
                         errs.append("%s: class %s but B^2-4AC gives %s" % (where, cj["class"], want))
+            elif src == "contact":
+                # a scene edge lying on the receiver, cut at parameters of that edge; each end
+                # where its delimiting map vertex is seen from the light at the end's t
+                p, q = edge(e["edge"])
+                if not (on_plane(p) and on_plane(q)):
+                    errs.append("%s: the edge does not lie on the receiver" % where)
+                r0, r1 = (surd(r["exact"]) for r in e["range"])
+                if not sp.simplify(r1 - r0) > 0:
+                    errs.append("%s: range [%s, %s] not increasing" % (where, r0, r1))
+                for x, r, end in zip(ends, (r0, r1), e["ends"]):
+                    if not zvec(p + r * (q - p) - x):
+                        errs.append("%s: endpoint %s not at parameter %s of the edge" % (where, list(x), r))
+                    t = surd(end["t"]["exact"])
+                    if not (0 <= t and t <= 1):
+                        errs.append("%s: end at t = %s outside [0, 1]" % (where, t))
+                    eye = L(i, t)
+                    vk = end["vertex"]
+                    if "real" in vk:
+                        ok = zvec((x - eye).cross(vert(vk["real"]) - eye))
+                    else:
+                        ok = all(zero(det3(x - eye, a - eye, b - eye)) for a, b in map(edge, vk["apparent"]))
+                    if not ok:
+                        errs.append("%s: end %s not aligned with L(%s) and its map vertex" % (where, list(x), t))
+                counts["contact"] += 1
             else:
                 errs.append("%s: unknown source" % where)
     # what each face of a built linear arrangement sees: ordered disjoint parts of [0, 1]; an
