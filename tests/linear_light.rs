@@ -1025,7 +1025,7 @@ mod props {
 
     proptest! {
         #![proptest_config(ProptestConfig {
-            cases: 8,
+            cases: 12,
             rng_seed: proptest::test_runner::RngSeed::Fixed(0x11ea_0004),
             .. ProptestConfig::default()
         })]
@@ -1034,13 +1034,11 @@ mod props {
         /// edges' directions, in face planes, ending at critical points, with many coplanar
         /// and parallel edges): every planar edge separates, and floor points seeing different
         /// parts of the light are separated. The boxes sit on a lattice of pitch 2, so they
-        /// never touch (touching solids: `complete_with_touching_solids`). Still failing (the
-        /// saved regression boxes [2,3]×[0,1]×[0,2] and [0,1]³ under (5,3,4)–(0,2,4)): at
-        /// t = 1/4 the light crosses the plane x − y = 1 of the vertical edges (1,0) and (2,1)
-        /// of boxes on opposite sides of it, whose gap closes there; that planar edge is not
-        /// cast yet.
+        /// never touch (touching solids: `complete_with_touching_solids`). The saved
+        /// regression (boxes [2,3]×[0,1]×[0,2] and [0,1]³ under (5,3,4)–(0,2,4)) is a closing
+        /// gap: at t = 1/4 the light crosses the plane x − y = 1 of the vertical edges (1,0)
+        /// and (2,1) of boxes on opposite sides of it. 150 cases of seed 0x11ea_0005 pass too.
         #[test]
-        #[ignore = "known gap (issue 4): planar edges of occluders on opposite sides of their plane"]
         fn lattice_scenes(
             boxes in prop::collection::vec((0i64..3, 0i64..3, 1i64..4), 1..3),
             a in (-1i64..7, -1i64..7, 4i64..7),
@@ -1188,6 +1186,57 @@ fn contact_edges_hand_derived() {
             "end {k}"
         );
     }
+}
+
+/// Hand-derived closing gap (the lattice property's saved regression): boxes
+/// [2,3]×[0,1]×[0,2] and [0,1]³ under `L(t) = (5 − 5t, 3 − t, 4)`. At t = 1/4 the light is at
+/// (15/4, 11/4, 4) in the plane x − y = 1 of the vertical edges over (1,0) (height 1) and over
+/// (2,1) (height 2), the boxes on opposite sides of it. In that plane, with `w = x` along the
+/// floor line y = x − 1, the ray from `L(1/4)` to the floor point `w` is at height
+/// `4(2 − w)/(15/4 − w)` over (2,1), at most 2 for `w ≥ 1/4`, and at `4(1 − w)/(15/4 − w)` over
+/// (1,0), at most 1 for `w ≥ 1/12`: it meets both edges for `1/4 ≤ w ≤ 1`. So exactly one
+/// closing edge, from (1/4, −3/4, 0) to (1, 0, 0), at t = 1/4, cast by one of the two edges
+/// with the other as partner.
+#[test]
+fn closing_gap_hand_derived() {
+    let boxes = [(p(2, 0, 0), p(3, 1, 2)), (p(0, 0, 0), p(1, 1, 1))];
+    let scene = boxes_scene(&boxes, &p(5, 3, 4), &p(0, 2, 4)).unwrap();
+    let s = linear_light_shadows(&scene, 0).unwrap();
+    assert_eq!(s.stats.closing, 1, "{:?}", s.stats);
+    let vertical = |x: i64, y: i64| {
+        (0..scene.edges.len())
+            .find(|&e| {
+                let ed = &scene.edges[e];
+                let (u, v) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+                u[0] == q(x, 1) && v[0] == q(x, 1) && u[1] == q(y, 1) && v[1] == q(y, 1)
+            })
+            .unwrap()
+    };
+    let pair = [vertical(1, 0), vertical(2, 1)];
+    let closing: Vec<_> = s
+        .planar
+        .iter()
+        .filter(|pe| pe.t == q(1, 4) && pair.contains(&pe.partner))
+        .filter(|pe| {
+            pe.edge
+                .casting
+                .iter()
+                .any(|e| pair.contains(e) && *e != pe.partner)
+        })
+        .collect();
+    assert_eq!(closing.len(), 1);
+    let mut ends: Vec<_> = closing[0]
+        .edge
+        .endpoints
+        .iter()
+        .map(|x| x.coords().clone())
+        .collect();
+    ends.sort();
+    let z = q(0, 1);
+    assert_eq!(
+        ends,
+        vec![[q(1, 4), q(-3, 4), z.clone()], [q(1, 1), z.clone(), z]]
+    );
 }
 
 /// Every contact edge separates: floor points just beside the middle of its extent, on either

@@ -207,6 +207,7 @@ pub(super) fn light_json(l: &LinearShadows, scene: &Scene) -> Value {
             "traced": st.traced,
             "conics": st.conics,
             "planar": st.planar,
+            "closing": st.closing,
             "touch": st.touch,
             "contact": st.contact,
         },

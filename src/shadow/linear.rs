@@ -51,6 +51,7 @@
 //! receiver arrangements with conic arcs or `Q(√D)` ends (they are counted exactly, not yet
 //! built as faces: [`super::linear_receivers`]).
 
+use super::closing::{closing_edges, gap_pairs};
 use super::contact::{has_contact, ContactEdge, ContactPieces};
 use super::limit::{end_edges, trace_limit};
 use super::point::{shadow_edges, ShadowEdge};
@@ -216,8 +217,11 @@ pub struct LinearStats {
     pub traced: usize,
     /// Traced edges on conic arcs.
     pub conics: usize,
-    /// Shadow edges cast at planar critical points.
+    /// Shadow edges cast at planar critical points (closing gaps included).
     pub planar: usize,
+    /// Of those, the edges of closing gaps: two edges whose solids lie on opposite sides of
+    /// their plane (`super::closing`).
+    pub closing: usize,
     /// Apparent vertices of three or more edges (degenerate crossings), not traced.
     pub degenerate_vertices: usize,
     /// Casting vertices whose ray meets the receiver on its boundary (the trace runs along the
@@ -592,7 +596,22 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
             .filter(|q| touches.binary_search(q).is_ok())
             .cloned()
     };
-    let mut touch_limits: BTreeMap<Q, [Vec<ShadowEdge>; 2]> = BTreeMap::new();
+    // planar critical points (rational interior bounds): the edges by plane through L(t), and
+    // the pairs of edges whose solids lie on opposite sides of one (`closing`)
+    let mut planes_at: BTreeMap<usize, EyePlanes> = BTreeMap::new();
+    let mut gaps: BTreeMap<usize, Vec<(EdgeId, EdgeId)>> = BTreeMap::new();
+    for (j, (t, _)) in bounds.iter().enumerate().take(bounds.len() - 1).skip(1) {
+        let Some(t) = t.as_rational() else { continue }; // EEE events: three skew edges
+        let planes = EyePlanes::new(scene, &lerp_q(&a, &b, t));
+        let pairs = gap_pairs(scene, &lerp_q(&a, &b, t), &planes);
+        if !pairs.is_empty() {
+            gaps.insert(j, pairs);
+        }
+        planes_at.insert(j, planes);
+    }
+    // one-sided limit edges at touch points and closing gaps: before and after each
+    let one_sided = |j: usize| touch_at(&bounds[j].0).is_some() || gaps.contains_key(&j);
+    let mut limits: BTreeMap<usize, [Vec<ShadowEdge>; 2]> = BTreeMap::new();
     let mut contact = has_contact(scene).then(ContactPieces::default);
     for i in 0..bounds.len() - 1 {
         let m = rational_between(&bounds[i].0, &bounds[i + 1].0);
@@ -614,17 +633,19 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         if i == bounds.len() - 2 {
             endpoint_edges[1] = end_edges(scene, light, &b, &a, &(Q::one() - m.clone()), &map)?;
         }
-        if let Some(t0) = touch_at(&bounds[i + 1].0) {
+        if i + 1 < bounds.len() - 1 && one_sided(i + 1) {
             // the part before t0: the eye moves to L(t0) from a
+            let t0 = bounds[i + 1].0.as_rational().expect("rational").clone();
             let u = Q::one() - m.clone() / t0.clone();
             let end = lerp_q(&a, &b, &t0);
-            touch_limits.entry(t0).or_default()[0] = end_edges(scene, light, &end, &a, &u, &map)?;
+            limits.entry(i + 1).or_default()[0] = end_edges(scene, light, &end, &a, &u, &map)?;
         }
-        if let Some(t0) = touch_at(&bounds[i].0) {
+        if i > 0 && one_sided(i) {
             // the part after t0: the eye moves to L(t0) from b
+            let t0 = bounds[i].0.as_rational().expect("rational").clone();
             let u = (m.clone() - t0.clone()) / (Q::one() - t0.clone());
             let end = lerp_q(&a, &b, &t0);
-            touch_limits.entry(t0).or_default()[1] = end_edges(scene, light, &end, &b, &u, &map)?;
+            limits.entry(i).or_default()[1] = end_edges(scene, light, &end, &b, &u, &map)?;
         }
         let view = View::new(scene, &eye);
         let now = casters(scene, &light_line, &map, &view, &eye, &mut stats);
@@ -716,23 +737,30 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     let seams: Vec<bool> = (0..scene.edges.len())
         .map(|e| touches_other_solid(scene, e))
         .collect();
-    for (t, _) in &bounds[1..bounds.len() - 1] {
-        let Some(t) = t.as_rational() else { continue }; // EEE events: three skew edges
+    for (&j, planes) in &planes_at {
+        let t = bounds[j].0.as_rational().expect("rational");
         let eye = lerp_q(&a, &b, t);
         let map = VisibilityMap::build(scene, &eye)?;
-        let planes = EyePlanes::new(scene, &eye);
         for se in shadow_edges(scene, light, &eye, &map)? {
-            planar.extend(planar_pieces(scene, &eye, t, &se, &seams, &planes));
+            planar.extend(planar_pieces(scene, &eye, t, &se, &seams, planes));
+        }
+        if let (Some(pairs), Some(lim)) = (gaps.get(&j), limits.get(&j)) {
+            let closing = closing_edges(t, pairs, lim);
+            stats.closing += closing.len();
+            planar.extend(closing);
         }
     }
     stats.planar = planar.len();
 
     let mut touch = Vec::new();
-    for (t, [before, after]) in &touch_limits {
-        touch.extend(uncovered(t, 0, before, after));
-        touch.extend(uncovered(t, 1, after, before));
+    for (&j, [before, after]) in &limits {
+        let Some(t) = touch_at(&bounds[j].0) else {
+            continue;
+        };
+        touch.extend(uncovered(&t, 0, before, after));
+        touch.extend(uncovered(&t, 1, after, before));
+        stats.touch_points += 1;
     }
-    stats.touch_points = touch_limits.len();
     stats.touch = touch.len();
     let contact = contact.map_or_else(Vec::new, |c| c.finish(scene, light));
     stats.contact = contact.len();
@@ -753,7 +781,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
 
 /// The scene edges grouped by their plane through an eye: the edges a casting edge may have
 /// as partners (those coplanar with it and the eye) without scanning every edge.
-struct EyePlanes {
+pub(super) struct EyePlanes {
     /// Each edge's plane through the eye, its normal scaled to a first nonzero component of
     /// 1 (`None`: the eye is on the edge's line).
     key: Vec<Option<[Q; 3]>>,
@@ -764,7 +792,7 @@ struct EyePlanes {
 }
 
 impl EyePlanes {
-    fn new(scene: &Scene, eye: &[Q; 3]) -> EyePlanes {
+    pub(super) fn new(scene: &Scene, eye: &[Q; 3]) -> EyePlanes {
         let mut by_plane: BTreeMap<[Q; 3], Vec<EdgeId>> = BTreeMap::new();
         let mut through_eye = Vec::new();
         let key: Vec<Option<[Q; 3]>> = scene
@@ -789,6 +817,12 @@ impl EyePlanes {
             by_plane,
             through_eye,
         }
+    }
+
+    /// The planes through the eye holding two or more edges (normal, edges in index order);
+    /// edges through the eye are in none.
+    pub(super) fn groups(&self) -> impl Iterator<Item = (&[Q; 3], &Vec<EdgeId>)> {
+        self.by_plane.iter().filter(|(_, es)| es.len() > 1)
     }
 
     /// The edges other than `e` that may lie in the plane of `e` and the eye, in index order

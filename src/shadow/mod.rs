@@ -18,6 +18,7 @@
 //! polygons with shadow edges or seen by a light get more than their boundary.
 
 mod backprojection;
+mod closing;
 mod contact;
 mod limit;
 mod linear;

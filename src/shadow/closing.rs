@@ -1,0 +1,152 @@
+//! Closing gaps: the planar shadow edges of two edges whose occluders lie on opposite sides
+//! of their common plane.
+//!
+//! At a planar critical point `t` the light point `L(t)` lies in a plane `π` holding two scene
+//! edges `e` and `f` of different solids. When the solids lie on opposite sides of `π` (two
+//! boxes side by side, seen along the plane of a vertical edge of each), the gap between them
+//! seen from the light closes at `t`: receiver points on one side of the line `ℓ = π ∩ R` see
+//! a sliver of the light between `e` and `f` just after (or before) `t`, points on the other
+//! side see none, and the sliver shrinks to nothing on `ℓ`. From `L(t)` itself the receiver
+//! is seen along `π` only, so the point-light edges there (and `super::linear`'s planar
+//! pieces of them) miss this edge.
+//!
+//! It is read off the interval on the open side, where the receiver is seen through the gap,
+//! between a shadow edge cast by `e` and one cast by `f`. Their limits as the eye reaches
+//! `L(t)` (`super::limit`) lie on `ℓ`; the gap's floor shrinks onto the part they share, which
+//! is the planar edge (casting `e`, partner `f`).
+
+use super::linear::{EyePlanes, PlanarEdge};
+use super::point::ShadowEdge;
+use crate::kernel::{vec3, Point3};
+use crate::num::{ExactRing, Ring, Sign, Q};
+use crate::scene::{EdgeId, Scene};
+
+/// The side of the plane `n · (x − eye) = 0` a solid lies on: `Positive`/`Negative` when all
+/// its vertices are on that closed side and some strictly, `Zero` when it crosses the plane
+/// or lies in it.
+fn side(scene: &Scene, solid: usize, n: &[Q; 3], eye: &[Q; 3]) -> Sign {
+    let (mut pos, mut neg) = (false, false);
+    for v in scene.solids[solid].vertices.clone() {
+        match vec3::dot(n, &vec3::sub(scene.vertices[v].coords(), eye)).exact_sign() {
+            Sign::Positive => pos = true,
+            Sign::Negative => neg = true,
+            Sign::Zero => {}
+        }
+    }
+    match (pos, neg) {
+        (true, false) => Sign::Positive,
+        (false, true) => Sign::Negative,
+        _ => Sign::Zero,
+    }
+}
+
+/// Whether two edges lie on one line.
+fn collinear(scene: &Scene, e: EdgeId, f: EdgeId) -> bool {
+    let pt = |v: usize| scene.vertices[v].coords();
+    let (ea, eb) = (pt(scene.edges[e].a), pt(scene.edges[e].b));
+    let d = vec3::sub(eb, ea);
+    [scene.edges[f].a, scene.edges[f].b].iter().all(|&v| {
+        vec3::cross(&d, &vec3::sub(pt(v), ea))
+            .iter()
+            .all(|c| c.is_zero())
+    })
+}
+
+/// The pairs `(e, f)`, `e < f`, of edges in one plane through `eye` (on distinct lines) whose
+/// solids lie on opposite sides of it: where a gap between occluders may close.
+pub(super) fn gap_pairs(scene: &Scene, eye: &[Q; 3], planes: &EyePlanes) -> Vec<(EdgeId, EdgeId)> {
+    let solid = |e: EdgeId| scene.polygons[scene.edges[e].polygons[0]].solid;
+    let mut out = Vec::new();
+    for (n, edges) in planes.groups() {
+        if edges.len() < 2 || edges.iter().all(|&e| solid(e) == solid(edges[0])) {
+            continue;
+        }
+        let sides: Vec<Sign> = edges
+            .iter()
+            .map(|&e| side(scene, solid(e), n, eye))
+            .collect();
+        for i in 0..edges.len() {
+            for j in i + 1..edges.len() {
+                let opposite = matches!(
+                    (sides[i], sides[j]),
+                    (Sign::Positive, Sign::Negative) | (Sign::Negative, Sign::Positive)
+                );
+                if opposite && !collinear(scene, edges[i], edges[j]) {
+                    let (e, f) = (edges[i].min(edges[j]), edges[i].max(edges[j]));
+                    out.push((e, f));
+                }
+            }
+        }
+    }
+    out.sort_unstable();
+    out
+}
+
+/// The closing-gap planar edges at `t` of the pairs `pairs`, from the one-sided limit edges
+/// `limits` (`[before, after]`, `super::limit`): for each pair and side, the part two limit
+/// edges on one receiver, one casting `e` and one casting `f`, share on their common line.
+pub(super) fn closing_edges(
+    t: &Q,
+    pairs: &[(EdgeId, EdgeId)],
+    limits: &[Vec<ShadowEdge>; 2],
+) -> Vec<PlanarEdge> {
+    let mut out: Vec<PlanarEdge> = Vec::new();
+    for side in limits {
+        for &(e, f) in pairs {
+            for s1 in side.iter().filter(|s| s.casting.contains(&e)) {
+                for s2 in side
+                    .iter()
+                    .filter(|s| s.casting.contains(&f) && s.receiver == s1.receiver)
+                {
+                    let Some(edge) = shared(s1, s2) else { continue };
+                    let dup = out.iter().any(|p| {
+                        p.partner == f && p.edge.receiver == edge.receiver && {
+                            let mut a = p.edge.endpoints.clone();
+                            let mut b = edge.endpoints.clone();
+                            a.sort_by(|x, y| x.coords().cmp(y.coords()));
+                            b.sort_by(|x, y| x.coords().cmp(y.coords()));
+                            a == b
+                        }
+                    });
+                    if !dup {
+                        out.push(PlanarEdge {
+                            t: t.clone(),
+                            partner: f,
+                            edge,
+                        });
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// `s1` cut to the part of positive length it shares with `s2`, when they lie on one line.
+fn shared(s1: &ShadowEdge, s2: &ShadowEdge) -> Option<ShadowEdge> {
+    let (x0, x1) = (s1.endpoints[0].coords(), s1.endpoints[1].coords());
+    let d = vec3::sub(x1, x0);
+    let len2 = vec3::dot(&d, &d);
+    let inv = len2.inv()?;
+    let along = |x: &[Q; 3]| -> Option<Q> {
+        let r = vec3::sub(x, x0);
+        if !vec3::cross(&d, &r).iter().all(|c| c.is_zero()) {
+            return None; // off s1's line
+        }
+        Some(vec3::dot(&r, &d) * inv.clone())
+    };
+    let (ua, ub) = (
+        along(s2.endpoints[0].coords())?,
+        along(s2.endpoints[1].coords())?,
+    );
+    let (lo, hi) = if ua <= ub { (ua, ub) } else { (ub, ua) };
+    let lo = if lo > Q::zero() { lo } else { Q::zero() };
+    let hi = if hi < Q::one() { hi } else { Q::one() };
+    if lo >= hi {
+        return None;
+    }
+    let at = |u: &Q| Point3::new([0, 1, 2].map(|k| x0[k].clone() + u.clone() * d[k].clone()));
+    let mut edge = s1.clone();
+    edge.endpoints = [at(&lo), at(&hi)];
+    Some(edge)
+}
