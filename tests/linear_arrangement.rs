@@ -25,13 +25,13 @@ fn scenes() -> Vec<(String, Scene)> {
         }
     }
     assert_eq!(v.len(), 3);
-    // Lattice boxes under lights with both ends off every polygon's plane (a light lying in
-    // or ending in a polygon's plane is a known gap of the shadow edges: tests/linear_light.rs,
-    // `known_gap_light_in_face_plane`; the generator family `linear_lights` puts the light on
-    // such planes on purpose, so it is not used here).
+    // Lattice boxes under lattice lights, many of them ending in a polygon's plane (once a
+    // known gap: floor points beside a foot seen from the light's middle only, cast by no end;
+    // now contact edges, `shadow::contact`)
     let mut rng = common::raycast::Rng(0x5ca1e);
     let mut r = |lo: i64, hi: i64| lo + (rng.next() % (hi - lo + 1) as u64) as i64;
-    while v.len() < 3 + 24 {
+    let mut in_plane = 0;
+    while v.len() < 3 + 32 {
         let mut b = Scene::builder();
         b.add_lamina(vec![p(-5, -5, 0), p(5, -5, 0), p(5, 5, 0), p(-5, 5, 0)]);
         for _ in 0..r(1, 2) {
@@ -47,10 +47,13 @@ fn scenes() -> Vec<(String, Scene)> {
         }
         b.add_light(Light::Linear([pa, pb]));
         let Ok(scene) = b.build() else { continue };
-        if !end_in_a_polygon_plane(&scene) {
-            v.push((format!("lattice #{}", v.len() - 3), scene));
-        }
+        in_plane += usize::from(end_in_a_polygon_plane(&scene));
+        v.push((format!("lattice #{}", v.len() - 3), scene));
     }
+    assert!(
+        in_plane >= 8,
+        "only {in_plane} lights end in a polygon's plane"
+    );
     v
 }
 

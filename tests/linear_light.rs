@@ -1037,34 +1037,65 @@ mod props {
         /// never touch (touching solids: `complete_with_touching_solids`). The saved
         /// regression (boxes [2,3]×[0,1]×[0,2] and [0,1]³ under (5,3,4)–(0,2,4)) is a closing
         /// gap: at t = 1/4 the light crosses the plane x − y = 1 of the vertical edges (1,0)
-        /// and (2,1) of boxes on opposite sides of it. 150 cases of seed 0x11ea_0005 pass too.
+        /// and (2,1) of boxes on opposite sides of it. 150 cases of seed 0x11ea_0005 and 100 of
+        /// 0x11ea_0006 pass too.
         #[test]
         fn lattice_scenes(
             boxes in prop::collection::vec((0i64..3, 0i64..3, 1i64..4), 1..3),
             a in (-1i64..7, -1i64..7, 4i64..7),
             b in (-1i64..7, -1i64..7, 4i64..7),
         ) {
-            prop_assume!(a != b);
-            let mut cells = boxes.clone();
-            cells.sort();
-            cells.dedup_by_key(|c| (c.0, c.1));
-            let corners: Vec<_> = cells
-                .iter()
-                .map(|(x, y, h)| (p(2 * x, 2 * y, 0), p(2 * x + 1, 2 * y + 1, *h)))
-                .collect();
-            let (pa, pb) = (p(a.0, a.1, a.2), p(b.0, b.1, b.2));
-            let Ok(scene) = boxes_scene(&corners, &pa, &pb) else { return Ok(()) };
-            // a light lying in a polygon's plane is a known gap (`known_gap_light_in_face_plane`)
-            let in_plane = scene.polygons.iter().any(|poly| {
-                vec3::dot(&poly.normal, pa.coords()) == poly.offset
-                    && vec3::dot(&poly.normal, pb.coords()) == poly.offset
-            });
-            prop_assume!(!in_plane);
-            let s = linear_light_shadows(&scene, 0).unwrap();
-            check_sound(&scene, pa.coords(), pb.coords(), &s);
-            let mut rng = common::raycast::Rng(0x5eed ^ (a.0 as u64) << 8 ^ (b.1 as u64));
-            check_completeness("lattice", &scene, pa.coords(), pb.coords(), (q(2, 1), q(2, 1), q(9, 1)), q(1, 1), 12, &mut rng);
+            lattice_case(2, &boxes, a, b);
         }
+
+        /// The same with pitch 1: boxes in contact along faces and edges (seams, T-vertices,
+        /// straight contours). Its saved regression is `seam_partner_hand_derived`; 100 cases
+        /// of seed 0x11ea_0006 pass.
+        #[test]
+        fn touching_lattice_scenes(
+            boxes in prop::collection::vec((0i64..3, 0i64..3, 1i64..4), 2..4),
+            a in (-1i64..5, -1i64..5, 4i64..7),
+            b in (-1i64..5, -1i64..5, 4i64..7),
+        ) {
+            lattice_case(1, &boxes, a, b);
+        }
+    }
+
+    /// Boxes on the cells `(x, y)` of a lattice of pitch `pitch` (unit footprints, heights `h`;
+    /// one box per cell) under the light `a b`: sound and complete.
+    fn lattice_case(pitch: i64, boxes: &[(i64, i64, i64)], a: (i64, i64, i64), b: (i64, i64, i64)) {
+        if a == b {
+            return;
+        }
+        let mut cells = boxes.to_vec();
+        cells.sort();
+        cells.dedup_by_key(|c| (c.0, c.1));
+        let corners: Vec<_> = cells
+            .iter()
+            .map(|(x, y, h)| {
+                (
+                    p(pitch * x, pitch * y, 0),
+                    p(pitch * x + 1, pitch * y + 1, *h),
+                )
+            })
+            .collect();
+        let (pa, pb) = (p(a.0, a.1, a.2), p(b.0, b.1, b.2));
+        let Ok(scene) = boxes_scene(&corners, &pa, &pb) else {
+            return;
+        };
+        let s = linear_light_shadows(&scene, 0).unwrap();
+        check_sound(&scene, pa.coords(), pb.coords(), &s);
+        let mut rng = common::raycast::Rng(0x5eed ^ (a.0 as u64) << 8 ^ (b.1 as u64));
+        check_completeness(
+            "lattice",
+            &scene,
+            pa.coords(),
+            pb.coords(),
+            (q(2, 1), q(2, 1), q(9, 1)),
+            q(1, 1),
+            12,
+            &mut rng,
+        );
     }
 }
 /// Boxes (corner pairs) on a floor [-12, 12]² under the linear light `a b`, or the scene
@@ -1237,6 +1268,55 @@ fn closing_gap_hand_derived() {
         ends,
         vec![[q(1, 4), q(-3, 4), z.clone()], [q(1, 1), z.clone(), z]]
     );
+}
+
+/// Hand-derived (the touching lattice's saved regression): [0,1]³ against the taller
+/// [1,2]×[0,1]×[0,2] under `L(t) = (2t, 1 − t, 4)`. At t = 1/2 the light is at (1, 1/2, 4) in
+/// the common face plane x = 1. The tall box's top edge over x = 1 casts from there along the
+/// floor line x = 1; its vertical edges over (1, 0) and (1, 1) lie on the low box's face up
+/// to z = 1 (seams) and are silhouettes above. Their parts z ∈ [1, 2] seen from `L(1/2)` fall
+/// on the floor at `y = 1/2 ∓ 2/(4 − z)`: from (1, −1/6) to (1, −1/2) and from (1, 7/6) to
+/// (1, 3/2) — the planar edges, where floor points see the light's first part end at the top
+/// edge on one side of x = 1 and at the vertical edge on the other.
+#[test]
+fn seam_partner_hand_derived() {
+    let boxes = [(p(0, 0, 0), p(1, 1, 1)), (p(1, 0, 0), p(2, 1, 2))];
+    let scene = boxes_scene(&boxes, &p(0, 1, 4), &p(2, 0, 4)).unwrap();
+    let s = linear_light_shadows(&scene, 0).unwrap();
+    let z = q(0, 1);
+    let mut got: Vec<Vec<[Q; 3]>> = s
+        .planar
+        .iter()
+        .filter(|pe| pe.t == q(1, 2))
+        .map(|pe| {
+            let mut e: Vec<[Q; 3]> = pe
+                .edge
+                .endpoints
+                .iter()
+                .map(|x| x.coords().clone())
+                .collect();
+            e.sort();
+            e
+        })
+        .collect();
+    got.sort();
+    got.dedup();
+    let pt = |y: Q| [q(1, 1), y, z.clone()];
+    assert_eq!(
+        got,
+        vec![
+            vec![pt(q(-1, 2)), pt(q(-1, 6))],
+            vec![pt(q(7, 6)), pt(q(3, 2))],
+        ]
+    );
+    // the partners are the tall box's vertical edges on x = 1
+    for pe in s.planar.iter().filter(|pe| pe.t == q(1, 2)) {
+        let ed = &scene.edges[pe.partner];
+        let (u, v) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+        assert!(u[0] == q(1, 1) && v[0] == q(1, 1) && u[1] == v[1] && u[2] != v[2]);
+        assert_eq!(scene.polygons[ed.polygons[0]].solid, 2);
+    }
+    check_gap_case("seam", &boxes, p(0, 1, 4), p(2, 0, 4));
 }
 
 /// Every contact edge separates: floor points just beside the middle of its extent, on either

@@ -55,6 +55,7 @@ use super::closing::{closing_edges, gap_pairs};
 use super::contact::{has_contact, ContactEdge, ContactPieces};
 use super::limit::{end_edges, trace_limit};
 use super::point::{shadow_edges, ShadowEdge};
+use super::seam::free_parts;
 use super::touch::{touch_points, uncovered, TouchEdge};
 use super::ShadowError;
 use crate::kernel::{
@@ -732,17 +733,17 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     stats.traced = traced.len();
 
     let mut planar = Vec::new();
-    // edges lying on another solid (seams of touching solids) are never partners; decided
-    // once per scene edge, not per shadow edge
-    let seams: Vec<bool> = (0..scene.edges.len())
-        .map(|e| touches_other_solid(scene, e))
+    // the parts of edges lying on another solid (seams of touching solids) are never
+    // partners; decided once per scene edge, not per shadow edge
+    let free: Vec<Vec<[Q; 2]>> = (0..scene.edges.len())
+        .map(|e| free_parts(scene, e))
         .collect();
     for (&j, planes) in &planes_at {
         let t = bounds[j].0.as_rational().expect("rational");
         let eye = lerp_q(&a, &b, t);
         let map = VisibilityMap::build(scene, &eye)?;
         for se in shadow_edges(scene, light, &eye, &map)? {
-            planar.extend(planar_pieces(scene, &eye, t, &se, &seams, planes));
+            planar.extend(planar_pieces(scene, &eye, t, &se, &free, planes));
         }
         if let (Some(pairs), Some(lim)) = (gaps.get(&j), limits.get(&j)) {
             let closing = closing_edges(t, pairs, lim);
@@ -845,14 +846,15 @@ impl EyePlanes {
 
 /// The parts of the point-light shadow edge `se` from `eye` whose rays also meet a partner
 /// edge: an edge other than the casting ones, in the plane of the eye and a casting edge,
-/// strictly between the eye and the receiver's plane, and no seam (`seams[e]`: edge `e` lies on
+/// strictly between the eye and the receiver's plane, and no seam (only its parts `free[e]`
+/// lying on no other solid, `super::seam`
 /// another solid).
 fn planar_pieces(
     scene: &Scene,
     eye: &[Q; 3],
     t: &Q,
     se: &ShadowEdge,
-    seams: &[bool],
+    free: &[Vec<[Q; 2]>],
     planes: &EyePlanes,
 ) -> Vec<PlanarEdge> {
     let mut out = Vec::new();
@@ -957,45 +959,37 @@ fn planar_pieces(
                 continue;
             }
             let on = |v: VertexId| vec3::dot(&n, &vec3::sub(pt(v), eye)).is_zero();
-            if seams[ej] || !(on(ed.a) && on(ed.b)) {
+            if !(on(ed.a) && on(ed.b)) {
                 continue;
             }
-            let Some((sa, sb)) = partner_shadow(pt(ed.a), pt(ed.b)) else {
-                continue;
-            };
-            let (lo, hi) = if sa <= sb { (sa, sb) } else { (sb, sa) };
-            let lo = if lo > Q::zero() { lo } else { Q::zero() };
-            let hi = if hi < Q::one() { hi } else { Q::one() };
-            if lo >= hi {
-                continue;
+            let (pa, pb) = (pt(ed.a), pt(ed.b));
+            for [r0, r1] in &free[ej] {
+                let part = |r: &Q| {
+                    [0, 1, 2].map(|k| pa[k].clone() + r.clone() * (pb[k].clone() - pa[k].clone()))
+                };
+                let Some((sa, sb)) = partner_shadow(&part(r0), &part(r1)) else {
+                    continue;
+                };
+                let (lo, hi) = if sa <= sb { (sa, sb) } else { (sb, sa) };
+                let lo = if lo > Q::zero() { lo } else { Q::zero() };
+                let hi = if hi < Q::one() { hi } else { Q::one() };
+                if lo >= hi {
+                    continue;
+                }
+                let at = |u: &Q| {
+                    Point3::new([0, 1, 2].map(|k| x0[k].clone() + u.clone() * dx[k].clone()))
+                };
+                let mut edge = se.clone();
+                edge.endpoints = [at(&lo), at(&hi)];
+                out.push(PlanarEdge {
+                    t: t.clone(),
+                    partner: ej,
+                    edge,
+                });
             }
-            let at =
-                |u: &Q| Point3::new([0, 1, 2].map(|k| x0[k].clone() + u.clone() * dx[k].clone()));
-            let mut edge = se.clone();
-            edge.endpoints = [at(&lo), at(&hi)];
-            out.push(PlanarEdge {
-                t: t.clone(),
-                partner: ej,
-                edge,
-            });
         }
     }
     out
-}
-
-/// Whether edge `e` lies on a polygon of another solid (its midpoint on that polygon, closed):
-/// a seam where two solids touch, never a silhouette of their union.
-fn touches_other_solid(scene: &Scene, e: EdgeId) -> bool {
-    let ed = &scene.edges[e];
-    let own = scene.polygons[ed.polygons[0]].solid;
-    let (p, q) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
-    let mid = [0, 1, 2].map(|k| (p[k].clone() + q[k].clone()) / Q::from_i64(2));
-    scene.polygons.iter().enumerate().any(|(i, poly)| {
-        poly.solid != own && vec3::dot(&poly.normal, &mid) == poly.offset && {
-            let pts: Vec<_> = scene.polygon_points(i).collect();
-            point_in_polygon_3d(&mid, &pts, &poly.normal) != Containment::Outside
-        }
-    })
 }
 
 fn is_line_kind(k: ConicKind) -> bool {

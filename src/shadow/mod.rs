@@ -25,6 +25,7 @@ mod linear;
 mod linear_receiver;
 mod point;
 mod receiver;
+mod seam;
 mod touch;
 
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
@@ -38,6 +39,7 @@ pub use linear_receiver::{
 };
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
 pub use receiver::{degree_histogram, LightView, ReceiverArrangement, ReceiverFace};
+pub use seam::free_parts;
 pub use touch::TouchEdge;
 
 use crate::num::filter::{self, Arithmetic, Stats};
