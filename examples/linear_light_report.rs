@@ -89,7 +89,7 @@ fn measure(name: &str, scene: &Scene, runs: usize) -> Row {
         .unwrap_or((0, 0));
     let ee = s.endpoint_edges[0].len() + s.endpoint_edges[1].len();
     let line = format!(
-        "| {name} | {} | {} / {} / {} | {} / {} | {} | {} | {} | {} / {} / {} / {} | {} | {:.1} | {:.1} | {:.1} | {:.2} | {} / {} |",
+        "| {name} | {} | {} / {} / {} | {} / {} | {} | {} | {} | {} / {} / {} / {} / {} | {} | {:.1} | {:.1} | {:.1} | {:.2} | {} / {} |",
         scene.polygons.len(),
         count("Ev"),
         count("Eee"),
@@ -103,6 +103,7 @@ fn measure(name: &str, scene: &Scene, runs: usize) -> Row {
         s.stats.traced,
         s.stats.conics,
         s.stats.planar,
+        s.stats.contact,
         brute_ms.map_or("—".to_string(), |b| format!("{b:.1}")),
         critical_ms,
         total_ms,
@@ -135,7 +136,7 @@ fn main() {
     let steps = list(args.next(), &[1, 2]);
     let grids = list(args.next(), &[1, 2, 3]);
     println!(
-        "| scene | faces | critical EV / EEE / face | candidates EV / EEE | quadratics | maps (sweep) | intervals | edges endpoint / traced / conic / planar | brute force ms | sweep ms | total ms | always-exact ms | exact / filtered | decisions filtered / exact |"
+        "| scene | faces | critical EV / EEE / face | candidates EV / EEE | quadratics | maps (sweep) | intervals | edges endpoint / traced / conic / planar / contact | brute force ms | sweep ms | total ms | always-exact ms | exact / filtered | decisions filtered / exact |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let mut rows = Vec::new();

@@ -21,7 +21,7 @@
 //! overlap or touch.
 
 use super::linear::{trace_at, TraceGenerator};
-use super::point::shadow_edges;
+use super::point::shadow_edges_of;
 use super::ShadowError;
 use crate::kernel::vec3;
 use crate::num::{cmp_surds, ExactRing, Ring, Surd, Q};
@@ -83,17 +83,21 @@ pub struct ContactEnd {
     pub t: Surd<Q>,
 }
 
-/// Whether any scene edge lies in the plane of a polygon it does not bound (the scene can have
-/// contact edges at all: effects on demand).
-pub(super) fn has_contact(scene: &Scene) -> bool {
-    scene.edges.iter().any(|ed| {
-        scene.polygons.iter().enumerate().any(|(p, poly)| {
-            !ed.polygons.contains(&p)
-                && [ed.a, ed.b]
-                    .iter()
-                    .all(|&v| vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset)
+/// The scene edges lying in the plane of a polygon they do not bound: the only possible
+/// casting edges of contact edges (none: no contact machinery runs, effects on demand).
+pub(super) fn contact_candidates(scene: &Scene) -> Vec<bool> {
+    scene
+        .edges
+        .iter()
+        .map(|ed| {
+            scene.polygons.iter().enumerate().any(|(p, poly)| {
+                !ed.polygons.contains(&p)
+                    && [ed.a, ed.b].iter().all(|&v| {
+                        vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset
+                    })
+            })
         })
-    })
+        .collect()
 }
 
 /// One end of a piece: its parameter along the edge and what delimits it.
@@ -111,8 +115,10 @@ struct Piece {
 }
 
 /// The contact edges' pieces of a linear light, gathered interval by interval.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub(super) struct ContactPieces {
+    /// Which scene edges may cast contact edges ([`contact_candidates`]).
+    candidates: Vec<bool>,
     by_edge: BTreeMap<(PolygonId, EdgeId), Vec<Piece>>,
 }
 
@@ -144,6 +150,15 @@ fn generator(scene: &Scene, kind: &VertexKind) -> Option<TraceGenerator> {
 }
 
 impl ContactPieces {
+    /// Gathers the contact edges of a scene, or `None` when it has no candidate edge.
+    pub(super) fn new(scene: &Scene) -> Option<ContactPieces> {
+        let candidates = contact_candidates(scene);
+        candidates.iter().any(|&c| c).then(|| ContactPieces {
+            candidates,
+            by_edge: BTreeMap::new(),
+        })
+    }
+
     /// Adds the contact pieces of the interval `(t0, t1)` of the light `a b`, from its
     /// visibility map `map` at the interior point `eye`.
     #[allow(clippy::too_many_arguments)]
@@ -156,7 +171,7 @@ impl ContactPieces {
         map: &VisibilityMap,
         [t0, t1]: [&Surd<Q>; 2],
     ) -> Result<(), ShadowError> {
-        for se in shadow_edges(scene, light, eye, map)? {
+        for se in shadow_edges_of(scene, light, eye, map, |e| self.candidates[e])? {
             if !se.lies_on_receiver(scene) {
                 continue;
             }

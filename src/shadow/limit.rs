@@ -20,7 +20,7 @@
 //! position the limits are exactly the end's own point-light edges.
 
 use super::linear::TraceGenerator;
-use super::point::{shadow_edges, ShadowEdge};
+use super::point::{shadow_edges_of, ShadowEdge};
 use super::ShadowError;
 use crate::kernel::{vec3, Point3};
 use crate::num::{ExactRing, Ring, Q};
@@ -110,12 +110,25 @@ pub(super) fn end_edges(
     u_m: &Q,
     map: &VisibilityMap,
 ) -> Result<Vec<ShadowEdge>, ShadowError> {
+    end_edges_of(scene, light, end, other, u_m, map, |_| true)
+}
+
+/// [`end_edges`] of the map edges some of whose scene edges pass `keep` only.
+pub(super) fn end_edges_of(
+    scene: &Scene,
+    light: usize,
+    end: &[Q; 3],
+    other: &[Q; 3],
+    u_m: &Q,
+    map: &VisibilityMap,
+    keep: impl Fn(usize) -> bool,
+) -> Result<Vec<ShadowEdge>, ShadowError> {
     let w = vec3::sub(other, end);
     let eye = [0, 1, 2].map(|k| end[k].clone() + u_m.clone() * w[k].clone());
     // L(u) = end + u w
     let l: PVec = [0, 1, 2].map(|k| Poly::linear(end[k].clone(), w[k].clone()));
     let mut out = Vec::new();
-    for mut se in shadow_edges(scene, light, &eye, map)? {
+    for mut se in shadow_edges_of(scene, light, &eye, map, keep)? {
         let me = &map.edges[se.map_edge];
         let mut dirs: Vec<PVec> = Vec::with_capacity(2);
         let mut ends: Vec<Point3<Q>> = Vec::with_capacity(2);

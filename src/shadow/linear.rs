@@ -52,8 +52,8 @@
 //! built as faces: [`super::linear_receivers`]).
 
 use super::closing::{closing_edges, gap_pairs};
-use super::contact::{has_contact, ContactEdge, ContactPieces};
-use super::limit::{end_edges, trace_limit};
+use super::contact::{ContactEdge, ContactPieces};
+use super::limit::{end_edges, end_edges_of, trace_limit};
 use super::point::{shadow_edges, ShadowEdge};
 use super::seam::free_parts;
 use super::touch::{touch_points, uncovered, TouchEdge};
@@ -610,10 +610,24 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         }
         planes_at.insert(j, planes);
     }
-    // one-sided limit edges at touch points and closing gaps: before and after each
+    // one-sided limit edges at touch points (all of them) and closing gaps (of the pairs'
+    // edges): before and after each
     let one_sided = |j: usize| touch_at(&bounds[j].0).is_some() || gaps.contains_key(&j);
+    let in_pair: BTreeMap<usize, Vec<bool>> = gaps
+        .iter()
+        .map(|(&j, pairs)| {
+            let mut v = vec![touch_at(&bounds[j].0).is_some(); scene.edges.len()];
+            for &(e, f) in pairs {
+                v[e] = true;
+                v[f] = true;
+            }
+            (j, v)
+        })
+        .collect();
+    let in_pair = &in_pair;
+    let keep_at = |j: usize| move |e: EdgeId| in_pair.get(&j).is_none_or(|v| v[e]);
     let mut limits: BTreeMap<usize, [Vec<ShadowEdge>; 2]> = BTreeMap::new();
-    let mut contact = has_contact(scene).then(ContactPieces::default);
+    let mut contact = ContactPieces::new(scene);
     for i in 0..bounds.len() - 1 {
         let m = rational_between(&bounds[i].0, &bounds[i + 1].0);
         let eye = lerp_q(&a, &b, &m);
@@ -639,14 +653,16 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
             let t0 = bounds[i + 1].0.as_rational().expect("rational").clone();
             let u = Q::one() - m.clone() / t0.clone();
             let end = lerp_q(&a, &b, &t0);
-            limits.entry(i + 1).or_default()[0] = end_edges(scene, light, &end, &a, &u, &map)?;
+            limits.entry(i + 1).or_default()[0] =
+                end_edges_of(scene, light, &end, &a, &u, &map, keep_at(i + 1))?;
         }
         if i > 0 && one_sided(i) {
             // the part after t0: the eye moves to L(t0) from b
             let t0 = bounds[i].0.as_rational().expect("rational").clone();
             let u = (m.clone() - t0.clone()) / (Q::one() - t0.clone());
             let end = lerp_q(&a, &b, &t0);
-            limits.entry(i).or_default()[1] = end_edges(scene, light, &end, &b, &u, &map)?;
+            limits.entry(i).or_default()[1] =
+                end_edges_of(scene, light, &end, &b, &u, &map, keep_at(i))?;
         }
         let view = View::new(scene, &eye);
         let now = casters(scene, &light_line, &map, &view, &eye, &mut stats);

@@ -48,9 +48,23 @@ pub fn shadow_edges(
     eye: &[Q; 3],
     map: &VisibilityMap,
 ) -> Result<Vec<ShadowEdge>, ShadowError> {
+    shadow_edges_of(scene, light, eye, map, |_| true)
+}
+
+/// [`shadow_edges`] of the map edges some of whose scene edges pass `keep` only.
+pub(super) fn shadow_edges_of(
+    scene: &Scene,
+    light: usize,
+    eye: &[Q; 3],
+    map: &VisibilityMap,
+    keep: impl Fn(EdgeId) -> bool,
+) -> Result<Vec<ShadowEdge>, ShadowError> {
     let view = View::new(scene, eye);
     let mut out = Vec::new();
     for (mi, me) in map.edges.iter().enumerate() {
+        if !me.curves.iter().any(|&e| keep(e)) {
+            continue;
+        }
         for near_is_left in [true, false] {
             let (near, far) = if near_is_left {
                 (&me.left, &me.right)
