@@ -1025,7 +1025,9 @@ mod props {
 
     proptest! {
         #![proptest_config(ProptestConfig {
-            cases: 12,
+            // 12 cases each with GMP; 3 with the pure-Rust backend, whose exact arithmetic
+            // makes a lattice case take ~10 s in the test profile (the CI's time budget)
+            cases: if cfg!(feature = "rug") { 12 } else { 3 },
             rng_seed: proptest::test_runner::RngSeed::Fixed(0x11ea_0004),
             .. ProptestConfig::default()
         })]
