@@ -164,6 +164,29 @@ impl Scene {
         self.adjacency.contains(&(p.min(q), p.max(q)))
     }
 
+    /// Whether both ends of edge `e` lie on polygon `p`'s plane.
+    ///
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::Q;
+    /// use penumbra::scene::Scene;
+    /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    /// let scene = Scene::builder()
+    ///     .add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)])
+    ///     .add_box(p(0, 0, 0), p(1, 1, 1))
+    ///     .build()
+    ///     .unwrap();
+    /// // the box's feet lie on the floor's plane, its vertical edges do not
+    /// let on = (0..scene.edges.len()).filter(|&e| scene.edge_in_plane(e, 0)).count();
+    /// assert_eq!(on, 4 + 4); // the floor's own edges and the box's feet
+    /// ```
+    pub fn edge_in_plane(&self, e: EdgeId, p: PolygonId) -> bool {
+        let (ed, poly) = (&self.edges[e], &self.polygons[p]);
+        [ed.a, ed.b]
+            .iter()
+            .all(|&v| poly.signed_offset(self.vertices[v].coords()).is_zero())
+    }
+
     /// The vertices of polygon `p`, in order.
     pub fn polygon_points(&self, p: PolygonId) -> impl Iterator<Item = &Point3<Q>> + '_ {
         self.polygons[p]

@@ -17,7 +17,7 @@
 
 use super::linear::{EyePlanes, PlanarEdge};
 use super::point::ShadowEdge;
-use crate::kernel::{vec3, Point3};
+use crate::kernel::vec3;
 use crate::num::{ExactRing, Ring, Sign, Q};
 use crate::scene::{EdgeId, Scene};
 
@@ -139,14 +139,5 @@ fn shared(s1: &ShadowEdge, s2: &ShadowEdge) -> Option<ShadowEdge> {
         along(s2.endpoints[0].coords())?,
         along(s2.endpoints[1].coords())?,
     );
-    let (lo, hi) = if ua <= ub { (ua, ub) } else { (ub, ua) };
-    let lo = if lo > Q::zero() { lo } else { Q::zero() };
-    let hi = if hi < Q::one() { hi } else { Q::one() };
-    if lo >= hi {
-        return None;
-    }
-    let at = |u: &Q| Point3::new([0, 1, 2].map(|k| x0[k].clone() + u.clone() * d[k].clone()));
-    let mut edge = s1.clone();
-    edge.endpoints = [at(&lo), at(&hi)];
-    Some(edge)
+    s1.cut(ua, ub)
 }

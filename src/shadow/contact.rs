@@ -89,13 +89,10 @@ pub(super) fn contact_candidates(scene: &Scene) -> Vec<bool> {
     scene
         .edges
         .iter()
-        .map(|ed| {
-            scene.polygons.iter().enumerate().any(|(p, poly)| {
-                !ed.polygons.contains(&p)
-                    && [ed.a, ed.b].iter().all(|&v| {
-                        vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset
-                    })
-            })
+        .enumerate()
+        .map(|(e, ed)| {
+            (0..scene.polygons.len())
+                .any(|p| !ed.polygons.contains(&p) && scene.edge_in_plane(e, p))
         })
         .collect()
 }
@@ -172,16 +169,9 @@ impl ContactPieces {
         [t0, t1]: [&Surd<Q>; 2],
     ) -> Result<(), ShadowError> {
         for se in shadow_edges_of(scene, light, eye, map, |e| self.candidates[e])? {
-            if !se.lies_on_receiver(scene) {
+            let Some(edge) = se.contact_edge(scene) else {
                 continue;
-            }
-            let poly = &scene.polygons[se.receiver];
-            let on = |v: usize| vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset;
-            let edge = *se
-                .casting
-                .iter()
-                .find(|&&e| on(scene.edges[e].a) && on(scene.edges[e].b))
-                .expect("a contact edge has a casting edge on the receiver");
+            };
             let ed = &scene.edges[edge];
             let (o, d) = (
                 scene.vertices[ed.a].coords(),

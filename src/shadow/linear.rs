@@ -44,12 +44,15 @@
 //! point sees it: the **contact edges** ([`ContactEdge`], `super::contact`), the union over the
 //! light of the parts each light point sees.
 //!
-//! Not here yet (issue 4): planar shadow edges when the two edges bound occluders on opposite
-//! sides of their common plane (the receiver is then seen from `L(t)` only exactly along the
-//! plane, through the closing gap, and the point-light edges miss it; the ignored lattice
-//! property test in `tests/linear_light.rs` finds such a case); face boundaries of the
-//! receiver arrangements with conic arcs or `Q(√D)` ends (they are counted exactly, not yet
-//! built as faces: [`super::linear_receivers`]).
+//! When the two edges of a planar critical point bound solids on opposite sides of their
+//! common plane, the receiver is seen from `L(t)` only exactly along the plane, through a
+//! closing gap, and the point-light edges there miss it: those planar edges are limits from
+//! the open side (`super::closing`). A partner edge partly lying on another solid partners
+//! only with its other parts (`super::seam`).
+//!
+//! Not here yet (issue 4): face boundaries of the receiver arrangements with conic arcs or
+//! `Q(√D)` ends (they are counted exactly, not yet built as faces:
+//! [`super::linear_receivers`]).
 
 use super::closing::{closing_edges, gap_pairs};
 use super::contact::{ContactEdge, ContactPieces};
@@ -60,7 +63,7 @@ use super::touch::{touch_points, uncovered, TouchEdge};
 use super::ShadowError;
 use crate::kernel::{
     is_zero_vec, point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line,
-    Plane, Point3,
+    Plane,
 };
 use crate::num::{cmp_surds, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
@@ -440,15 +443,12 @@ fn casters(
             .filter(|p| !excluded.contains(p) && view.is_front(**p))
         {
             // contact: a generating vertex, or a generating edge, lies on the receiver (the
-            // trace is a point, or runs along that edge: the endpoints' contact shadow edges)
-            let poly = &scene.polygons[p];
-            let lies_on =
-                |v: VertexId| vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset;
+            // trace is a point, or runs along that edge: the contact edges, `super::contact`)
             let contact = match &g {
-                TraceGenerator::Vertex(v) => lies_on(*v),
-                TraceGenerator::Edges(es) => es
-                    .iter()
-                    .any(|&e| lies_on(scene.edges[e].a) && lies_on(scene.edges[e].b)),
+                TraceGenerator::Vertex(v) => scene.polygons[p]
+                    .signed_offset(scene.vertices[*v].coords())
+                    .is_zero(),
+                TraceGenerator::Edges(es) => es.iter().any(|&e| scene.edge_in_plane(e, p)),
             };
             if contact {
                 st.contacts += 1;
@@ -603,8 +603,9 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     let mut gaps: BTreeMap<usize, Vec<(EdgeId, EdgeId)>> = BTreeMap::new();
     for (j, (t, _)) in bounds.iter().enumerate().take(bounds.len() - 1).skip(1) {
         let Some(t) = t.as_rational() else { continue }; // EEE events: three skew edges
-        let planes = EyePlanes::new(scene, &lerp_q(&a, &b, t));
-        let pairs = gap_pairs(scene, &lerp_q(&a, &b, t), &planes);
+        let eye = lerp_q(&a, &b, t);
+        let planes = EyePlanes::new(scene, &eye);
+        let pairs = gap_pairs(scene, &eye, &planes);
         if !pairs.is_empty() {
             gaps.insert(j, pairs);
         }
@@ -862,9 +863,8 @@ impl EyePlanes {
 
 /// The parts of the point-light shadow edge `se` from `eye` whose rays also meet a partner
 /// edge: an edge other than the casting ones, in the plane of the eye and a casting edge,
-/// strictly between the eye and the receiver's plane, and no seam (only its parts `free[e]`
-/// lying on no other solid, `super::seam`
-/// another solid).
+/// strictly between the eye and the receiver's plane, and no seam (of each partner only its
+/// parts `free[e]` lying on no other solid, `super::seam`).
 fn planar_pieces(
     scene: &Scene,
     eye: &[Q; 3],
@@ -983,20 +983,11 @@ fn planar_pieces(
                 let part = |r: &Q| {
                     [0, 1, 2].map(|k| pa[k].clone() + r.clone() * (pb[k].clone() - pa[k].clone()))
                 };
-                let Some((sa, sb)) = partner_shadow(&part(r0), &part(r1)) else {
+                let Some(edge) =
+                    partner_shadow(&part(r0), &part(r1)).and_then(|(sa, sb)| se.cut(sa, sb))
+                else {
                     continue;
                 };
-                let (lo, hi) = if sa <= sb { (sa, sb) } else { (sb, sa) };
-                let lo = if lo > Q::zero() { lo } else { Q::zero() };
-                let hi = if hi < Q::one() { hi } else { Q::one() };
-                if lo >= hi {
-                    continue;
-                }
-                let at = |u: &Q| {
-                    Point3::new([0, 1, 2].map(|k| x0[k].clone() + u.clone() * dx[k].clone()))
-                };
-                let mut edge = se.clone();
-                edge.endpoints = [at(&lo), at(&hi)];
                 out.push(PlanarEdge {
                     t: t.clone(),
                     partner: ej,

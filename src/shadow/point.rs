@@ -2,7 +2,7 @@
 
 use super::ShadowError;
 use crate::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
-use crate::num::{ExactRing, Sign, Q};
+use crate::num::{ExactRing, Ring, Sign, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 use crate::visibility::{VertexKind, View, VisibilityMap};
 
@@ -168,11 +168,37 @@ impl ShadowEdge {
     /// assert_eq!(s.edges.iter().filter(|e| e.lies_on_receiver(&scene)).count(), 2);
     /// ```
     pub fn lies_on_receiver(&self, scene: &Scene) -> bool {
-        let poly = &scene.polygons[self.receiver];
-        let on = |v: VertexId| vec3::dot(&poly.normal, scene.vertices[v].coords()) == poly.offset;
+        self.contact_edge(scene).is_some()
+    }
+
+    /// It cut to the parameters between `u0` and `u1` (either order) along
+    /// `endpoints[0] → endpoints[1]`, within its extent, when that part has positive length;
+    /// its other fields (delimiters included) unchanged.
+    pub(super) fn cut(&self, u0: Q, u1: Q) -> Option<ShadowEdge> {
+        let (lo, hi) = if u0 <= u1 { (u0, u1) } else { (u1, u0) };
+        let lo = if lo > Q::zero() { lo } else { Q::zero() };
+        let hi = if hi < Q::one() { hi } else { Q::one() };
+        if lo >= hi {
+            return None;
+        }
+        let (x0, x1) = (self.endpoints[0].coords(), self.endpoints[1].coords());
+        let at = |u: &Q| {
+            Point3::new(
+                [0, 1, 2].map(|k| x0[k].clone() + u.clone() * (x1[k].clone() - x0[k].clone())),
+            )
+        };
+        let mut edge = self.clone();
+        edge.endpoints = [at(&lo), at(&hi)];
+        Some(edge)
+    }
+
+    /// The first casting edge lying on the receiver's plane, if it is a contact edge
+    /// ([`ShadowEdge::lies_on_receiver`]).
+    pub fn contact_edge(&self, scene: &Scene) -> Option<EdgeId> {
         self.casting
             .iter()
-            .any(|&e| on(scene.edges[e].a) && on(scene.edges[e].b))
+            .copied()
+            .find(|&e| scene.edge_in_plane(e, self.receiver))
     }
 }
 

@@ -52,12 +52,7 @@ pub fn free_parts(scene: &Scene, e: EdgeId) -> Vec<[Q; 2]> {
     let at = |r: &Q| [0, 1, 2].map(|k| p[k].clone() + r.clone() * d[k].clone());
     // the polygons of other solids whose plane holds the edge, with their points
     let others: Vec<(usize, Vec<_>)> = (0..scene.polygons.len())
-        .filter(|&i| {
-            let poly = &scene.polygons[i];
-            poly.solid != own
-                && vec3::dot(&poly.normal, p) == poly.offset
-                && vec3::dot(&poly.normal, q) == poly.offset
-        })
+        .filter(|&i| scene.polygons[i].solid != own && scene.edge_in_plane(e, i))
         .map(|i| (i, scene.polygon_points(i).collect()))
         .collect();
     if others.is_empty() {
