@@ -24,33 +24,21 @@ mod bytes;
 #[path = "../common/lattice.rs"]
 mod lattice;
 
+#[path = "../common/linear_scene.rs"]
+mod linear_scene;
+
 use bytes::Bytes;
 use libfuzzer_sys::fuzz_target;
 use penumbra::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Q};
-use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{linear_light_shadows, linear_receivers, ShadowError};
 use penumbra::visibility::rational_between;
 
-fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
-    Point3::from_i64(x, y, z)
-}
-
-fn half(b: &mut Bytes, lo: i64, hi: i64) -> Q {
-    Q::from_ratio(b.int(2 * lo, 2 * hi), 2)
-}
-
 fuzz_target!(|data: &[u8]| {
     let mut b = Bytes(data, 0);
-    let mut builder = Scene::builder();
-    builder.add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)]);
-    lattice::add_solids(&mut b, &mut builder);
-    let mut end = || Point3::new([half(&mut b, -3, 3), half(&mut b, -3, 3), half(&mut b, 0, 5)]);
-    let (la, lb) = (end(), end());
-    if la == lb {
+    let Some((builder, la, lb)) = linear_scene::floor_solids_linear_light(&mut b) else {
         return;
-    }
-    builder.add_light(Light::Linear([la.clone(), lb.clone()]));
+    };
     let Ok(scene) = builder.build() else {
         return;
     };
@@ -71,7 +59,13 @@ fuzz_target!(|data: &[u8]| {
         let w = vec3::cross(&poly.normal, &d);
         let m = w
             .iter()
-            .map(|c| if c.exact_sign() == penumbra::num::Sign::Negative { -c.clone() } else { c.clone() })
+            .map(|c| {
+                if c.exact_sign() == penumbra::num::Sign::Negative {
+                    -c.clone()
+                } else {
+                    c.clone()
+                }
+            })
             .fold(Q::from_i64_exact(0), |acc, c| if c > acc { c } else { acc });
         let delta = Q::from_ratio(1, 1000) / m;
         let side = |sg: i64| -> [Q; 3] {
@@ -88,6 +82,10 @@ fuzz_target!(|data: &[u8]| {
             backproj::backprojection(&scene, &x1, a, l),
             backproj::backprojection(&scene, &x2, a, l),
         );
-        assert_ne!(b1, b2, "contact edge {} on polygon {} separates nothing", c.edge, c.receiver);
+        assert_ne!(
+            b1, b2,
+            "contact edge {} on polygon {} separates nothing",
+            c.edge, c.receiver
+        );
     }
 });
