@@ -131,7 +131,7 @@ fn bench_orient3d(c: &mut Criterion) {
             b.iter(|| {
                 black_box(&data)
                     .iter()
-                    .map(|q| sgn(orient3d_doubles(q[0], q[1], q[2], q[3]).expect("finite")))
+                    .map(|q| sgn(orient3d_doubles(&q[0], &q[1], &q[2], &q[3]).expect("finite")))
                     .sum::<i64>()
             })
         });

@@ -25,7 +25,7 @@ fn check3<R: RationalBackend>(p: [[f64; 3]; 4]) {
     let e = orient3d_exact(&pts[0], &pts[1], &pts[2], &pts[3]);
     assert_eq!(f, e, "orient3d filtered != exact on {p:?}");
     assert_eq!(
-        orient3d_doubles(p[0], p[1], p[2], p[3]),
+        orient3d_doubles(&p[0], &p[1], &p[2], &p[3]),
         Ok(e),
         "orient3d_doubles on {p:?}"
     );
@@ -215,4 +215,36 @@ fn orient3d_hand_values() {
         big(0.0, 0.0, 1e-300),
     ];
     assert_eq!(orient3d(&a[0], &a[1], &a[2], &a[3]), Sign::Positive);
+}
+
+/// Four points with one coordinate in common: their difference vectors have a zero column, so
+/// the determinant is exactly zero (hand-derived). The semi-static filter abstains there (its bound is zero), and the
+/// filtered paths answer Zero from the zero column without exact arithmetic; a shared
+/// infinite coordinate is still an error, not a Zero.
+#[test]
+fn zero_column_is_zero_without_exact_arithmetic() {
+    type Q = penumbra::num::Q;
+    let p = [
+        [0.5, 1.0, 3.0],
+        [0.25, 1.0, -2.0],
+        [7.0, 1.0, 0.125],
+        [-3.0, 1.0, 9.0],
+    ];
+    let pts: Vec<Point3<Q>> = p
+        .iter()
+        .map(|c| Point3::from_f64(c[0], c[1], c[2]).unwrap())
+        .collect();
+    let _ = filter::take();
+    assert_eq!(orient3d(&pts[0], &pts[1], &pts[2], &pts[3]), Sign::Zero);
+    assert_eq!(orient3d_doubles(&p[0], &p[1], &p[2], &p[3]), Ok(Sign::Zero));
+    let s = filter::take();
+    assert_eq!(s.exact(filter::Pred::Orient3d), 0);
+    assert_eq!(s.filtered(filter::Pred::Orient3d), 2);
+    let inf = [
+        [f64::INFINITY, 0.0, 1.0],
+        [f64::INFINITY, 1.0, 0.0],
+        [f64::INFINITY, 2.0, 5.0],
+        [f64::INFINITY, 3.0, 1.0],
+    ];
+    assert!(orient3d_doubles(&inf[0], &inf[1], &inf[2], &inf[3]).is_err());
 }

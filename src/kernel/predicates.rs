@@ -126,10 +126,10 @@ pub fn orient2d_static(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> Option<Sign> {
 /// finite.
 #[inline]
 pub fn orient3d_static(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Option<Sign> {
-    let (strict, sign, zero_column) = semi_static3(p, q, r, s);
+    let (strict, sign) = semi_static3(p, q, r, s);
     if strict {
         Some(sign)
-    } else if zero_column {
+    } else if zero_column(&p, &q, &r, &s) {
         // the three difference vectors span at most a plane
         Some(Sign::Zero)
     } else {
@@ -137,11 +137,18 @@ pub fn orient3d_static(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Op
     }
 }
 
-/// CGAL's semi-static `orient3d` filter: `(decided, sign, zero_column)`, `sign` meaningful
-/// when `decided` (then nonzero). Written with no branch on the sign, which on random input
-/// is a coin toss: callers branch once, on `decided`, which is almost always true.
+/// Whether a coordinate is the same in all four points: then the three difference vectors
+/// have a zero column and `orient3d` is exactly zero. Only the abstention paths ask (it is
+/// not computed on the hot path).
+fn zero_column(p: &[f64; 3], q: &[f64; 3], r: &[f64; 3], s: &[f64; 3]) -> bool {
+    (0..3).any(|i| p[i] == q[i] && p[i] == r[i] && p[i] == s[i])
+}
+
+/// CGAL's semi-static `orient3d` filter: `(decided, sign)`, `sign` meaningful when `decided`
+/// (then nonzero). Written with no branch on the sign, which on random input is a coin toss:
+/// callers branch once, on `decided`, which is almost always true.
 #[inline(always)]
-fn semi_static3(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> (bool, Sign, bool) {
+fn semi_static3(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> (bool, Sign) {
     let (pqx, pqy, pqz) = (q[0] - p[0], q[1] - p[1], q[2] - p[2]);
     let (prx, pry, prz) = (r[0] - p[0], r[1] - p[1], r[2] - p[2]);
     let (psx, psy, psz) = (s[0] - p[0], s[1] - p[1], s[2] - p[2]);
@@ -166,8 +173,7 @@ fn semi_static3(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> (bool, Si
     } else {
         Sign::Negative
     };
-    let zero_column = (maxx == 0.0) | (maxy == 0.0) | (maxz == 0.0);
-    (decided, sign, zero_column)
+    (decided, sign)
 }
 
 /// `max` of two doubles as one instruction (`f64::max` also orders NaN, which costs three or
@@ -355,18 +361,17 @@ pub fn orient3d<R: RationalBackend>(
     s: &Point3<R>,
 ) -> Sign {
     // Hot path: points that are doubles, decided by the semi-static filter. Everything else
-    // is out of line, so that the common case stays a few dozen instructions.
-    let doubles = p.is_f64_exact() && q.is_f64_exact() && r.is_f64_exact() && s.is_f64_exact();
-    let mut zero_column = false;
+    // is out of line, so that the common case stays a few dozen instructions (the flags are
+    // and-ed, not short-circuited: one branch instead of four).
+    let doubles = p.is_f64_exact() & q.is_f64_exact() & r.is_f64_exact() & s.is_f64_exact();
     if doubles {
-        let (decided, sign, zero) = semi_static3(p.approx(), q.approx(), r.approx(), s.approx());
+        let (decided, sign) = semi_static3(p.approx(), q.approx(), r.approx(), s.approx());
         if decided & (crate::num::filter::arithmetic() == Arithmetic::Filtered) {
             record(Pred::Orient3d, true);
             return sign;
         }
-        zero_column = zero;
     }
-    orient3d_slow(p, q, r, s, doubles, zero_column)
+    orient3d_slow(p, q, r, s, doubles)
 }
 
 #[cold]
@@ -377,7 +382,6 @@ fn orient3d_slow<R: RationalBackend>(
     r: &Point3<R>,
     s: &Point3<R>,
     doubles: bool,
-    zero_column: bool,
 ) -> Sign {
     match crate::num::filter::arithmetic() {
         Arithmetic::Filtered => {}
@@ -390,12 +394,12 @@ fn orient3d_slow<R: RationalBackend>(
             return orient3d_f64(p.approx(), q.approx(), r.approx(), s.approx());
         }
     }
-    if zero_column {
-        record(Pred::Orient3d, true);
-        return Sign::Zero;
-    }
     if doubles {
         let (a, b, c, d) = (p.approx(), q.approx(), r.approx(), s.approx());
+        if zero_column(&a, &b, &c, &d) {
+            record(Pred::Orient3d, true);
+            return Sign::Zero;
+        }
         if let Some(o) = orient3d_fixed(a, b, c, d).or_else(|| orient3d_adaptive(a, b, c, d)) {
             record(Pred::Orient3d, false);
             return o;
@@ -466,29 +470,29 @@ impl std::error::Error for NonFiniteInput {}
 /// use penumbra::kernel::orient3d_doubles;
 /// use penumbra::num::Sign;
 /// let o = [0.0, 0.0, 0.0];
-/// assert_eq!(orient3d_doubles(o, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]), Ok(Sign::Positive));
+/// assert_eq!(orient3d_doubles(&o, &[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0], &[0.0, 0.0, 1.0]), Ok(Sign::Positive));
 /// // 0.1 + 0.2 is not 0.3 in doubles: the fourth point is off the plane z = x + y by an ulp
-/// assert_eq!(orient3d_doubles(o, [1.0, 0.0, 1.0], [0.0, 1.0, 1.0], [0.1, 0.2, 0.1 + 0.2]), Ok(Sign::Positive));
-/// assert!(orient3d_doubles(o, o, o, [f64::NAN, 0.0, 0.0]).is_err());
+/// assert_eq!(orient3d_doubles(&o, &[1.0, 0.0, 1.0], &[0.0, 1.0, 1.0], &[0.1, 0.2, 0.1 + 0.2]), Ok(Sign::Positive));
+/// assert!(orient3d_doubles(&o, &o, &o, &[f64::NAN, 0.0, 0.0]).is_err());
 /// ```
 #[inline(always)]
 pub fn orient3d_doubles(
-    p: [f64; 3],
-    q: [f64; 3],
-    r: [f64; 3],
-    s: [f64; 3],
+    p: &[f64; 3],
+    q: &[f64; 3],
+    r: &[f64; 3],
+    s: &[f64; 3],
 ) -> Result<Sign, NonFiniteInput> {
     // The static filter presumes finite input: with a NaN or an infinity it never returns a
-    // strict sign (every comparison with the NaN or infinite bound fails), but its zero-column
-    // shortcut may answer Zero; so a Zero is trusted only for finite input, checked on the
-    // slow path.
-    let (decided, sign, zero_column) = semi_static3(p, q, r, s);
+    // strict sign (every comparison with the NaN or infinite bound fails). Whether a Zero may
+    // be trusted (only for finite input) is decided on the slow path.
+    let (decided, sign) = semi_static3(*p, *q, *r, *s);
     if decided {
         record(Pred::Orient3d, true);
         Ok(sign)
     } else {
-        // by reference: the caller's coordinates are not copied out for the rare call
-        orient3d_doubles_slow(&p, &q, &r, &s, zero_column)
+        // by reference: taken by value, the coordinates were copied to the stack on every
+        // call for this rare one
+        orient3d_doubles_slow(p, q, r, s)
     }
 }
 
@@ -499,11 +503,10 @@ fn orient3d_doubles_slow(
     q: &[f64; 3],
     r: &[f64; 3],
     s: &[f64; 3],
-    zero_column: bool,
 ) -> Result<Sign, NonFiniteInput> {
     let (p, q, r, s) = (*p, *q, *r, *s);
     let finite = || [p, q, r, s].iter().flatten().all(|x| x.is_finite());
-    if zero_column && finite() {
+    if zero_column(&p, &q, &r, &s) && finite() {
         record(Pred::Orient3d, true);
         return Ok(Sign::Zero);
     }
@@ -535,7 +538,23 @@ pub fn orient3d_exact<R: RationalBackend>(
     orient3d_in(p.coords(), q.coords(), r.coords(), s.coords()).unwrap_or(Sign::Zero)
 }
 
-/// Plain-f64 orientation of four points (no guarantee; measuring only).
+/// Plain-f64 orientation of four points (no guarantee; measuring only): the benchmarks'
+/// baseline, so written as fast as plain floating point goes — the same determinant as the
+/// filter's, and the sign taken without a branch (on random input the sign is a coin toss, and
+/// a branch on it costs a misprediction every other call).
+#[inline]
 pub fn orient3d_f64(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Sign {
-    orient3d_in(&p, &q, &r, &s).unwrap_or(Sign::Zero)
+    let d = |a: [f64; 3], i: usize| a[i] - p[i];
+    let (a00, a01, a02) = (d(q, 0), d(q, 1), d(q, 2));
+    let (a10, a11, a12) = (d(r, 0), d(r, 1), d(r, 2));
+    let (a20, a21, a22) = (d(s, 0), d(s, 1), d(s, 2));
+    let m01 = a00 * a11 - a10 * a01;
+    let m02 = a00 * a21 - a20 * a01;
+    let m12 = a10 * a21 - a20 * a11;
+    let det = m01 * a22 - m02 * a12 + m12 * a02;
+    match (det > 0.0) as i8 - (det < 0.0) as i8 {
+        1 => Sign::Positive,
+        -1 => Sign::Negative,
+        _ => Sign::Zero,
+    }
 }
