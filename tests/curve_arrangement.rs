@@ -208,7 +208,7 @@ fn overlapping_arcs_of_one_circle_in_different_parameters() {
 }
 
 /// Segments on a small grid (many overlaps, T-junctions, shared ends).
-fn grid_segments() -> impl Strategy<Value = Vec<[P; 2]>> {
+pub(crate) fn grid_segments() -> impl Strategy<Value = Vec<[P; 2]>> {
     let c = || (0i64..=4).prop_map(|k| q(k, 2));
     let p = move || (c(), c()).prop_map(|(x, y)| P::new([x, y]));
     prop::collection::vec(

@@ -22,6 +22,7 @@ mod cli_accuracy;
 mod cli_shadows;
 mod critical_points;
 mod curve_arrangement;
+mod curve_faces;
 mod fuzz_regressions;
 mod generators;
 mod kernel_inputs;

@@ -719,3 +719,116 @@ fn touching_boxes_side_by_side() {
         n.separated
     );
 }
+
+/// The counted receivers (conic arcs, ends in `Q(√D)`: the face demo, the `regulus_light`
+/// family, the linear demos) as faces (`CurveFaces`): as many faces as counted; random points
+/// of the receiver, located exactly, see one part of the light per face by the
+/// backprojection oracle; every face's sample point lies in it; and every shadow edge between
+/// two bounded faces separates different backprojections.
+#[test]
+fn counted_receivers_faces_have_constant_backprojection() {
+    use penumbra::arrangement::CurveLocation;
+    use proptest::strategy::{Strategy, ValueTree};
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let mut scenes: Vec<(String, Scene)> = scenes().into_iter().take(3).collect();
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]),
+    );
+    let family = penumbra::generators::regulus_light();
+    for k in 0..6 {
+        scenes.push((
+            format!("regulus_light #{k}"),
+            family.new_tree(&mut runner).unwrap().current(),
+        ));
+    }
+    let mut rng = common::raycast::Rng(0xfa5e);
+    let (mut receivers, mut faces_checked, mut separated, mut conic_faces) = (0, 0, 0, 0);
+    for (name, scene) in &scenes {
+        let (a, b) = ends(scene);
+        let s = shadows(scene);
+        for lr in &s.linear_receivers {
+            let LinearArrangement::Counted {
+                arrangement,
+                conics,
+                ..
+            } = &lr.outcome
+            else {
+                continue;
+            };
+            receivers += 1;
+            let c = lr.curves(scene, &s.linear).expect("curves");
+            let f = lr
+                .curve_faces(scene, &s.linear)
+                .expect("counted")
+                .unwrap_or_else(|e| panic!("{name}: receiver {}: {e}", lr.polygon));
+            assert_eq!(f.num_faces(), arrangement.num_faces(), "{name}");
+            let nb = scene.polygon_points(lr.polygon).count();
+            // the receiver's box in the plane
+            let pts: Vec<[Q; 2]> = c.curves[..nb]
+                .iter()
+                .map(|cv| {
+                    cv.point_at(&Q::from_i64_exact(0))
+                        .expect("a boundary segment")
+                })
+                .collect();
+            let lo = [0, 1].map(|i| pts.iter().map(|p| p[i].clone()).min().unwrap());
+            let hi = [0, 1].map(|i| pts.iter().map(|p| p[i].clone()).max().unwrap());
+            const P: i64 = 1_000_003;
+            let mut bp: Vec<Option<Backprojection>> = vec![None; f.num_faces()];
+            let see = |k: usize, x: &[Q; 2], bp: &mut Vec<Option<Backprojection>>| {
+                let got = backprojection(scene, &lr.lift(scene, &Point2::new(x.clone())), &a, &b);
+                match &bp[k] {
+                    None => bp[k] = Some(got),
+                    Some(first) => assert_eq!(
+                        first,
+                        &got,
+                        "{name}: receiver {}, face {k}: two points see different parts ({:?})",
+                        lr.polygon,
+                        x.clone().map(|v| v.to_f64())
+                    ),
+                }
+            };
+            for k in 1..f.num_faces() {
+                let x = f.sample_point(k);
+                assert_eq!(f.locate(&x), CurveLocation::Face(k), "{name}");
+                see(k, &x, &mut bp);
+            }
+            for _ in 0..150 {
+                let x = [0, 1].map(|i| {
+                    let u = Q::from_ratio(1 + (rng.next() % (P as u64 - 2)) as i64, P);
+                    lo[i].clone() + (hi[i].clone() - lo[i].clone()) * u
+                });
+                if let CurveLocation::Face(k) = f.locate(&x) {
+                    if k > 0 {
+                        see(k, &x, &mut bp);
+                    }
+                }
+            }
+            faces_checked += f.num_faces() - 1;
+            if *conics > 0 {
+                conic_faces += f.num_faces() - 1;
+            }
+            let arr = f.arrangement();
+            for e in 0..arr.num_edges() {
+                if arr.edges[e].curves.iter().all(|&k| c.inputs[k] < nb) {
+                    continue; // the receiver's boundary only
+                }
+                let (f1, f2) = (f.face_of_halfedge(2 * e), f.face_of_halfedge(2 * e + 1));
+                if f1 == 0 || f2 == 0 || f1 == f2 {
+                    continue;
+                }
+                assert_ne!(
+                    bp[f1], bp[f2],
+                    "{name}: receiver {}: edge {e} separates faces that see alike",
+                    lr.polygon
+                );
+                separated += 1;
+            }
+        }
+    }
+    assert!(
+        receivers >= 5 && faces_checked > 20 && separated > 20 && conic_faces > 0,
+        "{receivers} receivers, {faces_checked} faces, {separated} edges, {conic_faces} conic faces"
+    );
+}

@@ -14,8 +14,7 @@
 //!
 //! Faces are counted by Euler's formula for planar graphs, `F = E − V + 1 + C` (`C` connected
 //! components; the unbounded face counted), so no angular order around vertices is needed.
-//! Face boundaries and point location are not built here (the rational segment arrangement,
-//! [`super::Arrangement`], has them).
+//! Face boundaries and point location are built on top, by [`super::CurveFaces`].
 
 use super::param_curve::{ratio_box, ParamCurve};
 use crate::kernel::Point2;
@@ -63,6 +62,9 @@ pub struct CurveEdge {
     pub ends: [usize; 2],
     /// The input curves covering it (its multiplicity is their number), increasing.
     pub curves: Vec<usize>,
+    /// Where it lies: on this curve, from the parameter at `ends[0]` to the one at `ends[1]`
+    /// (increasing; for the face structure, [`super::CurveFaces`]).
+    pub(super) span: (usize, Algebraic<Q>, Algebraic<Q>),
 }
 
 /// The exact arrangement of a set of [`ParamCurve`]s, counted (module docs).
@@ -74,7 +76,7 @@ pub struct CurveArrangement {
     pub edges: Vec<CurveEdge>,
     /// Connected components of the curves' union.
     pub components: usize,
-    curves: Vec<ParamCurve>,
+    pub(super) curves: Vec<ParamCurve>,
 }
 
 /// One point on one curve: its parameter and its node.
@@ -258,6 +260,7 @@ impl CurveArrangement {
                     edges.push(CurveEdge {
                         ends: [va, vb],
                         curves: vec![c],
+                        span: (c, sorted[c][k].0.clone(), sorted[c][k + 1].0.clone()),
                     });
                     first_piece.push((c, k));
                 }

@@ -4,9 +4,11 @@
 //! See [`Arrangement`] and `docs/arrangement.md` for semantics, determinism and complexity.
 //! Curves with irrational ends and conic arcs: [`CurveArrangement`] (counted exactly, `curves`).
 
+mod curve_faces;
 mod curves;
 mod param_curve;
 
+pub use curve_faces::{CurveFace, CurveFaces, CurveLocation, FaceError};
 pub use curves::{CurveArrangement, CurveEdge, CurveOptions, CurveVertex, VertexSite};
 pub use param_curve::{CurveError, ParamCurve};
 

@@ -10,11 +10,15 @@
 //! ([`LinearArrangement::Built`]: faces, point location, what each face sees). Otherwise —
 //! conic arcs, or ends in `Q(√D)` at EEE events — it is built exactly in the edges' own
 //! parameters and counted ([`LinearArrangement::Counted`], [`CurveArrangement`]): vertices,
-//! edges, faces, multiplicities and degrees, not yet face boundaries (issue 4).
+//! edges, faces, multiplicities and degrees; its faces — boundary cycles, holes, point
+//! location — are built on demand ([`LinearReceiver::curve_faces`]). The report does not list
+//! counted receivers' faces yet (issue 4).
 
 use super::linear::{LinearShadows, TraceCurve};
 use super::point::ShadowEdge;
-use crate::arrangement::{Arrangement, CurveArrangement, CurveError, ParamCurve};
+use crate::arrangement::{
+    Arrangement, CurveArrangement, CurveError, CurveFaces, FaceError, ParamCurve,
+};
 use crate::kernel::{dominant_axis, drop_axis, Point2};
 use crate::num::{Poly, Ring, Surd, Q};
 use crate::scene::{PolygonId, Scene};
@@ -76,7 +80,8 @@ pub enum LinearArrangement {
     },
     /// Some edges are conic arcs or have endpoints with irrational coordinates: the exact
     /// arrangement of the same curves (the boundary, then the edges; zero-length edges as
-    /// points), counted in the curves' parameters; no face boundaries yet.
+    /// points), counted in the curves' parameters; its faces on demand
+    /// ([`LinearReceiver::curve_faces`]).
     Counted {
         /// The counted arrangement.
         arrangement: Box<CurveArrangement>,
@@ -163,6 +168,23 @@ impl LinearReceiver {
         linear: &[LinearShadows],
     ) -> Result<ReceiverCurves, (usize, CurveError)> {
         curves_of(scene, linear, self.polygon, self.axis, &self.edges)
+    }
+
+    /// The faces of a counted arrangement ([`CurveFaces`]: boundary cycles, holes, point
+    /// location, a rational point per face), built on demand from [`LinearReceiver::curves`];
+    /// `None` when the arrangement is not counted (built ones have faces already,
+    /// [`LinearReceiver::arrangement`]). What a face sees: [`super::visible_parts`] at
+    /// [`CurveFaces::sample_point`] lifted by [`LinearReceiver::lift`].
+    pub fn curve_faces(
+        &self,
+        scene: &Scene,
+        linear: &[LinearShadows],
+    ) -> Option<Result<CurveFaces, FaceError>> {
+        if !matches!(self.outcome, LinearArrangement::Counted { .. }) {
+            return None;
+        }
+        let c = self.curves(scene, linear).ok()?;
+        Some(CurveFaces::build(&c.curves, &c.points))
     }
 
     /// The segments the arrangement was built from (boundary, then edges), when built.

@@ -1,0 +1,1009 @@
+//! The faces of a [`CurveArrangement`] — segments and conic arcs whose vertices may be
+//! irrational — with their boundary cycles, holes and isolated vertices, point location and a
+//! rational interior point per face. Every decision is an exact sign; nothing is decided in
+//! floating point.
+//!
+//! * **Rotation at vertices.** The edges leaving a vertex are sorted counterclockwise by their
+//!   tangent directions, all written as polynomials in the parameter `α` of the vertex on one
+//!   curve through it (another curve's parameter there is the rational function `N(α)/D(α)`
+//!   of its inverse map, and `D² > 0` scales its tangent without turning it). Equal tangents
+//!   (curves touching) are ordered by which one bends left of the other: the sign of the first
+//!   nonzero derivative of `I₁(P₂(u))` at the vertex against the side `∇I₁` points to.
+//! * **Cycles.** `next(h)` is the edge leaving `h`'s head just clockwise of `h`'s twin: each
+//!   orbit bounds one face, which lies to its left.
+//! * **Outer or hole.** The turning number of a cycle is `+1` for the outer boundary of a
+//!   bounded face and `−1` for a hole. It is counted exactly, as the signed number of times
+//!   the direction of travel passes the direction `+x`: along a conic arc where `dy/dt`
+//!   vanishes with `dx/dt > 0` (the tangent turns one way along a conic), and at a vertex from
+//!   the signs of the incoming and outgoing directions and of their cross product.
+//! * **Holes in faces.** A ray from a point of a hole's edge into the face (its left normal, and
+//!   the axis directions on that side) meets first an edge of the same face, or nothing (the
+//!   unbounded face); the two cycles are joined. Rays are cast from more and more points of the
+//!   holes not yet joined to an outer cycle until each is (the topmost point of every set of
+//!   holes sees above it an edge outside the set). A ray whose first hit is a vertex, a
+//!   tangency or runs along a segment is not used. The face count is checked against Euler's
+//!   formula.
+//! * **Point location**: the first edge hit by a ray from the point (the first direction of a
+//!   fixed sequence that meets no vertex or tangency first).
+//!
+//! Intersections along a ray are roots of a polynomial of degree ≤ 2 in a curve's
+//! parameter, so every hit lies in some `Q(√D)` and distances along the ray are compared
+//! exactly ([`cmp_surds`]).
+
+use super::curves::{CurveArrangement, VertexSite};
+use super::param_curve::ParamCurve;
+use crate::kernel::Point2;
+use crate::num::{cmp_surds, Algebraic, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
+use crate::topology::UnionFind;
+use std::cmp::Ordering;
+use std::fmt;
+
+/// Why the faces of a [`CurveArrangement`] could not be assembled. Each is an internal
+/// inconsistency (a bug), reported as a value, never a panic.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FaceError {
+    /// A boundary cycle's turning number is not ±1.
+    Turning {
+        /// The cycle.
+        cycle: usize,
+        /// Its turning number.
+        turning: i64,
+    },
+    /// Some holes could not be joined to their face by any ray tried.
+    Unresolved {
+        /// Holes left.
+        holes: usize,
+    },
+    /// The faces built disagree with Euler's formula.
+    FaceCount {
+        /// Faces built.
+        built: usize,
+        /// `E − V + 1 + C`.
+        euler: usize,
+    },
+}
+
+impl fmt::Display for FaceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FaceError::Turning { cycle, turning } => {
+                write!(
+                    f,
+                    "boundary cycle {cycle} has turning number {turning}, not ±1"
+                )
+            }
+            FaceError::Unresolved { holes } => {
+                write!(f, "{holes} holes could not be placed in a face")
+            }
+            FaceError::FaceCount { built, euler } => {
+                write!(f, "{built} faces built, Euler's formula gives {euler}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for FaceError {}
+
+/// A face of a [`CurveFaces`]: cycles are lists of half-edges ([`CurveFaces::cycle`]).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct CurveFace {
+    /// The outer boundary cycle (`None` for the unbounded face, face 0).
+    pub outer: Option<usize>,
+    /// The holes' boundary cycles, increasing.
+    pub holes: Vec<usize>,
+    /// Isolated vertices inside, increasing.
+    pub isolated: Vec<usize>,
+}
+
+/// Where a point lies in a [`CurveFaces`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CurveLocation {
+    /// Inside this face (0 is the unbounded face).
+    Face(usize),
+    /// On this edge, not at a vertex.
+    OnEdge(usize),
+    /// At this vertex.
+    OnVertex(usize),
+}
+
+/// The faces of a [`CurveArrangement`] (module docs).
+///
+/// Half-edge `2e` runs along edge `e` from `ends[0]` to `ends[1]` (increasing parameter),
+/// `2e + 1` back; the face of a half-edge lies to its left.
+///
+/// ```
+/// use penumbra::arrangement::{CurveFaces, CurveLocation, ParamCurve};
+/// use penumbra::kernel::Point2;
+/// use penumbra::num::{Poly, RationalBackend, Surd, Q};
+/// let q = |v| Q::from_i64_exact(v);
+/// // the unit circle as its right and left halves (±(1 - t²) : 2t : 1 + t²), t in [-1, 1]
+/// let arc = |s: i64| {
+///     ParamCurve::new(
+///         [
+///             Poly::new(vec![q(s), q(0), q(-s)]),
+///             Poly::new(vec![q(0), q(2)]),
+///             Poly::new(vec![q(1), q(0), q(1)]),
+///         ],
+///         Surd::rational(q(-1)),
+///         Surd::rational(q(1)),
+///     )
+///     .unwrap()
+/// };
+/// let faces = CurveFaces::build(&[arc(1), arc(-1)], &[]).unwrap();
+/// assert_eq!(faces.num_faces(), 2);
+/// assert_eq!(faces.locate(&[q(0), q(0)]), CurveLocation::Face(1));
+/// assert_eq!(faces.locate(&[q(2), q(0)]), CurveLocation::Face(0));
+/// // the halves meet at (0, ±1); (1, 0) is inside the right half
+/// assert!(matches!(faces.locate(&[q(0), q(1)]), CurveLocation::OnVertex(_)));
+/// assert!(matches!(faces.locate(&[q(1), q(0)]), CurveLocation::OnEdge(_)));
+/// let s = faces.sample_point(1);
+/// assert_eq!(faces.locate(&s), CurveLocation::Face(1));
+/// ```
+#[derive(Clone, Debug)]
+pub struct CurveFaces {
+    arr: CurveArrangement,
+    geo: Vec<CurveGeo>,
+    /// Per half-edge: its direction leaving its origin, in the origin's frame.
+    dirs: Vec<Dir>,
+    next: Vec<usize>,
+    cycle_of: Vec<usize>,
+    cycles: Vec<Vec<usize>>,
+    face_of_cycle: Vec<usize>,
+    faces: Vec<CurveFace>,
+    rays: usize,
+}
+
+/// Per-curve polynomials in its parameter.
+#[derive(Clone, Debug)]
+struct CurveGeo {
+    /// `X'W − XW'`, `Y'W − YW'`: the tangent (times `W²`).
+    tan: [Poly<Q>; 2],
+    /// `W·∇I` at `P(t)`.
+    grad: [Poly<Q>; 2],
+    /// Turning sense from `lo` to `hi` (`Zero` for a segment).
+    orient: Sign,
+}
+
+/// A direction as two polynomials in the frame parameter of a vertex, with their signs there.
+#[derive(Clone, Debug)]
+struct Dir {
+    p: [Poly<Q>; 2],
+    s: [Sign; 2],
+}
+
+/// What a ray meets first.
+enum Cast {
+    /// Nothing: it goes to infinity in the unbounded face... or the face it starts in.
+    Escapes,
+    /// The interior of an edge, transversally: the half-edge whose face it came through.
+    Hit(usize),
+    /// A vertex, a tangency or a segment along the ray first (or the start lies on an edge):
+    /// not used.
+    Degenerate,
+}
+
+fn q(v: i64) -> Q {
+    Q::from_i64_exact(v)
+}
+
+fn eval_surd(p: &Poly<Q>, t: &Surd<Q>) -> Surd<Q> {
+    p.coeffs()
+        .iter()
+        .rev()
+        .fold(Surd::rational(Q::zero()), |acc, c| {
+            acc * t.clone() + Surd::rational(c.clone())
+        })
+}
+
+fn cross(a: &[Poly<Q>; 2], b: &[Poly<Q>; 2]) -> Poly<Q> {
+    a[0].mul(&b[1]).sub(&a[1].mul(&b[0]))
+}
+
+fn dot(a: &[Poly<Q>; 2], b: &[Poly<Q>; 2]) -> Poly<Q> {
+    a[0].mul(&b[0]).add(&a[1].mul(&b[1]))
+}
+
+fn neg(s: Sign) -> Sign {
+    s.times(Sign::Negative)
+}
+
+impl CurveGeo {
+    fn of(c: &ParamCurve) -> CurveGeo {
+        let [x, y, w] = c.coords();
+        let t = |p: &Poly<Q>| p.derivative().mul(w).sub(&p.mul(&w.derivative()));
+        let [r, s, tt, u, v, _] = c.implicit();
+        let two = q(2);
+        let gx = x
+            .scale(&(two.clone() * r))
+            .add(&y.scale(&tt))
+            .add(&w.scale(&u));
+        let gy = y.scale(&(two * s)).add(&x.scale(&tt)).add(&w.scale(&v));
+        CurveGeo {
+            tan: [t(x), t(y)],
+            grad: [gx, gy],
+            orient: c.orientation(),
+        }
+    }
+}
+
+/// `Σ p_k N^k D^(2−k)`: `D² · p(N/D)` for `p` of degree ≤ 2.
+fn homog(p: &Poly<Q>, n: &Poly<Q>, d: &Poly<Q>) -> Poly<Q> {
+    let mut out = Poly::zero();
+    for (k, c) in p.coeffs().iter().enumerate() {
+        let mut term = Poly::constant(c.clone());
+        for _ in 0..k {
+            term = term.mul(n);
+        }
+        for _ in k..2 {
+            term = term.mul(d);
+        }
+        out = out.add(&term);
+    }
+    out
+}
+
+impl CurveFaces {
+    /// The faces of the arrangement of `curves` and the points `isolated`
+    /// ([`CurveArrangement::build`]).
+    pub fn build(curves: &[ParamCurve], isolated: &[Point2<Q>]) -> Result<CurveFaces, FaceError> {
+        CurveFaces::of(CurveArrangement::build(curves, isolated))
+    }
+
+    /// The faces of a built arrangement.
+    pub fn of(arr: CurveArrangement) -> Result<CurveFaces, FaceError> {
+        let geo: Vec<CurveGeo> = arr.curves.iter().map(CurveGeo::of).collect();
+        let ne = arr.edges.len();
+        let mut cf = CurveFaces {
+            arr,
+            geo,
+            dirs: Vec::with_capacity(2 * ne),
+            next: vec![usize::MAX; 2 * ne],
+            cycle_of: vec![usize::MAX; 2 * ne],
+            cycles: Vec::new(),
+            face_of_cycle: Vec::new(),
+            faces: Vec::new(),
+            rays: 0,
+        };
+        cf.rotations();
+        cf.trace_cycles();
+        cf.assemble()?;
+        Ok(cf)
+    }
+
+    /// The arrangement.
+    pub fn arrangement(&self) -> &CurveArrangement {
+        &self.arr
+    }
+
+    /// Number of faces, the unbounded one (face 0) counted.
+    pub fn num_faces(&self) -> usize {
+        self.faces.len()
+    }
+
+    /// Face `f`.
+    pub fn face(&self, f: usize) -> &CurveFace {
+        &self.faces[f]
+    }
+
+    /// The half-edges of cycle `c`, in order (each one's head is the next one's origin).
+    pub fn cycle(&self, c: usize) -> &[usize] {
+        &self.cycles[c]
+    }
+
+    /// Number of boundary cycles.
+    pub fn num_cycles(&self) -> usize {
+        self.cycles.len()
+    }
+
+    /// The face to the left of half-edge `h`.
+    pub fn face_of_halfedge(&self, h: usize) -> usize {
+        self.face_of_cycle[self.cycle_of[h]]
+    }
+
+    /// Rays cast to place holes and isolated vertices (a cost statistic).
+    pub fn rays_cast(&self) -> usize {
+        self.rays
+    }
+
+    fn origin(&self, h: usize) -> usize {
+        self.arr.edges[h / 2].ends[h % 2]
+    }
+
+    /// The curve, the parameter at the origin, and the direction along the parameter (+1 or
+    /// −1) of half-edge `h`.
+    fn along(&self, h: usize) -> (usize, &Algebraic<Q>, Sign) {
+        let (c, a, b) = &self.arr.edges[h / 2].span;
+        if h % 2 == 0 {
+            (*c, a, Sign::Positive)
+        } else {
+            (*c, b, Sign::Negative)
+        }
+    }
+
+    /// The frame of vertex `v`: a curve through it and its parameter there.
+    fn frame(&self, v: usize) -> Option<(usize, &Algebraic<Q>)> {
+        match &self.arr.vertices[v].site {
+            VertexSite::OnCurve { curve, param } => Some((*curve, param)),
+            VertexSite::Isolated(_) => None,
+        }
+    }
+
+    /// Sorts the half-edges leaving each vertex counterclockwise and links `next`.
+    fn rotations(&mut self) {
+        let ne = self.arr.edges.len();
+        let mut out: Vec<Vec<usize>> = vec![Vec::new(); self.arr.vertices.len()];
+        for h in 0..2 * ne {
+            let v = self.origin(h);
+            let (c0, a0) = self.frame(v).expect("an edge's end lies on a curve");
+            let (c, _, s) = self.along(h);
+            let g = &self.geo[c];
+            let p = if c == c0 {
+                g.tan.clone()
+            } else {
+                let c0c = &self.arr.curves[c0];
+                let n = c0c.form_along(&self.arr.curves[c].inv[0]);
+                let d = c0c.form_along(&self.arr.curves[c].inv[1]);
+                [homog(&g.tan[0], &n, &d), homog(&g.tan[1], &n, &d)]
+            };
+            let p = if s == Sign::Negative {
+                p.map(|x| x.scale(&q(-1)))
+            } else {
+                p
+            };
+            let sg = [a0.sign_of(&p[0]), a0.sign_of(&p[1])];
+            self.dirs.push(Dir { p, s: sg });
+            out[v].push(h);
+        }
+        for (v, hs) in out.iter_mut().enumerate() {
+            if hs.len() < 2 {
+                if let Some(&h) = hs.first() {
+                    self.next[h ^ 1] = h;
+                }
+                continue;
+            }
+            let a0 = self.frame(v).expect("on a curve").1.clone();
+            hs.sort_by(|&x, &y| self.ccw(&a0, x, y));
+            let n = hs.len();
+            for i in 0..n {
+                // the half-edge arriving along hs[i]'s twin continues with the one just
+                // clockwise of hs[i]
+                self.next[hs[i] ^ 1] = hs[(i + n - 1) % n];
+            }
+        }
+    }
+
+    /// Counterclockwise order of two half-edges leaving one vertex (frame parameter `a0`),
+    /// starting from the direction `+x`.
+    fn ccw(&self, a0: &Algebraic<Q>, x: usize, y: usize) -> Ordering {
+        let half = |d: &Dir| {
+            let upper =
+                d.s[1] == Sign::Positive || (d.s[1] == Sign::Zero && d.s[0] == Sign::Positive);
+            if upper {
+                0
+            } else {
+                1
+            }
+        };
+        let (dx, dy) = (&self.dirs[x], &self.dirs[y]);
+        match half(dx).cmp(&half(dy)) {
+            Ordering::Equal => {}
+            o => return o,
+        }
+        match a0.sign_of(&cross(&dx.p, &dy.p)) {
+            Sign::Positive => Ordering::Less,
+            Sign::Negative => Ordering::Greater,
+            Sign::Zero => self.bend(x, y),
+        }
+    }
+
+    /// Two half-edges leaving one vertex with the same tangent direction: `Less` when `y`
+    /// bends to the left of `x` (comes after it counterclockwise).
+    fn bend(&self, x: usize, y: usize) -> Ordering {
+        let (c1, b1, s1) = self.along(x);
+        let (c2, b2, s2) = self.along(y);
+        let f = self.arr.curves[c2].implicit_of(&self.arr.curves[c1]);
+        if f.is_zero() || c1 == c2 {
+            return Ordering::Equal;
+        }
+        // the side of curve 1 that y enters: the first nonzero derivative of I₁(P₂(u)) at b2,
+        // u moving by s2
+        let mut d = f;
+        let mut side = Sign::Zero;
+        for k in 1..=4 {
+            d = d.derivative();
+            if d.is_zero() {
+                break;
+            }
+            let sg = b2.sign_of(&d);
+            if sg != Sign::Zero {
+                side = if k % 2 == 1 { sg.times(s2) } else { sg };
+                break;
+            }
+        }
+        // I₁ of a line is linear in homogeneous coordinates: along curve 2 it carries W₂'s sign
+        if !self.arr.curves[c1].is_conic() {
+            side = side.times(b2.sign_of(&self.arr.curves[c2].coords()[2]));
+        }
+        // the sign of I₁ on the left of x: ∇I₁ · left normal of x's direction
+        let g = &self.geo[c1];
+        let t = &g.tan;
+        let left = g.grad[1].mul(&t[0]).sub(&g.grad[0].mul(&t[1]));
+        let w = b1.sign_of(&self.arr.curves[c1].coords()[2]);
+        let on_left = b1.sign_of(&left).times(s1).times(w);
+        if side == on_left {
+            Ordering::Less
+        } else {
+            Ordering::Greater
+        }
+    }
+
+    fn trace_cycles(&mut self) {
+        for h0 in 0..self.next.len() {
+            if self.cycle_of[h0] != usize::MAX {
+                continue;
+            }
+            let c = self.cycles.len();
+            let mut cyc = Vec::new();
+            let mut h = h0;
+            loop {
+                self.cycle_of[h] = c;
+                cyc.push(h);
+                h = self.next[h];
+                if h == h0 {
+                    break;
+                }
+            }
+            self.cycles.push(cyc);
+        }
+    }
+
+    /// The turning number of cycle `c` (module docs).
+    fn turning(&self, c: usize) -> i64 {
+        let mut wraps = 0i64;
+        for &h in &self.cycles[c] {
+            wraps += self.arc_wraps(h);
+            wraps += self.vertex_wraps(h);
+        }
+        wraps
+    }
+
+    /// Signed passes of half-edge `h`'s direction through `+x` along its arc.
+    fn arc_wraps(&self, h: usize) -> i64 {
+        let (c, a, b) = &self.arr.edges[h / 2].span;
+        let g = &self.geo[*c];
+        if g.orient == Sign::Zero || g.tan[1].is_zero() {
+            return 0;
+        }
+        let forward = h % 2 == 0;
+        let s = if forward {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        };
+        let sense = g.orient.times(s);
+        let mut n = 0;
+        for r in Algebraic::real_roots_in(&g.tan[1], a, b) {
+            if r.sign_of(&g.tan[0]).times(s) != Sign::Positive {
+                continue;
+            }
+            let (at_a, at_b) = (r == *a, r == *b);
+            // counterclockwise: passes in (start, end]; clockwise: in [start, end)
+            let excluded = match (sense == Sign::Positive, forward) {
+                (true, true) | (false, false) => at_a,
+                (true, false) | (false, true) => at_b,
+            };
+            if !excluded {
+                n += if sense == Sign::Positive { 1 } else { -1 };
+            }
+        }
+        n
+    }
+
+    /// Signed passes through `+x` while turning from `h` to `next(h)` at their vertex.
+    fn vertex_wraps(&self, h: usize) -> i64 {
+        let nx = self.next[h];
+        let v = self.origin(nx);
+        let a0 = self.frame(v).expect("on a curve").1;
+        let (t, o) = (&self.dirs[h ^ 1], &self.dirs[nx]);
+        let din = [neg(t.s[0]), neg(t.s[1])];
+        let dout = o.s;
+        let cr = neg(a0.sign_of(&cross(&t.p, &o.p)));
+        let pos = Sign::Positive;
+        let negs = Sign::Negative;
+        let z = Sign::Zero;
+        match cr {
+            Sign::Positive => {
+                let hit = din[1] == negs && (dout[1] == pos || (dout[1] == z && dout[0] == pos));
+                hit as i64
+            }
+            Sign::Negative => {
+                let hit = (din[1] == z && din[0] == pos) || (din[1] == pos && dout[1] == negs);
+                -(hit as i64)
+            }
+            Sign::Zero => {
+                if neg(a0.sign_of(&dot(&t.p, &o.p))) == pos {
+                    0
+                } else if nx == (h ^ 1) {
+                    // the tip of an antenna: a clockwise half-turn
+                    let hit = din[1] == pos || (din[1] == z && din[0] == pos);
+                    -(hit as i64)
+                } else {
+                    // a cusp between touching curves: a counterclockwise half-turn
+                    let hit = din[1] == negs || (din[1] == z && din[0] == negs);
+                    hit as i64
+                }
+            }
+        }
+    }
+
+    /// Outer cycles, holes joined to their faces by rays, isolated vertices placed.
+    fn assemble(&mut self) -> Result<(), FaceError> {
+        let nc = self.cycles.len();
+        let mut outer = vec![false; nc];
+        for (c, o) in outer.iter_mut().enumerate() {
+            match self.turning(c) {
+                1 => *o = true,
+                -1 => {}
+                t => {
+                    return Err(FaceError::Turning {
+                        cycle: c,
+                        turning: t,
+                    })
+                }
+            }
+        }
+        let inf = nc;
+        let mut uf = UnionFind::new(nc + 1);
+        let anchored = |uf: &mut UnionFind, outer: &[bool], c: usize| -> bool {
+            let r = uf.find(c);
+            r == uf.find(inf) || (0..nc).any(|k| outer[k] && uf.find(k) == r)
+        };
+        for round in 0..12u32 {
+            let open: Vec<usize> = (0..nc)
+                .filter(|&c| !outer[c] && !anchored(&mut uf, &outer, c))
+                .collect();
+            if open.is_empty() {
+                break;
+            }
+            for c in open {
+                if anchored(&mut uf, &outer, c) {
+                    continue;
+                }
+                for h in self.cycles[c].clone() {
+                    for t in self.sample_params(h, round) {
+                        for (p, d) in self.rays_from(h, &t) {
+                            match self.cast(&p, &d, Some((h / 2, &t))) {
+                                Cast::Hit(g) => uf.union(c, self.cycle_of[g]),
+                                Cast::Escapes => uf.union(c, inf),
+                                Cast::Degenerate => continue,
+                            };
+                        }
+                    }
+                }
+            }
+        }
+        let left = (0..nc)
+            .filter(|&c| !outer[c] && !anchored(&mut uf, &outer, c))
+            .count();
+        if left > 0 {
+            return Err(FaceError::Unresolved { holes: left });
+        }
+        // faces: 0 unbounded, then one per outer cycle in cycle order
+        let mut face_of_root = std::collections::HashMap::new();
+        face_of_root.insert(uf.find(inf), 0usize);
+        self.faces = vec![CurveFace::default()];
+        for (c, &o) in outer.iter().enumerate() {
+            if o {
+                face_of_root.insert(uf.find(c), self.faces.len());
+                self.faces.push(CurveFace {
+                    outer: Some(c),
+                    ..CurveFace::default()
+                });
+            }
+        }
+        self.face_of_cycle = (0..nc).map(|c| face_of_root[&uf.find(c)]).collect();
+        for (c, &o) in outer.iter().enumerate() {
+            if !o {
+                let f = self.face_of_cycle[c];
+                self.faces[f].holes.push(c);
+            }
+        }
+        for v in 0..self.arr.vertices.len() {
+            if let VertexSite::Isolated(p) = &self.arr.vertices[v].site {
+                let p = p.clone();
+                let f = match self.locate_by_rays(&p) {
+                    Some(f) => f,
+                    None => return Err(FaceError::Unresolved { holes: 1 }),
+                };
+                self.faces[f].isolated.push(v);
+            }
+        }
+        let euler = self.arr.num_faces();
+        if self.faces.len() != euler {
+            return Err(FaceError::FaceCount {
+                built: self.faces.len(),
+                euler,
+            });
+        }
+        Ok(())
+    }
+
+    /// Rational parameters strictly inside half-edge `h`'s edge: the midpoint in round 0,
+    /// then `2^round + 1` evenly spaced ones on an interval creeping towards both ends.
+    fn sample_params(&self, h: usize, round: u32) -> Vec<Q> {
+        let (_, a, b) = &self.arr.edges[h / 2].span;
+        let m = a.rational_between(b);
+        if round == 0 {
+            return vec![m];
+        }
+        let (mut lo, mut hi) = (m.clone(), m);
+        for _ in 0..round {
+            lo = a.rational_between(&Algebraic::Rational(lo));
+            hi = Algebraic::Rational(hi).rational_between(b);
+        }
+        let n = 1i64 << round.min(6);
+        (0..=n)
+            .map(|k| lo.clone() + (hi.clone() - lo.clone()) * q(k) / q(n))
+            .collect()
+    }
+
+    /// The point of half-edge `h` at parameter `t` and the directions into its face: the
+    /// left normal and the axis directions on the left.
+    fn rays_from(&self, h: usize, t: &Q) -> Vec<([Q; 2], [Q; 2])> {
+        let (c, _, s) = self.along(h);
+        let Some(p) = self.arr.curves[c].point_at(t) else {
+            return Vec::new();
+        };
+        let g = &self.geo[c];
+        let sg = q(s.as_i32() as i64);
+        let d = [g.tan[0].eval(t) * sg.clone(), g.tan[1].eval(t) * sg];
+        let mut out = vec![(p.clone(), [-d[1].clone(), d[0].clone()])];
+        let (sx, sy) = (d[0].exact_sign(), d[1].exact_sign());
+        if sx != Sign::Zero {
+            out.push((p.clone(), [q(0), q(sx.as_i32() as i64)]));
+        }
+        if sy != Sign::Zero {
+            out.push((p, [q(-sy.as_i32() as i64), q(0)]));
+        }
+        out
+    }
+
+    /// Casts a ray from `p` in direction `d`; `skip` is the edge and parameter the ray starts
+    /// on (its own crossing there is not a hit).
+    fn cast(&mut self, p: &[Q; 2], d: &[Q; 2], skip: Option<(usize, &Q)>) -> Cast {
+        self.rays += 1;
+        cast_ray(&self.arr, &self.geo, p, d, skip)
+    }
+
+    /// The face of a point on no edge or vertex, by rays in a fixed sequence of directions.
+    fn locate_by_rays(&mut self, p: &[Q; 2]) -> Option<usize> {
+        for d in directions() {
+            match self.cast(p, &d, None) {
+                Cast::Hit(h) => return Some(self.face_of_halfedge(h)),
+                Cast::Escapes => return Some(0),
+                Cast::Degenerate => continue,
+            }
+        }
+        None
+    }
+
+    /// Where the rational point `p` lies.
+    pub fn locate(&self, p: &[Q; 2]) -> CurveLocation {
+        if let Some(l) = self.on_skeleton(p) {
+            return l;
+        }
+        for d in directions() {
+            match cast_ray(&self.arr, &self.geo, p, &d, None) {
+                Cast::Hit(h) => return CurveLocation::Face(self.face_of_halfedge(h)),
+                Cast::Escapes => return CurveLocation::Face(0),
+                Cast::Degenerate => continue,
+            }
+        }
+        unreachable!("finitely many directions meet a vertex or a tangency first")
+    }
+
+    /// The vertex or edge `p` lies on, if any.
+    fn on_skeleton(&self, p: &[Q; 2]) -> Option<CurveLocation> {
+        for (v, vx) in self.arr.vertices.iter().enumerate() {
+            let at = match &vx.site {
+                VertexSite::Isolated(c) => c == p,
+                VertexSite::OnCurve { curve, param } => {
+                    let [x, y, w] = self.arr.curves[*curve].coords();
+                    param.sign_of(&x.sub(&w.scale(&p[0]))) == Sign::Zero
+                        && param.sign_of(&y.sub(&w.scale(&p[1]))) == Sign::Zero
+                }
+            };
+            if at {
+                return Some(CurveLocation::OnVertex(v));
+            }
+        }
+        let hp = [p[0].clone(), p[1].clone(), Q::one()];
+        for (e, ed) in self.arr.edges.iter().enumerate() {
+            let (c, a, b) = &ed.span;
+            let cv = &self.arr.curves[*c];
+            if !cv.on_support(&hp) {
+                continue;
+            }
+            let Some(u) = cv.param_of(&hp.clone().map(Surd::rational)) else {
+                continue;
+            };
+            let u = Algebraic::from_surd(&u);
+            if u > *a && u < *b {
+                return Some(CurveLocation::OnEdge(e));
+            }
+        }
+        None
+    }
+
+    /// A rational point inside face `f`: off the middle of a boundary edge along its left
+    /// normal, less than halfway to whatever the normal meets first.
+    pub fn sample_point(&self, f: usize) -> [Q; 2] {
+        let face = &self.faces[f];
+        let Some(c) = face.outer.or_else(|| face.holes.first().copied()) else {
+            // no edges at all: any point off the isolated vertices
+            let mut x = q(0);
+            for v in &self.arr.vertices {
+                if let VertexSite::Isolated(p) = &v.site {
+                    x = x.max(p[0].clone() + q(1));
+                }
+            }
+            return [x, q(0)];
+        };
+        for round in 0..12 {
+            for &h in &self.cycles[c] {
+                for t in self.sample_params(h, round) {
+                    let rays = self.rays_from(h, &t);
+                    let (p, n) = &rays[0];
+                    if let Some(s) = free_length(&self.arr, &self.geo, p, n, (h / 2, &t)) {
+                        let x = [
+                            p[0].clone() + s.clone() * n[0].clone(),
+                            p[1].clone() + s * n[1].clone(),
+                        ];
+                        if self.on_skeleton(&x).is_none() {
+                            return x;
+                        }
+                    }
+                }
+            }
+        }
+        unreachable!("a face has interior points off the middle of its edges")
+    }
+
+    /// Cycle `c` as a closed polyline of doubles (first point not repeated): each conic arc
+    /// subdivided in its parameter until every piece's midpoint lies within `tolerance` of its
+    /// chord.
+    pub fn polyline(&self, c: usize, tolerance: f64) -> Vec<[f64; 2]> {
+        let mut out = Vec::new();
+        for &h in &self.cycles[c] {
+            let (ci, a, b) = &self.arr.edges[h / 2].span;
+            let cv = &self.arr.curves[*ci];
+            let (ta, tb) = (a.to_f64(), b.to_f64());
+            let (t0, t1) = if h % 2 == 0 { (ta, tb) } else { (tb, ta) };
+            let at = |t: f64| eval_f64(cv, t);
+            out.push(at(t0));
+            if cv.is_conic() {
+                subdivide(&at, t0, t1, tolerance, 0, &mut out);
+            }
+        }
+        out
+    }
+}
+
+fn eval_f64(c: &ParamCurve, t: f64) -> [f64; 2] {
+    let ev = |p: &Poly<Q>| {
+        p.coeffs()
+            .iter()
+            .rev()
+            .fold(0.0, |acc, k| acc * t + RationalBackend::to_f64(k))
+    };
+    let [x, y, w] = c.coords();
+    let w = ev(w);
+    [ev(x) / w, ev(y) / w]
+}
+
+/// Appends the interior points of the piece `(t0, t1)` (not `t0`, not `t1`).
+fn subdivide(
+    at: &dyn Fn(f64) -> [f64; 2],
+    t0: f64,
+    t1: f64,
+    tol: f64,
+    depth: u32,
+    out: &mut Vec<[f64; 2]>,
+) {
+    let tm = 0.5 * (t0 + t1);
+    let (p0, p1, pm) = (at(t0), at(t1), at(tm));
+    let (dx, dy) = (p1[0] - p0[0], p1[1] - p0[1]);
+    let len = (dx * dx + dy * dy).sqrt();
+    let dev = if len > 0.0 {
+        ((pm[0] - p0[0]) * dy - (pm[1] - p0[1]) * dx).abs() / len
+    } else {
+        ((pm[0] - p0[0]).powi(2) + (pm[1] - p0[1]).powi(2)).sqrt()
+    };
+    if depth < 20 && (dev > tol || depth < 2) {
+        subdivide(at, t0, tm, tol, depth + 1, out);
+        out.push(pm);
+        subdivide(at, tm, t1, tol, depth + 1, out);
+    }
+}
+
+/// The fixed sequence of ray directions for points: the four axis directions, the diagonals,
+/// then `(±1, ±k)`, `(±k, ±1)`.
+fn directions() -> impl Iterator<Item = [Q; 2]> {
+    let axes = [
+        [0, 1],
+        [1, 0],
+        [0, -1],
+        [-1, 0],
+        [1, 1],
+        [1, -1],
+        [-1, 1],
+        [-1, -1],
+    ];
+    let more = (2..64i64).flat_map(|k| {
+        [
+            [1, k],
+            [k, 1],
+            [-1, k],
+            [k, -1],
+            [1, -k],
+            [-k, 1],
+            [-1, -k],
+            [-k, -1],
+        ]
+    });
+    axes.into_iter().chain(more).map(|[x, y]| [q(x), q(y)])
+}
+
+/// One crossing of a ray with an edge: its distance along the ray (in units of `|d|²`) and
+/// what it is.
+struct Crossing {
+    s: Surd<Q>,
+    hit: Option<usize>,
+}
+
+/// Every crossing at `s > 0` of the ray `p + s d` with the edges; `None` when a segment runs
+/// along the ray's line over a part in front of `p` (or through `p`).
+fn crossings(
+    arr: &CurveArrangement,
+    geo: &[CurveGeo],
+    p: &[Q; 2],
+    d: &[Q; 2],
+    skip: Option<(usize, &Q)>,
+) -> Option<Vec<Crossing>> {
+    let mut out = Vec::new();
+    for (e, ed) in arr.edges.iter().enumerate() {
+        let (c, a, b) = &ed.span;
+        let cv = &arr.curves[*c];
+        let [x, y, w] = cv.coords();
+        let gx = x.sub(&w.scale(&p[0]));
+        let gy = y.sub(&w.scale(&p[1]));
+        let g = gx.scale(&d[1]).sub(&gy.scale(&d[0]));
+        // distance along the ray times W: (P − p)·d
+        let sw = gx.scale(&d[0]).add(&gy.scale(&d[1]));
+        if g.is_zero() {
+            // a segment on the ray's line: harmless only when wholly behind p
+            let behind = [a, b]
+                .iter()
+                .all(|t| t.sign_of(&sw).times(t.sign_of(w)) == Sign::Negative);
+            if behind {
+                continue;
+            }
+            return None;
+        }
+        let roots = surd_roots(&g);
+        let double = roots.len() == 1 && g.degree() == Some(2);
+        for t in roots {
+            let ta = Algebraic::from_surd(&t);
+            if ta < *a || ta > *b {
+                continue;
+            }
+            if let Some((se, st)) = skip {
+                if se == e && t.as_rational() == Some(st) {
+                    continue;
+                }
+            }
+            let wt = eval_surd(w, &t);
+            let s = eval_surd(&sw, &t) * wt.inv().expect("W has no root on the interval");
+            if s.exact_sign() != Sign::Positive {
+                continue;
+            }
+            let hit = if double || ta == *a || ta == *b {
+                None
+            } else {
+                let g = &geo[*c];
+                let cr = Surd::rational(d[0].clone()) * eval_surd(&g.tan[1], &t)
+                    - Surd::rational(d[1].clone()) * eval_surd(&g.tan[0], &t);
+                match cr.exact_sign() {
+                    Sign::Positive => Some(2 * e),
+                    Sign::Negative => Some(2 * e + 1),
+                    Sign::Zero => None,
+                }
+            };
+            out.push(Crossing { s, hit });
+        }
+    }
+    Some(out)
+}
+
+/// The real roots of a polynomial of degree ≤ 2 as surds (a double root once).
+fn surd_roots(g: &Poly<Q>) -> Vec<Surd<Q>> {
+    let c = |k: usize| g.coeffs().get(k).cloned().unwrap_or_else(Q::zero);
+    match g.degree() {
+        Some(1) => vec![Surd::rational(-c(0) / c(1))],
+        Some(2) => {
+            let (a, b, cc) = (c(2), c(1), c(0));
+            let disc = b.clone() * b.clone() - q(4) * a.clone() * cc;
+            let two_a = q(2) * a;
+            let mid = -b / two_a.clone();
+            match disc.exact_sign() {
+                Sign::Negative => Vec::new(),
+                Sign::Zero => vec![Surd::rational(mid)],
+                Sign::Positive => {
+                    let h = Q::one() / two_a;
+                    let mut r = vec![
+                        Surd::new(mid.clone(), -h.clone(), disc.clone()),
+                        Surd::new(mid, h, disc),
+                    ];
+                    if cmp_surds(&r[0], &r[1]) == Ordering::Greater {
+                        r.swap(0, 1);
+                    }
+                    r
+                }
+            }
+        }
+        _ => Vec::new(),
+    }
+}
+
+fn cast_ray(
+    arr: &CurveArrangement,
+    geo: &[CurveGeo],
+    p: &[Q; 2],
+    d: &[Q; 2],
+    skip: Option<(usize, &Q)>,
+) -> Cast {
+    let Some(cs) = crossings(arr, geo, p, d, skip) else {
+        return Cast::Degenerate;
+    };
+    let mut best: Option<&Crossing> = None;
+    let mut tie = false;
+    for c in &cs {
+        match best.map(|b| cmp_surds(&c.s, &b.s)) {
+            None | Some(Ordering::Less) => {
+                best = Some(c);
+                tie = false;
+            }
+            Some(Ordering::Equal) => tie = true,
+            Some(Ordering::Greater) => {}
+        }
+    }
+    match best {
+        None => Cast::Escapes,
+        Some(c) => match (c.hit, tie) {
+            (Some(h), false) => Cast::Hit(h),
+            _ => Cast::Degenerate,
+        },
+    }
+}
+
+/// A rational `s > 0` with the open segment from `p` to `p + s d` (and a bit beyond) free of
+/// edges: half of a rational below the first crossing, or 1 when there is none.
+fn free_length(
+    arr: &CurveArrangement,
+    geo: &[CurveGeo],
+    p: &[Q; 2],
+    d: &[Q; 2],
+    skip: (usize, &Q),
+) -> Option<Q> {
+    let cs = crossings(arr, geo, p, d, Some(skip))?;
+    let first = cs
+        .iter()
+        .min_by(|a, b| cmp_surds(&a.s, &b.s))
+        .map(|c| Algebraic::from_surd(&c.s));
+    // crossings are at (X − p)·d = s|d|²
+    let norm = d[0].clone() * d[0].clone() + d[1].clone() * d[1].clone();
+    Some(match first {
+        None => Q::one(),
+        Some(s) => Algebraic::Rational(Q::zero()).rational_between(&s) / (q(2) * norm),
+    })
+}

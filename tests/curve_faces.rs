@@ -1,0 +1,261 @@
+//! `CurveFaces` (faces, holes and point location of arrangements of segments and conic arcs,
+//! decided in the curves' parameters) against independent results: the rational segment
+//! arrangement `Arrangement` (a half-edge structure built from coordinates) on random
+//! degenerate segment sets, hand-derived circle configurations (crossing, nested, tangent inside
+//! and outside, a chord with an isolated point), and on random circles the circles' own
+//! inside/outside signs, which two points of one face share.
+
+use crate::curve_arrangement::{circle_halves, grid_segments};
+use penumbra::arrangement::{Arrangement, CurveFaces, CurveLocation, Location, ParamCurve};
+use penumbra::kernel::Point2;
+use penumbra::num::{RationalBackend, Q};
+use proptest::prelude::*;
+use std::collections::HashMap;
+
+type P = Point2<Q>;
+
+fn q(n: i64, d: i64) -> Q {
+    Q::from_ratio(n, d)
+}
+
+fn circles(cs: &[(i64, i64, i64)]) -> Vec<ParamCurve> {
+    cs.iter()
+        .flat_map(|&(x, y, r)| circle_halves(q(x, 1), q(y, 1), q(r, 1)))
+        .collect()
+}
+
+fn face_at(f: &CurveFaces, x: Q, y: Q) -> usize {
+    match f.locate(&[x.clone(), y.clone()]) {
+        CurveLocation::Face(k) => k,
+        other => panic!("({x}, {y}) is not inside a face: {other:?}"),
+    }
+}
+
+/// Every face's sample point lies in that face, and its boundary polylines are closed rings
+/// of finite points.
+fn self_consistent(f: &CurveFaces) {
+    for k in 0..f.num_faces() {
+        let s = f.sample_point(k);
+        assert_eq!(
+            f.locate(&s),
+            CurveLocation::Face(k),
+            "sample point of face {k}"
+        );
+        let face = f.face(k);
+        assert_eq!(face.outer.is_none(), k == 0, "only face 0 is unbounded");
+        for c in face.outer.iter().chain(&face.holes) {
+            let pl = f.polyline(*c, 1e-3);
+            assert!(!pl.is_empty() && pl.iter().flatten().all(|v| v.is_finite()));
+        }
+    }
+}
+
+#[test]
+fn two_crossing_circles_hand_derived() {
+    // unit circles around (0, 0) and (1, 0): outside, two crescents and the lens
+    let f = CurveFaces::build(&circles(&[(0, 0, 1), (1, 0, 1)]), &[]).unwrap();
+    assert_eq!(f.num_faces(), 4);
+    let ids = [
+        face_at(&f, q(-1, 2), q(0, 1)),
+        face_at(&f, q(1, 2), q(0, 1)),
+        face_at(&f, q(3, 2), q(0, 1)),
+        face_at(&f, q(3, 1), q(0, 1)),
+    ];
+    assert_eq!(ids[3], 0);
+    let mut sorted = ids.to_vec();
+    sorted.sort();
+    sorted.dedup();
+    assert_eq!(sorted.len(), 4, "{ids:?}");
+    // the lens is bounded by two arcs meeting at (1/2, ±√3/2): no holes anywhere
+    assert!((0..4).all(|k| f.face(k).holes.len() == usize::from(k == 0)));
+    self_consistent(&f);
+}
+
+#[test]
+fn nested_circles_make_an_annulus_with_a_hole() {
+    let f = CurveFaces::build(&circles(&[(0, 0, 1), (0, 0, 3)]), &[]).unwrap();
+    assert_eq!(f.num_faces(), 3);
+    let (disc, ring, out) = (
+        face_at(&f, q(0, 1), q(0, 1)),
+        face_at(&f, q(2, 1), q(0, 1)),
+        face_at(&f, q(5, 1), q(0, 1)),
+    );
+    assert_eq!(out, 0);
+    assert_ne!(disc, ring);
+    assert!(f.face(ring).outer.is_some());
+    assert_eq!(
+        f.face(ring).holes.len(),
+        1,
+        "the annulus has the small circle as its hole"
+    );
+    assert_eq!(f.face(disc).holes.len(), 0);
+    assert_eq!(f.face(0).holes.len(), 1);
+    // the same point set located off-centre and on the axes
+    assert_eq!(face_at(&f, q(0, 1), q(-2, 1)), ring);
+    assert_eq!(face_at(&f, q(-7, 10), q(7, 10)), disc);
+    assert_eq!(face_at(&f, q(0, 1), q(-4, 1)), 0);
+    self_consistent(&f);
+}
+
+#[test]
+fn circles_tangent_inside_and_outside() {
+    // inside: radius 1 around (1, 0) in radius 2 around (2, 0), touching at the origin; the
+    // crescent between them has a cusp there
+    let f = CurveFaces::build(&circles(&[(1, 0, 1), (2, 0, 2)]), &[]).unwrap();
+    assert_eq!(f.num_faces(), 3);
+    let (small, crescent) = (face_at(&f, q(1, 1), q(0, 1)), face_at(&f, q(3, 1), q(0, 1)));
+    assert!(small != crescent && small != 0 && crescent != 0);
+    // (1, 3/2): (1 − 2)² + 9/4 = 13/4 < 4 inside the large one, 9/4 > 1 outside the small one
+    assert_eq!(face_at(&f, q(1, 1), q(3, 2)), crescent);
+    assert_eq!(face_at(&f, q(-1, 10), q(0, 1)), 0);
+    assert_eq!(face_at(&f, q(5, 1), q(0, 1)), 0);
+    assert!(matches!(
+        f.locate(&[q(0, 1), q(0, 1)]),
+        CurveLocation::OnVertex(_)
+    ));
+    self_consistent(&f);
+    // outside: unit circles around (±1, 0), touching at the origin
+    let g = CurveFaces::build(&circles(&[(-1, 0, 1), (1, 0, 1)]), &[]).unwrap();
+    assert_eq!(g.num_faces(), 3);
+    let (l, r) = (
+        face_at(&g, q(-1, 1), q(0, 1)),
+        face_at(&g, q(1, 1), q(0, 1)),
+    );
+    assert!(l != r && l != 0 && r != 0);
+    assert_eq!(face_at(&g, q(0, 1), q(1, 10)), 0);
+    assert_eq!(face_at(&g, q(0, 1), q(-1, 10)), 0);
+    self_consistent(&g);
+}
+
+#[test]
+fn a_chord_and_an_isolated_point() {
+    // the unit circle, the chord from (-1, 0) to (1, 0) (ending on it) and a point above
+    let mut cs = circles(&[(0, 0, 1)]);
+    cs.push(ParamCurve::segment(&P::from_i64(-1, 0), &P::from_i64(1, 0)).unwrap());
+    let iso = [P::new([q(0, 1), q(1, 2)]), P::new([q(5, 1), q(5, 1)])];
+    let f = CurveFaces::build(&cs, &iso).unwrap();
+    assert_eq!(f.num_faces(), 3);
+    let (up, down) = (
+        face_at(&f, q(0, 1), q(1, 4)),
+        face_at(&f, q(0, 1), q(-1, 2)),
+    );
+    assert!(up != down && up != 0 && down != 0);
+    assert_eq!(f.face(up).isolated.len(), 1);
+    assert_eq!(f.face(0).isolated.len(), 1);
+    assert!(f.face(down).isolated.is_empty());
+    assert!(matches!(
+        f.locate(&[q(0, 1), q(1, 2)]),
+        CurveLocation::OnVertex(_)
+    ));
+    assert!(matches!(
+        f.locate(&[q(1, 2), q(0, 1)]),
+        CurveLocation::OnEdge(_)
+    ));
+    self_consistent(&f);
+}
+
+/// Query points off the half-grid of `grid_segments`, a few on it.
+fn queries() -> Vec<P> {
+    let mut out = Vec::new();
+    for i in -1..=9 {
+        for j in -1..=9 {
+            out.push(P::new([q(3 * i + 1, 6), q(5 * j + 2, 10)]));
+        }
+    }
+    for i in 0..=4 {
+        out.push(P::new([q(i, 2), q(1, 3)]));
+        out.push(P::new([q(i, 2), q(i, 2)]));
+    }
+    out
+}
+
+proptest! {
+    // 60 cases each with GMP; 8 with the pure-Rust backend (slower exact arithmetic in the
+    // test profile: the CI's time budget)
+    #![proptest_config(ProptestConfig::with_cases(if cfg!(feature = "rug") { 60 } else { 8 }))]
+
+    /// On segments, faces and point location agree with the half-edge arrangement built from
+    /// coordinates: one bijection of faces carries every located point, every sample point,
+    /// and the numbers of holes and isolated vertices.
+    #[test]
+    fn segment_faces_agree_with_the_half_edge_arrangement(
+        segs in grid_segments(),
+        pts in prop::collection::vec((0i64..=8, 0i64..=8), 0..3),
+    ) {
+        let pts: Vec<P> = pts.into_iter().map(|(x, y)| P::new([q(x, 4), q(y, 4)])).collect();
+        let curves: Vec<ParamCurve> =
+            segs.iter().map(|[a, b]| ParamCurve::segment(a, b).unwrap()).collect();
+        let ours = CurveFaces::build(&curves, &pts).unwrap();
+        let theirs = Arrangement::build(&segs, &pts);
+        prop_assert_eq!(ours.num_faces(), theirs.num_faces());
+        let mut fwd: HashMap<usize, usize> = HashMap::new();
+        let mut back: HashMap<usize, usize> = HashMap::new();
+        let mut pair = |a: usize, b: usize| -> bool {
+            *fwd.entry(a).or_insert(b) == b && *back.entry(b).or_insert(a) == a
+        };
+        for p in queries() {
+            match (ours.locate(p.coords()), theirs.locate(&p)) {
+                (CurveLocation::Face(a), Location::Face(b)) => {
+                    prop_assert!(pair(a, b), "face map broken at {:?}", p);
+                }
+                (CurveLocation::OnEdge(_), Location::Edge(_))
+                | (CurveLocation::OnVertex(_), Location::Vertex(_)) => {}
+                (a, b) => prop_assert!(false, "{:?}: ours {:?}, theirs {:?}", p, a, b),
+            }
+        }
+        for f in 0..ours.num_faces() {
+            let s = ours.sample_point(f);
+            prop_assert_eq!(ours.locate(&s), CurveLocation::Face(f));
+            match theirs.locate(&P::new(s.clone())) {
+                Location::Face(g) => {
+                    prop_assert!(pair(f, g), "sample point of face {} maps elsewhere", f);
+                    prop_assert_eq!(ours.face(f).holes.len(), theirs.face_holes(g).len());
+                    prop_assert_eq!(ours.face(f).isolated.len(), theirs.face_isolated(g).len());
+                    prop_assert_eq!(ours.face(f).outer.is_some(), theirs.face_outer(g).is_some());
+                }
+                other => prop_assert!(false, "sample point {:?} of face {} is {:?}", s, f, other),
+            }
+        }
+        prop_assert_eq!(fwd.len(), ours.num_faces(), "every face reached once");
+    }
+
+    /// Random circles: two points in one face are on the same side of every circle (the
+    /// circles' equations, evaluated directly), and every face's sample point lies in it.
+    #[test]
+    fn random_circles_faces_respect_the_circles(
+        cs in prop::collection::vec((-2i64..=2, -2i64..=2, 1i64..=3), 1..4),
+    ) {
+        let mut cs = cs;
+        cs.sort();
+        cs.dedup();
+        let f = CurveFaces::build(&circles(&cs), &[]).unwrap();
+        prop_assert_eq!(f.num_faces(), f.arrangement().num_faces());
+        let signs = |p: &[Q; 2]| -> Vec<bool> {
+            cs.iter()
+                .map(|&(x, y, r)| {
+                    let (dx, dy) = (p[0].clone() - q(x, 1), p[1].clone() - q(y, 1));
+                    dx.clone() * dx + dy.clone() * dy < q(r * r, 1)
+                })
+                .collect()
+        };
+        let mut by_face: HashMap<usize, Vec<bool>> = HashMap::new();
+        for i in -12..=12 {
+            for j in -12..=12 {
+                let p = [q(2 * i + 1, 5), q(2 * j + 1, 7)];
+                if let CurveLocation::Face(k) = f.locate(&p) {
+                    let s = signs(&p);
+                    let e = by_face.entry(k).or_insert_with(|| s.clone());
+                    prop_assert_eq!(&*e, &s, "face {} holds points on both sides of a circle", k);
+                }
+            }
+        }
+        for k in 0..f.num_faces() {
+            let s = f.sample_point(k);
+            prop_assert_eq!(f.locate(&s), CurveLocation::Face(k));
+            if let Some(e) = by_face.get(&k) {
+                prop_assert_eq!(e, &signs(&s));
+            }
+            prop_assert_eq!(k == 0, signs(&s).iter().all(|b| !b));
+        }
+    }
+}
