@@ -128,6 +128,7 @@ fn linear_light_report_agrees_with_sympy() {
     let mut planar = 0;
     let mut contact = 0;
     let mut critical = 0;
+    let mut counted_faces = 0;
     for scene in [
         "linear-short.json",
         "linear-tetrahedra.json",
@@ -183,6 +184,21 @@ fn linear_light_report_agrees_with_sympy() {
                 .filter(|e| e["source"].get("planar").is_some())
                 .count();
             contact += lin.iter().filter(|e| e["source"] == "contact").count();
+            // counted receivers (conic arcs) list their faces too
+            if rc["linear_arrangement"]["counted"] == true {
+                let faces = rc["linear_faces"]
+                    .as_array()
+                    .expect("faces of a counted receiver");
+                assert_eq!(
+                    faces.len() as u64 + 1,
+                    rc["linear_arrangement"]["faces"].as_u64().unwrap()
+                );
+                for f in faces {
+                    assert!(f["outer"].as_array().unwrap().len() >= 3);
+                    assert!(f["holes"].is_array() && f["light_seen"].is_array());
+                }
+                counted_faces += faces.len();
+            }
             if !lin.is_empty() {
                 let (s, f) = (&rc["solid"], &rc["face"]);
                 assert!(out.join(format!("receiver-{s}-{f}.svg")).exists());
@@ -214,8 +230,8 @@ fn linear_light_report_agrees_with_sympy() {
     }
     // the scenes exercise every kind of edge the report can hold
     assert!(
-        conics >= 1 && planar >= 1 && contact >= 2 && critical >= 10,
-        "{conics} {planar} {contact} {critical}"
+        conics >= 1 && planar >= 1 && contact >= 2 && critical >= 10 && counted_faces >= 5,
+        "{conics} {planar} {contact} {critical} {counted_faces}"
     );
 }
 

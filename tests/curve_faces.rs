@@ -48,6 +48,50 @@ fn self_consistent(f: &CurveFaces) {
             assert!(!pl.is_empty() && pl.iter().flatten().all(|v| v.is_finite()));
         }
     }
+    rings_follow_their_cycles(f, &q(1, 100), 1e-6);
+}
+
+fn seg_dist(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((p[0] - a[0] - t * dx).powi(2) + (p[1] - a[1] - t * dy).powi(2)).sqrt()
+}
+
+fn ring_dist(p: [f64; 2], ring: &[[f64; 2]]) -> f64 {
+    (0..ring.len())
+        .map(|i| seg_dist(p, ring[i], ring[(i + 1) % ring.len()]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Sampling oracle for `boundary_points`: each cycle, densely sampled by evaluating its curves
+/// in doubles (`polyline` with a tiny tolerance), and the exact ring are within the ring's
+/// bound of each other both ways (up to `slack` for the sampling), and the bound is at most
+/// `tol`.
+pub(crate) fn rings_follow_their_cycles(f: &CurveFaces, tol: &Q, slack: f64) {
+    for c in 0..f.num_cycles() {
+        let (ring, bound) = f.boundary_points(c, tol).expect("a ring");
+        assert!(bound <= *tol, "cycle {c}: bound {bound} above {tol}");
+        let b = bound.to_f64() + slack;
+        let ring: Vec<[f64; 2]> = ring.iter().map(|p| p.clone().map(|x| x.to_f64())).collect();
+        let dense = f.polyline(c, 1e-9);
+        for p in &ring {
+            assert!(
+                ring_dist(*p, &dense) <= b,
+                "cycle {c}: ring point {p:?} off the cycle"
+            );
+        }
+        for p in &dense {
+            assert!(
+                ring_dist(*p, &ring) <= b,
+                "cycle {c}: cycle point {p:?} off the ring"
+            );
+        }
+    }
 }
 
 #[test]

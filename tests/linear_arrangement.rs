@@ -132,31 +132,9 @@ fn light_seen_agrees(
     a: &[Q; 3],
     b: &[Q; 3],
 ) -> Result<(), String> {
-    use penumbra::shadow::{visible_parts, LightDelimiter, VisiblePart};
+    use penumbra::shadow::{LightDelimiter, VisiblePart};
     let x3 = lr.lift(scene, x);
-    let at_x = visible_parts(scene, lr.polygon, &x3, a, b);
-    let oracle = common::backproj::backprojection_parts(scene, &x3, a, b);
-    let params = |v: &[VisiblePart]| -> Vec<(Q, Q)> {
-        v.iter().map(|p| (p.from.clone(), p.to.clone())).collect()
-    };
-    let oracle_params: Vec<(Q, Q)> = oracle
-        .iter()
-        .map(|(p, q)| (p.0.clone(), q.0.clone()))
-        .collect();
-    let show = |v: &[(Q, Q)]| {
-        v.iter()
-            .map(|(p, q)| (p.to_f64(), q.to_f64()))
-            .collect::<Vec<_>>()
-    };
-    if params(&at_x) != oracle_params {
-        return Err(format!(
-            "receiver {}, face {f}: visible_parts {:?}, oracle {:?} at {:?}",
-            lr.polygon,
-            show(&params(&at_x)),
-            show(&oracle_params),
-            x3.map(|c| c.to_f64())
-        ));
-    }
+    let at_x = parts_agree(scene, lr, f, &x3, a, b)?;
     let face = lr
         .face_light_seen(scene, f, 0)
         .expect("a built arrangement, a bounded face, a linear light");
@@ -179,6 +157,43 @@ fn light_seen_agrees(
         ));
     }
     Ok(())
+}
+
+/// `shadow::visible_parts` at the point `x3` of face `f` against the oracle's parameters,
+/// exactly; the library's parts when they agree.
+fn parts_agree(
+    scene: &Scene,
+    lr: &penumbra::shadow::LinearReceiver,
+    f: usize,
+    x3: &[Q; 3],
+    a: &[Q; 3],
+    b: &[Q; 3],
+) -> Result<Vec<penumbra::shadow::VisiblePart>, String> {
+    use penumbra::shadow::{visible_parts, VisiblePart};
+    let at_x = visible_parts(scene, lr.polygon, x3, a, b);
+    let oracle = common::backproj::backprojection_parts(scene, x3, a, b);
+    let params = |v: &[VisiblePart]| -> Vec<(Q, Q)> {
+        v.iter().map(|p| (p.from.clone(), p.to.clone())).collect()
+    };
+    let oracle_params: Vec<(Q, Q)> = oracle
+        .iter()
+        .map(|(p, q)| (p.0.clone(), q.0.clone()))
+        .collect();
+    let show = |v: &[(Q, Q)]| {
+        v.iter()
+            .map(|(p, q)| (p.to_f64(), q.to_f64()))
+            .collect::<Vec<_>>()
+    };
+    if params(&at_x) != oracle_params {
+        return Err(format!(
+            "receiver {}, face {f}: visible_parts {:?}, oracle {:?} at {:?}",
+            lr.polygon,
+            show(&params(&at_x)),
+            show(&oracle_params),
+            x3.clone().map(|c| c.to_f64())
+        ));
+    }
+    Ok(at_x)
 }
 
 /// Counts of what [`check_backprojection`] checked.
@@ -724,7 +739,9 @@ fn touching_boxes_side_by_side() {
 /// family, the linear demos) as faces (`CurveFaces`): as many faces as counted; random points
 /// of the receiver, located exactly, see one part of the light per face by the
 /// backprojection oracle; every face's sample point lies in it; and every shadow edge between
-/// two bounded faces separates different backprojections.
+/// two bounded faces separates different backprojections. At each sample point the report's
+/// `light_seen` (`visible_parts`) equals the oracle's parameters; the exact rings the report
+/// draws follow their cycles within their bound (sampling).
 #[test]
 fn counted_receivers_faces_have_constant_backprojection() {
     use penumbra::arrangement::CurveLocation;
@@ -763,6 +780,7 @@ fn counted_receivers_faces_have_constant_backprojection() {
                 .expect("counted")
                 .unwrap_or_else(|e| panic!("{name}: receiver {}: {e}", lr.polygon));
             assert_eq!(f.num_faces(), arrangement.num_faces(), "{name}");
+            crate::curve_faces::rings_follow_their_cycles(&f, &Q::from_ratio(1, 1000), 1e-6);
             let nb = scene.polygon_points(lr.polygon).count();
             // the receiver's box in the plane
             let pts: Vec<[Q; 2]> = c.curves[..nb]
@@ -793,6 +811,9 @@ fn counted_receivers_faces_have_constant_backprojection() {
                 let x = f.sample_point(k);
                 assert_eq!(f.locate(&x), CurveLocation::Face(k), "{name}");
                 see(k, &x, &mut bp);
+                // what the report lists for the face: visible_parts at its sample point
+                let x3 = lr.lift(scene, &Point2::new(x));
+                parts_agree(scene, lr, k, &x3, &a, &b).unwrap_or_else(|m| panic!("{name}: {m}"));
             }
             for _ in 0..150 {
                 let x = [0, 1].map(|i| {

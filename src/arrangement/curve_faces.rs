@@ -789,6 +789,172 @@ impl CurveFaces {
     }
 }
 
+impl CurveFaces {
+    /// Cycle `c` as a closed ring of exact rational points (first point not repeated) and a
+    /// bound on the distance between the ring and the cycle (Hausdorff, both ways), at most
+    /// `tolerance` (> 0).
+    ///
+    /// * A vertex is the centre of a rational box around it ([`CurveArrangement::vertex_box`],
+    ///   refined until its half-widths add up to at most `tolerance / 4`); a rational vertex is
+    ///   itself.
+    /// * A segment is the chord between its ends' points.
+    /// * A conic arc is cut at rational parameters into pieces turning by less than π, each
+    ///   lying in the triangle of its chord and its end tangents, whose height above the chord
+    ///   is at most `tolerance` (exact). Next to an irrational end, the piece from the vertex
+    ///   to the upper end of its parameter's isolating interval lies in an interval box of
+    ///   width at most `tolerance / 2`.
+    ///
+    /// `None` only if an arc would need pieces shorter than `2^-60` of its parameter range.
+    pub fn boundary_points(&self, c: usize, tolerance: &Q) -> Option<(Vec<[Q; 2]>, Q)> {
+        let mut pts = Vec::new();
+        let mut bound = Q::zero();
+        for &h in &self.cycles[c] {
+            let (u, err) = self.vertex_point(self.origin(h), &(tolerance.clone() / q(4)));
+            pts.push(u);
+            bound = bound.max(err.clone());
+            let (ci, a, b) = &self.arr.edges[h / 2].span;
+            let cv = &self.arr.curves[*ci];
+            if !cv.is_conic() {
+                continue;
+            }
+            // the two ends' pieces must not overlap: tighter boxes until they do not
+            let mut half = tolerance.clone() / q(2);
+            let (t0, e0, t1, e1) = loop {
+                let (t0, e0) = end_param(cv, a, b, &half, false);
+                let (t1, e1) = end_param(cv, b, a, &half, true);
+                if t0 < t1 {
+                    break (t0, e0, t1, e1);
+                }
+                half /= q(4);
+            };
+            bound = bound.max(err + e0.max(e1));
+            let mut inner = vec![t0.clone()];
+            if !arc_pieces(cv, &self.geo[*ci], &t0, &t1, tolerance, 0, &mut inner) {
+                return None;
+            }
+            if a.as_rational().is_some() {
+                inner.remove(0); // P(a) is the vertex itself
+            }
+            if b.as_rational().is_some() {
+                inner.pop();
+            }
+            if h % 2 == 1 {
+                inner.reverse();
+            }
+            for t in inner {
+                pts.push(cv.point_at(&t).expect("W has no root on the interval"));
+            }
+            // each piece rises at most `tolerance` above its chord
+            bound = bound.max(tolerance.clone());
+        }
+        Some((pts, bound))
+    }
+
+    /// A rational point for vertex `v` and its distance bound: the vertex itself when
+    /// rational, else the centre of a box whose half-widths add up to at most `tol`.
+    fn vertex_point(&self, v: usize, tol: &Q) -> ([Q; 2], Q) {
+        let mut bits = 16;
+        loop {
+            let [x, y] = self.arr.vertex_box(v, bits);
+            let half = |r: &[Q; 2]| (r[1].clone() - r[0].clone()) / q(2);
+            let err = half(&x) + half(&y);
+            if err <= *tol || bits > 400 {
+                let mid = |r: [Q; 2]| (r[0].clone() + r[1].clone()) / q(2);
+                return ([mid(x), mid(y)], err);
+            }
+            bits += 16;
+        }
+    }
+}
+
+/// The rational parameter where an arc's polyline leaves its end `e` (towards `other`) and
+/// the size of the box holding the arc between them: `e` itself (size 0) when rational, else
+/// the far end of `e`'s isolating interval once the interval box of the arc over it is at most
+/// `tol` wide (sum of widths).
+fn end_param(
+    cv: &ParamCurve,
+    e: &Algebraic<Q>,
+    other: &Algebraic<Q>,
+    tol: &Q,
+    upper: bool,
+) -> (Q, Q) {
+    if let Some(r) = e.as_rational() {
+        return (r.clone(), Q::zero());
+    }
+    let mut x = e.clone();
+    loop {
+        let (lo, hi) = x.bounds();
+        let far = if upper { lo.clone() } else { hi.clone() };
+        let inside = if upper {
+            Algebraic::Rational(far.clone()) > *other
+        } else {
+            Algebraic::Rational(far.clone()) < *other
+        };
+        if inside {
+            let [xs, ys, w] = cv.coords();
+            if let (Some(bx), Some(by)) = (
+                super::param_curve::ratio_box(xs, w, &lo, &hi),
+                super::param_curve::ratio_box(ys, w, &lo, &hi),
+            ) {
+                let size = (bx[1].clone() - bx[0].clone()) + (by[1].clone() - by[0].clone());
+                if size <= *tol {
+                    return (far, size);
+                }
+            }
+        }
+        x.refine();
+        if let Some(r) = x.as_rational() {
+            return (r.clone(), Q::zero());
+        }
+    }
+}
+
+/// Appends to `out` the parameters after `s0` up to and including `s1` cutting the conic arc
+/// `[s0, s1]` into pieces that turn by less than π and rise at most `tol` above their chords;
+/// `false` when that needs more than 60 halvings.
+fn arc_pieces(
+    cv: &ParamCurve,
+    g: &CurveGeo,
+    s0: &Q,
+    s1: &Q,
+    tol: &Q,
+    depth: u32,
+    out: &mut Vec<Q>,
+) -> bool {
+    if depth > 60 {
+        return false;
+    }
+    let ok = {
+        let p0 = cv.point_at(s0).expect("on the arc");
+        let p1 = cv.point_at(s1).expect("on the arc");
+        let tan = |t: &Q| [g.tan[0].eval(t), g.tan[1].eval(t)];
+        let (t0, t1) = (tan(s0), tan(s1));
+        let cr = |a: &[Q; 2], b: &[Q; 2]| a[0].clone() * b[1].clone() - a[1].clone() * b[0].clone();
+        let turn = cr(&t0, &t1);
+        // the tangent turns by less than π between the ends: the cross product has the sign
+        // of the turning sense (parameters increasing)
+        if turn.exact_sign() != g.orient || turn.is_zero() {
+            false
+        } else {
+            let d = [p1[0].clone() - p0[0].clone(), p1[1].clone() - p0[1].clone()];
+            // apex of the triangle: p0 + λ t0 on both end tangents
+            let lambda = cr(&d, &t1) / turn;
+            let apex = [lambda.clone() * t0[0].clone(), lambda * t0[1].clone()];
+            let h = cr(&d, &apex);
+            let len2 = d[0].clone() * d[0].clone() + d[1].clone() * d[1].clone();
+            h.clone() * h <= tol.clone() * tol.clone() * len2
+        }
+    };
+    if ok {
+        out.push(s1.clone());
+        true
+    } else {
+        let m = (s0.clone() + s1.clone()) / q(2);
+        arc_pieces(cv, g, s0, &m, tol, depth + 1, out)
+            && arc_pieces(cv, g, &m, s1, tol, depth + 1, out)
+    }
+}
+
 fn eval_f64(c: &ParamCurve, t: f64) -> [f64; 2] {
     let ev = |p: &Poly<Q>| {
         p.coeffs()

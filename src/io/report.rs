@@ -24,38 +24,51 @@ impl Tolerance {
     /// The f64 point of an exact one, recording the rounding distance (an upper bound: the sum
     /// of the per-coordinate errors, rounded up).
     pub(super) fn point(&mut self, x: &[Q; 3]) -> Value {
-        self.record(x.iter().map(|c| {
-            let f = RationalBackend::to_f64(c);
-            let e = match Q::from_f64_exact(f) {
-                Some(q) => RationalBackend::to_f64(&(q - c.clone()).abs()).next_up(),
-                None => f64::INFINITY,
-            };
-            (f, e)
-        }))
+        self.point_within(x, 0.0)
+    }
+
+    /// [`Tolerance::point`] for an exact point that itself stands within `extra` of the
+    /// geometry it draws (a polyline point of a curved face boundary): records its rounding
+    /// plus `extra`.
+    pub(super) fn point_within(&mut self, x: &[Q; 3], extra: f64) -> Value {
+        self.record(
+            x.iter().map(|c| {
+                let f = RationalBackend::to_f64(c);
+                let e = match Q::from_f64_exact(f) {
+                    Some(q) => RationalBackend::to_f64(&(q - c.clone()).abs()).next_up(),
+                    None => f64::INFINITY,
+                };
+                (f, e)
+            }),
+            extra,
+        )
     }
 
     /// The f64 point of an exact surd point, recording an upper bound on the rounding
     /// distance (from the surds' enclosing intervals).
     pub(super) fn surd_point(&mut self, x: &[Surd<Q>; 3]) -> Value {
-        self.record(x.iter().map(|c| {
-            let f = c.to_f64();
-            let iv = c.enclose();
-            let e = (f - iv.lo()).abs().max((iv.hi() - f).abs());
-            (
-                f,
-                if e.is_finite() {
-                    e.next_up()
-                } else {
-                    f64::INFINITY
-                },
-            )
-        }))
+        self.record(
+            x.iter().map(|c| {
+                let f = c.to_f64();
+                let iv = c.enclose();
+                let e = (f - iv.lo()).abs().max((iv.hi() - f).abs());
+                (
+                    f,
+                    if e.is_finite() {
+                        e.next_up()
+                    } else {
+                        f64::INFINITY
+                    },
+                )
+            }),
+            0.0,
+        )
     }
 
-    /// The coordinates `(value, error bound)` as a JSON point; their summed bound (rounded up)
-    /// raises the tolerance.
-    fn record(&mut self, coords: impl Iterator<Item = (f64, f64)>) -> Value {
-        let mut err = 0.0f64;
+    /// The coordinates `(value, error bound)` as a JSON point; their summed bound plus `extra`
+    /// (rounded up) raises the tolerance.
+    fn record(&mut self, coords: impl Iterator<Item = (f64, f64)>, extra: f64) -> Value {
+        let mut err = extra;
         let out: Vec<Value> = coords
             .map(|(f, e)| {
                 err = (err + e).next_up();
@@ -204,6 +217,8 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
             rec["linear_arrangement"] = linear_arrangement_json(lr);
             if lr.arrangement().is_some() {
                 rec["linear_faces"] = report_linear::arrangement_faces(scene, lr, &mut tol);
+            } else if matches!(lr.outcome, LinearArrangement::Counted { .. }) {
+                rec["linear_faces"] = report_linear::counted_faces(scene, lr, &s.linear, &mut tol);
             }
             linear_receivers.next();
         }

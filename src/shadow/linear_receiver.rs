@@ -11,8 +11,7 @@
 //! conic arcs, or ends in `Q(√D)` at EEE events — it is built exactly in the edges' own
 //! parameters and counted ([`LinearArrangement::Counted`], [`CurveArrangement`]): vertices,
 //! edges, faces, multiplicities and degrees; its faces — boundary cycles, holes, point
-//! location — are built on demand ([`LinearReceiver::curve_faces`]). The report does not list
-//! counted receivers' faces yet (issue 4).
+//! location — are built on demand ([`LinearReceiver::curve_faces`], by the report).
 
 use super::linear::{LinearShadows, TraceCurve};
 use super::point::ShadowEdge;

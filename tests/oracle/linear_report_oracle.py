@@ -296,13 +296,13 @@ def main():
                 counts["contact"] += 1
             else:
                 errs.append("%s: unknown source" % where)
-    # what each face of a built linear arrangement sees: ordered disjoint parts of [0, 1]; an
+    # what each face of a built or counted linear arrangement sees: ordered disjoint parts of [0, 1]; an
     # end delimiter exactly at t = 0 or 1; a plane delimiter where the light crosses that
     # polygon's plane (exactly)
     counts["light_seen"] = 0
     for rc in rep["receivers"]:
         la = rc.get("linear_arrangement")
-        if not la or not la.get("built"):
+        if not la or not (la.get("built") or la.get("counted")):
             continue
         if len(rc["linear_faces"]) != la["faces"] - 1:
             errs.append("receiver %d/%d: %d faces listed, %d bounded" % (rc["solid"], rc["face"], len(rc["linear_faces"]), la["faces"] - 1))
