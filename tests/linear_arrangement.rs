@@ -759,6 +759,14 @@ fn counted_receivers_faces_have_constant_backprojection() {
             family.new_tree(&mut runner).unwrap().current(),
         ));
     }
+    // a large counted floor: 3×3 boxes under a linear light (181 edges, 70 faces; with GMP
+    // only: ~4 s there, far longer with the pure-Rust backend in the test profile)
+    if cfg!(feature = "rug") {
+        scenes.push((
+            "3×3 boxes".to_string(),
+            penumbra::scene::grid::boxes_under_linear_light(3).expect("the grid"),
+        ));
+    }
     let mut rng = common::raycast::Rng(0xfa5e);
     let (mut receivers, mut faces_checked, mut separated, mut conic_faces) = (0, 0, 0, 0);
     for (name, scene) in &scenes {
