@@ -6,10 +6,15 @@
 //! reverse order, for every curve with its parameter reversed (`t ↦ −t` on `[−hi, −lo]`), and
 //! for the curves turned by the rotation (3/5, 4/5) and moved by (1/3, −2/7) — each the same
 //! point set, decided through different polynomials.
+//!
+//! And of the faces (`CurveFaces`): they assemble (no `FaceError`: every cycle's turning number
+//! is ±1, every hole is placed, the count is Euler's), every face's sample point locates back
+//! to that face, and the faces' shapes (numbers of holes and of isolated vertices, as a
+//! multiset) are the same after the rigid motion.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use penumbra::arrangement::{CurveArrangement, ParamCurve};
+use penumbra::arrangement::{CurveArrangement, CurveFaces, CurveLocation, ParamCurve};
 use penumbra::num::{Poly, RationalBackend, Surd, Q};
 
 type Counts = (usize, usize, usize, Vec<usize>, Vec<usize>);
@@ -20,6 +25,19 @@ fn counts(a: &CurveArrangement) -> Counts {
     m.sort_unstable();
     d.sort_unstable();
     (a.num_vertices(), a.num_edges(), a.num_faces(), m, d)
+}
+
+/// The faces' shapes, each checked to hold its sample point.
+fn shapes(curves: &[ParamCurve]) -> Vec<(usize, usize)> {
+    let f = CurveFaces::build(curves, &[]).unwrap_or_else(|e| panic!("faces: {e}"));
+    let mut out = Vec::new();
+    for k in 0..f.num_faces() {
+        let s = f.sample_point(k);
+        assert_eq!(f.locate(&s), CurveLocation::Face(k), "sample point of face {k}");
+        out.push((f.face(k).holes.len(), f.face(k).isolated.len()));
+    }
+    out.sort_unstable();
+    out
 }
 
 fn reversed(c: &ParamCurve) -> ParamCurve {
@@ -89,4 +107,5 @@ fuzz_target!(|data: &[u8]| {
         base,
         "rigid motion"
     );
+    assert_eq!(shapes(&curves), shapes(&turned), "faces under the rigid motion");
 });
