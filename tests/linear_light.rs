@@ -1025,9 +1025,10 @@ mod props {
 
     proptest! {
         #![proptest_config(ProptestConfig {
-            // 12 cases each with GMP; 3 with the pure-Rust backend, whose exact arithmetic
-            // makes a lattice case take ~10 s in the test profile (the CI's time budget)
-            cases: if cfg!(feature = "rug") { 12 } else { 3 },
+            // 12 cases each with GMP; 1 with the pure-Rust backend, whose exact arithmetic
+            // makes a lattice case take 60–90 s in the test profile (3 cases took 202 s and
+            // 277 s of a 29-minute CI run; the CI's budget is 30)
+            cases: if cfg!(feature = "rug") { 12 } else { 1 },
             rng_seed: proptest::test_runner::RngSeed::Fixed(0x11ea_0004),
             .. ProptestConfig::default()
         })]
