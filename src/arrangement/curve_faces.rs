@@ -173,7 +173,7 @@ struct Dir {
 
 /// What a ray meets first.
 enum Cast {
-    /// Nothing: it goes to infinity in the unbounded face... or the face it starts in.
+    /// Nothing: the ray goes to infinity, so it starts in the unbounded face.
     Escapes,
     /// The interior of an edge, transversally: the half-edge whose face it came through.
     Hit(usize),
