@@ -31,7 +31,7 @@
 //! exactly ([`cmp_surds`]).
 
 use super::curves::{CurveArrangement, VertexSite};
-use super::param_curve::ParamCurve;
+use super::param_curve::{eval_surd, ParamCurve};
 use crate::kernel::Point2;
 use crate::num::{cmp_surds, Algebraic, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::topology::UnionFind;
@@ -184,15 +184,6 @@ enum Cast {
 
 fn q(v: i64) -> Q {
     Q::from_i64_exact(v)
-}
-
-fn eval_surd(p: &Poly<Q>, t: &Surd<Q>) -> Surd<Q> {
-    p.coeffs()
-        .iter()
-        .rev()
-        .fold(Surd::rational(Q::zero()), |acc, c| {
-            acc * t.clone() + Surd::rational(c.clone())
-        })
 }
 
 fn cross(a: &[Poly<Q>; 2], b: &[Poly<Q>; 2]) -> Poly<Q> {
@@ -610,10 +601,10 @@ impl CurveFaces {
         }
         for v in 0..self.arr.vertices.len() {
             if let VertexSite::Isolated(p) = &self.arr.vertices[v].site {
-                let p = p.clone();
-                let f = match self.locate_by_rays(&p) {
-                    Some(f) => f,
-                    None => return Err(FaceError::Unresolved { holes: 1 }),
+                let (f, rays) = self.face_by_rays(p);
+                self.rays += rays;
+                let Some(f) = f else {
+                    return Err(FaceError::Unresolved { holes: 1 });
                 };
                 self.faces[f].isolated.push(v);
             }
@@ -675,16 +666,18 @@ impl CurveFaces {
         cast_ray(&self.arr, &self.geo, p, d, skip)
     }
 
-    /// The face of a point on no edge or vertex, by rays in a fixed sequence of directions.
-    fn locate_by_rays(&mut self, p: &[Q; 2]) -> Option<usize> {
-        for d in directions() {
-            match self.cast(p, &d, None) {
-                Cast::Hit(h) => return Some(self.face_of_halfedge(h)),
-                Cast::Escapes => return Some(0),
+    /// The face of a point on no edge or vertex, by rays in a fixed sequence of directions,
+    /// and the number of rays cast; `None` if every direction tried met a vertex or a
+    /// tangency first.
+    fn face_by_rays(&self, p: &[Q; 2]) -> (Option<usize>, usize) {
+        for (k, d) in directions().enumerate() {
+            match cast_ray(&self.arr, &self.geo, p, &d, None) {
+                Cast::Hit(h) => return (Some(self.face_of_halfedge(h)), k + 1),
+                Cast::Escapes => return (Some(0), k + 1),
                 Cast::Degenerate => continue,
             }
         }
-        None
+        (None, directions().count())
     }
 
     /// Where the rational point `p` lies.
@@ -692,14 +685,10 @@ impl CurveFaces {
         if let Some(l) = self.on_skeleton(p) {
             return l;
         }
-        for d in directions() {
-            match cast_ray(&self.arr, &self.geo, p, &d, None) {
-                Cast::Hit(h) => return CurveLocation::Face(self.face_of_halfedge(h)),
-                Cast::Escapes => return CurveLocation::Face(0),
-                Cast::Degenerate => continue,
-            }
+        match self.face_by_rays(p).0 {
+            Some(f) => CurveLocation::Face(f),
+            None => unreachable!("finitely many directions meet a vertex or a tangency first"),
         }
-        unreachable!("finitely many directions meet a vertex or a tangency first")
     }
 
     /// The vertex or edge `p` lies on, if any.

@@ -348,15 +348,7 @@ impl ParamCurve {
 
     /// The point at a surd parameter, homogeneous, in that surd's field.
     pub(super) fn at_surd(&self, t: &Surd<Q>) -> [Surd<Q>; 3] {
-        [0, 1, 2].map(|i| {
-            self.h[i]
-                .coeffs()
-                .iter()
-                .rev()
-                .fold(Surd::rational(Q::zero()), |acc, c| {
-                    acc * t.clone() + Surd::rational(c.clone())
-                })
-        })
+        [0, 1, 2].map(|i| eval_surd(&self.h[i], t))
     }
 
     /// Whether `u(α) = N(α)/D(α)` (with `D(α)` of sign `sd`, nonzero) is `>= s` (`upper`
@@ -379,6 +371,16 @@ impl ParamCurve {
             sg != Sign::Negative
         }
     }
+}
+
+/// `p(t)` at a surd `t`, in `t`'s field (Horner).
+pub(super) fn eval_surd(p: &Poly<Q>, t: &Surd<Q>) -> Surd<Q> {
+    p.coeffs()
+        .iter()
+        .rev()
+        .fold(Surd::rational(Q::zero()), |acc, c| {
+            acc * t.clone() + Surd::rational(c.clone())
+        })
 }
 
 /// An enclosure `[lo, hi]` of `n(t) / d(t)` for all `t ∈ [a, b]` (interval Horner), or `None`

@@ -85,6 +85,13 @@ pub fn orient2d_in<F: Ring>(p: &[F; 2], q: &[F; 2], r: &[F; 2]) -> Option<Sign> 
 /// `sign det[q - p; r - p; s - p]` in any ring: positive when `s` lies on the side of the
 /// plane `(p, q, r)` that `(q - p) × (r - p)` points to (CGAL's `orientation`).
 pub fn orient3d_in<F: Ring>(p: &[F; 3], q: &[F; 3], r: &[F; 3], s: &[F; 3]) -> Option<Sign> {
+    orient3d_det(p, q, r, s).sign()
+}
+
+/// `det[q - p; r - p; s - p]` in any ring, by the 2×2 minors of the first two columns (the
+/// order of operations the f64 filters' error bounds are for).
+#[inline]
+fn orient3d_det<F: Ring>(p: &[F; 3], q: &[F; 3], r: &[F; 3], s: &[F; 3]) -> F {
     let d = |a: &[F; 3], i: usize| a[i].clone() - p[i].clone();
     let (a00, a01, a02) = (d(q, 0), d(q, 1), d(q, 2));
     let (a10, a11, a12) = (d(r, 0), d(r, 1), d(r, 2));
@@ -92,7 +99,7 @@ pub fn orient3d_in<F: Ring>(p: &[F; 3], q: &[F; 3], r: &[F; 3], s: &[F; 3]) -> O
     let m01 = a00.clone() * a11.clone() - a10.clone() * a01.clone();
     let m02 = a00 * a21.clone() - a20.clone() * a01;
     let m12 = a10 * a21 - a20 * a11;
-    (m01 * a22 - m02 * a12 + m12 * a02).sign()
+    m01 * a22 - m02 * a12 + m12 * a02
 }
 
 /// The semi-static filter of `orient2d` on doubles; `None` when it abstains. Inputs must be
@@ -544,14 +551,7 @@ pub fn orient3d_exact<R: RationalBackend>(
 /// a branch on it costs a misprediction every other call).
 #[inline]
 pub fn orient3d_f64(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Sign {
-    let d = |a: [f64; 3], i: usize| a[i] - p[i];
-    let (a00, a01, a02) = (d(q, 0), d(q, 1), d(q, 2));
-    let (a10, a11, a12) = (d(r, 0), d(r, 1), d(r, 2));
-    let (a20, a21, a22) = (d(s, 0), d(s, 1), d(s, 2));
-    let m01 = a00 * a11 - a10 * a01;
-    let m02 = a00 * a21 - a20 * a01;
-    let m12 = a10 * a21 - a20 * a11;
-    let det = m01 * a22 - m02 * a12 + m12 * a02;
+    let det = orient3d_det(&p, &q, &r, &s);
     match (det > 0.0) as i8 - (det < 0.0) as i8 {
         1 => Sign::Positive,
         -1 => Sign::Negative,
