@@ -108,6 +108,30 @@ proptest! {
     }
 }
 
+/// Found by CI (pure-Rust backend, 64 cases): two boxes stacked side by side, the light at the
+/// middle of their common top edge. The floor's one face has its sample point at `(2, 2, 0)`,
+/// from which the segment to the light runs inside the boxes' common face `y = 2`: on the
+/// boundary of each box, inside the pile (its midpoint `(7/4, 2, 1/2)` has box `[1,2]×[1,2]`
+/// on one side and box `[1,2]×[2,3]` on the other), so the point is dark. The oracle once
+/// tested each box alone and called it lit.
+#[test]
+fn light_on_the_common_edge_of_side_by_side_boxes() {
+    use crate::common::raycast::blocked;
+    let light = Point3::new([
+        Q::from_ratio(3, 2),
+        Q::from_i64_exact(2),
+        Q::from_i64_exact(1),
+    ]);
+    let x = [2, 2, 0].map(Q::from_i64_exact);
+    let pile = build(&stacked(&[(1, 2, 1), (1, 1, 1)]), &[], light.clone()).unwrap();
+    assert!(blocked(&pile, &x, light.coords()));
+    // One box alone: the segment grazes its face `y = 2`, nothing is on the other side.
+    let alone = build(&stacked(&[(1, 1, 1)]), &[], light.clone()).unwrap();
+    assert!(!blocked(&alone, &x, light.coords()));
+    check(&pile, 0).unwrap();
+    check(&alone, 0).unwrap();
+}
+
 /// Three thin strips over a floor, each passing over the next at one crossing and under the
 /// previous at the other (cyclic overlap), with lattice-random shapes and lights.
 fn strips(t: [(i64, i64); 3], light: Point3<Q>) -> Result<Scene, SceneError> {

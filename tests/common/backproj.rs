@@ -8,9 +8,9 @@
 //! `Q`'s plane, and enters or leaves `Q` exactly where the plane through `x` and an edge of `Q`
 //! meets the light. So the candidate parameters are those (one rational per edge) and where
 //! the light crosses `Q`'s plane; between consecutive candidates a midpoint test decides
-//! (`raycast::blocked`: the segment crosses a polygon, or runs inside a closed solid — from a
-//! receiver point under a box to a light along the box's edge it crosses no face strictly
-//! between its ends, yet is hidden).
+//! (`raycast::blocked`: the segment crosses a polygon, or runs inside the union of the closed
+//! solids — from a receiver point under a box to a light along the box's edge it crosses no
+//! face strictly between its ends, yet is hidden).
 #![allow(dead_code)]
 
 use penumbra::kernel::vec3;

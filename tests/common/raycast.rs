@@ -54,20 +54,136 @@ pub fn inside_solid(scene: &Scene, s: usize, x: &[Q; 3]) -> bool {
 
 /// Whether the open segment from `x` to `light` is blocked: it crosses a polygon of the scene
 /// (closed polygons; a polygon containing the whole segment in its plane is grazed, not
-/// crossed), or runs through a closed solid's interior (tested at 1/3, 1/2 and 2/3 of the
-/// segment, which suffices when nothing is crossed).
+/// crossed), or runs through the interior of the union of the closed solids (tested at 1/3,
+/// 1/2 and 2/3 of the segment, which suffices when nothing is crossed). The union matters:
+/// between two boxes stacked face to face the segment may run inside their common face, on
+/// the boundary of each box and yet inside the pile.
 pub fn blocked(scene: &Scene, x: &[Q; 3], light: &[Q; 3]) -> bool {
     if crosses(scene, x, light) {
         return true;
     }
-    for (n, d) in [(1, 3), (1, 2), (2, 3)] {
-        let t = Q::from_ratio(n, d);
-        let m = [0, 1, 2].map(|k| x[k].clone() + t.clone() * (light[k].clone() - x[k].clone()));
-        if (0..scene.solids.len()).any(|s| inside_solid(scene, s, &m)) {
+    let d = vec3::sub(light, x);
+    for (n, den) in [(1, 3), (1, 2), (2, 3)] {
+        let t = Q::from_ratio(n, den);
+        let m = [0, 1, 2].map(|k| x[k].clone() + t.clone() * d[k].clone());
+        if in_union_interior(scene, &m, &d) {
             return true;
         }
     }
     false
+}
+
+/// Whether `m` lies in the interior of the union of the scene's closed solids, given that
+/// every polygon through `m` contains the line through `m` along `d` (true of a point of a
+/// segment that crosses no polygon). Near `m` the polygons through it are then half-planes or
+/// planes along `d`: their traces `±n × d` cut the plane normal to `d` at `m` into sectors,
+/// each wholly inside some solid or outside all of them. One point per sector, nearer to `m`
+/// than any other polygon, decides it by `inside_solid`; `m` is interior when every sector is
+/// inside.
+pub fn in_union_interior(scene: &Scene, m: &[Q; 3], d: &[Q; 3]) -> bool {
+    use penumbra::scene::SolidKind;
+    let solids: Vec<usize> = (0..scene.solids.len())
+        .filter(|&s| scene.solids[s].kind != SolidKind::Lamina)
+        .collect();
+    let mut traces: Vec<[Q; 3]> = Vec::new();
+    // Squared distance from `m` to the nearest polygon not through it.
+    let mut clear: Option<Q> = None;
+    let mut closer = |q: Q| {
+        if clear.as_ref().is_none_or(|c| q < *c) {
+            clear = Some(q);
+        }
+    };
+    for (p, poly) in scene.polygons.iter().enumerate() {
+        let pts: Vec<&Point3<Q>> = scene.polygon_points(p).collect();
+        let v = vec3::dot(&poly.normal, m) - poly.offset.clone();
+        if !v.is_zero() {
+            closer(v.clone() * v / vec3::dot(&poly.normal, &poly.normal));
+        } else if point_in_polygon_3d(m, &pts, &poly.normal) == Containment::Outside {
+            for k in 0..pts.len() {
+                closer(dist2_to_segment(
+                    m,
+                    pts[k].coords(),
+                    pts[(k + 1) % pts.len()].coords(),
+                ));
+            }
+        } else {
+            let t = vec3::cross(&poly.normal, d);
+            assert!(
+                !t.iter().all(|c| c.is_zero()),
+                "polygon {p} crosses the line at m"
+            );
+            traces.push(vec3::scale(&Q::from_i64_exact(-1), &t));
+            traces.push(t);
+        }
+    }
+    if traces.is_empty() {
+        return solids.iter().any(|&s| inside_solid(scene, s, m));
+    }
+    let clear = clear.expect("a scene has polygons away from m");
+    sort_around(&mut traces, d);
+    traces.dedup_by(|a, b| {
+        is_zero3(&vec3::cross(a, b)) && vec3::dot(a, b).exact_sign() == Sign::Positive
+    });
+    (0..traces.len()).all(|k| {
+        let (a, b) = (&traces[k], &traces[(k + 1) % traces.len()]);
+        // A direction strictly inside the sector from `a` counterclockwise (about `d`) to `b`.
+        let u = if traces.len() > 1 && vec3::det3(a, b, d).exact_sign() == Sign::Positive {
+            [0, 1, 2].map(|c| a[c].clone() + b[c].clone())
+        } else {
+            vec3::cross(d, a)
+        };
+        let uu = vec3::dot(&u, &u);
+        let mut delta = Q::from_i64_exact(1);
+        while delta.clone() * delta.clone() * uu.clone() >= clear {
+            delta *= Q::from_ratio(1, 2);
+        }
+        let q = [0, 1, 2].map(|c| m[c].clone() + delta.clone() * u[c].clone());
+        solids.iter().any(|&s| inside_solid(scene, s, &q))
+    })
+}
+
+fn is_zero3(v: &[Q; 3]) -> bool {
+    v.iter().all(|c| c.is_zero())
+}
+
+/// Sorts vectors normal to `d` by their angle about `d` (counterclockwise seen from `d`'s
+/// tip), from the first one's direction.
+fn sort_around(v: &mut [[Q; 3]], d: &[Q; 3]) {
+    let r = v[0].clone();
+    // 0: along r; 1: the open half turn after r; 2: opposite r; 3: the other half.
+    let half = |w: &[Q; 3]| match vec3::det3(&r, w, d).exact_sign() {
+        Sign::Positive => 1,
+        Sign::Negative => 3,
+        Sign::Zero if vec3::dot(&r, w).exact_sign() == Sign::Positive => 0,
+        Sign::Zero => 2,
+    };
+    v.sort_by(|a, b| {
+        half(a)
+            .cmp(&half(b))
+            .then_with(|| match vec3::det3(a, b, d).exact_sign() {
+                Sign::Positive => std::cmp::Ordering::Less,
+                Sign::Negative => std::cmp::Ordering::Greater,
+                Sign::Zero => std::cmp::Ordering::Equal,
+            })
+    });
+}
+
+/// Squared distance from `m` to the segment `[a, b]`.
+fn dist2_to_segment(m: &[Q; 3], a: &[Q; 3], b: &[Q; 3]) -> Q {
+    let ab = vec3::sub(b, a);
+    let am = vec3::sub(m, a);
+    let t = vec3::dot(&am, &ab) / vec3::dot(&ab, &ab);
+    let zero = Q::from_i64_exact(0);
+    let one = Q::from_i64_exact(1);
+    let t = if t < zero {
+        zero
+    } else if t > one {
+        one
+    } else {
+        t
+    };
+    let w = [0, 1, 2].map(|c| am[c].clone() - t.clone() * ab[c].clone());
+    vec3::dot(&w, &w)
 }
 
 /// Whether the open segment from `x` to `light` crosses a (closed) polygon of the scene: it
