@@ -17,7 +17,7 @@ use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criteri
 use kernel_inputs::*;
 use penumbra::kernel::{
     orient3d, orient3d_doubles, orient3d_exact, orient3d_f64, orient3d_static, stab_count,
-    stab_count_in, stab_flats, Flat, Line, Point3,
+    stab_count_in, stab_flats, Flat, Line, Point3, PointSet3,
 };
 use penumbra::num::filter::{self, Pred};
 use penumbra::num::{NumQ, RationalBackend, Sign, Q};
@@ -132,6 +132,17 @@ fn bench_orient3d(c: &mut Criterion) {
                 black_box(&data)
                     .iter()
                     .map(|q| sgn(orient3d_doubles(&q[0], &q[1], &q[2], &q[3]).expect("finite")))
+                    .sum::<i64>()
+            })
+        });
+        // the validated set's static filter, the points addressed by index
+        let set = PointSet3::new(filt.iter().flatten().cloned().collect());
+        let n = data.len();
+        g.bench_function(BenchmarkId::from_parameter("point_set"), |b| {
+            b.iter(|| {
+                let set = black_box(&set);
+                (0..n)
+                    .map(|i| sgn(set.orient3d(4 * i, 4 * i + 1, 4 * i + 2, 4 * i + 3)))
                     .sum::<i64>()
             })
         });

@@ -1,5 +1,5 @@
-//! `orient3d` ratios measured interleaved: plain f64, filtered (`Point3` and raw doubles) and
-//! `robust`, on the inputs of `benches/kernel.rs`.
+//! `orient3d` ratios measured interleaved: plain f64, filtered (`Point3`, raw doubles and the
+//! validated `PointSet3`) and `robust`, on the inputs of `benches/kernel.rs`.
 //!
 //! On a shared VM the machine's speed changes between criterion's back-to-back groups (a
 //! group's plain-f64 median moved between 6 and 11 ns from one run to the next), so ratios of
@@ -13,7 +13,7 @@
 mod kernel_inputs;
 
 use kernel_inputs::*;
-use penumbra::kernel::{orient3d, orient3d_doubles, orient3d_f64, Point3};
+use penumbra::kernel::{orient3d, orient3d_doubles, orient3d_f64, Point3, PointSet3};
 use penumbra::num::{Sign, Q};
 use std::hint::black_box;
 use std::time::Instant;
@@ -59,28 +59,27 @@ fn shewchuk(d: &[Quad]) -> i64 {
         .sum()
 }
 
-/// Diagnostic, not an API: what a *static* filter would cost, one whose bound is fixed by a
-/// known bound on the coordinates instead of computed from each call's differences. All the
-/// inputs lie in `[-1, 1]`, so every difference is at most 2 in magnitude and CGAL's bound
-/// with all three column maxima replaced by 2, `5.1107e-15 · 8` (doubled here for the
-/// underflow terms the per-call thresholds exclude), decides; abstentions go to the filtered
-/// path. The caller must guarantee the bound, which is why penumbra does not offer it.
+/// `PointSet3`: the static filter of a validated set (its bound fixed at construction by the
+/// set's coordinate bound), the points addressed by index.
 #[inline(never)]
-fn static_bound(d: &[Quad]) -> i64 {
-    const EPS: f64 = 2.0 * 5.110_712_782_997_33e-15 * 8.0;
-    d.iter()
-        .map(|q| {
-            let [p, a, b, c] = *q;
-            let v = |x: [f64; 3], i: usize| x[i] - p[i];
-            let m01 = v(a, 0) * v(b, 1) - v(b, 0) * v(a, 1);
-            let m02 = v(a, 0) * v(c, 1) - v(c, 0) * v(a, 1);
-            let m12 = v(b, 0) * v(c, 1) - v(c, 0) * v(b, 1);
-            let det = m01 * v(c, 2) - m02 * v(b, 2) + m12 * v(a, 2);
-            if det.abs() > EPS {
-                (det > 0.0) as i64 - (det < 0.0) as i64
-            } else {
-                sgn(orient3d_doubles(&q[0], &q[1], &q[2], &q[3]).expect("finite"))
-            }
+fn point_set(set: &PointSet3, n: usize) -> i64 {
+    (0..n)
+        .map(|i| sgn(set.orient3d(4 * i, 4 * i + 1, 4 * i + 2, 4 * i + 3)))
+        .sum()
+}
+
+/// Plain f64 on the same indexed layout as [`point_set`] (the points in one array, addressed
+/// by index): the baseline with the same memory access.
+#[inline(never)]
+fn plain_indexed(pts: &[[f64; 3]], n: usize) -> i64 {
+    (0..n)
+        .map(|i| {
+            sgn(orient3d_f64(
+                pts[4 * i],
+                pts[4 * i + 1],
+                pts[4 * i + 2],
+                pts[4 * i + 3],
+            ))
         })
         .sum()
 }
@@ -97,7 +96,7 @@ fn time(n: usize, f: &mut dyn FnMut() -> i64) -> f64 {
 }
 
 fn main() {
-    println!("| input | f64 | filtered | filtered_doubles | robust | filtered / robust | filtered_doubles / robust | static bound (diagnostic) |");
+    println!("| input | f64 | filtered (`Point3`) | filtered_doubles | robust | `PointSet3` | f64, indexed | `PointSet3` / f64, indexed |");
     println!("|---|---|---|---|---|---|---|---|");
     for (name, data) in [
         ("random", orient_random(1000, 1)),
@@ -108,38 +107,34 @@ fn main() {
             .iter()
             .map(|q| q.map(|p| Point3::from_f64(p[0], p[1], p[2]).expect("finite")))
             .collect();
+        let flat: Vec<[f64; 3]> = data.iter().flatten().copied().collect();
+        let set = PointSet3::new(pts.iter().flatten().cloned().collect());
         let n = data.len();
-        let unit = data.iter().flatten().flatten().all(|x| x.abs() <= 1.0);
-        let mut best = [f64::INFINITY; 5];
+        let mut best = [f64::INFINITY; 6];
         for _ in 0..ROUNDS {
             let t = [
                 time(n, &mut || plain(black_box(&data))),
                 time(n, &mut || filtered(black_box(&pts))),
                 time(n, &mut || filtered_doubles(black_box(&data))),
                 time(n, &mut || shewchuk(black_box(&data))),
-                if unit {
-                    time(n, &mut || static_bound(black_box(&data)))
-                } else {
-                    f64::NAN
-                },
+                time(n, &mut || point_set(black_box(&set), n)),
+                time(n, &mut || plain_indexed(black_box(&flat), n)),
             ];
             for (b, t) in best.iter_mut().zip(t) {
                 *b = b.min(t);
             }
         }
-        let [f, fi, fd, r, st] = best;
-        let st = if unit {
-            format!("{st:.2} ns ({:.2}×)", st / f)
-        } else {
-            "— (inputs not in [-1, 1])".to_string()
-        };
+        let [f, fi, fd, r, ps, fx] = best;
+        let (filt, exact) = set.decisions();
         println!(
-            "| {name} | {f:.2} ns | {fi:.2} ns ({:.2}×) | {fd:.2} ns ({:.2}×) | {r:.2} ns ({:.2}×) | {:.2}× | {:.2}× | {st} |",
+            "| {name} | {f:.2} ns | {fi:.2} ns ({:.2}×) | {fd:.2} ns ({:.2}×) | {r:.2} ns ({:.2}×) | {ps:.2} ns ({:.2}×) | {fx:.2} ns ({:.2}×) | {:.2}× |",
             fi / f,
             fd / f,
             r / f,
-            fi / r,
-            fd / r
+            ps / f,
+            fx / f,
+            ps / fx
         );
+        eprintln!("{name}: PointSet3 decisions filtered {filt}, exact {exact}");
     }
 }

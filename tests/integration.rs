@@ -32,6 +32,7 @@ mod linear_light;
 mod numbers;
 mod point_light;
 mod point_light_props;
+mod point_set;
 mod predicates;
 mod scene_build;
 mod scene_grid;

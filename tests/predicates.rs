@@ -3,7 +3,7 @@
 
 use penumbra::kernel::{
     orient2d, orient2d_exact, orient3d, orient3d_adaptive, orient3d_doubles, orient3d_exact,
-    orient3d_fixed, Line, Point2, Point3,
+    orient3d_fixed, Line, Point2, Point3, PointSet3,
 };
 use penumbra::num::{filter, NumQ, RationalBackend, Sign};
 use proptest::prelude::*;
@@ -35,6 +35,9 @@ fn check3<R: RationalBackend>(p: [[f64; 3]; 4]) {
     if let Some(a) = orient3d_fixed(p[0], p[1], p[2], p[3]) {
         assert_eq!(a, e, "fixed-point stage != exact on {p:?}");
     }
+    // the static filter of a validated set (its bound from these four points alone)
+    let set = PointSet3::new(pts.clone());
+    assert_eq!(set.orient3d(0, 1, 2, 3), e, "PointSet3 on {p:?}");
     // permutation antisymmetry (metamorphic)
     assert_eq!(orient3d(&pts[1], &pts[0], &pts[2], &pts[3]), e.flip());
     // the side operator of the lines p0p1, p2p3 equals orient3d (docs of kernel::line)

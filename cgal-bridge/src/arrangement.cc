@@ -55,6 +55,7 @@ ArrangementOut cgal_arrange_segments(const rust::Vec<rust::String> &segments,
     out.degrees.push_back(v->degree());
   }
   write_edges(arr, index, out.edge_ends, out.multiplicity);
+  write_faces(arr, out.face_shapes);
   return out;
 }
 } // namespace penumbra_cgal

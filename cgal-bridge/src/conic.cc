@@ -111,6 +111,7 @@ ConicArrangementOut cgal_arrange_conics(const rust::Vec<rust::String> &arcs) {
     out.degrees.push_back(v->degree());
   }
   write_edges(arr, index, out.edge_ends, out.multiplicity);
+  write_faces(arr, out.face_shapes);
   return out;
 }
 } // namespace penumbra_cgal

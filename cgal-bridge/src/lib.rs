@@ -38,6 +38,9 @@ mod ffi {
         edge_ends: Vec<usize>,
         /// Per edge: the number of input curves covering it.
         multiplicity: Vec<usize>,
+        /// Per face: outer boundary length in halfedges (0: unbounded), number of holes, each
+        /// hole's length, number of isolated vertices.
+        face_shapes: Vec<usize>,
     }
 
     /// Flat result of a conic-arc arrangement.
@@ -55,6 +58,9 @@ mod ffi {
         edge_ends: Vec<usize>,
         /// Per edge: the number of input arcs covering it.
         multiplicity: Vec<usize>,
+        /// Per face: outer boundary length in halfedges (0: unbounded), number of holes, each
+        /// hole's length, number of isolated vertices.
+        face_shapes: Vec<usize>,
     }
 
     /// Flat list of polygons with holes: rings of `"p/q"` coordinates (x, y, x, y, ...).
@@ -126,6 +132,8 @@ pub struct ArrangementResult {
     pub vertices: Vec<Vertex>,
     /// Every edge, in CGAL's iteration order.
     pub edges: Vec<Edge>,
+    /// Every face's shape, in CGAL's iteration order.
+    pub faces: Vec<FaceShape>,
 }
 
 /// A C++ exception (CGAL precondition, parse error, rejected input) as a Rust error.
@@ -178,6 +186,37 @@ fn flatten<'a>(pts: impl Iterator<Item = &'a PointStr>) -> Result<Vec<String>, C
     Ok(v)
 }
 
+/// The shape of one face of CGAL's arrangement: how long its boundary components are.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct FaceShape {
+    /// Halfedges on the outer boundary (an antenna counts twice); 0 for the unbounded face.
+    pub outer: usize,
+    /// Halfedges on each hole's boundary, in CGAL's order.
+    pub holes: Vec<usize>,
+    /// Isolated vertices in the face.
+    pub isolated: usize,
+}
+
+/// Face shapes from the bridge's flat list (`outer, #holes, hole lengths..., #isolated` per
+/// face); `None` if the list is malformed or does not hold `faces` faces.
+fn face_shapes(flat: &[usize], faces: usize) -> Option<Vec<FaceShape>> {
+    let mut out = Vec::with_capacity(faces);
+    let mut k = 0;
+    while k < flat.len() {
+        let outer = *flat.get(k)?;
+        let nh = *flat.get(k + 1)?;
+        let holes = flat.get(k + 2..k + 2 + nh)?.to_vec();
+        let isolated = *flat.get(k + 2 + nh)?;
+        out.push(FaceShape {
+            outer,
+            holes,
+            isolated,
+        });
+        k += 3 + nh;
+    }
+    (out.len() == faces).then_some(out)
+}
+
 /// Edges from the bridge's flat lists: end vertex pairs and multiplicities.
 fn edges(ends: &[usize], multiplicity: &[usize]) -> Vec<Edge> {
     multiplicity
@@ -207,6 +246,8 @@ pub fn arrange_segments(
     {
         return Err(CgalError("malformed arrangement output".into()));
     }
+    let faces = face_shapes(&out.face_shapes, out.faces)
+        .ok_or_else(|| CgalError("malformed arrangement output (faces)".into()))?;
     let vertices = (0..n)
         .map(|i| Vertex {
             point: PointStr {
@@ -224,6 +265,7 @@ pub fn arrange_segments(
         num_isolated: out.isolated,
         vertices,
         edges,
+        faces,
     })
 }
 
@@ -275,6 +317,8 @@ pub struct ConicArrangementResult {
     pub vertices: Vec<ConicVertex>,
     /// Every edge (indices into `vertices`, multiplicity), in CGAL's iteration order.
     pub edges: Vec<Edge>,
+    /// Every face's shape, in CGAL's iteration order.
+    pub faces: Vec<FaceShape>,
 }
 
 /// CGAL's arrangement of conic arcs (each end must lie exactly on its conic, and hyperbolic
@@ -306,6 +350,8 @@ pub fn arrange_conics(arcs: &[ConicArcStr]) -> Result<ConicArrangementResult, Cg
     {
         return Err(CgalError("malformed conic arrangement output".into()));
     }
+    let faces = face_shapes(&out.face_shapes, out.faces)
+        .ok_or_else(|| CgalError("malformed conic arrangement output (faces)".into()))?;
     let vertices = (0..n)
         .map(|i| ConicVertex {
             bounds: [
@@ -323,6 +369,7 @@ pub fn arrange_conics(arcs: &[ConicArcStr]) -> Result<ConicArrangementResult, Cg
         num_isolated: out.isolated,
         vertices,
         edges,
+        faces,
     })
 }
 
@@ -395,6 +442,16 @@ mod tests {
             .vertices
             .iter()
             .any(|v| v.point == p("1/1", "1/1") && v.degree == 4));
+        // by hand: the one (unbounded) face has the cross as a hole, its four edges walked
+        // both ways, and the point inside it
+        assert_eq!(
+            a.faces,
+            vec![FaceShape {
+                outer: 0,
+                holes: vec![8],
+                isolated: 1
+            }]
+        );
     }
 
     fn rat(v: &str) -> SurdStr {
@@ -428,6 +485,20 @@ mod tests {
         ])
         .unwrap();
         assert_eq!((a.num_vertices, a.num_edges, a.num_faces), (6, 7, 3));
+        // by hand: two half-disks, each bounded by two quarter arcs and the middle piece of the
+        // diameter (3 halfedges); the unbounded face's one hole runs round the four quarter
+        // arcs and up and down the two outer pieces of the diameter (4 + 2·2 halfedges)
+        let mut shapes = a.faces.clone();
+        shapes.sort();
+        let face = |outer, holes: Vec<usize>| FaceShape {
+            outer,
+            holes,
+            isolated: 0,
+        };
+        assert_eq!(
+            shapes,
+            vec![face(0, vec![8]), face(3, vec![]), face(3, vec![])]
+        );
         // an end off its conic is an error, not an abort
         let off = circle(("0", "-1"), ("1", "1"));
         assert!(arrange_conics(&[off]).is_err());

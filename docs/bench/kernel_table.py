@@ -15,7 +15,7 @@ CRIT = os.path.join(ROOT, "criterion")
 CLASSES = ["random", "near_degenerate", "degenerate"]
 BATCH = {"orient3d": 1000, "stab": 100}
 VARIANTS = {
-    "orient3d": ["f64", "static_only", "filtered", "filtered_doubles", "robust", "exact_rug", "exact_num"],
+    "orient3d": ["f64", "static_only", "filtered", "filtered_doubles", "point_set", "robust", "exact_rug", "exact_num"],
     "stab": ["f64", "filtered", "exact_rug", "exact_num"],
 }
 
@@ -54,12 +54,15 @@ def table(group):
         out.append(f"| {cls} | " + " | ".join(cells) + " |")
     if group == "orient3d":
         out.append("")
-        out.append("| orient3d input | filtered / robust |")
-        out.append("|---|---|")
+        out.append("| orient3d input | filtered / robust | filtered_doubles / robust | point_set / robust |")
+        out.append("|---|---|---|---|")
         for cls in CLASSES:
-            f, r = median_ns(group, cls, "filtered"), median_ns(group, cls, "robust")
-            if f and r:
-                out.append(f"| {cls} | {f / r:.2f}× |")
+            r = median_ns(group, cls, "robust")
+            cells = []
+            for v in ["filtered", "filtered_doubles", "point_set"]:
+                f = median_ns(group, cls, v)
+                cells.append(f"{f / r:.2f}×" if f and r else "—")
+            out.append(f"| {cls} | " + " | ".join(cells) + " |")
     return "\n".join(out)
 
 

@@ -1,8 +1,8 @@
 //! penumbra's inputs handed to CGAL through the `penumbra-cgal` bridge (feature `cgal`), and
 //! CGAL's answers read back exactly.
 
-use super::{awg, ArrangementSummary, Region};
-use crate::arrangement::{CurveArrangement, CurveOptions, ParamCurve};
+use super::{awg, ArrangementSummary, FaceShape, Region};
+use crate::arrangement::{CurveArrangement, CurveFaces, CurveOptions, ParamCurve};
 use crate::kernel::Point2;
 use crate::num::{parse_rational, to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::{PolygonId, Scene};
@@ -57,7 +57,12 @@ pub fn arrangement(
     if s.vertices != out.num_vertices || s.isolated_vertices != out.num_isolated {
         return Err(CgalError("vertex counts inconsistent".into()));
     }
-    Ok(s)
+    Ok(s.with_face_shapes(out.faces.iter().map(shape).collect()))
+}
+
+/// A CGAL face shape in our canonical form.
+fn shape(f: &penumbra_cgal::FaceShape) -> FaceShape {
+    FaceShape::new(f.outer, f.holes.clone(), f.isolated)
 }
 
 /// The AWG lit region of receiver `r` under a point light at `light`, computed by CGAL's
@@ -135,13 +140,33 @@ fn meets(lo: &Q, hi: &Q, ab: [f64; 2]) -> bool {
 /// vertices include the points where its x-monotone pieces of a conic arc end, so ours is
 /// built with [`CurveOptions::x_monotone`]; then: the same V, E, F, the same multiset of edge
 /// multiplicities, and a one-to-one matching of vertices in which each of our exact vertex
-/// boxes (2⁻⁶⁰ wide) meets its CGAL vertex's double interval, with equal degrees. Returns our
-/// (x-monotone) arrangement; `Err` names the first difference or CGAL's error.
+/// boxes (2⁻⁶⁰ wide) meets its CGAL vertex's double interval, with equal degrees, and the same
+/// multiset of face shapes ([`FaceShape`]: our [`CurveFaces`] against CGAL's faces). Returns
+/// our (x-monotone) arrangement; `Err` names the first difference or CGAL's error.
 pub fn compare_conic(curves: &[ParamCurve]) -> Result<CurveArrangement, String> {
     let opts = CurveOptions { x_monotone: true };
     let ours = CurveArrangement::build_with(curves, &[], &opts);
     let cgal = conic_arrangement(curves).map_err(|e| e.to_string())?;
     compare_counted(&ours, &cgal)?;
+    let faces = CurveFaces::of(ours.clone()).map_err(|e| format!("our faces: {e}"))?;
+    let mut our_shapes: Vec<FaceShape> = (0..faces.num_faces())
+        .map(|f| {
+            let face = faces.face(f);
+            FaceShape::new(
+                face.outer.map_or(0, |c| faces.cycle(c).len()),
+                face.holes.iter().map(|&c| faces.cycle(c).len()).collect(),
+                face.isolated.len(),
+            )
+        })
+        .collect();
+    let mut cgal_shapes: Vec<FaceShape> = cgal.faces.iter().map(shape).collect();
+    our_shapes.sort();
+    cgal_shapes.sort();
+    if our_shapes != cgal_shapes {
+        return Err(format!(
+            "face shapes: ours {our_shapes:?}, CGAL {cgal_shapes:?}"
+        ));
+    }
     Ok(ours)
 }
 

@@ -2,7 +2,8 @@
 //!
 //! * [`ArrangementSummary`]: an arrangement reduced to what two implementations must agree on
 //!   (V, E, F, isolated vertices, the exact vertex set with degrees, the edge multiset with
-//!   multiplicities), for ours and — with the `cgal` feature — CGAL's `Arrangement_2`.
+//!   multiplicities, the multiset of face shapes), for ours and — with the `cgal` feature —
+//!   CGAL's `Arrangement_2`.
 //! * [`awg`]: the exact projections of the Atherton–Weiler–Greenberg shadow baseline.
 //! * [`Region`]: a planar region reduced to exact area and boundary corners, for comparing our
 //!   lit faces with the baseline's polygon set.
@@ -17,6 +18,44 @@ use crate::kernel::{orient2d, Point2};
 use crate::num::{to_ratio_string, RationalBackend, Sign, Q};
 use crate::shadow::ReceiverArrangement;
 use std::collections::BTreeMap;
+
+/// The shape of one face of an arrangement, as two implementations can compare it without
+/// matching faces: the lengths of its boundary components, in half-edges.
+///
+/// # Example
+/// ```
+/// use penumbra::arrangement::Arrangement;
+/// use penumbra::compare::{ArrangementSummary, FaceShape};
+/// use penumbra::kernel::Point2;
+/// use penumbra::num::Q;
+/// let p = |x, y| Point2::<Q>::from_i64(x, y);
+/// // a triangle: the unbounded face with the triangle as a hole, and the triangle's inside
+/// let arr = Arrangement::build(&[[p(0, 0), p(4, 0)], [p(4, 0), p(0, 4)], [p(0, 4), p(0, 0)]], &[]);
+/// let s = ArrangementSummary::of(&arr);
+/// let shape = |outer, holes: Vec<usize>| FaceShape { outer, holes, isolated: 0 };
+/// assert_eq!(s.face_shapes, Some(vec![shape(0, vec![3]), shape(3, vec![])]));
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct FaceShape {
+    /// Half-edges on the outer boundary (an antenna counts twice); 0 for the unbounded face.
+    pub outer: usize,
+    /// Half-edges on each hole's boundary, sorted.
+    pub holes: Vec<usize>,
+    /// Isolated vertices in the face.
+    pub isolated: usize,
+}
+
+impl FaceShape {
+    /// A shape with its holes sorted (the canonical form compared).
+    pub fn new(outer: usize, mut holes: Vec<usize>, isolated: usize) -> FaceShape {
+        holes.sort_unstable();
+        FaceShape {
+            outer,
+            holes,
+            isolated,
+        }
+    }
+}
 
 /// What two arrangement implementations must agree on.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -35,6 +74,9 @@ pub struct ArrangementSummary {
     pub points: Vec<(Point2<Q>, usize)>,
     /// Edges as (smaller end, larger end, multiplicity), sorted.
     pub edge_list: Vec<(Point2<Q>, Point2<Q>, usize)>,
+    /// Every face's shape, sorted; `None` when the source does not give them (peer test data
+    /// lists counts and vertices only).
+    pub face_shapes: Option<Vec<FaceShape>>,
 }
 
 fn fmt_point(p: &Point2<Q>) -> String {
@@ -77,7 +119,15 @@ impl ArrangementSummary {
             max_multiplicity: edge_list.iter().map(|e| e.2).max().unwrap_or(0),
             points,
             edge_list,
+            face_shapes: None,
         }
+    }
+
+    /// The same summary with the faces' shapes (sorted here).
+    pub fn with_face_shapes(mut self, mut shapes: Vec<FaceShape>) -> ArrangementSummary {
+        shapes.sort();
+        self.face_shapes = Some(shapes);
+        self
     }
 
     /// Our arrangement's summary.
@@ -89,7 +139,16 @@ impl ArrangementSummary {
             let (u, v) = arr.edge_endpoints(e);
             (u, v, arr.edge_curves(e).len())
         });
-        ArrangementSummary::from_parts(arr.num_faces(), points, edges)
+        let shapes = (0..arr.num_faces())
+            .map(|f| {
+                FaceShape::new(
+                    arr.face_outer(f).map_or(0, |c| c.len()),
+                    arr.face_holes(f).iter().map(Vec::len).collect(),
+                    arr.face_isolated(f).len(),
+                )
+            })
+            .collect();
+        ArrangementSummary::from_parts(arr.num_faces(), points, edges).with_face_shapes(shapes)
     }
 
     /// The counts as a JSON object (`vertices`, `edges`, `faces`, `isolated_vertices`,
@@ -144,6 +203,11 @@ impl ArrangementSummary {
                     fmt_point(&b.1),
                     b.2
                 ));
+            }
+        }
+        if let (Some(a), Some(b)) = (&self.face_shapes, &other.face_shapes) {
+            if let Some((x, y)) = a.iter().zip(b).find(|(x, y)| x != y) {
+                return Some(format!("face shapes: ours {x:?}, other {y:?}"));
             }
         }
         None

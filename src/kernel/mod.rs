@@ -6,6 +6,7 @@ mod aligned;
 pub mod linalg;
 mod line;
 mod point;
+mod point_set;
 mod polygon;
 mod predicates;
 mod stab;
@@ -17,6 +18,7 @@ mod through_point;
 pub use aligned::{aligned_parameters, Aligned};
 pub use line::{plane_frame, HPoint, Line, Plane};
 pub use point::{is_zero_vec, vec3, Point3};
+pub use point_set::PointSet3;
 pub use polygon::{dominant_axis, drop_axis, point_in_polygon, point_in_polygon_3d, Containment};
 pub use predicates::{
     orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d,

@@ -91,7 +91,7 @@ pub fn orient3d_in<F: Ring>(p: &[F; 3], q: &[F; 3], r: &[F; 3], s: &[F; 3]) -> O
 /// `det[q - p; r - p; s - p]` in any ring, by the 2×2 minors of the first two columns (the
 /// order of operations the f64 filters' error bounds are for).
 #[inline]
-fn orient3d_det<F: Ring>(p: &[F; 3], q: &[F; 3], r: &[F; 3], s: &[F; 3]) -> F {
+pub(super) fn orient3d_det<F: Ring>(p: &[F; 3], q: &[F; 3], r: &[F; 3], s: &[F; 3]) -> F {
     let d = |a: &[F; 3], i: usize| a[i].clone() - p[i].clone();
     let (a00, a01, a02) = (d(q, 0), d(q, 1), d(q, 2));
     let (a10, a11, a12) = (d(r, 0), d(r, 1), d(r, 2));
@@ -259,17 +259,31 @@ pub fn orient3d_fixed(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Opt
             lo = lo.min(if e == 0 { i32::MAX } else { e - 1075 + tz });
         }
     }
+    fixed_grid_sign(&xs, hi, lo)
+}
+
+/// The fixed-point stage of [`orient3d_fixed`] once the grid is known: `xs` the twelve
+/// coordinates of `p, q, r, s` (finite, no subnormal), every one below `2^hi` in magnitude
+/// and a multiple of `2^lo`. `None` when the grid is wider than 60 bits.
+fn fixed_grid_sign(xs: &[f64; 12], hi: i32, lo: i32) -> Option<Sign> {
     // x / 2^lo is an integer below 2^60 (and no rounding: a power-of-two scaling of a double
     // with at most 53 significant bits), so the product by 2^-lo and the conversion are exact;
     // 2^-lo must itself be a normal double
-    if hi - lo > 60 || !(-1022..=1022).contains(&lo) {
+    if hi.saturating_sub(lo) > 60 || !(-1022..=1022).contains(&lo) {
         return None;
     }
     let scale = f64::from_bits(((1023 - lo) as u64) << 52);
     let mut v = [0i64; 12];
-    for (vi, &x) in v.iter_mut().zip(&xs) {
+    for (vi, &x) in v.iter_mut().zip(xs) {
         *vi = (x * scale) as i64;
     }
+    Some(grid_orient3d_sign(&v))
+}
+
+/// The exact sign of `orient3d` of four points with integer coordinates below `2^60` in
+/// magnitude (`v`: `p, q, r, s`, three each), in 128-bit arithmetic.
+#[inline]
+pub(super) fn grid_orient3d_sign(v: &[i64; 12]) -> Sign {
     // differences below 2^61, so every product below is i64 × i64
     let d = |i: usize| v[i] - v[i % 3];
     let (a00, a01, a02) = (d(3), d(4), d(5));
@@ -293,13 +307,13 @@ pub fn orient3d_fixed(p: [f64; 3], q: [f64; 3], r: [f64; 3], s: [f64; 3]) -> Opt
     let (low_h, low_l) = split(low);
     // det = top·2^64 + low_l with |low_l| <= 2^63: the sign of top unless top is 0
     let top = high + low_h as i128;
-    Some(if top > 0 {
+    if top > 0 {
         Sign::Positive
     } else if top < 0 {
         Sign::Negative
     } else {
         Sign::of_i32(low_l.signum() as i32)
-    })
+    }
 }
 
 /// Filtered orientation of three points of the plane.
@@ -412,12 +426,23 @@ fn orient3d_slow<R: RationalBackend>(
             return o;
         }
     }
-    if let Some(o) = orient3d_in(&p.enclose(), &q.enclose(), &r.enclose(), &s.enclose()) {
-        record(Pred::Orient3d, true);
-        return o;
+    let (o, filtered) = orient3d_general(p, q, r, s);
+    record(Pred::Orient3d, filtered);
+    o
+}
+
+/// The last stages of the filtered `orient3d`, for any points: intervals around the
+/// coordinates, then exact rationals. Returns the sign and whether the intervals decided.
+pub(super) fn orient3d_general<R: RationalBackend>(
+    p: &Point3<R>,
+    q: &Point3<R>,
+    r: &Point3<R>,
+    s: &Point3<R>,
+) -> (Sign, bool) {
+    match orient3d_in(&p.enclose(), &q.enclose(), &r.enclose(), &s.enclose()) {
+        Some(o) => (o, true),
+        None => (orient3d_exact(p, q, r, s), false),
     }
-    record(Pred::Orient3d, false);
-    orient3d_exact(p, q, r, s)
 }
 
 /// Nonzero coordinates of at least this magnitude, and at most [`ADAPTIVE_MAX`], keep

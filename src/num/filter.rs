@@ -73,6 +73,14 @@ pub fn record(p: Pred, filtered: bool) {
     }
 }
 
+/// Records `filtered` decisions of `p` by the filter and `exact` ones by exact arithmetic at
+/// once (callers that keep their own counts, such as [`crate::kernel::PointSet3`]).
+pub fn record_many(p: Pred, filtered: u64, exact: u64) {
+    let i = p as usize;
+    FILTERED.with(|c| c[i].set(c[i].get() + filtered));
+    EXACT.with(|c| c[i].set(c[i].get() + exact));
+}
+
 /// Records one decision of `p` taken by plain f64 evaluation ([`Arithmetic::F64`]): not
 /// certified.
 #[inline]
