@@ -1025,10 +1025,17 @@ mod props {
 
     proptest! {
         #![proptest_config(ProptestConfig {
-            // 12 cases each with GMP; 1 with the pure-Rust backend, whose exact arithmetic
-            // makes a lattice case take 60–90 s in the test profile (3 cases took 202 s and
-            // 277 s of a 29-minute CI run; the CI's budget is 30)
+            // 12 cases each with GMP, and the saved regressions replayed; 1 case with the
+            // pure-Rust backend and no replay (the two saved regressions are named tests:
+            // `seam_partner_hand_derived` and `closing_gap_hand_derived`), whose exact arithmetic
+            // makes a lattice case take 60–150 s in the test profile (1 case and the 2 replays
+            // took 188 s and 308 s of a 29-minute CI run; the CI's budget is 30)
             cases: if cfg!(feature = "rug") { 12 } else { 1 },
+            failure_persistence: if cfg!(feature = "rug") {
+                ProptestConfig::default().failure_persistence
+            } else {
+                None
+            },
             rng_seed: proptest::test_runner::RngSeed::Fixed(0x11ea_0004),
             .. ProptestConfig::default()
         })]
