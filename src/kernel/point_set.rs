@@ -196,8 +196,9 @@ impl<R: RationalBackend> PointSet3<R> {
         self.eps.is_finite().then_some(self.eps)
     }
 
-    /// `(filtered, exact)`: how many calls the static bound decided, and how many the exact
-    /// stages did, since the set was built.
+    /// `(filtered, exact)`: how many calls a filter decided (the static bound, or the
+    /// intervals around coordinates that are not doubles), and how many the exact stages did,
+    /// since the set was built.
     pub fn decisions(&self) -> (u64, u64) {
         (self.filtered.get(), self.exact.get())
     }
