@@ -541,17 +541,19 @@ fn family_through_the_oracle(
 #[test]
 fn the_linear_lights_family_passes_the_oracle() {
     let mut n = Checked::default();
+    // 60 draws with GMP, 30 with the pure-Rust backend (61 s of its CI run at 60)
+    let cases = if cfg!(feature = "rug") { 60 } else { 30 };
     family_through_the_oracle(
         "",
         penumbra::generators::linear_lights(),
-        60,
+        cases,
         &mut common::raycast::Rng(0x1ea5),
         &[],
         &mut n,
         |_, _, _| {},
     );
     assert!(
-        n.built >= 60 && n.faces > 300 && n.separated > 300,
+        n.built >= cases && n.faces > 5 * cases && n.separated > 5 * cases,
         "{} {} {}",
         n.built,
         n.faces,
@@ -574,10 +576,12 @@ fn the_linear_lights_family_passes_the_oracle() {
 fn coincident_critical_points_of_mirrored_boxes() {
     let mut n = Checked::default();
     let (mut coincident, mut floors) = (0, 0);
+    // 24 draws with GMP, 12 with the pure-Rust backend (98 s of its CI run at 24)
+    let cases = if cfg!(feature = "rug") { 24 } else { 12 };
     family_through_the_oracle(
         "mirrored ",
         penumbra::generators::mirrored_boxes(),
-        24,
+        cases,
         &mut common::raycast::Rng(0x3177),
         &[],
         &mut n,
@@ -596,9 +600,12 @@ fn coincident_critical_points_of_mirrored_boxes() {
             }
         },
     );
-    assert!(coincident >= 24 && floors >= 16, "{coincident} {floors}");
     assert!(
-        n.faces > 100 && n.separated > 100,
+        coincident >= cases && floors >= cases * 2 / 3,
+        "{coincident} {floors}"
+    );
+    assert!(
+        n.faces > 100 * cases / 24 && n.separated > 100 * cases / 24,
         "{} {}",
         n.faces,
         n.separated

@@ -638,8 +638,10 @@ fn check_completeness(
     let fl = upper_floor(scene);
     let n = scene.polygons[fl].normal.clone();
     let mut differing = 0;
-    // uniform pairs in the window, then pairs around every trace's interior point
-    let mut centres: Vec<(Q, Q, Q, Q)> = (0..800)
+    // uniform pairs in the window (800 with GMP, 400 with the pure-Rust backend, whose CI run
+    // spent 50–80 s on each scene checked here), then pairs around every trace's interior point
+    let uniform = if cfg!(feature = "rug") { 800 } else { 400 };
+    let mut centres: Vec<(Q, Q, Q, Q)> = (0..uniform)
         .map(|_| (cx.clone(), cy.clone(), h.clone(), len.clone()))
         .collect();
     // ... and around every endpoint of the endpoints' point-light edges, where traces begin
