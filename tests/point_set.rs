@@ -17,13 +17,19 @@ fn set_of<R: RationalBackend>(quads: &[[[f64; 3]; 4]]) -> PointSet3<R> {
     )
 }
 
+/// The indices of the `n`-th quadruple of a set built by [`set_of`], and its exact orientation
+/// (from the set's own points, with no filter).
+fn quad_exact<R: RationalBackend>(set: &PointSet3<R>, n: usize) -> ([usize; 4], Sign) {
+    let ix = [4 * n, 4 * n + 1, 4 * n + 2, 4 * n + 3];
+    let [p, q, r, s] = ix.map(|i| set.point(i));
+    (ix, orient3d_exact(p, q, r, s))
+}
+
 fn agrees<R: RationalBackend>(quads: &[[[f64; 3]; 4]]) -> (u64, u64) {
     let set = set_of::<R>(quads);
-    for (n, _) in quads.iter().enumerate() {
-        let [i, j, k, l] = [4 * n, 4 * n + 1, 4 * n + 2, 4 * n + 3];
-        let (p, q, r, s) = (set.point(i), set.point(j), set.point(k), set.point(l));
-        let e = orient3d_exact(p, q, r, s);
-        assert_eq!(set.orient3d(i, j, k, l), e, "{:?}", quads[n]);
+    for (n, quad) in quads.iter().enumerate() {
+        let ([i, j, k, l], e) = quad_exact(&set, n);
+        assert_eq!(set.orient3d(i, j, k, l), e, "{quad:?}");
         // metamorphic: an odd permutation flips the sign, an even one keeps it
         assert_eq!(set.orient3d(j, i, k, l), e.flip());
         assert_eq!(set.orient3d(k, i, j, l), e);
@@ -108,13 +114,7 @@ fn the_bound_is_sound_where_plain_f64_is_wrong() {
         let set = set_of::<Q>(&quads);
         let eps = set.bound().expect("in range");
         for (n, q) in quads.iter().enumerate() {
-            let ix = [4 * n, 4 * n + 1, 4 * n + 2, 4 * n + 3];
-            let e = orient3d_exact(
-                set.point(ix[0]),
-                set.point(ix[1]),
-                set.point(ix[2]),
-                set.point(ix[3]),
-            );
+            let (ix, e) = quad_exact(&set, n);
             let plain = orient3d_f64(q[0], q[1], q[2], q[3]);
             f64_wrong += usize::from(plain != e);
             let det = {
@@ -208,13 +208,7 @@ fn counts_reach_the_stats_and_modes_are_kept() {
     let set = filter::with_arithmetic(Arithmetic::Exact, || set_of::<Q>(&quads));
     assert_eq!(set.bound(), None);
     for n in 0..50 {
-        let ix = [4 * n, 4 * n + 1, 4 * n + 2, 4 * n + 3];
-        let e = orient3d_exact(
-            set.point(ix[0]),
-            set.point(ix[1]),
-            set.point(ix[2]),
-            set.point(ix[3]),
-        );
+        let (ix, e) = quad_exact(&set, n);
         assert_eq!(set.orient3d(ix[0], ix[1], ix[2], ix[3]), e);
     }
     assert_eq!(set.decisions(), (0, 50));

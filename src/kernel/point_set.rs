@@ -14,8 +14,9 @@ use std::cell::Cell;
 const EXACT_INPUT: f64 = 5.12e-15;
 /// [`EXACT_INPUT`] plus the effect of input rounding when some coordinate is not a double: each
 /// approximation is within `2^-52·M` of its coordinate (one ulp when all magnitudes are at
-/// most the power of two `M`; checked against the coordinate's enclosing interval), so each difference moves by at most `2^-52·a` with `a = 2M`, and
-/// the six products of three differences by at most `6·((1 + 2^-52)^3 − 1)·a³ < 4.0e-15·a³`.
+/// most the power of two `M`; checked against the coordinate's enclosing interval), so each
+/// difference moves by at most `2^-52·a` with `a = 2M`, and the six products of three
+/// differences by at most `6·((1 + 2^-52)^3 − 1)·a³ < 4.0e-15·a³`.
 const ROUNDED_INPUT: f64 = EXACT_INPUT + 4.0e-15;
 /// The range of `a = 2M` (twice the coordinate bound, a power of two) in which the static bound
 /// is proven: no product of three differences overflows, and the absolute error of
@@ -26,16 +27,14 @@ const MAX_EXP: i32 = 300;
 
 /// One point on its own fixed-point grid, for the exact stage: its coordinates are
 /// `ints·2^lo` exactly, every one below `2^hi` in magnitude (`hi − lo <= 60`). `fits` is false
-/// for a point with a non-double or subnormal coordinate, or a spread of more than 60 bits;
-/// `double` whether all its coordinates are (normal or zero) doubles. The origin has
-/// `lo = i32::MAX`, `hi = i32::MIN`.
+/// for a point with a non-double or subnormal coordinate, or a spread of more than 60 bits.
+/// The origin has `lo = i32::MAX`, `hi = i32::MIN`.
 #[derive(Clone, Copy, Debug)]
 struct Grid {
     ints: [i64; 3],
     lo: i32,
     hi: i32,
     fits: bool,
-    double: bool,
 }
 
 impl Grid {
@@ -45,7 +44,6 @@ impl Grid {
             lo: i32::MAX,
             hi: i32::MIN,
             fits: double,
-            double,
         };
         if !double {
             return g;
@@ -58,10 +56,8 @@ impl Grid {
             (b >> 63 == 1, e, m)
         });
         if parts.iter().any(|&(_, e, m)| e == 0 && m != 1 << 52) {
-            // a subnormal coordinate (exponent field 0, fraction nonzero): no grid, and outside
-            // the range of Shewchuk's stage too
+            // a subnormal coordinate (exponent field 0, fraction nonzero): no grid
             g.fits = false;
-            g.double = false;
             return g;
         }
         for &(_, e, m) in &parts {
@@ -102,8 +98,9 @@ impl Grid {
 /// is found exactly: in 128-bit integers on one fixed-point grid when the four points'
 /// coordinates are doubles fitting 60 bits (each point's integer coordinates on its own grid
 /// are computed at construction; a call shifts them onto the finest of the four), else by
-/// Shewchuk's adaptive predicate, else by intervals and exact rationals. Points whose coordinates are not doubles are allowed: the bound then
-/// includes the error of their approximations.
+/// Shewchuk's adaptive predicate, else by intervals and exact rationals. Points whose
+/// coordinates are not doubles are allowed: the bound then includes the error of their
+/// approximations.
 ///
 /// The decision counts are kept in the set ([`PointSet3::decisions`]) and added to the thread's
 /// [`crate::num::filter`] stats when the set is dropped. The arithmetic mode
@@ -260,7 +257,8 @@ impl<R: RationalBackend> PointSet3<R> {
             }
         }
         let [p, q, r, s] = ix.map(|i| &self.points[i]);
-        if g.iter().all(|g| g.double) {
+        // Shewchuk's stage declines coordinates outside its proven range (subnormals included)
+        if p.is_f64_exact() & q.is_f64_exact() & r.is_f64_exact() & s.is_f64_exact() {
             if let Some(o) = orient3d_adaptive(p.approx(), q.approx(), r.approx(), s.approx()) {
                 return o;
             }

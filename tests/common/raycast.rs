@@ -127,7 +127,8 @@ pub fn in_union_interior(scene: &Scene, m: &[Q; 3], d: &[Q; 3]) -> bool {
     (0..traces.len()).all(|k| {
         let (a, b) = (&traces[k], &traces[(k + 1) % traces.len()]);
         // A direction strictly inside the sector from `a` counterclockwise (about `d`) to `b`.
-        let u = if traces.len() > 1 && vec3::det3(a, b, d).exact_sign() == Sign::Positive {
+        // (the traces come in opposite pairs, so there are at least two)
+        let u = if vec3::det3(a, b, d).exact_sign() == Sign::Positive {
             [0, 1, 2].map(|c| a[c].clone() + b[c].clone())
         } else {
             vec3::cross(d, a)
