@@ -260,6 +260,37 @@ fn report_is_deterministic_across_thread_counts() {
     assert_eq!(a, b);
 }
 
+/// The pipelines keep their worker pools between calls (`shadow::pool`). A call's counted
+/// decisions must still be its own: equal for a lone call, for the same call repeated, and for
+/// calls running at the same time from several threads with the same options (each would
+/// otherwise count the others' work, or have its counters cleared by their start).
+#[test]
+fn stats_are_per_call_with_kept_pools() {
+    let scene = cyclic_scene();
+    let opts = Options {
+        threads: Some(1),
+        ..Default::default()
+    };
+    let lone = point_light_shadows(&scene, &opts).unwrap().stats;
+    assert_ne!(lone, Default::default(), "the call counts its decisions");
+    assert_eq!(point_light_shadows(&scene, &opts).unwrap().stats, lone);
+    let concurrent: Vec<_> = std::thread::scope(|s| {
+        let calls: Vec<_> = (0..4)
+            .map(|_| {
+                s.spawn(|| {
+                    (0..3)
+                        .map(|_| point_light_shadows(&scene, &opts).unwrap().stats)
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        calls.into_iter().flat_map(|c| c.join().unwrap()).collect()
+    });
+    for st in concurrent {
+        assert_eq!(st, lone);
+    }
+}
+
 type Fingerprint = (
     Vec<(usize, usize, usize)>,
     Vec<(usize, usize, usize, usize)>,

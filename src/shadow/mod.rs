@@ -24,6 +24,7 @@ mod limit;
 mod linear;
 mod linear_receiver;
 mod point;
+mod pool;
 mod receiver;
 mod seam;
 mod touch;
@@ -98,7 +99,9 @@ impl From<VisibilityError> for ShadowError {
 /// Options of the pipeline.
 #[derive(Clone, Debug, Default)]
 pub struct Options {
-    /// Worker threads (`None`: rayon's default). The output does not depend on it.
+    /// Worker threads (`None`: rayon's default). The output does not depend on it. Pools are
+    /// kept for later calls with the same thread count and arithmetic mode (one call on a pool
+    /// at a time).
     pub threads: Option<usize>,
     /// How the predicates decide (default [`Arithmetic::Filtered`]). The exact modes give
     /// identical results; [`Arithmetic::F64`] exists to measure what exactness costs.
@@ -260,36 +263,34 @@ fn pipeline_in_mode(
         }
     }
     let mode = opts.arithmetic;
-    let mut builder = rayon::ThreadPoolBuilder::new().start_handler(move |_| {
-        filter::set_arithmetic(mode);
-    });
-    if let Some(t) = opts.threads {
-        builder = builder.num_threads(t);
-    }
-    let pool = builder
-        .build()
-        .map_err(|e| ShadowError::Inconsistent(format!("thread pool: {e}")))?;
+    let pool = pool::lease(opts.threads, mode)?;
     let acc = Mutex::new(Stats::default());
     filter::take();
     let out = pool.install(|| run(scene, &eyes, &acc));
     harvest(&acc);
     let (lights, edges, receivers, mut timings) = out?;
     let t = Instant::now();
-    let linear: Vec<LinearShadows> = pool.install(|| {
-        linear
-            .par_iter()
-            .map(|&i| {
-                let r = linear_light_shadows(scene, i);
-                harvest(&acc);
-                r
-            })
-            .collect::<Result<_, _>>()
-    })?;
-    let linear_receivers = pool.install(|| {
-        let r = linear_receivers(scene, &linear);
-        harvest(&acc);
-        r
-    });
+    // No linear light: nothing to trace or arrange (and no round trip to the workers).
+    let (linear, linear_receivers) = if linear.is_empty() {
+        (Vec::new(), Vec::new())
+    } else {
+        let linear: Vec<LinearShadows> = pool.install(|| {
+            linear
+                .par_iter()
+                .map(|&i| {
+                    let r = linear_light_shadows(scene, i);
+                    harvest(&acc);
+                    r
+                })
+                .collect::<Result<_, _>>()
+        })?;
+        let linear_receivers = pool.install(|| {
+            let r = linear_receivers(scene, &linear);
+            harvest(&acc);
+            r
+        });
+        (linear, linear_receivers)
+    };
     timings.linear = t.elapsed();
     let stats = acc.into_inner().expect("stats lock");
     Ok(Shadows {
