@@ -55,6 +55,16 @@ impl<R: RationalBackend> Point3<R> {
             f64_exact,
         }
     }
+    /// The point of the plane with axis `k` dropped: coordinates `(k+1, k+2) mod 3`, reusing
+    /// this point's doubles and enclosures.
+    pub(crate) fn drop_axis(&self, k: usize) -> crate::kernel::Point2<R> {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        crate::kernel::Point2::from_cached(
+            [self.c[i].clone(), self.c[j].clone()],
+            [self.approx[i], self.approx[j]],
+            [self.enc[i], self.enc[j]],
+        )
+    }
     /// A point with integer coordinates.
     pub fn from_i64(x: i64, y: i64, z: i64) -> Point3<R> {
         Point3::new([R::from_i64(x), R::from_i64(y), R::from_i64(z)])

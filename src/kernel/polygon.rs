@@ -92,6 +92,6 @@ pub fn point_in_polygon_3d<R: RationalBackend>(
 ) -> Containment {
     debug_assert!(!n.iter().all(|v| v.is_zero()));
     let k = dominant_axis(n);
-    let q: Vec<Point2<R>> = poly.iter().map(|v| drop_axis(v.coords(), k)).collect();
+    let q: Vec<Point2<R>> = poly.iter().map(|v| v.drop_axis(k)).collect();
     point_in_polygon(&drop_axis(x, k), &q)
 }

@@ -56,6 +56,18 @@ impl<R: RationalBackend> Point2<R> {
             f64_exact,
         }
     }
+    /// A point whose coordinates' nearest doubles and enclosures are known already (a
+    /// projection of a [`crate::kernel::Point3`]): exactly what [`Point2::new`] would compute.
+    pub(crate) fn from_cached(c: [R; 2], approx: [f64; 2], enc: [Interval; 2]) -> Point2<R> {
+        debug_assert!((0..2).all(|i| approx[i] == c[i].to_f64()));
+        let f64_exact = (0..2).all(|i| approx[i].is_finite() && enc[i].lo() == enc[i].hi());
+        Point2 {
+            c,
+            approx,
+            enc,
+            f64_exact,
+        }
+    }
     /// Integer coordinates.
     pub fn from_i64(x: i64, y: i64) -> Point2<R> {
         Point2::new([R::from_i64(x), R::from_i64(y)])

@@ -2,7 +2,7 @@
 //! exact depths along rays.
 
 use crate::kernel::{point_in_polygon_3d, vec3, Containment};
-use crate::num::{ExactRing, Sign, Q};
+use crate::num::{ExactRing, Ring, Sign, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 use std::collections::HashMap;
 
@@ -102,7 +102,16 @@ impl<'s> View<'s> {
     /// or `None` when the ray does not meet it ahead (`t <= 0` or parallel).
     pub fn depth(&self, p: PolygonId, d: &[Q; 3]) -> Option<Q> {
         let num = &self.depth_num[&p];
-        let den = vec3::dot(&self.scene.polygons[p].normal, d);
+        // n·d, skipping zero terms (axis-parallel polygons have two)
+        let n = &self.scene.polygons[p].normal;
+        let mut den = Q::zero();
+        for k in 0..3 {
+            if !n[k].is_zero() && !d[k].is_zero() {
+                let mut t = n[k].clone();
+                t *= &d[k];
+                den += t;
+            }
+        }
         if den.exact_sign() != num.exact_sign() {
             return None;
         }
