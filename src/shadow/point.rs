@@ -75,15 +75,6 @@ pub(super) fn shadow_edges_of(
                 .iter()
                 .filter(|r| !near.contains(r) && view.is_front(**r))
             {
-                // The receiver must continue across the edge: the ray through the edge's inner
-                // direction meets it strictly inside.
-                let Some(x) = view.hit(r, &me.inner) else {
-                    continue;
-                };
-                let pts: Vec<_> = scene.polygon_points(r).collect();
-                if point_in_polygon_3d(&x, &pts, &scene.polygons[r].normal) != Containment::Inside {
-                    continue;
-                }
                 let owns = |c: PolygonId| {
                     me.curves
                         .iter()
@@ -91,6 +82,27 @@ pub(super) fn shadow_edges_of(
                         .copied()
                         .collect::<Vec<EdgeId>>()
                 };
+                // The receiver must continue across the edge: the ray through the edge's inner
+                // direction meets it strictly inside. `r` is seen on the far side, so its
+                // projection covers the far face and the inner direction is in its closure;
+                // `inner` is interior to an arrangement edge, which no other projected edge
+                // crosses, so it is on the projection of `r`'s boundary iff an edge of `r`
+                // runs along the map edge — and every such edge is among `me.curves` (they
+                // keep the edges of the polygons seen on either side). Debug builds check this
+                // against the exact ray–polygon test.
+                let continues = owns(r).is_empty();
+                debug_assert_eq!(
+                    continues,
+                    view.hit(r, &me.inner).is_some_and(|x| {
+                        let pts: Vec<_> = scene.polygon_points(r).collect();
+                        point_in_polygon_3d(&x, &pts, &scene.polygons[r].normal)
+                            == Containment::Inside
+                    }),
+                    "map edge {mi}, receiver {r}"
+                );
+                if !continues {
+                    continue;
+                }
                 let Some((occluder, casting)) = near
                     .iter()
                     .map(|&c| (c, owns(c)))

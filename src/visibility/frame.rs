@@ -11,7 +11,6 @@
 //! every seam. This is a choice of coordinates, exact and deterministic — the input is never
 //! moved.
 
-use crate::kernel::vec3;
 use crate::num::{div_decided, ExactRing, RationalBackend, Ring, Sign, Q};
 
 /// A sector of directions: the cone over one face of the frame's cube.
@@ -164,82 +163,20 @@ impl Frame {
     }
     /// Whether the direction segment `d0 d1` (relative to the eye) lies in a seam plane.
     pub fn in_seam_plane(&self, d0: &[Q; 3], d1: &[Q; 3]) -> bool {
-        let (f0, f1) = (self.to_frame(d0), self.to_frame(d1));
-        for (a, b) in [(0, 1), (0, 2), (1, 2)] {
-            for plus in [true, false] {
-                let on = |f: &[Q; 3]| {
-                    let v = if plus {
-                        f[a].clone() + f[b].clone()
-                    } else {
-                        f[a].clone() - f[b].clone()
-                    };
-                    v.is_zero()
-                };
-                if on(&f0) && on(&f1) {
-                    return true;
-                }
-            }
-        }
-        false
+        in_seam_plane_frame(
+            &FramePoint::new(self.to_frame(d0)),
+            &FramePoint::new(self.to_frame(d1)),
+        )
     }
     /// The part of the direction segment `d0 → d1` inside sector `s`, as chart points, or
     /// `None` when it meets the sector in at most one point. The segment must not pass through
     /// the eye.
     pub fn clip(&self, s: SectorId, d0: &[Q; 3], d1: &[Q; 3]) -> Option<[[Q; 2]; 2]> {
-        let (f0, f1) = (self.to_frame(d0), self.to_frame(d1));
-        let (i, j) = s.plane_axes();
-        let sg = s.sign();
-        // Constraints g(t) = g0 + t (g1 - g0) >= 0 for g = z - x, z + x, z - y, z + y.
-        let z0 = sg.clone() * f0[s.axis].clone();
-        let z1 = sg.clone() * f1[s.axis].clone();
-        let mut lo = Q::zero();
-        let mut hi = Q::from_i64_exact(1);
-        for (c, plus) in [(i, false), (i, true), (j, false), (j, true)] {
-            let g = |z: &Q, f: &[Q; 3]| {
-                if plus {
-                    z.clone() + f[c].clone()
-                } else {
-                    z.clone() - f[c].clone()
-                }
-            };
-            let g0 = g(&z0, &f0);
-            let g1 = g(&z1, &f1);
-            let dg = g1.clone() - g0.clone();
-            match dg.exact_sign() {
-                Sign::Zero => {
-                    if g0.exact_sign() == Sign::Negative {
-                        return None;
-                    }
-                }
-                Sign::Positive => {
-                    // t >= -g0 / dg
-                    let t = -g0 / dg;
-                    if t > lo {
-                        lo = t;
-                    }
-                }
-                Sign::Negative => {
-                    let t = -g0 / dg;
-                    if t < hi {
-                        hi = t;
-                    }
-                }
-            }
-            if lo >= hi {
-                return None;
-            }
-        }
-        let at = |t: &Q| -> [Q; 3] {
-            [0, 1, 2].map(|k| f0[k].clone() + t.clone() * (f1[k].clone() - f0[k].clone()))
-        };
-        let chart = |f: [Q; 3]| -> [Q; 2] {
-            let z = sg.clone() * f[s.axis].clone();
-            [
-                div_decided(f[i].clone(), z.clone()),
-                div_decided(f[j].clone(), z),
-            ]
-        };
-        Some([chart(at(&lo)), chart(at(&hi))])
+        clip_frame(
+            s,
+            &FramePoint::new(self.to_frame(d0)),
+            &FramePoint::new(self.to_frame(d1)),
+        )
     }
     /// The frame coordinates of a chart point of sector `s` (a point of the cube's surface).
     pub fn cube_point(&self, s: SectorId, p: &[Q; 2]) -> [Q; 3] {
@@ -257,18 +194,145 @@ impl Frame {
     /// The sign relating chart orientation to world orientation: for chart points `a, b, c`,
     /// `sign det(dir a, dir b, dir c) = orientation_sign(s) · orient2d(a, b, c)`.
     pub fn orientation_sign(&self, s: SectorId) -> Sign {
-        let det = vec3::det3(
-            &self.m[0].map(Q::from_i64_exact),
-            &self.m[1].map(Q::from_i64_exact),
-            &self.m[2].map(Q::from_i64_exact),
-        );
-        let d = det.exact_sign();
+        // det M by cofactors in i128: M's entries are products of at most three rotation
+        // entries (each at most 85), so every triple product is below 2^70.
+        let m = &self.m;
+        let det: i128 = (0..3)
+            .map(|k| {
+                let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+                i128::from(m[0][k])
+                    * (i128::from(m[1][a]) * i128::from(m[2][b])
+                        - i128::from(m[1][b]) * i128::from(m[2][a]))
+            })
+            .sum();
+        let d = match det.cmp(&0) {
+            std::cmp::Ordering::Less => Sign::Negative,
+            std::cmp::Ordering::Equal => Sign::Zero,
+            std::cmp::Ordering::Greater => Sign::Positive,
+        };
         if s.positive {
             d
         } else {
             d.flip()
         }
     }
+}
+
+/// A direction in frame coordinates with what the sectors' half-spaces and the seam planes
+/// compare: for each pair of axes `(a, b)` in `(0, 1), (0, 2), (1, 2)`, the difference
+/// `f_a − f_b` and the sum `f_a + f_b`, with their signs. Computed once per scene vertex, for
+/// all six sectors.
+#[derive(Clone, Debug)]
+pub(crate) struct FramePoint {
+    /// The frame coordinates `M d`.
+    pub(crate) f: [Q; 3],
+    /// `[f_a − f_b, f_a + f_b]` per pair.
+    pm: [[Q; 2]; 3],
+    sign: [[Sign; 2]; 3],
+}
+
+const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
+
+impl FramePoint {
+    pub(crate) fn new(f: [Q; 3]) -> FramePoint {
+        let pm = PAIRS.map(|(a, b)| [f[a].clone() - &f[b], f[a].clone() + &f[b]]);
+        let sign = [0, 1, 2].map(|p| [pm[p][0].exact_sign(), pm[p][1].exact_sign()]);
+        FramePoint { f, pm, sign }
+    }
+}
+
+/// The value of the sector constraint `s·f_k + ε·f_c >= 0` as `σ·v` with `v` one of the
+/// stored differences or sums: `(pair, 0 = difference | 1 = sum, σ)`.
+fn constraint(k: usize, positive: bool, c: usize, plus: bool) -> (usize, usize, bool) {
+    // s·f_k + ε·f_c = s·(f_k + sε·f_c)
+    let s_eps = positive == plus;
+    let pair = PAIRS
+        .iter()
+        .position(|&(a, b)| (a, b) == (k.min(c), k.max(c)))
+        .expect("distinct axes");
+    if s_eps {
+        (pair, 1, positive)
+    } else {
+        // f_k − f_c is the stored difference when k < c, its negation otherwise
+        (pair, 0, positive == (k < c))
+    }
+}
+
+/// [`Frame::in_seam_plane`] on frame points: both ends on one plane `f_a = ±f_b`.
+pub(crate) fn in_seam_plane_frame(p0: &FramePoint, p1: &FramePoint) -> bool {
+    (0..3).any(|pair| {
+        (0..2).any(|w| p0.sign[pair][w] == Sign::Zero && p1.sign[pair][w] == Sign::Zero)
+    })
+}
+
+/// [`Frame::clip`] on frame points (computed once per vertex for all six sectors).
+///
+/// The sector is four half-spaces `g = s·f_k ± f_c >= 0`, each linear along the segment and
+/// each a signed stored sum or difference of the ends ([`FramePoint`]): a constraint negative
+/// at both ends rejects the segment, one non-negative at both ends holds throughout, and only
+/// a sign change costs a division (the parameter `t = v0 / (v0 − v1)` of the crossing, the
+/// same for `g = ±v`).
+pub(crate) fn clip_frame(s: SectorId, p0: &FramePoint, p1: &FramePoint) -> Option<[[Q; 2]; 2]> {
+    let (i, j) = s.plane_axes();
+    let mut crossings: Vec<(&Q, &Q, bool)> = Vec::new();
+    for (c, plus) in [(i, false), (i, true), (j, false), (j, true)] {
+        let (pair, w, sigma) = constraint(s.axis, s.positive, c, plus);
+        let sg = |p: &FramePoint| {
+            let v = p.sign[pair][w];
+            if sigma {
+                v
+            } else {
+                v.flip()
+            }
+        };
+        let neg0 = sg(p0) == Sign::Negative;
+        let neg1 = sg(p1) == Sign::Negative;
+        match (neg0, neg1) {
+            (true, true) => return None,
+            (false, false) => {}
+            _ => crossings.push((&p0.pm[pair][w], &p1.pm[pair][w], neg0)),
+        }
+    }
+    // The parameter interval [lo, hi] (None: the segment's own end, 0 or 1).
+    let mut lo: Option<Q> = None;
+    let mut hi: Option<Q> = None;
+    for (v0, v1, entering) in crossings {
+        // entering: g0 < 0 <= g1, so t >= t*; else g0 >= 0 > g1, t <= t*
+        let t = v0.clone() / (v0.clone() - v1);
+        if entering {
+            if lo.as_ref().is_none_or(|l| t > *l) {
+                lo = Some(t);
+            }
+        } else if hi.as_ref().is_none_or(|h| t < *h) {
+            hi = Some(t);
+        }
+    }
+    if let (Some(l), Some(h)) = (&lo, &hi) {
+        if l >= h {
+            return None;
+        }
+    }
+    // t* = 1 when entering (g1 = 0) or 0 when leaving (g0 = 0): one point only.
+    let one = Q::from_i64_exact(1);
+    if lo.as_ref().is_some_and(|l| *l >= one) || hi.as_ref().is_some_and(|h| h.is_zero()) {
+        return None;
+    }
+    let (f0, f1) = (&p0.f, &p1.f);
+    let at = |t: &Option<Q>, end: &[Q; 3]| -> [Q; 3] {
+        match t {
+            None => end.clone(),
+            Some(t) => [0, 1, 2].map(|k| f0[k].clone() + t.clone() * (f1[k].clone() - &f0[k])),
+        }
+    };
+    let signed = |v: &Q| if s.positive { v.clone() } else { -v.clone() };
+    let chart = |f: [Q; 3]| -> [Q; 2] {
+        let z = signed(&f[s.axis]);
+        [
+            div_decided(f[i].clone(), z.clone()),
+            div_decided(f[j].clone(), z),
+        ]
+    };
+    Some([chart(at(&lo, f0)), chart(at(&hi, f1))])
 }
 
 /// `adj(m) · sign(det m)`.
@@ -303,6 +367,7 @@ fn apply(m: &[[i64; 3]; 3], d: &[Q; 3]) -> [Q; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kernel::vec3;
 
     #[test]
     fn frames_invert_up_to_a_positive_scale() {
@@ -312,6 +377,112 @@ mod tests {
             assert!(d > 0, "frame {}", f.index);
             assert_eq!(p, [[d, 0, 0], [0, d, 0], [0, 0, d]], "frame {}", f.index);
         }
+    }
+
+    #[test]
+    fn orientation_sign_is_the_exact_determinant_sign() {
+        // Oracle: det M over the rationals, for every candidate frame.
+        for f in Frame::candidates() {
+            let rows = f.m.map(|r| r.map(Q::from_i64_exact));
+            let det = vec3::det3(&rows[0], &rows[1], &rows[2]).exact_sign();
+            assert_ne!(det, Sign::Zero);
+            assert_eq!(
+                f.orientation_sign(SectorId::ALL[0]),
+                det,
+                "frame {}",
+                f.index
+            );
+            assert_eq!(f.orientation_sign(SectorId::ALL[1]), det.flip());
+        }
+    }
+
+    /// Oracle by sampling: along a direction segment, the samples `t = k/16` inside sector `s`
+    /// (its inequalities `s·f_k >= |f_i|, |f_j|` checked directly) are exactly those whose
+    /// chart point lies on the clipped chart segment. Segments from small integer directions,
+    /// many on seam planes (`f_a = ±f_b`) or ending on them, in the identity frame and a
+    /// rotated one.
+    #[test]
+    fn clipping_agrees_with_sampled_sector_membership() {
+        let q = |v: i64| Q::from_i64_exact(v);
+        let dirs: Vec<[Q; 3]> = [
+            [1, 1, 1],
+            [1, -1, 2],
+            [2, 1, -1],
+            [-1, -1, 1],
+            [0, 1, 1],
+            [3, 0, -1],
+            [1, 2, 3],
+            [-2, 2, 1],
+            [0, 0, 1],
+            [1, -3, -3],
+        ]
+        .iter()
+        .map(|d| d.map(q))
+        .collect();
+        let frames: Vec<Frame> = Frame::candidates().take(4).step_by(3).collect();
+        let mut inside_some = 0;
+        for f in &frames {
+            for d0 in &dirs {
+                for d1 in &dirs {
+                    if vec3::cross(d0, d1).iter().all(|c| c.is_zero()) {
+                        continue; // parallel: the segment would pass through the eye or be a point
+                    }
+                    for s in SectorId::ALL {
+                        let (i, j) = s.plane_axes();
+                        let clip = f.clip(s, d0, d1);
+                        // sample k: its frame point g and s·g_axis
+                        let sample = |k: i64| -> ([Q; 3], Q) {
+                            let t = Q::from_ratio(k, 16);
+                            let d = [0, 1, 2]
+                                .map(|c| d0[c].clone() + t.clone() * (d1[c].clone() - &d0[c]));
+                            let g = f.to_frame(&d);
+                            let z = if s.positive {
+                                g[s.axis].clone()
+                            } else {
+                                -g[s.axis].clone()
+                            };
+                            (g, z)
+                        };
+                        let samples: Vec<([Q; 3], Q)> = (0..=16).map(sample).collect();
+                        let inside: Vec<bool> = samples
+                            .iter()
+                            .map(|(g, z)| *z >= g[i].clone().abs() && *z >= g[j].clone().abs())
+                            .collect();
+                        let n_inside = inside.iter().filter(|&&x| x).count();
+                        let Some([a, b]) = &clip else {
+                            // at most one point of the segment in the sector: one sample at most
+                            assert!(n_inside <= 1, "frame {} {s:?} {d0:?} {d1:?}", f.index);
+                            continue;
+                        };
+                        inside_some += n_inside;
+                        for ((g, z), inside) in samples.iter().zip(inside) {
+                            // a sample's chart point (where its ray meets the chart's plane, if
+                            // ahead) is on the clipped segment iff the sample is in the sector
+                            let on_clip = z.exact_sign() == Sign::Positive && {
+                                let c = [g[i].clone() / z, g[j].clone() / z];
+                                let cross = (b[0].clone() - &a[0]) * (c[1].clone() - &a[1])
+                                    - (b[1].clone() - &a[1]) * (c[0].clone() - &a[0]);
+                                cross.is_zero()
+                                    && (0..2).all(|m| {
+                                        let (lo, hi) = if a[m] <= b[m] {
+                                            (&a[m], &b[m])
+                                        } else {
+                                            (&b[m], &a[m])
+                                        };
+                                        *lo <= c[m] && c[m] <= *hi
+                                    })
+                            };
+                            assert_eq!(
+                                inside, on_clip,
+                                "frame {} {s:?} {d0:?} {d1:?} {g:?}",
+                                f.index
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        assert!(inside_some > 1000, "{inside_some}");
     }
 
     #[test]

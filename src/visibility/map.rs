@@ -9,8 +9,8 @@
 //! non-map edges and across the seams. The result satisfies Euler's formula on the sphere,
 //! `V − E + F = 1 + C`, which [`VisibilityMap::build`] checks.
 
-use super::frame::{Frame, SectorId};
-use super::sector::{Label, Sector};
+use super::frame::{in_seam_plane_frame, Frame, SectorId};
+use super::sector::{project_edges, Label, ProjectedEdges, Sector};
 use super::view::View;
 use super::VisibilityError;
 use crate::kernel::vec3;
@@ -102,28 +102,13 @@ impl VisibilityMap {
     /// ```
     pub fn build(scene: &Scene, eye: &[Q; 3]) -> Result<VisibilityMap, VisibilityError> {
         let view = View::new(scene, eye);
-        // The planes through the eye that contain an inserted edge, as canonical normals.
-        let planes: std::collections::HashSet<[Q; 3]> = view
-            .edges
-            .iter()
-            .map(|&e| {
-                let ed = &scene.edges[e];
-                canonical_direction(&vec3::cross(&view.rel(ed.a), &view.rel(ed.b)))
-            })
-            .collect();
-        let frame = Frame::candidates()
-            .find(|f| {
-                f.seam_normals()
-                    .iter()
-                    .all(|n| !planes.contains(&canonical_direction(&n.map(Q::from_i64_exact))))
-            })
-            .ok_or(VisibilityError::NoFrame)?;
+        let (frame, projected) = choose_frame(&view)?;
         let sectors = SectorId::ALL
             .iter()
-            .map(|&s| Sector::build(&view, &frame, s))
+            .map(|&s| Sector::build_projected(&view, &frame, s, &projected))
             .collect::<Result<Vec<_>, _>>()?;
         let pieces = collect_pieces(scene, &frame, &sectors)?;
-        let (vertices, edges) = chain(&view, &frame, &sectors, &pieces)?;
+        let (vertices, edges) = chain(&view, &frame, &projected, &sectors, &pieces)?;
         let (faces, _) = glue_faces(&frame, &sectors)?;
         let components = {
             let mut d = UnionFind::new(vertices.len());
@@ -227,6 +212,39 @@ fn canonical_direction(v: &[Q; 3]) -> [Q; 3] {
     v.clone().map(|c| c / s.clone())
 }
 
+/// The first candidate frame in which no inserted edge lies in a seam plane, with the frame
+/// coordinates of the edges' ends ([`project_edges`]). The first candidate (the identity) is
+/// tested on its own coordinates, which the sectors need anyway; when it fails, each edge's
+/// plane through the eye is computed once (edges never pass through the eye, so the plane is
+/// defined, and an edge lies in a seam plane iff the two planes are equal) and the candidates'
+/// seam planes are looked up among them.
+fn choose_frame(view: &View) -> Result<(Frame, ProjectedEdges), VisibilityError> {
+    let mut candidates = Frame::candidates();
+    let first = candidates.next().ok_or(VisibilityError::NoFrame)?;
+    let projected = project_edges(view, &first);
+    if !projected.iter().any(|[p0, p1]| in_seam_plane_frame(p0, p1)) {
+        return Ok((first, projected));
+    }
+    let scene = view.scene;
+    let planes: std::collections::HashSet<[Q; 3]> = view
+        .edges
+        .iter()
+        .map(|&e| {
+            let ed = &scene.edges[e];
+            canonical_direction(&vec3::cross(&view.rel(ed.a), &view.rel(ed.b)))
+        })
+        .collect();
+    let frame = candidates
+        .find(|f| {
+            f.seam_normals()
+                .iter()
+                .all(|n| !planes.contains(&canonical_direction(&n.map(Q::from_i64_exact))))
+        })
+        .ok_or(VisibilityError::NoFrame)?;
+    let projected = project_edges(view, &frame);
+    Ok((frame, projected))
+}
+
 fn collect_pieces(
     scene: &Scene,
     frame: &Frame,
@@ -290,8 +308,6 @@ fn collect_pieces(
     Ok(pieces)
 }
 
-type Ends = BTreeMap<[Q; 3], Vec<(usize, usize)>>;
-
 fn pass_through(pieces: &[Piece], ends: &[(usize, usize)]) -> bool {
     if ends.len() != 2 {
         return false;
@@ -316,31 +332,35 @@ fn pass_through(pieces: &[Piece], ends: &[(usize, usize)]) -> bool {
 fn chain(
     view: &View,
     frame: &Frame,
+    projected: &ProjectedEdges,
     sectors: &[Sector],
     pieces: &[Piece],
 ) -> Result<(Vec<MapVertex>, Vec<MapEdge>), VisibilityError> {
-    let mut ends: Ends = BTreeMap::new();
-    for (i, p) in pieces.iter().enumerate() {
-        for k in 0..2 {
-            ends.entry(p.keys[k].clone()).or_default().push((i, k));
+    // The pieces' end points, each cube point once, numbered in sorted order (the order
+    // vertices and walks are made in); then everything below works on the numbers.
+    let mut keys: Vec<&[Q; 3]> = pieces.iter().flat_map(|p| &p.keys).collect();
+    keys.sort_unstable();
+    keys.dedup();
+    let number: HashMap<&[Q; 3], usize> = keys.iter().enumerate().map(|(i, &k)| (k, i)).collect();
+    let piece_keys: Vec<[usize; 2]> = pieces
+        .iter()
+        .map(|p| [number[&p.keys[0]], number[&p.keys[1]]])
+        .collect();
+    let mut ends: Vec<Vec<(usize, usize)>> = vec![Vec::new(); keys.len()];
+    for (i, pk) in piece_keys.iter().enumerate() {
+        for (k, &key) in pk.iter().enumerate() {
+            ends[key].push((i, k));
         }
     }
-    let mut is_vertex: BTreeMap<[Q; 3], bool> = ends
-        .iter()
-        .map(|(k, v)| (k.clone(), !pass_through(pieces, v)))
-        .collect();
+    let mut is_vertex: Vec<bool> = ends.iter().map(|v| !pass_through(pieces, v)).collect();
     let mut visited = vec![false; pieces.len()];
     // (pieces with their direction, first key, last key)
-    type Walk = (Vec<(usize, bool)>, [Q; 3], [Q; 3]);
+    type Walk = (Vec<(usize, bool)>, usize, usize);
     let mut raw_edges: Vec<Walk> = Vec::new();
     loop {
-        let starts: Vec<[Q; 3]> = is_vertex
-            .iter()
-            .filter(|(_, &v)| v)
-            .map(|(k, _)| k.clone())
-            .collect();
+        let starts: Vec<usize> = (0..keys.len()).filter(|&k| is_vertex[k]).collect();
         for key in starts {
-            for &(pi, end) in &ends[&key] {
+            for &(pi, end) in &ends[key] {
                 if visited[pi] {
                     continue;
                 }
@@ -350,11 +370,11 @@ fn chain(
                 let last_key = loop {
                     visited[cur] = true;
                     walk.push((cur, from == 1));
-                    let other = pieces[cur].keys[1 - from].clone();
-                    if is_vertex[&other] {
+                    let other = piece_keys[cur][1 - from];
+                    if is_vertex[other] {
                         break other;
                     }
-                    let e = &ends[&other];
+                    let e = &ends[other];
                     let &(next, nend) = e.iter().find(|&&(p, _)| p != cur).expect("pass-through");
                     if visited[next] {
                         break other;
@@ -362,23 +382,25 @@ fn chain(
                     cur = next;
                     from = nend;
                 };
-                raw_edges.push((walk, key.clone(), last_key));
+                raw_edges.push((walk, key, last_key));
             }
         }
         match (0..pieces.len()).find(|&i| !visited[i]) {
             None => break,
             Some(i) => {
                 // A closed loop of pass-through points: promote its smallest point.
-                is_vertex.insert(pieces[i].keys[0].clone(), true);
+                is_vertex[piece_keys[i][0]] = true;
             }
         }
     }
-    let vkeys: Vec<[Q; 3]> = is_vertex
-        .iter()
-        .filter(|(_, &v)| v)
-        .map(|(k, _)| k.clone())
+    let vkeys: Vec<&[Q; 3]> = (0..keys.len())
+        .filter(|&k| is_vertex[k])
+        .map(|k| keys[k])
         .collect();
-    let index: HashMap<&[Q; 3], usize> = vkeys.iter().enumerate().map(|(i, k)| (k, i)).collect();
+    let mut index = vec![usize::MAX; keys.len()];
+    for (i, k) in (0..keys.len()).filter(|&k| is_vertex[k]).enumerate() {
+        index[k] = i;
+    }
     let mut vertices: Vec<MapVertex> = vkeys
         .iter()
         .map(|k| MapVertex {
@@ -408,7 +430,7 @@ fn chain(
             (a[1].clone() + b[1].clone()) / two,
         ];
         let id = edges.len();
-        let (i0, i1) = (index[&k0], index[&k1]);
+        let (i0, i1) = (index[k0], index[k1]);
         vertices[i0].edges.push(id);
         vertices[i1].edges.push(id);
         edges.push(MapEdge {
@@ -423,7 +445,7 @@ fn chain(
             inner: frame.direction(s.id, &mid),
         });
     }
-    for v in vertices.iter_mut() {
+    for (v, key) in vertices.iter_mut().zip(&vkeys) {
         let mut curves: Vec<EdgeId> = v
             .edges
             .iter()
@@ -431,23 +453,51 @@ fn chain(
             .collect();
         curves.sort_unstable();
         curves.dedup();
-        v.kind = classify(view, &v.direction, &curves);
+        v.kind = classify(view, projected, key, &curves);
     }
     Ok((vertices, edges))
 }
 
-fn classify(view: &View, d: &[Q; 3], curves: &[EdgeId]) -> VertexKind {
+/// Whether map vertex `key` (a cube point, frame coordinates) is a scene vertex of `curves`
+/// (seen at that direction) or an apparent crossing of them. A candidate vertex is real when
+/// its frame coordinates `f` ([`project_edges`]) are a positive multiple of `key`: since
+/// `key[a] = ±1` on the axis `a` of its sector, the multiple is `λ = ±f[a]`, and `f = λ key`
+/// is two products — the same test as "direction of the vertex parallel to the map vertex's,
+/// pointing the same way", on the numbers at hand.
+fn classify(
+    view: &View,
+    projected: &ProjectedEdges,
+    key: &[Q; 3],
+    curves: &[EdgeId],
+) -> VertexKind {
     let scene: &Scene = view.scene;
-    let mut cands: Vec<VertexId> = curves
+    let mut cands: Vec<(VertexId, &[Q; 3])> = curves
         .iter()
-        .flat_map(|&e| [scene.edges[e].a, scene.edges[e].b])
+        .flat_map(|&e| {
+            let i = view
+                .edges
+                .binary_search(&e)
+                .expect("a map edge's curves are view edges");
+            let ed = &scene.edges[e];
+            let [p0, p1] = projected.ends(i);
+            [(ed.a, &p0.f), (ed.b, &p1.f)]
+        })
         .collect();
-    cands.sort_unstable();
-    cands.dedup();
-    for v in cands {
-        let r = view.rel(v);
-        if vec3::cross(&r, d).iter().all(|c| c.is_zero())
-            && vec3::dot(&r, d).exact_sign() == Sign::Positive
+    cands.sort_unstable_by_key(|c| c.0);
+    cands.dedup_by_key(|c| c.0);
+    let one = Q::from_i64_exact(1);
+    let minus_one = -one.clone();
+    let a = (0..3)
+        .find(|&i| key[i] == one || key[i] == minus_one)
+        .expect("a cube point has a coordinate ±1");
+    for (v, f) in cands {
+        let lambda = if key[a] == one {
+            f[a].clone()
+        } else {
+            -f[a].clone()
+        };
+        if lambda.exact_sign() == Sign::Positive
+            && (0..3).all(|i| i == a || f[i] == lambda.clone() * key[i].clone())
         {
             return VertexKind::Real(v);
         }

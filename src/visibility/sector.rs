@@ -9,12 +9,12 @@
 //! along the ray through the face's sample point (one polygon unless coplanar faces overlap);
 //! an empty label is the background.
 
-use super::frame::{Frame, SectorId};
+use super::frame::{clip_frame, Frame, FramePoint, SectorId};
 use super::view::View;
 use super::VisibilityError;
 use crate::arrangement::Arrangement;
 use crate::kernel::{point_in_polygon_3d, Containment, Point2};
-use crate::num::Q;
+use crate::num::{RationalBackend, Q};
 use crate::scene::{EdgeId, PolygonId};
 
 /// What an input curve of a sector's arrangement is.
@@ -46,14 +46,21 @@ pub struct Sector {
 impl Sector {
     /// Builds the chart of sector `id`.
     pub fn build(view: &View, frame: &Frame, id: SectorId) -> Result<Sector, VisibilityError> {
-        let scene = view.scene;
+        Sector::build_projected(view, frame, id, &project_edges(view, frame))
+    }
+
+    /// [`Sector::build`] from the frame coordinates of `view.edges` ([`project_edges`]),
+    /// computed once for the six sectors.
+    pub(crate) fn build_projected(
+        view: &View,
+        frame: &Frame,
+        id: SectorId,
+        projected: &ProjectedEdges,
+    ) -> Result<Sector, VisibilityError> {
         let mut segments: Vec<[Point2<Q>; 2]> = Vec::new();
         let mut curves = Vec::new();
-        for &e in &view.edges {
-            let ed = &scene.edges[e];
-            let d0 = view.rel(ed.a);
-            let d1 = view.rel(ed.b);
-            if let Some([a, b]) = frame.clip(id, &d0, &d1) {
+        for (&e, [p0, p1]) in view.edges.iter().zip(projected.iter()) {
+            if let Some([a, b]) = clip_frame(id, p0, p1) {
                 segments.push([Point2::new(a), Point2::new(b)]);
                 curves.push(Curve::Scene(e));
             }
@@ -99,6 +106,47 @@ impl Sector {
     }
 }
 
+/// The frame points ([`FramePoint`]: coordinates `M (v − eye)` with their sums and
+/// differences) of the ends of every edge of `view.edges`, each scene vertex computed once.
+#[derive(Debug)]
+pub(crate) struct ProjectedEdges {
+    points: Vec<FramePoint>,
+    /// Per edge of `view.edges` (same order), its ends' indices into `points`.
+    ends: Vec<[usize; 2]>,
+}
+
+impl ProjectedEdges {
+    /// The ends of the `i`-th edge of `view.edges`.
+    pub(crate) fn ends(&self, i: usize) -> [&FramePoint; 2] {
+        self.ends[i].map(|k| &self.points[k])
+    }
+    /// The ends of every edge, in `view.edges` order.
+    pub(crate) fn iter(&self) -> impl Iterator<Item = [&FramePoint; 2]> + '_ {
+        (0..self.ends.len()).map(|i| self.ends(i))
+    }
+}
+
+/// [`ProjectedEdges`] of `view` in `frame`.
+pub(crate) fn project_edges(view: &View, frame: &Frame) -> ProjectedEdges {
+    let mut index: Vec<Option<usize>> = vec![None; view.scene.vertices.len()];
+    let mut points = Vec::new();
+    let mut get = |v: usize| -> usize {
+        *index[v].get_or_insert_with(|| {
+            points.push(FramePoint::new(frame.to_frame(&view.rel(v))));
+            points.len() - 1
+        })
+    };
+    let ends = view
+        .edges
+        .iter()
+        .map(|&e| {
+            let ed = &view.scene.edges[e];
+            [get(ed.a), get(ed.b)]
+        })
+        .collect();
+    ProjectedEdges { points, ends }
+}
+
 fn sym_diff(a: &[PolygonId], b: &[PolygonId]) -> Vec<PolygonId> {
     let (mut i, mut j) = (0, 0);
     let mut out = Vec::with_capacity(a.len() + b.len());
@@ -115,6 +163,39 @@ fn sym_diff(a: &[PolygonId], b: &[PolygonId]) -> Vec<PolygonId> {
         }
     }
     out
+}
+
+/// The label of face `f` whose cover is `cover`.
+///
+/// A cover of at most one polygon is its own label (a covering polygon is met ahead). For an
+/// overlap, the depth order of the covering polygons is the same at every point of the open
+/// face (scenes do not interpenetrate, so two covering polygons meet at an interior direction
+/// only where they coincide) and, by continuity, weakly the same on its boundary: a polygon
+/// strictly nearest at the midpoint of one boundary edge is the label. Only a tie there (a
+/// coplanar overlap, or polygons touching along that edge) needs a point strictly inside.
+fn label_of(
+    view: &View,
+    frame: &Frame,
+    id: SectorId,
+    arr: &Arrangement,
+    f: usize,
+    cover: Vec<PolygonId>,
+) -> Label {
+    if cover.len() <= 1 {
+        return cover;
+    }
+    if let Some(&e) = arr.face_edges(f).first() {
+        let (u, v) = arr.edge_endpoints(e);
+        let (a, b) = (arr.point(u).coords(), arr.point(v).coords());
+        let two = Q::from_i64_exact(2);
+        let m = [0, 1].map(|k| (a[k].clone() + &b[k]) / &two);
+        let at_edge = view.nearest(&cover, &frame.direction(id, &m));
+        if at_edge.len() == 1 {
+            return at_edge;
+        }
+    }
+    let s2 = arr.sample_point(f);
+    view.nearest(&cover, &frame.direction(id, s2.coords()))
 }
 
 /// The front-facing polygons whose projection contains direction `d` (strictly inside), by
@@ -145,26 +226,30 @@ fn label_faces(
     curves: &[Curve],
 ) -> Result<Vec<Option<Label>>, VisibilityError> {
     let nf = arr.num_faces();
-    let mut cover: Vec<Option<Vec<PolygonId>>> = vec![None; nf];
-    let toggles = |e: usize| -> Vec<PolygonId> {
-        let mut t: Vec<PolygonId> = Vec::new();
-        for &c in arr.edge_curves(e) {
-            if let Curve::Scene(se) = curves[c as usize] {
-                t = sym_diff(&t, &view.edge_front[&se]);
+    let ne = arr.num_edges();
+    // What crossing each edge toggles, once per edge.
+    let toggles: Vec<Vec<PolygonId>> = (0..ne)
+        .map(|e| {
+            let mut t: Vec<PolygonId> = Vec::new();
+            for &c in arr.edge_curves(e) {
+                if let Curve::Scene(se) = curves[c as usize] {
+                    t = sym_diff(&t, &view.edge_front[&se]);
+                }
             }
-        }
-        t
-    };
-    for start in 0..nf {
-        if start == 0 || cover[start].is_some() {
+            t
+        })
+        .collect();
+    let mut cover: Vec<Option<Vec<PolygonId>>> = vec![None; nf];
+    let mut stack = Vec::new();
+    for start in 1..nf {
+        if cover[start].is_some() {
             continue;
         }
         let s2 = arr.sample_point(start);
         let d = frame.direction(id, s2.coords());
         cover[start] = Some(cover_at(view, &d)?);
-        let mut stack = vec![start];
+        stack.push(start);
         while let Some(f) = stack.pop() {
-            let cf = cover[f].clone().expect("labelled");
             for e in arr.face_edges(f) {
                 let (l, r) = arr.edge_faces(e);
                 if l == r {
@@ -174,7 +259,7 @@ fn label_faces(
                 if g == 0 {
                     continue;
                 }
-                let cg = sym_diff(&cf, &toggles(e));
+                let cg = sym_diff(cover[f].as_ref().expect("labelled"), &toggles[e]);
                 match &cover[g] {
                     Some(old) => {
                         if *old != cg {
@@ -191,12 +276,10 @@ fn label_faces(
             }
         }
     }
-    let mut labels = vec![None; nf];
-    for f in 1..nf {
-        let c = cover[f].as_ref().expect("every bounded face is reached");
-        let s2 = arr.sample_point(f);
-        let d = frame.direction(id, s2.coords());
-        labels[f] = Some(view.nearest(c, &d));
-    }
+    let labels = cover
+        .into_iter()
+        .enumerate()
+        .map(|(f, c)| Some(label_of(view, frame, id, arr, f, c?)))
+        .collect();
     Ok(labels)
 }
