@@ -234,6 +234,7 @@ pub(crate) struct FramePoint {
 const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
 
 impl FramePoint {
+    /// The frame point of frame coordinates `f`.
     pub(crate) fn new(f: [Q; 3]) -> FramePoint {
         let pm = PAIRS.map(|(a, b)| [f[a].clone() - &f[b], f[a].clone() + &f[b]]);
         let sign = [0, 1, 2].map(|p| [pm[p][0].exact_sign(), pm[p][1].exact_sign()]);

@@ -191,6 +191,11 @@ fn label_of(
         let m = [0, 1].map(|k| (a[k].clone() + &b[k]) / &two);
         let at_edge = view.nearest(&cover, &frame.direction(id, &m));
         if at_edge.len() == 1 {
+            debug_assert_eq!(
+                at_edge,
+                view.nearest(&cover, &frame.direction(id, arr.sample_point(f).coords())),
+                "face {f}: the label at an edge midpoint differs from the one inside"
+            );
             return at_edge;
         }
     }
