@@ -205,11 +205,7 @@ impl Frame {
                         - i128::from(m[1][b]) * i128::from(m[2][a]))
             })
             .sum();
-        let d = match det.cmp(&0) {
-            std::cmp::Ordering::Less => Sign::Negative,
-            std::cmp::Ordering::Equal => Sign::Zero,
-            std::cmp::Ordering::Greater => Sign::Positive,
-        };
+        let d = Sign::of_i32(det.signum() as i32);
         if s.positive {
             d
         } else {

@@ -10,7 +10,7 @@
 //! `V − E + F = 1 + C`, which [`VisibilityMap::build`] checks.
 
 use super::frame::{in_seam_plane_frame, Frame, SectorId};
-use super::sector::{project_edges, Label, ProjectedEdges, Sector};
+use super::sector::{edge_midpoint, project_edges, Label, ProjectedEdges, Sector};
 use super::view::View;
 use super::VisibilityError;
 use crate::kernel::vec3;
@@ -419,16 +419,7 @@ fn chain(
             (first.left.clone(), first.right.clone())
         };
         let s = &sectors[first.sector];
-        let (u, v) = s.arrangement.edge_endpoints(first.edge);
-        let (a, b) = (
-            s.arrangement.point(u).coords(),
-            s.arrangement.point(v).coords(),
-        );
-        let two = Q::from_i64_exact(2);
-        let mid = [
-            (a[0].clone() + b[0].clone()) / two.clone(),
-            (a[1].clone() + b[1].clone()) / two,
-        ];
+        let mid = edge_midpoint(&s.arrangement, first.edge);
         let id = edges.len();
         let (i0, i1) = (index[k0], index[k1]);
         vertices[i0].edges.push(id);
@@ -491,11 +482,7 @@ fn classify(
         .find(|&i| key[i] == one || key[i] == minus_one)
         .expect("a cube point has a coordinate ±1");
     for (v, f) in cands {
-        let lambda = if key[a] == one {
-            f[a].clone()
-        } else {
-            -f[a].clone()
-        };
+        let lambda = f[a].clone() * key[a].clone(); // key[a] = ±1
         if lambda.exact_sign() == Sign::Positive
             && (0..3).all(|i| i == a || f[i] == lambda.clone() * key[i].clone())
         {

@@ -165,6 +165,14 @@ fn sym_diff(a: &[PolygonId], b: &[PolygonId]) -> Vec<PolygonId> {
     out
 }
 
+/// The midpoint of arrangement edge `e` (a point interior to it, on no other edge).
+pub(crate) fn edge_midpoint(arr: &Arrangement, e: usize) -> [Q; 2] {
+    let (u, v) = arr.edge_endpoints(e);
+    let (a, b) = (arr.point(u).coords(), arr.point(v).coords());
+    let two = Q::from_i64_exact(2);
+    [0, 1].map(|k| (a[k].clone() + &b[k]) / &two)
+}
+
 /// The label of face `f` whose cover is `cover`.
 ///
 /// A cover of at most one polygon is its own label (a covering polygon is met ahead). For an
@@ -185,10 +193,7 @@ fn label_of(
         return cover;
     }
     if let Some(&e) = arr.face_edges(f).first() {
-        let (u, v) = arr.edge_endpoints(e);
-        let (a, b) = (arr.point(u).coords(), arr.point(v).coords());
-        let two = Q::from_i64_exact(2);
-        let m = [0, 1].map(|k| (a[k].clone() + &b[k]) / &two);
+        let m = edge_midpoint(arr, e);
         let at_edge = view.nearest(&cover, &frame.direction(id, &m));
         if at_edge.len() == 1 {
             debug_assert_eq!(
