@@ -8,7 +8,7 @@
 use crate::curve_arrangement::{circle_halves, grid_segments};
 use penumbra::arrangement::{Arrangement, CurveFaces, CurveLocation, Location, ParamCurve};
 use penumbra::kernel::Point2;
-use penumbra::num::{RationalBackend, Q};
+use penumbra::num::{Poly, RationalBackend, Surd, Q};
 use proptest::prelude::*;
 use std::collections::HashMap;
 
@@ -168,6 +168,56 @@ fn circles_tangent_inside_and_outside() {
     assert!(l != r && l != 0 && r != 0);
     assert_eq!(face_at(&g, q(0, 1), q(1, 10)), 0);
     assert_eq!(face_at(&g, q(0, 1), q(-1, 10)), 0);
+    self_consistent(&g);
+}
+
+/// The curve `(x(t), y(t))` (polynomials, lowest degree first) for `t` in `[lo, hi]`.
+fn poly_curve(x: &[i64], y: &[i64], lo: Q, hi: Q) -> ParamCurve {
+    let p = |c: &[i64]| Poly::new(c.iter().map(|&v| q(v, 1)).collect());
+    ParamCurve::new(
+        [p(x), p(y), Poly::constant(q(1, 1))],
+        Surd::rational(lo),
+        Surd::rational(hi),
+    )
+    .unwrap()
+}
+
+#[test]
+fn curves_ending_tangent_make_cusps_on_both_sides() {
+    // Found by the `curves` fuzz target: the parabola (−2 − 3t², −3 − 2t − t²), t in [0, 1/2],
+    // leaves (−2, −3) with tangent (0, −2), straight down like the segment from (−2, −3) to
+    // (−2, −9), and bends to x < −2 without meeting it again (x < −2 for t > 0). A tree: one
+    // face, the unbounded one, whose boundary turns once clockwise (a hole), with a half-turn
+    // clockwise at the cusp's outside (the face's angle there is 2π), not counterclockwise.
+    let tree = vec![
+        poly_curve(&[-2, 0, -3], &[-3, -2, -1], q(0, 1), q(1, 2)),
+        ParamCurve::segment(&P::from_i64(-2, -3), &P::from_i64(-2, -9)).unwrap(),
+    ];
+    let f = CurveFaces::build(&tree, &[]).unwrap();
+    assert_eq!(f.num_faces(), 1);
+    assert_eq!(f.face(0).holes.len(), 1);
+    assert_eq!(face_at(&f, q(-1, 1), q(-4, 1)), 0);
+    assert_eq!(face_at(&f, q(-9, 4), q(-4, 1)), 0);
+    self_consistent(&f);
+    // The horn between y = x² and y = 0 for x in [0, 1], closed by x = 1: at the origin the
+    // bounded face has angle 0 (a counterclockwise half-turn) and the unbounded face 2π.
+    let horn = vec![
+        poly_curve(&[0, 1], &[0, 0, 1], q(0, 1), q(1, 1)),
+        ParamCurve::segment(&P::from_i64(0, 0), &P::from_i64(1, 0)).unwrap(),
+        ParamCurve::segment(&P::from_i64(1, 0), &P::from_i64(1, 1)).unwrap(),
+    ];
+    let g = CurveFaces::build(&horn, &[]).unwrap();
+    assert_eq!(g.num_faces(), 2);
+    // 0 < 1/8 < (1/2)² = 1/4: inside the horn; 1/2 > 1/4 and −1/8 < 0: outside
+    let inside = face_at(&g, q(1, 2), q(1, 8));
+    assert_ne!(inside, 0);
+    assert_eq!(face_at(&g, q(1, 2), q(1, 2)), 0);
+    assert_eq!(face_at(&g, q(1, 2), q(-1, 8)), 0);
+    assert_eq!(face_at(&g, q(1, 100), q(1, 20000)), inside);
+    assert!(matches!(
+        g.locate(&[q(0, 1), q(0, 1)]),
+        CurveLocation::OnVertex(_)
+    ));
     self_consistent(&g);
 }
 

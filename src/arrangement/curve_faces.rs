@@ -514,12 +514,16 @@ impl CurveFaces {
             Sign::Zero => {
                 if neg(a0.sign_of(&dot(&t.p, &o.p))) == pos {
                     0
-                } else if nx == (h ^ 1) {
-                    // the tip of an antenna: a clockwise half-turn
+                } else if nx == (h ^ 1) || self.ccw(a0, nx, h ^ 1) != Ordering::Less {
+                    // the face's angle here, swept clockwise from `h ^ 1` to `nx`, is 2π: the
+                    // tip of an antenna, or the outside of a cusp between touching curves
+                    // (`nx` bends left of `h ^ 1`, so clockwise from `h ^ 1` it comes last).
+                    // A clockwise half-turn.
                     let hit = din[1] == pos || (din[1] == z && din[0] == pos);
                     -(hit as i64)
                 } else {
-                    // a cusp between touching curves: a counterclockwise half-turn
+                    // the inside of a cusp (`h ^ 1` bends left of `nx`: angle 0): a
+                    // counterclockwise half-turn
                     let hit = din[1] == negs || (din[1] == z && din[0] == negs);
                     hit as i64
                 }
