@@ -15,7 +15,9 @@
 //!   bounded face and `−1` for a hole. It is counted exactly, as the signed number of times
 //!   the direction of travel passes the direction `+x`: along a conic arc where `dy/dt`
 //!   vanishes with `dx/dt > 0` (the tangent turns one way along a conic), and at a vertex from
-//!   the signs of the incoming and outgoing directions and of their cross product.
+//!   the signs of the incoming and outgoing directions and of their cross product (at a cusp
+//!   between touching curves, the rotation order tells its inside, a counterclockwise
+//!   half-turn, from its outside, a clockwise one).
 //! * **Holes in faces.** A ray from a point of a hole's edge into the face (its left normal, and
 //!   the axis directions on that side) meets first an edge of the same face, or nothing (the
 //!   unbounded face); the two cycles are joined. Rays are cast from more and more points of the
