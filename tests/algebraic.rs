@@ -57,9 +57,10 @@ proptest! {
         prop_assert_eq!(Algebraic::from_surd(&x).sign_of(&p), expected);
         // and p(x) built to vanish there: (t² − 2a t + a² − b²d)·p
         if x.as_rational().is_none() {
+            let (xa, xb, xd) = x.quadratic().expect("one field");
             let m = Poly::new(vec![
-                x.a().clone() * x.a().clone() - x.b().clone() * x.b().clone() * x.d().clone(),
-                q(-2, 1) * x.a().clone(),
+                xa.clone() * xa.clone() - xb.clone() * xb.clone() * xd.clone(),
+                q(-2, 1) * xa.clone(),
                 q(1, 1),
             ]);
             prop_assert_eq!(Algebraic::from_surd(&x).sign_of(&m.mul(&p)), Sign::Zero);

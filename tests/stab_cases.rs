@@ -241,12 +241,17 @@ impl Motion {
         let lin_s = |v: &[Surd<Q>; 3]| -> [Surd<Q>; 3] {
             // apply the rational linear map to surd vectors componentwise by linearity:
             // M v = M a + √D M b
-            let a = v.clone().map(|x| x.a().clone());
-            let b = v.clone().map(|x| x.b().clone());
+            fn part(x: &Surd<Q>) -> (Q, Q, Q) {
+                let (a, b, d) = x.quadratic().expect("a transversal lies in one field");
+                (a.clone(), b.clone(), d.clone())
+            }
+            let a = v.clone().map(|x| part(&x).0);
+            let b = v.clone().map(|x| part(&x).1);
             let dsq = v
                 .iter()
-                .find(|x| !x.b().is_zero())
-                .map(|x| x.d().clone())
+                .map(part)
+                .find(|x| !x.1.is_zero())
+                .map(|x| x.2)
                 .unwrap_or_else(Q::zero);
             let (ma, mb) = (self.lin(&a), self.lin(&b));
             [0, 1, 2].map(|k| Surd::new(ma[k].clone(), mb[k].clone(), dsq.clone()))

@@ -29,6 +29,9 @@ pub enum CurveError {
     ThroughInfinity,
     /// `lo >= hi`.
     EmptyInterval,
+    /// An end of the parameter interval is not in one quadratic field `Q(√D)` (a number of
+    /// several fields: the arrangement decides crossings against ends of one field).
+    EndNotQuadratic,
 }
 
 impl fmt::Display for CurveError {
@@ -39,6 +42,12 @@ impl fmt::Display for CurveError {
             CurveError::Folded => write!(f, "a degree-2 map onto a line"),
             CurveError::ThroughInfinity => write!(f, "the curve runs through infinity"),
             CurveError::EmptyInterval => write!(f, "the parameter interval is empty"),
+            CurveError::EndNotQuadratic => {
+                write!(
+                    f,
+                    "an end of the parameter interval is not in one field Q(√D)"
+                )
+            }
         }
     }
 }
@@ -111,6 +120,9 @@ impl ParamCurve {
     /// The curve `t ↦ (h[0](t) : h[1](t) : h[2](t))`, `t ∈ [lo, hi]` (common factors of the
     /// three polynomials are removed first).
     pub fn new(h: [Poly<Q>; 3], lo: Surd<Q>, hi: Surd<Q>) -> Result<ParamCurve, CurveError> {
+        if lo.quadratic().is_none() || hi.quadratic().is_none() {
+            return Err(CurveError::EndNotQuadratic);
+        }
         let g = h[0].gcd(&h[1]).gcd(&h[2]);
         let h = if g.degree().unwrap_or(0) > 0 {
             h.map(|p| p.div_rem(&g).0)
@@ -361,10 +373,14 @@ impl ParamCurve {
         s: &Surd<Q>,
         upper: bool,
     ) -> bool {
-        // sign of N − s·D = (N − a D) + (−b D)√d
-        let u = n.sub(&d.scale(s.a()));
-        let v = d.scale(&-s.b().clone());
-        let sg = alpha.sign_of_surd(&u, &v, s.d()).times(sd);
+        // sign of N − s·D = (N − a D) + (−b D)√d; the ends of a curve lie in one quadratic
+        // field (checked by `new`), so `s` has flat parts
+        let Some((a, b, dd)) = s.quadratic() else {
+            return false;
+        };
+        let u = n.sub(&d.scale(a));
+        let v = d.scale(&-b.clone());
+        let sg = alpha.sign_of_surd(&u, &v, dd).times(sd);
         if upper {
             sg != Sign::Positive
         } else {

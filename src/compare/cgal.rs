@@ -101,12 +101,17 @@ pub fn awg_lit_region(
     Ok(awg_lit_rings(scene, light, r)?.map(|rings| Region::from_rings(&rings)))
 }
 
-fn surd_str(s: &Surd<Q>) -> SurdStr {
-    SurdStr {
-        a: to_ratio_string(s.a()),
-        b: to_ratio_string(s.b()),
-        d: to_ratio_string(s.d()),
-    }
+/// A coordinate of a curve's end for the bridge (the ends of a [`ParamCurve`] lie in one
+/// quadratic field, checked by its constructor).
+fn surd_str(s: &Surd<Q>) -> Result<SurdStr, CgalError> {
+    let (a, b, d) = s
+        .quadratic()
+        .ok_or_else(|| CgalError(format!("an end coordinate {s} is not in one field Q(√D)")))?;
+    Ok(SurdStr {
+        a: to_ratio_string(a),
+        b: to_ratio_string(b),
+        d: to_ratio_string(d),
+    })
 }
 
 /// CGAL's arrangement (conic traits over CORE) of the same curves as a
@@ -116,15 +121,15 @@ pub fn conic_arrangement(curves: &[ParamCurve]) -> Result<ConicArrangementResult
     let arcs: Vec<ConicArcStr> = curves
         .iter()
         .map(|c| {
-            let [s, t] = c.ends();
-            ConicArcStr {
+            let [[s0, s1], [t0, t1]] = c.ends();
+            Ok(ConicArcStr {
                 coeffs: c.implicit().map(|x| to_ratio_string(&x)),
                 orientation: c.orientation().as_i32(),
-                source: s.map(|x| surd_str(&x)),
-                target: t.map(|x| surd_str(&x)),
-            }
+                source: [surd_str(&s0)?, surd_str(&s1)?],
+                target: [surd_str(&t0)?, surd_str(&t1)?],
+            })
         })
-        .collect();
+        .collect::<Result<_, CgalError>>()?;
     penumbra_cgal::arrange_conics(&arcs)
 }
 

@@ -8,7 +8,7 @@ use super::report::{
     Tolerance,
 };
 use crate::kernel::{drop_axis, ConicKind, Point2};
-use crate::num::{to_ratio_string, ExactRing, RationalBackend, Surd, Q};
+use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::{Light, Scene};
 use crate::shadow::{
     ContactEdge, LightDelimiter, LinearReceiver, LinearShadows, PlanarEdge, TouchEdge, TraceCurve,
@@ -18,7 +18,8 @@ use crate::visibility::{CriticalKind, CriticalPoint};
 use serde_json::{json, Value};
 
 /// An exact surd as a string SymPy reads: `"p/q"` when rational, else `"a+b*sqrt(d)"` (or
-/// `"b*sqrt(d)"` when `a = 0`), each of `a`, `b`, `d` an integer or `p/q`.
+/// `"b*sqrt(d)"` when `a = 0`), each of `a`, `b`, `d` an integer or `p/q`; a number of several
+/// quadratic fields as `"(A)+(B)*sqrt(d)"` (its [`Display`](std::fmt::Display)).
 ///
 /// ```
 /// use penumbra::io::report_linear::surd_string;
@@ -29,16 +30,7 @@ use serde_json::{json, Value};
 /// assert_eq!(surd_string(&Surd::new(q(0), q(1) / q(3), q(2))), "1/3*sqrt(2)");
 /// ```
 pub fn surd_string(s: &Surd<Q>) -> String {
-    if s.b().is_zero() {
-        return to_ratio_string(s.a());
-    }
-    let b = to_ratio_string(s.b());
-    let d = to_ratio_string(s.d());
-    if s.a().is_zero() {
-        return format!("{b}*sqrt({d})");
-    }
-    let sep = if b.starts_with('-') { "" } else { "+" };
-    format!("{}{sep}{b}*sqrt({d})", to_ratio_string(s.a()))
+    s.to_string()
 }
 
 fn exact_surd_point(x: &[Surd<Q>; 3]) -> Value {
@@ -212,6 +204,7 @@ pub(super) fn light_json(l: &LinearShadows, scene: &Scene) -> Value {
             "contact": st.contact,
         },
         "touch_points": st.touch_points,
+        "crossings": st.crossings,
         "search": {
             "ev_candidates": cs.ev_candidates,
             "eee_candidates": cs.eee_candidates,

@@ -145,15 +145,20 @@ fn q<R: RationalBackend>(r: &R) -> Value {
     Value::String(to_ratio_string(r))
 }
 
+/// `[a, b]` of a coordinate `a + b√D` (a transversal lives in one quadratic field; a number
+/// of several, which no stabber gives, is written whole as its string).
 fn surd_json<R: RationalBackend>(s: &Surd<R>) -> Value {
-    json!([to_ratio_string(s.a()), to_ratio_string(s.b())])
+    match s.quadratic() {
+        Some((a, b, _)) => json!([to_ratio_string(a), to_ratio_string(b)]),
+        None => Value::String(s.to_string()),
+    }
 }
 
 /// The radicand shared by a surd line's coordinates ("0" when rational).
 fn radicand<R: RationalBackend>(l: &[Surd<R>]) -> String {
     l.iter()
-        .find(|c| !c.b().is_zero())
-        .map(|c| to_ratio_string(c.d()))
+        .find_map(|c| c.quadratic().filter(|(_, b, _)| !b.is_zero()))
+        .map(|(_, _, d)| to_ratio_string(d))
         .unwrap_or_else(|| "0".into())
 }
 

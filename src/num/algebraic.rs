@@ -3,7 +3,7 @@
 //! polynomials), exact signs of polynomials at them, refinement by bisection.
 
 use super::poly::{roots_between, Poly};
-use super::{RationalBackend, Sign, Surd};
+use super::{ExactRing, RationalBackend, Sign, Surd};
 use std::cmp::Ordering;
 
 /// A real algebraic number.
@@ -86,25 +86,52 @@ impl<R: RationalBackend> Algebraic<R> {
             .collect()
     }
 
-    /// The surd `a + b√d` as an algebraic number.
+    /// A surd (of one quadratic field or of several) as an algebraic number.
+    ///
+    /// For `a + b√d` with rational parts, the root of `(x - a)² - b²d` of the sign of `b`. For a
+    /// tower element, a rational polynomial with the number as a root by eliminating the
+    /// radicands from the top down: `(x - a)² - b²d` has coefficients `A + B√d'` in the next
+    /// field down and the number is a root of `A² - B²d'` (real identities, whatever relations
+    /// hold between the radicands); its root is the one whose isolating interval holds the
+    /// number (exact comparisons).
     pub fn from_surd(s: &Surd<R>) -> Algebraic<R> {
         if let Some(r) = s.as_rational() {
             return Algebraic::Rational(r.clone());
         }
-        let (a, b, d) = (s.a().clone(), s.b().clone(), s.d().clone());
-        // (x - a)² - b² d: two simple roots a ∓ |b|√d
-        let p = Poly::new(vec![
-            a.clone() * a.clone() - b.clone() * b.clone() * d,
-            R::from_i64_exact(-2) * a,
-            R::one(),
-        ]);
-        let mut roots = Algebraic::real_roots(&p);
-        debug_assert_eq!(roots.len(), 2);
-        if b.exact_sign() == Sign::Positive {
-            roots.pop().expect("two roots")
-        } else {
-            roots.swap_remove(0)
+        if let Some((a, b, d)) = s.quadratic() {
+            let (a, b, d) = (a.clone(), b.clone(), d.clone());
+            // (x - a)² - b² d: two simple roots a ∓ |b|√d
+            let p = Poly::new(vec![
+                a.clone() * a.clone() - b.clone() * b.clone() * d,
+                R::from_i64_exact(-2) * a,
+                R::one(),
+            ]);
+            let mut roots = Algebraic::real_roots(&p);
+            if roots.len() == 2 {
+                return if b.exact_sign() == Sign::Positive {
+                    roots.swap_remove(1)
+                } else {
+                    roots.swap_remove(0)
+                };
+            }
         }
+        let p = eliminate_radicands(s);
+        Algebraic::real_roots(&p)
+            .into_iter()
+            .find(|r| match r {
+                Algebraic::Rational(q) => {
+                    (s.clone() - Surd::rational(q.clone())).exact_sign() == Sign::Zero
+                }
+                Algebraic::Root { lo, hi, .. } => {
+                    (s.clone() - Surd::rational(lo.clone())).exact_sign() == Sign::Positive
+                        && (s.clone() - Surd::rational(hi.clone())).exact_sign() == Sign::Negative
+                }
+            })
+            .unwrap_or_else(|| {
+                // unreachable: s is a root of p and the isolating intervals of p's real roots
+                // cover them all; kept total all the same
+                Algebraic::Rational(s.as_rational().cloned().unwrap_or_else(R::zero))
+            })
     }
 
     /// The value, when it is rational (known to be: a `Root` whose bisection hit it exactly
@@ -374,4 +401,39 @@ fn split_point<R: RationalBackend>(p: &Poly<R>, lo: &R, hi: &R, out: &mut Vec<Al
         out.push(Algebraic::Rational(m));
         k += 2;
     }
+}
+
+/// A nonzero rational polynomial with the surd `s` as a root: `x - s` with its radicands
+/// eliminated from the largest down (`P = A + B√d` ↦ `A² - B²d`, coefficient by coefficient).
+fn eliminate_radicands<R: RationalBackend>(s: &Surd<R>) -> Poly<R> {
+    let mut p: Vec<Surd<R>> = vec![-s.clone(), Surd::rational(R::one())];
+    loop {
+        let top = p.iter().filter_map(|c| c.top_radicand()).max().cloned();
+        let Some(d) = top else {
+            let c = p
+                .iter()
+                .map(|c| c.as_rational().cloned().unwrap_or_else(R::zero))
+                .collect();
+            return Poly::new(c);
+        };
+        let (a, b): (Vec<_>, Vec<_>) = p.iter().map(|c| c.parts_over(&d)).unzip();
+        let dd = Surd::rational(d);
+        let a2 = surd_poly_mul(&a, &a);
+        let b2 = surd_poly_mul(&b, &b);
+        p = a2
+            .into_iter()
+            .zip(b2)
+            .map(|(x, y)| x - y * dd.clone())
+            .collect();
+    }
+}
+
+fn surd_poly_mul<R: RationalBackend>(x: &[Surd<R>], y: &[Surd<R>]) -> Vec<Surd<R>> {
+    let mut out = vec![Surd::rational(R::zero()); x.len() + y.len() - 1];
+    for (i, a) in x.iter().enumerate() {
+        for (j, b) in y.iter().enumerate() {
+            out[i + j] = out[i + j].clone() + a.clone() * b.clone();
+        }
+    }
+    out
 }

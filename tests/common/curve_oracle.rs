@@ -11,11 +11,8 @@ fn coeffs(p: &Poly<Q>) -> Value {
 }
 
 fn surd(s: &Surd<Q>) -> Value {
-    json!([
-        to_ratio_string(s.a()),
-        to_ratio_string(s.b()),
-        to_ratio_string(s.d())
-    ])
+    let (a, b, d) = s.quadratic().expect("a curve's ends lie in one field");
+    json!([to_ratio_string(a), to_ratio_string(b), to_ratio_string(d)])
 }
 
 /// `(vertices, edges, faces, max_multiplicity)` of the curves' arrangement by SymPy.
