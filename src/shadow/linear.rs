@@ -59,7 +59,7 @@ use super::contact::{ContactEdge, ContactPieces};
 use super::limit::{end_edges, end_edges_of, trace_limit};
 use super::point::{shadow_edges, ShadowEdge};
 use super::seam::free_parts;
-use super::touch::{touch_points, uncovered, TouchEdge};
+use super::touch::{crossed_polygons, touch_points, uncovered, TouchEdge};
 use super::ShadowError;
 use crate::kernel::{
     is_zero_vec, point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line,
@@ -246,7 +246,10 @@ pub struct LinearStats {
     /// Touch points that are critical points: where the light runs onto a polygon lying in
     /// its plane (`super::touch`); both one-sided limits computed at each.
     pub touch_points: usize,
-    /// Shadow edges cast at touch points ([`TouchEdge`]).
+    /// Critical points where the light crosses a receiver's plane (face critical points), each
+    /// an end of the light for that receiver: both one-sided limits computed at each.
+    pub crossings: usize,
+    /// Shadow edges cast at touch points and crossings ([`TouchEdge`]).
     pub touch: usize,
     /// Contact shadow edges ([`ContactEdge`]); none computed when no scene edge lies in the
     /// plane of another polygon.
@@ -601,8 +604,14 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     // the pairs of edges whose solids lie on opposite sides of one (`closing`)
     let mut planes_at: BTreeMap<usize, EyePlanes> = BTreeMap::new();
     let mut gaps: BTreeMap<usize, Vec<(EdgeId, EdgeId)>> = BTreeMap::new();
+    // crossings (`touch`): the receivers whose plane the light crosses there
+    let mut crossed: BTreeMap<usize, Vec<PolygonId>> = BTreeMap::new();
     for (j, (t, _)) in bounds.iter().enumerate().take(bounds.len() - 1).skip(1) {
         let Some(t) = t.as_rational() else { continue }; // EEE events: three skew edges
+        let across = crossed_polygons(scene, &a, &b, t);
+        if !across.is_empty() && touch_at(&bounds[j].0).is_none() {
+            crossed.insert(j, across);
+        }
         let eye = lerp_q(&a, &b, t);
         let planes = EyePlanes::new(scene, &eye);
         let pairs = gap_pairs(scene, &eye, &planes);
@@ -613,11 +622,14 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     }
     // one-sided limit edges at touch points (all of them) and closing gaps (of the pairs'
     // edges): before and after each
-    let one_sided = |j: usize| touch_at(&bounds[j].0).is_some() || gaps.contains_key(&j);
+    let one_sided = |j: usize| {
+        touch_at(&bounds[j].0).is_some() || gaps.contains_key(&j) || crossed.contains_key(&j)
+    };
     let in_pair: BTreeMap<usize, Vec<bool>> = gaps
         .iter()
         .map(|(&j, pairs)| {
-            let mut v = vec![touch_at(&bounds[j].0).is_some(); scene.edges.len()];
+            let all = touch_at(&bounds[j].0).is_some() || crossed.contains_key(&j);
+            let mut v = vec![all; scene.edges.len()];
             for &(e, f) in pairs {
                 v[e] = true;
                 v[f] = true;
@@ -772,12 +784,24 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
 
     let mut touch = Vec::new();
     for (&j, [before, after]) in &limits {
-        let Some(t) = touch_at(&bounds[j].0) else {
-            continue;
-        };
-        touch.extend(uncovered(&t, 0, before, after));
-        touch.extend(uncovered(&t, 1, after, before));
-        stats.touch_points += 1;
+        if let Some(t) = touch_at(&bounds[j].0) {
+            touch.extend(uncovered(&t, 0, before, after));
+            touch.extend(uncovered(&t, 1, after, before));
+            stats.touch_points += 1;
+        } else if let Some(across) = crossed.get(&j) {
+            // an end for the crossed receivers only: their limits from the two sides
+            let t = bounds[j].0.as_rational().expect("rational").clone();
+            let on = |v: &[ShadowEdge]| -> Vec<ShadowEdge> {
+                v.iter()
+                    .filter(|e| across.binary_search(&e.receiver).is_ok())
+                    .cloned()
+                    .collect()
+            };
+            let (before, after) = (on(before), on(after));
+            touch.extend(uncovered(&t, 0, &before, &after));
+            touch.extend(uncovered(&t, 1, &after, &before));
+            stats.crossings += 1;
+        }
     }
     stats.touch = touch.len();
     let contact = contact.map_or_else(Vec::new, |c| c.finish(scene, light));

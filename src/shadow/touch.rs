@@ -17,8 +17,18 @@
 //! of each side's edges that the other side's edges do not cover are the touch edges
 //! ([`TouchEdge`]). The light's own ends are the case where the other side is empty.
 //!
-//! Effects on demand: only polygons whose plane holds the light are examined, and only touch
-//! points that are critical points (bounds of the sweep's intervals) get limits computed.
+//! A light **crossing** a receiver's plane at `t0` (a face critical point) is the same for that
+//! receiver: its points see only the light points in front of its plane, so `L(t0)` is an end
+//! of every part they see, and the shadow edges `L(t0)` casts on the receiver as an end are the
+//! one-sided limits from the front side — the point-light edges from `L(t0)` itself degenerate
+//! there (the receiver is seen edge-on) — such as the line in the receiver's plane through
+//! `L(t0)` and the point where an occluder's edge pierces that plane. The same rule gives them:
+//! the limits on the crossed receivers from the side behind their plane are empty, so every
+//! front-side limit edge on them is uncovered ([`crossed_polygons`]).
+//!
+//! Effects on demand: only polygons whose plane holds the light, or whose plane the light
+//! crosses at a critical point, are examined, and only touch and crossing points that are
+//! critical points (bounds of the sweep's intervals) get limits computed.
 
 use super::linear::lerp_q;
 use super::point::ShadowEdge;
@@ -26,13 +36,13 @@ use crate::kernel::{is_zero_vec, point_in_polygon_3d, vec3, Containment, Point3}
 use crate::num::{ExactRing, Ring, Q};
 use crate::scene::Scene;
 
-/// A shadow edge cast where the light runs onto a polygon (a touch point, see the module
-/// documentation): the part of a one-sided limit edge at the touch point that the other side's
-/// limit edges do not cover.
+/// A shadow edge cast where the light runs onto a polygon (a touch point) or crosses its
+/// receiver's plane (see the module documentation): the part of a one-sided limit edge there
+/// that the other side's limit edges do not cover.
 #[derive(Clone, Debug)]
 pub struct TouchEdge {
     /// The touch parameter (rational: where the light's line, lying in a polygon's plane,
-    /// crosses one of its edges).
+    /// crosses one of its edges, or where the light crosses the receiver's plane).
     pub t: Q,
     /// The side of the light whose limit it is: 0 for the part before `t` (the eye moving to
     /// `L(t)` from `a`), 1 for the part after it.
@@ -81,6 +91,23 @@ pub(super) fn touch_points(scene: &Scene, a: &[Q; 3], b: &[Q; 3]) -> Vec<Q> {
     out.sort();
     out.dedup();
     out
+}
+
+/// The polygons whose plane the light `a b` crosses at `L(t)` (the point lies in the plane, the
+/// light does not), in index order: for each, `L(t)` is an end of every part of the light its
+/// points see.
+pub(super) fn crossed_polygons(scene: &Scene, a: &[Q; 3], b: &[Q; 3], t: &Q) -> Vec<usize> {
+    let x = lerp_q(a, b, t);
+    scene
+        .polygons
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| {
+            p.signed_offset(&x).is_zero()
+                && !(p.signed_offset(a).is_zero() && p.signed_offset(b).is_zero())
+        })
+        .map(|(i, _)| i)
+        .collect()
 }
 
 /// The parameters `t` at which the line `a + t·d` meets the closed segment `e0 e1`, both in

@@ -24,6 +24,9 @@ formulas:
   is the traced curve —; its class agrees with the discriminant B^2 - 4AC;
 * planar edges: L(t) lies in the plane of a casting edge and the partner edge; the endpoints
   lie in that plane.
+* touch edges (a touch point, or the light crossing the receiver's plane): 0 < t < 1; each
+  endpoint is coplanar with L(t) and a casting edge (an end at L(t), as for endpoint edges);
+  where the light crosses the receiver's plane, L(t) lies in that plane.
 
 Prints a summary and exits 1 with the list of failures.
 """
@@ -95,7 +98,7 @@ def main():
     with open(sys.argv[2]) as f:
         rep = json.load(f)
     errs = []
-    counts = {"critical": 0, "endpoint": 0, "traced": 0, "conic": 0, "planar": 0, "contact": 0}
+    counts = {"critical": 0, "endpoint": 0, "traced": 0, "conic": 0, "planar": 0, "contact": 0, "touch": 0}
 
     vert = lambda r: solids[r["solid"]][0][r["vertex"]]
     edge = lambda r: (solids[r["solid"]][0][r["vertices"][0]], solids[r["solid"]][0][r["vertices"][1]])
@@ -186,6 +189,15 @@ def main():
                     if not any(zero(det3(x - eye, p - eye, q - eye)) for p, q in map(edge, e["casting_edges"])):
                         errs.append("%s: endpoint not in the plane of the light end and a casting edge" % where)
                 counts["endpoint"] += 1
+            elif isinstance(src, dict) and "touch" in src:
+                t = surd(src["touch"]["t"])
+                if not (0 < t and t < 1):
+                    errs.append("%s: touch at t = %s outside (0, 1)" % (where, t))
+                eye = L(i, t)
+                for x in ends:
+                    if not any(zero(det3(x - eye, p - eye, q - eye)) for p, q in map(edge, e["casting_edges"])):
+                        errs.append("%s: endpoint not in the plane of L(t) and a casting edge" % where)
+                counts["touch"] += 1
             elif isinstance(src, dict) and "planar" in src:
                 t = surd(src["planar"]["t"])
                 eye = L(i, t)
