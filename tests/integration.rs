@@ -25,6 +25,7 @@ mod curve_arrangement;
 mod curve_faces;
 mod fuzz_regressions;
 mod generators;
+mod generic;
 mod kernel_inputs;
 mod linear_arrangement;
 mod linear_ends;

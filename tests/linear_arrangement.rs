@@ -82,8 +82,12 @@ fn shadows(scene: &Scene) -> Shadows {
     .expect("shadows")
 }
 
+/// The ends of the scene's (first) linear light.
 fn ends(scene: &Scene) -> ([Q; 3], [Q; 3]) {
-    let Some(Light::Linear([a, b])) = scene.lights.first() else {
+    let Some([a, b]) = scene.lights.iter().find_map(|l| match l {
+        Light::Linear(ab) => Some(ab),
+        _ => None,
+    }) else {
         panic!("one linear light")
     };
     (a.coords().clone(), b.coords().clone())
@@ -135,8 +139,13 @@ fn light_seen_agrees(
     use penumbra::shadow::{LightDelimiter, VisiblePart};
     let x3 = lr.lift(scene, x);
     let at_x = parts_agree(scene, lr, f, &x3, a, b)?;
+    let light = scene
+        .lights
+        .iter()
+        .position(|l| matches!(l, Light::Linear(_)))
+        .expect("a linear light");
     let face = lr
-        .face_light_seen(scene, f, 0)
+        .face_light_seen(scene, f, light)
         .expect("a built arrangement, a bounded face, a linear light");
     let ends = |v: &[VisiblePart]| -> Vec<[bool; 2]> {
         v.iter()
@@ -198,13 +207,13 @@ fn parts_agree(
 
 /// Counts of what [`check_backprojection`] checked.
 #[derive(Default)]
-struct Checked {
+pub(crate) struct Checked {
     /// Faces whose `face_light_seen` was compared with the oracle.
-    light_seen: usize,
-    built: usize,
-    faces: usize,
-    separated: usize,
-    overlaps: usize,
+    pub light_seen: usize,
+    pub built: usize,
+    pub faces: usize,
+    pub separated: usize,
+    pub overlaps: usize,
 }
 
 /// Every bounded face of every built arrangement of `scene`: one backprojection for all its
@@ -225,7 +234,7 @@ fn check_backprojection(
 
 /// [`check_backprojection`]'s checks on the scene's shadows `s`, the first failure as a
 /// message.
-fn backprojection_failure(
+pub(crate) fn backprojection_failure(
     name: &str,
     scene: &Scene,
     s: &Shadows,
@@ -751,7 +760,6 @@ fn touching_boxes_side_by_side() {
 /// draws follow their cycles within their bound (sampling).
 #[test]
 fn counted_receivers_faces_have_constant_backprojection() {
-    use penumbra::arrangement::CurveLocation;
     use proptest::strategy::{Strategy, ValueTree};
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
     let mut scenes: Vec<(String, Scene)> = scenes().into_iter().take(3).collect();
@@ -775,96 +783,130 @@ fn counted_receivers_faces_have_constant_backprojection() {
         ));
     }
     let mut rng = common::raycast::Rng(0xfa5e);
-    let (mut receivers, mut faces_checked, mut separated, mut conic_faces) = (0, 0, 0, 0);
+    let mut n = CountedChecked::default();
     for (name, scene) in &scenes {
-        let (a, b) = ends(scene);
-        let s = shadows(scene);
-        for lr in &s.linear_receivers {
-            let LinearArrangement::Counted {
-                arrangement,
-                conics,
-                ..
-            } = &lr.outcome
-            else {
-                continue;
-            };
-            receivers += 1;
-            let c = lr.curves(scene, &s.linear).expect("curves");
-            let f = lr
-                .curve_faces(scene, &s.linear)
-                .expect("counted")
-                .unwrap_or_else(|e| panic!("{name}: receiver {}: {e}", lr.polygon));
-            assert_eq!(f.num_faces(), arrangement.num_faces(), "{name}");
-            crate::curve_faces::rings_follow_their_cycles(&f, &Q::from_ratio(1, 1000), 1e-6);
-            let nb = scene.polygon_points(lr.polygon).count();
-            // the receiver's box in the plane
-            let pts: Vec<[Q; 2]> = c.curves[..nb]
-                .iter()
-                .map(|cv| {
-                    cv.point_at(&Q::from_i64_exact(0))
-                        .expect("a boundary segment")
-                })
-                .collect();
-            let lo = [0, 1].map(|i| pts.iter().map(|p| p[i].clone()).min().unwrap());
-            let hi = [0, 1].map(|i| pts.iter().map(|p| p[i].clone()).max().unwrap());
-            const P: i64 = 1_000_003;
-            let mut bp: Vec<Option<Backprojection>> = vec![None; f.num_faces()];
-            let see = |k: usize, x: &[Q; 2], bp: &mut Vec<Option<Backprojection>>| {
-                let got = backprojection(scene, &lr.lift(scene, &Point2::new(x.clone())), &a, &b);
-                match &bp[k] {
-                    None => bp[k] = Some(got),
-                    Some(first) => assert_eq!(
-                        first,
-                        &got,
-                        "{name}: receiver {}, face {k}: two points see different parts ({:?})",
-                        lr.polygon,
-                        x.clone().map(|v| v.to_f64())
-                    ),
-                }
-            };
-            for k in 1..f.num_faces() {
-                let x = f.sample_point(k);
-                assert_eq!(f.locate(&x), CurveLocation::Face(k), "{name}");
-                see(k, &x, &mut bp);
-                // what the report lists for the face: visible_parts at its sample point
-                let x3 = lr.lift(scene, &Point2::new(x));
-                parts_agree(scene, lr, k, &x3, &a, &b).unwrap_or_else(|m| panic!("{name}: {m}"));
-            }
-            for _ in 0..150 {
-                let x = [0, 1].map(|i| {
-                    let u = Q::from_ratio(1 + (rng.next() % (P as u64 - 2)) as i64, P);
-                    lo[i].clone() + (hi[i].clone() - lo[i].clone()) * u
-                });
-                if let CurveLocation::Face(k) = f.locate(&x) {
-                    if k > 0 {
-                        see(k, &x, &mut bp);
-                    }
-                }
-            }
-            faces_checked += f.num_faces() - 1;
-            if *conics > 0 {
-                conic_faces += f.num_faces() - 1;
-            }
-            let arr = f.arrangement();
-            for e in 0..arr.num_edges() {
-                if arr.edges[e].curves.iter().all(|&k| c.inputs[k] < nb) {
-                    continue; // the receiver's boundary only
-                }
-                let (f1, f2) = (f.face_of_halfedge(2 * e), f.face_of_halfedge(2 * e + 1));
-                if f1 == 0 || f2 == 0 || f1 == f2 {
-                    continue;
-                }
-                assert_ne!(
-                    bp[f1], bp[f2],
-                    "{name}: receiver {}: edge {e} separates faces that see alike",
-                    lr.polygon
-                );
-                separated += 1;
-            }
-        }
+        check_counted(name, scene, &shadows(scene), &mut rng, &mut n);
     }
+    let CountedChecked {
+        receivers,
+        faces: faces_checked,
+        separated,
+        conic_faces,
+    } = n;
     assert!(
         receivers >= 5 && faces_checked > 20 && separated > 20 && conic_faces > 0,
         "{receivers} receivers, {faces_checked} faces, {separated} edges, {conic_faces} conic faces"
     );
+}
+
+/// What [`check_counted`] checked.
+#[derive(Default)]
+pub(crate) struct CountedChecked {
+    /// Counted receivers.
+    pub receivers: usize,
+    /// Their bounded faces.
+    pub faces: usize,
+    /// Shadow edges between two bounded faces seen to separate.
+    pub separated: usize,
+    /// Faces of receivers with conic arcs.
+    pub conic_faces: usize,
+}
+
+/// Every counted receiver of `s` (conic arcs, ends in `Q(√D)`) as faces (`CurveFaces`): as
+/// many faces as counted; random points of the receiver, located exactly, see one part of the
+/// light per face by the backprojection oracle; every face's sample point lies in it, and the
+/// report's `light_seen` there equals the oracle's; every shadow edge between two bounded
+/// faces separates different backprojections. Panics on the first failure.
+pub(crate) fn check_counted(
+    name: &str,
+    scene: &Scene,
+    s: &Shadows,
+    rng: &mut common::raycast::Rng,
+    n: &mut CountedChecked,
+) {
+    use penumbra::arrangement::CurveLocation;
+    let (a, b) = ends(scene);
+    for lr in &s.linear_receivers {
+        let LinearArrangement::Counted {
+            arrangement,
+            conics,
+            ..
+        } = &lr.outcome
+        else {
+            continue;
+        };
+        n.receivers += 1;
+        let c = lr.curves(scene, &s.linear).expect("curves");
+        let f = lr
+            .curve_faces(scene, &s.linear)
+            .expect("counted")
+            .unwrap_or_else(|e| panic!("{name}: receiver {}: {e}", lr.polygon));
+        assert_eq!(f.num_faces(), arrangement.num_faces(), "{name}");
+        crate::curve_faces::rings_follow_their_cycles(&f, &Q::from_ratio(1, 1000), 1e-6);
+        let nb = scene.polygon_points(lr.polygon).count();
+        // the receiver's box in the plane
+        let pts: Vec<[Q; 2]> = c.curves[..nb]
+            .iter()
+            .map(|cv| {
+                cv.point_at(&Q::from_i64_exact(0))
+                    .expect("a boundary segment")
+            })
+            .collect();
+        let lo = [0, 1].map(|i| pts.iter().map(|p| p[i].clone()).min().unwrap());
+        let hi = [0, 1].map(|i| pts.iter().map(|p| p[i].clone()).max().unwrap());
+        const P: i64 = 1_000_003;
+        let mut bp: Vec<Option<Backprojection>> = vec![None; f.num_faces()];
+        let see = |k: usize, x: &[Q; 2], bp: &mut Vec<Option<Backprojection>>| {
+            let got = backprojection(scene, &lr.lift(scene, &Point2::new(x.clone())), &a, &b);
+            match &bp[k] {
+                None => bp[k] = Some(got),
+                Some(first) => assert_eq!(
+                    first,
+                    &got,
+                    "{name}: receiver {}, face {k}: two points see different parts ({:?})",
+                    lr.polygon,
+                    x.clone().map(|v| v.to_f64())
+                ),
+            }
+        };
+        for k in 1..f.num_faces() {
+            let x = f.sample_point(k);
+            assert_eq!(f.locate(&x), CurveLocation::Face(k), "{name}");
+            see(k, &x, &mut bp);
+            // what the report lists for the face: visible_parts at its sample point
+            let x3 = lr.lift(scene, &Point2::new(x));
+            parts_agree(scene, lr, k, &x3, &a, &b).unwrap_or_else(|m| panic!("{name}: {m}"));
+        }
+        for _ in 0..150 {
+            let x = [0, 1].map(|i| {
+                let u = Q::from_ratio(1 + (rng.next() % (P as u64 - 2)) as i64, P);
+                lo[i].clone() + (hi[i].clone() - lo[i].clone()) * u
+            });
+            if let CurveLocation::Face(k) = f.locate(&x) {
+                if k > 0 {
+                    see(k, &x, &mut bp);
+                }
+            }
+        }
+        n.faces += f.num_faces() - 1;
+        if *conics > 0 {
+            n.conic_faces += f.num_faces() - 1;
+        }
+        let arr = f.arrangement();
+        for e in 0..arr.num_edges() {
+            if arr.edges[e].curves.iter().all(|&k| c.inputs[k] < nb) {
+                continue; // the receiver's boundary only
+            }
+            let (f1, f2) = (f.face_of_halfedge(2 * e), f.face_of_halfedge(2 * e + 1));
+            if f1 == 0 || f2 == 0 || f1 == f2 {
+                continue;
+            }
+            assert_ne!(
+                bp[f1], bp[f2],
+                "{name}: receiver {}: edge {e} separates faces that see alike",
+                lr.polygon
+            );
+            n.separated += 1;
+        }
+    }
 }

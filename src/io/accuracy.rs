@@ -101,6 +101,23 @@ pub const FAMILIES: &[Family] = &[
         cases: CaseKind::Scenes(|| generators::generic_scene().boxed()),
     },
     Family {
+        name: "generic-solids",
+        about: "rotated boxes, tetrahedra, nearly parallel slabs, generic solids on lattice boxes; generic point and linear lights",
+        cases: CaseKind::Scenes(|| {
+            proptest::prop_oneof![
+                generators::rotated_boxes(),
+                generators::tetrahedra_and_slabs(),
+                generators::generic_on_lattice(),
+            ]
+            .boxed()
+        }),
+    },
+    Family {
+        name: "skewed-sticks",
+        about: "thin skewed sticks under a long generic linear light: EEE events, conics, traces across fields",
+        cases: CaseKind::Scenes(|| generators::skewed_sticks().boxed()),
+    },
+    Family {
         name: "regulus",
         about: "four segments on one regulus: lines through four segments (kernel)",
         cases: CaseKind::Regulus,

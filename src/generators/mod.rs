@@ -17,18 +17,24 @@
 //! ```
 
 use crate::kernel::{Point3, Segment};
-use crate::num::{RationalBackend, Q};
+use crate::num::{to_ratio_string, RationalBackend, Q};
 use crate::scene::{Light, Scene, SceneBuilder, SceneError};
 use proptest::prelude::*;
 
-/// Scene data ready for a [`SceneBuilder`]: laminae first, then boxes, then point lights,
-/// then linear lights.
+mod generic;
+pub use generic::*;
+
+/// Scene data ready for a [`SceneBuilder`]: laminae first, then boxes, then polyhedra, then
+/// point lights, then linear lights.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct SceneSpec {
     /// Laminae (simple planar polygons, two-sided).
     pub laminae: Vec<Vec<Point3<Q>>>,
     /// Axis-aligned boxes `[min, max]`.
     pub boxes: Vec<[Point3<Q>; 2]>,
+    /// Closed convex polyhedra: vertices and faces (indices, counter-clockwise seen from
+    /// outside).
+    pub polyhedra: Vec<(Vec<Point3<Q>>, Vec<Vec<usize>>)>,
     /// Point lights.
     pub lights: Vec<Point3<Q>>,
     /// Linear lights (segments `[a, b]`).
@@ -36,7 +42,7 @@ pub struct SceneSpec {
 }
 
 impl SceneSpec {
-    /// A builder holding the laminae, the boxes and the lights, in this order.
+    /// A builder holding the laminae, the boxes, the polyhedra and the lights, in this order.
     pub fn builder(&self) -> SceneBuilder {
         let mut b = Scene::builder();
         for l in &self.laminae {
@@ -44,6 +50,9 @@ impl SceneSpec {
         }
         for [lo, hi] in &self.boxes {
             b.add_box(lo.clone(), hi.clone());
+        }
+        for (v, f) in &self.polyhedra {
+            b.add_polyhedron(v.clone(), f.clone());
         }
         for l in &self.lights {
             b.add_light(Light::Point(l.clone()));
@@ -75,9 +84,62 @@ impl SceneSpec {
                 .map(|l| l.iter().map(s).collect())
                 .collect(),
             boxes: self.boxes.iter().map(|[a, b]| [s(a), s(b)]).collect(),
+            polyhedra: self
+                .polyhedra
+                .iter()
+                .map(|(v, f)| (v.iter().map(s).collect(), f.clone()))
+                .collect(),
             lights: self.lights.iter().map(s).collect(),
             linear: self.linear.iter().map(|[a, b]| [s(a), s(b)]).collect(),
         }
+    }
+
+    /// The scene file (`docs/scene.md`) of this data, every number an exact `"p/q"` string:
+    /// a drawn case saved for the command line or as a named test.
+    ///
+    /// ```
+    /// use penumbra::generators::SceneSpec;
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::{RationalBackend, Q};
+    /// use penumbra::scene::Scene;
+    /// let s = SceneSpec {
+    ///     boxes: vec![[Point3::from_i64(0, 0, 0), Point3::from_i64(1, 1, 1)]],
+    ///     lights: vec![Point3::new([Q::from_ratio(1, 3), Q::from_i64_exact(0), Q::from_i64_exact(5)])],
+    ///     ..SceneSpec::default()
+    /// };
+    /// let text = s.to_json();
+    /// assert!(text.contains(r#"{"point":["1/3","0","5"]}"#));
+    /// let read = Scene::from_json_str(&text, std::path::Path::new(".")).unwrap();
+    /// let built = s.build().unwrap();
+    /// assert_eq!(format!("{:?}", read.vertices), format!("{:?}", built.vertices));
+    /// assert_eq!(format!("{:?}", read.lights), format!("{:?}", built.lights));
+    /// ```
+    pub fn to_json(&self) -> String {
+        use serde_json::{json, Value};
+        let p = |x: &Point3<Q>| json!(x.coords().iter().map(to_ratio_string).collect::<Vec<_>>());
+        let pts = |v: &[Point3<Q>]| Value::Array(v.iter().map(p).collect());
+        let mut solids: Vec<Value> = self
+            .laminae
+            .iter()
+            .map(|l| json!({"lamina": pts(l)}))
+            .collect();
+        solids.extend(
+            self.boxes
+                .iter()
+                .map(|[lo, hi]| json!({"box": {"min": p(lo), "max": p(hi)}})),
+        );
+        solids.extend(
+            self.polyhedra
+                .iter()
+                .map(|(v, f)| json!({"polyhedron": {"vertices": pts(v), "faces": f}})),
+        );
+        let mut lights: Vec<Value> = self.lights.iter().map(|l| json!({"point": p(l)})).collect();
+        lights.extend(
+            self.linear
+                .iter()
+                .map(|[a, b]| json!({"linear": [p(a), p(b)]})),
+        );
+        json!({"solids": solids, "lights": lights}).to_string()
     }
 
     /// The validated scene (see `docs/scene.md` for the checks).
@@ -139,6 +201,7 @@ pub fn grid_boxes_spec() -> impl Strategy<Value = SceneSpec> {
             .map(|((x, y, z), (dx, dy, dz))| [pt(x, y, z), pt(x + dx, y + dy, z + dz)])
             .collect(),
         lights,
+        polyhedra: Vec::new(),
         linear: Vec::new(),
     })
 }
@@ -175,6 +238,7 @@ pub fn stacked_boxes_spec() -> impl Strategy<Value = SceneSpec> {
                 laminae: vec![floor()],
                 boxes,
                 lights,
+                polyhedra: Vec::new(),
                 linear: Vec::new(),
             }
         })
@@ -212,6 +276,7 @@ pub fn touching_laminae_spec() -> impl Strategy<Value = SceneSpec> {
                 laminae,
                 boxes: Vec::new(),
                 lights,
+                polyhedra: Vec::new(),
                 linear: Vec::new(),
             }
         })
@@ -281,6 +346,7 @@ pub fn degenerate_lights_spec() -> impl Strategy<Value = SceneSpec> {
                     laminae: vec![floor(), wall.clone()],
                     boxes: vec![[pt(lo[0], lo[1], lo[2]), pt(hi[0], hi[1], hi[2])]],
                     lights,
+                    polyhedra: Vec::new(),
                     linear: Vec::new(),
                 }
             })
@@ -342,6 +408,7 @@ pub fn generic_scene_spec() -> impl Strategy<Value = SceneSpec> {
                 })
                 .collect(),
             lights,
+            polyhedra: Vec::new(),
             linear: Vec::new(),
         })
 }
@@ -402,6 +469,7 @@ pub fn linear_lights_spec() -> impl Strategy<Value = SceneSpec> {
                     .map(|&(x, y, h)| [pt(x, y, 0), pt(x + 1, y + 1, h)])
                     .collect(),
                 lights: Vec::new(),
+                polyhedra: Vec::new(),
                 linear: vec![light],
             }
         })
@@ -438,6 +506,7 @@ pub fn mirrored_boxes_spec() -> impl Strategy<Value = SceneSpec> {
                 })
                 .collect(),
             lights: Vec::new(),
+            polyhedra: Vec::new(),
             linear: vec![[pt(x0, 0, z0), pt(x1, 0, z1)]],
         })
 }
@@ -491,6 +560,7 @@ pub fn regulus_light_spec() -> impl Strategy<Value = SceneSpec> {
                 .collect(),
             boxes: Vec::new(),
             lights: Vec::new(),
+            polyhedra: Vec::new(),
             linear: vec![[on_saddle(a0, y0), on_saddle(a0, y1)]],
         })
 }
