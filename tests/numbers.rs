@@ -200,3 +200,96 @@ proptest! {
         }
     }
 }
+
+/// `b·√d` with rational `b`.
+fn root(b: Q, d: i64) -> Surd<Q> {
+    Surd::new(Q::from_i64_exact(0), b, Q::from_i64_exact(d))
+}
+
+/// Numbers of several quadratic fields (towers), against hand-derived signs: identities that
+/// hold exactly (a redundant radicand, √6 beside √2 and √3), and cancellations far below the
+/// resolution of f64.
+#[test]
+fn multiquadratic_signs_hand_derived() {
+    let one = || Q::from_i64_exact(1);
+    let q = Q::from_i64_exact;
+    // (√2 + √3)² − 5 − 2√6 = 0, with √6 a radicand of its own
+    let s23 = root(one(), 2) + root(one(), 3);
+    let z = s23.clone() * s23.clone() - Surd::rational(q(5)) - root(q(2), 6);
+    assert!(z.quadratic().is_none(), "a tower element");
+    assert_eq!(z.exact_sign(), Sign::Zero);
+    // √2 + √3 < √10: (√2 + √3)² = 5 + 2√6 < 10 since 24 < 25
+    assert_eq!((s23.clone() - root(one(), 10)).exact_sign(), Sign::Negative);
+    assert_eq!(cmp_surds(&s23, &root(one(), 10)), Ordering::Less);
+    // √2·√3 + √6 = 2√6 ≠ 0, though its norm over √6 is (√2·√3)² − 6 = 0 (√6 lies in the
+    // field of √2 and √3): its inverse is 1/(2√6) = √6/12
+    let v = root(one(), 2) * root(one(), 3) + root(one(), 6);
+    assert_eq!(v.norm().exact_sign(), Sign::Zero);
+    let vi = v.inv().expect("nonzero");
+    assert_eq!(
+        (vi - root(Q::from_ratio(1, 12), 6)).exact_sign(),
+        Sign::Zero
+    );
+    // 1/(√2 + √3) = √3 − √2
+    let inv = s23.inv().expect("nonzero");
+    assert_eq!(
+        (inv - root(one(), 3) + root(one(), 2)).exact_sign(),
+        Sign::Zero
+    );
+    // n < √(n² + 1) < n + 1/(2n): with n = 10⁸, m = 10⁸ + 7 the sum √(n²+1) + √(m²+1) exceeds
+    // n + m by about 10⁻⁸, far below an ulp of 2·10⁸ (about 3·10⁻⁸): f64 cannot see it
+    let (n, m) = (100_000_000i64, 100_000_007i64);
+    let sum = root(one(), n * n + 1) + root(one(), m * m + 1);
+    let lower = Surd::rational(q(n + m));
+    assert_eq!((sum.clone() - lower.clone()).exact_sign(), Sign::Positive);
+    let upper = lower + Surd::rational(Q::from_ratio(1, 2 * n) + Q::from_ratio(1, 2 * m));
+    assert_eq!((sum.clone() - upper).exact_sign(), Sign::Negative);
+    assert_eq!(
+        ((n * n + 1) as f64).sqrt() + ((m * m + 1) as f64).sqrt() - (n + m) as f64,
+        0.0,
+        "f64 rounds the difference away (why the exact stage is needed)"
+    );
+    // the same numbers as algebraic numbers: a root of a rational polynomial, ordered alike
+    use penumbra::num::Algebraic;
+    let a = Algebraic::from_surd(&sum);
+    assert_eq!(a.cmp(&Algebraic::Rational(q(n + m))), Ordering::Greater);
+    let s3 = Algebraic::from_surd(&s23);
+    let (lo, hi) = s3.bounds();
+    assert!(lo <= Q::from_ratio(31463, 10000) && Q::from_ratio(31462, 10000) <= hi);
+}
+
+proptest! {
+    /// Towers of two or three fields: ring identities hold exactly ((x + y)·z = x·z + y·z,
+    /// x·x⁻¹ = 1), and signs agree with f64 evaluation wherever the value is far from zero
+    /// (an independent computation); the algebraic number of each has the same sign.
+    #[test]
+    fn multiquadratic_arithmetic(
+        c in prop::collection::vec((-20i64..20, 1i64..7, -9i64..9, 1i64..5), 3),
+        d in prop::sample::subsequence(vec![2i64, 3, 5, 6, 7, 10, 11, 15], 3),
+    ) {
+        let mk = |k: usize| {
+            let (a, ad, b, bd) = c[k];
+            Surd::new(Q::from_ratio(a, ad), Q::from_ratio(b, bd), Q::from_i64_exact(d[k]))
+        };
+        let f = |k: usize| {
+            let (a, ad, b, bd) = c[k];
+            a as f64 / ad as f64 + b as f64 / bd as f64 * (d[k] as f64).sqrt()
+        };
+        let (x, y, z) = (mk(0), mk(1), mk(2));
+        let lhs = (x.clone() + y.clone()) * z.clone();
+        let rhs = x.clone() * z.clone() + y.clone() * z.clone();
+        prop_assert_eq!((lhs - rhs).exact_sign(), Sign::Zero);
+        let w = x.clone() * y.clone() + z.clone();
+        let fw = f(0) * f(1) + f(2);
+        let s = w.exact_sign();
+        if fw.abs() > 1e-9 {
+            prop_assert_eq!(s, Sign::of_i32(fw.signum() as i32), "{} ≈ {}", w, fw);
+        }
+        if s != Sign::Zero {
+            let back = w.clone() * w.inv().expect("nonzero");
+            prop_assert_eq!((back - Surd::rational(Q::from_i64_exact(1))).exact_sign(), Sign::Zero);
+        }
+        let alg = penumbra::num::Algebraic::from_surd(&w);
+        prop_assert_eq!(alg.cmp(&penumbra::num::Algebraic::Rational(Q::from_i64_exact(0))) as i32, s as i32);
+    }
+}

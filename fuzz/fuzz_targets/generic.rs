@@ -1,8 +1,10 @@
 //! Fuzzes the whole pipeline on the generic rational families (`penumbra::generators`: skewed
 //! sticks, rotated boxes, tetrahedra and nearly parallel slabs, generic solids on lattice boxes,
-//! generic point and linear lights), the bytes driving the proptest strategies directly
-//! (`RngAlgorithm::PassThrough`: each choice reads the next bytes), so that libFuzzer's
-//! mutations are mutations of the scene.
+//! generic point and linear lights), drawn by the strategies from a ChaCha generator seeded
+//! with the bytes (folded into 32). Not `RngAlgorithm::PassThrough`, which would make the
+//! bytes the choices themselves: once the bytes run out it yields zeros, and `rand`'s uniform
+//! integer sampling rejects a zero draw forever (the empty input hung). So mutations give new
+//! scenes rather than small changes of one; coverage still selects the corpus.
 //!
 //! Draws that fail validation are skipped. Otherwise asserts: no panic; no internal
 //! inconsistency from `scene_shadows`; every receiver face's point lights seen equal exact ray
@@ -29,9 +31,13 @@ use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
 fuzz_target!(|data: &[u8]| {
+    let mut seed = [0u8; 32];
+    for (i, &x) in data.iter().enumerate() {
+        seed[i % 32] = seed[i % 32].rotate_left(3) ^ x;
+    }
     let mut runner = TestRunner::new_with_rng(
         Config::default(),
-        TestRng::from_seed(RngAlgorithm::PassThrough, data),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &seed),
     );
     let Ok(tree) = generic_families_spec().new_tree(&mut runner) else {
         return;

@@ -676,6 +676,8 @@ impl CurveFaces {
     /// and the number of rays cast; `None` if every direction tried met a vertex or a
     /// tangency first.
     fn face_by_rays(&self, p: &[Q; 2]) -> (Option<usize>, usize) {
+        // the directions never run out, and only finitely many from a point off the skeleton
+        // are degenerate (through a vertex, tangent to a curve, along a segment): this ends
         for (k, d) in directions().enumerate() {
             match cast_ray(&self.arr, &self.geo, p, &d, None) {
                 Cast::Hit(h) => return (Some(self.face_of_halfedge(h)), k + 1),
@@ -683,7 +685,7 @@ impl CurveFaces {
                 Cast::Degenerate => continue,
             }
         }
-        (None, directions().count())
+        (None, 0)
     }
 
     /// Where the rational point `p` lies.
@@ -691,10 +693,9 @@ impl CurveFaces {
         if let Some(l) = self.on_skeleton(p) {
             return l;
         }
-        match self.face_by_rays(p).0 {
-            Some(f) => CurveLocation::Face(f),
-            None => unreachable!("finitely many directions meet a vertex or a tangency first"),
-        }
+        // `face_by_rays` casts rays until one decides (finitely many are degenerate); its
+        // `None` (never returned) would be the unbounded face
+        CurveLocation::Face(self.face_by_rays(p).0.unwrap_or(0))
     }
 
     /// The vertex or edge `p` lies on, if any.
@@ -744,7 +745,10 @@ impl CurveFaces {
             }
             return [x, q(0)];
         };
-        for round in 0..12 {
+        // more samples per edge each round; each ray along a segment or point on an isolated
+        // vertex defeats one sample only, so some round succeeds
+        let mut round = 0u32;
+        loop {
             for &h in &self.cycles[c] {
                 for t in self.sample_params(h, round) {
                     let rays = self.rays_from(h, &t);
@@ -760,8 +764,8 @@ impl CurveFaces {
                     }
                 }
             }
+            round = round.saturating_add(1);
         }
-        unreachable!("a face has interior points off the middle of its edges")
     }
 
     /// Cycle `c` as a closed polyline of doubles (first point not repeated): each conic arc
@@ -1000,7 +1004,7 @@ fn directions() -> impl Iterator<Item = [Q; 2]> {
         [-1, 1],
         [-1, -1],
     ];
-    let more = (2..64i64).flat_map(|k| {
+    let more = (2i64..).flat_map(|k| {
         [
             [1, k],
             [k, 1],

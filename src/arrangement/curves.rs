@@ -371,8 +371,12 @@ fn match_root(
             }
         }
     }
+    // Refined until the enclosure of N/D over α's interval fits inside one root's isolating
+    // interval: u(α) is one of the roots, strictly inside its open interval, and the interval
+    // Horner enclosure converges to u(α), so this ends (the number of steps grows with the
+    // coordinates' size; no fixed budget, which extreme valid input could exceed).
     let mut a = alpha.clone();
-    for _ in 0..10_000 {
+    loop {
         let (lo, hi) = a.bounds();
         if let Some([ul, uh]) = ratio_box(num, den, &lo, &hi) {
             for r in roots {
@@ -393,9 +397,6 @@ fn match_root(
         }
         a.refine();
     }
-    panic!(
-        "internal: an intersection's parameter on the other curve was not found among its roots"
-    );
 }
 
 /// Whether piece `k` of curve `c` (between its sorted points `k` and `k + 1`) is the same

@@ -124,7 +124,9 @@ struct XIndex {
     x0: f64,
     scale: f64,
     k: usize,
-    start: Vec<u32>,
+    /// Prefix sums of the bucket sizes (`usize`: the sum over all items of the buckets each
+    /// spans can exceed `u32` even when the item count does not).
+    start: Vec<usize>,
     items: Vec<u32>,
 }
 
@@ -164,10 +166,10 @@ impl XIndex {
             ix.start[i + 1] += ix.start[i];
         }
         let mut fill = ix.start.clone();
-        ix.items = vec![0; ix.start[k] as usize];
+        ix.items = vec![0; ix.start[k]];
         for (e, &(a, b)) in ranges.iter().enumerate() {
             for bk in ix.bucket(a)..=ix.bucket(b) {
-                ix.items[fill[bk] as usize] = e as u32;
+                ix.items[fill[bk]] = e as u32;
                 fill[bk] += 1;
             }
         }
@@ -176,8 +178,8 @@ impl XIndex {
     /// Every item whose range may meet `[a, b]` (possibly with repetitions).
     fn query(&self, a: f64, b: f64) -> impl Iterator<Item = usize> + '_ {
         let (s, t) = (self.bucket(a), self.bucket(b));
-        let lo = self.start[s] as usize;
-        let hi = self.start[t + 1] as usize;
+        let lo = self.start[s];
+        let hi = self.start[t + 1];
         self.items[lo..hi].iter().map(|&e| e as usize)
     }
 }

@@ -32,12 +32,17 @@ use std::ops::{Add, Mul, Neg, Sub};
 /// // (1 + √2)(1 - √2) = -1
 /// let y = Surd::new(Q::from_i64_exact(1), Q::from_i64_exact(1), Q::from_i64_exact(2));
 /// assert_eq!((x * y.clone()).as_rational(), Some(&Q::from_i64_exact(-1)));
-/// // numbers of different fields combine: √2 + √3 > √10 since 5 + 2√6 > 10
+/// // numbers of different fields combine: √2 + √3 < √10 since (√2 + √3)² = 5 + 2√6 and
+/// // 2√6 < 5 (24 < 25)
 /// let r3 = Surd::new(Q::from_i64_exact(0), Q::from_i64_exact(1), Q::from_i64_exact(3));
 /// let r10 = Surd::new(Q::from_i64_exact(0), Q::from_i64_exact(1), Q::from_i64_exact(10));
 /// let r2 = y - Surd::rational(Q::from_i64_exact(1));
-/// assert_eq!((r2 + r3 - r10).exact_sign(), Sign::Positive);
+/// assert_eq!((r2 + r3 - r10).exact_sign(), Sign::Negative);
 /// ```
+///
+/// `PartialEq` and `Hash` compare the representation, not the value (`√8` and `2√2` are one
+/// number written two ways; a tower can equal a rational): decide equality by
+/// [`cmp_surds`] or the sign of the difference.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Surd<R>(Repr<R>);
 
@@ -472,13 +477,20 @@ impl<R: RationalBackend> Ring for Surd<R> {
                 ))
             }
             Repr::Tower { a, b, d } => {
-                // 1/(a + b√d) = (a - b√d)/(a² - b²d); the norm is 0 only when the value is
-                let ninv = self.norm().inv()?;
-                Some(Surd::ext(
-                    (**a).clone() * ninv.clone(),
-                    -(**b).clone() * ninv,
-                    d.clone(),
-                ))
+                // 1/(a + b√d) = (a - b√d)/(a² - b²d). The norm is also 0 for a nonzero value
+                // when √d lies in the field of a and b (radicands are not reduced: √6 beside
+                // √2 and √3) and a = b√d: then the value is 2a, of smaller radicands.
+                match self.norm().inv() {
+                    Some(ninv) => Some(Surd::ext(
+                        (**a).clone() * ninv.clone(),
+                        -(**b).clone() * ninv,
+                        d.clone(),
+                    )),
+                    None if self.exact_sign() != Sign::Zero => {
+                        (Surd::rational(R::from_i64_exact(2)) * (**a).clone()).inv()
+                    }
+                    None => None,
+                }
             }
         }
     }

@@ -193,7 +193,7 @@ pub(crate) fn parse_off(text: &str, file: &str) -> Result<RawMesh, SceneError> {
         let m: usize = t[0]
             .parse()
             .map_err(|_| mesh_err(file, ln, "a face starts with its vertex count"))?;
-        if t.len() < m + 1 {
+        if t.len() <= m {
             return Err(mesh_err(file, ln, format!("expected {m} vertex indices")));
         }
         let idx = t[1..=m]
