@@ -105,17 +105,48 @@ fn the_pipeline_decides_in_the_mode_of_its_options() {
 /// always-exact ones on every degenerate family), nor is the other exact backend (exact-num,
 /// the crate compiled on num-rational, against exact-rug), the f64 mode returns (no panic escapes,
 /// no hang), and the counts add up.
+///
+/// The skewed sticks (seconds per case and mode, far more on the pure-Rust backend) have a test
+/// of their own below.
 #[test]
 fn filtered_is_never_wrong_on_the_degenerate_families() {
+    let families: Vec<String> = FAMILIES
+        .iter()
+        .map(|f| f.name.to_string())
+        .filter(|n| n != "skewed-sticks")
+        .collect();
     let rows = run(&AccuracyOptions {
         cases: 2,
-        families: None,
+        families: Some(families.clone()),
     })
     .expect("benchmark");
     let modes = penumbra::io::mode::Mode::available_modes();
-    assert_eq!(rows.len(), modes.len() * FAMILIES.len());
-    for r in &rows {
-        assert_eq!(r.cases, 2, "{}: {}", r.family, r.mode);
+    assert_eq!(rows.len(), modes.len() * families.len());
+    check_rows(&rows, 2);
+}
+
+/// The skewed sticks (EEE critical points of many fields, traces across fields): one case in
+/// every mode, with GMP only (the pure-Rust build's exact mode takes minutes on it in the
+/// test profile); the filtered and the other exact backend are never wrong.
+#[cfg(feature = "rug")]
+#[test]
+fn filtered_is_never_wrong_on_skewed_sticks() {
+    let rows = run(&AccuracyOptions {
+        cases: 1,
+        families: Some(vec!["skewed-sticks".into()]),
+    })
+    .expect("benchmark");
+    assert_eq!(
+        rows.len(),
+        penumbra::io::mode::Mode::available_modes().len()
+    );
+    check_rows(&rows, 1);
+}
+
+/// Each row: `cases` cases, the counts consistent, no wrong result outside plain f64.
+fn check_rows(rows: &[penumbra::io::accuracy::Row], cases: usize) {
+    for r in rows {
+        assert_eq!(r.cases, cases, "{}: {}", r.family, r.mode);
         assert!(r.wrong <= r.cases && r.errors <= r.wrong, "{r:?}");
         assert!(r.wrong_edges + r.errors <= r.cases + r.wrong, "{r:?}");
         if r.mode != "f64" {

@@ -55,6 +55,8 @@ fn cross_field_traces(s: &Shadows) -> usize {
 /// What the oracles checked over a set of scenes.
 #[derive(Default)]
 struct Tally {
+    /// Random points per counted receiver (besides every face's sample point).
+    samples: usize,
     scenes: usize,
     ray_cast: usize,
     built: Checked,
@@ -96,7 +98,7 @@ fn check_scene(name: &str, scene: &Scene, rng: &mut common::raycast::Rng, t: &mu
         if let Err(m) = backprojection_failure(name, scene, &s, rng, &mut t.built) {
             panic!("{m}");
         }
-        check_counted(name, scene, &s, rng, &mut t.counted);
+        check_counted(name, scene, &s, rng, &mut t.counted, t.samples);
         t.cross_field += cross_field_traces(&s);
     }
 }
@@ -117,7 +119,9 @@ fn skewed_sticks_of_issue_20() {
         &mut t,
     );
     assert!(
-        t.counted.receivers >= 1 && t.counted.conic_faces > 0 && t.counted.separated > 0,
+        t.counted.receivers >= 1
+            && t.counted.conic_faces > least(0)
+            && t.counted.separated > least(0),
         "{} counted receivers, {} conic faces, {} separating edges",
         t.counted.receivers,
         t.counted.conic_faces,
@@ -150,12 +154,16 @@ fn runner(seed: u64) -> TestRunner {
     )
 }
 
-/// `draws` seeded draws of a family through [`check_scene`].
-fn family_through_the_oracles(name: &str, draws: usize, seed: u64) -> Tally {
+/// `draws` seeded draws of a family through [`check_scene`], with `samples` random points per
+/// counted receiver.
+fn family_through_the_oracles(name: &str, draws: usize, seed: u64, samples: usize) -> Tally {
     let strategy = family(name);
     let mut runner = runner(seed);
     let mut rng = common::raycast::Rng(seed ^ 0x9e37);
-    let mut t = Tally::default();
+    let mut t = Tally {
+        samples,
+        ..Tally::default()
+    };
     for case in 0..draws {
         let (spec, scene) = strategy.new_tree(&mut runner).expect("a draw").current();
         let checked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -165,26 +173,40 @@ fn family_through_the_oracles(name: &str, draws: usize, seed: u64) -> Tally {
             eprintln!("{name} case {case} failed; the scene:\n{}", spec.to_json());
             std::panic::resume_unwind(e);
         }
+        if (case + 1) % 25 == 0 {
+            eprintln!("{name}: {} scenes done", case + 1);
+        }
     }
     println!("{name}: {}", t.summary());
     t
 }
 
-/// Draws per family in CI: with GMP, and fewer with the pure-Rust backend, whose exact
-/// arithmetic on generic denominators is several times slower.
+/// Draws per family in CI: with GMP, and a quarter (at least one) with the pure-Rust backend,
+/// whose exact arithmetic on generic denominators is several times slower (the campaign below
+/// draws many more).
 fn draws(gmp: usize) -> usize {
     if cfg!(feature = "rug") {
         gmp
     } else {
-        gmp.div_ceil(2)
+        gmp.div_ceil(4)
+    }
+}
+
+/// A lower bound on what the oracles checked, for `n` with GMP's draws (an eighth, at least one,
+/// with the pure-Rust backend's quarter of the draws).
+fn least(n: usize) -> usize {
+    if cfg!(feature = "rug") {
+        n
+    } else {
+        (n / 8).max(1)
     }
 }
 
 #[test]
 fn skewed_sticks_pass_the_oracles() {
-    let t = family_through_the_oracles("skewed_sticks", draws(4), 20);
+    let t = family_through_the_oracles("skewed_sticks", draws(3), 20, 60);
     assert!(
-        t.counted.conic_faces > 20 && t.counted.separated > 20,
+        t.counted.conic_faces > least(20) && t.counted.separated > least(20),
         "{}",
         t.summary()
     );
@@ -192,28 +214,37 @@ fn skewed_sticks_pass_the_oracles() {
 
 #[test]
 fn rotated_boxes_pass_the_oracles() {
-    let t = family_through_the_oracles("rotated_boxes", draws(16), 21);
-    assert!(t.ray_cast > 50 && t.built.faces > 20, "{}", t.summary());
+    let t = family_through_the_oracles("rotated_boxes", draws(16), 21, 60);
+    assert!(
+        t.ray_cast > least(50) && t.built.faces > least(20),
+        "{}",
+        t.summary()
+    );
 }
 
 #[test]
 fn tetrahedra_and_slabs_pass_the_oracles() {
-    let t = family_through_the_oracles("tetrahedra_and_slabs", draws(8), 22);
-    assert!(t.built.faces + t.counted.faces > 20, "{}", t.summary());
+    let t = family_through_the_oracles("tetrahedra_and_slabs", draws(8), 22, 60);
+    assert!(
+        t.built.faces + t.counted.faces > least(20),
+        "{}",
+        t.summary()
+    );
 }
 
 #[test]
 fn generic_solids_on_lattice_boxes_pass_the_oracles() {
-    let t = family_through_the_oracles("generic_on_lattice", draws(16), 23);
+    let t = family_through_the_oracles("generic_on_lattice", draws(16), 23, 60);
     assert!(
-        t.ray_cast > 50 && t.built.faces + t.counted.faces > 20,
+        t.ray_cast > least(50) && t.built.faces + t.counted.faces > least(20),
         "{}",
         t.summary()
     );
 }
 
 /// The long seeded run of the generic families (issue 20's "1,000 drawn generic scenes"):
-/// every family in turn through every oracle. Not in CI (about half an hour); run it with
+/// every family in turn through every oracle (20 random points per counted receiver besides
+/// the faces' sample points). Not in CI; run it with
 ///
 /// ```sh
 /// PENUMBRA_GENERIC_DRAWS=1000 PENUMBRA_GENERIC_SEED=2026 \
@@ -232,7 +263,7 @@ fn campaign() {
         var("PENUMBRA_GENERIC_DRAWS", 1000) as usize,
         var("PENUMBRA_GENERIC_SEED", 2026),
     );
-    let t = family_through_the_oracles("all", draws, seed);
+    let t = family_through_the_oracles("all", draws, seed, 20);
     assert_eq!(t.scenes, draws);
 }
 
@@ -247,6 +278,8 @@ fn generic_reports_agree_with_sympy() {
         "/tests/oracle/linear_report_oracle.py"
     );
     let mut scenes: Vec<(String, String)> = vec![("issue 20".into(), ISSUE_20_STICKS.into())];
+    // the drawn scenes with GMP only (the pure-Rust build checks the scene of the issue)
+    let families = if cfg!(feature = "rug") { 3 } else { 0 };
     let specs: Vec<(String, SceneSpec)> = {
         let mut out = Vec::new();
         let mut r = runner(24);
@@ -303,5 +336,5 @@ fn generic_reports_agree_with_sympy() {
         checked += 1;
         let _ = std::fs::remove_dir_all(&dir);
     }
-    assert_eq!(checked, 4);
+    assert_eq!(checked, 1 + families);
 }

@@ -785,7 +785,7 @@ fn counted_receivers_faces_have_constant_backprojection() {
     let mut rng = common::raycast::Rng(0xfa5e);
     let mut n = CountedChecked::default();
     for (name, scene) in &scenes {
-        check_counted(name, scene, &shadows(scene), &mut rng, &mut n);
+        check_counted(name, scene, &shadows(scene), &mut rng, &mut n, 150);
     }
     let CountedChecked {
         receivers,
@@ -813,8 +813,8 @@ pub(crate) struct CountedChecked {
 }
 
 /// Every counted receiver of `s` (conic arcs, ends in `Q(√D)`) as faces (`CurveFaces`): as
-/// many faces as counted; random points of the receiver, located exactly, see one part of the
-/// light per face by the backprojection oracle; every face's sample point lies in it, and the
+/// many faces as counted; `samples` random points of the receiver, located exactly, see one
+/// part of the light per face by the backprojection oracle; every face's sample point lies in it, and the
 /// report's `light_seen` there equals the oracle's; every shadow edge between two bounded
 /// faces separates different backprojections. Panics on the first failure.
 pub(crate) fn check_counted(
@@ -823,6 +823,7 @@ pub(crate) fn check_counted(
     s: &Shadows,
     rng: &mut common::raycast::Rng,
     n: &mut CountedChecked,
+    samples: usize,
 ) {
     use penumbra::arrangement::CurveLocation;
     let (a, b) = ends(scene);
@@ -877,7 +878,7 @@ pub(crate) fn check_counted(
             let x3 = lr.lift(scene, &Point2::new(x));
             parts_agree(scene, lr, k, &x3, &a, &b).unwrap_or_else(|m| panic!("{name}: {m}"));
         }
-        for _ in 0..150 {
+        for _ in 0..samples {
             let x = [0, 1].map(|i| {
                 let u = Q::from_ratio(1 + (rng.next() % (P as u64 - 2)) as i64, P);
                 lo[i].clone() + (hi[i].clone() - lo[i].clone()) * u
