@@ -5,7 +5,7 @@
 //! on a lattice box, a light in a generic solid's face plane). `docs/generators.md` pictures
 //! them.
 
-use super::{pt, q, valid, SceneSpec};
+use super::{pt, q, valid, Polyhedron, SceneSpec};
 use crate::kernel::Point3;
 use crate::num::{ExactRing, RationalBackend, Ring, Q};
 use crate::scene::Scene;
@@ -61,12 +61,7 @@ fn det3(u: &[Q; 3], v: &[Q; 3], w: &[Q; 3]) -> Q {
 /// assert_eq!((v.len(), f.len()), (8, 6));
 /// assert!(parallelepiped(&o, &e(0), &e(0), &e(2)).is_none());
 /// ```
-pub fn parallelepiped(
-    o: &[Q; 3],
-    u: &[Q; 3],
-    v: &[Q; 3],
-    w: &[Q; 3],
-) -> Option<(Vec<Point3<Q>>, Vec<Vec<usize>>)> {
+pub fn parallelepiped(o: &[Q; 3], u: &[Q; 3], v: &[Q; 3], w: &[Q; 3]) -> Option<Polyhedron> {
     let det = det3(u, v, w);
     if det.is_zero() {
         return None;
@@ -101,7 +96,7 @@ pub fn parallelepiped(
 
 /// The tetrahedron on four points with its faces counter-clockwise seen from outside; `None`
 /// when the points are coplanar.
-pub fn tetrahedron(p: &[Point3<Q>; 4]) -> Option<(Vec<Point3<Q>>, Vec<Vec<usize>>)> {
+pub fn tetrahedron(p: &[Point3<Q>; 4]) -> Option<Polyhedron> {
     let d = |k: usize| [0, 1, 2].map(|i| p[k].coord(i).clone() - p[0].coord(i).clone());
     let det = det3(&d(1), &d(2), &d(3));
     if det.is_zero() {

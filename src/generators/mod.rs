@@ -24,6 +24,10 @@ use proptest::prelude::*;
 mod generic;
 pub use generic::*;
 
+/// A closed polyhedron as data: its vertices, and its faces as vertex indices counter-clockwise
+/// seen from outside ([`SceneBuilder::add_polyhedron`]).
+pub type Polyhedron = (Vec<Point3<Q>>, Vec<Vec<usize>>);
+
 /// Scene data ready for a [`SceneBuilder`]: laminae first, then boxes, then polyhedra, then
 /// point lights, then linear lights.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -34,7 +38,7 @@ pub struct SceneSpec {
     pub boxes: Vec<[Point3<Q>; 2]>,
     /// Closed convex polyhedra: vertices and faces (indices, counter-clockwise seen from
     /// outside).
-    pub polyhedra: Vec<(Vec<Point3<Q>>, Vec<Vec<usize>>)>,
+    pub polyhedra: Vec<Polyhedron>,
     /// Point lights.
     pub lights: Vec<Point3<Q>>,
     /// Linear lights (segments `[a, b]`).
