@@ -383,7 +383,8 @@ impl<R: RationalBackend> Surd<R> {
 /// assert_eq!(Surd::new(q(1), q(-2), q(5)).to_string(), "1-2*sqrt(5)");
 /// let r2 = Surd::new(q(0), q(1), q(2));
 /// let r3 = Surd::new(q(1), q(1), q(3));
-/// assert_eq!((r2 + r3).to_string(), "(sqrt(2))+(1)*sqrt(3)");
+/// // √2 + (1 + √3) = (1 + √2) + 1·√3
+/// assert_eq!((r2 + r3).to_string(), "(1+1*sqrt(2))+(1)*sqrt(3)");
 /// ```
 impl<R: RationalBackend> std::fmt::Display for Surd<R> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
