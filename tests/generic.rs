@@ -293,7 +293,10 @@ fn generic_reports_agree_with_sympy() {
                 "generic_on_lattice",
                 generators::generic_on_lattice_spec().boxed(),
             ),
-        ] {
+        ]
+        .into_iter()
+        .take(families)
+        {
             let mut found = 0;
             while found < 1 {
                 let spec = strategy.new_tree(&mut r).expect("a draw").current();
