@@ -7,11 +7,13 @@
 //! on a few scenes.
 
 use crate::common;
-use crate::linear_arrangement::{backprojection_failure, check_counted, Checked, CountedChecked};
+use crate::linear_arrangement::{
+    backprojection_failure, check_counted, shadows, Checked, CountedChecked,
+};
 use penumbra::generators::{self, SceneSpec};
 use penumbra::num::{Surd, Q};
 use penumbra::scene::{Light, Scene};
-use penumbra::shadow::{scene_shadows, Options, Shadows};
+use penumbra::shadow::Shadows;
 use proptest::strategy::{BoxedStrategy, Strategy, ValueTree};
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
@@ -19,17 +21,6 @@ use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 /// linear light. `penumbra shadows` panicked on it ("surds from different fields combined"):
 /// a traced edge's ends lie in two different quadratic fields.
 const ISSUE_20_STICKS: &str = r#"{"solids": [{"box": {"min": [-10, -10, -1], "max": [10, 10, 0]}}, {"polyhedron": {"vertices": [["-23/16", "-1221/400", "19/10"], ["-23/16", "-1221/400", "21/10"], ["-25/16", "-1179/400", "19/10"], ["-25/16", "-1179/400", "21/10"], ["61/16", "1279/400", "19/10"], ["61/16", "1279/400", "21/10"], ["59/16", "1321/400", "19/10"], ["59/16", "1321/400", "21/10"]], "faces": [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]]}}, {"polyhedron": {"vertices": [["-129/100", "-167/100", "39/10"], ["-129/100", "-167/100", "41/10"], ["-171/100", "-133/100", "39/10"], ["-171/100", "-133/100", "41/10"], ["74/25", "179/50", "49/10"], ["74/25", "179/50", "51/10"], ["127/50", "98/25", "49/10"], ["127/50", "98/25", "51/10"]], "faces": [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]]}}, {"polyhedron": {"vertices": [["-2771/800", "-1411/400", "59/10"], ["-2771/800", "-1411/400", "61/10"], ["-2829/800", "-1389/400", "59/10"], ["-2829/800", "-1389/400", "61/10"], ["1629/800", "1489/400", "59/10"], ["1629/800", "1489/400", "61/10"], ["1571/800", "1511/400", "59/10"], ["1571/800", "1511/400", "61/10"]], "faces": [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]]}}], "lights": [{"linear": [[-4, 3, 12], [6, 0, 11]]}]}"#;
-
-fn shadows(scene: &Scene) -> Shadows {
-    scene_shadows(
-        scene,
-        &Options {
-            threads: Some(1),
-            ..Default::default()
-        },
-    )
-    .unwrap_or_else(|e| panic!("shadows: {e}"))
-}
 
 /// Whether two surds lie in different quadratic fields (neither rational, radicands whose
 /// ratio is not a rational square).

@@ -71,7 +71,8 @@ fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
     Point3::from_i64(x, y, z)
 }
 
-fn shadows(scene: &Scene) -> Shadows {
+/// The scene's shadows on one thread (all its lights), panicking on an error.
+pub(crate) fn shadows(scene: &Scene) -> Shadows {
     scene_shadows(
         scene,
         &Options {
