@@ -148,15 +148,31 @@ fn runner(seed: u64) -> TestRunner {
 /// `draws` seeded draws of a family through [`check_scene`], with `samples` random points per
 /// counted receiver.
 fn family_through_the_oracles(name: &str, draws: usize, seed: u64, samples: usize) -> Tally {
+    family_range_through_the_oracles(name, 0..draws, seed, samples)
+}
+
+/// The draws `cases` of a family's seeded sequence through [`check_scene`]: every draw before
+/// `cases.end` is made (so case `k` is the same scene whatever the range), only those in the
+/// range are checked, case `k`'s random oracle points from its own generator (seeded by `seed`
+/// and `k`), so a long run can be split into ranges run apart.
+fn family_range_through_the_oracles(
+    name: &str,
+    cases: std::ops::Range<usize>,
+    seed: u64,
+    samples: usize,
+) -> Tally {
     let strategy = family(name);
     let mut runner = runner(seed);
-    let mut rng = common::raycast::Rng(seed ^ 0x9e37);
     let mut t = Tally {
         samples,
         ..Tally::default()
     };
-    for case in 0..draws {
+    for case in 0..cases.end {
         let (spec, scene) = strategy.new_tree(&mut runner).expect("a draw").current();
+        if case < cases.start {
+            continue;
+        }
+        let mut rng = common::raycast::Rng((seed ^ 0x9e37).wrapping_add((case as u64) << 32));
         let checked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             check_scene(&format!("{name} case {case}"), &scene, &mut rng, &mut t)
         }));
@@ -165,7 +181,7 @@ fn family_through_the_oracles(name: &str, draws: usize, seed: u64, samples: usiz
             std::panic::resume_unwind(e);
         }
         if (case + 1) % 25 == 0 {
-            eprintln!("{name}: {} scenes done", case + 1);
+            eprintln!("{name}: cases {}..{} done", cases.start, case + 1);
         }
     }
     println!("{name}: {}", t.summary());
@@ -241,6 +257,9 @@ fn generic_solids_on_lattice_boxes_pass_the_oracles() {
 /// PENUMBRA_GENERIC_DRAWS=1000 PENUMBRA_GENERIC_SEED=2026 \
 ///     cargo test --release --test integration generic::campaign -- --ignored --nocapture
 /// ```
+///
+/// `PENUMBRA_GENERIC_FROM=k` checks only the cases from `k` on (the same scenes: every draw is
+/// still made), so the run can be split over cores or sessions.
 #[test]
 #[ignore]
 fn campaign() {
@@ -254,8 +273,9 @@ fn campaign() {
         var("PENUMBRA_GENERIC_DRAWS", 1000) as usize,
         var("PENUMBRA_GENERIC_SEED", 2026),
     );
-    let t = family_through_the_oracles("all", draws, seed, 20);
-    assert_eq!(t.scenes, draws);
+    let from = (var("PENUMBRA_GENERIC_FROM", 0) as usize).min(draws);
+    let t = family_range_through_the_oracles("all", from..draws, seed, 20);
+    assert_eq!(t.scenes, draws - from);
 }
 
 /// A few generic scenes with a linear light through the CLI: every claim of `report.json`
