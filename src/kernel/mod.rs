@@ -3,6 +3,7 @@
 //! sees three lines aligned, and swaths.
 
 mod aligned;
+pub mod box_tree;
 pub mod linalg;
 mod line;
 mod point;

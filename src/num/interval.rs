@@ -88,6 +88,10 @@ fn mul_bounds(a: f64, b: f64) -> (f64, f64) {
 }
 
 impl Interval {
+    /// `[0, 0]`.
+    pub const ZERO: Interval = Interval { lo: 0.0, hi: 0.0 };
+    /// `[1, 1]`.
+    pub const ONE: Interval = Interval { lo: 1.0, hi: 1.0 };
     /// The degenerate interval `[v, v]` (exact: `v` is an exact dyadic rational).
     #[inline]
     pub fn point(v: f64) -> Interval {

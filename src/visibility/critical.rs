@@ -19,9 +19,10 @@
 //! of `v` and `e`, the light parallel to a critical line, infinite families of transversals)
 //! are counted, not listed.
 
+use super::reach::Reach;
 use super::{Label, VertexKind, VisibilityMap};
 use crate::kernel::{aligned_parameters, vec3, Aligned, Point3};
-use crate::num::{cmp_surds, filter, ExactRing, RationalBackend, Sign, Surd, Q};
+use crate::num::{cmp_surds, filter, ExactRing, Interval, RationalBackend, Sign, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, SolidKind, VertexId};
 use std::cmp::Ordering;
 
@@ -89,15 +90,23 @@ trait Exact: ExactRing {
         }
     }
     fn from_q(q: &Q) -> Self;
+    /// An enclosure of the value.
+    fn interval(&self) -> Interval;
 }
 impl Exact for Q {
     fn from_q(q: &Q) -> Self {
         q.clone()
     }
+    fn interval(&self) -> Interval {
+        super::reach::interval(self)
+    }
 }
 impl Exact for Surd<Q> {
     fn from_q(q: &Q) -> Self {
         Surd::rational(q.clone())
+    }
+    fn interval(&self) -> Interval {
+        self.enclose()
     }
 }
 
@@ -241,12 +250,25 @@ fn in_plane_cuts<F: Exact>(
 /// and, between consecutive contacts (including where it crosses the boundary of a polygon in
 /// whose plane it runs), runs through no solid's interior. Grazing a face within its plane is
 /// not blocking: whether such a line of sight changes the map is decided by the maps.
-fn free<F: Exact>(scene: &Scene, s0: &[F; 3], s1: &[F; 3]) -> bool {
+/// With `reach`, only the polygons and solids whose boxes meet the segment's are tested (the
+/// others cannot meet it); without, all (the brute force).
+fn free<F: Exact>(scene: &Scene, reach: Option<&Reach>, s0: &[F; 3], s1: &[F; 3]) -> bool {
     let two = F::from_i64(2);
     let half = two.inv().expect("2 != 0");
+    let (polygons, solids): (Vec<PolygonId>, Vec<usize>) = match reach {
+        Some(r) => {
+            let ends = [s0, s1].map(|x| [0, 1, 2].map(|k| x[k].interval()));
+            let b = crate::kernel::box_tree::enclosing_box(&ends);
+            (r.polygons_meeting(&b), r.solids_meeting(&b))
+        }
+        None => (
+            (0..scene.polygons.len()).collect(),
+            (0..scene.solids.len()).collect(),
+        ),
+    };
     // Parameters of contacts along the segment (0 and 1 included).
     let mut cuts: Vec<F> = vec![F::zero(), F::one()];
-    for p in 0..scene.polygons.len() {
+    for p in polygons {
         let v0 = plane_value(scene, p, s0);
         let v1 = plane_value(scene, p, s1);
         let (a, b) = (v0.exact_sign(), v1.exact_sign());
@@ -271,7 +293,7 @@ fn free<F: Exact>(scene: &Scene, s0: &[F; 3], s1: &[F; 3]) -> bool {
             continue;
         }
         let m = lerp(s0, s1, &((w[0].clone() + w[1].clone()) * half.clone()));
-        if (0..scene.solids.len()).any(|s| inside_solid(scene, s, &m)) {
+        if solids.iter().any(|&s| inside_solid(scene, s, &m)) {
             return false;
         }
     }
@@ -301,7 +323,13 @@ fn in_unit<F: Exact>(s: &F) -> bool {
 /// Checks a critical line `(d, m)` through `L(t)`: it meets every generator (given as points
 /// or segments) on one side of `L(t)` — all ahead along `d` or all behind (a stabber's
 /// direction has no preferred orientation) — and the segment to the farthest is free.
-fn real_event<F: Exact>(scene: &Scene, light: &[F; 3], d: &[F; 3], contacts: &[[F; 3]]) -> bool {
+fn real_event<F: Exact>(
+    scene: &Scene,
+    reach: Option<&Reach>,
+    light: &[F; 3],
+    d: &[F; 3],
+    contacts: &[[F; 3]],
+) -> bool {
     let lams: Vec<F> = contacts
         .iter()
         .map(|c| vec3::dot(&vec3::sub(c, light), d))
@@ -328,7 +356,7 @@ fn real_event<F: Exact>(scene: &Scene, light: &[F; 3], d: &[F; 3], contacts: &[[
         }
     }
     match far {
-        Some((_, f)) => free(scene, light, f),
+        Some((_, f)) => free(scene, reach, light, f),
         None => false,
     }
 }
@@ -409,9 +437,10 @@ pub(super) fn face_points(
 /// The EV candidate of vertex `v` and edge `e`: the parameter where the light meets their
 /// plane, kept when the critical line meets the edge within its extent and passes the
 /// necessary conditions of [`real_event`].
-fn ev_candidate(
+pub(super) fn ev_candidate(
     scene: &Scene,
     l: &LightSeg,
+    reach: Option<&Reach>,
     v: VertexId,
     e: EdgeId,
     st: &mut CriticalStats,
@@ -451,7 +480,7 @@ fn ev_candidate(
         return None;
     }
     let hit = [0, 1, 2].map(|k| p[k].clone() + s.clone() * w[k].clone());
-    real_event::<Q>(scene, &lt, &d, &[x.clone(), hit]).then_some(CriticalPoint {
+    real_event::<Q>(scene, reach, &lt, &d, &[x.clone(), hit]).then_some(CriticalPoint {
         t: Surd::rational(t),
         kind: CriticalKind::Ev { vertex: v, edge: e },
         changes_map: false,
@@ -463,7 +492,24 @@ pub(super) fn ev_points(scene: &Scene, l: &LightSeg, st: &mut CriticalStats) -> 
     let mut out = Vec::new();
     for v in 0..scene.vertices.len() {
         for e in 0..scene.edges.len() {
-            out.extend(ev_candidate(scene, l, v, e, st));
+            out.extend(ev_candidate(scene, l, None, v, e, st));
+        }
+    }
+    out
+}
+
+/// The EV candidates of the vertex–edge pairs that `reach` keeps (`Reach::ev_edges`): the
+/// same points as [`ev_points`], the others having none.
+pub(super) fn ev_points_reached(
+    scene: &Scene,
+    l: &LightSeg,
+    reach: &Reach,
+    st: &mut CriticalStats,
+) -> Vec<CriticalPoint> {
+    let mut out = Vec::new();
+    for v in 0..scene.vertices.len() {
+        for e in reach.ev_edges(v) {
+            out.extend(ev_candidate(scene, l, Some(reach), v, e, st));
         }
     }
     out
@@ -476,6 +522,7 @@ pub(super) fn ev_points(scene: &Scene, l: &LightSeg, st: &mut CriticalStats) -> 
 pub(super) fn eee_candidates(
     scene: &Scene,
     l: &LightSeg,
+    reach: Option<&Reach>,
     es: [EdgeId; 3],
     st: &mut CriticalStats,
 ) -> Vec<CriticalPoint> {
@@ -538,7 +585,7 @@ pub(super) fn eee_candidates(
                 }
             }
         }
-        if ok && real_event(scene, &lp, &d, &contacts) {
+        if ok && real_event(scene, reach, &lp, &d, &contacts) {
             out.push(CriticalPoint {
                 t,
                 kind: CriticalKind::Eee { edges: es },
@@ -579,7 +626,7 @@ pub fn critical_points(
                 continue;
             }
             for e3 in e2 + 1..ne {
-                out.extend(eee_candidates(scene, &l, [e1, e2, e3], &mut st));
+                out.extend(eee_candidates(scene, &l, None, [e1, e2, e3], &mut st));
             }
         }
     }

@@ -15,6 +15,7 @@
 mod critical;
 mod frame;
 mod map;
+mod reach;
 mod sector;
 mod sweep;
 mod view;

@@ -28,9 +28,10 @@
 //! vertex met — instead of `O(E³)` triples.
 
 use super::critical::{
-    eee_candidates, ev_points, face_points, keep_changes, rational_between, sort_points,
+    eee_candidates, ev_points_reached, face_points, keep_changes, rational_between, sort_points,
     CriticalPoint, CriticalStats, LightSeg, MapSignature,
 };
+use super::reach::Reach;
 use super::{VertexKind, VisibilityMap};
 use crate::kernel::Point3;
 use crate::num::{cmp_surds, RationalBackend, Surd, Q};
@@ -89,8 +90,9 @@ pub fn critical_points_sweep(
     let l = LightSeg::new(a, b);
     let zero = Surd::rational(Q::from_i64_exact(0));
     let one = Surd::rational(Q::from_i64_exact(1));
+    let reach = Reach::new(scene, &l);
     let mut cands = face_points(scene, &l, &mut st);
-    cands.extend(ev_points(scene, &l, &mut st));
+    cands.extend(ev_points_reached(scene, &l, &reach, &mut st));
     // EEE candidates of the apparent vertices met, by triple
     let mut memo: BTreeMap<[EdgeId; 3], Vec<CriticalPoint>> = BTreeMap::new();
     let mut pairs_done: BTreeSet<[EdgeId; 2]> = BTreeSet::new();
@@ -135,14 +137,11 @@ pub fn critical_points_sweep(
                 if !pairs_done.insert(pair) {
                     continue;
                 }
-                for e1 in 0..scene.edges.len() {
-                    if pair.contains(&e1) {
-                        continue;
-                    }
+                for e1 in reach.eee_edges(pair) {
                     let mut es = [e1, pair[0], pair[1]];
                     es.sort_unstable();
                     memo.entry(es)
-                        .or_insert_with(|| eee_candidates(scene, &l, es, &mut st));
+                        .or_insert_with(|| eee_candidates(scene, &l, Some(&reach), es, &mut st));
                 }
             }
         }

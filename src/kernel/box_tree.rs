@@ -1,0 +1,272 @@
+//! Certified spatial filtering: a bounding-volume tree over f64 boxes that enclose exact
+//! objects, and one-parameter families of planes tested against boxes in interval arithmetic.
+//!
+//! Every box is an enclosure ([`Interval`] per axis: outward-rounded bounds of exact
+//! rational or algebraic coordinates), and every test answers "certainly misses" only when
+//! the interval evaluation proves it; otherwise the object is kept. A query therefore returns
+//! a superset of the objects that meet what is asked: the exact tests that follow decide, and
+//! filtering changes no result (`visibility::reach`, `visibility::sweep`).
+
+use crate::num::{Interval, Ring, Sign};
+
+/// An axis-aligned box: one closed interval per axis.
+pub type Box3 = [Interval; 3];
+
+/// The smallest box holding every point of `pts` (each an enclosure).
+///
+/// ```
+/// use penumbra::kernel::box_tree::{enclosing_box, Box3};
+/// use penumbra::num::Interval;
+/// let p = |x: f64, y: f64, z: f64| [x, y, z].map(Interval::point);
+/// let b: Box3 = enclosing_box(&[p(1.0, 5.0, 0.0), p(-2.0, 3.0, 4.0)]);
+/// assert_eq!((b[0].lo(), b[0].hi(), b[1].lo(), b[2].hi()), (-2.0, 1.0, 3.0, 4.0));
+/// ```
+pub fn enclosing_box(pts: &[[Interval; 3]]) -> Box3 {
+    let mut out = pts[0];
+    for p in &pts[1..] {
+        for k in 0..3 {
+            out[k] = Interval::new(out[k].lo().min(p[k].lo()), out[k].hi().max(p[k].hi()));
+        }
+    }
+    out
+}
+
+/// Whether two boxes may share a point (closed boxes; `false` is proven).
+pub fn boxes_meet(a: &Box3, b: &Box3) -> bool {
+    (0..3).all(|k| a[k].lo() <= b[k].hi() && b[k].lo() <= a[k].hi())
+}
+
+/// The eight corners of a box, as point enclosures.
+pub fn corners(b: &Box3) -> [[Interval; 3]; 8] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|k| {
+            let v = if i >> k & 1 == 0 {
+                b[k].lo()
+            } else {
+                b[k].hi()
+            };
+            Interval::point(v)
+        })
+    })
+}
+
+fn dot(a: &[Interval; 3], b: &[Interval; 3]) -> Interval {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: &[Interval; 3], b: &[Interval; 3]) -> [Interval; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn sub(a: &[Interval; 3], b: &[Interval; 3]) -> [Interval; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// The planes `f_s(x) = (n0 + s n1) · x + (c0 + s c1) = 0` for `s` in an interval: a single
+/// plane (`n1 = 0`, `c1 = 0`) or the pencil of planes through a fixed line and a point moving
+/// along a segment ([`PlaneFamily::pencil`]). Coefficients are enclosures of exact ones.
+#[derive(Clone, Copy, Debug)]
+pub struct PlaneFamily {
+    n0: [Interval; 3],
+    c0: Interval,
+    n1: [Interval; 3],
+    c1: Interval,
+}
+
+impl PlaneFamily {
+    /// The plane through `p` with normal `n`.
+    pub fn plane(p: &[Interval; 3], n: &[Interval; 3]) -> PlaneFamily {
+        let z = Interval::point(0.0);
+        PlaneFamily {
+            n0: *n,
+            c0: -dot(n, p),
+            n1: [z; 3],
+            c1: z,
+        }
+    }
+
+    /// The planes through the line `p + λ w` and the moving point `a + s u`: normal
+    /// `w × (a + s u − p)`, linear in `s`. Where the moving point lies on the line the plane
+    /// degenerates (all of space: it meets everything, as the test below agrees).
+    ///
+    /// ```
+    /// use penumbra::kernel::box_tree::PlaneFamily;
+    /// use penumbra::num::Interval;
+    /// let p = |x: f64, y: f64, z: f64| [x, y, z].map(Interval::point);
+    /// // planes through the z axis and a point moving from (1, 0, 0) to (1, 1, 0)
+    /// let f = PlaneFamily::pencil(&p(0.0, 0.0, 0.0), &p(0.0, 0.0, 1.0), &p(1.0, 0.0, 0.0), &p(0.0, 1.0, 0.0));
+    /// let s = [Interval::point(0.0), Interval::point(1.0)];
+    /// // the planes sweep the angles 0..45° about the z axis (and the opposite wedge)
+    /// assert!(!f.misses(&[p(5.0, 1.0, 3.0)], s));
+    /// assert!(!f.misses(&[p(-5.0, -1.0, 3.0)], s));
+    /// assert!(f.misses(&[p(1.0, 5.0, 3.0), p(1.0, 4.0, -3.0)], s));
+    /// ```
+    pub fn pencil(
+        p: &[Interval; 3],
+        w: &[Interval; 3],
+        a: &[Interval; 3],
+        u: &[Interval; 3],
+    ) -> PlaneFamily {
+        let n0 = cross(w, &sub(a, p));
+        let n1 = cross(w, u);
+        PlaneFamily {
+            n0,
+            c0: -dot(&n0, p),
+            n1,
+            c1: -dot(&n1, p),
+        }
+    }
+
+    fn value(&self, x: &[Interval; 3], s: Interval) -> Interval {
+        dot(&self.n0, x) + self.c0 + s * (dot(&self.n1, x) + self.c1)
+    }
+
+    /// Whether the convex hull of `pts` certainly misses every plane `f_s`, `s ∈ [lo, hi]`
+    /// (`s` given by enclosures of the exact bounds). `f_s(x)` is affine in `x` and in `s`,
+    /// so the hull misses the whole family exactly when the values at the points and the
+    /// two bounds are all of one strict sign: then no plane of the family meets a point,
+    /// and a hull on one side of every plane meets none. `true` only when intervals prove
+    /// it.
+    pub fn misses(&self, pts: &[[Interval; 3]], s: [Interval; 2]) -> bool {
+        let mut side: Option<Sign> = None;
+        for x in pts {
+            for &t in &s {
+                match self.value(x, t).sign() {
+                    Some(g @ (Sign::Positive | Sign::Negative)) if side.is_none_or(|h| h == g) => {
+                        side = Some(g)
+                    }
+                    _ => return false,
+                }
+            }
+        }
+        side.is_some()
+    }
+
+    /// [`misses`](Self::misses) for a box (its eight corners).
+    pub fn misses_box(&self, b: &Box3, s: [Interval; 2]) -> bool {
+        self.misses(&corners(b), s)
+    }
+}
+
+#[derive(Clone, Debug)]
+enum Node {
+    Leaf { start: usize, end: usize },
+    Inner { left: usize, right: usize },
+}
+
+/// A bounding-volume tree over boxes (items `0..n`), split at the median along the widest
+/// axis of the boxes' centres, four items or fewer per leaf. Queries return the items whose
+/// boxes, and every enclosing node box, pass a "may meet" test, in increasing order: the same
+/// set, in the same order, as testing every box in turn.
+///
+/// ```
+/// use penumbra::kernel::box_tree::{boxes_meet, BoxTree, Box3};
+/// use penumbra::num::Interval;
+/// let unit = |x: f64| -> Box3 { [Interval::new(x, x + 1.0), Interval::new(0.0, 1.0), Interval::new(0.0, 1.0)] };
+/// let tree = BoxTree::new((0..100).map(|i| unit(2.0 * i as f64)).collect());
+/// let q = unit(9.5);
+/// assert_eq!(tree.query(|b| boxes_meet(b, &q)), vec![4, 5]);
+/// ```
+#[derive(Clone, Debug)]
+pub struct BoxTree {
+    boxes: Vec<Box3>,
+    order: Vec<usize>,
+    nodes: Vec<(Box3, Node)>,
+}
+
+impl BoxTree {
+    /// The tree over `boxes` (item `i` is `boxes[i]`).
+    pub fn new(boxes: Vec<Box3>) -> BoxTree {
+        let mut order: Vec<usize> = (0..boxes.len()).collect();
+        let mut tree = BoxTree {
+            boxes,
+            order: Vec::new(),
+            nodes: Vec::new(),
+        };
+        if !order.is_empty() {
+            let n = order.len();
+            tree.build(&mut order, 0, n);
+        }
+        tree.order = order;
+        tree
+    }
+
+    /// Number of items.
+    pub fn len(&self) -> usize {
+        self.boxes.len()
+    }
+
+    /// Whether the tree holds no item.
+    pub fn is_empty(&self) -> bool {
+        self.boxes.is_empty()
+    }
+
+    fn build(&mut self, order: &mut [usize], start: usize, end: usize) -> usize {
+        let span = &mut order[start..end];
+        let pts: Vec<[Interval; 3]> = span
+            .iter()
+            .flat_map(|&i| {
+                let b = &self.boxes[i];
+                [
+                    [0, 1, 2].map(|k| Interval::point(b[k].lo())),
+                    [0, 1, 2].map(|k| Interval::point(b[k].hi())),
+                ]
+            })
+            .collect();
+        let bbox = enclosing_box(&pts);
+        let id = self.nodes.len();
+        if end - start <= 4 {
+            self.nodes.push((bbox, Node::Leaf { start, end }));
+            return id;
+        }
+        let centre = |i: usize, k: usize| self.boxes[i][k].lo() / 2.0 + self.boxes[i][k].hi() / 2.0;
+        let axis = (0..3)
+            .max_by(|&x, &y| {
+                let w = |k: usize| bbox[k].hi() - bbox[k].lo();
+                w(x).total_cmp(&w(y))
+            })
+            .unwrap_or(0);
+        span.sort_by(|&x, &y| centre(x, axis).total_cmp(&centre(y, axis)).then(x.cmp(&y)));
+        self.nodes.push((bbox, Node::Leaf { start, end }));
+        let mid = start + (end - start) / 2;
+        let left = self.build(order, start, mid);
+        let right = self.build(order, mid, end);
+        self.nodes[id].1 = Node::Inner { left, right };
+        id
+    }
+
+    /// The items whose box passes `may_meet`, along with every node box above it, sorted.
+    /// `may_meet` must be conservative: `false` only for a box that holds nothing asked for
+    /// (then neither does any box inside it).
+    pub fn query(&self, may_meet: impl Fn(&Box3) -> bool) -> Vec<usize> {
+        let mut out = Vec::new();
+        if self.nodes.is_empty() {
+            return out;
+        }
+        let mut stack = vec![0usize];
+        while let Some(n) = stack.pop() {
+            let (bbox, node) = &self.nodes[n];
+            if !may_meet(bbox) {
+                continue;
+            }
+            match *node {
+                Node::Leaf { start, end } => out.extend(
+                    self.order[start..end]
+                        .iter()
+                        .copied()
+                        .filter(|&i| may_meet(&self.boxes[i])),
+                ),
+                Node::Inner { left, right } => {
+                    stack.push(right);
+                    stack.push(left);
+                }
+            }
+        }
+        out.sort_unstable();
+        out
+    }
+}
