@@ -36,6 +36,46 @@ pub fn boxes_meet(a: &Box3, b: &Box3) -> bool {
     (0..3).all(|k| a[k].lo() <= b[k].hi() && b[k].lo() <= a[k].hi())
 }
 
+/// Whether the segment `p0 p1` (enclosures of its ends) may meet the closed box `b`
+/// (`false` is proven): the segment's parameter range inside each slab of the box, bounded
+/// outwards in interval arithmetic, and the ranges' intersection with `[0, 1]`.
+///
+/// ```
+/// use penumbra::kernel::box_tree::segment_meets_box;
+/// use penumbra::num::Interval;
+/// let p = |x: f64, y: f64, z: f64| [x, y, z].map(Interval::point);
+/// let unit = [Interval::new(0.0, 1.0); 3];
+/// assert!(segment_meets_box(&p(-1.0, 0.5, 0.5), &p(2.0, 0.5, 0.5), &unit));
+/// // the segment passes beside the box, though its own box overlaps it
+/// assert!(!segment_meets_box(&p(-1.0, 0.0, 0.5), &p(0.0, 2.0, 0.5), &unit));
+/// ```
+pub fn segment_meets_box(p0: &[Interval; 3], p1: &[Interval; 3], b: &Box3) -> bool {
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for k in 0..3 {
+        let d = p1[k] - p0[k];
+        match d.inv() {
+            Some(inv) => {
+                // where the coordinate crosses the slab's two planes
+                let x = (Interval::point(b[k].lo()) - p0[k]) * inv;
+                let y = (Interval::point(b[k].hi()) - p0[k]) * inv;
+                lo = lo.max(x.lo().min(y.lo()));
+                hi = hi.min(x.hi().max(y.hi()));
+            }
+            None => {
+                // the coordinate may stay put: it ranges within the ends' hull
+                let (c_lo, c_hi) = (p0[k].lo().min(p1[k].lo()), p0[k].hi().max(p1[k].hi()));
+                if c_hi < b[k].lo() || b[k].hi() < c_lo {
+                    return false;
+                }
+            }
+        }
+        if lo > hi || lo.is_nan() || hi.is_nan() {
+            return lo.is_nan() || hi.is_nan();
+        }
+    }
+    true
+}
+
 /// The eight corners of a box, as point enclosures.
 pub fn corners(b: &Box3) -> [[Interval; 3]; 8] {
     std::array::from_fn(|i| {

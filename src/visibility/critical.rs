@@ -250,21 +250,16 @@ fn in_plane_cuts<F: Exact>(
 /// and, between consecutive contacts (including where it crosses the boundary of a polygon in
 /// whose plane it runs), runs through no solid's interior. Grazing a face within its plane is
 /// not blocking: whether such a line of sight changes the map is decided by the maps.
-/// With `reach`, only the polygons and solids whose boxes meet the segment's are tested (the
-/// others cannot meet it); without, all (the brute force).
+/// With `reach`, only the polygons whose boxes the segment may meet and the solids whose
+/// boxes hold the tested points are tested (the others cannot matter); without, all (the
+/// brute force).
 fn free<F: Exact>(scene: &Scene, reach: Option<&Reach>, s0: &[F; 3], s1: &[F; 3]) -> bool {
     let two = F::from_i64(2);
     let half = two.inv().expect("2 != 0");
-    let (polygons, solids): (Vec<PolygonId>, Vec<usize>) = match reach {
-        Some(r) => {
-            let ends = [s0, s1].map(|x| [0, 1, 2].map(|k| x[k].interval()));
-            let b = crate::kernel::box_tree::enclosing_box(&ends);
-            (r.polygons_meeting(&b), r.solids_meeting(&b))
-        }
-        None => (
-            (0..scene.polygons.len()).collect(),
-            (0..scene.solids.len()).collect(),
-        ),
+    let enclose = |x: &[F; 3]| [0, 1, 2].map(|k| x[k].interval());
+    let polygons: Vec<PolygonId> = match reach {
+        Some(r) => r.polygons_meeting(&enclose(s0), &enclose(s1)),
+        None => (0..scene.polygons.len()).collect(),
     };
     // Parameters of contacts along the segment (0 and 1 included).
     let mut cuts: Vec<F> = vec![F::zero(), F::one()];
@@ -293,6 +288,10 @@ fn free<F: Exact>(scene: &Scene, reach: Option<&Reach>, s0: &[F; 3], s1: &[F; 3]
             continue;
         }
         let m = lerp(s0, s1, &((w[0].clone() + w[1].clone()) * half.clone()));
+        let solids: Vec<usize> = match reach {
+            Some(r) => r.solids_meeting(&enclose(&m)),
+            None => (0..scene.solids.len()).collect(),
+        };
         if solids.iter().any(|&s| inside_solid(scene, s, &m)) {
             return false;
         }

@@ -12,8 +12,8 @@
 //! * an **EEE** line through `L(s)` meeting edges `e1`, `e2` and `e3` lies in the plane
 //!   through `L(s)` and `e1` and in the one through `L(s)` and `e2` — so `e3` meets both
 //!   pencils (and `e2` the first, `e1` the second) for some `s ∈ [0, 1]`;
-//! * a line of sight crosses or touches only polygons whose boxes meet its box, and runs
-//!   through the interior only of solids whose boxes meet it.
+//! * a line of sight crosses or touches only polygons whose boxes it meets, and a point lies
+//!   inside a solid only within the solid's box.
 //!
 //! An item is dropped only when no line of its kind can meet it, where the exact test
 //! (`critical::ev_candidate`, `critical::eee_candidates`, `critical::free`) would have
@@ -22,7 +22,9 @@
 //! filter). The statistics of the sweep count only the candidates the filters keep.
 
 use super::critical::LightSeg;
-use crate::kernel::box_tree::{boxes_meet, enclosing_box, Box3, BoxTree, PlaneFamily};
+use crate::kernel::box_tree::{
+    boxes_meet, enclosing_box, segment_meets_box, Box3, BoxTree, PlaneFamily,
+};
 use crate::num::{Interval, RationalBackend, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 
@@ -145,10 +147,14 @@ impl Reach {
         out
     }
 
-    /// The polygons (sorted) whose boxes meet `b`: the only ones a line of sight inside `b`
-    /// can cross or touch.
-    pub(super) fn polygons_meeting(&self, b: &Box3) -> Vec<PolygonId> {
-        self.polygons.query(|x| boxes_meet(x, b))
+    /// The polygons (sorted) whose boxes the segment `p0 p1` (enclosures of its ends) may
+    /// meet: the only ones it can cross or touch.
+    pub(super) fn polygons_meeting(
+        &self,
+        p0: &[Interval; 3],
+        p1: &[Interval; 3],
+    ) -> Vec<PolygonId> {
+        self.polygons.query(|x| segment_meets_box(p0, p1, x))
     }
 
     /// The solids (sorted) whose boxes meet `b`: the only ones with interior points in `b`.
