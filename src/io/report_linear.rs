@@ -205,6 +205,7 @@ pub(super) fn light_json(l: &LinearShadows, scene: &Scene) -> Value {
         },
         "touch_points": st.touch_points,
         "crossings": st.crossings,
+        "maps": {"built": st.maps_built, "reused": st.maps_reused},
         "search": {
             "ev_candidates": cs.ev_candidates,
             "eee_candidates": cs.eee_candidates,

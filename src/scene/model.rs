@@ -164,6 +164,65 @@ impl Scene {
         self.adjacency.contains(&(p.min(q), p.max(q)))
     }
 
+    /// For every edge, the polygons (sorted) whose plane holds it — [`edge_in_plane`]
+    /// for every pair at once, its own two polygons included. Planes are grouped by exact
+    /// direction, so the cost is one dot product per vertex and plane direction (six for
+    /// axis-aligned boxes) instead of one per edge and polygon.
+    ///
+    /// [`edge_in_plane`]: Scene::edge_in_plane
+    ///
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::Q;
+    /// use penumbra::scene::Scene;
+    /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    /// let scene = Scene::builder()
+    ///     .add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)])
+    ///     .add_box(p(0, 0, 0), p(1, 1, 1))
+    ///     .build()
+    ///     .unwrap();
+    /// let holding = scene.planes_holding_edges();
+    /// for e in 0..scene.edges.len() {
+    ///     let direct: Vec<usize> =
+    ///         (0..scene.polygons.len()).filter(|&q| scene.edge_in_plane(e, q)).collect();
+    ///     assert_eq!(holding[e], direct);
+    /// }
+    /// ```
+    pub fn planes_holding_edges(&self) -> Vec<Vec<PolygonId>> {
+        use std::collections::BTreeMap;
+        // planes by direction (normal scaled to a first nonzero component of 1), then offset
+        let mut dirs: BTreeMap<[Q; 3], BTreeMap<Q, Vec<PolygonId>>> = BTreeMap::new();
+        for (p, poly) in self.polygons.iter().enumerate() {
+            let Some(s) = poly.normal.iter().find(|c| !c.is_zero()) else {
+                continue; // validated polygons have a normal
+            };
+            let n = poly.normal.clone().map(|c| c / s.clone());
+            let c = poly.offset.clone() / s.clone();
+            dirs.entry(n).or_default().entry(c).or_default().push(p);
+        }
+        let mut at: Vec<Vec<PolygonId>> = vec![Vec::new(); self.vertices.len()];
+        for (n, planes) in &dirs {
+            for (v, x) in self.vertices.iter().enumerate() {
+                if let Some(ps) = planes.get(&vec3::dot(n, x.coords())) {
+                    at[v].extend(ps);
+                }
+            }
+        }
+        for ps in &mut at {
+            ps.sort_unstable();
+        }
+        self.edges
+            .iter()
+            .map(|ed| {
+                let (x, y) = (&at[ed.a], &at[ed.b]);
+                x.iter()
+                    .filter(|p| y.binary_search(p).is_ok())
+                    .copied()
+                    .collect()
+            })
+            .collect()
+    }
+
     /// Whether both ends of edge `e` lie on polygon `p`'s plane.
     ///
     /// ```

@@ -21,7 +21,7 @@
 //! overlap or touch.
 
 use super::linear::{trace_at, TraceGenerator};
-use super::point::shadow_edges_of;
+use super::point::{shadow_edges_of, Only};
 use super::ShadowError;
 use crate::kernel::vec3;
 use crate::num::{cmp_surds, ExactRing, Ring, Surd, Q};
@@ -85,15 +85,13 @@ pub struct ContactEnd {
 
 /// The scene edges lying in the plane of a polygon they do not bound: the only possible
 /// casting edges of contact edges (none: no contact machinery runs, effects on demand).
-pub(super) fn contact_candidates(scene: &Scene) -> Vec<bool> {
+/// `holding[e]`: the polygons whose plane holds edge `e` ([`Scene::planes_holding_edges`]).
+pub(super) fn contact_candidates(scene: &Scene, holding: &[Vec<PolygonId>]) -> Vec<bool> {
     scene
         .edges
         .iter()
-        .enumerate()
-        .map(|(e, ed)| {
-            (0..scene.polygons.len())
-                .any(|p| !ed.polygons.contains(&p) && scene.edge_in_plane(e, p))
-        })
+        .zip(holding)
+        .map(|(ed, ps)| ps.iter().any(|p| !ed.polygons.contains(p)))
         .collect()
 }
 
@@ -148,8 +146,8 @@ fn generator(scene: &Scene, kind: &VertexKind) -> Option<TraceGenerator> {
 
 impl ContactPieces {
     /// Gathers the contact edges of a scene, or `None` when it has no candidate edge.
-    pub(super) fn new(scene: &Scene) -> Option<ContactPieces> {
-        let candidates = contact_candidates(scene);
+    pub(super) fn new(scene: &Scene, holding: &[Vec<PolygonId>]) -> Option<ContactPieces> {
+        let candidates = contact_candidates(scene, holding);
         candidates.iter().any(|&c| c).then(|| ContactPieces {
             candidates,
             by_edge: BTreeMap::new(),
@@ -168,7 +166,16 @@ impl ContactPieces {
         map: &VisibilityMap,
         [t0, t1]: [&Surd<Q>; 2],
     ) -> Result<(), ShadowError> {
-        for se in shadow_edges_of(scene, light, eye, map, |e| self.candidates[e])? {
+        for se in shadow_edges_of(
+            scene,
+            light,
+            eye,
+            map,
+            Only {
+                edges: |e| self.candidates[e],
+                on: |_| true,
+            },
+        )? {
             let Some(edge) = se.contact_edge(scene) else {
                 continue;
             };

@@ -20,11 +20,11 @@
 //! position the limits are exactly the end's own point-light edges.
 
 use super::linear::TraceGenerator;
-use super::point::{shadow_edges_of, ShadowEdge};
+use super::point::{shadow_edges_of, Only, ShadowEdge};
 use super::ShadowError;
 use crate::kernel::{vec3, Point3};
 use crate::num::{ExactRing, Ring, Q};
-use crate::scene::Scene;
+use crate::scene::{EdgeId, PolygonId, Scene};
 use crate::visibility::{VertexKind, VisibilityMap};
 
 /// A polynomial in `u` with exact coefficients, lowest order first.
@@ -110,7 +110,7 @@ pub(super) fn end_edges(
     u_m: &Q,
     map: &VisibilityMap,
 ) -> Result<Vec<ShadowEdge>, ShadowError> {
-    end_edges_of(scene, light, end, other, u_m, map, |_| true)
+    end_edges_of(scene, light, end, other, u_m, map, Only::all())
 }
 
 /// [`end_edges`] of the map edges some of whose scene edges pass `keep` only.
@@ -121,14 +121,14 @@ pub(super) fn end_edges_of(
     other: &[Q; 3],
     u_m: &Q,
     map: &VisibilityMap,
-    keep: impl Fn(usize) -> bool,
+    only: Only<impl Fn(EdgeId) -> bool, impl Fn(PolygonId) -> bool>,
 ) -> Result<Vec<ShadowEdge>, ShadowError> {
     let w = vec3::sub(other, end);
     let eye = [0, 1, 2].map(|k| end[k].clone() + u_m.clone() * w[k].clone());
     // L(u) = end + u w
     let l: PVec = [0, 1, 2].map(|k| Poly::linear(end[k].clone(), w[k].clone()));
     let mut out = Vec::new();
-    for mut se in shadow_edges_of(scene, light, &eye, map, keep)? {
+    for mut se in shadow_edges_of(scene, light, &eye, map, only)? {
         let me = &map.edges[se.map_edge];
         let mut dirs: Vec<PVec> = Vec::with_capacity(2);
         let mut ends: Vec<Point3<Q>> = Vec::with_capacity(2);

@@ -57,8 +57,8 @@
 use super::closing::{closing_edges, gap_pairs};
 use super::contact::{ContactEdge, ContactPieces};
 use super::limit::{end_edges, end_edges_of, trace_limit};
-use super::point::{shadow_edges, ShadowEdge};
-use super::seam::free_parts;
+use super::point::{shadow_edges, Only, ShadowEdge};
+use super::seam::free_parts_among;
 use super::touch::{crossed_polygons, touch_points, uncovered, TouchEdge};
 use super::ShadowError;
 use crate::kernel::{
@@ -68,7 +68,7 @@ use crate::kernel::{
 use crate::num::{cmp_surds, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
 use crate::visibility::{
-    critical_points_sweep, rational_between, CriticalKind, CriticalPoint, CriticalStats,
+    critical_points_sweep_maps, rational_between, CriticalKind, CriticalPoint, CriticalStats,
     VertexKind, View, VisibilityMap,
 };
 use std::cmp::Ordering;
@@ -254,6 +254,12 @@ pub struct LinearStats {
     /// Contact shadow edges ([`ContactEdge`]); none computed when no scene edge lies in the
     /// plane of another polygon.
     pub contact: usize,
+    /// Visibility maps built after the critical-point search (at the intervals' rational
+    /// parameters the sweep did not use, and at the planar critical points); the sweep's own
+    /// are counted in [`CriticalStats::maps`].
+    pub maps_built: usize,
+    /// Intervals whose map is the sweep's, built at the same parameter and not again.
+    pub maps_reused: usize,
 }
 
 /// Everything computed for one linear light.
@@ -550,7 +556,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         )));
     };
     let (a, b) = (pa.coords().clone(), pb.coords().clone());
-    let (critical, critical_stats) = critical_points_sweep(scene, pa, pb);
+    let (critical, critical_stats, mut sweep_maps) = critical_points_sweep_maps(scene, pa, pb);
     let zero = Surd::rational(Q::zero());
     let one = Surd::rational(Q::one());
     // Bounds 0 < t1 < ... < tk < 1 with the events at each.
@@ -639,12 +645,39 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         .collect();
     let in_pair = &in_pair;
     let keep_at = |j: usize| move |e: EdgeId| in_pair.get(&j).is_none_or(|v| v[e]);
+    // at a crossing that is nothing else, only the crossed receivers' limits are used
+    let crossed_only: BTreeMap<usize, &[PolygonId]> = crossed
+        .iter()
+        .filter(|(j, _)| !gaps.contains_key(j) && touch_at(&bounds[**j].0).is_none())
+        .map(|(&j, across)| (j, across.as_slice()))
+        .collect();
+    let crossed_only = &crossed_only;
+    let only_at = |j: usize| Only {
+        edges: keep_at(j),
+        on: move |p: PolygonId| {
+            crossed_only
+                .get(&j)
+                .is_none_or(|across| across.binary_search(&p).is_ok())
+        },
+    };
     let mut limits: BTreeMap<usize, [Vec<ShadowEdge>; 2]> = BTreeMap::new();
-    let mut contact = ContactPieces::new(scene);
+    // the polygons whose plane holds each edge (contact candidates, seams)
+    let holding = scene.planes_holding_edges();
+    let mut contact = ContactPieces::new(scene, &holding);
     for i in 0..bounds.len() - 1 {
         let m = rational_between(&bounds[i].0, &bounds[i + 1].0);
         let eye = lerp_q(&a, &b, &m);
-        let map = VisibilityMap::build(scene, &eye)?;
+        // the sweep's map at the same parameter when it built one (the same map)
+        let map = match sweep_maps.iter().position(|(q, _)| *q == m) {
+            Some(k) => {
+                stats.maps_reused += 1;
+                sweep_maps.swap_remove(k).1
+            }
+            None => {
+                stats.maps_built += 1;
+                VisibilityMap::build(scene, &eye)?
+            }
+        };
         if let Some(c) = contact.as_mut() {
             c.add_interval(
                 scene,
@@ -667,7 +700,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
             let u = Q::one() - m.clone() / t0.clone();
             let end = lerp_q(&a, &b, &t0);
             limits.entry(i + 1).or_default()[0] =
-                end_edges_of(scene, light, &end, &a, &u, &map, keep_at(i + 1))?;
+                end_edges_of(scene, light, &end, &a, &u, &map, only_at(i + 1))?;
         }
         if i > 0 && one_sided(i) {
             // the part after t0: the eye moves to L(t0) from b
@@ -675,7 +708,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
             let u = (m.clone() - t0.clone()) / (Q::one() - t0.clone());
             let end = lerp_q(&a, &b, &t0);
             limits.entry(i).or_default()[1] =
-                end_edges_of(scene, light, &end, &b, &u, &map, keep_at(i))?;
+                end_edges_of(scene, light, &end, &b, &u, &map, only_at(i))?;
         }
         let view = View::new(scene, &eye);
         let now = casters(scene, &light_line, &map, &view, &eye, &mut stats);
@@ -765,11 +798,12 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     // the parts of edges lying on another solid (seams of touching solids) are never
     // partners; decided once per scene edge, not per shadow edge
     let free: Vec<Vec<[Q; 2]>> = (0..scene.edges.len())
-        .map(|e| free_parts(scene, e))
+        .map(|e| free_parts_among(scene, e, &holding[e]))
         .collect();
     for (&j, planes) in &planes_at {
         let t = bounds[j].0.as_rational().expect("rational");
         let eye = lerp_q(&a, &b, t);
+        stats.maps_built += 1;
         let map = VisibilityMap::build(scene, &eye)?;
         for se in shadow_edges(scene, light, &eye, &map)? {
             planar.extend(planar_pieces(scene, &eye, t, &se, &free, planes));

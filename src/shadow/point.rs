@@ -48,17 +48,35 @@ pub fn shadow_edges(
     eye: &[Q; 3],
     map: &VisibilityMap,
 ) -> Result<Vec<ShadowEdge>, ShadowError> {
-    shadow_edges_of(scene, light, eye, map, |_| true)
+    shadow_edges_of(scene, light, eye, map, Only::all())
 }
 
-/// [`shadow_edges`] of the map edges some of whose scene edges pass `keep` only.
+/// Which shadow edges to cast: those of map edges some of whose scene edges pass `edges`, on
+/// receivers that pass `on`.
+pub(super) struct Only<E, P> {
+    pub(super) edges: E,
+    pub(super) on: P,
+}
+
+impl Only<fn(EdgeId) -> bool, fn(PolygonId) -> bool> {
+    /// Every shadow edge.
+    pub(super) fn all() -> Self {
+        Only {
+            edges: |_| true,
+            on: |_| true,
+        }
+    }
+}
+
+/// [`shadow_edges`], of the edges `only` keeps.
 pub(super) fn shadow_edges_of(
     scene: &Scene,
     light: usize,
     eye: &[Q; 3],
     map: &VisibilityMap,
-    keep: impl Fn(EdgeId) -> bool,
+    only: Only<impl Fn(EdgeId) -> bool, impl Fn(PolygonId) -> bool>,
 ) -> Result<Vec<ShadowEdge>, ShadowError> {
+    let Only { edges: keep, on } = only;
     let view = View::new(scene, eye);
     let mut out = Vec::new();
     for (mi, me) in map.edges.iter().enumerate() {
@@ -73,7 +91,7 @@ pub(super) fn shadow_edges_of(
             };
             for &r in far
                 .iter()
-                .filter(|r| !near.contains(r) && view.is_front(**r))
+                .filter(|r| on(**r) && !near.contains(r) && view.is_front(**r))
             {
                 let owns = |c: PolygonId| {
                     me.curves

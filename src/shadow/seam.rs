@@ -6,7 +6,7 @@
 
 use crate::kernel::{point_in_polygon_3d, vec3, Containment};
 use crate::num::{ExactRing, Ring, Q};
-use crate::scene::{EdgeId, Scene};
+use crate::scene::{EdgeId, PolygonId, Scene};
 
 /// The parts of edge `e` that lie on no polygon of another solid (closed polygons), as
 /// parameter intervals `[r0, r1]` of positive length along `a → b`, in order: `[[0, 1]]` for
@@ -44,6 +44,15 @@ use crate::scene::{EdgeId, Scene};
 /// assert_eq!(zs, [Q::from_i64(1), Q::from_i64(2)]);
 /// ```
 pub fn free_parts(scene: &Scene, e: EdgeId) -> Vec<[Q; 2]> {
+    let holding: Vec<PolygonId> = (0..scene.polygons.len())
+        .filter(|&i| scene.edge_in_plane(e, i))
+        .collect();
+    free_parts_among(scene, e, &holding)
+}
+
+/// [`free_parts`], given the polygons whose plane holds the edge
+/// ([`Scene::planes_holding_edges`]).
+pub(super) fn free_parts_among(scene: &Scene, e: EdgeId, holding: &[PolygonId]) -> Vec<[Q; 2]> {
     let ed = &scene.edges[e];
     let own = scene.polygons[ed.polygons[0]].solid;
     let (p, q) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
@@ -51,8 +60,10 @@ pub fn free_parts(scene: &Scene, e: EdgeId) -> Vec<[Q; 2]> {
     let dd = vec3::dot(&d, &d);
     let at = |r: &Q| [0, 1, 2].map(|k| p[k].clone() + r.clone() * d[k].clone());
     // the polygons of other solids whose plane holds the edge, with their points
-    let others: Vec<(usize, Vec<_>)> = (0..scene.polygons.len())
-        .filter(|&i| scene.polygons[i].solid != own && scene.edge_in_plane(e, i))
+    let others: Vec<(usize, Vec<_>)> = holding
+        .iter()
+        .copied()
+        .filter(|&i| scene.polygons[i].solid != own)
         .map(|i| (i, scene.polygon_points(i).collect()))
         .collect();
     if others.is_empty() {

@@ -24,7 +24,7 @@ pub use critical::{critical_points, rational_between, CriticalKind, CriticalPoin
 pub use frame::{Frame, SectorId};
 pub use map::{MapEdge, MapVertex, VertexKind, VisibilityMap};
 pub use sector::{Curve, Label, Sector};
-pub use sweep::critical_points_sweep;
+pub use sweep::{critical_points_sweep, critical_points_sweep_maps, SweepMaps};
 pub use view::View;
 
 /// Why a visibility map could not be built.

@@ -8,10 +8,13 @@
 //! (when a contact is an edge's endpoint the event is an EV event of that vertex). `e3` may be
 //! hidden on one side (it emerges through the crossing). So every EEE event at `s` is a
 //! candidate of the map on either side of `s`, as long as no other event lies in between: an
-//! apparent vertex of that map with **any** third edge. EV events are taken from every
-//! vertex–edge pair of the scene, as in the brute force: a vertex emerging from behind a
-//! contour is in no map before it appears. Each candidate is evaluated once, with the brute
-//! force's exact tests ([`ev_points`], [`eee_candidates`]).
+//! apparent vertex of that map with **any** third edge. EV events are taken from the
+//! vertex–edge pairs of the scene, as in the brute force: a vertex emerging from behind a
+//! contour is in no map before it appears. "Any" edge and "every" pair are narrowed by
+//! [`Reach`](super::reach): only edges that a line of the candidate's kind through the light
+//! can meet (a bounding-volume tree queried with pencils of planes, proven in interval
+//! arithmetic), which drops no pair or triple with a candidate. Each candidate is evaluated
+//! once, with the brute force's exact tests ([`ev_points_reached`], [`eee_candidates`]).
 //!
 //! Hence an interval `(lo, hi)` whose map at an interior rational has no candidate strictly
 //! inside holds no event: the event nearest to that parameter would be one. The sweep keeps a
@@ -24,8 +27,9 @@
 //! lattice scenes included; at an event the kinds listed are the candidates found (the brute
 //! force may list more coincident EEE generators).
 //!
-//! Cost: `O(V·E)` EV pairs once, and one quadratic per scene edge for each distinct apparent
-//! vertex met — instead of `O(E³)` triples.
+//! Cost: a tree query per vertex (EV partners) and per distinct apparent vertex met (third
+//! edges), one quadratic per edge they return — instead of `O(V·E)` pairs and `O(E³)`
+//! triples. The statistics count the pairs and triples the filters keep.
 
 use super::critical::{
     eee_candidates, ev_points_reached, face_points, keep_changes, rational_between, sort_points,
@@ -86,7 +90,24 @@ pub fn critical_points_sweep(
     a: &Point3<Q>,
     b: &Point3<Q>,
 ) -> (Vec<CriticalPoint>, CriticalStats) {
+    let (cps, st, _) = critical_points_sweep_maps(scene, a, b);
+    (cps, st)
+}
+
+/// The maps a sweep built, by the parameter of their light point (each once).
+pub type SweepMaps = Vec<(Q, VisibilityMap)>;
+
+/// [`critical_points_sweep`], with the visibility maps it built (at the rational parameters
+/// it chose between candidates), for callers that need maps along the light
+/// (`shadow::linear` takes those at its own interval parameters instead of building them
+/// again).
+pub fn critical_points_sweep_maps(
+    scene: &Scene,
+    a: &Point3<Q>,
+    b: &Point3<Q>,
+) -> (Vec<CriticalPoint>, CriticalStats, SweepMaps) {
     let mut st = CriticalStats::default();
+    let mut maps: SweepMaps = Vec::new();
     let l = LightSeg::new(a, b);
     let zero = Surd::rational(Q::from_i64_exact(0));
     let one = Surd::rational(Q::from_i64_exact(1));
@@ -145,6 +166,9 @@ pub fn critical_points_sweep(
                 }
             }
         }
+        if let Ok(map) = map {
+            maps.push((m, map));
+        }
         // every candidate known so far splits the interval (EV ones included)
         split.extend(
             cands
@@ -191,5 +215,5 @@ pub fn critical_points_sweep(
             sig_near(t, true) != sig_near(t, false)
         }
     });
-    (out, st)
+    (out, st, maps)
 }
