@@ -45,6 +45,8 @@ pub struct Family {
     /// What it is made of.
     pub about: &'static str,
     cases: CaseKind,
+    /// At most this many cases in any run.
+    most: usize,
 }
 
 #[derive(Clone, Copy)]
@@ -59,46 +61,55 @@ pub const FAMILIES: &[Family] = &[
         name: "grid-boxes",
         about: "lattice boxes touching on the floor, lattice point lights",
         cases: CaseKind::Scenes(|| generators::grid_boxes().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "stacked-boxes",
         about: "columns of boxes face to face",
         cases: CaseKind::Scenes(|| generators::stacked_boxes().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "touching-laminae",
         about: "coplanar and touching rectangles",
         cases: CaseKind::Scenes(|| generators::touching_laminae().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "degenerate-lights",
         about: "point lights at vertices, on edges, in polygon planes",
         cases: CaseKind::Scenes(|| generators::degenerate_lights().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "decimal-boxes",
         about: "grid-boxes scaled by 1/10: decimal coordinates that are not doubles",
         cases: CaseKind::Scenes(|| generators::decimal_boxes().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "linear-lights",
         about: "linear lights along, above and across box edges",
         cases: CaseKind::Scenes(|| generators::linear_lights().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "mirrored-boxes",
         about: "boxes mirrored in a linear light's plane: coincident critical points",
         cases: CaseKind::Scenes(|| generators::mirrored_boxes().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "regulus-light",
         about: "a linear light and triangle edges on one regulus",
         cases: CaseKind::Scenes(|| generators::regulus_light().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "generic",
         about: "random boxes and a triangle at coordinates n/97, generic lights",
         cases: CaseKind::Scenes(|| generators::generic_scene().boxed()),
+        most: usize::MAX,
     },
     Family {
         name: "generic-solids",
@@ -111,16 +122,21 @@ pub const FAMILIES: &[Family] = &[
             ]
             .boxed()
         }),
+        most: usize::MAX,
     },
     Family {
         name: "skewed-sticks",
         about: "thin skewed sticks under a long generic linear light: EEE events, conics, traces across fields",
         cases: CaseKind::Scenes(|| generators::skewed_sticks().boxed()),
+        // the exact-num report of a case takes up to minutes (counted faces with
+        // algebraic vertices in pure-Rust arithmetic)
+        most: 4,
     },
     Family {
         name: "regulus",
         about: "four segments on one regulus: lines through four segments (kernel)",
         cases: CaseKind::Regulus,
+        most: usize::MAX,
     },
 ];
 
@@ -485,8 +501,9 @@ pub fn run(opts: &AccuracyOptions) -> Result<Vec<Row>, AccuracyError> {
     );
     let mut rows = Vec::new();
     for fam in families {
-        let cases = draw_family(fam.name, opts.cases)?;
-        if cases.is_empty() && opts.cases > 0 {
+        let n = opts.cases.min(fam.most);
+        let cases = draw_family(fam.name, n)?;
+        if cases.is_empty() && n > 0 {
             return Err(AccuracyError::NoCases(fam.name));
         }
         #[cfg(all(feature = "exact-num", feature = "rug"))]
