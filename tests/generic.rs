@@ -259,7 +259,9 @@ fn generic_solids_on_lattice_boxes_pass_the_oracles() {
 /// ```
 ///
 /// `PENUMBRA_GENERIC_FROM=k` checks only the cases from `k` on (the same scenes: every draw is
-/// still made), so the run can be split over cores or sessions.
+/// still made), so the run can be split over cores or sessions; `PENUMBRA_GENERIC_SAMPLES=n`
+/// sets the random points per counted receiver (default 20; the oracles' exact
+/// backprojections at them are most of the run's time).
 #[test]
 #[ignore]
 fn campaign() {
@@ -274,7 +276,8 @@ fn campaign() {
         var("PENUMBRA_GENERIC_SEED", 2026),
     );
     let from = (var("PENUMBRA_GENERIC_FROM", 0) as usize).min(draws);
-    let t = family_range_through_the_oracles("all", from..draws, seed, 20);
+    let samples = var("PENUMBRA_GENERIC_SAMPLES", 20) as usize;
+    let t = family_range_through_the_oracles("all", from..draws, seed, samples);
     assert_eq!(t.scenes, draws - from);
 }
 
