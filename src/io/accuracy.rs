@@ -128,9 +128,9 @@ pub const FAMILIES: &[Family] = &[
         name: "skewed-sticks",
         about: "thin skewed sticks under a long generic linear light: EEE events, conics, traces across fields",
         cases: CaseKind::Scenes(|| generators::skewed_sticks().boxed()),
-        // the exact-num report of a case takes up to minutes (counted faces with
-        // algebraic vertices in pure-Rust arithmetic)
-        most: 4,
+        // the exact-num report of a case takes from seconds to many minutes (point location
+        // in counted faces with algebraic vertices, in pure-Rust arithmetic)
+        most: 2,
     },
     Family {
         name: "regulus",

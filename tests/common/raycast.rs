@@ -63,14 +63,44 @@ pub fn blocked(scene: &Scene, x: &[Q; 3], light: &[Q; 3]) -> bool {
         return true;
     }
     let d = vec3::sub(light, x);
+    let boxes = solid_boxes(scene);
     for (n, den) in [(1, 3), (1, 2), (2, 3)] {
         let t = Q::from_ratio(n, den);
         let m = [0, 1, 2].map(|k| x[k].clone() + t.clone() * d[k].clone());
-        if in_union_interior(scene, &m, &d) {
+        // a point outside every solid's closed bounding box is in no solid's interior
+        let near = boxes
+            .iter()
+            .any(|(lo, hi)| (0..3).all(|k| lo[k] <= m[k] && m[k] <= hi[k]));
+        if near && in_union_interior(scene, &m, &d) {
             return true;
         }
     }
     false
+}
+
+/// The exact bounding box of every closed solid (laminae have no interior).
+fn solid_boxes(scene: &Scene) -> Vec<([Q; 3], [Q; 3])> {
+    use penumbra::scene::SolidKind;
+    scene
+        .solids
+        .iter()
+        .filter(|s| s.kind != SolidKind::Lamina)
+        .map(|s| {
+            let mut vs = s.vertices.clone().map(|v| scene.vertices[v].coords());
+            let first = vs.next().expect("a solid has vertices").clone();
+            vs.fold((first.clone(), first), |(mut lo, mut hi), c| {
+                for k in 0..3 {
+                    if c[k] < lo[k] {
+                        lo[k] = c[k].clone();
+                    }
+                    if c[k] > hi[k] {
+                        hi[k] = c[k].clone();
+                    }
+                }
+                (lo, hi)
+            })
+        })
+        .collect()
 }
 
 /// Whether `m` lies in the interior of the union of the scene's closed solids, given that
