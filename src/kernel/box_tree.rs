@@ -208,7 +208,8 @@ enum Node {
 /// use penumbra::num::Interval;
 /// let unit = |x: f64| -> Box3 { [Interval::new(x, x + 1.0), Interval::new(0.0, 1.0), Interval::new(0.0, 1.0)] };
 /// let tree = BoxTree::new((0..100).map(|i| unit(2.0 * i as f64)).collect());
-/// let q = unit(9.5);
+/// // x from 8.5 to 10.5: the boxes [8, 9] and [10, 11]
+/// let q = [Interval::new(8.5, 10.5), Interval::new(0.0, 1.0), Interval::new(0.0, 1.0)];
 /// assert_eq!(tree.query(|b| boxes_meet(b, &q)), vec![4, 5]);
 /// ```
 #[derive(Clone, Debug)]
@@ -308,5 +309,121 @@ impl BoxTree {
         }
         out.sort_unstable();
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::num::{ExactRing, RationalBackend, Ring, Q};
+
+    /// A small deterministic generator (the tests draw the same cases everywhere).
+    struct Lcg(u64);
+    impl Lcg {
+        fn int(&mut self, lo: i64, hi: i64) -> i64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            lo + ((self.0 >> 33) % (hi - lo + 1) as u64) as i64
+        }
+        fn point(&mut self) -> [i64; 3] {
+            [0, 1, 2].map(|_| self.int(-20, 20))
+        }
+    }
+
+    fn iv(p: [i64; 3]) -> [Interval; 3] {
+        p.map(|c| Interval::point(c as f64))
+    }
+
+    fn random_box(r: &mut Lcg) -> Box3 {
+        let (a, b) = (r.point(), r.point());
+        [0, 1, 2].map(|k| Interval::new(a[k].min(b[k]) as f64, a[k].max(b[k]) as f64))
+    }
+
+    #[test]
+    fn queries_return_what_testing_every_box_returns() {
+        let mut r = Lcg(7);
+        let boxes: Vec<Box3> = (0..300).map(|_| random_box(&mut r)).collect();
+        let tree = BoxTree::new(boxes.clone());
+        for _ in 0..200 {
+            let q = random_box(&mut r);
+            let direct: Vec<usize> = (0..boxes.len())
+                .filter(|&i| boxes_meet(&boxes[i], &q))
+                .collect();
+            assert_eq!(tree.query(|b| boxes_meet(b, &q)), direct);
+        }
+    }
+
+    /// A segment's points at `s = k / 64` (exact in f64 for integer ends) inside a box: the
+    /// test must not call it a miss.
+    #[test]
+    fn segments_are_never_wrongly_missed() {
+        let mut r = Lcg(11);
+        let mut hits = 0;
+        for _ in 0..3000 {
+            let (p0, p1, b) = (r.point(), r.point(), random_box(&mut r));
+            let inside = (0..=64).any(|k| {
+                let s = k as f64 / 64.0;
+                (0..3).all(|c| {
+                    let x = p0[c] as f64 + s * (p1[c] - p0[c]) as f64;
+                    b[c].lo() <= x && x <= b[c].hi()
+                })
+            });
+            if inside {
+                hits += 1;
+                assert!(
+                    segment_meets_box(&iv(p0), &iv(p1), &b),
+                    "{p0:?} {p1:?} {b:?}"
+                );
+            }
+        }
+        assert!(hits > 100, "{hits} segments meeting their box");
+    }
+
+    /// Where the family "misses" points, the exact value of every plane of the family at
+    /// them, at `s = k / 16`, is nonzero and of one sign.
+    #[test]
+    fn misses_only_what_no_plane_meets() {
+        let mut r = Lcg(13);
+        let q = |v: i64| Q::from_i64_exact(v);
+        let (mut missed, mut kept) = (0, 0);
+        for _ in 0..2000 {
+            let (p, w, a, u) = (r.point(), r.point(), r.point(), r.point());
+            let f = PlaneFamily::pencil(&iv(p), &iv(w), &iv(a), &iv(u));
+            let pts = [r.point(), r.point()];
+            if !f.misses(&pts.map(iv), [Interval::ZERO, Interval::ONE]) {
+                kept += 1;
+                continue;
+            }
+            missed += 1;
+            // f_s(x) = (w × (a + s u − p)) · (x − p), exactly
+            let signs: Vec<_> = (0..=16)
+                .flat_map(|k| {
+                    let s = Q::from_ratio(k, 16);
+                    pts.iter()
+                        .map(|x| {
+                            let m = [0, 1, 2].map(|c| q(a[c]) + s.clone() * q(u[c]) - q(p[c]));
+                            let n = [
+                                q(w[1]) * m[2].clone() - q(w[2]) * m[1].clone(),
+                                q(w[2]) * m[0].clone() - q(w[0]) * m[2].clone(),
+                                q(w[0]) * m[1].clone() - q(w[1]) * m[0].clone(),
+                            ];
+                            let v = (0..3)
+                                .map(|c| n[c].clone() * q(x[c] - p[c]))
+                                .fold(Q::zero(), |acc, t| acc + t);
+                            v.exact_sign()
+                        })
+                        .collect::<Vec<_>>()
+                })
+                .collect();
+            assert!(
+                signs
+                    .iter()
+                    .all(|g| *g == signs[0] && *g != crate::num::Sign::Zero),
+                "{p:?} {w:?} {a:?} {u:?} {pts:?}"
+            );
+        }
+        assert!(missed > 100 && kept > 100, "{missed} missed, {kept} kept");
     }
 }
