@@ -7,6 +7,7 @@
 //! a superset of the objects that meet what is asked: the exact tests that follow decide, and
 //! filtering changes no result (`visibility::reach`, `visibility::sweep`).
 
+use crate::kernel::vec3::{cross, dot, sub};
 use crate::num::{Interval, Ring, Sign};
 
 /// An axis-aligned box: one closed interval per axis.
@@ -88,22 +89,6 @@ pub fn corners(b: &Box3) -> [[Interval; 3]; 8] {
             Interval::point(v)
         })
     })
-}
-
-fn dot(a: &[Interval; 3], b: &[Interval; 3]) -> Interval {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: &[Interval; 3], b: &[Interval; 3]) -> [Interval; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn sub(a: &[Interval; 3], b: &[Interval; 3]) -> [Interval; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// The planes `f_s(x) = (n0 + s n1) · x + (c0 + s c1) = 0` for `s` in an interval: a single

@@ -25,6 +25,7 @@ use super::critical::LightSeg;
 use crate::kernel::box_tree::{
     boxes_meet, enclosing_box, segment_meets_box, Box3, BoxTree, PlaneFamily,
 };
+use crate::kernel::vec3::{cross, sub};
 use crate::num::{Interval, RationalBackend, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 
@@ -36,18 +37,6 @@ pub(super) fn interval(q: &Q) -> Interval {
 
 fn point(c: &[Q; 3]) -> [Interval; 3] {
     [0, 1, 2].map(|k| interval(&c[k]))
-}
-
-fn cross(a: &[Interval; 3], b: &[Interval; 3]) -> [Interval; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn sub(a: &[Interval; 3], b: &[Interval; 3]) -> [Interval; 3] {
-    [0, 1, 2].map(|k| a[k] - b[k])
 }
 
 /// The whole light, `s ∈ [0, 1]`.
@@ -67,8 +56,7 @@ pub(super) struct Reach {
 impl Reach {
     /// The trees of `scene` for the light `l`.
     pub(super) fn new(scene: &Scene, l: &LightSeg) -> Reach {
-        let vertices: Vec<[Interval; 3]> =
-            scene.vertices.iter().map(|v| point(v.coords())).collect();
+        let vertices: Vec<[Interval; 3]> = scene.vertices.iter().map(|v| v.enclose()).collect();
         let ends: Vec<[VertexId; 2]> = scene.edges.iter().map(|e| [e.a, e.b]).collect();
         let hull = |vs: &mut dyn Iterator<Item = VertexId>| -> Box3 {
             let pts: Vec<[Interval; 3]> = vs.map(|v| vertices[v]).collect();
