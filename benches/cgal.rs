@@ -122,7 +122,10 @@ fn arrangements(c: &mut Criterion) {
         let sets: Vec<Vec<[P; 2]>> = sh
             .receivers
             .iter()
-            .map(|r| r.input_segments(&scene, &sh.edges))
+            .map(|r| {
+                r.input_segments(&scene, &sh.edges, &sh.linear)
+                    .expect("segments")
+            })
             .collect();
         let total: usize = sets.iter().map(Vec::len).sum();
         for s in &sets {
@@ -156,7 +159,7 @@ fn arrangements(c: &mut Criterion) {
 fn conic_arrangements(c: &mut Criterion) {
     use penumbra::arrangement::{CurveArrangement, CurveOptions, ParamCurve};
     use penumbra::scene::grid::{box_stack_linear_benchmark, boxes_under_linear_light};
-    use penumbra::shadow::{linear_light_shadows, linear_receivers, LinearArrangement};
+    use penumbra::shadow::{scene_shadows, Options};
     let mut g = c.benchmark_group("cgal/conic_arrangements");
     g.sample_size(10)
         .measurement_time(Duration::from_secs(5))
@@ -177,19 +180,20 @@ fn conic_arrangements(c: &mut Criterion) {
     ];
     let opts = CurveOptions { x_monotone: true };
     for (name, scene) in &scenes {
-        let l = linear_light_shadows(scene, 0).unwrap();
+        let sh = scene_shadows(scene, &Options::default()).unwrap();
         let mut sets: Vec<Vec<ParamCurve>> = Vec::new();
         let mut failed = 0;
-        for r in linear_receivers(scene, std::slice::from_ref(&l)) {
-            if !matches!(r.outcome, LinearArrangement::Counted { .. }) {
+        for r in &sh.receivers {
+            if r.arrangement.curve_faces().is_none() {
                 continue;
             }
-            let curves = r.curves(scene, std::slice::from_ref(&l)).unwrap();
-            if !curves.points.is_empty() {
-                continue;
-            }
-            match cg::compare_conic(&curves.curves) {
-                Ok(_) => sets.push(curves.curves),
+            let pieces = r.pieces(scene, &sh.edges, &sh.linear).unwrap();
+            let curves: Option<Vec<ParamCurve>> = pieces.iter().map(|p| p.as_curve()).collect();
+            let Some(curves) = curves else {
+                continue; // isolated points: not taken by CGAL's conic traits here
+            };
+            match cg::compare_conic(&curves) {
+                Ok(_) => sets.push(curves),
                 Err(e) if e.starts_with("CGAL") => failed += 1,
                 Err(e) => panic!("{name}: {e}"),
             }
@@ -260,7 +264,7 @@ fn shadows(c: &mut Criterion) {
         let mut compared = 0;
         for (r, rec) in sh.receivers.iter().enumerate() {
             if let Some(awg) = cg::awg_lit_region(&scene, eye.coords(), r).unwrap() {
-                assert_eq!(Region::lit(rec, 0), awg, "receiver {r}");
+                assert_eq!(Region::lit(rec, 0).expect("segments"), awg, "receiver {r}");
                 compared += 1;
             }
         }

@@ -155,14 +155,18 @@ fn check_rows(rows: &[penumbra::io::accuracy::Row], cases: usize) {
     }
 }
 
-/// The generic family has coordinates `n/97`, which are not doubles: the four corners of a
-/// box face are exactly coplanar, their nearest doubles in general are not, so plain f64
-/// takes wrong decisions there (found by the benchmark: most generic cases fail in f64).
+/// Generic solids on lattice boxes have rational coordinates that are not doubles: the
+/// corners of a face are exactly coplanar, their nearest doubles in general are not, so plain
+/// f64 takes wrong decisions there — wrong answers in a release build as in a debug one
+/// (`docs/bench/accuracy.md`: 17 of 40 cases). (The `generic` family's coordinates `n/97`
+/// are not doubles either, but there the release build's f64 answers happen to survive:
+/// 0 of 40 wrong; only a debug build's extra consistency checks catch its contradictions, so
+/// that family proves nothing about f64 in every build.)
 #[test]
 fn f64_goes_wrong_on_coordinates_that_are_not_doubles() {
     let rows = run(&AccuracyOptions {
         cases: 4,
-        families: Some(vec!["generic".into()]),
+        families: Some(vec!["generic-solids".into()]),
     })
     .expect("benchmark");
     let f64_row = rows.iter().find(|r| r.mode == "f64").expect("f64 row");

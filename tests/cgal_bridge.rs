@@ -237,8 +237,10 @@ fn receiver_arrangements_agree_with_cgal() {
     for (name, scene) in scenes() {
         let s = point_light_shadows(&scene, &Options::default()).unwrap();
         for (r, rec) in s.receivers.iter().enumerate() {
-            let segs = rec.input_segments(&scene, &s.edges);
-            let ours = ArrangementSummary::of(&rec.arrangement);
+            let segs = rec
+                .input_segments(&scene, &s.edges, &s.linear)
+                .expect("segments");
+            let ours = ArrangementSummary::of(rec.arrangement.segments().expect("segments"));
             assert_eq!(
                 ours,
                 ArrangementSummary::of(&Arrangement::build(&segs, &[]))
@@ -262,8 +264,12 @@ fn linear_scenes() -> Vec<(String, Scene)> {
     let mut scenes: Vec<(String, Scene)> = Vec::new();
     for d in penumbra::io::demo::DEMOS {
         let scene = Scene::from_json_str(d.json, Path::new(".")).unwrap();
-        if matches!(scene.lights.as_slice(), [Light::Linear(_)]) {
+        if let [Light::Linear(_)] = scene.lights.as_slice() {
+            // and with point lights at an end (its edges overlap the end's limit edges) and
+            // at the middle: one arrangement per receiver for lights of both kinds
+            let (mixed, _) = crate::linear_arrangement::with_point_lights(d.json);
             scenes.push((d.name.to_string(), scene));
+            scenes.push((format!("{} with point lights", d.name), mixed));
         }
     }
     let mut runner = TestRunner::new_with_rng(
@@ -283,12 +289,14 @@ fn linear_scenes() -> Vec<(String, Scene)> {
 #[test]
 fn linear_receiver_arrangements_agree_with_cgal() {
     let scenes = linear_scenes();
-    let (mut compared, mut overlapping, mut planar_overlaps) = (0, 0, 0);
+    let (mut compared, mut overlapping, mut planar_overlaps, mut mixed_overlaps) = (0, 0, 0, 0);
     for (name, scene) in &scenes {
         let s = penumbra::shadow::scene_shadows(scene, &Options::default()).unwrap();
-        for lr in &s.linear_receivers {
-            let (Some(arr), Some(segs)) = (lr.arrangement(), lr.input_segments(scene, &s.linear))
-            else {
+        for lr in crate::linear_arrangement::with_linear(&s) {
+            let (Some(arr), Some(segs)) = (
+                lr.arrangement.segments(),
+                lr.input_segments(scene, &s.edges, &s.linear),
+            ) else {
                 continue;
             };
             let ours = ArrangementSummary::of(arr);
@@ -297,28 +305,35 @@ fn linear_receiver_arrangements_agree_with_cgal() {
                 panic!("{name}, receiver {}: {d}", lr.polygon);
             }
             compared += 1;
-            let penumbra::shadow::LinearArrangement::Built { n_boundary, .. } = lr.outcome else {
-                unreachable!("built")
-            };
+            let first_linear = lr.n_boundary + lr.shadow.len();
             let planar = |c: u32| {
-                (c as usize) >= n_boundary
+                (c as usize) >= first_linear
                     && matches!(
-                        lr.edges[c as usize - n_boundary],
+                        lr.linear[c as usize - first_linear],
                         penumbra::shadow::LinearEdgeRef::Planar { .. }
                     )
             };
+            let point = |c: u32| (lr.n_boundary..first_linear).contains(&(c as usize));
             for e in 0..arr.num_edges() {
                 let cs = arr.edge_curves(e);
                 if cs.len() > 1 {
                     overlapping += 1;
                     planar_overlaps += cs.iter().any(|&c| planar(c)) as usize;
+                    mixed_overlaps += (cs.iter().any(|&c| point(c))
+                        && cs.iter().any(|&c| c as usize >= first_linear))
+                        as usize;
                 }
             }
         }
     }
     eprintln!(
         "{compared} linear receiver arrangements, {overlapping} overlapping edges, \
-         {planar_overlaps} with a planar critical edge"
+         {planar_overlaps} with a planar critical edge, {mixed_overlaps} of a point and a \
+         linear light's edges"
+    );
+    assert!(
+        mixed_overlaps > 0,
+        "no overlap of a point light's and a linear light's edges"
     );
     assert!(compared >= 30, "only {compared} arrangements compared");
     assert!(overlapping > 0, "no overlapping shadow edges compared");
@@ -340,7 +355,7 @@ fn lit_regions_equal_awg_baseline() {
                     assert!(rec.faces.iter().all(|f| !f.lights_seen.contains(&li)));
                     continue;
                 };
-                let ours = Region::lit(rec, li);
+                let ours = Region::lit(rec, li).expect("segments");
                 assert_eq!(
                     ours.area2, awg.area2,
                     "{name}: light {li}, receiver {r}: area"
@@ -529,7 +544,6 @@ fn check_against_cgal(
 #[test]
 fn counted_linear_arrangements_agree_with_cgal_conics() {
     use penumbra::arrangement::CurveArrangement;
-    use penumbra::shadow::LinearArrangement;
     use proptest::strategy::{Strategy, ValueTree};
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
     let mut scenes = linear_scenes();
@@ -559,24 +573,25 @@ fn counted_linear_arrangements_agree_with_cgal_conics() {
     let (mut counted, mut conics, mut rational, mut failed) = (0, 0, 0, 0);
     for (name, scene) in &scenes {
         let s = penumbra::shadow::scene_shadows(scene, &Options::default()).unwrap();
-        for lr in &s.linear_receivers {
-            let c = lr.curves(scene, &s.linear).expect("curves");
-            let ours = match &lr.outcome {
-                LinearArrangement::Counted { arrangement, .. } => {
+        for lr in crate::linear_arrangement::with_linear(&s) {
+            let pieces = lr.pieces(scene, &s.edges, &s.linear).expect("pieces");
+            let (curves, _, points) = crate::linear_arrangement::piece_curves(&pieces);
+            let ours = match lr.arrangement.curve_faces() {
+                Some(f) => {
                     counted += 1;
-                    arrangement.as_ref().clone()
+                    f.arrangement().clone()
                 }
-                _ => {
+                None => {
                     rational += 1;
-                    CurveArrangement::build(&c.curves, &c.points)
+                    CurveArrangement::build(&curves, &points)
                 }
             };
-            if !c.points.is_empty() {
+            if !points.is_empty() {
                 continue; // CGAL's conic traits take no isolated points here
             }
-            conics += c.curves.iter().filter(|k| k.is_conic()).count();
+            conics += curves.iter().filter(|k| k.is_conic()).count();
             let where_ = format!("{name}, receiver {}", lr.polygon);
-            failed += check_against_cgal(&where_, &c.curves, &ours) as usize;
+            failed += check_against_cgal(&where_, &curves, &ours) as usize;
         }
     }
     eprintln!(

@@ -173,10 +173,14 @@ fn linear_light_report_agrees_with_sympy() {
                 .iter()
                 .filter(|e| e.get("source").is_some())
                 .collect();
+            let n_conic = lin.iter().filter(|e| e["kind"] == "conic").count();
             assert_eq!(
-                rc["arrangement"]["omitted_shadow_edges"].as_u64().unwrap() as usize,
-                lin.len()
+                rc["arrangement"]["conic_edges"].as_u64().unwrap() as usize,
+                n_conic
             );
+            if n_conic > 0 {
+                assert_eq!(rc["arrangement"]["decided_in"], "curve parameters");
+            }
             listed += lin.len();
             conic_edges += lin.iter().filter(|e| e["kind"] == "conic").count();
             planar += lin
@@ -184,19 +188,36 @@ fn linear_light_report_agrees_with_sympy() {
                 .filter(|e| e["source"].get("planar").is_some())
                 .count();
             contact += lin.iter().filter(|e| e["source"] == "contact").count();
-            // counted receivers (conic arcs) list their faces too
-            if rc["linear_arrangement"]["counted"] == true {
-                let faces = rc["linear_faces"]
+            // every receiver lists its bounded faces, each with what it sees of every light
+            let faces = rc["faces"].as_array().expect("faces");
+            assert_eq!(
+                faces.len() as u64 + 1,
+                rc["arrangement"]["faces"].as_u64().unwrap()
+            );
+            for f in faces {
+                assert!(f["outer"].as_array().unwrap().len() >= 3);
+                assert!(f["holes"].is_array());
+                assert_eq!(f["sample_point"].as_array().unwrap().len(), 3);
+                let lights = f["lights"].as_array().unwrap();
+                assert_eq!(lights.len(), r["lights"].as_array().unwrap().len());
+                let seen: Vec<u64> = lights
+                    .iter()
+                    .filter(|e| match e["kind"].as_str().unwrap() {
+                        "point" => e["seen"] == true,
+                        "linear" => !e["parts"].as_array().unwrap().is_empty(),
+                        k => panic!("kind {k}"),
+                    })
+                    .map(|e| e["light"].as_u64().unwrap())
+                    .collect();
+                let listed_seen: Vec<u64> = f["lights_seen"]
                     .as_array()
-                    .expect("faces of a counted receiver");
-                assert_eq!(
-                    faces.len() as u64 + 1,
-                    rc["linear_arrangement"]["faces"].as_u64().unwrap()
-                );
-                for f in faces {
-                    assert!(f["outer"].as_array().unwrap().len() >= 3);
-                    assert!(f["holes"].is_array() && f["light_seen"].is_array());
-                }
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_u64().unwrap())
+                    .collect();
+                assert_eq!(seen, listed_seen);
+            }
+            if n_conic > 0 {
                 counted_faces += faces.len();
             }
             if !lin.is_empty() {

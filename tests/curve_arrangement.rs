@@ -295,7 +295,7 @@ fn cgal_segment_cases_count_as_cgal() {
 fn counted_arrangements_agree_with_sympy() {
     use crate::common::curve_oracle::sympy_counts;
     use penumbra::scene::Scene;
-    use penumbra::shadow::{scene_shadows, LinearArrangement, Options};
+    use penumbra::shadow::{scene_shadows, Options};
     use proptest::strategy::ValueTree;
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
     let [a, b] = circle_halves(q(0, 1), q(0, 1), q(1, 1));
@@ -318,19 +318,21 @@ fn counted_arrangements_agree_with_sympy() {
     let mut checked = 0;
     for scene in &scenes {
         let s = scene_shadows(scene, &Options::default()).unwrap();
-        for lr in &s.linear_receivers {
-            let LinearArrangement::Counted { arrangement, .. } = &lr.outcome else {
+        for lr in crate::linear_arrangement::with_linear(&s) {
+            if lr.arrangement.curve_faces().is_none() {
                 continue;
-            };
-            let c = lr.curves(scene, &s.linear).unwrap();
-            assert!(c.points.is_empty());
+            }
+            let pieces = lr.pieces(scene, &s.edges, &s.linear).unwrap();
+            let (curves, _, points) = crate::linear_arrangement::piece_curves(&pieces);
+            assert!(points.is_empty());
+            let arrangement = &lr.arrangement;
             let ours = (
                 arrangement.num_vertices(),
                 arrangement.num_edges(),
                 arrangement.num_faces(),
                 arrangement.max_multiplicity(),
             );
-            assert_eq!(sympy_counts(&c.curves), ours, "receiver {}", lr.polygon);
+            assert_eq!(sympy_counts(&curves), ours, "receiver {}", lr.polygon);
             checked += 1;
         }
     }

@@ -29,7 +29,8 @@ fn check(scene: &Scene) {
     )
     .expect("pipeline");
     for ra in &s.receivers {
-        ra.arrangement.map().validate().expect("receiver map valid");
+        let arr = ra.arrangement.segments().expect("point lights: segments");
+        arr.map().validate().expect("receiver map valid");
     }
     assert!(check_faces_by_ray_casting(scene, &s) > 0);
     check_map_faces(scene, &s);

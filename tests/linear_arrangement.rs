@@ -1,5 +1,5 @@
-//! The linear lights' receiver arrangements (`shadow::linear_receivers`) against the
-//! backprojection oracle (`common::backproj`: the parts of the light a point sees and what
+//! The receivers' arrangements with linear lights' edges (`ReceiverArrangement::linear`)
+//! against the backprojection oracle (`common::backproj`: the parts of the light a point sees and what
 //! delimits them, from the polygons alone): constant inside every face, different across
 //! every shadow edge; and their bookkeeping (built exactly when every edge is a rational
 //! segment, every curve present, valid planar maps).
@@ -7,13 +7,57 @@
 use crate::common;
 
 use crate::common::backproj::{backprojection, Backprojection};
-use penumbra::arrangement::{Arrangement, CurveArrangement, Location};
+use penumbra::arrangement::{Arrangement, CurveArrangement, Location, ParamCurve, Piece};
 use penumbra::kernel::{Point2, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{
-    scene_shadows, LinearArrangement, LinearEdgeRef, Options, Shadows, TraceCurve, TraceGenerator,
+    scene_shadows, FaceLight, LinearEdgeRef, Options, ReceiverArrangement, Shadows, TraceCurve,
+    TraceGenerator, VisiblePart,
 };
+
+/// The receivers holding linear lights' edges.
+pub(crate) fn with_linear(s: &Shadows) -> impl Iterator<Item = &ReceiverArrangement> {
+    s.receivers.iter().filter(|r| !r.linear.is_empty())
+}
+
+/// What bounded face `f` of `ra` sees of linear light `light` (`face_lights`).
+pub(crate) fn face_parts(
+    scene: &Scene,
+    ra: &ReceiverArrangement,
+    f: usize,
+    light: usize,
+) -> Vec<VisiblePart> {
+    let k = ra
+        .faces
+        .iter()
+        .position(|g| g.face == f)
+        .expect("a bounded face");
+    ra.face_lights(scene, k)
+        .into_iter()
+        .find_map(|l| match l {
+            FaceLight::Linear { light: i, parts } if i == light => Some(parts),
+            _ => None,
+        })
+        .expect("a linear light")
+}
+
+/// The pieces as curves of the plane (zero-length segments as points), the piece of each
+/// curve: the route that decides everything in the curves' parameters.
+pub(crate) fn piece_curves(pieces: &[Piece]) -> (Vec<ParamCurve>, Vec<usize>, Vec<Point2<Q>>) {
+    let (mut curves, mut inputs, mut points) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, p) in pieces.iter().enumerate() {
+        match (p.as_curve(), p) {
+            (Some(c), _) => {
+                curves.push(c);
+                inputs.push(i);
+            }
+            (None, Piece::Segment([a, _])) => points.push(a.clone()),
+            (None, Piece::Curve(_)) => unreachable!("a curve is a curve"),
+        }
+    }
+    (curves, inputs, points)
+}
 
 /// The linear-light demo scenes and seeded lattice scenes.
 fn scenes() -> Vec<(String, Scene)> {
@@ -126,12 +170,12 @@ fn face_points(arr: &Arrangement, f: usize, rng: &mut common::raycast::Rng) -> V
 /// sections and projecting them back to the light) against the oracle's
 /// (`common::backproj`, by candidate parameters and ray casting) at the random point `x` of
 /// face `f`: the same visible parameter intervals, exactly. And the face's own
-/// `LinearReceiver::face_light_seen` (at its sample point) has as many parts, with the same
+/// `ReceiverArrangement::face_lights` (at its sample point) has as many parts, with the same
 /// kinds of delimiters (an end of the light or not) — the parameters themselves move with the
 /// point inside a face.
 fn light_seen_agrees(
     scene: &Scene,
-    lr: &penumbra::shadow::LinearReceiver,
+    lr: &ReceiverArrangement,
     f: usize,
     x: &Point2<Q>,
     a: &[Q; 3],
@@ -145,9 +189,7 @@ fn light_seen_agrees(
         .iter()
         .position(|l| matches!(l, Light::Linear(_)))
         .expect("a linear light");
-    let face = lr
-        .face_light_seen(scene, f, light)
-        .expect("a built arrangement, a bounded face, a linear light");
+    let face = face_parts(scene, lr, f, light);
     let ends = |v: &[VisiblePart]| -> Vec<[bool; 2]> {
         v.iter()
             .map(|p| {
@@ -173,7 +215,7 @@ fn light_seen_agrees(
 /// exactly; the library's parts when they agree.
 fn parts_agree(
     scene: &Scene,
-    lr: &penumbra::shadow::LinearReceiver,
+    lr: &ReceiverArrangement,
     f: usize,
     x3: &[Q; 3],
     a: &[Q; 3],
@@ -249,14 +291,12 @@ pub(crate) fn backprojection_failure(
         &mut n.built,
         &mut n.overlaps,
     );
-    for lr in &s.linear_receivers {
-        let LinearArrangement::Built {
-            arrangement: arr,
-            n_boundary,
-        } = &lr.outcome
-        else {
+    for lr in with_linear(s) {
+        let Some(arr) = lr.arrangement.segments() else {
             continue;
         };
+        // boundary and point lights' edges come first
+        let n_boundary = &(lr.n_boundary + lr.shadow.len());
         *built += 1;
         let mut bp: Vec<Option<Backprojection>> = vec![None; arr.num_faces()];
         for (f, slot) in bp.iter_mut().enumerate().skip(1) {
@@ -288,7 +328,7 @@ pub(crate) fn backprojection_failure(
                 *overlaps += 1;
             }
             if curves.iter().all(|&c| (c as usize) < *n_boundary) {
-                continue; // the receiver's boundary only
+                continue; // the receiver's boundary or point lights' edges only
             }
             let (f1, f2) = arr.edge_faces(e);
             if f1 == 0 || f2 == 0 || f1 == f2 {
@@ -344,10 +384,10 @@ fn bookkeeping() {
             .flat_map(|l| l.endpoint_edges.iter().flatten())
             .filter(|e| e.lies_on_receiver(&scene))
             .count();
-        let listed: usize = s.linear_receivers.iter().map(|r| r.edges.len()).sum();
+        let listed: usize = s.receivers.iter().map(|r| r.linear.len()).sum();
         assert_eq!(total - inside, listed, "{name}: every edge on one receiver");
-        for lr in &s.linear_receivers {
-            let rational = lr.edges.iter().all(|e| match *e {
+        for lr in with_linear(&s) {
+            let rational = lr.linear.iter().all(|e| match *e {
                 LinearEdgeRef::Traced { light, index } => {
                     let t = &s.linear[light].traced[index];
                     matches!(t.curve, TraceCurve::Segment)
@@ -358,66 +398,73 @@ fn bookkeeping() {
                 }
                 _ => true,
             });
-            match &lr.outcome {
-                LinearArrangement::Built {
-                    arrangement,
-                    n_boundary,
-                } => {
+            assert!(
+                lr.failure.is_none(),
+                "{name}: receiver {}: {:?}",
+                lr.polygon,
+                lr.failure
+            );
+            let pieces = lr.pieces(&scene, &s.edges, &s.linear).expect("pieces");
+            assert_eq!(
+                pieces.len(),
+                lr.n_boundary + lr.shadow.len() + lr.linear.len()
+            );
+            // the same arrangement by the other route: traced edges as their maps in the
+            // light's parameter, decided by parameters, not coordinates
+            let (curves, _, points) = piece_curves(&pieces);
+            let counted = CurveArrangement::build(&curves, &points);
+            let arr = &lr.arrangement;
+            assert_eq!(
+                (
+                    counted.num_vertices(),
+                    counted.num_edges(),
+                    counted.num_faces(),
+                    counted.max_multiplicity()
+                ),
+                (
+                    arr.num_vertices(),
+                    arr.num_edges(),
+                    arr.num_faces(),
+                    arr.max_multiplicity()
+                ),
+                "{name}: receiver {}",
+                lr.polygon
+            );
+            for c in 0..pieces.len() {
+                let on_some = (0..arr.num_edges()).any(|e| arr.edge_pieces(e).contains(&c));
+                let point = matches!(&pieces[c], Piece::Segment([a, b]) if a == b);
+                assert!(on_some || point, "{name}: piece {c} missing");
+            }
+            match arr.segments() {
+                Some(arrangement) => {
                     assert!(rational, "{name}");
                     arrangement.map().validate().expect("valid planar map");
-                    let segs = lr.input_segments(&scene, &s.linear).unwrap();
-                    assert_eq!(segs.len(), n_boundary + lr.edges.len());
-                    for (c, seg) in segs.iter().enumerate() {
-                        let on_some = (0..arrangement.num_edges())
-                            .any(|e| arrangement.edge_curves(e).contains(&(c as u32)));
-                        assert!(on_some || seg[0] == seg[1], "{name}: curve {c} missing");
-                    }
+                    let segs = lr.input_segments(&scene, &s.edges, &s.linear).unwrap();
                     let rebuilt = Arrangement::build(&segs, &[]);
                     assert_eq!(rebuilt.num_faces(), arrangement.num_faces());
-                    // the same arrangement by the other route: traced edges as their maps in
-                    // the light's parameter, decided by parameters, not coordinates
-                    let c = lr.curves(&scene, &s.linear).expect("curves");
-                    let counted = CurveArrangement::build(&c.curves, &c.points);
-                    let mult = (0..arrangement.num_edges())
-                        .map(|e| arrangement.edge_curves(e).len())
-                        .max()
-                        .unwrap_or(0);
-                    assert_eq!(
-                        (
-                            counted.num_vertices(),
-                            counted.num_edges(),
-                            counted.num_faces(),
-                            counted.max_multiplicity()
-                        ),
-                        (
-                            arrangement.num_vertices(),
-                            arrangement.num_edges(),
-                            arrangement.num_faces(),
-                            mult
-                        ),
-                        "{name}: receiver {}",
-                        lr.polygon
+                }
+                None => {
+                    assert!(
+                        !rational && lr.conic_edges + lr.irrational_endpoint_edges > 0,
+                        "{name}"
                     );
-                }
-                LinearArrangement::Counted {
-                    conics, irrational, ..
-                } => {
-                    assert!(!rational && conics + irrational > 0, "{name}");
-                    assert!(lr.input_segments(&scene, &s.linear).is_none());
-                }
-                LinearArrangement::Omitted { failure, .. } => {
-                    panic!("{name}: receiver {} not counted: {failure:?}", lr.polygon)
+                    assert!(lr.input_segments(&scene, &s.edges, &s.linear).is_none());
                 }
             }
         }
     }
 }
 
-/// Effects on demand: a point-light scene builds no linear arrangement.
+/// Effects on demand: a point-light scene arranges no linear light's edge and stays on the
+/// segment fast path.
 #[test]
 fn point_lights_build_none() {
     let scene = Scene::load(std::path::Path::new("examples/scenes/boxes.json")).expect("the scene");
-    assert!(shadows(&scene).linear_receivers.is_empty());
+    let s = shadows(&scene);
+    assert!(s
+        .receivers
+        .iter()
+        .all(|r| r.linear.is_empty() && r.arrangement.segments().is_some()));
 }
 
 /// Found by the face-constancy check above on the 34th seeded lattice scene (a known gap until
@@ -437,12 +484,9 @@ fn a_contact_edge_seen_only_from_the_middle_of_the_light() {
     let scene = b.build().unwrap();
     let (a, bb) = ends(&scene);
     let s = shadows(&scene);
-    let lr = s
-        .linear_receivers
-        .iter()
-        .find(|r| r.polygon == 0)
-        .expect("the floor");
-    let arr = lr.arrangement().expect("rational edges only");
+    let lr = &s.receivers[0];
+    assert!(!lr.linear.is_empty(), "the floor");
+    let arr = lr.arrangement.segments().expect("rational edges only");
     // just outside the footprint and just inside it, at y = 1/7
     let out = Point2::new([Q::from_ratio(-99, 100), Q::from_ratio(1, 7)]);
     let inside = Point2::new([Q::from_ratio(-101, 100), Q::from_ratio(1, 7)]);
@@ -599,10 +643,10 @@ fn coincident_critical_points_of_mirrored_boxes() {
             for l in &s.linear {
                 coincident += common::mirror::check_critical_points(scene, &l.critical);
             }
-            for lr in &s.linear_receivers {
+            for lr in with_linear(s) {
                 // the floor's faces (solid 0) are the receivers the mirror maps onto themselves
                 if scene.polygons[lr.polygon].solid == 0 {
-                    if let Some(arr) = lr.arrangement() {
+                    if let Some(arr) = lr.arrangement.segments() {
                         common::mirror::check_arrangement(&format!("mirrored case {case}"), arr);
                         floors += 1;
                     }
@@ -816,7 +860,7 @@ pub(crate) struct CountedChecked {
 /// Every counted receiver of `s` (conic arcs, ends in `Q(√D)`) as faces (`CurveFaces`): as
 /// many faces as counted; `samples` random points of the receiver, located exactly, see one
 /// part of the light per face by the backprojection oracle; every face's sample point lies in it, and the
-/// report's `light_seen` there equals the oracle's; every shadow edge between two bounded
+/// report's `lights` parts there equal the oracle's; every shadow edge between two bounded
 /// faces separates different backprojections. Panics on the first failure.
 pub(crate) fn check_counted(
     name: &str,
@@ -828,30 +872,25 @@ pub(crate) fn check_counted(
 ) {
     use penumbra::arrangement::CurveLocation;
     let (a, b) = ends(scene);
-    for lr in &s.linear_receivers {
-        let LinearArrangement::Counted {
-            arrangement,
-            conics,
-            ..
-        } = &lr.outcome
-        else {
+    for lr in with_linear(s) {
+        let Some(f) = lr.arrangement.curve_faces() else {
             continue;
         };
+        let conics = &lr.conic_edges;
         n.receivers += 1;
-        let c = lr.curves(scene, &s.linear).expect("curves");
-        let f = lr
-            .curve_faces(scene, &s.linear)
-            .expect("counted")
-            .unwrap_or_else(|e| panic!("{name}: receiver {}: {e}", lr.polygon));
-        assert_eq!(f.num_faces(), arrangement.num_faces(), "{name}");
-        crate::curve_faces::rings_follow_their_cycles(&f, &Q::from_ratio(1, 1000), 1e-6);
-        let nb = scene.polygon_points(lr.polygon).count();
+        let pieces = lr.pieces(scene, &s.edges, &s.linear).expect("pieces");
+        let (curves, _, points) = piece_curves(&pieces);
+        let counted = CurveArrangement::build(&curves, &points);
+        assert_eq!(f.num_faces(), counted.num_faces(), "{name}");
+        crate::curve_faces::rings_follow_their_cycles(f, &Q::from_ratio(1, 1000), 1e-6);
+        let nb = lr.n_boundary;
         // the receiver's box in the plane
-        let pts: Vec<[Q; 2]> = c.curves[..nb]
-            .iter()
-            .map(|cv| {
-                cv.point_at(&Q::from_i64_exact(0))
-                    .expect("a boundary segment")
+        let pts: Vec<[Q; 2]> = scene
+            .polygon_points(lr.polygon)
+            .map(|p| {
+                penumbra::kernel::drop_axis(p.coords(), lr.axis)
+                    .coords()
+                    .clone()
             })
             .collect();
         let lo = [0, 1].map(|i| pts.iter().map(|p| p[i].clone()).min().unwrap());
@@ -896,8 +935,13 @@ pub(crate) fn check_counted(
         }
         let arr = f.arrangement();
         for e in 0..arr.num_edges() {
-            if arr.edges[e].curves.iter().all(|&k| c.inputs[k] < nb) {
-                continue; // the receiver's boundary only
+            if lr
+                .arrangement
+                .edge_pieces(e)
+                .iter()
+                .all(|&k| k < nb + lr.shadow.len())
+            {
+                continue; // the receiver's boundary or point lights' edges only
             }
             let (f1, f2) = (f.face_of_halfedge(2 * e), f.face_of_halfedge(2 * e + 1));
             if f1 == 0 || f2 == 0 || f1 == f2 {
@@ -911,4 +955,160 @@ pub(crate) fn check_counted(
             n.separated += 1;
         }
     }
+}
+
+/// The scene of `json` with point lights added at the first linear light's end `a` (the
+/// point light's shadow edges overlap that end's limit edges) and at its middle, after the
+/// scene's own lights; and the same scene with those point lights only.
+pub(crate) fn with_point_lights(json: &str) -> (Scene, Scene) {
+    let scene = Scene::from_json_str(json, std::path::Path::new(".")).unwrap();
+    let (a, b) = ends(&scene);
+    let exact = |x: &[Q; 3]| -> serde_json::Value {
+        x.iter().map(|c| serde_json::json!(c.to_string())).collect()
+    };
+    let half = Q::from_ratio(1, 2);
+    let mid: [Q; 3] = std::array::from_fn(|i| (a[i].clone() + b[i].clone()) * half.clone());
+    let points = [
+        serde_json::json!({"point": exact(&a)}),
+        serde_json::json!({"point": exact(&mid)}),
+    ];
+    let mut mixed: serde_json::Value = serde_json::from_str(json).unwrap();
+    mixed["lights"]
+        .as_array_mut()
+        .unwrap()
+        .extend(points.clone());
+    let mut only: serde_json::Value = serde_json::from_str(json).unwrap();
+    only["lights"] = serde_json::Value::Array(points.to_vec());
+    let load = |v: &serde_json::Value| {
+        Scene::from_json_str(&v.to_string(), std::path::Path::new(".")).unwrap()
+    };
+    (load(&mixed), load(&only))
+}
+
+/// Every edge of every receiver's arrangement covered by point lights' edges only separates
+/// faces labelled differently for the point lights (their labels moved onto the arrangement
+/// holding every light's edges). Returns the number of edges checked.
+pub(crate) fn point_edges_separate(name: &str, s: &Shadows) -> usize {
+    let mut n = 0;
+    for ra in &s.receivers {
+        let arr = &ra.arrangement;
+        let label = |f: usize| {
+            ra.faces
+                .iter()
+                .find(|g| g.face == f)
+                .map(|g| g.lights_seen.clone())
+        };
+        for e in 0..arr.num_edges() {
+            let pieces = arr.edge_pieces(e);
+            let point = |&k: &usize| (ra.n_boundary..ra.n_boundary + ra.shadow.len()).contains(&k);
+            if !pieces.iter().any(point) || pieces.iter().any(|&k| k < ra.n_boundary) {
+                continue;
+            }
+            if !pieces.iter().all(point) {
+                continue;
+            }
+            let (f1, f2) = arr.edge_faces(e);
+            if f1 == 0 || f2 == 0 || f1 == f2 {
+                continue;
+            }
+            assert_ne!(
+                label(f1),
+                label(f2),
+                "{name}: receiver {}: edge {e} of point lights' edges {pieces:?} separates \
+                 faces that see the same point lights",
+                ra.polygon
+            );
+            n += 1;
+        }
+    }
+    n
+}
+
+/// Point and linear lights on the same receivers: one arrangement holds the boundary and
+/// every light's edges (overlaps of a point light's edges with a linear light's end edges
+/// merged with their multiplicity); at every face's sample point and at random points the
+/// point-light labels agree with exact ray casting, the linear light's with the
+/// backprojection oracle (constant on every face, different across its edges); edges of
+/// point lights only separate different point-light labels; and the arrangement refines the
+/// point lights' own (the same scene without the linear light): random points get the same
+/// point-light label in both.
+#[test]
+fn point_and_linear_lights_share_one_arrangement() {
+    use penumbra::arrangement::CurveLocation;
+    use penumbra::shadow::point_light_shadows;
+    let mut rng = common::raycast::Rng(0x0e1a);
+    let mut n = Checked::default();
+    let (mut rays, mut separated, mut mixed_overlaps, mut refined) = (0, 0, 0, 0);
+    for d in penumbra::io::demo::DEMOS {
+        let scene = Scene::from_json_str(d.json, std::path::Path::new(".")).unwrap();
+        if !matches!(scene.lights.as_slice(), [Light::Linear(_)]) {
+            continue;
+        }
+        let (mixed, only) = with_point_lights(d.json);
+        let s = shadows(&mixed);
+        rays += common::raycast::check_faces_by_ray_casting(&mixed, &s);
+        rays += common::raycast::check_random_points(&mixed, &s, &mut rng, 40);
+        backprojection_failure(d.name, &mixed, &s, &mut rng, &mut n).unwrap();
+        separated += point_edges_separate(d.name, &s);
+        let p = point_light_shadows(&only, &Options::default()).unwrap();
+        for (ra, rp) in s.receivers.iter().zip(&p.receivers) {
+            let first_linear = ra.n_boundary + ra.shadow.len();
+            for e in 0..ra.arrangement.num_edges() {
+                let pieces = ra.arrangement.edge_pieces(e);
+                let point = pieces
+                    .iter()
+                    .any(|&k| (ra.n_boundary..first_linear).contains(&k));
+                mixed_overlaps += (point && pieces.iter().any(|&k| k >= first_linear)) as usize;
+            }
+            let only_arr = rp.arrangement.segments().expect("point lights: segments");
+            assert!(ra.arrangement.num_vertices() >= only_arr.num_vertices());
+            let corners: Vec<Point2<Q>> = mixed
+                .polygon_points(ra.polygon)
+                .map(|q| penumbra::kernel::drop_axis(q.coords(), ra.axis))
+                .collect();
+            for _ in 0..20 {
+                // a random convex combination of three corners: inside a convex receiver
+                let w = [rng.unit(), rng.unit(), rng.unit()];
+                let sum = w[0].clone() + w[1].clone() + w[2].clone();
+                let k = corners.len();
+                let idx = [0, k / 3, (2 * k) / 3];
+                let x: [Q; 2] = std::array::from_fn(|i| {
+                    (0..3)
+                        .map(|j| corners[idx[j]].coords()[i].clone() * w[j].clone())
+                        .fold(Q::from_i64_exact(0), |acc, v| acc + v)
+                        / sum.clone()
+                });
+                let (CurveLocation::Face(f), Location::Face(g)) = (
+                    ra.arrangement.locate(&x),
+                    only_arr.locate(&Point2::new(x.clone())),
+                ) else {
+                    continue;
+                };
+                let (Some(fu), Some(fo)) = (
+                    ra.faces.iter().find(|h| h.face == f),
+                    rp.faces.iter().find(|h| h.face == g),
+                ) else {
+                    continue;
+                };
+                // the point lights come after the scene's own lights in `mixed`
+                let shifted: Vec<usize> = fo
+                    .lights_seen
+                    .iter()
+                    .map(|i| i + scene.lights.len())
+                    .collect();
+                assert_eq!(
+                    fu.lights_seen, shifted,
+                    "{}: receiver {}: the point lights' labels differ at {x:?}",
+                    d.name, ra.polygon
+                );
+                refined += 1;
+            }
+        }
+    }
+    assert!(
+        rays > 200 && separated > 10 && mixed_overlaps > 0 && refined > 100 && n.faces > 20,
+        "{rays} ray casts, {separated} point edges, {mixed_overlaps} mixed overlaps, \
+         {refined} refinement points, {} faces",
+        n.faces
+    );
 }

@@ -34,7 +34,7 @@ fn run(scene: &Scene) -> Shadows {
 
 /// Twice the signed area of a cycle of the receiver's 2D image.
 fn area2(s: &Shadows, ri: usize, cycle: &[usize]) -> Q {
-    let arr = &s.receivers[ri].arrangement;
+    let arr = s.receivers[ri].arrangement.segments().expect("segments");
     let mut a = Q::from_i64_exact(0);
     for k in 0..cycle.len() {
         let (u, v) = (
@@ -65,7 +65,7 @@ fn box_on_floor_hand_derived_shadow() {
     let ra = &s.receivers[f];
     // Six shadow edges: two top edges, two vertical silhouette edges, two contact edges.
     assert_eq!(ra.shadow.len(), 6);
-    let arr = &ra.arrangement;
+    let arr = ra.arrangement.segments().expect("segments");
     // The floor square and the shadow hexagon: V = 4 + 6, E = 4 + 6, F = unbounded + lit + dark.
     assert_eq!(
         (arr.num_vertices(), arr.num_edges(), arr.num_faces()),
@@ -166,7 +166,7 @@ fn light_at_a_box_vertex() {
     let f = upper_floor(&scene);
     let ra = &s.receivers[f];
     assert_eq!(ra.shadow.len(), 4);
-    let arr = &ra.arrangement;
+    let arr = ra.arrangement.segments().expect("segments");
     assert_eq!(
         (arr.num_vertices(), arr.num_edges(), arr.num_faces()),
         (9, 10, 3)
@@ -496,7 +496,7 @@ fn genus_one_solid_lets_light_through_its_hole() {
         .unwrap();
     let s = run(&scene);
     let fl = upper_floor(&scene);
-    let arr = &s.receivers[fl].arrangement;
+    let arr = s.receivers[fl].arrangement.segments().expect("segments");
     let dark_with_hole = s.receivers[fl]
         .faces
         .iter()

@@ -65,12 +65,9 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let (a, b) = (la.coords(), lb.coords());
-    for lr in &s.linear_receivers {
-        let Some(arr) = lr.arrangement() else {
-            continue;
-        };
-        for f in 1..arr.num_faces() {
-            let x = lr.lift(&scene, &arr.sample_point(f));
+    for lr in s.receivers.iter().filter(|r| !r.linear.is_empty()) {
+        for k in 0..lr.faces.len() {
+            let (f, x) = (lr.faces[k].face, lr.sample_point(&scene, k));
             let ours: Vec<_> = visible_parts(&scene, lr.polygon, &x, a, b)
                 .into_iter()
                 .map(|v| (v.from, v.to))

@@ -31,7 +31,7 @@ use bytes::Bytes;
 use libfuzzer_sys::fuzz_target;
 use penumbra::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Q};
-use penumbra::shadow::{linear_light_shadows, linear_receivers, ShadowError};
+use penumbra::shadow::{scene_shadows, Options, ShadowError};
 use penumbra::visibility::rational_between;
 
 fuzz_target!(|data: &[u8]| {
@@ -42,12 +42,20 @@ fuzz_target!(|data: &[u8]| {
     let Ok(scene) = builder.build() else {
         return;
     };
-    let s = match linear_light_shadows(&scene, 0) {
+    let opts = Options {
+        threads: Some(1),
+        ..Default::default()
+    };
+    // the light's edges and the receivers' arrangements holding them
+    let all = match scene_shadows(&scene, &opts) {
         Ok(s) => s,
         Err(ShadowError::Inconsistent(m)) => panic!("internal inconsistency: {m}"),
         Err(_) => return,
     };
-    let _ = linear_receivers(&scene, std::slice::from_ref(&s));
+    for r in &all.receivers {
+        assert!(r.failure.is_none(), "receiver {}: {:?}", r.polygon, r.failure);
+    }
+    let s = &all.linear[0];
     let (a, l) = (la.coords(), lb.coords());
     for c in &s.contact {
         let mu = rational_between(&c.range[0], &c.range[1]);

@@ -62,7 +62,8 @@ fuzz_target!(|data: &[u8]| {
         Err(_) => return,
     };
     for ra in &shadows.receivers {
-        if let Err(e) = ra.arrangement.map().validate() {
+        let arr = ra.arrangement.segments().expect("point lights: segments");
+        if let Err(e) = arr.map().validate() {
             panic!("receiver {}: planar map invalid: {e:?}", ra.polygon);
         }
     }
@@ -86,7 +87,7 @@ fuzz_target!(|data: &[u8]| {
         picks.dedup();
         for i in picks.into_iter().filter(|&i| i < n) {
             let face = &ra.faces[i];
-            let x = ra.lift(&scene, &ra.arrangement.sample_point(face.face));
+            let x = ra.sample_point(&scene, i);
             for l in &shadows.lights {
                 let expect = raycast::lit(&scene, ra.polygon, &x, &l.eye);
                 let got = face.lights_seen.contains(&l.index);

@@ -3,14 +3,17 @@
 //!
 //! See [`Arrangement`] and `docs/arrangement.md` for semantics, determinism and complexity.
 //! Curves with irrational ends and conic arcs: [`CurveArrangement`] (counted exactly, `curves`).
+//! Both behind one interface, whatever the curves: [`UnifiedArrangement`] (`unified`).
 
 mod curve_faces;
 mod curves;
 mod param_curve;
+mod unified;
 
 pub use curve_faces::{CurveFace, CurveFaces, CurveLocation, FaceError};
 pub use curves::{CurveArrangement, CurveEdge, CurveOptions, CurveVertex, VertexSite};
 pub use param_curve::{CurveError, ParamCurve};
+pub use unified::{FaceRings, Piece, UnifiedArrangement};
 
 use crate::kernel::{orient2d, Point2};
 use crate::num::{div_decided, RationalBackend, Sign, Q};

@@ -260,9 +260,11 @@ impl Region {
         Region::from_boundary(area, &boundary)
     }
 
-    /// The union of the faces of `rec` that see light `light` (a scene light index).
-    pub fn lit(rec: &ReceiverArrangement, light: usize) -> Region {
-        let arr = &rec.arrangement;
+    /// The union of the faces of `rec` that see point light `light` (a scene light index);
+    /// `None` when the receiver's arrangement is not of rational segments (conic arcs or
+    /// irrational ends of a linear light's edges).
+    pub fn lit(rec: &ReceiverArrangement, light: usize) -> Option<Region> {
+        let arr = rec.arrangement.segments()?;
         let mut lit = vec![false; arr.num_faces()];
         for f in &rec.faces {
             if f.lights_seen.contains(&light) {
@@ -294,6 +296,6 @@ impl Region {
                 (arr.point(u).clone(), arr.point(v).clone())
             })
             .collect();
-        Region::from_boundary(area, &boundary)
+        Some(Region::from_boundary(area, &boundary))
     }
 }

@@ -4,16 +4,15 @@
 //! (wall-clock times are added only on request).
 
 use super::report_linear;
-use crate::arrangement::Arrangement;
-use crate::kernel::Point2;
+use crate::arrangement::UnifiedArrangement;
+use crate::kernel::{drop_axis, Point2};
 use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 use crate::shadow::{
-    degree_histogram, Delimiter, LinearArrangement, LinearReceiver, ShadowEdge, Shadows,
+    degree_histogram, Delimiter, FaceLight, ReceiverArrangement, ShadowEdge, Shadows,
 };
 use crate::visibility::VertexKind;
 use serde_json::{json, Map, Value};
-use std::collections::BTreeMap;
 
 /// Upper bound on the distance between exact points and their f64 rendering, kept while
 /// writing.
@@ -152,20 +151,73 @@ fn unit_normal(n: &[Q; 3]) -> Value {
     json!([v.x, v.y, v.z])
 }
 
-/// `{"outer": [...], "holes": [[...], ...]}` of bounded face `f` of an arrangement: its
-/// boundary cycles as f64 points in space (`lift` maps the arrangement's plane back).
-pub(super) fn face_boundary(
-    arr: &Arrangement,
-    f: usize,
-    lift: &dyn Fn(&Point2<Q>) -> [Q; 3],
-    tol: &mut Tolerance,
-) -> Value {
-    let mut cycle = |vs: &[usize]| -> Value {
-        Value::Array(vs.iter().map(|&v| tol.point(&lift(arr.point(v)))).collect())
-    };
-    let outer = cycle(&arr.face_outer(f).expect("bounded face"));
-    let holes: Vec<Value> = arr.face_holes(f).iter().map(|h| cycle(h)).collect();
-    json!({"outer": outer, "holes": holes})
+/// The bounded faces of a receiver's arrangement: boundary cycles as f64 points in space,
+/// the exact sample point, the lights seen, and what the face sees of every light (scene
+/// order). Curved boundaries are polylines within `2⁻¹⁶` of the receiver's extent in its
+/// plane ([`UnifiedArrangement::face_rings`]: a proven bound, both ways), times 2 for the lift
+/// into space (the dropped axis is the normal's dominant one, so the lift stretches lengths
+/// by at most `√3`); each point records that bound plus its rounding in `boundary_tolerance`.
+fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) -> Vec<Value> {
+    let pts: Vec<Point2<Q>> = scene
+        .polygon_points(ra.polygon)
+        .map(|p| drop_axis(p.coords(), ra.axis))
+        .collect();
+    let extent = [0, 1]
+        .into_iter()
+        .map(|i| {
+            let lo = pts.iter().map(|p| p.coords()[i].clone()).min();
+            let hi = pts.iter().map(|p| p.coords()[i].clone()).max();
+            hi.expect("a polygon") - lo.expect("a polygon")
+        })
+        .max()
+        .expect("two axes");
+    let target = extent / Q::from_i64_exact(65536);
+    let lift = |x: &[Q; 2]| ra.lift(scene, &Point2::new(x.clone()));
+    let arr: &UnifiedArrangement = &ra.arrangement;
+    (0..ra.faces.len())
+        .map(|k| {
+            let (outer, holes) = match arr.face_rings(ra.faces[k].face, &target) {
+                Some(rings) => {
+                    let extra = (RationalBackend::to_f64(&rings.bound) * 2.0).next_up();
+                    let mut ring = |r: &[[Q; 2]]| -> Value {
+                        Value::Array(r.iter().map(|p| tol.point_within(&lift(p), extra)).collect())
+                    };
+                    let outer = ring(&rings.outer);
+                    let holes: Vec<Value> = rings.holes.iter().map(|h| ring(h)).collect();
+                    (outer, Value::Array(holes))
+                }
+                None => (Value::Null, Value::Null),
+            };
+            let lights = ra.face_lights(scene, k);
+            let seen: Vec<usize> = lights
+                .iter()
+                .filter(|l| l.sees())
+                .map(|l| match l {
+                    FaceLight::Point { light, .. } | FaceLight::Linear { light, .. } => *light,
+                })
+                .collect();
+            let lights: Vec<Value> = lights
+                .iter()
+                .map(|l| match l {
+                    FaceLight::Point { light, seen } => {
+                        json!({"light": light, "kind": "point", "seen": seen})
+                    }
+                    FaceLight::Linear { light, parts } => json!({
+                        "light": light,
+                        "kind": "linear",
+                        "parts": parts.iter().map(|p| report_linear::visible_part_json(scene, p)).collect::<Vec<_>>(),
+                    }),
+                })
+                .collect();
+            json!({
+                "outer": outer,
+                "holes": holes,
+                "sample_point": exact_point(&ra.sample_point(scene, k)),
+                "lights_seen": seen,
+                "lights": lights,
+            })
+        })
+        .collect()
 }
 
 /// The report of a run (point and linear lights). `timings` adds wall-clock times (which makes the report
@@ -176,22 +228,11 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
     let mut receivers = Vec::with_capacity(s.receivers.len());
     let mut max_degree_hist: std::collections::BTreeMap<usize, usize> = Default::default();
     let mut matched = 0;
-    let mut linear_receivers = s.linear_receivers.iter().peekable();
     for ra in &s.receivers {
         let r = ra.polygon;
         let poly = &scene.polygons[r];
-        let arr = &ra.arrangement;
-        let lift = |p: &Point2<Q>| ra.lift(scene, p);
-        let faces: Vec<Value> = ra
-            .faces
-            .iter()
-            .map(|f| {
-                let mut v = face_boundary(arr, f.face, &lift, &mut tol);
-                v["lights_seen"] = json!(f.lights_seen);
-                v
-            })
-            .collect();
-        for (d, c) in &degree_histogram(arr) {
+        let faces = receiver_faces(scene, ra, &mut tol);
+        for (d, c) in &degree_histogram(&ra.arrangement) {
             *max_degree_hist.entry(*d).or_insert(0) += c;
         }
         matched += ra.matched_endpoints;
@@ -200,29 +241,16 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
             .iter()
             .map(|&i| shadow_edge(scene, &s.edges[i], &mut tol))
             .collect();
-        let omitted = linear_edges[r].len();
         shadow.append(&mut linear_edges[r]);
-        let mut arrangement = counts(arr);
-        arrangement["omitted_shadow_edges"] = json!(omitted);
-        let mut rec = json!({
+        receivers.push(json!({
             "solid": poly.solid,
             "face": poly.face,
             "normal": unit_normal(&poly.normal),
             "polygon": scene.polygon_points(r).map(|p| f64_point(p.coords())).collect::<Vec<_>>(),
             "shadow_edges": shadow,
-            "arrangement": arrangement,
+            "arrangement": counts(ra),
             "faces": faces,
-        });
-        if let Some(lr) = linear_receivers.peek().filter(|lr| lr.polygon == r) {
-            rec["linear_arrangement"] = linear_arrangement_json(lr);
-            if lr.arrangement().is_some() {
-                rec["linear_faces"] = report_linear::arrangement_faces(scene, lr, &mut tol);
-            } else if matches!(lr.outcome, LinearArrangement::Counted { .. }) {
-                rec["linear_faces"] = report_linear::counted_faces(scene, lr, &s.linear, &mut tol);
-            }
-            linear_receivers.next();
-        }
-        receivers.push(rec);
+        }));
     }
     let mut lights: Vec<Value> = s
         .lights
@@ -294,10 +322,10 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         "arrangement_vertex_degrees": Value::Object(hist),
         "linear_light_shadow_edges": linear_edge_count,
         "critical_points": report_linear::critical_counts(&s.linear),
-        "linear_arrangements": {
-            "built": s.linear_receivers.iter().filter(|r| r.arrangement().is_some()).count(),
-            "counted": s.linear_receivers.iter().filter(|r| matches!(r.outcome, LinearArrangement::Counted { .. })).count(),
-            "omitted": s.linear_receivers.iter().filter(|r| matches!(r.outcome, LinearArrangement::Omitted { .. })).count(),
+        "arrangements": {
+            "segments": s.receivers.iter().filter(|r| r.arrangement.segments().is_some()).count(),
+            "curves": s.receivers.iter().filter(|r| r.arrangement.curve_faces().is_some()).count(),
+            "failed": s.receivers.iter().filter(|r| r.failure.is_some()).count(),
         },
         "stabbers": s.linear.iter().map(|l| l.critical_stats.stabbers).sum::<usize>(),
         "conics": s.linear.iter().map(|l| l.stats.conics).sum::<usize>(),
@@ -330,80 +358,30 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
     })
 }
 
-/// `{"vertices", "edges", "faces", "max_multiplicity", "vertex_degrees"}` of an arrangement
-/// (faces count the unbounded one).
-fn counts(arr: &Arrangement) -> Value {
-    let max_mult = (0..arr.num_edges())
-        .map(|e| arr.edge_curves(e).len())
-        .max()
-        .unwrap_or(0);
+/// A receiver's `arrangement`: `{"vertices", "edges", "faces", "max_multiplicity",
+/// "vertex_degrees", "overlapping_edges", "conic_edges", "irrational_endpoint_edges",
+/// "decided_in"}` (faces count the unbounded one; `decided_in`: `"coordinates"` on the segment
+/// fast path, `"curve parameters"` otherwise), plus `"failure"` when the linear lights' edges
+/// could not be arranged.
+fn counts(ra: &ReceiverArrangement) -> Value {
+    let arr = &ra.arrangement;
     let mut h = Map::new();
-    for (d, c) in degree_histogram(arr) {
+    for (d, c) in arr.vertex_degrees() {
         h.insert(d.to_string(), json!(c));
     }
-    json!({
+    let mut v = json!({
         "vertices": arr.num_vertices(),
         "edges": arr.num_edges(),
         "faces": arr.num_faces(),
-        "max_multiplicity": max_mult,
+        "max_multiplicity": arr.max_multiplicity(),
         "vertex_degrees": Value::Object(h),
-    })
-}
-
-/// A receiver's `linear_arrangement`: the counts when built (plus `overlapping_edges`, the
-/// arrangement edges covered by two or more shadow edges); when counted (conic arcs, `Q(√D)`
-/// ends: `"built": false, "counted": true`) the same counts without faces' boundaries; else why
-/// not.
-fn linear_arrangement_json(lr: &LinearReceiver) -> Value {
-    match &lr.outcome {
-        LinearArrangement::Built { arrangement, .. } => {
-            let mut v = counts(arrangement);
-            v["built"] = json!(true);
-            v["shadow_edges"] = json!(lr.edges.len());
-            v["overlapping_edges"] = json!((0..arrangement.num_edges())
-                .filter(|&e| arrangement.edge_curves(e).len() > 1)
-                .count());
-            v
-        }
-        LinearArrangement::Counted {
-            arrangement,
-            conics,
-            irrational,
-            ..
-        } => {
-            let mut h = Map::new();
-            let mut degrees: BTreeMap<usize, usize> = BTreeMap::new();
-            for v in &arrangement.vertices {
-                *degrees.entry(v.degree).or_insert(0) += 1;
-            }
-            for (d, c) in degrees {
-                h.insert(d.to_string(), json!(c));
-            }
-            json!({
-                "built": false,
-                "counted": true,
-                "vertices": arrangement.num_vertices(),
-                "edges": arrangement.num_edges(),
-                "faces": arrangement.num_faces(),
-                "max_multiplicity": arrangement.max_multiplicity(),
-                "vertex_degrees": Value::Object(h),
-                "shadow_edges": lr.edges.len(),
-                "overlapping_edges": arrangement.edges.iter().filter(|e| e.curves.len() > 1).count(),
-                "conic_edges": conics,
-                "irrational_endpoint_edges": irrational,
-            })
-        }
-        LinearArrangement::Omitted {
-            conics,
-            irrational,
-            failure,
-        } => json!({
-            "built": false,
-            "counted": false,
-            "shadow_edges": lr.edges.len(),
-            "conic_edges": conics,
-            "irrational_endpoint_edges": irrational,
-            "failure": {"edge": failure.0, "reason": failure.1.to_string()},
-        }),
+        "overlapping_edges": arr.overlapping_edges(),
+        "conic_edges": ra.conic_edges,
+        "irrational_endpoint_edges": ra.irrational_endpoint_edges,
+        "decided_in": if arr.segments().is_some() { "coordinates" } else { "curve parameters" },
+    });
+    if let Some(f) = &ra.failure {
+        v["failure"] = json!(f.to_string());
     }
+    v
 }

@@ -4,15 +4,14 @@
 //! coordinates in `Q` or `Q(√D)`.
 
 use super::report::{
-    edge_ref, exact_point, face_boundary, polygon_ref, shadow_edge, vertex_kind, vertex_ref,
-    Tolerance,
+    edge_ref, exact_point, polygon_ref, shadow_edge, vertex_kind, vertex_ref, Tolerance,
 };
-use crate::kernel::{drop_axis, ConicKind, Point2};
+use crate::kernel::ConicKind;
 use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
-use crate::scene::{Light, Scene};
+use crate::scene::Scene;
 use crate::shadow::{
-    ContactEdge, LightDelimiter, LinearReceiver, LinearShadows, PlanarEdge, TouchEdge, TraceCurve,
-    TraceEnd, TraceGenerator, TracedEdge, VisiblePart,
+    ContactEdge, LightDelimiter, LinearShadows, PlanarEdge, TouchEdge, TraceCurve, TraceEnd,
+    TraceGenerator, TracedEdge, VisiblePart,
 };
 use crate::visibility::{CriticalKind, CriticalPoint};
 use serde_json::{json, Value};
@@ -251,7 +250,7 @@ fn light_delimiter_json(scene: &Scene, d: &LightDelimiter) -> Value {
 }
 
 /// One visible part of a linear light: exact and f64 parameters, and its two delimiters.
-fn visible_part_json(scene: &Scene, p: &VisiblePart) -> Value {
+pub(super) fn visible_part_json(scene: &Scene, p: &VisiblePart) -> Value {
     json!({
         "t": [to_ratio_string(&p.from), to_ratio_string(&p.to)],
         "f64": [RationalBackend::to_f64(&p.from), RationalBackend::to_f64(&p.to)],
@@ -260,124 +259,4 @@ fn visible_part_json(scene: &Scene, p: &VisiblePart) -> Value {
             light_delimiter_json(scene, &p.delimiters[1]),
         ],
     })
-}
-
-/// The bounded faces of a built linear-light arrangement: outer boundary and holes (f64
-/// points in space, within `boundary_tolerance`), and what part of each linear light the face
-/// sees (`LinearReceiver::face_light_seen`, exact parameters at the face's sample point).
-pub(super) fn arrangement_faces(scene: &Scene, lr: &LinearReceiver, tol: &mut Tolerance) -> Value {
-    let Some(arr) = lr.arrangement() else {
-        return Value::Null;
-    };
-    let lights: Vec<usize> = (0..scene.lights.len())
-        .filter(|&i| matches!(scene.lights[i], Light::Linear(_)))
-        .collect();
-    let lift = |p: &crate::kernel::Point2<Q>| lr.lift(scene, p);
-    let faces: Vec<Value> = (1..arr.num_faces())
-        .map(|f| {
-            let mut face = face_boundary(arr, f, &lift, tol);
-            let seen: Vec<Value> = lights
-                .iter()
-                .map(|&l| {
-                    let parts = lr
-                        .face_light_seen(scene, f, l)
-                        .expect("built, bounded, linear");
-                    let parts: Vec<Value> =
-                        parts.iter().map(|p| visible_part_json(scene, p)).collect();
-                    json!({"light": l, "parts": parts})
-                })
-                .collect();
-            face["light_seen"] = json!(seen);
-            face
-        })
-        .collect();
-    Value::Array(faces)
-}
-
-/// The bounded faces of a counted linear-light arrangement (conic arcs, `Q(√D)` ends), built
-/// on demand ([`LinearReceiver::curve_faces`]): outer boundary and holes as polylines of f64
-/// points in space, and what part of each linear light the face sees (exact parameters at the
-/// face's rational sample point).
-///
-/// The polylines follow the curved boundary within `2⁻¹⁶` of the receiver's extent in its
-/// plane ([`crate::arrangement::CurveFaces::boundary_points`]: a proven bound, both ways), times
-/// 2 for the lift into space (the dropped axis is the normal's dominant one, so the lift
-/// stretches lengths by at most `√3`); each point records that bound plus its rounding in
-/// `boundary_tolerance`.
-pub(super) fn counted_faces(
-    scene: &Scene,
-    lr: &LinearReceiver,
-    linear: &[LinearShadows],
-    tol: &mut Tolerance,
-) -> Value {
-    let Some(built) = lr.curve_faces(scene, linear) else {
-        return Value::Null;
-    };
-    let faces = match built {
-        Ok(f) => f,
-        Err(e) => return json!({"error": e.to_string()}),
-    };
-    let lights: Vec<(usize, [Q; 3], [Q; 3])> = scene
-        .lights
-        .iter()
-        .enumerate()
-        .filter_map(|(i, l)| match l {
-            Light::Linear([a, b]) => Some((i, a.coords().clone(), b.coords().clone())),
-            _ => None,
-        })
-        .collect();
-    let pts: Vec<Point2<Q>> = scene
-        .polygon_points(lr.polygon)
-        .map(|p| drop_axis(p.coords(), lr.axis))
-        .collect();
-    let extent = [0, 1]
-        .into_iter()
-        .map(|i| {
-            let lo = pts
-                .iter()
-                .map(|p| p.coords()[i].clone())
-                .min()
-                .expect("a polygon");
-            let hi = pts
-                .iter()
-                .map(|p| p.coords()[i].clone())
-                .max()
-                .expect("a polygon");
-            hi - lo
-        })
-        .max()
-        .expect("two axes");
-    let target = extent / Q::from_i64_exact(65536);
-    let lift = |x: &[Q; 2]| lr.lift(scene, &Point2::new(x.clone()));
-    let ring = |c: usize, tol: &mut Tolerance| -> Value {
-        match faces.boundary_points(c, &target) {
-            Some((pts, bound)) => {
-                let extra = (RationalBackend::to_f64(&bound) * 2.0).next_up();
-                Value::Array(
-                    pts.iter()
-                        .map(|p| tol.point_within(&lift(p), extra))
-                        .collect(),
-                )
-            }
-            None => Value::Null,
-        }
-    };
-    (1..faces.num_faces())
-        .map(|k| {
-            let face = faces.face(k);
-            let outer = ring(face.outer.expect("a bounded face"), tol);
-            let holes: Vec<Value> = face.holes.iter().map(|&c| ring(c, tol)).collect();
-            let x = lift(&faces.sample_point(k));
-            let seen: Vec<Value> = lights
-                .iter()
-                .map(|(l, a, b)| {
-                    let parts = crate::shadow::visible_parts(scene, lr.polygon, &x, a, b);
-                    let parts: Vec<Value> =
-                        parts.iter().map(|p| visible_part_json(scene, p)).collect();
-                    json!({"light": l, "parts": parts})
-                })
-                .collect();
-            json!({"outer": outer, "holes": holes, "light_seen": seen})
-        })
-        .collect()
 }

@@ -1,10 +1,10 @@
 //! SVG output.
 
-use crate::kernel::Point2;
+use crate::kernel::{drop_axis, Point2};
 use crate::num::{cmp_surds, Surd};
 use crate::num::{RationalBackend, Q};
 use crate::scene::Scene;
-use crate::shadow::{ReceiverArrangement, Shadows, TraceCurve};
+use crate::shadow::{FaceLight, ReceiverArrangement, Shadows, TraceCurve};
 use crate::visibility::VisibilityMap;
 use std::cmp::Ordering;
 use std::fmt::Write;
@@ -61,21 +61,27 @@ fn approx(p: &Point2<Q>) -> [f64; 2] {
     ]
 }
 
-/// The drawing of one receiver in its own plane: faces shaded by how many lights they see
-/// (dark: none; light yellow: all), shadow edges stroked red, the boundary black.
+/// The drawing of one receiver in its own plane: faces shaded by the share of the lights they
+/// see (dark: none; pale yellow: all of every light; a point light counts 1 when seen, a linear
+/// light the visible fraction of its length), the point lights' shadow edges red, the linear
+/// lights' edges by kind, the boundary black; a legend names the lights and the edge kinds.
 pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> String {
     let arr = &ra.arrangement;
-    let pts: Vec<[f64; 2]> = (0..arr.num_vertices())
-        .map(|v| approx(arr.point(v)))
+    let k = ra.axis;
+    let flat = |x: &[Q; 3]| approx(&drop_axis(x, k));
+    let corners: Vec<[f64; 2]> = scene
+        .polygon_points(ra.polygon)
+        .map(|p| flat(p.coords()))
         .collect();
     // Keep the polygon counter-clockwise as seen from outside.
     let flip = ra_flip(scene, ra);
-    let fit = Fit::new(&pts, flip);
-    let nl = s.lights.len().max(1) as f64;
+    let fit = Fit::new(&corners, flip);
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{SIZE}\" height=\"{SIZE}\" viewBox=\"0 0 {SIZE} {SIZE}\">"
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{SIZE}\" height=\"{}\" viewBox=\"0 0 {SIZE} {}\">",
+        SIZE + LEGEND,
+        SIZE + LEGEND
     );
     let poly = &scene.polygons[ra.polygon];
     let _ = writeln!(
@@ -83,57 +89,139 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
         "<title>solid {} face {}: {} shadow edges, {} faces</title>",
         poly.solid,
         poly.face,
-        ra.shadow.len(),
+        ra.shadow.len() + ra.linear.len(),
         ra.faces.len()
     );
-    for f in &ra.faces {
-        let mut cycles = vec![arr
-            .face_outer(f.face)
-            .expect("bounded")
-            .iter()
-            .map(|&v| pts[v])
-            .collect()];
-        for h in arr.face_holes(f.face) {
-            cycles.push(h.iter().map(|&v| pts[v]).collect());
-        }
-        // no point light: a neutral grey under the linear lights' edges
-        let t = if s.lights.is_empty() {
+    // curved boundaries drawn within a thousandth of the drawing
+    let extent = corners
+        .iter()
+        .flat_map(|c| c.iter())
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .max(1.0);
+    let tolerance = Q::from_f64_exact(extent / 1000.0).unwrap_or_else(|| Q::from_ratio(1, 1000));
+    let ring = |r: &[[Q; 2]]| -> Vec<[f64; 2]> {
+        r.iter()
+            .map(|p| {
+                [
+                    RationalBackend::to_f64(&p[0]),
+                    RationalBackend::to_f64(&p[1]),
+                ]
+            })
+            .collect()
+    };
+    for (k, f) in ra.faces.iter().enumerate() {
+        let Some(rings) = arr.face_rings(f.face, &tolerance) else {
+            continue;
+        };
+        let mut cycles = vec![ring(&rings.outer)];
+        cycles.extend(rings.holes.iter().map(|h| ring(h)));
+        let lights = ra.face_lights(scene, k);
+        let share = |l: &FaceLight| match l {
+            FaceLight::Point { seen, .. } => f64::from(u8::from(*seen)),
+            FaceLight::Linear { parts, .. } => parts
+                .iter()
+                .map(|p| RationalBackend::to_f64(&(p.to.clone() - p.from.clone())))
+                .sum(),
+        };
+        // no light computed: a neutral grey
+        let t = if lights.is_empty() {
             0.8
         } else {
-            f.lights_seen.len() as f64 / nl
+            lights.iter().map(share).sum::<f64>() / lights.len() as f64
         };
+        let seen: Vec<usize> = lights
+            .iter()
+            .filter(|l| l.sees())
+            .map(|l| match l {
+                FaceLight::Point { light, .. } | FaceLight::Linear { light, .. } => *light,
+            })
+            .collect();
         let c = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
         let _ = writeln!(
             out,
-            "<path d=\"{}\" fill=\"rgb({},{},{})\" fill-rule=\"evenodd\" stroke=\"none\"><title>lights seen: {:?}</title></path>",
+            "<path d=\"{}\" fill=\"rgb({},{},{})\" fill-rule=\"evenodd\" stroke=\"none\"><title>lights seen: {:?}; share of the light received: {:.3}</title></path>",
             path(&fit, &cycles),
             c(70.0, 255.0),
             c(70.0, 236.0),
             c(80.0, 170.0),
-            f.lights_seen
+            seen,
+            t
         );
     }
-    for e in 0..arr.num_edges() {
-        let (u, v) = arr.edge_endpoints(e);
-        let shadow = arr
-            .edge_curves(e)
-            .iter()
-            .any(|&c| c as usize >= ra.n_boundary);
-        let (x0, y0) = fit.map(pts[u]);
-        let (x1, y1) = fit.map(pts[v]);
-        let (stroke, w) = if shadow {
-            ("#c0392b", 2.0)
-        } else {
-            ("#111", 1.5)
-        };
+    // the boundary black, the point lights' shadow edges red
+    let n = corners.len();
+    let boundary = (0..n).map(|i| (corners[i], corners[(i + 1) % n], "#111", 1.5));
+    let shadow = ra.shadow.iter().map(|&i| {
+        let e = &s.edges[i];
+        (
+            flat(e.endpoints[0].coords()),
+            flat(e.endpoints[1].coords()),
+            "#c0392b",
+            2.0,
+        )
+    });
+    for (a, b, stroke, w) in shadow.chain(boundary) {
+        let (x0, y0) = fit.map(a);
+        let (x1, y1) = fit.map(b);
         let _ = writeln!(
             out,
             "<line x1=\"{x0:.3}\" y1=\"{y0:.3}\" x2=\"{x1:.3}\" y2=\"{y1:.3}\" stroke=\"{stroke}\" stroke-width=\"{w}\"/>"
         );
     }
     linear_overlay(&mut out, scene, s, ra, &fit);
+    legend(&mut out, scene, ra);
     out.push_str("</svg>\n");
     out
+}
+
+/// Height of the legend under a receiver's drawing.
+const LEGEND: f64 = 56.0;
+
+/// The lights (index and kind) and the kinds of edges drawn, under the drawing.
+fn legend(out: &mut String, scene: &Scene, ra: &ReceiverArrangement) {
+    use crate::scene::Light;
+    let lights: Vec<String> = scene
+        .lights
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let kind = match l {
+                Light::Point(_) => "point",
+                Light::Linear(_) => "linear",
+                Light::Area(_) => "area",
+            };
+            format!("{i} {kind}")
+        })
+        .collect();
+    let y0 = SIZE + 16.0;
+    let _ = writeln!(
+        out,
+        "<text x=\"{PAD}\" y=\"{y0}\" font-family=\"sans-serif\" font-size=\"12\">lights: {}; faces: dark = no light, pale yellow = all of every light ({} faces, {})</text>",
+        lights.join(", "),
+        ra.faces.len(),
+        if ra.arrangement.segments().is_some() { "segments" } else { "conic arcs" }
+    );
+    let kinds = [
+        ("#111", "boundary"),
+        ("#c0392b", "point light"),
+        ("#e67e22", "linear: end / touch"),
+        ("#8e44ad", "traced"),
+        ("#2980b9", "planar"),
+        ("#16a085", "contact"),
+    ];
+    let mut x = PAD;
+    for (stroke, name) in kinds {
+        let y = y0 + 22.0;
+        let _ = writeln!(
+            out,
+            "<line x1=\"{x:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{stroke}\" stroke-width=\"2.5\"/><text x=\"{:.1}\" y=\"{y:.1}\" font-family=\"sans-serif\" font-size=\"11\">{name}</text>",
+            y - 4.0,
+            x + 16.0,
+            y - 4.0,
+            x + 20.0
+        );
+        x += 24.0 + 6.5 * name.len() as f64;
+    }
 }
 
 /// Samples per conic arc drawn (exact trace points at rational parameters).

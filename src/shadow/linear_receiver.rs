@@ -1,26 +1,17 @@
-//! The arrangement of the linear lights' shadow edges on one receiving polygon: its boundary
-//! and every linear-light shadow edge on it — the endpoints' edges, the traced edges, the
-//! edges cast at planar critical points and at touch points, the contact edges — with overlaps
-//! merged and counted (the planar edges of one face critical point always overlap). The
-//! endpoints' contact edges are left out: the contact edges contain them.
-//!
-//! When every one of those edges is a segment with rational endpoints (the receiver's traces
-//! start and end at rational critical parameters — EV events, planar critical points, the
-//! light's ends — and no apparent vertex casts a conic there) the arrangement is built in full
-//! ([`LinearArrangement::Built`]: faces, point location, what each face sees). Otherwise —
-//! conic arcs, or ends in `Q(√D)` at EEE events — it is built exactly in the edges' own
-//! parameters and counted ([`LinearArrangement::Counted`], [`CurveArrangement`]): vertices,
-//! edges, faces, multiplicities and degrees; its faces — boundary cycles, holes, point
-//! location — are built on demand ([`LinearReceiver::curve_faces`], by the report).
+//! The linear lights' shadow edges as pieces of the receivers' arrangements
+//! ([`super::ReceiverArrangement`]): which edges lie on which receiver ([`LinearEdgeRef`]:
+//! the endpoints' edges, the traced edges, the edges cast at planar critical points and at
+//! touch points, the contact edges; the endpoints' contact edges are left out, the contact
+//! edges contain them), and each edge as a piece of the receiver's plane — a rational segment
+//! when it is one (EV events, planar critical points, the light's ends), else a traced edge's
+//! map in the light's parameter or a contact edge's line in its own ([`edge_piece`]).
 
 use super::linear::{LinearShadows, TraceCurve};
-use super::point::ShadowEdge;
-use crate::arrangement::{
-    Arrangement, CurveArrangement, CurveError, CurveFaces, FaceError, ParamCurve,
-};
-use crate::kernel::{dominant_axis, drop_axis, Point2};
+use super::receiver::point_segment;
+use crate::arrangement::{CurveError, ParamCurve, Piece};
+use crate::kernel::{drop_axis, Point2};
 use crate::num::{Poly, Ring, Surd, Q};
-use crate::scene::{PolygonId, Scene};
+use crate::scene::Scene;
 
 /// Which linear-light shadow edge a curve of the arrangement is (indices into
 /// [`crate::shadow::Shadows::linear`] and its lists).
@@ -63,160 +54,6 @@ pub enum LinearEdgeRef {
         /// Index into its contact edges.
         index: usize,
     },
-}
-
-/// The outcome for one receiver.
-#[derive(Debug)]
-pub enum LinearArrangement {
-    /// Every edge is a rational segment: the exact arrangement of the boundary (curves
-    /// `0..n_boundary`) and the edges (curve `n_boundary + i` is `edges[i]`), in the receiver's
-    /// plane with coordinate `axis` dropped.
-    Built {
-        /// The arrangement.
-        arrangement: Box<Arrangement>,
-        /// Number of boundary edges.
-        n_boundary: usize,
-    },
-    /// Some edges are conic arcs or have endpoints with irrational coordinates: the exact
-    /// arrangement of the same curves (the boundary, then the edges; zero-length edges as
-    /// points), counted in the curves' parameters; its faces on demand
-    /// ([`LinearReceiver::curve_faces`]).
-    Counted {
-        /// The counted arrangement.
-        arrangement: Box<CurveArrangement>,
-        /// The input of each of its curves ([`ReceiverCurves::inputs`]).
-        curve_inputs: Vec<usize>,
-        /// Edges on conic arcs.
-        conics: usize,
-        /// Straight edges with an endpoint in `Q(√D)`, `D` not a square.
-        irrational: usize,
-    },
-    /// Not built: a traced edge's map is not a segment or conic arc of this plane (its
-    /// reason), which the pipeline does not produce; kept as a value, not a panic.
-    Omitted {
-        /// Edges on conic arcs.
-        conics: usize,
-        /// Straight edges with an endpoint in `Q(√D)`, `D` not a square.
-        irrational: usize,
-        /// Which edge (index into [`LinearReceiver::edges`]) and why.
-        failure: (usize, CurveError),
-    },
-}
-
-/// The linear lights' arrangement on one receiver.
-#[derive(Debug)]
-pub struct LinearReceiver {
-    /// The receiving polygon.
-    pub polygon: PolygonId,
-    /// The coordinate dropped to map its plane to 2D (its dominant normal axis).
-    pub axis: usize,
-    /// Its linear-light shadow edges, in the order of their curves.
-    pub edges: Vec<LinearEdgeRef>,
-    /// The arrangement, or why there is none yet.
-    pub outcome: LinearArrangement,
-}
-
-impl LinearReceiver {
-    /// Lifts a point of the arrangement's plane back to the receiver's plane in space.
-    pub fn lift(&self, scene: &Scene, p: &Point2<Q>) -> [Q; 3] {
-        super::receiver::lift(scene, self.polygon, self.axis, p)
-    }
-
-    /// What part of linear light `light` the bounded face `f` of the built arrangement sees
-    /// ([`super::visible_parts`] at the face's sample point: on a face of a complete
-    /// arrangement every point sees the same parts, delimited alike). `None` when the
-    /// arrangement is not built, `f` is the unbounded face, or light `light` is not linear.
-    pub fn face_light_seen(
-        &self,
-        scene: &Scene,
-        f: usize,
-        light: usize,
-    ) -> Option<Vec<super::VisiblePart>> {
-        let arr = self.arrangement()?;
-        let Some(crate::scene::Light::Linear([a, b])) = scene.lights.get(light) else {
-            return None;
-        };
-        if f == 0 || f >= arr.num_faces() {
-            return None;
-        }
-        let x = self.lift(scene, &arr.sample_point(f));
-        Some(super::visible_parts(
-            scene,
-            self.polygon,
-            &x,
-            a.coords(),
-            b.coords(),
-        ))
-    }
-
-    /// The arrangement, when built.
-    pub fn arrangement(&self) -> Option<&Arrangement> {
-        match &self.outcome {
-            LinearArrangement::Built { arrangement, .. } => Some(arrangement),
-            _ => None,
-        }
-    }
-
-    /// The curves of this receiver's arrangement as [`ParamCurve`]s — boundary, then edges, traced
-    /// edges as their maps in the light's parameter — whether or not the arrangement is built
-    /// from segments (an independent route to the same arrangement); `Err` names the first
-    /// edge that is not a curve of the plane.
-    pub fn curves(
-        &self,
-        scene: &Scene,
-        linear: &[LinearShadows],
-    ) -> Result<ReceiverCurves, (usize, CurveError)> {
-        curves_of(scene, linear, self.polygon, self.axis, &self.edges)
-    }
-
-    /// The faces of a counted arrangement ([`CurveFaces`]: boundary cycles, holes, point
-    /// location, a rational point per face), built on demand from [`LinearReceiver::curves`];
-    /// `None` when the arrangement is not counted (built ones have faces already,
-    /// [`LinearReceiver::arrangement`]). What a face sees: [`super::visible_parts`] at
-    /// [`CurveFaces::sample_point`] lifted by [`LinearReceiver::lift`].
-    pub fn curve_faces(
-        &self,
-        scene: &Scene,
-        linear: &[LinearShadows],
-    ) -> Option<Result<CurveFaces, FaceError>> {
-        if !matches!(self.outcome, LinearArrangement::Counted { .. }) {
-            return None;
-        }
-        let c = self.curves(scene, linear).ok()?;
-        Some(CurveFaces::build(&c.curves, &c.points))
-    }
-
-    /// The segments the arrangement was built from (boundary, then edges), when built.
-    pub fn input_segments(
-        &self,
-        scene: &Scene,
-        linear: &[LinearShadows],
-    ) -> Option<Vec<[Point2<Q>; 2]>> {
-        self.arrangement()?;
-        let mut segs = boundary(scene, self.polygon, self.axis);
-        for e in &self.edges {
-            segs.push(rational_segment(linear, e, self.axis)?);
-        }
-        Some(segs)
-    }
-}
-
-fn boundary(scene: &Scene, r: PolygonId, k: usize) -> Vec<[Point2<Q>; 2]> {
-    let pts: Vec<Point2<Q>> = scene
-        .polygon_points(r)
-        .map(|p| drop_axis(p.coords(), k))
-        .collect();
-    let n = pts.len();
-    (0..n)
-        .map(|i| [pts[i].clone(), pts[(i + 1) % n].clone()])
-        .collect()
-}
-
-fn point_segment(e: &ShadowEdge, k: usize) -> [Point2<Q>; 2] {
-    [
-        drop_axis(e.endpoints[0].coords(), k),
-        drop_axis(e.endpoints[1].coords(), k),
-    ]
 }
 
 /// The point of `Q³` a surd point is, when every coordinate is rational.
@@ -291,9 +128,52 @@ pub fn edge_curve(
     ParamCurve::segment(&s[0], &s[1])
 }
 
-/// The linear lights' arrangement of every receiver that has linear-light shadow edges, in
-/// polygon order (effects on demand: receivers without any are skipped).
-pub fn linear_receivers(scene: &Scene, linear: &[LinearShadows]) -> Vec<LinearReceiver> {
+/// What kind of piece a linear-light edge is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum EdgeKind {
+    /// A segment with rational endpoints.
+    Rational,
+    /// A traced edge on a conic arc.
+    Conic,
+    /// A straight edge with an endpoint in `Q(√D)`, `D` not a square.
+    Irrational,
+}
+
+/// The kind of piece edge `e` is in the plane with coordinate `k` dropped.
+pub(super) fn edge_kind(linear: &[LinearShadows], e: &LinearEdgeRef, k: usize) -> EdgeKind {
+    if rational_segment(linear, e, k).is_some() {
+        return EdgeKind::Rational;
+    }
+    match *e {
+        LinearEdgeRef::Traced { light, index }
+            if !matches!(linear[light].traced[index].curve, TraceCurve::Segment) =>
+        {
+            EdgeKind::Conic
+        }
+        _ => EdgeKind::Irrational,
+    }
+}
+
+/// The edge as a piece of the receiver's plane with coordinate `k` dropped: a rational
+/// segment when it is one, else its curve ([`edge_curve`]).
+pub fn edge_piece(
+    scene: &Scene,
+    linear: &[LinearShadows],
+    e: &LinearEdgeRef,
+    k: usize,
+) -> Result<Piece, CurveError> {
+    match rational_segment(linear, e, k) {
+        Some(s) => Ok(Piece::Segment(s)),
+        None => edge_curve(scene, linear, e, k).map(Piece::Curve),
+    }
+}
+
+/// The linear lights' shadow edges on each polygon (indexed by polygon), in light order and
+/// within a light by kind (endpoints' edges, traced, planar, touch, contact) and index.
+pub fn linear_edges_by_receiver(
+    scene: &Scene,
+    linear: &[LinearShadows],
+) -> Vec<Vec<LinearEdgeRef>> {
     let mut by_receiver: Vec<Vec<LinearEdgeRef>> = vec![Vec::new(); scene.polygons.len()];
     for (light, l) in linear.iter().enumerate() {
         for (end, edges) in l.endpoint_edges.iter().enumerate() {
@@ -317,115 +197,4 @@ pub fn linear_receivers(scene: &Scene, linear: &[LinearShadows]) -> Vec<LinearRe
         }
     }
     by_receiver
-        .into_iter()
-        .enumerate()
-        .filter(|(_, edges)| !edges.is_empty())
-        .map(|(polygon, edges)| {
-            let axis = dominant_axis(&scene.polygons[polygon].normal);
-            let mut segs = boundary(scene, polygon, axis);
-            let n_boundary = segs.len();
-            let (mut conics, mut irrational) = (0, 0);
-            for e in &edges {
-                match rational_segment(linear, e, axis) {
-                    Some(s) => segs.push(s),
-                    None => match e {
-                        LinearEdgeRef::Traced { light, index }
-                            if !matches!(
-                                linear[*light].traced[*index].curve,
-                                TraceCurve::Segment
-                            ) =>
-                        {
-                            conics += 1
-                        }
-                        _ => irrational += 1,
-                    },
-                }
-            }
-            let outcome = if conics + irrational == 0 {
-                LinearArrangement::Built {
-                    arrangement: Box::new(Arrangement::build(&segs, &[])),
-                    n_boundary,
-                }
-            } else {
-                counted(scene, linear, polygon, axis, &edges, conics, irrational)
-            };
-            LinearReceiver {
-                polygon,
-                axis,
-                edges,
-                outcome,
-            }
-        })
-        .collect()
-}
-
-/// The curves of a receiver's arrangement ([`LinearReceiver::curves`]).
-#[derive(Clone, Debug)]
-pub struct ReceiverCurves {
-    /// The boundary's segments, then the edges' curves.
-    pub curves: Vec<ParamCurve>,
-    /// For each curve, its input: `i < n_boundary` a boundary edge, else edge `i − n_boundary`.
-    pub inputs: Vec<usize>,
-    /// Rational edges of length zero (points, not curves).
-    pub points: Vec<Point2<Q>>,
-}
-
-/// The curves of a receiver's arrangement: its boundary, then its edges' curves
-/// ([`edge_curve`]); the first edge that is not a curve, with why.
-fn curves_of(
-    scene: &Scene,
-    linear: &[LinearShadows],
-    polygon: PolygonId,
-    axis: usize,
-    edges: &[LinearEdgeRef],
-) -> Result<ReceiverCurves, (usize, CurveError)> {
-    let boundary = boundary(scene, polygon, axis);
-    let nb = boundary.len();
-    let mut out = ReceiverCurves {
-        curves: Vec::with_capacity(nb + edges.len()),
-        inputs: Vec::with_capacity(nb + edges.len()),
-        points: Vec::new(),
-    };
-    for (i, s) in boundary.iter().enumerate() {
-        out.curves
-            .push(ParamCurve::segment(&s[0], &s[1]).expect("a polygon's edges have length"));
-        out.inputs.push(i);
-    }
-    for (i, e) in edges.iter().enumerate() {
-        if let Some(s) = rational_segment(linear, e, axis) {
-            if s[0] == s[1] {
-                out.points.push(s[0].clone());
-                continue;
-            }
-        }
-        out.curves
-            .push(edge_curve(scene, linear, e, axis).map_err(|err| (i, err))?);
-        out.inputs.push(nb + i);
-    }
-    Ok(out)
-}
-
-/// The counted arrangement of a receiver's boundary and edges (some not rational segments).
-fn counted(
-    scene: &Scene,
-    linear: &[LinearShadows],
-    polygon: PolygonId,
-    axis: usize,
-    edges: &[LinearEdgeRef],
-    conics: usize,
-    irrational: usize,
-) -> LinearArrangement {
-    match curves_of(scene, linear, polygon, axis, edges) {
-        Ok(c) => LinearArrangement::Counted {
-            arrangement: Box::new(CurveArrangement::build(&c.curves, &c.points)),
-            curve_inputs: c.inputs,
-            conics,
-            irrational,
-        },
-        Err(failure) => LinearArrangement::Omitted {
-            conics,
-            irrational,
-            failure,
-        },
-    }
 }

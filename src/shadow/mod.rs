@@ -12,7 +12,9 @@
 //!
 //! [`linear_light_shadows`] computes the shadow edges of one linear light (§3): its
 //! endpoints' point-light edges, the edges traced between critical points, segments and conic
-//! arcs ([`TracedEdge`]), and the edges cast at planar critical points ([`PlanarEdge`]).
+//! arcs ([`TracedEdge`]), and the edges cast at planar critical points ([`PlanarEdge`]);
+//! [`scene_shadows`] adds them to the same receivers' arrangements, one per receiver whatever
+//! the lights ([`crate::arrangement::UnifiedArrangement`]).
 //!
 //! Effects on demand: a light contributes nothing to a polygon facing away from it, and only
 //! polygons with shadow edges or seen by a light get more than their boundary.
@@ -35,11 +37,11 @@ pub use linear::{
     linear_light_shadows, on_conic, LinearShadows, LinearStats, PlanarEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge,
 };
-pub use linear_receiver::{
-    edge_curve, linear_receivers, LinearArrangement, LinearEdgeRef, LinearReceiver, ReceiverCurves,
-};
+pub use linear_receiver::{edge_curve, edge_piece, linear_edges_by_receiver, LinearEdgeRef};
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
-pub use receiver::{degree_histogram, LightView, ReceiverArrangement, ReceiverFace};
+pub use receiver::{
+    degree_histogram, ArrangementFailure, FaceLight, LightView, ReceiverArrangement, ReceiverFace,
+};
 pub use seam::free_parts;
 pub use touch::TouchEdge;
 
@@ -139,14 +141,12 @@ pub struct Shadows {
     pub lights: Vec<LightResult>,
     /// All shadow edges, light by light, in map-edge order.
     pub edges: Vec<ShadowEdge>,
-    /// One arrangement per polygon of the scene (in polygon order).
+    /// One arrangement per polygon of the scene (in polygon order), holding the shadow edges
+    /// of every light.
     pub receivers: Vec<ReceiverArrangement>,
-    /// Per linear light, in scene order (empty from [`point_light_shadows`]). Their shadow
-    /// edges are not in [`Shadows::receivers`] but in [`Shadows::linear_receivers`].
+    /// Per linear light, in scene order (empty from [`point_light_shadows`]); their shadow
+    /// edges are pieces of [`Shadows::receivers`] ([`ReceiverArrangement::linear`]).
     pub linear: Vec<LinearShadows>,
-    /// The arrangements of the linear lights' shadow edges, one per receiver that has any, in
-    /// polygon order ([`linear_receivers`]).
-    pub linear_receivers: Vec<LinearReceiver>,
     /// Filtered vs exact decisions made (point and linear lights).
     pub stats: Stats,
     /// The arithmetic the predicates decided in ([`Options::arithmetic`]).
@@ -268,11 +268,11 @@ fn pipeline_in_mode(
     filter::take();
     let out = pool.install(|| run(scene, &eyes, &acc));
     harvest(&acc);
-    let (lights, edges, receivers, mut timings) = out?;
+    let (lights, edges, mut receivers, mut timings) = out?;
     let t = Instant::now();
     // No linear light: nothing to trace or arrange (and no round trip to the workers).
-    let (linear, linear_receivers) = if linear.is_empty() {
-        (Vec::new(), Vec::new())
+    let linear = if linear.is_empty() {
+        Vec::new()
     } else {
         let linear: Vec<LinearShadows> = pool.install(|| {
             linear
@@ -284,12 +284,18 @@ fn pipeline_in_mode(
                 })
                 .collect::<Result<_, _>>()
         })?;
-        let linear_receivers = pool.install(|| {
-            let r = linear_receivers(scene, &linear);
-            harvest(&acc);
-            r
-        });
-        (linear, linear_receivers)
+        let by_receiver = linear_edges_by_receiver(scene, &linear);
+        pool.install(|| {
+            receivers
+                .par_iter_mut()
+                .zip(by_receiver)
+                .try_for_each(|(ra, on)| {
+                    let r = receiver::add_linear(scene, ra, &edges, &linear, on);
+                    harvest(&acc);
+                    r
+                })
+        })?;
+        linear
     };
     timings.linear = t.elapsed();
     let stats = acc.into_inner().expect("stats lock");
@@ -298,7 +304,6 @@ fn pipeline_in_mode(
         edges,
         receivers,
         linear,
-        linear_receivers,
         stats,
         arithmetic: mode,
         timings,

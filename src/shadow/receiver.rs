@@ -1,12 +1,23 @@
-//! The arrangement of one receiving polygon: its boundary and the shadow edges on it, every
-//! face labelled by the point lights it sees.
+//! The one arrangement of a receiving polygon: its boundary and the shadow edges of every
+//! light on it — point lights' segments, linear lights' segments and conic arcs — with every
+//! face labelled by what it sees of each light.
+//!
+//! Built in two steps. [`build`] arranges the boundary and the point lights' edges (rational
+//! segments) and labels the faces for the point lights combinatorially (the side of each
+//! shadow edge, flooded across the others). [`add_linear`] then rebuilds the arrangement with
+//! the linear lights' edges too ([`UnifiedArrangement`]: the segment fast path when they are
+//! all rational segments), each new face taking the point-light label of the point-light face
+//! its sample point lies in; what a face sees of a linear light is read at its sample point
+//! on demand ([`ReceiverArrangement::face_lights`]).
 
+use super::linear::LinearShadows;
+use super::linear_receiver::{edge_piece, LinearEdgeRef};
 use super::point::{lit_side, ShadowEdge};
-use super::ShadowError;
-use crate::arrangement::Arrangement;
+use super::{visible_parts, ShadowError, VisiblePart};
+use crate::arrangement::{Arrangement, CurveError, FaceError, Location, Piece, UnifiedArrangement};
 use crate::kernel::{dominant_axis, drop_axis, Point2};
 use crate::num::{Sign, Q};
-use crate::scene::{PolygonId, Scene};
+use crate::scene::{Light, PolygonId, Scene};
 use crate::visibility::VertexKind;
 use std::collections::{BTreeMap, HashMap};
 
@@ -23,13 +34,63 @@ pub struct LightView {
     pub seen_somewhere: bool,
 }
 
-/// A face of a receiver's arrangement.
+/// A bounded face of a receiver's arrangement.
 #[derive(Clone, Debug)]
 pub struct ReceiverFace {
     /// The arrangement face.
     pub face: usize,
-    /// The lights (scene indices, sorted) that reach the face's interior.
+    /// The point lights (scene indices, sorted) that reach the face's interior.
     pub lights_seen: Vec<usize>,
+}
+
+/// What a face sees of one light ([`ReceiverArrangement::face_lights`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FaceLight {
+    /// A point light: seen from the face's interior or not.
+    Point {
+        /// Index into the scene's lights.
+        light: usize,
+        /// Whether it is seen.
+        seen: bool,
+    },
+    /// A linear light: the parts the face sees (the same, delimited alike, at every point of
+    /// the face), empty when none.
+    Linear {
+        /// Index into the scene's lights.
+        light: usize,
+        /// The visible parts, in increasing parameter.
+        parts: Vec<VisiblePart>,
+    },
+}
+
+impl FaceLight {
+    /// Whether the face sees any part of the light.
+    pub fn sees(&self) -> bool {
+        match self {
+            FaceLight::Point { seen, .. } => *seen,
+            FaceLight::Linear { parts, .. } => !parts.is_empty(),
+        }
+    }
+}
+
+/// Why a receiver kept the point lights' arrangement instead of the one with every light's
+/// edges (the pipeline does not produce these; kept as values, not panics).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ArrangementFailure {
+    /// A linear light's edge (index into [`ReceiverArrangement::linear`]) is not a segment or
+    /// conic arc of the receiver's plane.
+    NotACurve(usize, CurveError),
+    /// The curve arrangement's faces failed an invariant.
+    Faces(FaceError),
+}
+
+impl std::fmt::Display for ArrangementFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ArrangementFailure::NotACurve(e, err) => write!(f, "linear edge {e}: {err}"),
+            ArrangementFailure::Faces(err) => write!(f, "{err}"),
+        }
+    }
 }
 
 /// The arrangement on one receiver.
@@ -39,18 +100,30 @@ pub struct ReceiverArrangement {
     pub polygon: PolygonId,
     /// The coordinate dropped to map the polygon's plane to the plane (its dominant normal axis).
     pub axis: usize,
-    /// Boundary edges are curves `0..n_boundary`; shadow edge `shadow[i]` is curve
-    /// `n_boundary + i`.
-    pub arrangement: Arrangement,
+    /// Its pieces: the boundary edges `0..n_boundary`, then the point lights' shadow edges
+    /// (`shadow[i]` is piece `n_boundary + i`), then the linear lights' (`linear[j]` is piece
+    /// `n_boundary + shadow.len() + j`).
+    pub arrangement: UnifiedArrangement,
     /// Number of boundary edges.
     pub n_boundary: usize,
-    /// Indices (into the caller's shadow-edge list) of the shadow edges on this receiver.
+    /// Indices (into the caller's shadow-edge list, e.g. `Shadows::edges`) of the point lights'
+    /// shadow edges on this receiver.
     pub shadow: Vec<usize>,
-    /// The bounded faces with their labels (the faces covering the polygon).
+    /// The linear lights' shadow edges on this receiver (the endpoints' contact edges left out:
+    /// the contact edges contain them).
+    pub linear: Vec<LinearEdgeRef>,
+    /// The bounded faces with their point-light labels (the faces covering the polygon).
     pub faces: Vec<ReceiverFace>,
     /// Endpoints matched by signature (pairs of shadow-edge endpoints with equal signature,
     /// checked to coincide exactly).
     pub matched_endpoints: usize,
+    /// Linear-light edges on conic arcs.
+    pub conic_edges: usize,
+    /// Linear-light straight edges with an endpoint in `Q(√D)`, `D` not a square.
+    pub irrational_endpoint_edges: usize,
+    /// Set when the linear lights' edges could not be arranged (the arrangement then holds
+    /// the point lights' edges only).
+    pub failure: Option<ArrangementFailure>,
 }
 
 impl ReceiverArrangement {
@@ -59,27 +132,111 @@ impl ReceiverArrangement {
         lift(scene, self.polygon, self.axis, p)
     }
 
-    /// The segments the arrangement was built from, curve by curve: the receiver's boundary
-    /// edges, then its shadow edges (`edges` is the full shadow-edge list the receiver's
-    /// `shadow` indices point into, e.g. `Shadows::edges`), in the arrangement's 2D coordinates.
-    pub fn input_segments(&self, scene: &Scene, edges: &[ShadowEdge]) -> Vec<[Point2<Q>; 2]> {
-        let pts: Vec<Point2<Q>> = scene
-            .polygon_points(self.polygon)
-            .map(|p| drop_axis(p.coords(), self.axis))
-            .collect();
-        let n = pts.len();
-        let mut segments: Vec<[Point2<Q>; 2]> = (0..n)
-            .map(|i| [pts[i].clone(), pts[(i + 1) % n].clone()])
-            .collect();
-        for &i in &self.shadow {
-            let e = &edges[i];
-            segments.push([
-                drop_axis(e.endpoints[0].coords(), self.axis),
-                drop_axis(e.endpoints[1].coords(), self.axis),
-            ]);
-        }
-        segments
+    /// The exact point of space inside bounded face `faces[k]` at which it is labelled.
+    pub fn sample_point(&self, scene: &Scene, k: usize) -> [Q; 3] {
+        let x = self.arrangement.sample_point(self.faces[k].face);
+        self.lift(scene, &Point2::new(x))
     }
+
+    /// What bounded face `faces[k]` sees of every light of the scene, in scene order: the
+    /// point lights from the combinatorial labels, the linear lights by
+    /// [`super::visible_parts`] at its sample point (on a face of the complete arrangement
+    /// every point sees the same parts, delimited alike). Area lights are not computed by
+    /// this pipeline and have no entry.
+    pub fn face_lights(&self, scene: &Scene, k: usize) -> Vec<FaceLight> {
+        let mut x = None;
+        scene
+            .lights
+            .iter()
+            .enumerate()
+            .filter_map(|(light, l)| match l {
+                Light::Point(_) => Some(FaceLight::Point {
+                    light,
+                    seen: self.faces[k].lights_seen.contains(&light),
+                }),
+                Light::Linear([a, b]) => {
+                    let x = x.get_or_insert_with(|| self.sample_point(scene, k));
+                    Some(FaceLight::Linear {
+                        light,
+                        parts: visible_parts(scene, self.polygon, x, a.coords(), b.coords()),
+                    })
+                }
+                Light::Area(_) => None,
+            })
+            .collect()
+    }
+
+    /// The pieces the arrangement is built from, in its order (boundary, point lights' edges,
+    /// linear lights' edges: [`edge_piece`]); the first linear edge that is not a curve of
+    /// the plane, with why.
+    pub fn pieces(
+        &self,
+        scene: &Scene,
+        edges: &[ShadowEdge],
+        linear: &[LinearShadows],
+    ) -> Result<Vec<Piece>, (usize, CurveError)> {
+        let mut out: Vec<Piece> =
+            point_segments(scene, self.polygon, self.axis, &self.shadow, edges)
+                .into_iter()
+                .map(Piece::Segment)
+                .collect();
+        for (j, e) in self.linear.iter().enumerate() {
+            out.push(edge_piece(scene, linear, e, self.axis).map_err(|err| (j, err))?);
+        }
+        Ok(out)
+    }
+
+    /// The pieces as rational 2D segments, when they all are (the fast path's input).
+    pub fn input_segments(
+        &self,
+        scene: &Scene,
+        edges: &[ShadowEdge],
+        linear: &[LinearShadows],
+    ) -> Option<Vec<[Point2<Q>; 2]>> {
+        self.pieces(scene, edges, linear)
+            .ok()?
+            .into_iter()
+            .map(|p| match p {
+                Piece::Segment(s) => Some(s),
+                Piece::Curve(_) => None,
+            })
+            .collect()
+    }
+}
+
+/// The receiver's boundary edges, then the point lights' edges `shadow` (indices into `edges`).
+fn point_segments(
+    scene: &Scene,
+    r: PolygonId,
+    k: usize,
+    shadow: &[usize],
+    edges: &[ShadowEdge],
+) -> Vec<[Point2<Q>; 2]> {
+    let mut segments = boundary(scene, r, k);
+    for &i in shadow {
+        segments.push(point_segment(&edges[i], k));
+    }
+    segments
+}
+
+/// The boundary edges of polygon `r` in the plane with coordinate `k` dropped.
+pub(super) fn boundary(scene: &Scene, r: PolygonId, k: usize) -> Vec<[Point2<Q>; 2]> {
+    let pts: Vec<Point2<Q>> = scene
+        .polygon_points(r)
+        .map(|p| drop_axis(p.coords(), k))
+        .collect();
+    let n = pts.len();
+    (0..n)
+        .map(|i| [pts[i].clone(), pts[(i + 1) % n].clone()])
+        .collect()
+}
+
+/// A point light's shadow edge in the plane with coordinate `k` dropped.
+pub(super) fn point_segment(e: &ShadowEdge, k: usize) -> [Point2<Q>; 2] {
+    [
+        drop_axis(e.endpoints[0].coords(), k),
+        drop_axis(e.endpoints[1].coords(), k),
+    ]
 }
 
 pub(super) fn lift(scene: &Scene, r: PolygonId, k: usize, p: &Point2<Q>) -> [Q; 3] {
@@ -103,21 +260,11 @@ pub fn build(
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
 ) -> Result<ReceiverArrangement, ShadowError> {
-    let poly = &scene.polygons[r];
-    let k = dominant_axis(&poly.normal);
-    let pts: Vec<Point2<Q>> = scene
-        .polygon_points(r)
-        .map(|p| drop_axis(p.coords(), k))
-        .collect();
-    let n = pts.len();
-    let mut segments: Vec<[Point2<Q>; 2]> = (0..n)
-        .map(|i| [pts[i].clone(), pts[(i + 1) % n].clone()])
-        .collect();
+    let k = dominant_axis(&scene.polygons[r].normal);
+    let mut segments = boundary(scene, r, k);
+    let n = segments.len();
     for (_, e) in edges {
-        segments.push([
-            drop_axis(e.endpoints[0].coords(), k),
-            drop_axis(e.endpoints[1].coords(), k),
-        ]);
+        segments.push(point_segment(e, k));
     }
     let matched = match_endpoints(edges)?;
     let arrangement = Arrangement::build(&segments, &[]);
@@ -143,11 +290,15 @@ pub fn build(
     Ok(ReceiverArrangement {
         polygon: r,
         axis: k,
-        arrangement,
+        arrangement: UnifiedArrangement::Segments(Box::new(arrangement)),
         n_boundary: n,
         shadow: edges.iter().map(|(i, _)| *i).collect(),
+        linear: Vec::new(),
         faces,
         matched_endpoints: matched,
+        conic_edges: 0,
+        irrational_endpoint_edges: 0,
+        failure: None,
     })
 }
 
@@ -276,10 +427,70 @@ fn label_light(
 }
 
 /// Degree histogram of an arrangement's vertices (degree → count).
-pub fn degree_histogram(arr: &Arrangement) -> BTreeMap<usize, usize> {
-    let mut h = BTreeMap::new();
-    for v in 0..arr.num_vertices() {
-        *h.entry(arr.degree(v)).or_insert(0) += 1;
+pub fn degree_histogram(arr: &UnifiedArrangement) -> BTreeMap<usize, usize> {
+    arr.vertex_degrees()
+}
+
+/// Adds the linear lights' edges `linear` to receiver `ra` (built by [`build`] from the point
+/// lights' edges `edges`): the arrangement of every piece, its faces labelled for the point
+/// lights by the point-light face holding their sample points. On a failure the point lights'
+/// arrangement stays, with [`ReceiverArrangement::failure`] set.
+pub(super) fn add_linear(
+    scene: &Scene,
+    ra: &mut ReceiverArrangement,
+    edges: &[ShadowEdge],
+    linear_shadows: &[LinearShadows],
+    linear: Vec<LinearEdgeRef>,
+) -> Result<(), ShadowError> {
+    if linear.is_empty() {
+        return Ok(());
     }
-    h
+    ra.linear = linear;
+    for e in &ra.linear {
+        match super::linear_receiver::edge_kind(linear_shadows, e, ra.axis) {
+            super::linear_receiver::EdgeKind::Conic => ra.conic_edges += 1,
+            super::linear_receiver::EdgeKind::Irrational => ra.irrational_endpoint_edges += 1,
+            super::linear_receiver::EdgeKind::Rational => {}
+        }
+    }
+    let pieces = match ra.pieces(scene, edges, linear_shadows) {
+        Ok(p) => p,
+        Err((j, err)) => {
+            ra.failure = Some(ArrangementFailure::NotACurve(j, err));
+            return Ok(());
+        }
+    };
+    let unified = match UnifiedArrangement::build(&pieces, &[]) {
+        Ok(u) => u,
+        Err(err) => {
+            ra.failure = Some(ArrangementFailure::Faces(err));
+            return Ok(());
+        }
+    };
+    let old = ra
+        .arrangement
+        .segments()
+        .expect("the point lights' arrangement is of segments");
+    let label_of: HashMap<usize, &Vec<usize>> =
+        ra.faces.iter().map(|f| (f.face, &f.lights_seen)).collect();
+    let mut faces: Vec<ReceiverFace> = Vec::with_capacity(unified.num_faces());
+    for f in 1..unified.num_faces() {
+        let x = Point2::new(unified.sample_point(f));
+        // every point-light edge is in the new arrangement: a point inside one of its faces
+        // is inside a point-light face
+        let Location::Face(g) = old.locate(&x) else {
+            return Err(ShadowError::Inconsistent(format!(
+                "receiver {}: the sample point of face {f} lies on a point-light edge",
+                ra.polygon
+            )));
+        };
+        let lights_seen = label_of.get(&g).map(|v| (*v).clone()).unwrap_or_default();
+        faces.push(ReceiverFace {
+            face: f,
+            lights_seen,
+        });
+    }
+    ra.arrangement = unified;
+    ra.faces = faces;
+    Ok(())
 }

@@ -318,7 +318,7 @@ pub fn check_faces_by_ray_casting(scene: &Scene, s: &Shadows) -> usize {
     for ra in &s.receivers {
         for f in &ra.faces {
             let p2 = ra.arrangement.sample_point(f.face);
-            let x = ra.lift(scene, &p2);
+            let x = ra.lift(scene, &penumbra::kernel::Point2::new(p2));
             for l in &s.lights {
                 let expect = lit(scene, ra.polygon, &x, &l.eye);
                 let got = f.lights_seen.contains(&l.index);
@@ -337,14 +337,18 @@ pub fn check_faces_by_ray_casting(scene: &Scene, s: &Shadows) -> usize {
 /// Checks `count` random points per receiver: each point strictly inside an arrangement face
 /// is lit by exactly that face's lights (exact ray casting). Returns the number of checks.
 pub fn check_random_points(scene: &Scene, s: &Shadows, rng: &mut Rng, count: usize) -> usize {
-    use penumbra::arrangement::Location;
+    use penumbra::arrangement::CurveLocation;
     let mut n = 0;
     for ra in &s.receivers {
         let arr = &ra.arrangement;
         // Random points in the bounding box of the receiver's 2D image.
-        let (mut lo, mut hi) = (arr.point(0).coords().clone(), arr.point(0).coords().clone());
-        for v in 0..arr.num_vertices() {
-            let c = arr.point(v).coords();
+        let corners: Vec<penumbra::kernel::Point2<Q>> = scene
+            .polygon_points(ra.polygon)
+            .map(|p| penumbra::kernel::drop_axis(p.coords(), ra.axis))
+            .collect();
+        let (mut lo, mut hi) = (corners[0].coords().clone(), corners[0].coords().clone());
+        for v in &corners {
+            let c = v.coords();
             for k in 0..2 {
                 if c[k] < lo[k] {
                     lo[k] = c[k].clone();
@@ -358,7 +362,7 @@ pub fn check_random_points(scene: &Scene, s: &Shadows, rng: &mut Rng, count: usi
             let p = penumbra::kernel::Point2::new(
                 [0, 1].map(|k| lo[k].clone() + rng.unit() * (hi[k].clone() - lo[k].clone())),
             );
-            let Location::Face(f) = arr.locate(&p) else {
+            let CurveLocation::Face(f) = arr.locate(p.coords()) else {
                 continue;
             };
             if f == 0 {

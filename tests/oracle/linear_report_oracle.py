@@ -308,21 +308,33 @@ def main():
                 counts["contact"] += 1
             else:
                 errs.append("%s: unknown source" % where)
-    # what each face of a built or counted linear arrangement sees: ordered disjoint parts of [0, 1]; an
-    # end delimiter exactly at t = 0 or 1; a plane delimiter where the light crosses that
-    # polygon's plane (exactly)
+    # what each face of a receiver's arrangement sees of each linear light: ordered disjoint
+    # parts of [0, 1]; an end delimiter exactly at t = 0 or 1; a plane delimiter where the
+    # light crosses that polygon's plane (exactly); the face's sample point on the receiver's
+    # plane; one entry per light, in scene order, and lights_seen the lights seen
     counts["light_seen"] = 0
     for rc in rep["receivers"]:
-        la = rc.get("linear_arrangement")
-        if not la or not (la.get("built") or la.get("counted")):
-            continue
-        if len(rc["linear_faces"]) != la["faces"] - 1:
-            errs.append("receiver %d/%d: %d faces listed, %d bounded" % (rc["solid"], rc["face"], len(rc["linear_faces"]), la["faces"] - 1))
-        for fi, face in enumerate(rc["linear_faces"]):
-            for seen in face["light_seen"]:
+        la = rc["arrangement"]
+        if len(rc["faces"]) != la["faces"] - 1:
+            errs.append("receiver %d/%d: %d faces listed, %d bounded" % (rc["solid"], rc["face"], len(rc["faces"]), la["faces"] - 1))
+        n_r, d_r = face_plane({"solid": rc["solid"], "face": rc["face"]})
+        for fi, face in enumerate(rc["faces"]):
+            where_f = "receiver %d/%d face %d" % (rc["solid"], rc["face"], fi)
+            x = sp.Matrix([sp.Rational(Fraction(c)) for c in face["sample_point"]])
+            if not zero(n_r.dot(x) - d_r):
+                errs.append("%s: sample point off the receiver's plane" % where_f)
+            if [e["light"] for e in face["lights"]] != list(range(len(rep["lights"]))):
+                errs.append("%s: not one entry per light in scene order" % where_f)
+            seen_list = [e["light"] for e in face["lights"]
+                         if (e["kind"] == "point" and e["seen"]) or (e["kind"] == "linear" and e["parts"])]
+            if seen_list != face["lights_seen"]:
+                errs.append("%s: lights_seen %s, entries see %s" % (where_f, face["lights_seen"], seen_list))
+            for seen in face["lights"]:
+                if seen["kind"] != "linear":
+                    continue
                 i = seen["light"]
                 prev = None
-                where = "receiver %d/%d face %d, light %d" % (rc["solid"], rc["face"], fi, i)
+                where = "%s, light %d" % (where_f, i)
                 for part in seen["parts"]:
                     t0, t1 = (sp.Rational(Fraction(x)) for x in part["t"])
                     if not (0 <= t0 < t1 <= 1) or (prev is not None and not prev < t0):

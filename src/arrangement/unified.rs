@@ -1,0 +1,316 @@
+//! One arrangement type whatever the curves: [`UnifiedArrangement`] holds segments and conic
+//! arcs, rational or `Q(√D)` ends, with overlap multiplicities and the input pieces covering
+//! every edge. All-rational segment input takes the fast path ([`Arrangement`], decided in
+//! coordinates); anything else is decided in the curves' parameters ([`CurveFaces`]). Callers
+//! see one interface: counts, edges with their pieces and faces, exact sample points, face
+//! boundaries as exact points (with a proven distance bound on curved boundaries).
+
+use super::{Arrangement, CurveFaces, CurveLocation, FaceError, Location, ParamCurve};
+use crate::kernel::Point2;
+use crate::num::{RationalBackend, Q};
+use std::collections::BTreeMap;
+
+/// One input of a [`UnifiedArrangement`].
+#[derive(Clone, Debug)]
+pub enum Piece {
+    /// A segment with rational endpoints (the two may coincide: an isolated point).
+    Segment([Point2<Q>; 2]),
+    /// A segment or conic arc given as a rational map of its parameter ([`ParamCurve`]).
+    Curve(ParamCurve),
+}
+
+impl Piece {
+    /// The piece as a curve of the plane ([`ParamCurve`]); `None` for a segment of length 0
+    /// (a point).
+    pub fn as_curve(&self) -> Option<ParamCurve> {
+        match self {
+            Piece::Segment([a, b]) => ParamCurve::segment(a, b).ok().filter(|_| a != b),
+            Piece::Curve(c) => Some(c.clone()),
+        }
+    }
+}
+
+/// The boundary of a bounded face as exact points: the outer cycle (counter-clockwise) and
+/// the holes; every point of the true boundary lies within `bound` (in each coordinate's sum)
+/// of the polylines through them, and they within `bound` of it (0 when every edge is a
+/// segment with rational ends).
+#[derive(Clone, Debug)]
+pub struct FaceRings {
+    /// The outer boundary.
+    pub outer: Vec<[Q; 2]>,
+    /// The holes.
+    pub holes: Vec<Vec<[Q; 2]>>,
+    /// The distance bound (exact).
+    pub bound: Q,
+}
+
+/// The exact arrangement of [`Piece`]s (module docs). Face 0 is the unbounded face.
+///
+/// # Example
+/// ```
+/// use penumbra::arrangement::{CurveLocation, ParamCurve, Piece, UnifiedArrangement};
+/// use penumbra::kernel::Point2;
+/// use penumbra::num::{Poly, RationalBackend, Surd, Q};
+/// let p = |x, y| Point2::<Q>::from_i64(x, y);
+/// let q = |v| Q::from_i64_exact(v);
+/// let square = [
+///     [p(-2, -2), p(2, -2)], [p(2, -2), p(2, 2)], [p(2, 2), p(-2, 2)], [p(-2, 2), p(-2, -2)],
+/// ];
+/// let mut pieces: Vec<Piece> = square.iter().cloned().map(Piece::Segment).collect();
+/// // rational segments only: the fast path
+/// let fast = UnifiedArrangement::build(&pieces, &[]).unwrap();
+/// assert!(fast.segments().is_some());
+/// assert_eq!((fast.num_vertices(), fast.num_edges(), fast.num_faces()), (4, 4, 2));
+/// // the unit circle's right half (1 - t² : 2t : 1 + t²), t in [-1, 1], closed by a chord
+/// let arc = ParamCurve::new(
+///     [Poly::new(vec![q(1), q(0), q(-1)]), Poly::new(vec![q(0), q(2)]), Poly::new(vec![q(1), q(0), q(1)])],
+///     Surd::rational(q(-1)),
+///     Surd::rational(q(1)),
+/// )
+/// .unwrap();
+/// pieces.push(Piece::Curve(arc));
+/// pieces.push(Piece::Segment([p(0, -1), p(0, 1)]));
+/// let mixed = UnifiedArrangement::build(&pieces, &[]).unwrap();
+/// assert!(mixed.segments().is_none());
+/// assert_eq!((mixed.num_vertices(), mixed.num_edges(), mixed.num_faces()), (6, 6, 3));
+/// // every face's sample point lies in it; the half disc's edges are pieces 4 and 5
+/// for f in 0..3 {
+///     assert_eq!(mixed.locate(&mixed.sample_point(f)), CurveLocation::Face(f));
+/// }
+/// let half_disc = (1..3).find(|&f| mixed.face_edges(f).len() == 2).unwrap();
+/// let mut pieces_of: Vec<usize> =
+///     mixed.face_edges(half_disc).iter().flat_map(|&e| mixed.edge_pieces(e)).collect();
+/// pieces_of.sort();
+/// assert_eq!(pieces_of, vec![4, 5]);
+/// ```
+#[derive(Clone, Debug)]
+pub enum UnifiedArrangement {
+    /// Every piece a rational segment: the coordinate-decided arrangement (curve `i` is piece
+    /// `i`).
+    Segments(Box<Arrangement>),
+    /// Some conic arc or irrational end: the parameter-decided arrangement with its faces;
+    /// `inputs[c]` is the piece of its curve `c` (zero-length segments are isolated points).
+    Curves {
+        /// The faces.
+        faces: Box<CurveFaces>,
+        /// The piece of each curve.
+        inputs: Vec<usize>,
+    },
+}
+
+impl UnifiedArrangement {
+    /// The arrangement of `pieces` and the points `isolated`.
+    pub fn build(
+        pieces: &[Piece],
+        isolated: &[Point2<Q>],
+    ) -> Result<UnifiedArrangement, FaceError> {
+        let segments: Option<Vec<[Point2<Q>; 2]>> = pieces
+            .iter()
+            .map(|p| match p {
+                Piece::Segment(s) => Some(s.clone()),
+                Piece::Curve(_) => None,
+            })
+            .collect();
+        if let Some(segs) = segments {
+            return Ok(UnifiedArrangement::Segments(Box::new(Arrangement::build(
+                &segs, isolated,
+            ))));
+        }
+        let mut curves = Vec::with_capacity(pieces.len());
+        let mut inputs = Vec::with_capacity(pieces.len());
+        let mut points = isolated.to_vec();
+        for (i, p) in pieces.iter().enumerate() {
+            match (p.as_curve(), p) {
+                (Some(c), _) => {
+                    curves.push(c);
+                    inputs.push(i);
+                }
+                (None, Piece::Segment([a, _])) => points.push(a.clone()),
+                (None, Piece::Curve(_)) => unreachable!("a curve is a curve"),
+            }
+        }
+        let faces = CurveFaces::build(&curves, &points)?;
+        Ok(UnifiedArrangement::Curves {
+            faces: Box::new(faces),
+            inputs,
+        })
+    }
+
+    /// The fast path's arrangement, when every piece is a rational segment.
+    pub fn segments(&self) -> Option<&Arrangement> {
+        match self {
+            UnifiedArrangement::Segments(a) => Some(a),
+            UnifiedArrangement::Curves { .. } => None,
+        }
+    }
+
+    /// The curve arrangement's faces, when some piece is not a rational segment.
+    pub fn curve_faces(&self) -> Option<&CurveFaces> {
+        match self {
+            UnifiedArrangement::Segments(_) => None,
+            UnifiedArrangement::Curves { faces, .. } => Some(faces),
+        }
+    }
+
+    /// Number of vertices.
+    pub fn num_vertices(&self) -> usize {
+        match self {
+            UnifiedArrangement::Segments(a) => a.num_vertices(),
+            UnifiedArrangement::Curves { faces, .. } => faces.arrangement().num_vertices(),
+        }
+    }
+
+    /// Number of edges.
+    pub fn num_edges(&self) -> usize {
+        match self {
+            UnifiedArrangement::Segments(a) => a.num_edges(),
+            UnifiedArrangement::Curves { faces, .. } => faces.arrangement().num_edges(),
+        }
+    }
+
+    /// Number of faces, the unbounded one (face 0) included.
+    pub fn num_faces(&self) -> usize {
+        match self {
+            UnifiedArrangement::Segments(a) => a.num_faces(),
+            UnifiedArrangement::Curves { faces, .. } => faces.num_faces(),
+        }
+    }
+
+    /// The pieces covering edge `e`, increasing (its multiplicity is their number).
+    pub fn edge_pieces(&self, e: usize) -> Vec<usize> {
+        match self {
+            UnifiedArrangement::Segments(a) => {
+                a.edge_curves(e).iter().map(|&c| c as usize).collect()
+            }
+            UnifiedArrangement::Curves { faces, inputs } => faces.arrangement().edges[e]
+                .curves
+                .iter()
+                .map(|&c| inputs[c])
+                .collect(),
+        }
+    }
+
+    /// The faces on the two sides of edge `e` (left and right of its first half-edge).
+    pub fn edge_faces(&self, e: usize) -> (usize, usize) {
+        match self {
+            UnifiedArrangement::Segments(a) => a.edge_faces(e),
+            UnifiedArrangement::Curves { faces, .. } => (
+                faces.face_of_halfedge(2 * e),
+                faces.face_of_halfedge(2 * e + 1),
+            ),
+        }
+    }
+
+    /// The edges on the boundary of face `f` (outer and holes), increasing, each once.
+    pub fn face_edges(&self, f: usize) -> Vec<usize> {
+        match self {
+            UnifiedArrangement::Segments(a) => a.face_edges(f),
+            UnifiedArrangement::Curves { faces, .. } => {
+                let face = faces.face(f);
+                let mut es: Vec<usize> = face
+                    .outer
+                    .iter()
+                    .chain(face.holes.iter())
+                    .flat_map(|&c| faces.cycle(c).iter().map(|h| h / 2))
+                    .collect();
+                es.sort_unstable();
+                es.dedup();
+                es
+            }
+        }
+    }
+
+    /// The largest number of pieces covering one edge (0 without edges).
+    pub fn max_multiplicity(&self) -> usize {
+        (0..self.num_edges())
+            .map(|e| self.multiplicity(e))
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// Edges covered by two or more pieces.
+    pub fn overlapping_edges(&self) -> usize {
+        (0..self.num_edges())
+            .filter(|&e| self.multiplicity(e) > 1)
+            .count()
+    }
+
+    fn multiplicity(&self, e: usize) -> usize {
+        match self {
+            UnifiedArrangement::Segments(a) => a.edge_curves(e).len(),
+            UnifiedArrangement::Curves { faces, .. } => faces.arrangement().edges[e].curves.len(),
+        }
+    }
+
+    /// Vertex degree → number of vertices of that degree.
+    pub fn vertex_degrees(&self) -> BTreeMap<usize, usize> {
+        let mut h = BTreeMap::new();
+        match self {
+            UnifiedArrangement::Segments(a) => {
+                for v in 0..a.num_vertices() {
+                    *h.entry(a.degree(v)).or_insert(0) += 1;
+                }
+            }
+            UnifiedArrangement::Curves { faces, .. } => {
+                for v in &faces.arrangement().vertices {
+                    *h.entry(v.degree).or_insert(0) += 1;
+                }
+            }
+        }
+        h
+    }
+
+    /// Where the point `p` lies: in a face (0 is the unbounded one), on an edge, at a vertex.
+    pub fn locate(&self, p: &[Q; 2]) -> CurveLocation {
+        match self {
+            UnifiedArrangement::Segments(a) => match a.locate(&Point2::new(p.clone())) {
+                Location::Face(f) => CurveLocation::Face(f),
+                Location::Edge(e) => CurveLocation::OnEdge(e),
+                Location::Vertex(v) => CurveLocation::OnVertex(v),
+            },
+            UnifiedArrangement::Curves { faces, .. } => faces.locate(p),
+        }
+    }
+
+    /// An exact rational point strictly inside face `f`.
+    pub fn sample_point(&self, f: usize) -> [Q; 2] {
+        match self {
+            UnifiedArrangement::Segments(a) => a.sample_point(f).coords().clone(),
+            UnifiedArrangement::Curves { faces, .. } => faces.sample_point(f),
+        }
+    }
+
+    /// The boundary of bounded face `f` as exact points: the vertices themselves on the fast
+    /// path; polylines within `tolerance` of curved boundaries otherwise
+    /// ([`CurveFaces::boundary_points`]). `None` for the unbounded face, or when a curved
+    /// boundary would need pieces shorter than `2⁻⁶⁰` of a parameter range.
+    pub fn face_rings(&self, f: usize, tolerance: &Q) -> Option<FaceRings> {
+        match self {
+            UnifiedArrangement::Segments(a) => {
+                let ring = |vs: Vec<usize>| -> Vec<[Q; 2]> {
+                    vs.iter().map(|&v| a.point(v).coords().clone()).collect()
+                };
+                Some(FaceRings {
+                    outer: ring(a.face_outer(f)?),
+                    holes: a.face_holes(f).into_iter().map(ring).collect(),
+                    bound: Q::from_i64_exact(0),
+                })
+            }
+            UnifiedArrangement::Curves { faces, .. } => {
+                let face = faces.face(f);
+                let (outer, mut bound) = faces.boundary_points(face.outer?, tolerance)?;
+                let mut holes = Vec::with_capacity(face.holes.len());
+                for &c in &face.holes {
+                    let (pts, b) = faces.boundary_points(c, tolerance)?;
+                    bound = bound.max(b);
+                    holes.push(pts);
+                }
+                Some(FaceRings {
+                    outer,
+                    holes,
+                    bound,
+                })
+            }
+        }
+    }
+}
