@@ -430,9 +430,9 @@ fn bookkeeping() {
                 "{name}: receiver {}",
                 lr.polygon
             );
-            for c in 0..pieces.len() {
+            for (c, piece) in pieces.iter().enumerate() {
                 let on_some = (0..arr.num_edges()).any(|e| arr.edge_pieces(e).contains(&c));
-                let point = matches!(&pieces[c], Piece::Segment([a, b]) if a == b);
+                let point = matches!(piece, Piece::Segment([a, b]) if a == b);
                 assert!(on_some || point, "{name}: piece {c} missing");
             }
             match arr.segments() {

@@ -11,6 +11,8 @@ use crate::num::{RationalBackend, Q};
 use std::collections::BTreeMap;
 
 /// One input of a [`UnifiedArrangement`].
+// Pieces are made once per receiver and read in place: the variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 pub enum Piece {
     /// A segment with rational endpoints (the two may coincide: an isolated point).
