@@ -26,6 +26,7 @@ mod curve_faces;
 mod fuzz_regressions;
 mod generators;
 mod generic;
+mod incremental;
 mod kernel_inputs;
 mod linear_arrangement;
 mod linear_ends;

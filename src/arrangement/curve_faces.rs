@@ -35,7 +35,9 @@
 use super::curves::{CurveArrangement, VertexSite};
 use super::param_curve::{eval_surd, ParamCurve};
 use crate::kernel::Point2;
-use crate::num::{cmp_surds, Algebraic, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
+use crate::num::{
+    cmp_surds, Algebraic, ExactRing, Interval, Poly, RationalBackend, Ring, Sign, Surd, Q,
+};
 use crate::topology::UnionFind;
 use std::cmp::Ordering;
 use std::fmt;
@@ -164,6 +166,8 @@ struct CurveGeo {
     grad: [Poly<Q>; 2],
     /// Turning sense from `lo` to `hi` (`Zero` for a segment).
     orient: Sign,
+    /// A box of doubles holding the whole curve ([`ParamCurve::bbox`]), for filtering rays.
+    bbox: Option<[f64; 4]>,
 }
 
 /// A direction as two polynomials in the frame parameter of a vertex, with their signs there.
@@ -215,6 +219,7 @@ impl CurveGeo {
             tan: [t(x), t(y)],
             grad: [gx, gy],
             orient: c.orientation(),
+            bbox: c.bbox(),
         }
     }
 }
@@ -746,14 +751,23 @@ impl CurveFaces {
             return [x, q(0)];
         };
         // more samples per edge each round; each ray along a segment or point on an isolated
-        // vertex defeats one sample only, so some round succeeds
+        // vertex defeats one sample only, so some round succeeds. The ray starts into `f`, so
+        // the first edge it meets bounds `f`: only `f`'s own edges are tested.
+        let mut own: Vec<usize> = face
+            .outer
+            .iter()
+            .chain(face.holes.iter())
+            .flat_map(|&k| self.cycles[k].iter().map(|h| h / 2))
+            .collect();
+        own.sort_unstable();
+        own.dedup();
         let mut round = 0u32;
         loop {
             for &h in &self.cycles[c] {
                 for t in self.sample_params(h, round) {
                     let rays = self.rays_from(h, &t);
                     let (p, n) = &rays[0];
-                    if let Some(s) = free_length(&self.arr, &self.geo, p, n, (h / 2, &t)) {
+                    if let Some(s) = free_length(&self.arr, &self.geo, p, n, (h / 2, &t), &own) {
                         let x = [
                             p[0].clone() + s.clone() * n[0].clone(),
                             p[1].clone() + s * n[1].clone(),
@@ -1034,10 +1048,28 @@ fn crossings(
     p: &[Q; 2],
     d: &[Q; 2],
     skip: Option<(usize, &Q)>,
+    only: Option<&[usize]>,
 ) -> Option<Vec<Crossing>> {
     let mut out = Vec::new();
-    for (e, ed) in arr.edges.iter().enumerate() {
+    let all: Vec<usize>;
+    let edges = match only {
+        Some(es) => es,
+        None => {
+            all = (0..arr.edges.len()).collect();
+            &all
+        }
+    };
+    let enc = |v: &Q| {
+        let (lo, hi) = RationalBackend::enclose(v);
+        Interval::new(lo, hi)
+    };
+    let (pi, di) = (p.each_ref().map(enc), d.each_ref().map(enc));
+    for &e in edges {
+        let ed = &arr.edges[e];
         let (c, a, b) = &ed.span;
+        if geo[*c].bbox.is_some_and(|bx| box_misses_ray(&bx, &pi, &di)) {
+            continue; // proven: the curve's box misses the closed ray
+        }
         let cv = &arr.curves[*c];
         let [x, y, w] = cv.coords();
         let gx = x.sub(&w.scale(&p[0]));
@@ -1120,6 +1152,28 @@ fn surd_roots(g: &Poly<Q>) -> Vec<Surd<Q>> {
     }
 }
 
+/// Whether interval arithmetic proves that the box `[x_lo, x_hi, y_lo, y_hi]` misses the
+/// closed ray from `p` along `d` (enclosed): every corner strictly on one side of the ray's
+/// line, or every corner strictly behind `p` (the box is convex and both tests are linear).
+fn box_misses_ray(bx: &[f64; 4], p: &[Interval; 2], d: &[Interval; 2]) -> bool {
+    let corners = [
+        [bx[0], bx[2]],
+        [bx[1], bx[2]],
+        [bx[0], bx[3]],
+        [bx[1], bx[3]],
+    ];
+    let (mut left, mut right, mut behind) = (true, true, true);
+    for c in corners {
+        let u = [Interval::point(c[0]) - p[0], Interval::point(c[1]) - p[1]];
+        let side = d[0] * u[1] - d[1] * u[0];
+        let along = d[0] * u[0] + d[1] * u[1];
+        left &= side.lo() > 0.0;
+        right &= side.hi() < 0.0;
+        behind &= along.hi() < 0.0;
+    }
+    left || right || behind
+}
+
 fn cast_ray(
     arr: &CurveArrangement,
     geo: &[CurveGeo],
@@ -1127,7 +1181,7 @@ fn cast_ray(
     d: &[Q; 2],
     skip: Option<(usize, &Q)>,
 ) -> Cast {
-    let Some(cs) = crossings(arr, geo, p, d, skip) else {
+    let Some(cs) = crossings(arr, geo, p, d, skip, None) else {
         return Cast::Degenerate;
     };
     let mut best: Option<&Crossing> = None;
@@ -1159,8 +1213,9 @@ fn free_length(
     p: &[Q; 2],
     d: &[Q; 2],
     skip: (usize, &Q),
+    only: &[usize],
 ) -> Option<Q> {
-    let cs = crossings(arr, geo, p, d, Some(skip))?;
+    let cs = crossings(arr, geo, p, d, Some(skip), Some(only))?;
     let first = cs
         .iter()
         .min_by(|a, b| cmp_surds(&a.s, &b.s))

@@ -188,7 +188,8 @@ fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) 
                 }
                 None => (Value::Null, Value::Null),
             };
-            let lights = ra.face_lights(scene, k);
+            let x = ra.sample_point(scene, k);
+            let lights = ra.face_lights_at(scene, k, Some(&x));
             let seen: Vec<usize> = lights
                 .iter()
                 .filter(|l| l.sees())
@@ -212,13 +213,18 @@ fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) 
             json!({
                 "outer": outer,
                 "holes": holes,
-                "sample_point": exact_point(&ra.sample_point(scene, k)),
+                "sample_point": exact_point(&x),
                 "lights_seen": seen,
                 "lights": lights,
             })
         })
         .collect()
 }
+
+/// The version of the report's layout (`docs/report.md`): 2 since one arrangement per
+/// receiver holds every light's edges and every face lists every light (1: separate
+/// `linear_arrangement` and `linear_faces`, without this field).
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// The report of a run (point and linear lights). `timings` adds wall-clock times (which makes the report
 /// differ between runs).
@@ -345,6 +351,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Value {
         });
     }
     json!({
+        "schema_version": SCHEMA_VERSION,
         "penumbra": env!("CARGO_PKG_VERSION"),
         "scene": {
             "solids": scene.solids.len(),

@@ -247,6 +247,48 @@ impl SceneBuilder {
     }
 }
 
+impl Scene {
+    /// The scene with `light` inserted at index `at` (the lights from `at` on move up by one;
+    /// past the end: appended),
+    /// validated as [`SceneBuilder::build`] validates lights: not degenerate, not meeting a
+    /// closed solid's interior. Errors name the light by its new index.
+    ///
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::scene::{Light, Scene, SceneError};
+    /// let p = |x, y, z| Point3::from_i64(x, y, z);
+    /// let scene = Scene::builder().add_box(p(0, 0, 0), p(2, 2, 2)).build().unwrap();
+    /// let lit = scene.with_light(0, Light::Point(p(1, 1, 5))).unwrap();
+    /// assert_eq!(lit.lights.len(), 1);
+    /// // inside the box: refused
+    /// let inside = scene.with_light(0, Light::Point(p(1, 1, 1)));
+    /// assert!(matches!(inside, Err(SceneError::LightInsideSolid { light: 0, solid: 0 })));
+    /// assert_eq!(lit.without_light(0).lights.len(), 0);
+    /// ```
+    pub fn with_light(&self, at: usize, light: Light) -> Result<Scene, SceneError> {
+        let at = at.min(self.lights.len());
+        if self.lights.len() >= MAX_LIGHTS {
+            return Err(too_large("lights", MAX_LIGHTS));
+        }
+        lights::check_degenerate(at, &light)?;
+        let mut scene = self.clone();
+        scene.lights.insert(at, light);
+        let geo = Geometry::new(&scene);
+        lights::check_light_inside(&scene, &geo, at)?;
+        Ok(scene)
+    }
+
+    /// The scene without light `i` (the lights after it move down by one); the scene itself
+    /// when there is no light `i`.
+    pub fn without_light(&self, i: usize) -> Scene {
+        let mut scene = self.clone();
+        if i < scene.lights.len() {
+            scene.lights.remove(i);
+        }
+        scene
+    }
+}
+
 fn too_large(what: &str, limit: usize) -> SceneError {
     SceneError::TooLarge {
         what: what.to_string(),

@@ -54,7 +54,17 @@ pub(crate) fn check_degenerate(index: usize, light: &Light) -> Result<(), SceneE
 
 /// Checks every light against every closed solid.
 pub(crate) fn check_inside(scene: &Scene, geo: &Geometry) -> Result<(), SceneError> {
-    for (li, light) in scene.lights.iter().enumerate() {
+    (0..scene.lights.len()).try_for_each(|li| check_light_inside(scene, geo, li))
+}
+
+/// Checks light `li` against every closed solid.
+pub(crate) fn check_light_inside(
+    scene: &Scene,
+    geo: &Geometry,
+    li: usize,
+) -> Result<(), SceneError> {
+    {
+        let light = &scene.lights[li];
         let area = match light {
             Light::Area(pts) => {
                 let refs: Vec<&Point3<Q>> = pts.iter().collect();

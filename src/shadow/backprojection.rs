@@ -26,7 +26,7 @@
 use super::linear::lerp_q;
 use crate::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
 use crate::num::{ExactRing, Q};
-use crate::num::{RationalBackend, Sign};
+use crate::num::{Interval, RationalBackend, Sign};
 use crate::scene::{EdgeId, PolygonId, Scene};
 use std::cmp::Ordering;
 
@@ -158,15 +158,30 @@ pub fn visible_parts(
     // strictly behind the receiver's own plane (light points in the plane are seen edge-on:
     // visible, as geometry goes, though they send the receiver no light)
     let r = &scene.polygons[receiver];
-    push(negative_part(
+    let behind = negative_part(
         &r.signed_offset(a),
         &r.signed_offset(b),
         true,
         &LightDelimiter::Plane(receiver),
-    ));
+    );
+    if matches!(&behind, Some((lo, _, hi, _)) if lo.is_zero() && hi == &Q::from_i64_exact(1)) {
+        return Vec::new(); // the whole light behind the receiver's plane: nothing to test
+    }
+    push(behind);
     // closed solids whose surface x lies on: their faces through x
     let mut touching: Vec<(usize, Vec<PolygonId>)> = Vec::new();
+    let iv = |q: &Q| {
+        let (lo, hi) = RationalBackend::enclose(q);
+        Interval::new(lo, hi)
+    };
+    let (n_iv, x_iv) = (n_pi.each_ref().map(iv), x.each_ref().map(iv));
     for (pid, p) in scene.polygons.iter().enumerate() {
+        // A polygon whose vertices are all proven strictly on one side of the plane Π of x
+        // and the light neither holds x nor meets a line from x to the light: skipped (an
+        // interval filter of the exact test below, which would find no crossing).
+        if strictly_one_side(scene, p, &n_iv, &x_iv) {
+            continue;
+        }
         let hx = p.signed_offset(x);
         if hx.is_zero() {
             if scene.solids[p.solid].kind.is_closed_volume() {
@@ -219,6 +234,33 @@ pub fn visible_parts(
 /// The hidden intervals of the light cast by polygon `pid` (whose plane does not contain `x`;
 /// `hx` is `x`'s signed offset from it), by clipping its section by the plane `Π` (normal
 /// `n_pi`) and projecting back to the light.
+/// Whether interval arithmetic proves every vertex of `p` strictly on one side of the plane
+/// through `x` with normal `n` (enclosed by `x_iv`, `n_iv`).
+fn strictly_one_side(
+    scene: &Scene,
+    p: &crate::scene::Polygon,
+    n_iv: &[Interval; 3],
+    x_iv: &[Interval; 3],
+) -> bool {
+    let mut side = None;
+    for &v in &p.vertices {
+        let d = vec3::dot(n_iv, &vec3::sub(&scene.vertices[v].enclose(), x_iv));
+        let s = if d.lo() > 0.0 {
+            true
+        } else if d.hi() < 0.0 {
+            false
+        } else {
+            return false;
+        };
+        match side {
+            None => side = Some(s),
+            Some(t) if t != s => return false,
+            _ => {}
+        }
+    }
+    true
+}
+
 fn section_hidden(
     scene: &Scene,
     pid: PolygonId,

@@ -25,6 +25,7 @@ mod contact;
 mod limit;
 mod linear;
 mod linear_receiver;
+mod model;
 mod point;
 mod pool;
 mod receiver;
@@ -38,6 +39,7 @@ pub use linear::{
     TraceGenerator, TracedEdge,
 };
 pub use linear_receiver::{edge_curve, edge_piece, linear_edges_by_receiver, LinearEdgeRef};
+pub use model::{Model, ModelError};
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
 pub use receiver::{
     degree_histogram, ArrangementFailure, FaceLight, LightView, ReceiverArrangement, ReceiverFace,
@@ -212,12 +214,22 @@ pub fn scene_shadows(scene: &Scene, opts: &Options) -> Result<Shadows, ShadowErr
 }
 
 fn pipeline(scene: &Scene, opts: &Options, with_linear: bool) -> Result<Shadows, ShadowError> {
-    if opts.arithmetic != Arithmetic::F64 {
-        return pipeline_in_mode(scene, opts, with_linear);
+    guarded(opts.arithmetic, || {
+        pipeline_in_mode(scene, opts, with_linear)
+    })
+}
+
+/// Runs `f`; in [`Arithmetic::F64`] mode, where plain f64 decisions may contradict each other
+/// anywhere, whatever breaks (an invariant check or an internal assertion) becomes the typed
+/// error of that mode.
+fn guarded<T>(
+    mode: Arithmetic,
+    f: impl FnOnce() -> Result<T, ShadowError>,
+) -> Result<T, ShadowError> {
+    if mode != Arithmetic::F64 {
+        return f();
     }
-    // Plain f64 decisions may contradict each other anywhere; whatever breaks (an invariant
-    // check or an internal assertion) becomes the typed error of this mode.
-    let run = std::panic::AssertUnwindSafe(|| pipeline_in_mode(scene, opts, with_linear));
+    let run = std::panic::AssertUnwindSafe(f);
     match std::panic::catch_unwind(run) {
         Ok(Ok(s)) => Ok(s),
         Ok(Err(e @ ShadowError::UnsupportedLight { .. })) => Err(e),

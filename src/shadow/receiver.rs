@@ -144,7 +144,14 @@ impl ReceiverArrangement {
     /// every point sees the same parts, delimited alike). Area lights are not computed by
     /// this pipeline and have no entry.
     pub fn face_lights(&self, scene: &Scene, k: usize) -> Vec<FaceLight> {
-        let mut x = None;
+        let needs_x = scene.lights.iter().any(|l| matches!(l, Light::Linear(_)));
+        let x = needs_x.then(|| self.sample_point(scene, k));
+        self.face_lights_at(scene, k, x.as_ref())
+    }
+
+    /// [`ReceiverArrangement::face_lights`] with the face's sample point given (`x`, from
+    /// [`ReceiverArrangement::sample_point`]; needed only when the scene has linear lights).
+    pub fn face_lights_at(&self, scene: &Scene, k: usize, x: Option<&[Q; 3]>) -> Vec<FaceLight> {
         scene
             .lights
             .iter()
@@ -155,7 +162,7 @@ impl ReceiverArrangement {
                     seen: self.faces[k].lights_seen.contains(&light),
                 }),
                 Light::Linear([a, b]) => {
-                    let x = x.get_or_insert_with(|| self.sample_point(scene, k));
+                    let x = x.expect("a linear light needs the sample point");
                     Some(FaceLight::Linear {
                         light,
                         parts: visible_parts(scene, self.polygon, x, a.coords(), b.coords()),
@@ -474,7 +481,14 @@ pub(super) fn add_linear(
     let label_of: HashMap<usize, &Vec<usize>> =
         ra.faces.iter().map(|f| (f.face, &f.lights_seen)).collect();
     let mut faces: Vec<ReceiverFace> = Vec::with_capacity(unified.num_faces());
-    for f in 1..unified.num_faces() {
+    if let ([], [only]) = (ra.shadow.as_slice(), ra.faces.as_slice()) {
+        // no point light's edge: one point-light face, the polygon, labels every face
+        faces.extend((1..unified.num_faces()).map(|f| ReceiverFace {
+            face: f,
+            lights_seen: only.lights_seen.clone(),
+        }));
+    }
+    for f in (faces.len() + 1)..unified.num_faces() {
         let x = Point2::new(unified.sample_point(f));
         // every point-light edge is in the new arrangement: a point inside one of its faces
         // is inside a point-light face

@@ -1,0 +1,103 @@
+//! Inserting one light into a computed scene (`shadow::Model`) against computing every light
+//! in one batch (`shadow::scene_shadows`), on the box-stack grids, one thread, for
+//! `docs/bench/incremental.md`: the scene's point lights (the benchmark's, shifted along x by
+//! `−6, −2, 2, 6`) with and without its linear light; the batch time of all of them, and the
+//! time to insert the last light of each kind into the model of the others, against that light's
+//! share of the batch (the batch time of the lights with it minus without it); the receivers
+//! the insertion rebuilt; and whether the model's report equals the batch's (statistics of
+//! the decisions aside).
+//!
+//! `cargo run --release --example incremental_lights -- [GRID_STEPS]` (comma-separated,
+//! default `2,3`).
+
+#[path = "../benches/support/box_stack.rs"]
+mod box_stack;
+
+use penumbra::io::report::report;
+use penumbra::kernel::Point3;
+use penumbra::num::{RationalBackend as _, Q};
+use penumbra::scene::grid::box_stack_linear_benchmark;
+use penumbra::scene::{Light, Scene};
+use penumbra::shadow::{scene_shadows, Model, Options};
+use std::time::Instant;
+
+fn opts() -> Options {
+    Options {
+        threads: Some(1),
+        ..Default::default()
+    }
+}
+
+fn text(scene: &Scene, s: &penumbra::shadow::Shadows) -> String {
+    let mut r = report(scene, s, false);
+    r["stats"].as_object_mut().unwrap().remove("predicates");
+    r.to_string()
+}
+
+/// Best of three batch runs, seconds.
+fn batch(scene: &Scene) -> f64 {
+    (0..3)
+        .map(|_| {
+            let t = Instant::now();
+            scene_shadows(scene, &opts()).unwrap();
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn main() {
+    let steps: Vec<usize> = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "2,3".into())
+        .split(',')
+        .map(|s| s.parse().expect("grid steps"))
+        .collect();
+    println!("| N | faces | lights | batch s | light | share s | batch / lights s | insert s | insert / share | rebuilt receivers | same report |");
+    println!("|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---|");
+    for n in steps {
+        let base = box_stack_linear_benchmark(&box_stack::box_stack_obj(), n).expect("grid");
+        let Light::Linear([a, b]) = base.lights[0].clone() else {
+            unreachable!()
+        };
+        // point lights beside the linear light's middle, at its height
+        let mid: [Q; 3] = std::array::from_fn(|i| {
+            (a.coords()[i].clone() + b.coords()[i].clone()) / Q::from_i64_exact(2)
+        });
+        let mut scene = base.clone();
+        for dx in [-6i64, -2, 2, 6] {
+            let mut p = mid.clone();
+            p[0] += Q::from_i64_exact(dx);
+            let at = scene.lights.len();
+            scene = scene
+                .with_light(at, Light::Point(Point3::new(p)))
+                .expect("valid light");
+        }
+        let points = scene.without_light(0);
+        for (name, scene, last) in [
+            ("point (points only)", &points, points.lights.len() - 1),
+            ("point", &scene, scene.lights.len() - 1),
+            ("linear", &scene, 0),
+        ] {
+            let all = batch(scene);
+            let without = scene.without_light(last);
+            let share = all - batch(&without);
+            let mut model = Model::new(without, opts()).unwrap();
+            let t = Instant::now();
+            model
+                .insert_light(last, scene.lights[last].clone())
+                .unwrap();
+            let insert = t.elapsed().as_secs_f64();
+            let same = text(model.scene(), model.shadows())
+                == text(scene, &scene_shadows(scene, &opts()).unwrap());
+            println!(
+                "| {n} | {} | {} | {all:.3} | {name} | {share:.3} | {:.3} | {insert:.3} | {:.2} | {} of {} | {same} |",
+                scene.polygons.len(),
+                scene.lights.len(),
+                all / scene.lights.len() as f64,
+                insert / share,
+                model.recomputed().len(),
+                scene.polygons.len()
+            );
+        }
+    }
+}
