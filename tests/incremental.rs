@@ -69,10 +69,7 @@ fn check(name: &str, scene: &Scene, orders: usize, rng: &mut common::raycast::Rn
                     s.receivers
                         .iter()
                         .filter(|r| {
-                            r.linear.iter().any(|e| {
-                                let pos = linear_light(e);
-                                s.linear[pos].light == at
-                            })
+                            r.linear.iter().any(|e| s.linear[e.light()].light == at)
                         })
                         .map(|r| r.polygon),
                 )
@@ -113,17 +110,6 @@ fn check(name: &str, scene: &Scene, orders: usize, rng: &mut common::raycast::Rn
         compared += 1;
     }
     compared
-}
-
-fn linear_light(e: &penumbra::shadow::LinearEdgeRef) -> usize {
-    use penumbra::shadow::LinearEdgeRef::*;
-    match *e {
-        Endpoint { light, .. }
-        | Traced { light, .. }
-        | Planar { light, .. }
-        | Touch { light, .. }
-        | Contact { light, .. } => light,
-    }
 }
 
 #[test]

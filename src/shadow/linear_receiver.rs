@@ -56,6 +56,35 @@ pub enum LinearEdgeRef {
     },
 }
 
+impl LinearEdgeRef {
+    /// The linear light it belongs to: its index into [`crate::shadow::Shadows::linear`].
+    pub fn light(&self) -> usize {
+        match *self {
+            LinearEdgeRef::Endpoint { light, .. }
+            | LinearEdgeRef::Traced { light, .. }
+            | LinearEdgeRef::Planar { light, .. }
+            | LinearEdgeRef::Touch { light, .. }
+            | LinearEdgeRef::Contact { light, .. } => light,
+        }
+    }
+
+    /// The same edge of the linear light at index `light` (after lights were inserted or
+    /// removed before it).
+    pub(super) fn with_light(self, to: usize) -> LinearEdgeRef {
+        match self {
+            LinearEdgeRef::Endpoint { end, index, .. } => LinearEdgeRef::Endpoint {
+                light: to,
+                end,
+                index,
+            },
+            LinearEdgeRef::Traced { index, .. } => LinearEdgeRef::Traced { light: to, index },
+            LinearEdgeRef::Planar { index, .. } => LinearEdgeRef::Planar { light: to, index },
+            LinearEdgeRef::Touch { index, .. } => LinearEdgeRef::Touch { light: to, index },
+            LinearEdgeRef::Contact { index, .. } => LinearEdgeRef::Contact { light: to, index },
+        }
+    }
+}
+
 /// The point of `Q³` a surd point is, when every coordinate is rational.
 fn rational_point(p: &[Surd<Q>; 3]) -> Option<[Q; 3]> {
     let c = |s: &Surd<Q>| s.as_rational().cloned();

@@ -10,7 +10,7 @@
 //! that is its point).
 
 use super::linear::{linear_light_shadows, LinearShadows};
-use super::linear_receiver::{linear_edges_by_receiver, LinearEdgeRef};
+use super::linear_receiver::linear_edges_by_receiver;
 use super::point::{shadow_edges, ShadowEdge};
 use super::receiver::{self, LightView, ReceiverArrangement};
 use super::{guarded, harvest, pool, scene_shadows, LightResult, Options, ShadowError, Shadows};
@@ -183,9 +183,8 @@ impl Model {
                 let pos = s.linear.iter().filter(|m| m.light < at).count();
                 for ra in &mut s.receivers {
                     for e in &mut ra.linear {
-                        let light = linear_pos(e);
-                        if *light >= pos {
-                            *light += 1;
+                        if e.light() >= pos {
+                            *e = e.with_light(e.light() + 1);
                         }
                     }
                 }
@@ -234,11 +233,10 @@ impl Model {
                     .expect("computed");
                 let removed = s.linear.remove(pos);
                 for ra in &mut s.receivers {
-                    ra.linear.retain(|e| *linear_pos_ref(e) != pos);
+                    ra.linear.retain(|e| e.light() != pos);
                     for e in &mut ra.linear {
-                        let light = linear_pos(e);
-                        if *light > pos {
-                            *light -= 1;
+                        if e.light() > pos {
+                            *e = e.with_light(e.light() - 1);
                         }
                     }
                 }
@@ -389,27 +387,6 @@ fn linear_receivers_of(scene: &Scene, linear: &[LinearShadows]) -> BTreeSet<Poly
         .filter(|(_, es)| !es.is_empty())
         .map(|(r, _)| r)
         .collect()
-}
-
-/// The position in `Shadows::linear` a linear edge reference names.
-fn linear_pos(e: &mut LinearEdgeRef) -> &mut usize {
-    match e {
-        LinearEdgeRef::Endpoint { light, .. }
-        | LinearEdgeRef::Traced { light, .. }
-        | LinearEdgeRef::Planar { light, .. }
-        | LinearEdgeRef::Touch { light, .. }
-        | LinearEdgeRef::Contact { light, .. } => light,
-    }
-}
-
-fn linear_pos_ref(e: &LinearEdgeRef) -> &usize {
-    match e {
-        LinearEdgeRef::Endpoint { light, .. }
-        | LinearEdgeRef::Traced { light, .. }
-        | LinearEdgeRef::Planar { light, .. }
-        | LinearEdgeRef::Touch { light, .. }
-        | LinearEdgeRef::Contact { light, .. } => light,
-    }
 }
 
 /// Renames every stored scene light index `i` to `f(i)`.
