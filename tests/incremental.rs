@@ -68,9 +68,7 @@ fn check(name: &str, scene: &Scene, orders: usize, rng: &mut common::raycast::Rn
                 .chain(
                     s.receivers
                         .iter()
-                        .filter(|r| {
-                            r.linear.iter().any(|e| s.linear[e.light()].light == at)
-                        })
+                        .filter(|r| r.linear.iter().any(|e| s.linear[e.light()].light == at))
                         .map(|r| r.polygon),
                 )
                 .collect();

@@ -360,7 +360,8 @@ impl Model {
     }
 }
 
-/// The new light's results.
+/// The new light's results (made once per insertion: the variants' sizes do not matter).
+#[allow(clippy::large_enum_variant)]
 enum NewLight {
     Point(LightResult, Vec<ShadowEdge>),
     Linear(LinearShadows),
