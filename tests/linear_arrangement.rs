@@ -201,7 +201,7 @@ fn light_seen_agrees(
     };
     if ends(&face) != ends(&at_x) {
         return Err(format!(
-            "receiver {}, face {f}: face_light_seen {:?} at the sample point, {:?} at {:?}",
+            "receiver {}, face {f}: face_lights {:?} at the sample point, {:?} at {:?}",
             lr.polygon,
             face,
             at_x,
@@ -251,7 +251,7 @@ fn parts_agree(
 /// Counts of what [`check_backprojection`] checked.
 #[derive(Default)]
 pub(crate) struct Checked {
-    /// Faces whose `face_light_seen` was compared with the oracle.
+    /// Faces whose `face_lights` was compared with the oracle.
     pub light_seen: usize,
     pub built: usize,
     pub faces: usize,

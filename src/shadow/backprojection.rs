@@ -19,7 +19,7 @@
 //! which then see the larger of the two one-sided backprojections (`tests/backprojection.rs`
 //! checks this against a ray-casting oracle with closed occluders).
 //!
-//! The receivers' arrangements give this per face ([`super::LinearReceiver::face_light_seen`]):
+//! The receivers' arrangements give this per face ([`super::ReceiverArrangement::face_lights`]):
 //! on the faces of a complete linear-light arrangement it is constant, which the tests check
 //! against an independent ray-casting oracle.
 

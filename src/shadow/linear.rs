@@ -50,9 +50,8 @@
 //! the open side (`super::closing`). A partner edge partly lying on another solid partners
 //! only with its other parts (`super::seam`).
 //!
-//! Not here yet (issue 4): face boundaries of the receiver arrangements with conic arcs or
-//! `Q(√D)` ends (they are counted exactly, not yet built as faces:
-//! [`super::linear_receivers`]).
+//! The receivers' arrangements holding these edges, with their faces whatever the curves:
+//! [`super::ReceiverArrangement`].
 
 use super::closing::{closing_edges, gap_pairs};
 use super::contact::{ContactEdge, ContactPieces};
