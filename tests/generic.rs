@@ -120,6 +120,64 @@ fn skewed_sticks_of_issue_20() {
     );
 }
 
+/// Campaign case 451 (seed 2026), the first failure of the 1,000-scene run: box 3's face
+/// `x = 4` (receiver 14) is coplanar with box 2's, and the light starts just behind that plane
+/// (`a_x = 307417155/76839386 > 4`), crossing it at `t0 = (4 − a_x)/(b_x − a_x)`. From every
+/// point of the face the light is hidden before `t0` (behind the receiver, inside box 3) and
+/// seen just after it (by hand: the face looks towards `−x`; the light rises over box 1 and
+/// its tetrahedron, which hide later parts from some points only): the first visible part
+/// starts at `t0` at every point, the plane's crossing. At `t0` the line of
+/// sight lies in the plane `x = 4`, so it "meets" every edge in that plane; the oracle named
+/// them, and which it named depended on the point (one sample point lay in the plane `z = 1`
+/// of box 2's top face and lost that face's edge), and the library named the receiver's own
+/// boundary edge the line crossed, also point by point. The delimiter is the plane: both now
+/// say so (edges lying in the plane of a polygon holding the point are not delimiters where
+/// the light crosses that plane).
+#[test]
+fn a_light_crossing_the_plane_of_coplanar_faces() {
+    use penumbra::num::RationalBackend;
+    use penumbra::shadow::{visible_parts, LightDelimiter};
+    const CASE_451: &str = r#"{"solids":[{"lamina":[["-8","-8","0"],["8","-8","0"],["8","8","0"],["-8","8","0"]]},{"box":{"min":["2","2","0"],"max":["3","3","2"]}},{"box":{"min":["4","4","0"],"max":["5","5","1"]}},{"box":{"min":["4","2","0"],"max":["5","3","2"]}},{"polyhedron":{"vertices":[["179/65","309/130","2"],["2235/1009","16/7","2"],["1241/505","4983/2000","2"],["143/58","149/70","15368/5045"]],"faces":[[1,2,0],[3,1,0],[2,3,0],[3,2,1]]}}],"lights":[{"linear":[["307417155/76839386","29233/18382","7296/1009"],["-397102109/368981210","64511/88270","7296/1009"]]}]}"#;
+    let scene = Scene::from_json_str(CASE_451, std::path::Path::new(".")).unwrap();
+    let Light::Linear([a, b]) = &scene.lights[0] else {
+        unreachable!()
+    };
+    let (a, b) = (a.coords(), b.coords());
+    let four = Q::from_i64_exact(4);
+    let t0 = (four.clone() - a[0].clone()) / (b[0].clone() - a[0].clone());
+    assert!(
+        scene.polygons[14].normal[0] < Q::from_i64_exact(0),
+        "the face x = 4 of box 3"
+    );
+    let mut rng = common::raycast::Rng(451);
+    for _ in 0..40 {
+        // a random point of the face x = 4, 2 < y < 3, 0 < z < 2
+        let x = [
+            four.clone(),
+            Q::from_i64_exact(2) + rng.unit(),
+            Q::from_i64_exact(2) * rng.unit(),
+        ];
+        let parts = visible_parts(&scene, 14, &x, a, b);
+        let at = x.clone().map(|c| c.to_f64());
+        assert_eq!(parts[0].from, t0, "{at:?}");
+        assert_eq!(parts[0].delimiters[0], LightDelimiter::Plane(14), "{at:?}");
+        let oracle = common::backproj::backprojection_parts(&scene, &x, a, b);
+        assert_eq!(
+            oracle[0].0,
+            (t0.clone(), common::backproj::Delim::Plane(14)),
+            "{at:?}"
+        );
+    }
+    let mut t = Tally::default();
+    check_scene(
+        "campaign case 451",
+        &scene,
+        &mut common::raycast::Rng(0x451),
+        &mut t,
+    );
+    assert!(t.counted.receivers >= 1 && t.counted.separated > 0);
+}
+
 /// A family's valid draws, with their data (saved as a scene file when a check fails).
 fn family(name: &str) -> BoxedStrategy<(SceneSpec, Scene)> {
     let spec = match name {

@@ -228,12 +228,42 @@ pub fn visible_parts(
             push(Some((lo.0, lo.1, hi.0, hi.1)));
         }
     }
-    complement(hidden)
+    let mut parts = complement(hidden);
+    // Where the light crosses the plane of a polygon holding x (the receiver, a face of a solid
+    // x lies on), the line from x lies in that plane: the edges in that plane it "grazes"
+    // there are grazed because of that, and the plane is the delimiter (which edge the line
+    // passes changes from point to point, the plane does not).
+    let holding: Vec<PolygonId> = std::iter::once(receiver)
+        .chain(touching.iter().flat_map(|(_, fs)| fs.iter().copied()))
+        .collect();
+    for part in &mut parts {
+        let [d0, d1] = &mut part.delimiters;
+        for (t, d) in [(&part.from, d0), (&part.to, d1)] {
+            let LightDelimiter::Edges(es) = d else {
+                continue;
+            };
+            for &q in &holding {
+                let pq = &scene.polygons[q];
+                let (ha, hb) = (pq.signed_offset(a), pq.signed_offset(b));
+                if ha == hb || ha.clone() / (ha.clone() - hb) != *t {
+                    continue; // the light does not cross q's plane at t
+                }
+                let in_plane = |e: &EdgeId| {
+                    let ed = &scene.edges[*e];
+                    pq.signed_offset(scene.vertices[ed.a].coords()).is_zero()
+                        && pq.signed_offset(scene.vertices[ed.b].coords()).is_zero()
+                };
+                es.retain(|e| !in_plane(e));
+                if es.is_empty() {
+                    *d = LightDelimiter::Plane(q);
+                    break;
+                }
+            }
+        }
+    }
+    parts
 }
 
-/// The hidden intervals of the light cast by polygon `pid` (whose plane does not contain `x`;
-/// `hx` is `x`'s signed offset from it), by clipping its section by the plane `Π` (normal
-/// `n_pi`) and projecting back to the light.
 /// Whether interval arithmetic proves every vertex of `p` strictly on one side of the plane
 /// through `x` with normal `n` (enclosed by `x_iv`, `n_iv`).
 fn strictly_one_side(
@@ -261,6 +291,9 @@ fn strictly_one_side(
     true
 }
 
+/// The hidden intervals of the light cast by polygon `pid` (whose plane does not contain `x`;
+/// `hx` is `x`'s signed offset from it), by clipping its section by the plane `Π` (normal
+/// `n_pi`) and projecting back to the light.
 fn section_hidden(
     scene: &Scene,
     pid: PolygonId,

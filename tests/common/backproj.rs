@@ -67,9 +67,38 @@ pub fn backprojection_parts(
     let mut cand: Vec<(Q, Delim)> =
         vec![(zero.clone(), Delim::End(0)), (one.clone(), Delim::End(1))];
     let within = |t: &Q| *t > zero && *t < one;
+    // the planes of the polygons holding x (closed): the line from x to a light point in one
+    // lies in it, and the edges in it are met there because of that: the plane is the
+    // candidate, not they
+    let holding: Vec<usize> = (0..scene.polygons.len())
+        .filter(|&q| {
+            let poly = &scene.polygons[q];
+            let pts: Vec<&penumbra::kernel::Point3<Q>> = scene.polygon_points(q).collect();
+            (vec3::dot(&poly.normal, x) - poly.offset.clone()).is_zero()
+                && penumbra::kernel::point_in_polygon_3d(x, &pts, &poly.normal)
+                    != penumbra::kernel::Containment::Outside
+        })
+        .collect();
+    let in_holding_plane = |p: &[Q; 3], r: &[Q; 3]| {
+        holding.iter().any(|&q| {
+            let poly = &scene.polygons[q];
+            let h = |v: &[Q; 3]| vec3::dot(&poly.normal, v) - poly.offset.clone();
+            h(p).is_zero() && h(r).is_zero()
+        })
+    };
     for (q, poly) in scene.polygons.iter().enumerate() {
         let vx = vec3::dot(&poly.normal, x) - poly.offset.clone();
         if vx.is_zero() {
+            if holding.contains(&q) {
+                let va = vec3::dot(&poly.normal, a) - poly.offset.clone();
+                let vb = vec3::dot(&poly.normal, b) - poly.offset.clone();
+                if va != vb {
+                    let t = va.clone() / (va - vb);
+                    if within(&t) {
+                        cand.push((t, Delim::Plane(q)));
+                    }
+                }
+            }
             continue; // x on the plane: q never hides the light from it
         }
         let va = vec3::dot(&poly.normal, a) - poly.offset.clone();
@@ -83,6 +112,9 @@ pub fn backprojection_parts(
         for &e in &poly.edges {
             let ed = &scene.edges[e];
             let (p, r) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+            if in_holding_plane(p, r) {
+                continue;
+            }
             if let Some(t) = plane_meets_light(x, p, r, a, b) {
                 if within(&t) {
                     cand.push((t, Delim::Edges(vec![e])));
