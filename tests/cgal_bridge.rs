@@ -575,7 +575,7 @@ fn counted_linear_arrangements_agree_with_cgal_conics() {
         let s = penumbra::shadow::scene_shadows(scene, &Options::default()).unwrap();
         for lr in crate::linear_arrangement::with_linear(&s) {
             let pieces = lr.pieces(scene, &s.edges, &s.linear).expect("pieces");
-            let (curves, _, points) = crate::linear_arrangement::piece_curves(&pieces);
+            let (curves, _, points) = penumbra::arrangement::Piece::split(&pieces);
             let ours = match lr.arrangement.curve_faces() {
                 Some(f) => {
                     counted += 1;

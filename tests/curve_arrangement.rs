@@ -323,7 +323,7 @@ fn counted_arrangements_agree_with_sympy() {
                 continue;
             }
             let pieces = lr.pieces(scene, &s.edges, &s.linear).unwrap();
-            let (curves, _, points) = crate::linear_arrangement::piece_curves(&pieces);
+            let (curves, _, points) = penumbra::arrangement::Piece::split(&pieces);
             assert!(points.is_empty());
             let arrangement = &lr.arrangement;
             let ours = (

@@ -7,7 +7,7 @@
 use crate::common;
 
 use crate::common::backproj::{backprojection, Backprojection};
-use penumbra::arrangement::{Arrangement, CurveArrangement, Location, ParamCurve, Piece};
+use penumbra::arrangement::{Arrangement, CurveArrangement, Location, Piece};
 use penumbra::kernel::{Point2, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
@@ -40,23 +40,6 @@ pub(crate) fn face_parts(
             _ => None,
         })
         .expect("a linear light")
-}
-
-/// The pieces as curves of the plane (zero-length segments as points), the piece of each
-/// curve: the route that decides everything in the curves' parameters.
-pub(crate) fn piece_curves(pieces: &[Piece]) -> (Vec<ParamCurve>, Vec<usize>, Vec<Point2<Q>>) {
-    let (mut curves, mut inputs, mut points) = (Vec::new(), Vec::new(), Vec::new());
-    for (i, p) in pieces.iter().enumerate() {
-        match (p.as_curve(), p) {
-            (Some(c), _) => {
-                curves.push(c);
-                inputs.push(i);
-            }
-            (None, Piece::Segment([a, _])) => points.push(a.clone()),
-            (None, Piece::Curve(_)) => unreachable!("a curve is a curve"),
-        }
-    }
-    (curves, inputs, points)
 }
 
 /// The linear-light demo scenes and seeded lattice scenes.
@@ -411,7 +394,7 @@ fn bookkeeping() {
             );
             // the same arrangement by the other route: traced edges as their maps in the
             // light's parameter, decided by parameters, not coordinates
-            let (curves, _, points) = piece_curves(&pieces);
+            let (curves, _, points) = Piece::split(&pieces);
             let counted = CurveArrangement::build(&curves, &points);
             let arr = &lr.arrangement;
             assert_eq!(
@@ -879,7 +862,7 @@ pub(crate) fn check_counted(
         let conics = &lr.conic_edges;
         n.receivers += 1;
         let pieces = lr.pieces(scene, &s.edges, &s.linear).expect("pieces");
-        let (curves, _, points) = piece_curves(&pieces);
+        let (curves, _, points) = Piece::split(&pieces);
         let counted = CurveArrangement::build(&curves, &points);
         assert_eq!(f.num_faces(), counted.num_faces(), "{name}");
         crate::curve_faces::rings_follow_their_cycles(f, &Q::from_ratio(1, 1000), 1e-6);

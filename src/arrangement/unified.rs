@@ -30,6 +30,23 @@ impl Piece {
             Piece::Curve(c) => Some(c.clone()),
         }
     }
+
+    /// The pieces as curves of the plane, the piece of each curve, and the zero-length
+    /// segments as points: the input of the parameter-decided arrangement ([`CurveFaces`]).
+    pub fn split(pieces: &[Piece]) -> (Vec<ParamCurve>, Vec<usize>, Vec<Point2<Q>>) {
+        let (mut curves, mut inputs, mut points) = (Vec::new(), Vec::new(), Vec::new());
+        for (i, p) in pieces.iter().enumerate() {
+            match (p.as_curve(), p) {
+                (Some(c), _) => {
+                    curves.push(c);
+                    inputs.push(i);
+                }
+                (None, Piece::Segment([a, _])) => points.push(a.clone()),
+                (None, Piece::Curve(_)) => unreachable!("a curve is a curve"),
+            }
+        }
+        (curves, inputs, points)
+    }
 }
 
 /// The boundary of a bounded face as exact points: the outer cycle (counter-clockwise) and
@@ -118,19 +135,9 @@ impl UnifiedArrangement {
                 &segs, isolated,
             ))));
         }
-        let mut curves = Vec::with_capacity(pieces.len());
-        let mut inputs = Vec::with_capacity(pieces.len());
+        let (curves, inputs, zero_length) = Piece::split(pieces);
         let mut points = isolated.to_vec();
-        for (i, p) in pieces.iter().enumerate() {
-            match (p.as_curve(), p) {
-                (Some(c), _) => {
-                    curves.push(c);
-                    inputs.push(i);
-                }
-                (None, Piece::Segment([a, _])) => points.push(a.clone()),
-                (None, Piece::Curve(_)) => unreachable!("a curve is a curve"),
-            }
-        }
+        points.extend(zero_length);
         let faces = CurveFaces::build(&curves, &points)?;
         Ok(UnifiedArrangement::Curves {
             faces: Box::new(faces),

@@ -190,13 +190,7 @@ fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) 
             };
             let x = ra.sample_point(scene, k);
             let lights = ra.face_lights_at(scene, k, Some(&x));
-            let seen: Vec<usize> = lights
-                .iter()
-                .filter(|l| l.sees())
-                .map(|l| match l {
-                    FaceLight::Point { light, .. } | FaceLight::Linear { light, .. } => *light,
-                })
-                .collect();
+            let seen = FaceLight::seen(&lights);
             let lights: Vec<Value> = lights
                 .iter()
                 .map(|l| match l {

@@ -129,13 +129,7 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
         } else {
             lights.iter().map(share).sum::<f64>() / lights.len() as f64
         };
-        let seen: Vec<usize> = lights
-            .iter()
-            .filter(|l| l.sees())
-            .map(|l| match l {
-                FaceLight::Point { light, .. } | FaceLight::Linear { light, .. } => *light,
-            })
-            .collect();
+        let seen = FaceLight::seen(&lights);
         let c = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
         let _ = writeln!(
             out,

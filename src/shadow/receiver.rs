@@ -71,6 +71,22 @@ impl FaceLight {
             FaceLight::Linear { parts, .. } => !parts.is_empty(),
         }
     }
+
+    /// The light's index in the scene.
+    pub fn light(&self) -> usize {
+        match self {
+            FaceLight::Point { light, .. } | FaceLight::Linear { light, .. } => *light,
+        }
+    }
+
+    /// The lights of which a face with these entries sees any part, in their order.
+    pub fn seen(lights: &[FaceLight]) -> Vec<usize> {
+        lights
+            .iter()
+            .filter(|l| l.sees())
+            .map(FaceLight::light)
+            .collect()
+    }
 }
 
 /// Why a receiver kept the point lights' arrangement instead of the one with every light's

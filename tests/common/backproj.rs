@@ -87,19 +87,9 @@ pub fn backprojection_parts(
         })
     };
     for (q, poly) in scene.polygons.iter().enumerate() {
-        let vx = vec3::dot(&poly.normal, x) - poly.offset.clone();
-        if vx.is_zero() {
-            if holding.contains(&q) {
-                let va = vec3::dot(&poly.normal, a) - poly.offset.clone();
-                let vb = vec3::dot(&poly.normal, b) - poly.offset.clone();
-                if va != vb {
-                    let t = va.clone() / (va - vb);
-                    if within(&t) {
-                        cand.push((t, Delim::Plane(q)));
-                    }
-                }
-            }
-            continue; // x on the plane: q never hides the light from it
+        let on_plane = (vec3::dot(&poly.normal, x) - poly.offset.clone()).is_zero();
+        if on_plane && !holding.contains(&q) {
+            continue; // x on the plane, not on q: q plays no part
         }
         let va = vec3::dot(&poly.normal, a) - poly.offset.clone();
         let vb = vec3::dot(&poly.normal, b) - poly.offset.clone();
@@ -108,6 +98,9 @@ pub fn backprojection_parts(
             if within(&t) {
                 cand.push((t, Delim::Plane(q)));
             }
+        }
+        if on_plane {
+            continue; // x on q: q never hides the light from it
         }
         for &e in &poly.edges {
             let ed = &scene.edges[e];
