@@ -47,7 +47,7 @@ fn main() {
         let outcome = std::panic::catch_unwind(|| {
             scene_shadows(&scene, &opts).map(|s| {
                 penumbra::io::report::report(&scene, &s, false)
-                    .to_string()
+                    .to_json()
                     .len()
             })
         });

@@ -30,8 +30,8 @@ fn opts() -> Options {
 
 fn text(scene: &Scene, s: &penumbra::shadow::Shadows) -> String {
     let mut r = report(scene, s, false);
-    r["stats"].as_object_mut().unwrap().remove("predicates");
-    r.to_string()
+    r.stats.predicates = Default::default();
+    r.to_json()
 }
 
 /// Best of three batch runs, seconds.

@@ -76,17 +76,9 @@ fn measure(name: &str, scene: &Scene, runs: usize) -> Row {
             .filter(|c| format!("{:?}", c.kind).starts_with(k))
             .count()
     };
-    let (filtered, exact) = st.to_json()["predicates"]
-        .as_object()
-        .map(|o| {
-            o.values().fold((0, 0), |(f, e), v| {
-                (
-                    f + v["filtered"].as_u64().unwrap_or(0),
-                    e + v["exact"].as_u64().unwrap_or(0),
-                )
-            })
-        })
-        .unwrap_or((0, 0));
+    let (filtered, exact) = filter::Pred::ALL
+        .iter()
+        .fold((0, 0), |(f, e), &p| (f + st.filtered(p), e + st.exact(p)));
     let ee = s.endpoint_edges[0].len() + s.endpoint_edges[1].len();
     let line = format!(
         "| {name} | {} | {} / {} / {} | {} / {} | {} | {} | {} | {} / {} / {} / {} / {} | {} | {:.1} | {:.1} | {:.1} | {:.2} | {} / {} |",

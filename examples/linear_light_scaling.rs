@@ -48,7 +48,7 @@ fn run(scene: &Scene) -> (f64, u64) {
     let t = Instant::now();
     let s = scene_shadows(scene, &opts).expect("shadows");
     let secs = t.elapsed().as_secs_f64();
-    let mut r = report(scene, &s, false);
+    let mut r = serde_json::to_value(report(scene, &s, false)).expect("a report serializes");
     strip(&mut r);
     (secs, digest(&r.to_string()))
 }

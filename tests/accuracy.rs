@@ -91,7 +91,9 @@ fn the_pipeline_decides_in_the_mode_of_its_options() {
     // identical results
     let key = |s: &penumbra::shadow::Shadows| {
         let mut v = penumbra::io::report::report(&scene, s, false);
-        v.as_object_mut().unwrap().remove("stats");
+        // the work counters and the mode's name differ, nothing else
+        v.stats.predicates = Default::default();
+        v.stats.arithmetic.clear();
         v
     };
     assert_eq!(key(&exact), key(&filtered));

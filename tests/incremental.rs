@@ -10,7 +10,6 @@ use crate::common;
 use penumbra::io::report::report;
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{scene_shadows, Model, ModelError, Options};
-use serde_json::Value;
 
 fn opts() -> Options {
     Options {
@@ -21,12 +20,9 @@ fn opts() -> Options {
 
 /// The report without the work counters, as text.
 fn text(scene: &Scene, s: &penumbra::shadow::Shadows) -> String {
-    let mut r: Value = report(scene, s, false);
-    r["stats"]
-        .as_object_mut()
-        .expect("stats")
-        .remove("predicates");
-    r.to_string()
+    let mut r = report(scene, s, false);
+    r.stats.predicates = Default::default();
+    r.to_json()
 }
 
 /// A seeded permutation of `0..n`.

@@ -944,6 +944,13 @@ pub(crate) fn check_counted(
 /// point light's shadow edges overlap that end's limit edges) and at its middle, after the
 /// scene's own lights; and the same scene with those point lights only.
 pub(crate) fn with_point_lights(json: &str) -> (Scene, Scene) {
+    let (mixed, only) = with_point_lights_json(json);
+    let load = |v: &str| Scene::from_json_str(v, std::path::Path::new(".")).unwrap();
+    (load(&mixed), load(&only))
+}
+
+/// The scene files of [`with_point_lights`].
+pub(crate) fn with_point_lights_json(json: &str) -> (String, String) {
     let scene = Scene::from_json_str(json, std::path::Path::new(".")).unwrap();
     let (a, b) = ends(&scene);
     let exact = |x: &[Q; 3]| -> serde_json::Value {
@@ -962,10 +969,7 @@ pub(crate) fn with_point_lights(json: &str) -> (Scene, Scene) {
         .extend(points.clone());
     let mut only: serde_json::Value = serde_json::from_str(json).unwrap();
     only["lights"] = serde_json::Value::Array(points.to_vec());
-    let load = |v: &serde_json::Value| {
-        Scene::from_json_str(&v.to_string(), std::path::Path::new(".")).unwrap()
-    };
-    (load(&mixed), load(&only))
+    (mixed.to_string(), only.to_string())
 }
 
 /// Every edge of every receiver's arrangement covered by point lights' edges only separates

@@ -15,7 +15,7 @@ use proptest::prelude::*;
 /// two drawn coordinates rarely share one.
 const DENOMINATORS: [i64; 8] = [7, 13, 29, 97, 101, 211, 400, 1009];
 
-/// A generic rational `n / d` in `[lo, hi]`, `d` one of [`DENOMINATORS`].
+/// A generic rational `n / d` in `[lo, hi]`, `d` one of 7, 13, 29, 97, 101, 211, 400, 1009.
 pub fn generic_coord(lo: i64, hi: i64) -> impl Strategy<Value = Q> {
     prop::sample::select(DENOMINATORS.to_vec())
         .prop_flat_map(move |d| (lo * d..=hi * d).prop_map(move |n| q(n, d)))

@@ -342,7 +342,7 @@ pub struct CaseRun {
 /// The report of a scene's shadows split into (shadow edges, topology, the rest), statistics
 /// and search counters removed.
 fn split_report(scene: &Scene, s: &crate::shadow::Shadows) -> [Value; 3] {
-    let mut rep = report(scene, s, false);
+    let mut rep = serde_json::to_value(report(scene, s, false)).expect("a report serializes");
     let mut edges = Vec::new();
     let mut topology = Vec::new();
     if let Some(rs) = rep["receivers"].as_array_mut() {

@@ -6,5 +6,6 @@ pub mod demo;
 pub mod mode;
 pub mod report;
 pub mod report_linear;
+pub mod schema;
 pub mod shadows_cli;
 pub mod stab_json;

@@ -4,7 +4,14 @@
 //! coordinates in `Q` or `Q(√D)`.
 
 use super::report::{
-    edge_ref, exact_point, polygon_ref, shadow_edge, vertex_kind, vertex_ref, Tolerance,
+    edge_ref, edge_refs, exact_point, polygon_ref, shadow_edge, vertex_kind, vertex_ref, Tolerance,
+};
+use super::schema::{
+    CastSource, ConicClass, ConicEntry, ContactEdge as ContactEntry, ContactEnd as ContactEndEntry,
+    CriticalCounts, CriticalEntry, CriticalKindEntry, EdgeShape, Endpoints, ExactPoint, ExactValue,
+    Frame, LightDelimiterEntry, LinearEdgeCounts, LinearLightEntry, MapUse, MapVertex, PartEntry,
+    SearchCounts, ShadowEdgeEntry, SkippedCounts, Through, TraceEndEntry,
+    TracedEdge as TracedEntry,
 };
 use crate::kernel::ConicKind;
 use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
@@ -14,7 +21,6 @@ use crate::shadow::{
     TraceGenerator, TracedEdge, VisiblePart,
 };
 use crate::visibility::{CriticalKind, CriticalPoint};
-use serde_json::{json, Value};
 
 /// An exact surd as a string SymPy reads: `"p/q"` when rational, else `"a+b*sqrt(d)"` (or
 /// `"b*sqrt(d)"` when `a = 0`), each of `a`, `b`, `d` an integer or `p/q`; a number of several
@@ -32,120 +38,147 @@ pub fn surd_string(s: &Surd<Q>) -> String {
     s.to_string()
 }
 
-fn exact_surd_point(x: &[Surd<Q>; 3]) -> Value {
-    Value::Array(x.iter().map(|c| json!(surd_string(c))).collect())
+fn exact_surd_point(x: &[Surd<Q>; 3]) -> ExactPoint {
+    x.each_ref().map(surd_string)
 }
 
-fn surd_value(t: &Surd<Q>) -> Value {
-    json!({"exact": surd_string(t), "f64": t.to_f64()})
-}
-
-fn kind_json(scene: &Scene, k: &CriticalKind) -> Value {
-    match k {
-        CriticalKind::Ev { vertex, edge } => json!({
-            "kind": "ev", "vertex": vertex_ref(scene, *vertex), "edge": edge_ref(scene, *edge),
-        }),
-        CriticalKind::Eee { edges } => json!({
-            "kind": "eee", "edges": edges.iter().map(|&e| edge_ref(scene, e)).collect::<Vec<_>>(),
-        }),
-        CriticalKind::Face { polygon } => {
-            json!({"kind": "face", "polygon": polygon_ref(scene, *polygon)})
-        }
+fn surd_value(t: &Surd<Q>) -> ExactValue {
+    ExactValue {
+        exact: surd_string(t),
+        f64: t.to_f64(),
     }
 }
 
-fn critical_json(scene: &Scene, c: &CriticalPoint) -> Value {
-    let mut v = kind_json(scene, &c.kind);
-    v["t"] = surd_value(&c.t);
-    v["changes_map"] = json!(c.changes_map);
-    v
+fn kind_entry(scene: &Scene, k: &CriticalKind) -> CriticalKindEntry {
+    match k {
+        CriticalKind::Ev { vertex, edge } => CriticalKindEntry::Ev {
+            vertex: vertex_ref(scene, *vertex),
+            edge: edge_ref(scene, *edge),
+        },
+        CriticalKind::Eee { edges } => CriticalKindEntry::Eee {
+            edges: edge_refs(scene, edges),
+        },
+        CriticalKind::Face { polygon } => CriticalKindEntry::Face {
+            polygon: polygon_ref(scene, *polygon),
+        },
+    }
 }
 
-fn end_json(scene: &Scene, e: &TraceEnd) -> Value {
-    let kinds = |ks: &[CriticalKind]| ks.iter().map(|k| kind_json(scene, k)).collect::<Vec<_>>();
+fn kind_entries(scene: &Scene, ks: &[CriticalKind]) -> Vec<CriticalKindEntry> {
+    ks.iter().map(|k| kind_entry(scene, k)).collect()
+}
+
+fn critical_entry(scene: &Scene, c: &CriticalPoint) -> CriticalEntry {
+    CriticalEntry {
+        kind: kind_entry(scene, &c.kind),
+        t: surd_value(&c.t),
+        changes_map: c.changes_map,
+    }
+}
+
+fn end_entry(scene: &Scene, e: &TraceEnd) -> TraceEndEntry {
     match e {
-        TraceEnd::LightEnd { end, events } => json!({"light_end": end, "events": kinds(events)}),
-        TraceEnd::Critical(ks) => json!({"critical": kinds(ks)}),
+        TraceEnd::LightEnd { end, events } => TraceEndEntry::LightEnd {
+            light_end: usize::from(*end),
+            events: kind_entries(scene, events),
+        },
+        TraceEnd::Critical(ks) => TraceEndEntry::Critical(kind_entries(scene, ks)),
     }
 }
 
-fn generator_json(scene: &Scene, g: &TraceGenerator) -> Value {
+fn generator_entry(scene: &Scene, g: &TraceGenerator) -> MapVertex {
     match g {
-        TraceGenerator::Vertex(v) => json!({"real": vertex_ref(scene, *v)}),
-        TraceGenerator::Edges(es) => {
-            json!({"apparent": es.iter().map(|&e| edge_ref(scene, e)).collect::<Vec<_>>()})
-        }
+        TraceGenerator::Vertex(v) => MapVertex::Real(vertex_ref(scene, *v)),
+        TraceGenerator::Edges(es) => MapVertex::Apparent(edge_refs(scene, es)),
     }
 }
 
-fn traced_json(scene: &Scene, e: &TracedEdge, tol: &mut Tolerance) -> Value {
-    let mut v = json!({
-        "kind": "segment",
-        "source": "traced",
-        "light": e.light,
-        "generator": generator_json(scene, &e.generator),
-        "interval": [surd_value(&e.interval[0]), surd_value(&e.interval[1])],
-        "ends": [end_json(scene, &e.ends[0]), end_json(scene, &e.ends[1])],
-        "endpoints": {
-            "exact": [exact_surd_point(&e.endpoints[0]), exact_surd_point(&e.endpoints[1])],
-            "f64": [tol.surd_point(&e.endpoints[0]), tol.surd_point(&e.endpoints[1])],
+fn surd_endpoints(e: &[[Surd<Q>; 3]; 2], tol: &mut Tolerance) -> Endpoints {
+    Endpoints {
+        exact: [exact_surd_point(&e[0]), exact_surd_point(&e[1])],
+        f64: [tol.surd_point(&e[0]), tol.surd_point(&e[1])],
+    }
+}
+
+fn traced_entry(scene: &Scene, e: &TracedEdge, tol: &mut Tolerance) -> TracedEntry {
+    let conic = match &e.curve {
+        TraceCurve::Conic(c) => Some(ConicEntry {
+            class: conic_class(c.kind),
+            frame: Frame {
+                origin: exact_point(&c.origin),
+                e1: exact_point(&c.e1),
+                e2: exact_point(&c.e2),
+            },
+            coefficients: c.coefficients.each_ref().map(to_ratio_string),
+        }),
+        _ => None,
+    };
+    TracedEntry {
+        kind: if conic.is_some() {
+            EdgeShape::Conic
+        } else {
+            EdgeShape::Segment
         },
-        "through": {"t": to_ratio_string(&e.through_t), "exact": exact_point(&e.through),
-                    "f64": tol.point(&e.through)},
-    });
-    if let TraceCurve::Conic(c) = &e.curve {
-        v["kind"] = json!("conic");
-        v["conic"] = json!({
-            "class": conic_class(c.kind),
-            "frame": {"origin": exact_point(&c.origin), "e1": exact_point(&c.e1), "e2": exact_point(&c.e2)},
-            "coefficients": c.coefficients.iter().map(to_ratio_string).collect::<Vec<_>>(),
-        });
+        light: e.light,
+        generator: generator_entry(scene, &e.generator),
+        interval: e.interval.each_ref().map(surd_value),
+        ends: e.ends.each_ref().map(|x| end_entry(scene, x)),
+        endpoints: surd_endpoints(&e.endpoints, tol),
+        through: Through {
+            t: to_ratio_string(&e.through_t),
+            exact: exact_point(&e.through),
+            f64: tol.point(&e.through),
+        },
+        conic,
     }
-    v
 }
 
-fn conic_class(k: ConicKind) -> &'static str {
+fn conic_class(k: ConicKind) -> ConicClass {
     match k {
-        ConicKind::Ellipse => "ellipse",
-        ConicKind::Parabola => "parabola",
-        ConicKind::Hyperbola => "hyperbola",
-        ConicKind::CrossingLines => "crossing_lines",
-        ConicKind::ParallelLines => "parallel_lines",
-        ConicKind::OneLine => "one_line",
-        ConicKind::Point => "point",
-        ConicKind::Empty => "empty",
-        ConicKind::WholePlane => "whole_plane",
+        ConicKind::Ellipse => ConicClass::Ellipse,
+        ConicKind::Parabola => ConicClass::Parabola,
+        ConicKind::Hyperbola => ConicClass::Hyperbola,
+        ConicKind::CrossingLines => ConicClass::CrossingLines,
+        ConicKind::ParallelLines => ConicClass::ParallelLines,
+        ConicKind::OneLine => ConicClass::OneLine,
+        ConicKind::Point => ConicClass::Point,
+        ConicKind::Empty => ConicClass::Empty,
+        ConicKind::WholePlane => ConicClass::WholePlane,
     }
 }
 
-fn planar_json(scene: &Scene, e: &PlanarEdge, tol: &mut Tolerance) -> Value {
+fn planar_entry(scene: &Scene, e: &PlanarEdge, tol: &mut Tolerance) -> ShadowEdgeEntry {
     let mut v = shadow_edge(scene, &e.edge, tol);
-    v["source"] =
-        json!({"planar": {"t": to_ratio_string(&e.t), "partner": edge_ref(scene, e.partner)}});
-    v
+    v.source = Some(CastSource::Planar {
+        t: to_ratio_string(&e.t),
+        partner: edge_ref(scene, e.partner),
+    });
+    ShadowEdgeEntry::Cast(v)
 }
 
-fn touch_json(scene: &Scene, e: &TouchEdge, tol: &mut Tolerance) -> Value {
+fn touch_entry(scene: &Scene, e: &TouchEdge, tol: &mut Tolerance) -> ShadowEdgeEntry {
     let mut v = shadow_edge(scene, &e.edge, tol);
-    v["source"] = json!({"touch": {"t": to_ratio_string(&e.t), "side": e.side}});
-    v
+    v.source = Some(CastSource::Touch {
+        t: to_ratio_string(&e.t),
+        side: e.side,
+    });
+    ShadowEdgeEntry::Cast(v)
 }
 
-fn contact_json(scene: &Scene, e: &ContactEdge, tol: &mut Tolerance) -> Value {
-    let end = |c: &crate::shadow::ContactEnd| json!({"vertex": vertex_kind(scene, &c.vertex), "t": surd_value(&c.t)});
-    json!({
-        "kind": "segment",
-        "source": "contact",
-        "light": e.light,
-        "edge": edge_ref(scene, e.edge),
-        "occluders": e.occluders.iter().map(|&p| polygon_ref(scene, p)).collect::<Vec<_>>(),
-        "range": [surd_value(&e.range[0]), surd_value(&e.range[1])],
-        "ends": [end(&e.ends[0]), end(&e.ends[1])],
-        "endpoints": {
-            "exact": [exact_surd_point(&e.endpoints[0]), exact_surd_point(&e.endpoints[1])],
-            "f64": [tol.surd_point(&e.endpoints[0]), tol.surd_point(&e.endpoints[1])],
-        },
-    })
+fn contact_entry(scene: &Scene, e: &ContactEdge, tol: &mut Tolerance) -> ContactEntry {
+    let end = |c: &crate::shadow::ContactEnd| ContactEndEntry {
+        vertex: vertex_kind(scene, &c.vertex),
+        t: surd_value(&c.t),
+    };
+    ContactEntry {
+        kind: EdgeShape::Segment,
+        light: e.light,
+        edge: edge_ref(scene, e.edge),
+        occluders: e.occluders.iter().map(|&p| polygon_ref(scene, p)).collect(),
+        range: e.range.each_ref().map(surd_value),
+        ends: e.ends.each_ref().map(end),
+        endpoints: surd_endpoints(&e.endpoints, tol),
+    }
 }
 
 /// The shadow edges of the linear lights, per polygon of the scene (in polygon order): for each
@@ -155,76 +188,84 @@ pub(super) fn edges_by_receiver(
     scene: &Scene,
     linear: &[LinearShadows],
     tol: &mut Tolerance,
-) -> Vec<Vec<Value>> {
+) -> Vec<Vec<ShadowEdgeEntry>> {
     let mut out = vec![Vec::new(); scene.polygons.len()];
     for l in linear {
         for (end, es) in l.endpoint_edges.iter().enumerate() {
             for e in es {
                 let mut v = shadow_edge(scene, e, tol);
-                v["source"] = json!({"endpoint": end});
-                out[e.receiver].push(v);
+                v.source = Some(CastSource::Endpoint(end));
+                out[e.receiver].push(ShadowEdgeEntry::Cast(v));
             }
         }
         for e in &l.traced {
-            out[e.receiver].push(traced_json(scene, e, tol));
+            out[e.receiver].push(ShadowEdgeEntry::Traced(traced_entry(scene, e, tol)));
         }
         for e in &l.planar {
-            out[e.edge.receiver].push(planar_json(scene, e, tol));
+            out[e.edge.receiver].push(planar_entry(scene, e, tol));
         }
         for e in &l.touch {
-            out[e.edge.receiver].push(touch_json(scene, e, tol));
+            out[e.edge.receiver].push(touch_entry(scene, e, tol));
         }
         for e in &l.contact {
-            out[e.receiver].push(contact_json(scene, e, tol));
+            out[e.receiver].push(ShadowEdgeEntry::Contact(contact_entry(scene, e, tol)));
         }
     }
     out
 }
 
 /// A linear light's entry in the report's `lights`.
-pub(super) fn light_json(l: &LinearShadows, scene: &Scene) -> Value {
-    let f64s = |p: &[Q; 3]| json!(p.iter().map(RationalBackend::to_f64).collect::<Vec<_>>());
+pub(super) fn light_entry(l: &LinearShadows, scene: &Scene) -> LinearLightEntry {
+    let f64s = |p: &[Q; 3]| p.each_ref().map(RationalBackend::to_f64);
     let cs = &l.critical_stats;
     let st = &l.stats;
-    json!({
-        "light": l.light,
-        "kind": "linear",
-        "ends": {"exact": [exact_point(&l.ends[0]), exact_point(&l.ends[1])],
-                 "f64": [f64s(&l.ends[0]), f64s(&l.ends[1])]},
-        "critical_points": l.critical.iter().map(|c| critical_json(scene, c)).collect::<Vec<_>>(),
-        "intervals": st.intervals,
-        "shadow_edges": {
-            "endpoint": l.endpoint_edges[0].len() + l.endpoint_edges[1].len(),
-            "traced": st.traced,
-            "conics": st.conics,
-            "planar": st.planar,
-            "closing": st.closing,
-            "touch": st.touch,
-            "contact": st.contact,
+    LinearLightEntry {
+        light: l.light,
+        ends: Endpoints {
+            exact: [exact_point(&l.ends[0]), exact_point(&l.ends[1])],
+            f64: [f64s(&l.ends[0]), f64s(&l.ends[1])],
         },
-        "touch_points": st.touch_points,
-        "crossings": st.crossings,
-        "maps": {"built": st.maps_built, "reused": st.maps_reused},
-        "search": {
-            "ev_candidates": cs.ev_candidates,
-            "eee_candidates": cs.eee_candidates,
-            "stabbers": cs.stabbers,
-            "degenerate": cs.degenerate,
-            "no_change": cs.no_change,
-            "maps": cs.maps,
+        critical_points: l
+            .critical
+            .iter()
+            .map(|c| critical_entry(scene, c))
+            .collect(),
+        intervals: st.intervals,
+        shadow_edges: LinearEdgeCounts {
+            endpoint: l.endpoint_edges[0].len() + l.endpoint_edges[1].len(),
+            traced: st.traced,
+            conics: st.conics,
+            planar: st.planar,
+            closing: st.closing,
+            touch: st.touch,
+            contact: st.contact,
         },
-        "skipped": {
-            "degenerate_vertices": st.degenerate_vertices,
-            "on_receiver_boundary": st.on_receiver_boundary,
-            "contacts": st.contacts,
-            "on_light_line": st.on_light_line,
-            "straight_contours": st.straight_contours,
+        touch_points: st.touch_points,
+        crossings: st.crossings,
+        maps: MapUse {
+            built: st.maps_built,
+            reused: st.maps_reused,
         },
-    })
+        search: SearchCounts {
+            ev_candidates: cs.ev_candidates,
+            eee_candidates: cs.eee_candidates,
+            stabbers: cs.stabbers,
+            degenerate: cs.degenerate,
+            no_change: cs.no_change,
+            maps: cs.maps,
+        },
+        skipped: SkippedCounts {
+            degenerate_vertices: st.degenerate_vertices,
+            on_receiver_boundary: st.on_receiver_boundary,
+            contacts: st.contacts,
+            on_light_line: st.on_light_line,
+            straight_contours: st.straight_contours,
+        },
+    }
 }
 
 /// Counts of critical points by kind over all linear lights.
-pub(super) fn critical_counts(linear: &[LinearShadows]) -> Value {
+pub(super) fn critical_counts(linear: &[LinearShadows]) -> CriticalCounts {
     let count = |f: fn(&CriticalKind) -> bool| {
         linear
             .iter()
@@ -232,31 +273,29 @@ pub(super) fn critical_counts(linear: &[LinearShadows]) -> Value {
             .filter(|c| f(&c.kind))
             .count()
     };
-    json!({
-        "ev": count(|k| matches!(k, CriticalKind::Ev { .. })),
-        "eee": count(|k| matches!(k, CriticalKind::Eee { .. })),
-        "face": count(|k| matches!(k, CriticalKind::Face { .. })),
-    })
+    CriticalCounts {
+        ev: count(|k| matches!(k, CriticalKind::Ev { .. })),
+        eee: count(|k| matches!(k, CriticalKind::Eee { .. })),
+        face: count(|k| matches!(k, CriticalKind::Face { .. })),
+    }
 }
 
-fn light_delimiter_json(scene: &Scene, d: &LightDelimiter) -> Value {
+fn light_delimiter(scene: &Scene, d: &LightDelimiter) -> LightDelimiterEntry {
     match d {
-        LightDelimiter::End(k) => json!({"end": k}),
-        LightDelimiter::Edges(es) => {
-            json!({"edges": es.iter().map(|&e| edge_ref(scene, e)).collect::<Vec<_>>()})
-        }
-        LightDelimiter::Plane(p) => json!({"plane": polygon_ref(scene, *p)}),
+        LightDelimiter::End(k) => LightDelimiterEntry::End(usize::from(*k)),
+        LightDelimiter::Edges(es) => LightDelimiterEntry::Edges(edge_refs(scene, es)),
+        LightDelimiter::Plane(p) => LightDelimiterEntry::Plane(polygon_ref(scene, *p)),
     }
 }
 
 /// One visible part of a linear light: exact and f64 parameters, and its two delimiters.
-pub(super) fn visible_part_json(scene: &Scene, p: &VisiblePart) -> Value {
-    json!({
-        "t": [to_ratio_string(&p.from), to_ratio_string(&p.to)],
-        "f64": [RationalBackend::to_f64(&p.from), RationalBackend::to_f64(&p.to)],
-        "delimiters": [
-            light_delimiter_json(scene, &p.delimiters[0]),
-            light_delimiter_json(scene, &p.delimiters[1]),
+pub(super) fn visible_part(scene: &Scene, p: &VisiblePart) -> PartEntry {
+    PartEntry {
+        t: [to_ratio_string(&p.from), to_ratio_string(&p.to)],
+        f64: [
+            RationalBackend::to_f64(&p.from),
+            RationalBackend::to_f64(&p.to),
         ],
-    })
+        delimiters: p.delimiters.each_ref().map(|d| light_delimiter(scene, d)),
+    }
 }

@@ -77,10 +77,7 @@ pub fn run_scene(
     let s = scene_shadows(scene, opts).map_err(RunError::Shadow)?;
     let rep = report(scene, &s, timings);
     let mut files: Vec<(String, String)> = Vec::new();
-    files.push((
-        "report.json".into(),
-        serde_json::to_string_pretty(&rep).expect("serializable") + "\n",
-    ));
+    files.push(("report.json".into(), rep.to_json()));
     for l in &s.lights {
         files.push((format!("light-{}.svg", l.index), overview_svg(&l.map)));
     }

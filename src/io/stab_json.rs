@@ -284,6 +284,7 @@ pub fn run_stab<R: RationalBackend>(text: &str) -> Result<Value, InputError> {
         }
         StabInput::Segments(ss) => segments_output(&stab_segments(&ss).map_err(InputError::Stab)?),
     };
-    out["stats"] = crate::num::filter::take().to_json();
+    let stats = super::schema::PredicateStats::from(&crate::num::filter::take());
+    out["stats"] = serde_json::to_value(stats).expect("counts serialize");
     Ok(out)
 }

@@ -145,24 +145,6 @@ impl Stats {
             self.built[i] += o.built[i];
         }
     }
-    /// A JSON object `{"predicates": {name: {"filtered": n, "exact": m}}, "constructions": {..}}`;
-    /// a predicate's entry also has `"unchecked": k` when `k > 0` decisions were taken in
-    /// plain f64 ([`Arithmetic::F64`]).
-    pub fn to_json(&self) -> serde_json::Value {
-        let mut preds = serde_json::Map::new();
-        for p in Pred::ALL {
-            let mut e = serde_json::json!({"filtered": self.filtered(*p), "exact": self.exact(*p)});
-            if self.unchecked(*p) > 0 {
-                e["unchecked"] = self.unchecked(*p).into();
-            }
-            preds.insert(p.name().to_string(), e);
-        }
-        let mut cons = serde_json::Map::new();
-        for c in Construction::ALL {
-            cons.insert(c.name().to_string(), serde_json::json!(self.built(*c)));
-        }
-        serde_json::json!({"predicates": preds, "constructions": cons})
-    }
 }
 
 /// The calling thread's counters.

@@ -268,7 +268,7 @@ pub struct LinearShadows {
     pub light: usize,
     /// Its ends `a`, `b`.
     pub ends: [[Q; 3]; 2],
-    /// Its critical points (by the sweep, [`critical_points_sweep`]), sorted.
+    /// Its critical points (by the sweep, [`crate::visibility::critical_points_sweep`]), sorted.
     pub critical: Vec<CriticalPoint>,
     /// What the critical-point search did.
     pub critical_stats: CriticalStats,
