@@ -141,6 +141,44 @@ fn nested_circles_make_an_annulus_with_a_hole() {
     self_consistent(&f);
 }
 
+/// Three circles crossing pairwise without a common point: around (−1, 0) radius 1, (1, −2)
+/// radius 2, (2, 2) radius 3. Six crossings, twelve arcs: 8 faces (Euler), the unbounded one,
+/// six inside one or two circles (no point is inside all three: the pairwise lenses do not
+/// meet) and one bounded gap outside all three — by hand, (−1/40, −1/4) lies at squared
+/// distances 1621/1600 > 1, 6581/1600 > 4 and 14661/1600 > 9 from the centres, inside the
+/// triangle of the centres, whose sides lie in the union of the discs (each no longer than
+/// the sum of its two radii): a point there cannot reach infinity outside the discs.
+#[test]
+fn three_circles_leave_a_gap_between_them() {
+    let cs = [(-1, 0, 1), (1, -2, 2), (2, 2, 3)];
+    let f = CurveFaces::build(&circles(&cs), &[]).unwrap();
+    assert_eq!(f.num_faces(), 8);
+    let gap = face_at(&f, q(-1, 40), q(-1, 4));
+    assert_ne!(gap, 0, "the gap is bounded");
+    assert_eq!(face_at(&f, q(-10, 1), q(0, 1)), 0);
+    let inside = |p: &[Q; 2]| -> Vec<bool> {
+        cs.iter()
+            .map(|&(x, y, r)| {
+                let (dx, dy) = (p[0].clone() - q(x, 1), p[1].clone() - q(y, 1));
+                dx.clone() * dx + dy.clone() * dy < q(r * r, 1)
+            })
+            .collect()
+    };
+    let mut kinds: Vec<Vec<bool>> = (1..8).map(|k| inside(&f.sample_point(k))).collect();
+    kinds.sort();
+    let expect: Vec<Vec<bool>> = vec![
+        vec![false, false, false],
+        vec![false, false, true],
+        vec![false, true, false],
+        vec![false, true, true],
+        vec![true, false, false],
+        vec![true, false, true],
+        vec![true, true, false],
+    ];
+    assert_eq!(kinds, expect);
+    self_consistent(&f);
+}
+
 #[test]
 fn circles_tangent_inside_and_outside() {
     // inside: radius 1 around (1, 0) in radius 2 around (2, 0), touching at the origin; the
@@ -349,7 +387,13 @@ proptest! {
             if let Some(e) = by_face.get(&k) {
                 prop_assert_eq!(e, &signs(&s));
             }
-            prop_assert_eq!(k == 0, signs(&s).iter().all(|b| !b));
+            // the unbounded face lies outside every circle; a bounded face may too: three
+            // circles crossing pairwise can leave a curvilinear triangle between them, e.g.
+            // (−1, 0, 1), (1, −2, 2), (2, 2, 3) around (−0.025, −0.249), at distances 1.006,
+            // 2.03 and 3.03 from the centres (exact signs above; drawn by a random seed)
+            if k == 0 {
+                prop_assert!(signs(&s).iter().all(|b| !b));
+            }
         }
     }
 }

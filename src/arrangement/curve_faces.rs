@@ -751,8 +751,10 @@ impl CurveFaces {
             return [x, q(0)];
         };
         // more samples per edge each round; each ray along a segment or point on an isolated
-        // vertex defeats one sample only, so some round succeeds. The ray starts into `f`, so
-        // the first edge it meets bounds `f`: only `f`'s own edges are tested.
+        // vertex defeats one sample only, so some round succeeds. The ray starts into `f` (at a
+        // point inside one edge, which no other edge meets there), so the first edge it meets
+        // bounds `f`: only `f`'s own edges are tested, and the point short of that meeting lies
+        // in the open face — on no edge, nor on a vertex other than `f`'s isolated ones.
         let mut own: Vec<usize> = face
             .outer
             .iter()
@@ -772,7 +774,11 @@ impl CurveFaces {
                             p[0].clone() + s.clone() * n[0].clone(),
                             p[1].clone() + s * n[1].clone(),
                         ];
-                        if self.on_skeleton(&x).is_none() {
+                        let on_isolated = face.isolated.iter().any(|&v| {
+                            matches!(&self.arr.vertices[v].site, VertexSite::Isolated(c) if *c == x)
+                        });
+                        if !on_isolated {
+                            debug_assert!(self.on_skeleton(&x).is_none(), "inside the face");
                             return x;
                         }
                     }
