@@ -1,6 +1,8 @@
 //! The `penumbra` command-line tool.
 #![forbid(unsafe_code)]
 
+use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
+use clap_complete::Shell;
 use penumbra::io::demo::DEMOS;
 use penumbra::io::mode::Mode;
 use penumbra::io::shadows_cli::{run, RunOptions, Source};
@@ -9,134 +11,194 @@ use penumbra::num::Q;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-const USAGE: &str = "usage:
-  penumbra shadows SCENE --out DIR [--threads N] [--timings] [--arithmetic MODE]
-                                 exact point- and linear-light shadows: DIR/report.json and SVGs
-                                 (MODE: filtered, the default; exact, exact-rug or exact-num,
-                                 always exact; f64, uncertified)
-  penumbra demo [--out DIR]      the built-in scenes of the paper's figures (default DIR: demo-out)
-  penumbra stab FILE             lines through four lines or segments (JSON in, JSON out)
-  penumbra arrange FILE [--compare cgal]
-                                 exact segment arrangement counts (JSON), optionally vs CGAL
-  penumbra bench accuracy [--quick] [--json] [--cases N] [--family NAME]... [--out DIR]
-                                 time and wrong results per arithmetic mode and scene family;
-                                 the full run (no --quick, no --json) writes DIR (default
-                                 docs/bench)/accuracy.md and accuracy.svg (feature proptest)
-  penumbra --help";
-
-struct Flags {
-    out: Option<PathBuf>,
-    threads: Option<usize>,
-    mode: Mode,
-    timings: bool,
-    rest: Vec<String>,
+/// Exact object-space shadow geometry: shadow edges, discontinuity meshes and their
+/// arrangements, every decision an exact sign. Bad input: a message on stderr, exit code 2.
+#[derive(Parser)]
+#[command(name = "penumbra", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
 }
 
-fn flags(args: &[String]) -> Result<Flags, String> {
-    let mut f = Flags {
-        out: None,
-        threads: None,
-        mode: Mode::Filtered,
-        timings: false,
-        rest: Vec::new(),
-    };
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--out" => f.out = Some(PathBuf::from(it.next().ok_or("--out needs a directory")?)),
-            "--threads" => {
-                let n = it.next().ok_or("--threads needs a number")?;
-                let n: usize = n
-                    .parse()
-                    .map_err(|_| format!("--threads: not a number: {n:?}"))?;
-                if n == 0 {
-                    return Err("--threads must be at least 1".into());
-                }
-                f.threads = Some(n);
-            }
-            "--arithmetic" => {
-                let m = it
-                    .next()
-                    .ok_or("--arithmetic needs f64, filtered, exact, exact-rug or exact-num")?;
-                f.mode = Mode::parse(m).map_err(|e| format!("--arithmetic: {e}"))?;
-            }
-            "--timings" => f.timings = true,
-            s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}")),
-            _ => f.rest.push(a.clone()),
+#[derive(Subcommand)]
+enum Command {
+    /// Exact point- and linear-light shadows of a scene file: DIR/report.json and SVGs
+    /// (docs/report.md; nothing is written on bad input)
+    Shadows {
+        /// The scene file (docs/scene.md)
+        scene: PathBuf,
+        /// The directory to write
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        #[command(flatten)]
+        run: RunArgs,
+    },
+    /// The built-in scenes of the paper's figures, each into DIR/NAME
+    Demo {
+        /// The directory to write
+        #[arg(long, value_name = "DIR", default_value = "demo-out")]
+        out: PathBuf,
+        #[command(flatten)]
+        run: RunArgs,
+    },
+    /// Lines through four lines or segments (JSON in, JSON out)
+    Stab {
+        /// The JSON input (docs/cli.md)
+        file: PathBuf,
+    },
+    /// Exact segment arrangement counts (JSON), optionally compared with CGAL's
+    Arrange {
+        /// The JSON input (docs/cli.md)
+        file: PathBuf,
+        /// Compare with a peer's arrangement
+        #[arg(long, value_enum, value_name = "PEER")]
+        compare: Option<Peer>,
+    },
+    /// Benchmarks
+    Bench {
+        #[command(subcommand)]
+        which: Bench,
+    },
+    /// A shell completion script, on stdout (e.g. `penumbra completions bash >
+    /// /etc/bash_completion.d/penumbra`)
+    Completions {
+        /// The shell
+        shell: Shell,
+    },
+}
+
+#[derive(Subcommand)]
+enum Bench {
+    /// Time and wrong results per arithmetic mode and scene family; the full run (no --quick,
+    /// no --json) writes DIR/accuracy.md and accuracy.svg (feature proptest)
+    Accuracy {
+        /// A few cases per family
+        #[arg(long)]
+        quick: bool,
+        /// Rows as JSON on stdout instead of the table
+        #[arg(long)]
+        json: bool,
+        /// Cases per family
+        #[arg(long, value_name = "N", value_parser = positive)]
+        cases: Option<usize>,
+        /// Only this family (repeatable)
+        #[arg(long, value_name = "NAME")]
+        family: Vec<String>,
+        /// Where the report goes [default: docs/bench]
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Peer {
+    /// CGAL's Arrangement_2 (feature cgal)
+    Cgal,
+}
+
+/// The options of a shadow computation.
+#[derive(Args)]
+struct RunArgs {
+    /// Worker threads (default: all cores); the output does not depend on it
+    #[arg(long, value_name = "N", value_parser = positive)]
+    threads: Option<usize>,
+    /// filtered (the default: f64 filters, exact fallback), exact, exact-rug or exact-num
+    /// (always exact), f64 (uncertified)
+    #[arg(long, value_name = "MODE", default_value = "filtered", value_parser = mode)]
+    arithmetic: Mode,
+    /// Record the stages' wall-clock times in the report (stats.time_ms)
+    #[arg(long)]
+    timings: bool,
+}
+
+impl RunArgs {
+    fn options(&self) -> RunOptions {
+        RunOptions {
+            threads: self.threads,
+            mode: self.arithmetic,
+            timings: self.timings,
         }
     }
-    Ok(f)
+}
+
+fn positive(s: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(n) if n > 0 => Ok(n),
+        Ok(_) => Err("must be at least 1".into()),
+        Err(_) => Err(format!("not a number: {s:?}")),
+    }
+}
+
+fn mode(s: &str) -> Result<Mode, String> {
+    Mode::parse(s).map_err(|e| e.to_string())
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(cmd) = args.first() else {
-        return fail(USAGE);
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            // help and version on stdout (exit 0); usage errors on stderr, exit code 2
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
     };
-    match cmd.as_str() {
-        "stab" if args.len() == 2 => stab(&args[1]),
-        "arrange" => arrange(&args[1..]),
-        "shadows" => {
-            let f = match flags(&args[1..]) {
-                Ok(f) => f,
-                Err(m) => return fail(&m),
-            };
-            let (Some(out), [scene]) = (&f.out, f.rest.as_slice()) else {
-                return fail(USAGE);
-            };
-            let opts = RunOptions {
-                threads: f.threads,
-                mode: f.mode,
-                timings: f.timings,
-            };
-            match run(Source::File(Path::new(scene)), out, &opts) {
-                Ok(s) => {
-                    println!("penumbra: {s}, in {}", out.display());
-                    ExitCode::SUCCESS
-                }
-                Err(e) => fail(&format!("{scene}: {e}")),
+    match cli.command {
+        Command::Shadows { scene, out, run: r } => {
+            match run(Source::File(&scene), &out, &r.options()) {
+                Ok(s) => say(&format!("penumbra: {s}, in {}\n", out.display())),
+                Err(e) => fail(&format!("{}: {e}", scene.display())),
             }
         }
-        "demo" => {
-            let f = match flags(&args[1..]) {
-                Ok(f) => f,
-                Err(m) => return fail(&m),
-            };
-            if !f.rest.is_empty() {
-                return fail(USAGE);
-            }
-            let out = f.out.unwrap_or_else(|| PathBuf::from("demo-out"));
-            let opts = RunOptions {
-                threads: f.threads,
-                mode: f.mode,
-                timings: f.timings,
-            };
+        Command::Demo { out, run: r } => {
+            let opts = r.options();
             for d in DEMOS {
                 let dir = out.join(d.name);
                 match run(Source::Json(d.json, Path::new(".")), &dir, &opts) {
-                    Ok(s) => println!(
-                        "penumbra demo {}: {s}, in {} — {}",
-                        d.name,
-                        dir.display(),
-                        d.about
-                    ),
+                    Ok(s) => {
+                        let line = format!(
+                            "penumbra demo {}: {s}, in {} — {}\n",
+                            d.name,
+                            dir.display(),
+                            d.about
+                        );
+                        if say(&line) != ExitCode::SUCCESS {
+                            return ExitCode::from(2);
+                        }
+                    }
                     Err(e) => return fail(&format!("demo {}: {e}", d.name)),
                 }
             }
             ExitCode::SUCCESS
         }
-        "bench" if args.get(1).map(String::as_str) == Some("accuracy") => {
-            bench_accuracy(&args[2..])
-        }
-        "--help" | "-h" if args.len() == 1 => {
-            println!("{USAGE}");
+        Command::Stab { file } => stab(&file),
+        Command::Arrange { file, compare } => arrange(&file, compare),
+        Command::Bench {
+            which:
+                Bench::Accuracy {
+                    quick,
+                    json,
+                    cases,
+                    family,
+                    out,
+                },
+        } => bench_accuracy(quick, json, cases, family, out),
+        Command::Completions { shell } => {
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "penumbra",
+                &mut std::io::stdout(),
+            );
             ExitCode::SUCCESS
         }
-        _ => fail(USAGE),
     }
 }
 
-fn stab(file: &str) -> ExitCode {
+fn stab(file: &Path) -> ExitCode {
     match read_text(file) {
         Ok(text) => print_json(file, run_stab::<Q>(&text)),
         Err(code) => code,
@@ -144,35 +206,38 @@ fn stab(file: &str) -> ExitCode {
 }
 
 /// The UTF-8 text of `file`, or the exit code of the message printed.
-fn read_text(file: &str) -> Result<String, ExitCode> {
-    let bytes = std::fs::read(file).map_err(|e| fail(&format!("cannot read {file}: {e}")))?;
-    String::from_utf8(bytes).map_err(|_| fail(&format!("{file}: not UTF-8 text")))
+fn read_text(file: &Path) -> Result<String, ExitCode> {
+    let f = file.display();
+    let bytes = std::fs::read(file).map_err(|e| fail(&format!("cannot read {f}: {e}")))?;
+    String::from_utf8(bytes).map_err(|_| fail(&format!("{f}: not UTF-8 text")))
 }
 
 /// Prints a command's JSON result, or its error (exit code 2).
-fn print_json<E: std::fmt::Display>(file: &str, r: Result<serde_json::Value, E>) -> ExitCode {
+fn print_json<E: std::fmt::Display>(file: &Path, r: Result<serde_json::Value, E>) -> ExitCode {
     match r {
-        Ok(v) => {
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&v).expect("serializable")
-            );
-            ExitCode::SUCCESS
-        }
-        Err(e) => fail(&format!("{file}: {e}")),
+        Ok(v) => say(&(serde_json::to_string_pretty(&v).expect("serializable") + "\n")),
+        Err(e) => fail(&format!("{}: {e}", file.display())),
     }
 }
 
-fn arrange(args: &[String]) -> ExitCode {
+fn arrange(file: &Path, compare: Option<Peer>) -> ExitCode {
     use penumbra::io::arrange_json::{run_arrange, CompareWith};
-    let (file, cmp) = match args {
-        [f] => (f, None),
-        [f, c, w] | [c, w, f] if c == "--compare" && w == "cgal" => (f, Some(CompareWith::Cgal)),
-        _ => return fail(USAGE),
-    };
+    let cmp = compare.map(|Peer::Cgal| CompareWith::Cgal);
     match read_text(file) {
         Ok(text) => print_json(file, run_arrange(&text, cmp)),
         Err(code) => code,
+    }
+}
+
+/// Writes `text` to stdout. A closed pipe (`penumbra … | head`) ends the output quietly;
+/// another write error is reported (exit code 2) instead of a panic.
+fn say(text: &str) -> ExitCode {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => fail(&format!("cannot write the output: {e}")),
     }
 }
 
@@ -182,31 +247,15 @@ fn fail(msg: &str) -> ExitCode {
 }
 
 #[cfg(feature = "proptest")]
-fn bench_accuracy(args: &[String]) -> ExitCode {
+fn bench_accuracy(
+    quick: bool,
+    json: bool,
+    cases: Option<usize>,
+    families: Vec<String>,
+    out: Option<PathBuf>,
+) -> ExitCode {
     use penumbra::io::accuracy::{self, AccuracyOptions};
     let mut opts = AccuracyOptions::full();
-    let (mut quick, mut json, mut out, mut cases, mut families) =
-        (false, false, None, None, Vec::new());
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--quick" => quick = true,
-            "--json" => json = true,
-            "--out" => match it.next() {
-                Some(d) => out = Some(PathBuf::from(d)),
-                None => return fail("--out needs a directory"),
-            },
-            "--cases" => match it.next().map(|n| n.parse::<usize>()) {
-                Some(Ok(n)) if n > 0 => cases = Some(n),
-                _ => return fail("--cases needs a positive number"),
-            },
-            "--family" => match it.next() {
-                Some(f) => families.push(f.clone()),
-                None => return fail("--family needs a name"),
-            },
-            s => return fail(&format!("bench accuracy: unknown argument {s:?}\n{USAGE}")),
-        }
-    }
     if quick {
         opts = AccuracyOptions::quick();
     }
@@ -228,13 +277,13 @@ fn bench_accuracy(args: &[String]) -> ExitCode {
         Ok(r) => r,
         Err(e) => return fail(&format!("bench accuracy: {e}")),
     };
-    if json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&accuracy::rows_json(&rows)).expect("serializable")
-        );
+    let text = if json {
+        serde_json::to_string_pretty(&accuracy::rows_json(&rows)).expect("serializable") + "\n"
     } else {
-        print!("{}", accuracy::table(&rows));
+        accuracy::table(&rows)
+    };
+    if say(&text) != ExitCode::SUCCESS {
+        return ExitCode::from(2);
     }
     if !quick && !json || out.is_some() {
         let dir = out.unwrap_or_else(|| PathBuf::from("docs/bench"));
@@ -251,6 +300,12 @@ fn bench_accuracy(args: &[String]) -> ExitCode {
 }
 
 #[cfg(not(feature = "proptest"))]
-fn bench_accuracy(_: &[String]) -> ExitCode {
+fn bench_accuracy(
+    _: bool,
+    _: bool,
+    _: Option<usize>,
+    _: Vec<String>,
+    _: Option<PathBuf>,
+) -> ExitCode {
     fail("bench accuracy needs the scene generators: build with --features proptest")
 }

@@ -132,3 +132,102 @@ fn output_is_deterministic() {
     let b = run(&text).1;
     assert_eq!(a, b);
 }
+
+/// `penumbra ARGS`: (exit code, stdout, stderr).
+fn cli(args: &[&str]) -> (i32, String, String) {
+    crate::common::cli::penumbra(args)
+}
+
+#[test]
+fn every_command_has_its_own_help() {
+    // (command, options its help must name)
+    let commands: [(&[&str], &[&str]); 6] = [
+        (
+            &["shadows"],
+            &["--out", "--threads", "--arithmetic", "--timings", "<SCENE>"],
+        ),
+        (&["demo"], &["--out", "demo-out", "--threads"]),
+        (&["stab"], &["<FILE>"]),
+        (&["arrange"], &["<FILE>", "--compare", "cgal"]),
+        (
+            &["bench", "accuracy"],
+            &["--quick", "--json", "--cases", "--family", "--out"],
+        ),
+        (&["completions"], &["bash", "zsh", "fish"]),
+    ];
+    for (cmd, options) in commands {
+        let mut args = cmd.to_vec();
+        args.push("--help");
+        let (code, out, err) = cli(&args);
+        assert_eq!(code, 0, "{cmd:?} --help: {err}");
+        for o in options {
+            assert!(out.contains(o), "{cmd:?} --help names {o}:\n{out}");
+        }
+    }
+    let (code, out, _) = cli(&["--help"]);
+    assert_eq!(code, 0);
+    for c in ["shadows", "demo", "stab", "arrange", "bench", "completions"] {
+        assert!(out.contains(c), "the top help lists {c}");
+    }
+    let (code, out, _) = cli(&["--version"]);
+    assert_eq!(
+        (code, out.trim()),
+        (0, concat!("penumbra ", env!("CARGO_PKG_VERSION")))
+    );
+}
+
+#[test]
+fn usage_errors_exit_2_with_the_message_on_stderr() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/scenes/boxes.json");
+    for (args, says) in [
+        (&["frobnicate"][..], "frobnicate"),
+        (&[][..], "Usage"),
+        (&["shadows", scene][..], "--out"),
+        (
+            &[
+                "shadows",
+                scene,
+                "--out",
+                "/tmp/penumbra-never",
+                "--threads",
+                "0",
+            ][..],
+            "--threads",
+        ),
+        (
+            &["shadows", scene, "--out", "/tmp/penumbra-never", "--bogus"][..],
+            "--bogus",
+        ),
+        (&["arrange", "x.json", "--compare", "leda"][..], "leda"),
+        (&["completions", "tcsh"][..], "tcsh"),
+        (&["bench", "accuracy", "--cases", "many"][..], "--cases"),
+    ] {
+        let (code, out, err) = cli(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?}: nothing on stdout");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    assert!(!std::path::Path::new("/tmp/penumbra-never").exists());
+}
+
+#[test]
+fn completion_scripts_name_the_commands_and_their_options() {
+    // a closed pipe ends the output without a panic
+    let mut child = Command::new(env!("CARGO_BIN_EXE_penumbra"))
+        .args(["completions", "bash"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("panicked"));
+    for shell in ["bash", "zsh", "fish", "elvish", "powershell"] {
+        let (code, out, err) = cli(&["completions", shell]);
+        assert_eq!(code, 0, "{shell}: {err}");
+        // (fish names long options without their dashes)
+        for word in ["shadows", "demo", "arrange", "arithmetic", "threads"] {
+            assert!(out.contains(word), "{shell} completions name {word}");
+        }
+    }
+}
