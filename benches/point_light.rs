@@ -32,6 +32,7 @@ fn bench(c: &mut Criterion) {
             let opts = Options {
                 threads: Some(1),
                 arithmetic: mode,
+                ..Default::default()
             };
             let name = if mode == Arithmetic::Exact {
                 "always_exact"

@@ -76,6 +76,7 @@ fn best_of(scene: &Scene, runs: usize, arithmetic: Arithmetic) -> (Shadows, f64)
         let opts = Options {
             threads: Some(1),
             arithmetic,
+            ..Default::default()
         };
         let s = point_light_shadows(scene, &opts).unwrap();
         best = best.min(t.elapsed().as_secs_f64());

@@ -3,13 +3,17 @@
 
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 use clap_complete::Shell;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use penumbra::io::demo::DEMOS;
 use penumbra::io::mode::Mode;
 use penumbra::io::shadows_cli::{run, RunOptions, Source};
 use penumbra::io::stab_json::run_stab;
 use penumbra::num::Q;
+use penumbra::shadow::{Progress, Stage};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
 
 /// Exact object-space shadow geometry: shadow edges, discontinuity meshes and their
 /// arrangements, every decision an exact sign. Bad input: a message on stderr, exit code 2.
@@ -112,12 +116,76 @@ struct RunArgs {
 }
 
 impl RunArgs {
-    fn options(&self) -> RunOptions {
-        RunOptions {
+    /// The run's options, with a progress bar when stderr is a terminal (cleared when the
+    /// returned bar is dropped).
+    fn options(&self) -> (RunOptions, Option<Bar>) {
+        let bar = Bar::on_terminal();
+        let opts = RunOptions {
             threads: self.threads,
             mode: self.arithmetic,
             timings: self.timings,
+            progress: bar.as_ref().map(Bar::progress),
+        };
+        (opts, bar)
+    }
+}
+
+/// A progress bar on stderr, shown once a run has taken a second; the stage it names is the
+/// latest begun (late reports of an earlier stage, from other threads, are ignored).
+struct Bar {
+    bar: ProgressBar,
+    start: Instant,
+    /// The stage shown and the most items seen done.
+    state: Arc<Mutex<Option<(Stage, usize)>>>,
+}
+
+impl Bar {
+    fn on_terminal() -> Option<Bar> {
+        use std::io::IsTerminal;
+        if !std::io::stderr().is_terminal() {
+            return None;
         }
+        let bar = ProgressBar::hidden();
+        let style = ProgressStyle::with_template("{prefix:>28} [{bar:30}] {pos}/{len} {elapsed}")
+            .expect("a valid template")
+            .progress_chars("=> ");
+        bar.set_style(style);
+        Some(Bar {
+            bar,
+            start: Instant::now(),
+            state: Arc::new(Mutex::new(None)),
+        })
+    }
+
+    fn progress(&self) -> Progress {
+        let (bar, start, state) = (self.bar.clone(), self.start, self.state.clone());
+        Progress::new(move |stage, done, total| {
+            let Ok(mut st) = state.lock() else { return };
+            match *st {
+                Some((s, _)) if s > stage => return,
+                Some((s, seen)) if s == stage => {
+                    if done <= seen {
+                        return;
+                    }
+                    *st = Some((s, done));
+                }
+                _ => {
+                    *st = Some((stage, done));
+                    bar.set_prefix(stage.name());
+                    bar.set_length(total as u64);
+                }
+            }
+            bar.set_position(done as u64);
+            if bar.is_hidden() && start.elapsed() >= Duration::from_secs(1) {
+                bar.set_draw_target(ProgressDrawTarget::stderr());
+            }
+        })
+    }
+}
+
+impl Drop for Bar {
+    fn drop(&mut self) {
+        self.bar.finish_and_clear();
     }
 }
 
@@ -148,16 +216,21 @@ fn main() -> ExitCode {
     };
     match cli.command {
         Command::Shadows { scene, out, run: r } => {
-            match run(Source::File(&scene), &out, &r.options()) {
+            let (opts, bar) = r.options();
+            let result = run(Source::File(&scene), &out, &opts);
+            drop(bar);
+            match result {
                 Ok(s) => say(&format!("penumbra: {s}, in {}\n", out.display())),
                 Err(e) => fail(&format!("{}: {e}", scene.display())),
             }
         }
         Command::Demo { out, run: r } => {
-            let opts = r.options();
             for d in DEMOS {
                 let dir = out.join(d.name);
-                match run(Source::Json(d.json, Path::new(".")), &dir, &opts) {
+                let (opts, bar) = r.options();
+                let result = run(Source::Json(d.json, Path::new(".")), &dir, &opts);
+                drop(bar);
+                match result {
                     Ok(s) => {
                         let line = format!(
                             "penumbra demo {}: {s}, in {} — {}\n",

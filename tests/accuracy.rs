@@ -75,6 +75,7 @@ fn the_pipeline_decides_in_the_mode_of_its_options() {
             &Options {
                 threads: Some(2),
                 arithmetic: m,
+                ..Default::default()
             },
         )
     };

@@ -40,6 +40,7 @@ fn pipeline_f64_target(json: &str) -> penumbra::shadow::Shadows {
         let opts = Options {
             threads: Some(1),
             arithmetic,
+            ..Default::default()
         };
         filter::with_arithmetic(arithmetic, || scene_shadows(&scene, &opts))
     };

@@ -36,6 +36,7 @@ mod point_light;
 mod point_light_props;
 mod point_set;
 mod predicates;
+mod progress;
 mod report_schema;
 mod scene_build;
 mod scene_grid;

@@ -82,6 +82,7 @@ fuzz_target!(|data: &[u8]| {
         let opts = Options {
             threads: Some(1),
             arithmetic,
+            ..Default::default()
         };
         filter::with_arithmetic(arithmetic, || scene_shadows(&scene, &opts))
     };

@@ -388,6 +388,7 @@ pub fn run_case(case: &Case, a: Arithmetic) -> CaseRun {
             let opts = Options {
                 threads: Some(1),
                 arithmetic: a,
+                ..Default::default()
             };
             let t = Instant::now();
             let r = scene_shadows(scene, &opts);

@@ -6,7 +6,7 @@ use super::mode::{Mode, ModeError};
 use super::report::report;
 use crate::render::{overview_svg, receiver_svg};
 use crate::scene::{Scene, SceneError};
-use crate::shadow::{scene_shadows, Options, ShadowError};
+use crate::shadow::{scene_shadows, Options, Progress, ShadowError};
 use std::fmt;
 use std::path::Path;
 
@@ -115,7 +115,7 @@ pub fn run_scene(
 
 /// How to run: threads, mode and whether to record timings — [`Options`] with the four
 /// modes of [`Mode`] instead of this build's three.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct RunOptions {
     /// Worker threads (`None`: all cores); the output does not depend on it.
     pub threads: Option<usize>,
@@ -123,6 +123,8 @@ pub struct RunOptions {
     pub mode: Mode,
     /// Record the stage times in `stats.time_ms`.
     pub timings: bool,
+    /// Told how far the computation has got (a progress bar); no effect on the output.
+    pub progress: Option<Progress>,
 }
 
 /// Where a scene comes from.
@@ -145,7 +147,7 @@ pub enum Source<'a> {
 ///                           {"lamina": [[1,1,1],[3,1,1],[2,3,1]]}],
 ///                "lights": [{"point": [2,2,5]}]}"#;
 /// let dir = std::env::temp_dir().join(format!("penumbra-doc-run-{}", std::process::id()));
-/// let opts = RunOptions { threads: Some(1), mode: Mode::parse("exact").unwrap(), timings: false };
+/// let opts = RunOptions { threads: Some(1), mode: Mode::parse("exact").unwrap(), timings: false, progress: None };
 /// let s = run(Source::Json(json, std::path::Path::new(".")), &dir, &opts).unwrap();
 /// assert_eq!(s.shadow_edges, 3);
 /// # std::fs::remove_dir_all(&dir).ok();
@@ -155,6 +157,7 @@ pub fn run(src: Source<'_>, out: &Path, opts: &RunOptions) -> Result<Summary, Ru
         let o = Options {
             threads: opts.threads,
             arithmetic,
+            progress: opts.progress.clone(),
         };
         let scene = match src {
             Source::File(p) => Scene::load(p),
@@ -174,6 +177,12 @@ pub fn run(src: Source<'_>, out: &Path, opts: &RunOptions) -> Result<Summary, Ru
             threads: opts.threads,
             mode: twin::io::mode::Mode::ExactNum,
             timings: opts.timings,
+            // the twin's stages are the same enum compiled again: the same order
+            progress: opts.progress.clone().map(|p| {
+                twin::shadow::Progress::new(move |s, done, total| {
+                    p.report(crate::shadow::Stage::ALL[s as usize], done, total)
+                })
+            }),
         };
         let s = twin::io::shadows_cli::run(src, out, &t).map_err(RunError::ExactNum)?;
         return Ok(Summary {

@@ -28,6 +28,8 @@ mod linear_receiver;
 mod model;
 mod point;
 mod pool;
+mod progress;
+use progress::Counter;
 mod receiver;
 mod seam;
 mod touch;
@@ -41,6 +43,7 @@ pub use linear::{
 pub use linear_receiver::{edge_curve, edge_piece, linear_edges_by_receiver, LinearEdgeRef};
 pub use model::{Model, ModelError};
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
+pub use progress::{Progress, Stage};
 pub use receiver::{
     degree_histogram, ArrangementFailure, FaceLight, LightView, ReceiverArrangement, ReceiverFace,
 };
@@ -110,6 +113,9 @@ pub struct Options {
     /// How the predicates decide (default [`Arithmetic::Filtered`]). The exact modes give
     /// identical results; [`Arithmetic::F64`] exists to measure what exactness costs.
     pub arithmetic: Arithmetic,
+    /// Told how far each stage has got (a progress bar; [`Progress`]). No effect on the
+    /// results.
+    pub progress: Option<Progress>,
 }
 
 /// One point light's results.
@@ -278,7 +284,8 @@ fn pipeline_in_mode(
     let pool = pool::lease(opts.threads, mode)?;
     let acc = Mutex::new(Stats::default());
     filter::take();
-    let out = pool.install(|| run(scene, &eyes, &acc));
+    let progress = opts.progress.as_ref();
+    let out = pool.install(|| run(scene, &eyes, &acc, progress));
     harvest(&acc);
     let (lights, edges, mut receivers, mut timings) = out?;
     let t = Instant::now();
@@ -286,17 +293,20 @@ fn pipeline_in_mode(
     let linear = if linear.is_empty() {
         Vec::new()
     } else {
+        let count = Counter::start(progress, Stage::LinearLights, linear.len());
         let linear: Vec<LinearShadows> = pool.install(|| {
             linear
                 .par_iter()
                 .map(|&i| {
                     let r = linear_light_shadows(scene, i);
                     harvest(&acc);
+                    count.tick();
                     r
                 })
                 .collect::<Result<_, _>>()
         })?;
         let by_receiver = linear_edges_by_receiver(scene, &linear);
+        let count = Counter::start(progress, Stage::LinearReceivers, receivers.len());
         pool.install(|| {
             receivers
                 .par_iter_mut()
@@ -304,6 +314,7 @@ fn pipeline_in_mode(
                 .try_for_each(|(ra, on)| {
                     let r = receiver::add_linear(scene, ra, &edges, &linear, on);
                     harvest(&acc);
+                    count.tick();
                     r
                 })
         })?;
@@ -329,14 +340,21 @@ type RunOut = (
     Timings,
 );
 
-fn run(scene: &Scene, eyes: &[(usize, [Q; 3])], acc: &Mutex<Stats>) -> Result<RunOut, ShadowError> {
+fn run(
+    scene: &Scene,
+    eyes: &[(usize, [Q; 3])],
+    acc: &Mutex<Stats>,
+    progress: Option<&Progress>,
+) -> Result<RunOut, ShadowError> {
     let mut timings = Timings::default();
     let t0 = Instant::now();
+    let count = Counter::start(progress, Stage::VisibilityMaps, eyes.len());
     let lights: Vec<LightResult> = eyes
         .par_iter()
         .map(|(i, eye)| {
             let m = VisibilityMap::build(scene, eye);
             harvest(acc);
+            count.tick();
             m.map(|map| LightResult {
                 index: *i,
                 eye: eye.clone(),
@@ -346,11 +364,13 @@ fn run(scene: &Scene, eyes: &[(usize, [Q; 3])], acc: &Mutex<Stats>) -> Result<Ru
         .collect::<Result<_, _>>()?;
     timings.visibility = t0.elapsed();
     let t1 = Instant::now();
+    let count = Counter::start(progress, Stage::ShadowEdges, lights.len());
     let per_light: Vec<Vec<ShadowEdge>> = lights
         .par_iter()
         .map(|l| {
             let r = shadow_edges(scene, l.index, &l.eye, &l.map);
             harvest(acc);
+            count.tick();
             r
         })
         .collect::<Result<_, _>>()?;
@@ -365,6 +385,7 @@ fn run(scene: &Scene, eyes: &[(usize, [Q; 3])], acc: &Mutex<Stats>) -> Result<Ru
         .iter()
         .map(|l| l.map.faces.iter().flatten().copied().collect())
         .collect();
+    let count = Counter::start(progress, Stage::Receivers, scene.polygons.len());
     let receivers: Vec<ReceiverArrangement> = (0..scene.polygons.len())
         .into_par_iter()
         .map(|r| {
@@ -381,6 +402,7 @@ fn run(scene: &Scene, eyes: &[(usize, [Q; 3])], acc: &Mutex<Stats>) -> Result<Ru
                 .collect();
             let a = receiver::build(scene, r, &by_receiver[r], &views);
             harvest(acc);
+            count.tick();
             a
         })
         .collect::<Result<_, _>>()?;
