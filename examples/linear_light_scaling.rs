@@ -4,9 +4,10 @@
 //! linear light's time against faces between consecutive grids, and a digest of the report
 //! without its statistics (the same digest from two builds: the same output).
 //!
-//! `cargo run --release --example linear_light_scaling -- [GRID_STEPS]` (comma-separated,
-//! default `1,2,3,4`). It uses only the public API it had before the linear light's scaling
-//! work, so the same file runs on an older checkout for a side-by-side table.
+//! `cargo run --release --example linear_light_scaling -- [GRID_STEPS] [THREADS]`
+//! (comma-separated, default `1,2,3,4`; worker threads, default 1). It uses only the public
+//! API it had before the linear light's scaling work, so the same file runs on an older
+//! checkout for a side-by-side table.
 
 #[path = "../benches/support/box_stack.rs"]
 mod box_stack;
@@ -42,7 +43,7 @@ fn digest(s: &str) -> u64 {
 
 fn run(scene: &Scene) -> (f64, u64) {
     let opts = Options {
-        threads: Some(1),
+        threads: Some(threads()),
         ..Default::default()
     };
     let t = Instant::now();
@@ -51,6 +52,14 @@ fn run(scene: &Scene) -> (f64, u64) {
     let mut r = serde_json::to_value(report(scene, &s, false)).expect("a report serializes");
     strip(&mut r);
     (secs, digest(&r.to_string()))
+}
+
+/// The worker threads (the second argument, default 1).
+fn threads() -> usize {
+    std::env::args()
+        .nth(2)
+        .map(|t| t.parse().expect("a number of threads"))
+        .unwrap_or(1)
 }
 
 fn main() {

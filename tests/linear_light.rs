@@ -1433,3 +1433,58 @@ fn sweep_matches_the_brute_force() {
         );
     }
 }
+
+/// A linear light's work runs in parallel inside the light (the sweep's maps in rounds, the
+/// maps at planar critical points: `num::filter::par_map`): on generic rational draws and the
+/// demo scenes, the whole report — the decisions counted included — is the same on 1, 2 and 3
+/// threads, in the filtered mode, and on the demos in the exact mode too.
+#[test]
+fn threads_change_nothing_inside_a_linear_light_not_even_the_counts() {
+    use penumbra::io::report::report;
+    use penumbra::num::filter::Arithmetic;
+    use penumbra::shadow::{scene_shadows, Options};
+    use proptest::strategy::{Strategy, ValueTree};
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let mut scenes: Vec<Scene> = penumbra::io::demo::DEMOS
+        .iter()
+        .map(|d| Scene::from_json_str(d.json, std::path::Path::new(".")).unwrap())
+        .filter(|s| s.lights.iter().any(|l| matches!(l, Light::Linear(_))))
+        .collect();
+    let demos = scenes.len();
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[21; 32]),
+    );
+    let drawn = penumbra::generators::generic_families();
+    let want = scenes.len() + if cfg!(feature = "rug") { 2 } else { 1 };
+    for _ in 0..200 {
+        if scenes.len() >= want {
+            break;
+        }
+        let s = drawn.new_tree(&mut runner).unwrap().current();
+        if s.lights.iter().any(|l| matches!(l, Light::Linear(_))) {
+            scenes.push(s);
+        }
+    }
+    assert!(scenes.len() >= want, "enough scenes with a linear light");
+    for (k, scene) in scenes.iter().enumerate() {
+        let modes: &[Arithmetic] = if k < demos {
+            &[Arithmetic::Filtered, Arithmetic::Exact]
+        } else {
+            &[Arithmetic::Filtered]
+        };
+        for &arithmetic in modes {
+            let at = |threads| {
+                let opts = Options {
+                    threads: Some(threads),
+                    arithmetic,
+                    ..Default::default()
+                };
+                report(scene, &scene_shadows(scene, &opts).unwrap(), false).to_json()
+            };
+            let one = at(1);
+            assert_eq!(at(2), one, "scene {k}, {arithmetic:?}: 2 threads");
+            assert_eq!(at(3), one, "scene {k}, {arithmetic:?}: 3 threads");
+        }
+    }
+}

@@ -167,6 +167,70 @@ pub fn take() -> Stats {
     s
 }
 
+/// Adds `s` to the calling thread's counters.
+pub fn add(s: &Stats) {
+    FILTERED.with(|c| (0..NP).for_each(|i| c[i].set(c[i].get() + s.filtered[i])));
+    EXACT.with(|c| (0..NP).for_each(|i| c[i].set(c[i].get() + s.exact[i])));
+    UNCHECKED.with(|c| (0..NP).for_each(|i| c[i].set(c[i].get() + s.unchecked[i])));
+    BUILT.with(|c| (0..NC).for_each(|i| c[i].set(c[i].get() + s.built[i])));
+}
+
+/// `f` over `items` in parallel (rayon, in the current pool), in order, as if run on the
+/// calling thread: each task runs in the caller's arithmetic mode ([`arithmetic`]) and the
+/// counters of its decisions are added to the caller's, while a worker's own counters and
+/// mode are put back after each task (even one that panics). So the results and the counts
+/// are those of a sequential map, whatever the threads.
+///
+/// ```
+/// use penumbra::num::filter::{self, Arithmetic, Pred};
+/// filter::take();
+/// let out = filter::with_arithmetic(Arithmetic::Exact, || {
+///     filter::par_map(&[1, 2, 3], |&k| {
+///         filter::record(Pred::Orient3d, false);
+///         (k, filter::arithmetic())
+///     })
+/// });
+/// assert_eq!(out, vec![(1, Arithmetic::Exact), (2, Arithmetic::Exact), (3, Arithmetic::Exact)]);
+/// assert_eq!(filter::take().exact(Pred::Orient3d), 3);
+/// ```
+pub fn par_map<T, U, F>(items: &[T], f: F) -> Vec<U>
+where
+    T: Sync,
+    U: Send,
+    F: Fn(&T) -> U + Sync,
+{
+    use rayon::prelude::*;
+    /// What the worker had before the task: given back when the task ends.
+    struct Back {
+        mode: Arithmetic,
+        counts: Stats,
+    }
+    impl Drop for Back {
+        fn drop(&mut self) {
+            set_arithmetic(self.mode);
+            add(&self.counts);
+        }
+    }
+    let mode = arithmetic();
+    let done: Vec<(U, Stats)> = items
+        .par_iter()
+        .map(|x| {
+            let _back = Back {
+                counts: take(),
+                mode: set_arithmetic(mode),
+            };
+            let u = f(x);
+            (u, take())
+        })
+        .collect();
+    done.into_iter()
+        .map(|(u, counts)| {
+            add(&counts);
+            u
+        })
+        .collect()
+}
+
 named_enum!(
     /// How the counted predicates ([`Pred`]) decide a sign. The mode is per thread
     /// ([`set_arithmetic`], [`with_arithmetic`]); the pipelines take it from their options and

@@ -64,7 +64,7 @@ use crate::kernel::{
     is_zero_vec, point_in_polygon_3d, section, swath, vec3, Conic, ConicKind, Containment, Line,
     Plane,
 };
-use crate::num::{cmp_surds, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
+use crate::num::{cmp_surds, filter, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
 use crate::visibility::{
     critical_points_sweep_maps, rational_between, CriticalKind, CriticalPoint, CriticalStats,
@@ -799,14 +799,25 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     let free: Vec<Vec<[Q; 2]>> = (0..scene.edges.len())
         .map(|e| free_parts_among(scene, e, &holding[e]))
         .collect();
-    for (&j, planes) in &planes_at {
+    // the maps at the planar critical points, in parallel (the same on any number of threads)
+    let at: Vec<(usize, &EyePlanes)> = planes_at.iter().map(|(&j, p)| (j, p)).collect();
+    let cast = filter::par_map(
+        &at,
+        |&(j, planes)| -> Result<Vec<PlanarEdge>, ShadowError> {
+            let t = bounds[j].0.as_rational().expect("rational");
+            let eye = lerp_q(&a, &b, t);
+            let map = VisibilityMap::build(scene, &eye)?;
+            let mut out = Vec::new();
+            for se in shadow_edges(scene, light, &eye, &map)? {
+                out.extend(planar_pieces(scene, &eye, t, &se, &free, planes));
+            }
+            Ok(out)
+        },
+    );
+    for (&(j, _), pieces) in at.iter().zip(cast) {
         let t = bounds[j].0.as_rational().expect("rational");
-        let eye = lerp_q(&a, &b, t);
         stats.maps_built += 1;
-        let map = VisibilityMap::build(scene, &eye)?;
-        for se in shadow_edges(scene, light, &eye, &map)? {
-            planar.extend(planar_pieces(scene, &eye, t, &se, &free, planes));
-        }
+        planar.extend(pieces?);
         if let (Some(pairs), Some(lim)) = (gaps.get(&j), limits.get(&j)) {
             let closing = closing_edges(t, pairs, lim);
             stats.closing += closing.len();

@@ -38,7 +38,7 @@ use super::critical::{
 use super::reach::Reach;
 use super::{VertexKind, VisibilityMap};
 use crate::kernel::Point3;
-use crate::num::{cmp_surds, RationalBackend, Surd, Q};
+use crate::num::{cmp_surds, filter, RationalBackend, Surd, Q};
 use crate::scene::{EdgeId, Scene};
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet};
@@ -140,53 +140,67 @@ pub fn critical_points_sweep_maps(
     // C candidates at most 2C + 2 intervals are ever popped. Plain f64 comparisons may not
     // be consistent enough for that (a candidate inside an interval it bounds): the bound
     // is checked, so that every mode ends.
+    //
+    // The pending intervals are taken in rounds: the maps at their midpoints built in
+    // parallel (`filter::par_map`: the same maps and counts on any number of threads), then
+    // each interval, in a fixed order, split at every candidate known so far or certified.
     let mut popped = 0usize;
-    while let Some((lo, hi)) = pending.pop() {
-        popped += 1;
-        let known = cands.len() + memo.values().map(Vec::len).sum::<usize>();
-        assert!(
-            popped <= 2 * known + 2,
-            "more intervals than the critical-point candidates allow: inconsistent comparisons"
-        );
-        let m = rational_between(&lo, &hi);
-        st.maps += 1;
-        let map = VisibilityMap::build(scene, &l.at(&m));
-        let sig: MapSignature = map.as_ref().ok().map(|mp| mp.signature());
-        let mut split: Vec<Surd<Q>> = Vec::new();
-        if let Ok(map) = &map {
-            for pair in apparent_pairs(map) {
-                if !pairs_done.insert(pair) {
-                    continue;
-                }
-                for e1 in reach.eee_edges(pair) {
-                    let mut es = [e1, pair[0], pair[1]];
-                    es.sort_unstable();
-                    memo.entry(es)
-                        .or_insert_with(|| eee_candidates(scene, &l, Some(&reach), es, &mut st));
+    while !pending.is_empty() {
+        let round: Vec<(Surd<Q>, Surd<Q>, Q)> = std::mem::take(&mut pending)
+            .into_iter()
+            .rev()
+            .map(|(lo, hi)| {
+                let m = rational_between(&lo, &hi);
+                (lo, hi, m)
+            })
+            .collect();
+        let built = filter::par_map(&round, |(_, _, m)| VisibilityMap::build(scene, &l.at(m)));
+        for ((lo, hi, m), map) in round.into_iter().zip(built) {
+            popped += 1;
+            let known = cands.len() + memo.values().map(Vec::len).sum::<usize>();
+            assert!(
+                popped <= 2 * known + 2,
+                "more intervals than the critical-point candidates allow: inconsistent comparisons"
+            );
+            st.maps += 1;
+            let sig: MapSignature = map.as_ref().ok().map(|mp| mp.signature());
+            let mut split: Vec<Surd<Q>> = Vec::new();
+            if let Ok(map) = &map {
+                for pair in apparent_pairs(map) {
+                    if !pairs_done.insert(pair) {
+                        continue;
+                    }
+                    for e1 in reach.eee_edges(pair) {
+                        let mut es = [e1, pair[0], pair[1]];
+                        es.sort_unstable();
+                        memo.entry(es).or_insert_with(|| {
+                            eee_candidates(scene, &l, Some(&reach), es, &mut st)
+                        });
+                    }
                 }
             }
-        }
-        if let Ok(map) = map {
-            maps.push((m, map));
-        }
-        // every candidate known so far splits the interval (EV ones included)
-        split.extend(
-            cands
-                .iter()
-                .chain(memo.values().flatten())
-                .map(|c| c.t.clone())
-                .filter(|t| inside(t, &lo, &hi)),
-        );
-        if split.is_empty() {
-            certified.push((lo, hi, sig));
-            continue;
-        }
-        split.sort_by(cmp_surds);
-        split.dedup_by(|x, y| cmp_surds(x, y) == Ordering::Equal);
-        let mut prev = lo;
-        for c in split.into_iter().chain(std::iter::once(hi)) {
-            pending.push((prev, c.clone()));
-            prev = c;
+            if let Ok(map) = map {
+                maps.push((m, map));
+            }
+            // every candidate known so far splits the interval (EV ones included)
+            split.extend(
+                cands
+                    .iter()
+                    .chain(memo.values().flatten())
+                    .map(|c| c.t.clone())
+                    .filter(|t| inside(t, &lo, &hi)),
+            );
+            if split.is_empty() {
+                certified.push((lo, hi, sig));
+                continue;
+            }
+            split.sort_by(cmp_surds);
+            split.dedup_by(|x, y| cmp_surds(x, y) == Ordering::Equal);
+            let mut prev = lo;
+            for c in split.into_iter().chain(std::iter::once(hi)) {
+                pending.push((prev, c.clone()));
+                prev = c;
+            }
         }
     }
     certified.sort_by(|x, y| cmp_surds(&x.0, &y.0));
