@@ -260,13 +260,9 @@ fn main() -> ExitCode {
                 },
         } => bench_accuracy(quick, json, cases, family, out),
         Command::Completions { shell } => {
-            clap_complete::generate(
-                shell,
-                &mut Cli::command(),
-                "penumbra",
-                &mut std::io::stdout(),
-            );
-            ExitCode::SUCCESS
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "penumbra", &mut script);
+            say(&String::from_utf8_lossy(&script))
         }
     }
 }

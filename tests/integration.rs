@@ -27,6 +27,7 @@ mod fuzz_regressions;
 mod generators;
 mod generic;
 mod incremental;
+mod irradiance;
 mod kernel_inputs;
 mod linear_arrangement;
 mod linear_ends;

@@ -5,6 +5,7 @@
 //! (wall-clock times are added only on request).
 
 use super::report_linear;
+use super::schema::IrradianceEntry;
 use super::schema::{
     ArrangementCounts, CastEdge, DecidedIn, Degeneracies, Delimiter as DelimiterEntry, EdgeRef,
     EdgeShape, Endpoints, ExactPoint, F64Point, FaceEntry, FaceLightEntry, LightEntry, MapCounts,
@@ -208,18 +209,27 @@ fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) 
             let lights_seen = FaceLight::seen(&lights);
             let lights = lights
                 .iter()
-                .map(|l| match l {
-                    FaceLight::Point { light, seen } => FaceLightEntry::Point {
-                        light: *light,
-                        seen: *seen,
-                    },
-                    FaceLight::Linear { light, parts } => FaceLightEntry::Linear {
-                        light: *light,
-                        parts: parts
-                            .iter()
-                            .map(|p| report_linear::visible_part(scene, p))
-                            .collect(),
-                    },
+                .map(|l| {
+                    let e = l.irradiance_here(scene, ra.polygon, &x);
+                    let irradiance = IrradianceEntry {
+                        f64: e.value,
+                        error: e.error,
+                    };
+                    match l {
+                        FaceLight::Point { light, seen } => FaceLightEntry::Point {
+                            light: *light,
+                            seen: *seen,
+                            irradiance,
+                        },
+                        FaceLight::Linear { light, parts } => FaceLightEntry::Linear {
+                            light: *light,
+                            parts: parts
+                                .iter()
+                                .map(|p| report_linear::visible_part(scene, p))
+                                .collect(),
+                            irradiance,
+                        },
+                    }
                 })
                 .collect();
             FaceEntry {

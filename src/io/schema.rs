@@ -45,10 +45,11 @@ pub type ExactPoint = [Exact; 3];
 /// A point rounded to doubles.
 pub type F64Point = [f64; 3];
 
-/// The version of the report's layout (`docs/report.md`): 2 since one arrangement per
-/// receiver holds every light's edges and every face lists every light (1: separate
-/// `linear_arrangement` and `linear_faces`, without this field).
-pub const SCHEMA_VERSION: u32 = 2;
+/// The version of the report's layout (`docs/report.md`): 3 since every face's entry for a
+/// light carries its `irradiance`; 2 when one arrangement per receiver came to hold every
+/// light's edges and every face to list every light (1: separate `linear_arrangement` and
+/// `linear_faces`, without this field).
+pub const SCHEMA_VERSION: u32 = 3;
 
 /// Why a report could not be read.
 #[derive(Debug)]
@@ -632,7 +633,8 @@ pub struct FaceEntry {
     pub lights: Vec<FaceLightEntry>,
 }
 
-/// What a face sees of one light, by `"kind"`.
+/// What a face sees of one light, by `"kind"`, and the irradiance it gets from it at its
+/// sample point.
 #[derive(Clone, Debug, PartialEq)]
 pub enum FaceLightEntry {
     /// `"point"`.
@@ -641,6 +643,8 @@ pub enum FaceLightEntry {
         light: usize,
         /// Seen from the face's interior.
         seen: bool,
+        /// At the sample point (intensity 1).
+        irradiance: IrradianceEntry,
     },
     /// `"linear"`.
     Linear {
@@ -648,7 +652,19 @@ pub enum FaceLightEntry {
         light: usize,
         /// The visible parts, in increasing parameter.
         parts: Vec<PartEntry>,
+        /// At the sample point (intensity 1 per unit length).
+        irradiance: IrradianceEntry,
     },
+}
+
+/// An irradiance: the exact value lies within `error` of `f64` (`shadow::irradiance`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IrradianceEntry {
+    /// The value, rounded.
+    pub f64: f64,
+    /// A proven bound on the distance to the exact value.
+    pub error: f64,
 }
 
 impl FaceLightEntry {
@@ -896,6 +912,7 @@ fn unknown<E: serde::de::Error>(tag: &str, expected: &'static [&'static str]) ->
 struct PointSeen {
     light: usize,
     seen: bool,
+    irradiance: IrradianceEntry,
 }
 
 #[derive(Deserialize)]
@@ -903,24 +920,39 @@ struct PointSeen {
 struct LinearParts {
     light: usize,
     parts: Vec<PartEntry>,
+    irradiance: IrradianceEntry,
 }
 
 impl Serialize for FaceLightEntry {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         match self {
-            FaceLightEntry::Point { light, seen } => {
+            FaceLightEntry::Point {
+                light,
+                seen,
+                irradiance,
+            } => {
                 #[derive(Serialize)]
-                struct P {
+                struct P<'a> {
                     seen: bool,
+                    irradiance: &'a IrradianceEntry,
                 }
-                with_light_kind(s, *light, "point", &P { seen: *seen })
+                let p = P {
+                    seen: *seen,
+                    irradiance,
+                };
+                with_light_kind(s, *light, "point", &p)
             }
-            FaceLightEntry::Linear { light, parts } => {
+            FaceLightEntry::Linear {
+                light,
+                parts,
+                irradiance,
+            } => {
                 #[derive(Serialize)]
                 struct P<'a> {
                     parts: &'a [PartEntry],
+                    irradiance: &'a IrradianceEntry,
                 }
-                with_light_kind(s, *light, "linear", &P { parts })
+                with_light_kind(s, *light, "linear", &P { parts, irradiance })
             }
         }
     }
@@ -935,6 +967,7 @@ impl<'de> Deserialize<'de> for FaceLightEntry {
                 Ok(FaceLightEntry::Point {
                     light: p.light,
                     seen: p.seen,
+                    irradiance: p.irradiance,
                 })
             }
             "linear" => {
@@ -942,6 +975,7 @@ impl<'de> Deserialize<'de> for FaceLightEntry {
                 Ok(FaceLightEntry::Linear {
                     light: p.light,
                     parts: p.parts,
+                    irradiance: p.irradiance,
                 })
             }
             t => Err(unknown(t, &["point", "linear"])),

@@ -22,6 +22,7 @@
 mod backprojection;
 mod closing;
 mod contact;
+pub mod irradiance;
 mod limit;
 mod linear;
 mod linear_receiver;

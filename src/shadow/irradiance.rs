@@ -1,0 +1,242 @@
+//! Irradiance from a face's combinatorial label: what a radiosity or rendering user lights
+//! the mesh with. A point light has intensity 1 (`E = cos θ / r²`); a linear light is
+//! isotropic with intensity 1 per unit length (`E = ∫ cos θ / r² dℓ` over its visible parts,
+//! in closed form). Everything exact is kept exact — the visible parts' parameters, the
+//! squared distances, the numerators of the closed form — and the few square roots and
+//! divisions are taken in outward-rounded interval arithmetic ([`Interval`]), so each value
+//! comes with a proven error bound.
+//!
+//! [`FaceLight::irradiance_at`] evaluates a face's label at any point of the face: a point
+//! light's `seen`, and a linear light's visible parts moved to that point through their
+//! delimiters (an end of the light stays, a plane the light crosses stays, the plane through
+//! the point and a grazed edge meets the light where the part now ends) — no visibility is
+//! computed again.
+//!
+//! ```
+//! use penumbra::num::{RationalBackend, Q};
+//! use penumbra::shadow::irradiance::point_irradiance;
+//! let q = |v| Q::from_i64_exact(v);
+//! // a floor point 3 below a light straight above it, then 4 to the side: cos θ / r² =
+//! // 1/9 and (3/5) / 25 = 3/125
+//! let up = [q(0), q(0), q(1)];
+//! let e = point_irradiance(&up, &[q(0), q(0), q(3)], &[q(0), q(0), q(0)]);
+//! assert!((e.value - 1.0 / 9.0).abs() <= e.error + 1e-17);
+//! let e = point_irradiance(&up, &[q(4), q(0), q(3)], &[q(0), q(0), q(0)]);
+//! assert!((e.value - 3.0 / 125.0).abs() <= e.error + 1e-17 && e.error < 1e-15);
+//! ```
+
+use super::{FaceLight, LightDelimiter, VisiblePart};
+use crate::kernel::vec3;
+use crate::num::{ExactRing, Interval, RationalBackend, Ring, Q};
+use crate::scene::{Light, PolygonId, Scene};
+
+/// An irradiance and a proven bound on its error: the exact value lies in
+/// `[value − error, value + error]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Irradiance {
+    /// The nearest double to the enclosure's middle.
+    pub value: f64,
+    /// The enclosure's half width, rounded up (0 when exact).
+    pub error: f64,
+}
+
+impl Irradiance {
+    /// Exactly zero.
+    pub const ZERO: Irradiance = Irradiance {
+        value: 0.0,
+        error: 0.0,
+    };
+
+    fn of(iv: Interval) -> Irradiance {
+        if !iv.is_finite() {
+            return Irradiance {
+                value: f64::INFINITY,
+                error: f64::INFINITY,
+            };
+        }
+        let value = iv.mid();
+        let error = (iv.hi() - value).max(value - iv.lo());
+        Irradiance {
+            value,
+            error: if error > 0.0 { error.next_up() } else { 0.0 },
+        }
+    }
+}
+
+fn enc(x: &Q) -> Interval {
+    let (lo, hi) = RationalBackend::enclose(x);
+    Interval::new(lo, hi)
+}
+
+fn div(a: Interval, b: Interval) -> Interval {
+    match b.inv() {
+        Some(i) => a * i,
+        None => Interval::new(f64::NEG_INFINITY, f64::INFINITY),
+    }
+}
+
+/// The irradiance at `x` of a point light of intensity 1 at `light`, on a surface of outward
+/// normal `normal` (any length): `max(0, cos θ) / r²`. Visibility is the caller's.
+pub fn point_irradiance(normal: &[Q; 3], light: &[Q; 3], x: &[Q; 3]) -> Irradiance {
+    let v = vec3::sub(light, x);
+    let nv = vec3::dot(normal, &v);
+    if nv <= Q::zero() {
+        return Irradiance::ZERO;
+    }
+    let (nn, vv) = (vec3::dot(normal, normal), vec3::dot(&v, &v));
+    // (n·v) / (|n| |v|³)
+    let den = enc(&nn).sqrt() * enc(&vv) * enc(&vv).sqrt();
+    Irradiance::of(div(enc(&nv), den))
+}
+
+/// The irradiance at `x` of the parts `[t0, t1]` of the linear light `a b` (isotropic,
+/// intensity 1 per unit length), on a surface of outward normal `normal`: with `w = a − x`,
+/// `d = b − a`, `u(t) = |w + t d|² = A t² + B t + C` and `Δ = 4AC − B²`,
+/// `E = 2|d| / (|n| Δ) · [F(t) / √u(t)]` from `t0` to `t1`, `F(t) = (n·w)(2At + B) −
+/// (n·d)(Bt + 2C)` (exact rationals but for the roots). Infinite when `x` lies on the light's
+/// line (`Δ = 0`) with a part to see. Visibility (which parts) is the caller's; the parts
+/// must see the front of the surface, as visible parts do.
+pub fn linear_irradiance(
+    normal: &[Q; 3],
+    [a, b]: [&[Q; 3]; 2],
+    parts: &[(Q, Q)],
+    x: &[Q; 3],
+) -> Irradiance {
+    if parts.is_empty() {
+        return Irradiance::ZERO;
+    }
+    let w = vec3::sub(a, x);
+    let d = vec3::sub(b, a);
+    let big_a = vec3::dot(&d, &d);
+    let big_b = Q::from_i64_exact(2) * vec3::dot(&w, &d);
+    let big_c = vec3::dot(&w, &w);
+    let delta =
+        Q::from_i64_exact(4) * big_a.clone() * big_c.clone() - big_b.clone() * big_b.clone();
+    if delta.is_zero() {
+        return Irradiance::of(Interval::new(f64::NEG_INFINITY, f64::INFINITY));
+    }
+    let (nw, nd) = (vec3::dot(normal, &w), vec3::dot(normal, &d));
+    let two = Q::from_i64_exact(2);
+    let term = |t: &Q| -> Interval {
+        let f = nw.clone() * (two.clone() * big_a.clone() * t.clone() + big_b.clone())
+            - nd.clone() * (big_b.clone() * t.clone() + two.clone() * big_c.clone());
+        let u = big_a.clone() * t.clone() * t.clone() + big_b.clone() * t.clone() + big_c.clone();
+        div(enc(&f), enc(&u).sqrt())
+    };
+    let mut sum = Interval::ZERO;
+    for (t0, t1) in parts {
+        sum = sum + term(t1) - term(t0);
+    }
+    let nn = vec3::dot(normal, normal);
+    let scale = div(
+        Interval::point(2.0) * enc(&big_a).sqrt(),
+        enc(&nn).sqrt() * enc(&delta),
+    );
+    let e = scale * sum;
+    // the integrand is nonnegative on visible parts: clamp the enclosure's lower end
+    let e = Interval::new(e.lo().max(0.0), e.hi().max(0.0));
+    Irradiance::of(e)
+}
+
+/// Where the light parameter a delimiter names lies, seen from `x`: an end (0 or 1), the
+/// crossing of a polygon's plane (the same from every point), or the meeting of the light's
+/// line with the plane through `x` and a grazed edge (the first edge listed whose plane meets
+/// the line at one point; on a face they agree). `None` if no edge's plane meets the line at
+/// one point.
+pub fn delimiter_at(
+    scene: &Scene,
+    [a, b]: [&[Q; 3]; 2],
+    d: &LightDelimiter,
+    x: &[Q; 3],
+) -> Option<Q> {
+    let d_ab = vec3::sub(b, a);
+    match d {
+        LightDelimiter::End(k) => Some(Q::from_i64_exact(i64::from(*k))),
+        LightDelimiter::Plane(p) => {
+            // n·(a + t d) = n·v0
+            let poly = &scene.polygons[*p];
+            let n = &poly.normal;
+            let v0 = scene.polygon_points(*p).next()?.coords().clone();
+            let den = vec3::dot(n, &d_ab);
+            if den.is_zero() {
+                return None;
+            }
+            Some((vec3::dot(n, &v0) - vec3::dot(n, a)) / den)
+        }
+        LightDelimiter::Edges(es) => es.iter().find_map(|&e| {
+            let ed = &scene.edges[e];
+            let (p, q) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+            // det[p − x, q − x, a + t d − x] = 0, linear in t
+            let m = vec3::cross(&vec3::sub(p, x), &vec3::sub(q, x));
+            let den = vec3::dot(&m, &d_ab);
+            if den.is_zero() {
+                return None;
+            }
+            Some(-vec3::dot(&m, &vec3::sub(a, x)) / den)
+        }),
+    }
+}
+
+impl FaceLight {
+    /// A linear light's visible parts at `x`, a point of the same face, from this label's
+    /// delimiters ([`delimiter_at`]): no visibility computed again. `None` for a point light.
+    /// Parts whose delimiters no longer bound a part at `x` (`x` outside the face) are
+    /// dropped.
+    pub fn parts_at(&self, scene: &Scene, x: &[Q; 3]) -> Option<Vec<(Q, Q)>> {
+        let (FaceLight::Linear { parts, .. }, Light::Linear([a, b])) =
+            (self, &scene.lights[self.light()])
+        else {
+            return None;
+        };
+        let ends = [a.coords(), b.coords()];
+        Some(
+            parts
+                .iter()
+                .filter_map(|p: &VisiblePart| {
+                    let t0 = delimiter_at(scene, ends, &p.delimiters[0], x)?;
+                    let t1 = delimiter_at(scene, ends, &p.delimiters[1], x)?;
+                    (t0 < t1).then_some((t0, t1))
+                })
+                .collect(),
+        )
+    }
+
+    /// The irradiance this label gives at `x`, a point of the face on receiver `receiver`
+    /// (module docs; [`FaceLight::parts_at`]): no visibility computed again. A label of
+    /// another kind than the scene's light of that index gives NaN with an infinite error.
+    pub fn irradiance_at(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
+        let normal = &scene.polygons[receiver].normal;
+        match (self, &scene.lights[self.light()]) {
+            (FaceLight::Point { seen: false, .. }, _) => Irradiance::ZERO,
+            (FaceLight::Point { .. }, Light::Point(l)) => point_irradiance(normal, l.coords(), x),
+            (FaceLight::Linear { .. }, Light::Linear([a, b])) => {
+                let parts = self.parts_at(scene, x).unwrap_or_default();
+                linear_irradiance(normal, [a.coords(), b.coords()], &parts, x)
+            }
+            _ => Irradiance {
+                value: f64::NAN,
+                error: f64::INFINITY,
+            },
+        }
+    }
+
+    /// The irradiance at the point the label was read at (its parts' own parameters).
+    pub fn irradiance_here(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
+        let normal = &scene.polygons[receiver].normal;
+        match (self, &scene.lights[self.light()]) {
+            (FaceLight::Point { seen: false, .. }, _) => Irradiance::ZERO,
+            (FaceLight::Point { .. }, Light::Point(l)) => point_irradiance(normal, l.coords(), x),
+            (FaceLight::Linear { parts, .. }, Light::Linear([a, b])) => {
+                let ps: Vec<(Q, Q)> = parts
+                    .iter()
+                    .map(|p| (p.from.clone(), p.to.clone()))
+                    .collect();
+                linear_irradiance(normal, [a.coords(), b.coords()], &ps, x)
+            }
+            _ => Irradiance {
+                value: f64::NAN,
+                error: f64::INFINITY,
+            },
+        }
+    }
+}
