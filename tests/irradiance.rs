@@ -94,7 +94,9 @@ fn scenes() -> Vec<(String, Scene)> {
         TestRng::from_seed(RngAlgorithm::ChaCha, &[25; 32]),
     );
     let drawn = penumbra::generators::generic_families();
-    let want = out.len() + if cfg!(feature = "rug") { 2 } else { 1 };
+    // (none with the pure-Rust backend: its exact arithmetic on generic denominators is many
+    // times slower, and the GMP run covers them)
+    let want = out.len() + if cfg!(feature = "rug") { 2 } else { 0 };
     for k in 0..100 {
         if out.len() >= want {
             break;

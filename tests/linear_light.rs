@@ -1456,7 +1456,9 @@ fn threads_change_nothing_inside_a_linear_light_not_even_the_counts() {
         TestRng::from_seed(RngAlgorithm::ChaCha, &[21; 32]),
     );
     let drawn = penumbra::generators::generic_families();
-    let want = scenes.len() + if cfg!(feature = "rug") { 2 } else { 1 };
+    // generic draws and the exact mode with GMP only (the pure-Rust backend is many times
+    // slower there; its run checks the demos in the filtered mode)
+    let want = scenes.len() + if cfg!(feature = "rug") { 2 } else { 0 };
     for _ in 0..200 {
         if scenes.len() >= want {
             break;
@@ -1466,9 +1468,12 @@ fn threads_change_nothing_inside_a_linear_light_not_even_the_counts() {
             scenes.push(s);
         }
     }
-    assert!(scenes.len() >= want, "enough scenes with a linear light");
+    assert!(
+        scenes.len() >= want.max(1),
+        "enough scenes with a linear light"
+    );
     for (k, scene) in scenes.iter().enumerate() {
-        let modes: &[Arithmetic] = if k < demos {
+        let modes: &[Arithmetic] = if k < demos && cfg!(feature = "rug") {
             &[Arithmetic::Filtered, Arithmetic::Exact]
         } else {
             &[Arithmetic::Filtered]

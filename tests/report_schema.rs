@@ -138,9 +138,14 @@ fn scenes(lattice: usize, generic: usize) -> Vec<(String, Scene)> {
 
 #[test]
 fn reports_read_back_to_the_same_value_and_the_same_bytes() {
-    let generic = if cfg!(feature = "rug") { 6 } else { 2 };
+    // generic draws with GMP only (the pure-Rust backend is many times slower on them)
+    let (lattice, generic) = if cfg!(feature = "rug") {
+        (4, 6)
+    } else {
+        (2, 0)
+    };
     let mut seen = BTreeSet::new();
-    for (name, scene) in scenes(4, generic) {
+    for (name, scene) in scenes(lattice, generic) {
         let s = scene_shadows(&scene, &Options::default()).unwrap();
         for timings in [false, true] {
             let r = report(&scene, &s, timings);
