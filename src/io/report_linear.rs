@@ -7,13 +7,11 @@ use super::report::{
     edge_ref, edge_refs, exact_point, polygon_ref, shadow_edge, vertex_kind, vertex_ref, Tolerance,
 };
 use super::schema::{
-    CastSource, ConicClass, ConicEntry, ContactEdge as ContactEntry, ContactEnd as ContactEndEntry,
+    CastSource, ConicEntry, ContactEdge as ContactEntry, ContactEnd as ContactEndEntry,
     CriticalCounts, CriticalEntry, CriticalKindEntry, EdgeShape, Endpoints, ExactPoint, ExactValue,
     Frame, LightDelimiterEntry, LinearEdgeCounts, LinearLightEntry, MapUse, MapVertex, PartEntry,
-    SearchCounts, ShadowEdgeEntry, SkippedCounts, Through, TraceEndEntry,
-    TracedEdge as TracedEntry,
+    ShadowEdgeEntry, SkippedCounts, Through, TraceEndEntry, TracedEdge as TracedEntry,
 };
-use crate::kernel::ConicKind;
 use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::Scene;
 use crate::shadow::{
@@ -103,7 +101,7 @@ fn surd_endpoints(e: &[[Surd<Q>; 3]; 2], tol: &mut Tolerance) -> Endpoints {
 fn traced_entry(scene: &Scene, e: &TracedEdge, tol: &mut Tolerance) -> TracedEntry {
     let conic = match &e.curve {
         TraceCurve::Conic(c) => Some(ConicEntry {
-            class: conic_class(c.kind),
+            class: c.kind,
             frame: Frame {
                 origin: exact_point(&c.origin),
                 e1: exact_point(&c.e1),
@@ -130,20 +128,6 @@ fn traced_entry(scene: &Scene, e: &TracedEdge, tol: &mut Tolerance) -> TracedEnt
             f64: tol.point(&e.through),
         },
         conic,
-    }
-}
-
-fn conic_class(k: ConicKind) -> ConicClass {
-    match k {
-        ConicKind::Ellipse => ConicClass::Ellipse,
-        ConicKind::Parabola => ConicClass::Parabola,
-        ConicKind::Hyperbola => ConicClass::Hyperbola,
-        ConicKind::CrossingLines => ConicClass::CrossingLines,
-        ConicKind::ParallelLines => ConicClass::ParallelLines,
-        ConicKind::OneLine => ConicClass::OneLine,
-        ConicKind::Point => ConicClass::Point,
-        ConicKind::Empty => ConicClass::Empty,
-        ConicKind::WholePlane => ConicClass::WholePlane,
     }
 }
 
@@ -246,14 +230,7 @@ pub(super) fn light_entry(l: &LinearShadows, scene: &Scene) -> LinearLightEntry 
             built: st.maps_built,
             reused: st.maps_reused,
         },
-        search: SearchCounts {
-            ev_candidates: cs.ev_candidates,
-            eee_candidates: cs.eee_candidates,
-            stabbers: cs.stabbers,
-            degenerate: cs.degenerate,
-            no_change: cs.no_change,
-            maps: cs.maps,
-        },
+        search: cs.clone(),
         skipped: SkippedCounts {
             degenerate_vertices: st.degenerate_vertices,
             on_receiver_boundary: st.on_receiver_boundary,

@@ -38,6 +38,9 @@ use serde_json::{Map, Value};
 use std::collections::BTreeMap;
 use std::fmt;
 
+pub use crate::kernel::ConicKind;
+pub use crate::visibility::CriticalStats;
+
 /// An exact number as a string: `"p/q"` (or an integer), or a surd `"a+b*sqrt(d)"`.
 pub type Exact = String;
 /// An exact point.
@@ -277,7 +280,7 @@ pub struct LinearLightEntry {
     /// Maps after the search.
     pub maps: MapUse,
     /// The critical-point sweep's counts.
-    pub search: SearchCounts,
+    pub search: CriticalStats,
     /// Map vertices that cast no traced edge.
     pub skipped: SkippedCounts,
 }
@@ -303,19 +306,6 @@ pub struct LinearEdgeCounts {
 pub struct MapUse {
     pub built: usize,
     pub reused: usize,
-}
-
-/// The critical-point sweep of a linear light (`visibility::CriticalStats`).
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[allow(missing_docs)]
-pub struct SearchCounts {
-    pub ev_candidates: usize,
-    pub eee_candidates: usize,
-    pub stabbers: usize,
-    pub degenerate: usize,
-    pub no_change: usize,
-    pub maps: usize,
 }
 
 /// Map vertices that cast no traced edge (`shadow::LinearStats`; `docs/report.md`).
@@ -515,27 +505,11 @@ pub struct Through {
 #[serde(deny_unknown_fields)]
 pub struct ConicEntry {
     /// Its class.
-    pub class: ConicClass,
+    pub class: ConicKind,
     /// The frame of the receiver's plane.
     pub frame: Frame,
     /// `A, B, C, D, E, F`, exact.
     pub coefficients: [Exact; 6],
-}
-
-/// The class of a conic (`kernel::ConicKind`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-#[allow(missing_docs)]
-pub enum ConicClass {
-    Ellipse,
-    Parabola,
-    Hyperbola,
-    CrossingLines,
-    ParallelLines,
-    OneLine,
-    Point,
-    Empty,
-    WholePlane,
 }
 
 /// An exact frame of a plane.

@@ -143,8 +143,10 @@ fn degeneracy<R: RationalBackend>(ls: &[&Line<R>; 3]) -> Option<SwathDegeneracy>
     })
 }
 
-/// The kind of a real plane conic `A u² + B uv + C v² + D u + E v + F = 0`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The kind of a real plane conic `A u² + B uv + C v² + D u + E v + F = 0` (in the report:
+/// its `snake_case` name).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum ConicKind {
     /// A real ellipse (circles included).
     Ellipse,

@@ -62,8 +62,9 @@ pub struct CriticalPoint {
     pub changes_map: bool,
 }
 
-/// What the enumerator found and skipped.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+/// What the enumerator found and skipped (in the report: a linear light's `search`).
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct CriticalStats {
     /// EV candidates (vertex–edge pairs whose plane the light crosses in `[0, 1]`).
     pub ev_candidates: usize,
