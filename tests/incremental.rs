@@ -140,19 +140,11 @@ fn lights_inserted_and_removed_in_any_order_equal_the_batch() {
             ));
         }
         // generic rational draws holding a point and a linear light
-        let generic = penumbra::generators::generic_families();
-        let mut k = 0;
         // (fewer with the pure-Rust backend, several times slower on generic denominators)
         let want = if cfg!(feature = "rug") { 8 } else { 3 };
-        let before = scenes.len();
-        while scenes.len() < before + want && k < 200 {
-            let s = generic.new_tree(&mut runner).unwrap().current();
-            k += 1;
-            let point = s.lights.iter().any(|l| matches!(l, Light::Point(_)));
-            let linear = s.lights.iter().any(|l| matches!(l, Light::Linear(_)));
-            if point && linear {
-                scenes.push((format!("generic #{k}"), s));
-            }
+        let both = |s: &Scene| common::scenes::has_lights(s, true, true);
+        for (k, s) in common::scenes::generic_draws(&mut runner, want, 200, both) {
+            scenes.push((format!("generic #{k}"), s));
         }
     }
     for (name, scene) in &scenes {

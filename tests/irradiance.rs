@@ -87,24 +87,17 @@ fn scenes() -> Vec<(String, Scene)> {
             out.push((d.name.to_string(), scene));
         }
     }
-    use proptest::strategy::{Strategy, ValueTree};
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
     let mut runner = TestRunner::new_with_rng(
         Config::default(),
         TestRng::from_seed(RngAlgorithm::ChaCha, &[25; 32]),
     );
-    let drawn = penumbra::generators::generic_families();
     // (none with the pure-Rust backend: its exact arithmetic on generic denominators is many
     // times slower, and the GMP run covers them)
-    let want = out.len() + if cfg!(feature = "rug") { 2 } else { 0 };
-    for k in 0..100 {
-        if out.len() >= want {
-            break;
-        }
-        let s = drawn.new_tree(&mut runner).unwrap().current();
-        if s.lights.iter().any(|l| matches!(l, Light::Linear(_))) {
-            out.push((format!("generic #{k}"), s));
-        }
+    let want = if cfg!(feature = "rug") { 2 } else { 0 };
+    let linear = |s: &Scene| common::scenes::has_lights(s, false, true);
+    for (k, s) in common::scenes::generic_draws(&mut runner, want, 100, linear) {
+        out.push((format!("generic #{k}"), s));
     }
     out
 }

@@ -1443,7 +1443,6 @@ fn threads_change_nothing_inside_a_linear_light_not_even_the_counts() {
     use penumbra::io::report::report;
     use penumbra::num::filter::Arithmetic;
     use penumbra::shadow::{scene_shadows, Options};
-    use proptest::strategy::{Strategy, ValueTree};
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
     let mut scenes: Vec<Scene> = penumbra::io::demo::DEMOS
         .iter()
@@ -1455,19 +1454,12 @@ fn threads_change_nothing_inside_a_linear_light_not_even_the_counts() {
         Config::default(),
         TestRng::from_seed(RngAlgorithm::ChaCha, &[21; 32]),
     );
-    let drawn = penumbra::generators::generic_families();
     // generic draws and the exact mode with GMP only (the pure-Rust backend is many times
     // slower there; its run checks the demos in the filtered mode)
     let want = scenes.len() + if cfg!(feature = "rug") { 2 } else { 0 };
-    for _ in 0..200 {
-        if scenes.len() >= want {
-            break;
-        }
-        let s = drawn.new_tree(&mut runner).unwrap().current();
-        if s.lights.iter().any(|l| matches!(l, Light::Linear(_))) {
-            scenes.push(s);
-        }
-    }
+    let linear = |s: &Scene| common::scenes::has_lights(s, false, true);
+    let drawn = common::scenes::generic_draws(&mut runner, want - scenes.len(), 200, linear);
+    scenes.extend(drawn.into_iter().map(|(_, s)| s));
     assert!(
         scenes.len() >= want.max(1),
         "enough scenes with a linear light"

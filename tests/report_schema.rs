@@ -122,16 +122,9 @@ fn scenes(lattice: usize, generic: usize) -> Vec<(String, Scene)> {
             grid.new_tree(&mut runner).unwrap().current(),
         ));
     }
-    let drawn = penumbra::generators::generic_families();
-    let (mut k, before) = (0, out.len());
-    while out.len() < before + generic && k < 200 {
-        let s = drawn.new_tree(&mut runner).unwrap().current();
-        k += 1;
-        let point = s.lights.iter().any(|l| matches!(l, Light::Point(_)));
-        let linear = s.lights.iter().any(|l| matches!(l, Light::Linear(_)));
-        if point && linear {
-            out.push((format!("generic #{k}"), s));
-        }
+    let both = |s: &Scene| common::scenes::has_lights(s, true, true);
+    for (k, s) in common::scenes::generic_draws(&mut runner, generic, 200, both) {
+        out.push((format!("generic #{k}"), s));
     }
     out
 }

@@ -24,3 +24,31 @@ pub fn light_ending_on_the_floor() -> Scene {
         .build()
         .expect("a valid scene")
 }
+
+/// Whether `scene` has a light of each kind asked for.
+pub fn has_lights(scene: &Scene, point: bool, linear: bool) -> bool {
+    (!point || scene.lights.iter().any(|l| matches!(l, Light::Point(_))))
+        && (!linear || scene.lights.iter().any(|l| matches!(l, Light::Linear(_))))
+}
+
+/// Up to `want` generic rational scenes (`generators::generic_families`) drawn from `runner`
+/// that `keep` accepts, trying at most `tries` draws; each with its draw number (from 1).
+pub fn generic_draws(
+    runner: &mut proptest::test_runner::TestRunner,
+    want: usize,
+    tries: usize,
+    keep: impl Fn(&Scene) -> bool,
+) -> Vec<(usize, Scene)> {
+    use proptest::strategy::{Strategy, ValueTree};
+    let drawn = penumbra::generators::generic_families();
+    let mut out = Vec::new();
+    let mut k = 0;
+    while out.len() < want && k < tries {
+        let s = drawn.new_tree(runner).unwrap().current();
+        k += 1;
+        if keep(&s) {
+            out.push((k, s));
+        }
+    }
+    out
+}
