@@ -205,33 +205,36 @@ impl FaceLight {
     /// (module docs; [`FaceLight::parts_at`]): no visibility computed again. A label of
     /// another kind than the scene's light of that index gives NaN with an infinite error.
     pub fn irradiance_at(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
+        self.irradiance_with(scene, receiver, x, || {
+            self.parts_at(scene, x).unwrap_or_default()
+        })
+    }
+
+    /// The irradiance at the point the label was read at (its parts' own parameters).
+    pub fn irradiance_here(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
+        self.irradiance_with(scene, receiver, x, || match self {
+            FaceLight::Linear { parts, .. } => parts
+                .iter()
+                .map(|p| (p.from.clone(), p.to.clone()))
+                .collect(),
+            FaceLight::Point { .. } => Vec::new(),
+        })
+    }
+
+    /// The irradiance at `x` with a linear light's parts from `parts`.
+    fn irradiance_with(
+        &self,
+        scene: &Scene,
+        receiver: PolygonId,
+        x: &[Q; 3],
+        parts: impl FnOnce() -> Vec<(Q, Q)>,
+    ) -> Irradiance {
         let normal = &scene.polygons[receiver].normal;
         match (self, &scene.lights[self.light()]) {
             (FaceLight::Point { seen: false, .. }, _) => Irradiance::ZERO,
             (FaceLight::Point { .. }, Light::Point(l)) => point_irradiance(normal, l.coords(), x),
             (FaceLight::Linear { .. }, Light::Linear([a, b])) => {
-                let parts = self.parts_at(scene, x).unwrap_or_default();
-                linear_irradiance(normal, [a.coords(), b.coords()], &parts, x)
-            }
-            _ => Irradiance {
-                value: f64::NAN,
-                error: f64::INFINITY,
-            },
-        }
-    }
-
-    /// The irradiance at the point the label was read at (its parts' own parameters).
-    pub fn irradiance_here(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
-        let normal = &scene.polygons[receiver].normal;
-        match (self, &scene.lights[self.light()]) {
-            (FaceLight::Point { seen: false, .. }, _) => Irradiance::ZERO,
-            (FaceLight::Point { .. }, Light::Point(l)) => point_irradiance(normal, l.coords(), x),
-            (FaceLight::Linear { parts, .. }, Light::Linear([a, b])) => {
-                let ps: Vec<(Q, Q)> = parts
-                    .iter()
-                    .map(|p| (p.from.clone(), p.to.clone()))
-                    .collect();
-                linear_irradiance(normal, [a.coords(), b.coords()], &ps, x)
+                linear_irradiance(normal, [a.coords(), b.coords()], &parts(), x)
             }
             _ => Irradiance {
                 value: f64::NAN,
