@@ -5,10 +5,13 @@
 //! time to insert the last light of each kind into the model of the others, against that light's
 //! share of the batch (the batch time of the lights with it minus without it); the receivers
 //! the insertion rebuilt; and whether the model's report equals the batch's (statistics of
-//! the decisions aside).
+//! the decisions aside). Batch times are the best of 7 runs, with and without the light run
+//! alternately (a light's share is a difference of two batch times: its noise is theirs);
+//! insertion times the best of 3 (inserted, removed, inserted again).
 //!
 //! `cargo run --release --example incremental_lights -- [GRID_STEPS]` (comma-separated,
-//! default `2,3`).
+//! default `2,3`). `-- N repeat K` instead inserts and removes the last point light K times
+//! on grid N (with the linear light), for a profiler: `perf record --call-graph dwarf`.
 
 #[path = "../benches/support/box_stack.rs"]
 mod box_stack;
@@ -34,18 +37,57 @@ fn text(scene: &Scene, s: &penumbra::shadow::Shadows) -> String {
     r.to_json()
 }
 
-/// Best of three batch runs, seconds.
-fn batch(scene: &Scene) -> f64 {
-    (0..3)
-        .map(|_| {
-            let t = Instant::now();
-            scene_shadows(scene, &opts()).unwrap();
-            t.elapsed().as_secs_f64()
-        })
-        .fold(f64::INFINITY, f64::min)
+/// Best of `k` batch runs of each scene, run alternately (so that a slow spell of the machine
+/// falls on both), seconds.
+fn batches(a: &Scene, b: &Scene, k: usize) -> (f64, f64) {
+    let time = |s: &Scene| {
+        let t = Instant::now();
+        scene_shadows(s, &opts()).unwrap();
+        t.elapsed().as_secs_f64()
+    };
+    (0..k).fold((f64::INFINITY, f64::INFINITY), |(x, y), _| {
+        (x.min(time(a)), y.min(time(b)))
+    })
+}
+
+/// Best of `k` insertions of light `last` of `scene` into the model without it, seconds.
+fn insertions(scene: &Scene, last: usize, k: usize) -> (f64, Model) {
+    let mut model = Model::new(scene.without_light(last), opts()).unwrap();
+    let mut best = f64::INFINITY;
+    for i in 0..k {
+        let t = Instant::now();
+        model
+            .insert_light(last, scene.lights[last].clone())
+            .unwrap();
+        best = best.min(t.elapsed().as_secs_f64());
+        if i + 1 < k {
+            model.remove_light(last).unwrap();
+        }
+    }
+    (best, model)
+}
+
+/// `K` insertions and removals of the last point light on grid `n`, timed.
+fn repeat(scene: &Scene, k: usize) {
+    let last = scene.lights.len() - 1;
+    let mut model = Model::new(scene.without_light(last), opts()).unwrap();
+    let t = Instant::now();
+    for _ in 0..k {
+        model
+            .insert_light(last, scene.lights[last].clone())
+            .unwrap();
+        model.remove_light(last).unwrap();
+    }
+    println!(
+        "{k} insertions and removals: {:.3} s",
+        t.elapsed().as_secs_f64()
+    );
 }
 
 fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let repeats: Option<usize> = (args.get(2).map(String::as_str) == Some("repeat"))
+        .then(|| args[3].parse().expect("repeat count"));
     let steps: Vec<usize> = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "2,3".into())
@@ -72,21 +114,20 @@ fn main() {
                 .with_light(at, Light::Point(Point3::new(p)))
                 .expect("valid light");
         }
+        if let Some(k) = repeats {
+            repeat(&scene, k);
+            continue;
+        }
         let points = scene.without_light(0);
         for (name, scene, last) in [
             ("point (points only)", &points, points.lights.len() - 1),
             ("point", &scene, scene.lights.len() - 1),
             ("linear", &scene, 0),
         ] {
-            let all = batch(scene);
             let without = scene.without_light(last);
-            let share = all - batch(&without);
-            let mut model = Model::new(without, opts()).unwrap();
-            let t = Instant::now();
-            model
-                .insert_light(last, scene.lights[last].clone())
-                .unwrap();
-            let insert = t.elapsed().as_secs_f64();
+            let (all, rest) = batches(scene, &without, 7);
+            let share = all - rest;
+            let (insert, model) = insertions(scene, last, 3);
             let same = text(model.scene(), model.shadows())
                 == text(scene, &scene_shadows(scene, &opts()).unwrap());
             println!(

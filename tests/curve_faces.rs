@@ -351,6 +351,53 @@ proptest! {
         prop_assert_eq!(fwd.len(), ours.num_faces(), "every face reached once");
     }
 
+    /// Building again with what a previous arrangement of some of the curves found (any of
+    /// them, in any order: shuffled pairs are computed again) gives the arrangement built from
+    /// scratch: the same counts, the same faces in the same order with the same sample points
+    /// (exact rationals), while fewer pairs are computed.
+    #[test]
+    fn reusing_a_previous_arrangement_changes_nothing(
+        cs in prop::collection::vec((-2i64..=2, -2i64..=2, 1i64..=3), 1..4),
+        segs in grid_segments(),
+        keep in prop::collection::vec(any::<bool>(), 24),
+        reverse in any::<bool>(),
+    ) {
+        let mut cs = cs;
+        cs.sort();
+        cs.dedup();
+        let mut all = circles(&cs);
+        all.extend(segs.iter().map(|[a, b]| ParamCurve::segment(a, b).unwrap()));
+        let mut old: Vec<ParamCurve> = all
+            .iter()
+            .zip(keep.iter().cycle())
+            .filter(|(_, &k)| k)
+            .map(|(c, _)| c.clone())
+            .collect();
+        if reverse {
+            old.reverse();
+        }
+        let fresh = CurveFaces::build(&all, &[]).unwrap();
+        let previous = CurveFaces::build(&old, &[]).unwrap();
+        let again = CurveFaces::build_reusing(&all, &[], Some(&previous)).unwrap();
+        let (a, b) = (fresh.arrangement(), again.arrangement());
+        prop_assert_eq!(
+            (a.num_vertices(), a.num_edges(), a.num_faces()),
+            (b.num_vertices(), b.num_edges(), b.num_faces())
+        );
+        prop_assert_eq!(fresh.num_faces(), again.num_faces());
+        for f in 0..fresh.num_faces() {
+            prop_assert_eq!(fresh.face(f), again.face(f));
+            prop_assert_eq!(fresh.sample_point(f), again.sample_point(f));
+        }
+        for c in 0..fresh.num_cycles() {
+            prop_assert_eq!(fresh.cycle(c), again.cycle(c));
+        }
+        prop_assert!(b.pairs_computed() <= a.pairs_computed());
+        if !reverse && old.len() >= 2 && old.len() == all.len() {
+            prop_assert_eq!(b.pairs_computed(), 0, "nothing new to compute");
+        }
+    }
+
     /// Random circles: two points in one face are on the same side of every circle (the
     /// circles' equations, evaluated directly), and every face's sample point lies in it.
     #[test]

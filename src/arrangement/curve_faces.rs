@@ -168,6 +168,9 @@ struct CurveGeo {
     orient: Sign,
     /// A box of doubles holding the whole curve ([`ParamCurve::bbox`]), for filtering rays.
     bbox: Option<[f64; 4]>,
+    /// The parameters in `[lo, hi]` where a conic arc's tangent is horizontal (`Y'W − YW'`
+    /// vanishes), increasing; empty for a segment.
+    level: Vec<Algebraic<Q>>,
 }
 
 /// A direction as two polynomials in the frame parameter of a vertex, with their signs there.
@@ -215,11 +218,19 @@ impl CurveGeo {
             .add(&y.scale(&tt))
             .add(&w.scale(&u));
         let gy = y.scale(&(two * s)).add(&x.scale(&tt)).add(&w.scale(&v));
+        let tan = [t(x), t(y)];
+        let orient = c.orientation();
+        let level = if orient == Sign::Zero || tan[1].is_zero() {
+            Vec::new()
+        } else {
+            Algebraic::real_roots_in(&tan[1], &c.lo_a, &c.hi_a)
+        };
         CurveGeo {
-            tan: [t(x), t(y)],
+            tan,
             grad: [gx, gy],
-            orient: c.orientation(),
+            orient,
             bbox: c.bbox(),
+            level,
         }
     }
 }
@@ -244,7 +255,21 @@ impl CurveFaces {
     /// The faces of the arrangement of `curves` and the points `isolated`
     /// ([`CurveArrangement::build`]).
     pub fn build(curves: &[ParamCurve], isolated: &[Point2<Q>]) -> Result<CurveFaces, FaceError> {
-        CurveFaces::of(CurveArrangement::build(curves, isolated))
+        CurveFaces::build_reusing(curves, isolated, None)
+    }
+
+    /// [`CurveFaces::build`], reusing the pairwise common points `previous` found
+    /// ([`CurveArrangement::build_reusing`]); the same result.
+    pub fn build_reusing(
+        curves: &[ParamCurve],
+        isolated: &[Point2<Q>],
+        previous: Option<&CurveFaces>,
+    ) -> Result<CurveFaces, FaceError> {
+        let options = super::CurveOptions::default();
+        let prev = previous.map(CurveFaces::arrangement);
+        CurveFaces::of(CurveArrangement::build_reusing(
+            curves, isolated, &options, prev,
+        ))
     }
 
     /// The faces of a built arrangement.
@@ -298,6 +323,18 @@ impl CurveFaces {
         self.face_of_cycle[self.cycle_of[h]]
     }
 
+    /// The direction of half-edge `2e` (increasing parameter) when edge `e` is straight;
+    /// `None` on a conic arc.
+    pub fn segment_direction(&self, e: usize) -> Option<[Q; 2]> {
+        let c = self.arr.edges[e].span.0;
+        if self.arr.curves[c].is_conic() {
+            return None;
+        }
+        // a segment's tangent `X'W − XW'`, `Y'W − YW'` is constant
+        let t = &self.geo[c].tan;
+        Some([t[0].eval(&q(0)), t[1].eval(&q(0))])
+    }
+
     /// Rays cast to place holes and isolated vertices (a cost statistic).
     pub fn rays_cast(&self) -> usize {
         self.rays
@@ -335,7 +372,8 @@ impl CurveFaces {
             let (c0, a0) = self.frame(v).expect("an edge's end lies on a curve");
             let (c, _, s) = self.along(h);
             let g = &self.geo[c];
-            let p = if c == c0 {
+            // a segment's tangent is constant, and `D²` (positive) would not turn it
+            let p = if c == c0 || !self.arr.curves[c].is_conic() {
                 g.tan.clone()
             } else {
                 let c0c = &self.arr.curves[c0];
@@ -480,11 +518,11 @@ impl CurveFaces {
         };
         let sense = g.orient.times(s);
         let mut n = 0;
-        for r in Algebraic::real_roots_in(&g.tan[1], a, b) {
+        for r in g.level.iter().filter(|r| *r >= a && *r <= b) {
             if r.sign_of(&g.tan[0]).times(s) != Sign::Positive {
                 continue;
             }
-            let (at_a, at_b) = (r == *a, r == *b);
+            let (at_a, at_b) = (r == a, r == b);
             // counterclockwise: passes in (start, end]; clockwise: in [start, end)
             let excluded = match (sense == Sign::Positive, forward) {
                 (true, true) | (false, false) => at_a,
@@ -571,7 +609,9 @@ impl CurveFaces {
                 if anchored(&mut uf, &outer, c) {
                     continue;
                 }
-                for h in self.cycles[c].clone() {
+                // every ray that decides joins `c` to a cycle of its face; once that set of
+                // cycles holds an outer one (or the unbounded face), `c` is placed
+                'cast: for h in self.cycles[c].clone() {
                     for t in self.sample_params(h, round) {
                         for (p, d) in self.rays_from(h, &t) {
                             match self.cast(&p, &d, Some((h / 2, &t))) {
@@ -579,6 +619,9 @@ impl CurveFaces {
                                 Cast::Escapes => uf.union(c, inf),
                                 Cast::Degenerate => continue,
                             };
+                            if anchored(&mut uf, &outer, c) {
+                                break 'cast;
+                            }
                         }
                     }
                 }

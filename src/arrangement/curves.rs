@@ -77,6 +77,20 @@ pub struct CurveArrangement {
     /// Connected components of the curves' union.
     pub components: usize,
     pub(super) curves: Vec<ParamCurve>,
+    /// What each pair of curves `(i, j)`, `i < j`, has in common, for the pairs that have
+    /// anything: kept for [`CurveArrangement::build_reusing`].
+    meets: HashMap<(usize, usize), Meet>,
+    /// Pairs of curves whose common points were computed (not reused, not apart by boxes).
+    pairs_computed: usize,
+}
+
+/// What two curves have in common.
+#[derive(Clone, Debug)]
+enum Meet {
+    /// The same support (a line or conic) under both.
+    Overlap,
+    /// Crossing or touching points: the parameter on the first curve and on the second.
+    Points(Vec<(Algebraic<Q>, Algebraic<Q>)>),
 }
 
 /// One point on one curve: its parameter and its node.
@@ -95,7 +109,40 @@ impl CurveArrangement {
         isolated: &[Point2<Q>],
         options: &CurveOptions,
     ) -> CurveArrangement {
+        CurveArrangement::build_reusing(curves, isolated, options, None)
+    }
+
+    /// [`CurveArrangement::build_with`], reusing what `previous` (an arrangement of other
+    /// curves, most of them among `curves`) found for the pairs of curves it shares: the
+    /// common points of two curves depend on the two alone, so a pair found in `previous` in
+    /// the same order is not computed again. The result is the one `build_with` gives, to
+    /// the representation of every number; only [`CurveArrangement::pairs_computed`] is lower.
+    ///
+    /// ```
+    /// use penumbra::arrangement::{CurveArrangement, CurveOptions, ParamCurve};
+    /// use penumbra::kernel::Point2;
+    /// let p = |x, y| Point2::from_i64(x, y);
+    /// let s = |a, b| ParamCurve::segment(&a, &b).unwrap();
+    /// let old = vec![s(p(0, 0), p(4, 4)), s(p(0, 4), p(4, 0))];
+    /// let first = CurveArrangement::build(&old, &[]);
+    /// assert_eq!(first.pairs_computed(), 1);
+    /// let mut more = old.clone();
+    /// more.insert(1, s(p(2, -1), p(2, 5)));
+    /// let opts = CurveOptions::default();
+    /// let again = CurveArrangement::build_reusing(&more, &[], &opts, Some(&first));
+    /// let fresh = CurveArrangement::build(&more, &[]);
+    /// assert_eq!(again.pairs_computed(), 2); // the new segment against the two old ones
+    /// assert_eq!(fresh.pairs_computed(), 3);
+    /// assert_eq!((again.num_vertices(), again.num_edges()), (fresh.num_vertices(), fresh.num_edges()));
+    /// ```
+    pub fn build_reusing(
+        curves: &[ParamCurve],
+        isolated: &[Point2<Q>],
+        options: &CurveOptions,
+        previous: Option<&CurveArrangement>,
+    ) -> CurveArrangement {
         let n = curves.len();
+        let old_index = previous.map(|prev| prev.index_of(curves));
         let mut nodes = UnionFind::new(0);
         let mut support = UnionFind::new(n);
         let mut ends = Vec::with_capacity(n);
@@ -118,44 +165,46 @@ impl CurveArrangement {
             (Some(a), Some(b)) => a[1] < b[0] || b[1] < a[0] || a[3] < b[2] || b[3] < a[2],
             _ => false,
         };
+        let mut meets: HashMap<(usize, usize), Meet> = HashMap::new();
+        let mut pairs_computed = 0;
         for i in 0..n {
             for j in i + 1..n {
                 if apart(&boxes[i], &boxes[j]) {
                     continue;
                 }
-                let (ci, cj) = (&curves[i], &curves[j]);
-                let f = ci.implicit_of(cj);
-                if f.is_zero() {
-                    support.union(i, j);
-                    overlap_ends(curves, i, j, &ends, &mut events);
-                    overlap_ends(curves, j, i, &ends, &mut events);
-                    continue;
-                }
-                let ri = Algebraic::real_roots_in(&f, &ci.lo_a, &ci.hi_a);
-                if ri.is_empty() {
-                    continue;
-                }
-                let rj = Algebraic::real_roots_in(&cj.implicit_of(ci), &cj.lo_a, &cj.hi_a);
-                if rj.is_empty() {
-                    continue;
-                }
-                let num = ci.form_along(&cj.inv[0]);
-                let den = ci.form_along(&cj.inv[1]);
-                for alpha in ri {
-                    let sd = alpha.sign_of(&den);
-                    if sd == Sign::Zero {
-                        continue;
+                let reused = match (previous, &old_index) {
+                    (Some(prev), Some(old)) => match (old[i], old[j]) {
+                        (Some(oi), Some(oj)) if oi < oj => Some(prev.meets.get(&(oi, oj))),
+                        _ => None,
+                    },
+                    _ => None,
+                };
+                let meet = match reused {
+                    Some(None) => continue, // nothing in common, as found before
+                    Some(Some(m)) => m.clone(),
+                    None => {
+                        pairs_computed += 1;
+                        match meet(&curves[i], &curves[j]) {
+                            Some(m) => m,
+                            None => continue,
+                        }
                     }
-                    if !ParamCurve::ratio_vs_surd(&alpha, &num, &den, sd, &cj.lo, false)
-                        || !ParamCurve::ratio_vs_surd(&alpha, &num, &den, sd, &cj.hi, true)
-                    {
-                        continue;
+                };
+                match &meet {
+                    Meet::Overlap => {
+                        support.union(i, j);
+                        overlap_ends(curves, i, j, &ends, &mut events);
+                        overlap_ends(curves, j, i, &ends, &mut events);
                     }
-                    let beta = match_root(&alpha, &num, &den, &rj);
-                    let v = nodes.add();
-                    events[i].push((alpha, v));
-                    events[j].push((beta, v));
+                    Meet::Points(points) => {
+                        for (alpha, beta) in points {
+                            let v = nodes.add();
+                            events[i].push((alpha.clone(), v));
+                            events[j].push((beta.clone(), v));
+                        }
+                    }
                 }
+                meets.insert((i, j), meet);
             }
         }
         // input points: on the curves through them, or isolated
@@ -282,7 +331,28 @@ impl CurveArrangement {
             edges,
             components,
             curves: curves.to_vec(),
+            meets,
+            pairs_computed,
         }
+    }
+
+    /// Pairs of curves whose common points this build computed: not apart by their boxes,
+    /// and not reused from a previous arrangement ([`CurveArrangement::build_reusing`]).
+    pub fn pairs_computed(&self) -> usize {
+        self.pairs_computed
+    }
+
+    /// For each of `curves`, the index of an equal curve of this arrangement (the `k`-th of
+    /// equal curves there the `k`-th here), if any.
+    fn index_of(&self, curves: &[ParamCurve]) -> Vec<Option<usize>> {
+        let mut by_key: HashMap<_, std::collections::VecDeque<usize>> = HashMap::new();
+        for (k, c) in self.curves.iter().enumerate() {
+            by_key.entry(c.key()).or_default().push_back(k);
+        }
+        curves
+            .iter()
+            .map(|c| by_key.get_mut(&c.key()).and_then(|q| q.pop_front()))
+            .collect()
     }
 
     /// Number of vertices.
@@ -339,6 +409,39 @@ impl CurveArrangement {
 }
 
 /// Curve `i`'s ends that lie on curve `j` (one support) become points of `j`.
+/// What curves `ci` and `cj` have in common (`None`: nothing).
+fn meet(ci: &ParamCurve, cj: &ParamCurve) -> Option<Meet> {
+    let f = ci.implicit_of(cj);
+    if f.is_zero() {
+        return Some(Meet::Overlap);
+    }
+    let ri = Algebraic::real_roots_in(&f, &ci.lo_a, &ci.hi_a);
+    if ri.is_empty() {
+        return None;
+    }
+    let rj = Algebraic::real_roots_in(&cj.implicit_of(ci), &cj.lo_a, &cj.hi_a);
+    if rj.is_empty() {
+        return None;
+    }
+    let num = ci.form_along(&cj.inv[0]);
+    let den = ci.form_along(&cj.inv[1]);
+    let mut points = Vec::new();
+    for alpha in ri {
+        let sd = alpha.sign_of(&den);
+        if sd == Sign::Zero {
+            continue;
+        }
+        if !ParamCurve::ratio_vs_surd(&alpha, &num, &den, sd, &cj.lo, false)
+            || !ParamCurve::ratio_vs_surd(&alpha, &num, &den, sd, &cj.hi, true)
+        {
+            continue;
+        }
+        let beta = match_root(&alpha, &num, &den, &rj);
+        points.push((alpha, beta));
+    }
+    (!points.is_empty()).then_some(Meet::Points(points))
+}
+
 fn overlap_ends(
     curves: &[ParamCurve],
     i: usize,

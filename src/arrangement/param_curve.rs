@@ -12,7 +12,7 @@
 //! with.
 
 use crate::kernel::Point2;
-use crate::num::{Algebraic, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
+use crate::num::{Algebraic, ExactRing, Interval, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use std::cmp::Ordering;
 use std::fmt;
 
@@ -87,6 +87,8 @@ pub struct ParamCurve {
     pub(super) forms: Vec<[Q; 3]>,
     /// The inverse `t = (inv[0]·p) / (inv[1]·p)`.
     pub(super) inv: [[Q; 3]; 2],
+    /// [`ParamCurve::bbox`], computed once.
+    bbox: Option<[f64; 4]>,
 }
 
 pub(super) fn dot(a: &[Q; 3], b: &[Q; 3]) -> Q {
@@ -117,6 +119,11 @@ fn dual_basis(m: &[[Q; 3]; 3]) -> Option<[[Q; 3]; 3]> {
 }
 
 impl ParamCurve {
+    /// What defines the curve (its map and interval; everything else follows from them).
+    pub(super) fn key(&self) -> (&[Poly<Q>; 3], &Surd<Q>, &Surd<Q>) {
+        (&self.h, &self.lo, &self.hi)
+    }
+
     /// The curve `t ↦ (h[0](t) : h[1](t) : h[2](t))`, `t ∈ [lo, hi]` (common factors of the
     /// three polynomials are removed first).
     pub fn new(h: [Poly<Q>; 3], lo: Surd<Q>, hi: Surd<Q>) -> Result<ParamCurve, CurveError> {
@@ -161,6 +168,7 @@ impl ParamCurve {
         if h[2].is_zero() || !Algebraic::real_roots_in(&h[2], &lo_a, &hi_a).is_empty() {
             return Err(CurveError::ThroughInfinity);
         }
+        let bbox = interval_box(&h, &lo_a, &hi_a);
         Ok(ParamCurve {
             h,
             lo,
@@ -169,14 +177,22 @@ impl ParamCurve {
             hi_a,
             forms,
             inv,
+            bbox,
         })
     }
 
     /// The segment from `a` to `b` (`t ∈ [0, 1]`).
     pub fn segment(a: &Point2<Q>, b: &Point2<Q>) -> Result<ParamCurve, CurveError> {
+        let (h, lo, hi) = ParamCurve::segment_map(a, b);
+        ParamCurve::new(h, lo, hi)
+    }
+
+    /// The map and interval [`ParamCurve::segment`] builds its curve from (its
+    /// [`ParamCurve::key`] when `a != b`).
+    pub(super) fn segment_map(a: &Point2<Q>, b: &Point2<Q>) -> ([Poly<Q>; 3], Surd<Q>, Surd<Q>) {
         let (a, b) = (a.coords(), b.coords());
         let lin = |i: usize| Poly::new(vec![a[i].clone(), b[i].clone() - a[i].clone()]);
-        ParamCurve::new(
+        (
             [lin(0), lin(1), Poly::constant(Q::one())],
             Surd::rational(Q::zero()),
             Surd::rational(Q::one()),
@@ -288,28 +304,11 @@ impl ParamCurve {
     }
 
     /// A box `[x_lo, x_hi, y_lo, y_hi]` of doubles holding the whole curve (interval Horner
-    /// over four pieces of an interval holding `[lo, hi]`, outward), or `None` when `W` may
-    /// vanish on a piece. A filter only: disjoint boxes mean no common point.
+    /// in outward-rounded doubles over four pieces of an interval holding `[lo, hi]`), or
+    /// `None` when `W` may vanish on a piece. A filter only: disjoint boxes mean no common
+    /// point.
     pub(super) fn bbox(&self) -> Option<[f64; 4]> {
-        let (a, _) = self.lo_a.bounds();
-        let (_, b) = self.hi_a.bounds();
-        let mut out = [
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        ];
-        let step = (b - a.clone()) / Q::from_i64_exact(4);
-        for k in 0..4 {
-            let s0 = a.clone() + step.clone() * Q::from_i64_exact(k);
-            let s1 = s0.clone() + step.clone();
-            for (i, p) in self.h[..2].iter().enumerate() {
-                let [l, h] = ratio_box(p, &self.h[2], &s0, &s1)?;
-                out[2 * i] = out[2 * i].min(l.enclose().0);
-                out[2 * i + 1] = out[2 * i + 1].max(h.enclose().1);
-            }
-        }
-        Some(out)
+        self.bbox
     }
 
     /// `ℓ · P(t)` as a polynomial in `t`.
@@ -397,6 +396,63 @@ pub(super) fn eval_surd(p: &Poly<Q>, t: &Surd<Q>) -> Surd<Q> {
         .fold(Surd::rational(Q::zero()), |acc, c| {
             acc * t.clone() + Surd::rational(c.clone())
         })
+}
+
+/// [`ParamCurve::bbox`] of the curve `h` on `[lo, hi]`.
+fn interval_box(h: &[Poly<Q>; 3], lo: &Algebraic<Q>, hi: &Algebraic<Q>) -> Option<[f64; 4]> {
+    let (a, _) = lo.bounds();
+    let (_, b) = hi.bounds();
+    let (a, b) = (a.enclose().0, b.enclose().1);
+    let horner = |p: &Poly<Q>, t: Interval| {
+        p.coeffs().iter().rev().fold(Interval::ZERO, |acc, c| {
+            let (l, h) = c.enclose();
+            acc * t + Interval::new(l, h)
+        })
+    };
+    let mut out = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    let step = (b - a) / 4.0;
+    for k in 0..4 {
+        // the pieces' ends need not be exact: their union covers [a, b], which holds [lo, hi]
+        let s0 = if k == 0 { a } else { a + step * k as f64 };
+        let s1 = if k == 3 { b } else { a + step * (k + 1) as f64 };
+        if s0.partial_cmp(&s1) != Some(Ordering::Less) && s0 != s1 {
+            return None; // NaN or out of order
+        }
+        let t = Interval::new(s0, s1);
+        let w = horner(&h[2], t);
+        if w.lo().partial_cmp(&0.0) != Some(Ordering::Greater)
+            && w.hi().partial_cmp(&0.0) != Some(Ordering::Less)
+        {
+            return None; // W may vanish (or NaN)
+        }
+        for i in 0..2 {
+            let x = horner(&h[i], t);
+            let q = [
+                x.lo() / w.lo(),
+                x.lo() / w.hi(),
+                x.hi() / w.lo(),
+                x.hi() / w.hi(),
+            ];
+            if q.iter().any(|v| v.is_nan()) {
+                return None;
+            }
+            // each quotient rounded to nearest: one ulp outward holds the exact one
+            let l = q.iter().copied().fold(f64::INFINITY, f64::min).next_down();
+            let u = q
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max)
+                .next_up();
+            out[2 * i] = out[2 * i].min(l);
+            out[2 * i + 1] = out[2 * i + 1].max(u);
+        }
+    }
+    Some(out)
 }
 
 /// An enclosure `[lo, hi]` of `n(t) / d(t)` for all `t ∈ [a, b]` (interval Horner), or `None`

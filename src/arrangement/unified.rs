@@ -7,8 +7,8 @@
 
 use super::{Arrangement, CurveFaces, CurveLocation, FaceError, Location, ParamCurve};
 use crate::kernel::Point2;
-use crate::num::{RationalBackend, Q};
-use std::collections::BTreeMap;
+use crate::num::{ExactRing, RationalBackend, Q};
+use std::collections::{BTreeMap, HashMap};
 
 /// One input of a [`UnifiedArrangement`].
 // Pieces are made once per receiver and read in place: the variants' sizes do not matter.
@@ -34,8 +34,34 @@ impl Piece {
     /// The pieces as curves of the plane, the piece of each curve, and the zero-length
     /// segments as points: the input of the parameter-decided arrangement ([`CurveFaces`]).
     pub fn split(pieces: &[Piece]) -> (Vec<ParamCurve>, Vec<usize>, Vec<Point2<Q>>) {
+        Piece::split_reusing(pieces, None)
+    }
+
+    /// [`Piece::split`], taking a segment's curve from `previous` when it has it (built once,
+    /// the same curve).
+    fn split_reusing(
+        pieces: &[Piece],
+        previous: Option<&CurveFaces>,
+    ) -> (Vec<ParamCurve>, Vec<usize>, Vec<Point2<Q>>) {
+        let known: HashMap<_, &ParamCurve> = previous
+            .map(|f| {
+                f.arrangement()
+                    .curves
+                    .iter()
+                    .map(|c| (c.key(), c))
+                    .collect()
+            })
+            .unwrap_or_default();
         let (mut curves, mut inputs, mut points) = (Vec::new(), Vec::new(), Vec::new());
         for (i, p) in pieces.iter().enumerate() {
+            if let Piece::Segment([a, b]) = p {
+                let (h, lo, hi) = ParamCurve::segment_map(a, b);
+                if let Some(&c) = known.get(&(&h, &lo, &hi)) {
+                    curves.push(c.clone());
+                    inputs.push(i);
+                    continue;
+                }
+            }
             match (p.as_curve(), p) {
                 (Some(c), _) => {
                     curves.push(c);
@@ -123,6 +149,18 @@ impl UnifiedArrangement {
         pieces: &[Piece],
         isolated: &[Point2<Q>],
     ) -> Result<UnifiedArrangement, FaceError> {
+        UnifiedArrangement::build_reusing(pieces, isolated, None)
+    }
+
+    /// [`UnifiedArrangement::build`], reusing what the curve arrangement `previous` (of other
+    /// pieces, most of them among `pieces`) computed for the pairs of curves it shares
+    /// ([`CurveFaces::build_reusing`]); the same result. Inserting a light's edges into a
+    /// receiver is this with the receiver's arrangement before.
+    pub fn build_reusing(
+        pieces: &[Piece],
+        isolated: &[Point2<Q>],
+        previous: Option<&UnifiedArrangement>,
+    ) -> Result<UnifiedArrangement, FaceError> {
         let segments: Option<Vec<[Point2<Q>; 2]>> = pieces
             .iter()
             .map(|p| match p {
@@ -135,10 +173,11 @@ impl UnifiedArrangement {
                 &segs, isolated,
             ))));
         }
-        let (curves, inputs, zero_length) = Piece::split(pieces);
+        let prev = previous.and_then(UnifiedArrangement::curve_faces);
+        let (curves, inputs, zero_length) = Piece::split_reusing(pieces, prev);
         let mut points = isolated.to_vec();
         points.extend(zero_length);
-        let faces = CurveFaces::build(&curves, &points)?;
+        let faces = CurveFaces::build_reusing(&curves, &points, prev)?;
         Ok(UnifiedArrangement::Curves {
             faces: Box::new(faces),
             inputs,
@@ -207,6 +246,26 @@ impl UnifiedArrangement {
                 faces.face_of_halfedge(2 * e),
                 faces.face_of_halfedge(2 * e + 1),
             ),
+        }
+    }
+
+    /// The faces left and right of edge `e` traversed in direction `dir`, when `e` is
+    /// straight (a segment's piece covers it); `None` for an arc, or `dir` across the edge.
+    pub fn edge_faces_along(&self, e: usize, dir: &[Q; 2]) -> Option<(usize, usize)> {
+        let along = match self {
+            UnifiedArrangement::Segments(a) => {
+                let (u, v) = a.edge_endpoints(e);
+                let (u, v) = (a.point(u).coords(), a.point(v).coords());
+                [v[0].clone() - u[0].clone(), v[1].clone() - u[1].clone()]
+            }
+            UnifiedArrangement::Curves { faces, .. } => faces.segment_direction(e)?,
+        };
+        let dot = along[0].clone() * dir[0].clone() + along[1].clone() * dir[1].clone();
+        let (l, r) = self.edge_faces(e);
+        match dot.exact_sign() {
+            crate::num::Sign::Positive => Some((l, r)),
+            crate::num::Sign::Negative => Some((r, l)),
+            crate::num::Sign::Zero => None,
         }
     }
 

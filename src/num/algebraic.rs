@@ -192,6 +192,14 @@ impl<R: RationalBackend> Algebraic<R> {
                 if q.is_zero() {
                     return Sign::Zero;
                 }
+                // q's values on the isolating interval, enclosed exactly: away from 0, the sign
+                let (ql, qh) = q.enclose(lo, hi);
+                if ql.exact_sign() == Sign::Positive {
+                    return Sign::Positive;
+                }
+                if qh.exact_sign() == Sign::Negative {
+                    return Sign::Negative;
+                }
                 let g = poly.gcd(q);
                 if g.degree().unwrap_or(0) > 0 && roots_between(&g.sturm(), lo, hi) == 1 {
                     return Sign::Zero;

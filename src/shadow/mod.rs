@@ -307,13 +307,15 @@ fn pipeline_in_mode(
                 .collect::<Result<_, _>>()
         })?;
         let by_receiver = linear_edges_by_receiver(scene, &linear);
+        let seen = receiver::seen_sets(&lights);
         let count = Counter::start(progress, Stage::LinearReceivers, receivers.len());
         pool.install(|| {
             receivers
                 .par_iter_mut()
                 .zip(by_receiver)
                 .try_for_each(|(ra, on)| {
-                    let r = receiver::add_linear(scene, ra, &edges, &linear, on);
+                    let views = receiver::light_views(scene, &lights, &seen, ra.polygon);
+                    let r = receiver::add_linear(scene, ra, &edges, &linear, on, &views, None);
                     harvest(&acc);
                     count.tick();
                     r
@@ -382,25 +384,12 @@ fn run(
     for (i, e) in edges.iter().enumerate() {
         by_receiver[e.receiver].push((i, e));
     }
-    let seen: Vec<std::collections::HashSet<usize>> = lights
-        .iter()
-        .map(|l| l.map.faces.iter().flatten().copied().collect())
-        .collect();
+    let seen = receiver::seen_sets(&lights);
     let count = Counter::start(progress, Stage::Receivers, scene.polygons.len());
     let receivers: Vec<ReceiverArrangement> = (0..scene.polygons.len())
         .into_par_iter()
         .map(|r| {
-            let views: Vec<LightView> = lights
-                .iter()
-                .zip(&seen)
-                .map(|(l, s)| LightView {
-                    index: l.index,
-                    eye: l.eye.clone(),
-                    front: scene.is_front_facing(r, &crate::kernel::Point3::new(l.eye.clone()))
-                        == crate::num::Sign::Positive,
-                    seen_somewhere: s.contains(&r),
-                })
-                .collect();
+            let views = receiver::light_views(scene, &lights, &seen, r);
             let a = receiver::build(scene, r, &by_receiver[r], &views);
             harvest(acc);
             count.tick();

@@ -12,15 +12,13 @@
 use super::linear::{linear_light_shadows, LinearShadows};
 use super::linear_receiver::linear_edges_by_receiver;
 use super::point::{shadow_edges, ShadowEdge};
-use super::receiver::{self, LightView, ReceiverArrangement};
+use super::receiver::{self, ReceiverArrangement};
 use super::{guarded, harvest, pool, scene_shadows, LightResult, Options, ShadowError, Shadows};
-use crate::kernel::Point3;
 use crate::num::filter::{self, Stats};
-use crate::num::Sign;
 use crate::scene::{Light, PolygonId, Scene, SceneError};
 use crate::visibility::VisibilityMap;
 use rayon::prelude::*;
-use std::collections::{BTreeSet, HashSet};
+use std::collections::BTreeSet;
 use std::sync::Mutex;
 
 /// Why a light could not be inserted or removed.
@@ -264,23 +262,8 @@ impl Model {
         pool: &rayon::ThreadPool,
         acc: &Mutex<Stats>,
     ) -> Result<(), ShadowError> {
-        let seen: Vec<HashSet<usize>> = s
-            .lights
-            .iter()
-            .map(|l| l.map.faces.iter().flatten().copied().collect())
-            .collect();
-        let views = |r: PolygonId| -> Vec<LightView> {
-            s.lights
-                .iter()
-                .zip(&seen)
-                .map(|(l, seen)| LightView {
-                    index: l.index,
-                    eye: l.eye.clone(),
-                    front: scene.is_front_facing(r, &Point3::new(l.eye.clone())) == Sign::Positive,
-                    seen_somewhere: seen.contains(&r),
-                })
-                .collect()
-        };
+        let seen = receiver::seen_sets(&s.lights);
+        let views = |r: PolygonId| receiver::light_views(scene, &s.lights, &seen, r);
         let mut by_receiver: Vec<Vec<(usize, &ShadowEdge)>> =
             vec![Vec::new(); scene.polygons.len()];
         for (k, e) in s.edges.iter().enumerate() {
@@ -292,13 +275,20 @@ impl Model {
             pool.install(|| {
                 list.par_iter()
                     .map(|&r| {
-                        let mut ra = receiver::build(scene, r, &by_receiver[r], &views(r))?;
+                        let views = views(r);
+                        let mut ra = if linear_on[r].is_empty() {
+                            receiver::build(scene, r, &by_receiver[r], &views)?
+                        } else {
+                            receiver::skeleton(scene, r, &by_receiver[r])?
+                        };
                         receiver::add_linear(
                             scene,
                             &mut ra,
                             &s.edges,
                             &s.linear,
                             linear_on[r].clone(),
+                            &views,
+                            Some(&s.receivers[r].arrangement),
                         )?;
                         harvest(acc);
                         Ok(ra)

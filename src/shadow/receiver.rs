@@ -6,20 +6,20 @@
 //! segments) and labels the faces for the point lights combinatorially (the side of each
 //! shadow edge, flooded across the others). [`add_linear`] then rebuilds the arrangement with
 //! the linear lights' edges too ([`UnifiedArrangement`]: the segment fast path when they are
-//! all rational segments), each new face taking the point-light label of the point-light face
-//! its sample point lies in; what a face sees of a linear light is read at its sample point
-//! on demand ([`ReceiverArrangement::face_lights`]).
+//! all rational segments) and labels its faces for the point lights the same way, in the one
+//! arrangement (no point is located); what a face sees of a linear light is read at its
+//! sample point on demand ([`ReceiverArrangement::face_lights`]).
 
 use super::linear::LinearShadows;
 use super::linear_receiver::{edge_piece, LinearEdgeRef};
 use super::point::{lit_side, ShadowEdge};
-use super::{visible_parts, ShadowError, VisiblePart};
-use crate::arrangement::{Arrangement, CurveError, FaceError, Location, Piece, UnifiedArrangement};
-use crate::kernel::{dominant_axis, drop_axis, Point2};
+use super::{visible_parts, LightResult, ShadowError, VisiblePart};
+use crate::arrangement::{Arrangement, CurveError, FaceError, Piece, UnifiedArrangement};
+use crate::kernel::{dominant_axis, drop_axis, Point2, Point3};
 use crate::num::{Sign, Q};
 use crate::scene::{Light, PolygonId, Scene};
 use crate::visibility::VertexKind;
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 
 /// A light as the receiver pass needs it.
 #[derive(Clone, Debug)]
@@ -283,46 +283,85 @@ pub fn build(
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
 ) -> Result<ReceiverArrangement, ShadowError> {
-    let k = dominant_axis(&scene.polygons[r].normal);
+    let mut ra = skeleton(scene, r, edges)?;
+    (ra.arrangement, ra.faces) = point_arrangement(scene, r, ra.axis, edges, lights)?;
+    Ok(ra)
+}
+
+/// Receiver `r` with the point lights' `edges` on it, their endpoints matched, but no
+/// arrangement yet (an empty one, no faces): [`add_linear`] builds it when linear lights have
+/// edges there too, so that the point lights' arrangement alone is not built for nothing.
+pub(super) fn skeleton(
+    scene: &Scene,
+    r: PolygonId,
+    edges: &[(usize, &ShadowEdge)],
+) -> Result<ReceiverArrangement, ShadowError> {
+    Ok(ReceiverArrangement {
+        polygon: r,
+        axis: dominant_axis(&scene.polygons[r].normal),
+        arrangement: UnifiedArrangement::Segments(Box::new(Arrangement::build(&[], &[]))),
+        n_boundary: scene.polygons[r].vertices.len(),
+        shadow: edges.iter().map(|(i, _)| *i).collect(),
+        linear: Vec::new(),
+        faces: Vec::new(),
+        matched_endpoints: match_endpoints(edges)?,
+        conic_edges: 0,
+        irrational_endpoint_edges: 0,
+        failure: None,
+    })
+}
+
+/// The arrangement of receiver `r`'s boundary and the point lights' `edges` on it, with its
+/// labelled faces.
+fn point_arrangement(
+    scene: &Scene,
+    r: PolygonId,
+    k: usize,
+    edges: &[(usize, &ShadowEdge)],
+    lights: &[LightView],
+) -> Result<(UnifiedArrangement, Vec<ReceiverFace>), ShadowError> {
     let mut segments = boundary(scene, r, k);
     let n = segments.len();
     for (_, e) in edges {
         segments.push(point_segment(e, k));
     }
-    let matched = match_endpoints(edges)?;
-    let arrangement = Arrangement::build(&segments, &[]);
-    let nf = arrangement.num_faces();
+    let arrangement = UnifiedArrangement::Segments(Box::new(Arrangement::build(&segments, &[])));
+    let faces = label_faces(scene, r, k, &arrangement, n, edges, lights)?;
+    Ok((arrangement, faces))
+}
+
+/// The bounded faces of `arr` (pieces: `n_boundary` boundary edges, then the point lights'
+/// `edges`, then any others) with the point lights of `lights` each sees
+/// ([`label_light`]).
+fn label_faces(
+    scene: &Scene,
+    r: PolygonId,
+    k: usize,
+    arr: &UnifiedArrangement,
+    n_boundary: usize,
+    edges: &[(usize, &ShadowEdge)],
+    lights: &[LightView],
+) -> Result<Vec<ReceiverFace>, ShadowError> {
+    let nf = arr.num_faces();
     let mut seen: Vec<Vec<usize>> = vec![Vec::new(); nf];
+    let pieces: Vec<Vec<usize>> = (0..arr.num_edges()).map(|e| arr.edge_pieces(e)).collect();
     for l in lights {
         if !l.front {
             continue;
         }
-        let status = label_light(scene, r, k, &arrangement, n, edges, l)?;
+        let status = label_light(scene, r, k, arr, &pieces, n_boundary, edges, l)?;
         for f in 1..nf {
             if status[f] == Some(true) {
                 seen[f].push(l.index);
             }
         }
     }
-    let faces = (1..nf)
+    Ok((1..nf)
         .map(|f| ReceiverFace {
             face: f,
-            lights_seen: seen[f].clone(),
+            lights_seen: std::mem::take(&mut seen[f]),
         })
-        .collect();
-    Ok(ReceiverArrangement {
-        polygon: r,
-        axis: k,
-        arrangement: UnifiedArrangement::Segments(Box::new(arrangement)),
-        n_boundary: n,
-        shadow: edges.iter().map(|(i, _)| *i).collect(),
-        linear: Vec::new(),
-        faces,
-        matched_endpoints: matched,
-        conic_edges: 0,
-        irrational_endpoint_edges: 0,
-        failure: None,
-    })
+        .collect())
 }
 
 /// Endpoints with the same signature (light, map vertex definition) must coincide exactly.
@@ -351,15 +390,21 @@ fn match_endpoints(edges: &[(usize, &ShadowEdge)]) -> Result<usize, ShadowError>
     Ok(matched)
 }
 
-/// Lit (`Some(true)`) or shadowed status of every bounded face for one light: faces beside
+/// Lit (`Some(true)`) or shadowed status of every bounded face for one light (`pieces[e]`:
+/// the pieces covering edge `e`): faces beside
 /// one of the light's shadow edges from the side of its plane, the others by flooding across
 /// edges that are not the light's shadow edges; with no shadow edge of the light on the
-/// receiver, the whole polygon is lit iff the light's map shows it somewhere.
+/// receiver, the whole polygon is lit iff the light's map shows it somewhere. Only the
+/// arrangement's combinatorics and the shadow edges' own (rational) segments are used, so
+/// every face is labelled, whatever other curves the arrangement holds, without locating a
+/// point.
+#[allow(clippy::too_many_arguments)]
 fn label_light(
     scene: &Scene,
     r: PolygonId,
     k: usize,
-    arr: &Arrangement,
+    arr: &UnifiedArrangement,
+    pieces: &[Vec<usize>],
     n_boundary: usize,
     edges: &[(usize, &ShadowEdge)],
     l: &LightView,
@@ -367,23 +412,20 @@ fn label_light(
     let nf = arr.num_faces();
     let mut status: Vec<Option<bool>> = vec![None; nf];
     let of_light = |e: usize| -> Option<&ShadowEdge> {
-        arr.edge_curves(e).iter().find_map(|&c| {
-            let c = c as usize;
-            (c >= n_boundary && edges[c - n_boundary].1.light == l.index)
-                .then(|| edges[c - n_boundary].1)
+        pieces[e].iter().find_map(|&c| {
+            let se = edges.get(c.checked_sub(n_boundary)?)?.1;
+            (se.light == l.index).then_some(se)
         })
     };
     let mut any = false;
     for e in 0..arr.num_edges() {
         let Some(se) = of_light(e) else { continue };
         any = true;
-        let (u, v) = arr.edge_endpoints(e);
-        let (a, b) = (arr.point(u).coords(), arr.point(v).coords());
-        // A point off the edge's line, to its left in the plane.
-        let c = Point2::new([
-            a[0].clone() - (b[1].clone() - a[1].clone()),
-            a[1].clone() + (b[0].clone() - a[0].clone()),
-        ]);
+        let [a, b] = point_segment(se, k);
+        let (a, b) = (a.coords(), b.coords());
+        let dir = [b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone()];
+        // A point off the shadow edge's line, to its left in the plane.
+        let c = Point2::new([a[0].clone() - dir[1].clone(), a[1].clone() + dir[0].clone()]);
         let x = lift(scene, r, k, &c);
         let left_lit = match lit_side(se, &l.eye, &x) {
             Sign::Positive => true,
@@ -394,7 +436,11 @@ fn label_light(
                 ))
             }
         };
-        let (lf, rf) = arr.edge_faces(e);
+        let Some((lf, rf)) = arr.edge_faces_along(e, &dir) else {
+            return Err(ShadowError::Inconsistent(format!(
+                "receiver {r}: edge {e} of a point light's shadow edge is not along it"
+            )));
+        };
         for (f, lit) in [(lf, left_lit), (rf, !left_lit)] {
             if f == 0 {
                 continue;
@@ -454,16 +500,23 @@ pub fn degree_histogram(arr: &UnifiedArrangement) -> BTreeMap<usize, usize> {
     arr.vertex_degrees()
 }
 
-/// Adds the linear lights' edges `linear` to receiver `ra` (built by [`build`] from the point
-/// lights' edges `edges`): the arrangement of every piece, its faces labelled for the point
-/// lights by the point-light face holding their sample points. On a failure the point lights'
-/// arrangement stays, with [`ReceiverArrangement::failure`] set.
+/// Adds the linear lights' edges `linear` to receiver `ra` (built by [`build`], or a
+/// [`skeleton`], from the point lights' edges, indices into `edges`): the arrangement of every
+/// piece, its faces labelled for the point lights `lights` as [`build`] labels them. On a
+/// failure the point lights' arrangement stays (or is built), with
+/// [`ReceiverArrangement::failure`] set. `previous` is
+/// the receiver's arrangement before a light was inserted or removed, if any: what its
+/// curves' pairs have in common is not computed again
+/// ([`UnifiedArrangement::build_reusing`]).
+#[allow(clippy::too_many_arguments)]
 pub(super) fn add_linear(
     scene: &Scene,
     ra: &mut ReceiverArrangement,
     edges: &[ShadowEdge],
     linear_shadows: &[LinearShadows],
     linear: Vec<LinearEdgeRef>,
+    lights: &[LightView],
+    previous: Option<&UnifiedArrangement>,
 ) -> Result<(), ShadowError> {
     if linear.is_empty() {
         return Ok(());
@@ -476,51 +529,63 @@ pub(super) fn add_linear(
             super::linear_receiver::EdgeKind::Rational => {}
         }
     }
-    let pieces = match ra.pieces(scene, edges, linear_shadows) {
-        Ok(p) => p,
-        Err((j, err)) => {
-            ra.failure = Some(ArrangementFailure::NotACurve(j, err));
-            return Ok(());
-        }
-    };
-    let unified = match UnifiedArrangement::build(&pieces, &[]) {
-        Ok(u) => u,
-        Err(err) => {
-            ra.failure = Some(ArrangementFailure::Faces(err));
-            return Ok(());
-        }
-    };
-    let old = ra
-        .arrangement
-        .segments()
-        .expect("the point lights' arrangement is of segments");
-    let label_of: HashMap<usize, &Vec<usize>> =
-        ra.faces.iter().map(|f| (f.face, &f.lights_seen)).collect();
-    let mut faces: Vec<ReceiverFace> = Vec::with_capacity(unified.num_faces());
-    if let ([], [only]) = (ra.shadow.as_slice(), ra.faces.as_slice()) {
-        // no point light's edge: one point-light face, the polygon, labels every face
-        faces.extend((1..unified.num_faces()).map(|f| ReceiverFace {
-            face: f,
-            lights_seen: only.lights_seen.clone(),
-        }));
-    }
-    for f in (faces.len() + 1)..unified.num_faces() {
-        let x = Point2::new(unified.sample_point(f));
-        // every point-light edge is in the new arrangement: a point inside one of its faces
-        // is inside a point-light face
-        let Location::Face(g) = old.locate(&x) else {
-            return Err(ShadowError::Inconsistent(format!(
-                "receiver {}: the sample point of face {f} lies on a point-light edge",
-                ra.polygon
-            )));
-        };
-        let lights_seen = label_of.get(&g).map(|v| (*v).clone()).unwrap_or_default();
-        faces.push(ReceiverFace {
-            face: f,
-            lights_seen,
+    let point: Vec<(usize, &ShadowEdge)> = ra.shadow.iter().map(|&i| (i, &edges[i])).collect();
+    let unified = ra
+        .pieces(scene, edges, linear_shadows)
+        .map_err(|(j, err)| ArrangementFailure::NotACurve(j, err))
+        .and_then(|pieces| {
+            UnifiedArrangement::build_reusing(&pieces, &[], previous)
+                .map_err(ArrangementFailure::Faces)
         });
-    }
+    let unified = match unified {
+        Ok(u) => u,
+        Err(failure) => {
+            ra.failure = Some(failure);
+            if ra.faces.is_empty() {
+                // a skeleton: the point lights' arrangement was left to this step
+                (ra.arrangement, ra.faces) =
+                    point_arrangement(scene, ra.polygon, ra.axis, &point, lights)?;
+            }
+            return Ok(());
+        }
+    };
+    ra.faces = label_faces(
+        scene,
+        ra.polygon,
+        ra.axis,
+        &unified,
+        ra.n_boundary,
+        &point,
+        lights,
+    )?;
     ra.arrangement = unified;
-    ra.faces = faces;
     Ok(())
+}
+
+/// How receiver `r` sees each point light of `lights` (`seen[i]`: the polygons labelling
+/// some face of light `i`'s visibility map).
+pub(super) fn light_views(
+    scene: &Scene,
+    lights: &[LightResult],
+    seen: &[HashSet<usize>],
+    r: PolygonId,
+) -> Vec<LightView> {
+    lights
+        .iter()
+        .zip(seen)
+        .map(|(l, s)| LightView {
+            index: l.index,
+            eye: l.eye.clone(),
+            front: scene.is_front_facing(r, &Point3::new(l.eye.clone())) == Sign::Positive,
+            seen_somewhere: s.contains(&r),
+        })
+        .collect()
+}
+
+/// For each light, the polygons labelling some face of its visibility map.
+pub(super) fn seen_sets(lights: &[LightResult]) -> Vec<HashSet<usize>> {
+    lights
+        .iter()
+        .map(|l| l.map.faces.iter().flatten().copied().collect())
+        .collect()
 }
