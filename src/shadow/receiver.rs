@@ -344,12 +344,27 @@ fn label_faces(
 ) -> Result<Vec<ReceiverFace>, ShadowError> {
     let nf = arr.num_faces();
     let mut seen: Vec<Vec<usize>> = vec![Vec::new(); nf];
-    let pieces: Vec<Vec<usize>> = (0..arr.num_edges()).map(|e| arr.edge_pieces(e)).collect();
+    // per edge, the point lights' shadow edges covering it (indices into `edges`)
+    let shadow_of = |c: usize| c.checked_sub(n_boundary).filter(|&i| i < edges.len());
+    let pieces: Vec<Vec<usize>> = (0..arr.num_edges())
+        .map(|e| match arr.segments() {
+            Some(a) => a
+                .edge_curves(e)
+                .iter()
+                .filter_map(|&c| shadow_of(c as usize))
+                .collect(),
+            None => arr
+                .edge_pieces(e)
+                .into_iter()
+                .filter_map(shadow_of)
+                .collect(),
+        })
+        .collect();
     for l in lights {
         if !l.front {
             continue;
         }
-        let status = label_light(scene, r, k, arr, &pieces, n_boundary, edges, l)?;
+        let status = label_light(scene, r, k, arr, &pieces, edges, l)?;
         for f in 1..nf {
             if status[f] == Some(true) {
                 seen[f].push(l.index);
@@ -391,7 +406,7 @@ fn match_endpoints(edges: &[(usize, &ShadowEdge)]) -> Result<usize, ShadowError>
 }
 
 /// Lit (`Some(true)`) or shadowed status of every bounded face for one light (`pieces[e]`:
-/// the pieces covering edge `e`): faces beside
+/// the point lights' shadow edges covering edge `e`, indices into `edges`): faces beside
 /// one of the light's shadow edges from the side of its plane, the others by flooding across
 /// edges that are not the light's shadow edges; with no shadow edge of the light on the
 /// receiver, the whole polygon is lit iff the light's map shows it somewhere. Only the
@@ -405,38 +420,45 @@ fn label_light(
     k: usize,
     arr: &UnifiedArrangement,
     pieces: &[Vec<usize>],
-    n_boundary: usize,
     edges: &[(usize, &ShadowEdge)],
     l: &LightView,
 ) -> Result<Vec<Option<bool>>, ShadowError> {
     let nf = arr.num_faces();
     let mut status: Vec<Option<bool>> = vec![None; nf];
-    let of_light = |e: usize| -> Option<&ShadowEdge> {
-        pieces[e].iter().find_map(|&c| {
-            let se = edges.get(c.checked_sub(n_boundary)?)?.1;
-            (se.light == l.index).then_some(se)
-        })
+    let of_light = |e: usize| -> Option<usize> {
+        pieces[e]
+            .iter()
+            .copied()
+            .find(|&i| edges[i].1.light == l.index)
     };
+    // per shadow edge: whether the left of its segment is lit, and its direction
+    let mut sides: Vec<Option<(bool, [Q; 2])>> = vec![None; edges.len()];
     let mut any = false;
     for e in 0..arr.num_edges() {
-        let Some(se) = of_light(e) else { continue };
+        let Some(i) = of_light(e) else { continue };
         any = true;
-        let [a, b] = point_segment(se, k);
-        let (a, b) = (a.coords(), b.coords());
-        let dir = [b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone()];
-        // A point off the shadow edge's line, to its left in the plane.
-        let c = Point2::new([a[0].clone() - dir[1].clone(), a[1].clone() + dir[0].clone()]);
-        let x = lift(scene, r, k, &c);
-        let left_lit = match lit_side(se, &l.eye, &x) {
-            Sign::Positive => true,
-            Sign::Negative => false,
-            Sign::Zero => {
-                return Err(ShadowError::Inconsistent(
-                    "shadow plane contains the receiver".into(),
-                ))
-            }
-        };
-        let Some((lf, rf)) = arr.edge_faces_along(e, &dir) else {
+        if sides[i].is_none() {
+            let se = edges[i].1;
+            let [a, b] = point_segment(se, k);
+            let (a, b) = (a.coords(), b.coords());
+            let dir = [b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone()];
+            // A point off the shadow edge's line, to its left in the plane.
+            let c = Point2::new([a[0].clone() - dir[1].clone(), a[1].clone() + dir[0].clone()]);
+            let x = lift(scene, r, k, &c);
+            let left_lit = match lit_side(se, &l.eye, &x) {
+                Sign::Positive => true,
+                Sign::Negative => false,
+                Sign::Zero => {
+                    return Err(ShadowError::Inconsistent(
+                        "shadow plane contains the receiver".into(),
+                    ))
+                }
+            };
+            sides[i] = Some((left_lit, dir));
+        }
+        let (left_lit, dir) = sides[i].as_ref().expect("just set");
+        let left_lit = *left_lit;
+        let Some((lf, rf)) = arr.edge_faces_along(e, dir) else {
             return Err(ShadowError::Inconsistent(format!(
                 "receiver {r}: edge {e} of a point light's shadow edge is not along it"
             )));
