@@ -249,20 +249,21 @@ impl UnifiedArrangement {
         }
     }
 
-    /// The faces left and right of edge `e` traversed in direction `dir`, when `e` is
-    /// straight (a segment's piece covers it); `None` for an arc, or `dir` across the edge.
+    /// The faces left and right of edge `e` traversed in direction `dir` (along `e`'s line),
+    /// when `e` is straight (a segment's piece covers it); `None` for an arc or a zero `dir`.
     pub fn edge_faces_along(&self, e: usize, dir: &[Q; 2]) -> Option<(usize, usize)> {
-        let along = match self {
-            UnifiedArrangement::Segments(a) => {
-                let (u, v) = a.edge_endpoints(e);
-                let (u, v) = (a.point(u).coords(), a.point(v).coords());
-                [v[0].clone() - u[0].clone(), v[1].clone() - u[1].clone()]
-            }
-            UnifiedArrangement::Curves { faces, .. } => faces.segment_direction(e)?,
+        // on one line, two directions agree iff their lexicographic signs do; an edge of the
+        // fast path runs from its lexicographically smaller end, so its sign is positive
+        let lex = |d: &[Q; 2]| match d[0].exact_sign() {
+            crate::num::Sign::Zero => d[1].exact_sign(),
+            s => s,
         };
-        let dot = along[0].clone() * dir[0].clone() + along[1].clone() * dir[1].clone();
+        let along = match self {
+            UnifiedArrangement::Segments(_) => crate::num::Sign::Positive,
+            UnifiedArrangement::Curves { faces, .. } => lex(&faces.segment_direction(e)?),
+        };
         let (l, r) = self.edge_faces(e);
-        match dot.exact_sign() {
+        match along.times(lex(dir)) {
             crate::num::Sign::Positive => Some((l, r)),
             crate::num::Sign::Negative => Some((r, l)),
             crate::num::Sign::Zero => None,

@@ -283,9 +283,9 @@ pub fn build(
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
 ) -> Result<ReceiverArrangement, ShadowError> {
-    let mut ra = skeleton(scene, r, edges)?;
-    (ra.arrangement, ra.faces) = point_arrangement(scene, r, ra.axis, edges, lights)?;
-    Ok(ra)
+    let k = dominant_axis(&scene.polygons[r].normal);
+    let (arrangement, faces) = point_arrangement(scene, r, k, edges, lights)?;
+    with_arrangement(scene, r, edges, arrangement, faces)
 }
 
 /// Receiver `r` with the point lights' `edges` on it, their endpoints matched, but no
@@ -296,14 +296,26 @@ pub(super) fn skeleton(
     r: PolygonId,
     edges: &[(usize, &ShadowEdge)],
 ) -> Result<ReceiverArrangement, ShadowError> {
+    let empty = UnifiedArrangement::Segments(Box::new(Arrangement::build(&[], &[])));
+    with_arrangement(scene, r, edges, empty, Vec::new())
+}
+
+/// Receiver `r` with the point lights' `edges` on it (endpoints matched) and an arrangement.
+fn with_arrangement(
+    scene: &Scene,
+    r: PolygonId,
+    edges: &[(usize, &ShadowEdge)],
+    arrangement: UnifiedArrangement,
+    faces: Vec<ReceiverFace>,
+) -> Result<ReceiverArrangement, ShadowError> {
     Ok(ReceiverArrangement {
         polygon: r,
         axis: dominant_axis(&scene.polygons[r].normal),
-        arrangement: UnifiedArrangement::Segments(Box::new(Arrangement::build(&[], &[]))),
+        arrangement,
         n_boundary: scene.polygons[r].vertices.len(),
         shadow: edges.iter().map(|(i, _)| *i).collect(),
         linear: Vec::new(),
-        faces: Vec::new(),
+        faces,
         matched_endpoints: match_endpoints(edges)?,
         conic_edges: 0,
         irrational_endpoint_edges: 0,
