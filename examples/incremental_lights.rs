@@ -12,6 +12,9 @@
 //! `cargo run --release --example incremental_lights -- [GRID_STEPS]` (comma-separated,
 //! default `2,3`). `-- N repeat K` instead inserts and removes the last point light K times
 //! on grid N (with the linear light), for a profiler: `perf record --call-graph dwarf`.
+//! `-- N count with|without|insert [points]` runs one task for an instruction counter
+//! (`valgrind --tool=callgrind`; `points`: the scene without its linear light), which
+//! `scripts/incremental-instructions` runs and subtracts.
 
 #[path = "../benches/support/box_stack.rs"]
 mod box_stack;
@@ -84,10 +87,31 @@ fn repeat(scene: &Scene, k: usize) {
     );
 }
 
+/// One task for an instruction counter (`valgrind --tool=callgrind`): the batch of `scene`
+/// (`with`), of `scene` without its last point light (`without`), or that and the light's
+/// insertion (`insert`). Counts are deterministic on one thread, so `with − without` (the
+/// light's share) and `insert − without` (its insertion) are exact differences.
+fn count(scene: &Scene, task: &str) {
+    let last = scene.lights.len() - 1;
+    match task {
+        "with" => drop(scene_shadows(scene, &opts()).unwrap()),
+        "without" => drop(Model::new(scene.without_light(last), opts()).unwrap()),
+        "insert" => {
+            let mut model = Model::new(scene.without_light(last), opts()).unwrap();
+            model
+                .insert_light(last, scene.lights[last].clone())
+                .unwrap();
+        }
+        other => panic!("count task {other}: with, without or insert"),
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let repeats: Option<usize> = (args.get(2).map(String::as_str) == Some("repeat"))
         .then(|| args[3].parse().expect("repeat count"));
+    let task: Option<&str> = (args.get(2).map(String::as_str) == Some("count"))
+        .then(|| args.get(3).map(String::as_str).expect("count task"));
     let steps: Vec<usize> = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "2,3".into())
@@ -114,11 +138,22 @@ fn main() {
                 .with_light(at, Light::Point(Point3::new(p)))
                 .expect("valid light");
         }
+        let points = scene.without_light(0);
         if let Some(k) = repeats {
             repeat(&scene, k);
             continue;
         }
-        let points = scene.without_light(0);
+        if let Some(t) = task {
+            count(
+                if args.get(4).map(String::as_str) == Some("points") {
+                    &points
+                } else {
+                    &scene
+                },
+                t,
+            );
+            continue;
+        }
         for (name, scene, last) in [
             ("point (points only)", &points, points.lights.len() - 1),
             ("point", &scene, scene.lights.len() - 1),
