@@ -70,7 +70,7 @@ fn insertions(scene: &Scene, last: usize, k: usize) -> (f64, Model) {
     (best, model)
 }
 
-/// `K` insertions and removals of the last point light on grid `n`, timed.
+/// `K` insertions and removals of the last point light of `scene`, timed.
 fn repeat(scene: &Scene, k: usize) {
     let last = scene.lights.len() - 1;
     let mut model = Model::new(scene.without_light(last), opts()).unwrap();
@@ -112,14 +112,16 @@ fn main() {
         .then(|| args[3].parse().expect("repeat count"));
     let task: Option<&str> = (args.get(2).map(String::as_str) == Some("count"))
         .then(|| args.get(3).map(String::as_str).expect("count task"));
-    let steps: Vec<usize> = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "2,3".into())
+    let steps: Vec<usize> = args
+        .get(1)
+        .map_or("2,3", String::as_str)
         .split(',')
         .map(|s| s.parse().expect("grid steps"))
         .collect();
-    println!("| N | faces | lights | batch s | light | share s | batch / lights s | insert s | insert / share | rebuilt receivers | same report |");
-    println!("|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---|");
+    if repeats.is_none() && task.is_none() {
+        println!("| N | faces | lights | batch s | light | share s | batch / lights s | insert s | insert / share | rebuilt receivers | same report |");
+        println!("|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---|");
+    }
     for n in steps {
         let base = box_stack_linear_benchmark(&box_stack::box_stack_obj(), n).expect("grid");
         let Light::Linear([a, b]) = base.lights[0].clone() else {

@@ -408,7 +408,6 @@ impl CurveArrangement {
     }
 }
 
-/// Curve `i`'s ends that lie on curve `j` (one support) become points of `j`.
 /// What curves `ci` and `cj` have in common (`None`: nothing).
 fn meet(ci: &ParamCurve, cj: &ParamCurve) -> Option<Meet> {
     let f = ci.implicit_of(cj);
@@ -442,6 +441,7 @@ fn meet(ci: &ParamCurve, cj: &ParamCurve) -> Option<Meet> {
     (!points.is_empty()).then_some(Meet::Points(points))
 }
 
+/// Curve `i`'s ends that lie on curve `j` (one support) become points of `j`.
 fn overlap_ends(
     curves: &[ParamCurve],
     i: usize,

@@ -285,7 +285,7 @@ pub fn build(
 ) -> Result<ReceiverArrangement, ShadowError> {
     let k = dominant_axis(&scene.polygons[r].normal);
     let (arrangement, faces) = point_arrangement(scene, r, k, edges, lights)?;
-    with_arrangement(scene, r, edges, arrangement, faces)
+    with_arrangement(scene, r, k, edges, arrangement, faces)
 }
 
 /// Receiver `r` with the point lights' `edges` on it, their endpoints matched, but no
@@ -296,21 +296,24 @@ pub(super) fn skeleton(
     r: PolygonId,
     edges: &[(usize, &ShadowEdge)],
 ) -> Result<ReceiverArrangement, ShadowError> {
+    let k = dominant_axis(&scene.polygons[r].normal);
     let empty = UnifiedArrangement::Segments(Box::new(Arrangement::build(&[], &[])));
-    with_arrangement(scene, r, edges, empty, Vec::new())
+    with_arrangement(scene, r, k, edges, empty, Vec::new())
 }
 
-/// Receiver `r` with the point lights' `edges` on it (endpoints matched) and an arrangement.
+/// Receiver `r` (plane mapped by dropping axis `k`) with the point lights' `edges` on it
+/// (endpoints matched) and an arrangement.
 fn with_arrangement(
     scene: &Scene,
     r: PolygonId,
+    k: usize,
     edges: &[(usize, &ShadowEdge)],
     arrangement: UnifiedArrangement,
     faces: Vec<ReceiverFace>,
 ) -> Result<ReceiverArrangement, ShadowError> {
     Ok(ReceiverArrangement {
         polygon: r,
-        axis: dominant_axis(&scene.polygons[r].normal),
+        axis: k,
         arrangement,
         n_boundary: scene.polygons[r].vertices.len(),
         shadow: edges.iter().map(|(i, _)| *i).collect(),
@@ -538,10 +541,9 @@ pub fn degree_histogram(arr: &UnifiedArrangement) -> BTreeMap<usize, usize> {
 /// [`skeleton`], from the point lights' edges, indices into `edges`): the arrangement of every
 /// piece, its faces labelled for the point lights `lights` as [`build`] labels them. On a
 /// failure the point lights' arrangement stays (or is built), with
-/// [`ReceiverArrangement::failure`] set. `previous` is
-/// the receiver's arrangement before a light was inserted or removed, if any: what its
-/// curves' pairs have in common is not computed again
-/// ([`UnifiedArrangement::build_reusing`]).
+/// [`ReceiverArrangement::failure`] set. `previous` is the receiver's arrangement before a
+/// light was inserted or removed, if any: what its curves' pairs have in common is not
+/// computed again ([`UnifiedArrangement::build_reusing`]).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn add_linear(
     scene: &Scene,
