@@ -11,6 +11,8 @@ mod common;
 mod accuracy;
 mod algebraic;
 mod aligned;
+mod area_irradiance;
+mod area_view;
 mod arrangement_cgal;
 mod arrangement_props;
 mod backprojection;

@@ -29,16 +29,8 @@ fn lerp(a: &V3, b: &V3, t: &Q) -> V3 {
 
 /// Twice the signed area of a ring (shoelace, exact).
 pub fn area2(ring: &[Point2<Q>]) -> Q {
-    let n = ring.len();
-    let mut s = Q::from_i64_exact(0);
-    for i in 0..n {
-        let (a, b) = (ring[i].coords(), ring[(i + 1) % n].coords());
-        s = s + a[0].clone() * b[1].clone() - a[1].clone() * b[0].clone();
-    }
-    s
+    crate::kernel::signed_area2(ring)
 }
-
-use crate::num::RationalBackend;
 
 /// Removes repeated consecutive points and collinear (straight-through or backtracking)
 /// vertices; the result has at least 3 vertices or is empty.

@@ -77,6 +77,72 @@ pub fn dominant_axis<R: RationalBackend>(n: &[R; 3]) -> usize {
     k
 }
 
+/// Newell's normal of a closed polygon of space: twice its area vector, exact (zero for a
+/// degenerate polygon; for a planar polygon, counter-clockwise seen from its tip).
+///
+/// ```
+/// use penumbra::kernel::{newell_normal, Point3};
+/// use penumbra::num::Q;
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// let n = newell_normal(&[&p(0, 0, 5), &p(2, 0, 5), &p(2, 3, 5), &p(0, 3, 5)]);
+/// assert_eq!(n, [0, 0, 12].map(Q::from_i64_exact));
+/// ```
+pub fn newell_normal<R: RationalBackend>(pts: &[&Point3<R>]) -> [R; 3] {
+    let mut n = [R::zero(), R::zero(), R::zero()];
+    let o = pts[0];
+    for i in 1..pts.len().saturating_sub(1) {
+        let c = super::point::vec3::cross(&pts[i].sub(o), &pts[i + 1].sub(o));
+        n = [0, 1, 2].map(|k| n[k].clone() + c[k].clone());
+    }
+    n
+}
+
+/// Twice the signed area of a polygon of the plane (positive when counter-clockwise), exact.
+///
+/// ```
+/// use penumbra::kernel::{signed_area2, Point2};
+/// use penumbra::num::Q;
+/// let p = |x, y| Point2::<Q>::from_i64(x, y);
+/// assert_eq!(signed_area2(&[p(0, 0), p(2, 0), p(0, 3)]), Q::from_i64_exact(6));
+/// assert_eq!(signed_area2(&[p(0, 0), p(0, 3), p(2, 0)]), Q::from_i64_exact(-6));
+/// ```
+pub fn signed_area2<R: RationalBackend>(ring: &[Point2<R>]) -> R {
+    let n = ring.len();
+    let mut s = R::zero();
+    for i in 0..n {
+        let (a, b) = (ring[i].coords(), ring[(i + 1) % n].coords());
+        s = s + a[0].clone() * b[1].clone() - a[1].clone() * b[0].clone();
+    }
+    s
+}
+
+/// The point of the plane `n · x = offset` whose coordinates other than `k` are `p` (as
+/// [`drop_axis`] orders them); requires `n[k] != 0`.
+///
+/// ```
+/// use penumbra::kernel::{drop_axis, lift_to_plane, Point2};
+/// use penumbra::num::Q;
+/// let n = [1, 1, 2].map(Q::from_i64_exact);
+/// let x = lift_to_plane(&Point2::from_i64(1, 1), 2, &n, &Q::from_i64_exact(4));
+/// assert_eq!(x, [1, 1, 1].map(Q::from_i64_exact));
+/// assert_eq!(drop_axis(&x, 2), Point2::from_i64(1, 1));
+/// ```
+pub fn lift_to_plane<R: RationalBackend>(
+    p: &Point2<R>,
+    k: usize,
+    n: &[R; 3],
+    offset: &R,
+) -> [R; 3] {
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let c = p.coords();
+    let rest = offset.clone() - n[i].clone() * c[0].clone() - n[j].clone() * c[1].clone();
+    let mut out = [R::zero(), R::zero(), R::zero()];
+    out[k] = rest / n[k].clone();
+    out[i] = c[0].clone();
+    out[j] = c[1].clone();
+    out
+}
+
 /// Drops coordinate `k` of a point of space.
 pub fn drop_axis<R: RationalBackend>(p: &[R; 3], k: usize) -> Point2<R> {
     let (i, j) = ((k + 1) % 3, (k + 2) % 3);

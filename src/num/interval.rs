@@ -135,6 +135,103 @@ impl Interval {
     }
 }
 
+impl Interval {
+    /// π enclosed: the double just below it and the next one.
+    pub fn pi() -> Interval {
+        // f64::consts::PI is the double nearest π, and lies below it
+        Interval {
+            lo: std::f64::consts::PI,
+            hi: std::f64::consts::PI.next_up(),
+        }
+    }
+
+    /// The arctangent of an interval (monotone: the enclosures of its ends' arctangents),
+    /// proven: argument reduction and an alternating series with its rest bounded, every step
+    /// outward-rounded.
+    ///
+    /// ```
+    /// use penumbra::num::Interval;
+    /// let quarter = Interval::point(1.0).atan() * Interval::point(4.0);
+    /// let pi = Interval::pi();
+    /// assert!(quarter.lo() <= pi.lo() && pi.hi() <= quarter.hi());
+    /// assert!(quarter.hi() - quarter.lo() < 1e-14);
+    /// ```
+    pub fn atan(self) -> Interval {
+        Interval {
+            lo: atan_enclose(self.lo).lo,
+            hi: atan_enclose(self.hi).hi,
+        }
+    }
+
+    /// The angle in `[0, π]` of the vector `(c, s)` with `s >= 0` — `atan2(s, c)` — enclosed,
+    /// for intervals enclosing `c` and `s`; `[0, π]` when they do not decide it (`s` may be
+    /// 0 while `c` may be either sign).
+    pub fn angle(s: Interval, c: Interval) -> Interval {
+        let full = Interval::new(0.0, Interval::pi().hi);
+        let q = |a: Interval, b: Interval| b.inv().map(|i| (a * i).atan());
+        let half_pi = Interval::pi() * Interval::point(0.5);
+        let out = if c.lo > 0.0 {
+            q(s, c)
+        } else if c.hi < 0.0 {
+            q(s, -c).map(|a| Interval::pi() - a)
+        } else if s.lo > 0.0 {
+            q(c, s).map(|a| half_pi - a)
+        } else {
+            None
+        };
+        match out {
+            // an angle of a vector with s >= 0 lies in [0, π]
+            Some(a) => Interval::new(a.lo.max(0.0), a.hi.min(full.hi)),
+            None => full,
+        }
+    }
+}
+
+/// `atan(v)` enclosed, for a double `v`: odd symmetry; `π/2 − atan(1/v)` above 1; two
+/// halvings `atan x = 2 atan(x / (1 + √(1 + x²)))` down to `|x| <= tan(π/16) < 0.2`; then 12
+/// terms of the alternating series `x − x³/3 + x⁵/5 − …` whose terms decrease there, so the
+/// rest is at most the next term (`< 0.2²⁵ / 25 < 2⁻⁶²`). Every step in outward-rounded
+/// interval arithmetic, so the result contains the exact `atan(v)`.
+fn atan_enclose(v: f64) -> Interval {
+    let half_pi = Interval::pi() * Interval::point(0.5);
+    if v.is_nan() {
+        return Interval::new(f64::NEG_INFINITY, f64::INFINITY);
+    }
+    if v < 0.0 {
+        return -atan_enclose(-v);
+    }
+    if v == f64::INFINITY {
+        return half_pi;
+    }
+    let one = Interval::ONE;
+    let x = Interval::point(v);
+    let (x, flip) = if v > 1.0 {
+        (x.inv().expect("v > 1"), true)
+    } else {
+        (x, false)
+    };
+    let mut u = x;
+    for _ in 0..2 {
+        let d = one + (one + u * u).sqrt();
+        u = u * d.inv().expect("1 + sqrt(..) >= 1");
+    }
+    let u2 = u * u;
+    let mut term = u;
+    let mut sum = Interval::ZERO;
+    for k in 0..12i64 {
+        let t = term * Interval::from_i64(2 * k + 1).inv().expect("odd");
+        sum = if k % 2 == 0 { sum + t } else { sum - t };
+        term = term * u2;
+    }
+    let rest = (term * Interval::from_i64(25).inv().expect("25")).hi;
+    let a = (sum + Interval::new(-rest, rest)) * Interval::point(4.0);
+    if flip {
+        half_pi - a
+    } else {
+        a
+    }
+}
+
 impl Add for Interval {
     type Output = Interval;
     #[inline]

@@ -52,13 +52,7 @@ pub(crate) fn lift(s: &P2, axis: usize, n: &[Q; 3], offset: &Q) -> Point3<Q> {
 
 /// Newell's normal of a closed polygon: twice its area vector (exact).
 pub(crate) fn newell(pts: &[&Point3<Q>]) -> [Q; 3] {
-    let mut n = [Q::zero(), Q::zero(), Q::zero()];
-    let o = pts[0];
-    for i in 1..pts.len().saturating_sub(1) {
-        let c = vec3::cross(&pts[i].sub(o), &pts[i + 1].sub(o));
-        n = [0, 1, 2].map(|k| n[k].clone() + c[k].clone());
-    }
-    n
+    crate::kernel::newell_normal(pts)
 }
 
 /// `n · p - offset`.

@@ -138,6 +138,63 @@ pub fn linear_irradiance(
     Irradiance::of(e)
 }
 
+/// The irradiance at `x` of the visible region `view` of an area light (Lambertian, radiance
+/// 1: `E = ∫ cos θ cos θ' / r² dA`), on a surface of outward normal `normal` (any length), by
+/// Lambert's closed formula: with `r_i = p_i − x` along each ring, `c_i = r_i × r_{i+1}` and
+/// `Θ_i` the angle between `r_i` and `r_{i+1}`, `E = −½ Σ Θ_i (n · c_i) / (|n| |c_i|)` over
+/// every edge of every ring — outer rings counter-clockwise about the light's normal and holes
+/// clockwise, `x` on the light's emitting side, as [`super::visible_region`] gives them (the
+/// minus: such rings turn clockwise about the direction from the light to `x`). Exact but
+/// for the roots, divisions and arctangents ([`Interval::angle`]).
+///
+/// ```
+/// use penumbra::kernel::Point3;
+/// use penumbra::num::{RationalBackend, Q};
+/// use penumbra::scene::Scene;
+/// use penumbra::shadow::{irradiance::area_irradiance, visible_region};
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// let mut b = Scene::builder();
+/// b.add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)]);
+/// let scene = b.build().unwrap();
+/// // a unit square light at height 1 over the origin, facing down
+/// let light = vec![p(0, 0, 1), p(0, 1, 1), p(1, 1, 1), p(1, 0, 1)];
+/// let x = [0, 0, 0].map(Q::from_i64_exact);
+/// let e = area_irradiance(&[0, 0, 1].map(Q::from_i64_exact), &visible_region(&scene, 0, &x, &light), &x);
+/// // under a corner of a 1 × 1 rectangle at distance 1: 2 · (1/√2) atan(1/√2) / 2
+/// let truth = (0.5f64).sqrt() * (0.5f64).sqrt().atan();
+/// assert!((e.value - truth).abs() <= e.error + 1e-15 && e.error < 1e-13);
+/// ```
+pub fn area_irradiance(normal: &[Q; 3], view: &super::AreaView, x: &[Q; 3]) -> Irradiance {
+    if view.polygons.is_empty() {
+        return Irradiance::ZERO;
+    }
+    let mut sum = Interval::ZERO;
+    let rings = view
+        .polygons
+        .iter()
+        .flat_map(|p| std::iter::once(&p.outer).chain(&p.holes));
+    for ring in rings {
+        let m = ring.points.len();
+        for i in 0..m {
+            let (ri, rj) = (
+                vec3::sub(&ring.points[i], x),
+                vec3::sub(&ring.points[(i + 1) % m], x),
+            );
+            let c = vec3::cross(&ri, &rj);
+            let sin = enc(&vec3::dot(&c, &c)).sqrt(); // |r_i| |r_j| sin Θ
+            let cos = enc(&vec3::dot(&ri, &rj)); // |r_i| |r_j| cos Θ
+            let theta = Interval::angle(sin, cos);
+            sum = sum + theta * div(enc(&vec3::dot(normal, &c)), sin);
+        }
+    }
+    let e = sum
+        * div(
+            Interval::point(-0.5),
+            enc(&vec3::dot(normal, normal)).sqrt(),
+        );
+    Irradiance::of(Interval::new(e.lo().max(0.0), e.hi().max(0.0)))
+}
+
 /// Where the light parameter a delimiter names lies, seen from `x`: an end (0 or 1), the
 /// crossing of a polygon's plane (the same from every point), or the meeting of the light's
 /// line with the plane through `x` and a grazed edge (the first edge listed whose plane meets
