@@ -12,6 +12,7 @@ mod accuracy;
 mod algebraic;
 mod aligned;
 mod area_irradiance;
+mod area_mesh;
 mod area_view;
 mod arrangement_cgal;
 mod arrangement_props;

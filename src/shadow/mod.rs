@@ -19,6 +19,7 @@
 //! Effects on demand: a light contributes nothing to a polygon facing away from it, and only
 //! polygons with shadow edges or seen by a light get more than their boundary.
 
+mod area_mesh;
 mod area_view;
 mod backprojection;
 mod closing;
@@ -36,6 +37,7 @@ mod receiver;
 mod seam;
 mod touch;
 
+pub use area_mesh::{area_mesh, view_signature, AreaFace, AreaMesh};
 pub use area_view::{visible_region, AreaDelimiter, AreaView, VisiblePolygon, VisibleRing};
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
 pub use contact::{ContactEdge, ContactEnd};

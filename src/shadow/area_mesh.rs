@@ -1,0 +1,498 @@
+//! The discontinuity mesh of an area light on one receiver, by candidates and exact
+//! validation: every place where what a point sees of the light can change lies on a
+//! *critical surface*; the plane ones are inserted whole (cut to where their generators can
+//! align), and an edge of their arrangement is kept exactly when the views on its two sides
+//! differ ([`view_signature`]). So the mesh is complete when the candidates are, and minimal.
+//!
+//! What a point `x` sees of the light is the light polygon minus the shadows, cast from `x`
+//! onto the light's plane `Π`, of the occluders' edges ([`super::visible_region`]). Its
+//! combinatorics change only where a vertex of it appears, vanishes or slides off an edge:
+//! three of its boundary lines meet, or a vertex meets a line. The lines are the light's edges
+//! and the sections of polygons by `Π` (fixed), and the shadows of occluder edges (moving with
+//! `x`); the points are the fixed ones (the light's vertices, scene vertices and edge
+//! crossings in `Π`, meets of two fixed lines) and the shadows of scene vertices. So the
+//! events are
+//!
+//! * a fixed point on the shadow of an edge `e`: `x` in the plane of the point and `e` (VE);
+//! * the shadow of a vertex `v` on a fixed line `g`: `x` in the plane of `v` and `g` (EV with a
+//!   light edge, or with a section);
+//! * the shadow of a vertex `v` on the shadow of an edge `e`: `x` in the plane of `v` and `e`
+//!   (EV inside the light, and, for `v` and `e` of one polygon or coplanar edges, `x` seeing
+//!   them edge-on);
+//! * three lines meeting, one fixed (EEE with a light edge or a section) or none (EEE inside
+//!   the light): `x` on a ruled quadric — conic arcs on the receiver, **not computed here**
+//!   ([`AreaMesh::conic_events_computed`] is `false`; scenes whose occluders are one convex
+//!   solid or coplanar-edged polygons have none of them);
+//!
+//! plus where `x` leaves a solid's face lying on the receiver (contact edges) and where the
+//! light's plane crosses the receiver. Each plane event lies on the line where its plane meets
+//! the receiver's, in the part where the line from `x` through the generating point can meet
+//! the generating segment (a double wedge: an exact sign condition, affine along the line).
+
+use super::area_view::{visible_region, AreaDelimiter, AreaView};
+use crate::arrangement::Arrangement;
+use crate::kernel::{
+    dominant_axis, drop_axis, lift_to_plane, newell_normal, point_in_polygon, vec3, Containment,
+    Point2, Point3,
+};
+use crate::num::{ExactRing, RationalBackend, Ring, Sign, Q};
+use crate::scene::{EdgeId, PolygonId, Scene};
+
+/// The combinatorial view of an area light: each visible polygon's rings as cyclic sequences
+/// of delimiters, each rotated to its least rotation, holes sorted, polygons sorted. Two points
+/// see the light alike exactly when their signatures are equal.
+pub fn view_signature(view: &AreaView) -> Vec<Vec<Vec<AreaDelimiter>>> {
+    let least = |d: &[AreaDelimiter]| -> Vec<AreaDelimiter> {
+        (0..d.len().max(1))
+            .map(|r| {
+                let mut v = d.to_vec();
+                v.rotate_left(r.min(d.len()));
+                v
+            })
+            .min()
+            .unwrap_or_default()
+    };
+    let mut polys: Vec<Vec<Vec<AreaDelimiter>>> = view
+        .polygons
+        .iter()
+        .map(|p| {
+            let mut holes: Vec<Vec<AreaDelimiter>> =
+                p.holes.iter().map(|h| least(&h.delimiters)).collect();
+            holes.sort();
+            std::iter::once(least(&p.outer.delimiters))
+                .chain(holes)
+                .collect()
+        })
+        .collect();
+    polys.sort();
+    polys
+}
+
+/// A face of an [`AreaMesh`]: its arrangement face, exact sample point and view there.
+#[derive(Clone, Debug)]
+pub struct AreaFace {
+    /// The face of [`AreaMesh::arrangement`].
+    pub face: usize,
+    /// A rational point strictly inside it, on the receiver.
+    pub sample_point: [Q; 3],
+    /// What it sees of the light (the same at every point of the face).
+    pub view: AreaView,
+}
+
+/// The discontinuity mesh of one area light on one receiver ([`area_mesh`]).
+#[derive(Clone, Debug)]
+pub struct AreaMesh {
+    /// The receiving polygon.
+    pub receiver: PolygonId,
+    /// The axis dropped for the receiver's chart ([`drop_axis`]).
+    pub axis: usize,
+    /// The arrangement, in that chart, of the receiver's boundary and the kept edges.
+    pub arrangement: Arrangement,
+    /// Its bounded faces inside the receiver, each with its view.
+    pub faces: Vec<AreaFace>,
+    /// Candidate segments inserted (after cutting to the receiver and the wedges).
+    pub candidates: usize,
+    /// Edges of the candidates' arrangement dropped (the same view on both sides).
+    pub dropped: usize,
+    /// Whether the EEE events (conic arcs) were computed: not yet.
+    pub conic_events_computed: bool,
+}
+
+/// The receiver's plane and chart.
+struct Chart {
+    n: [Q; 3],
+    off: Q,
+    k: usize,
+    ring: Vec<Point2<Q>>,
+}
+
+impl Chart {
+    fn up(&self, p: &Point2<Q>) -> [Q; 3] {
+        lift_to_plane(p, self.k, &self.n, &self.off)
+    }
+}
+
+fn lerp3(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
+    [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
+}
+
+fn lerp2(a: &Point2<Q>, b: &Point2<Q>, t: &Q) -> Point2<Q> {
+    let (a, b) = (a.coords(), b.coords());
+    Point2::new([0, 1].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone())))
+}
+
+/// The line where the plane `m · x = c` meets the receiver's plane, as two chart points; `None`
+/// when the planes are parallel (or equal).
+fn plane_line(chart: &Chart, m: &[Q; 3], c: &Q) -> Option<(Point2<Q>, Point2<Q>)> {
+    // m · lift(u, v) = c, i.e. α u + β v = γ in the chart
+    let (k, n) = (chart.k, &chart.n);
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let r = m[k].clone() / n[k].clone();
+    let alpha = m[i].clone() - r.clone() * n[i].clone();
+    let beta = m[j].clone() - r.clone() * n[j].clone();
+    let gamma = c.clone() - r * chart.off.clone();
+    if alpha.is_zero() && beta.is_zero() {
+        return None;
+    }
+    let p0 = if beta.is_zero() {
+        Point2::new([gamma / alpha.clone(), Q::zero()])
+    } else {
+        Point2::new([Q::zero(), gamma / beta.clone()])
+    };
+    let p1 = Point2::new([
+        p0.coords()[0].clone() + beta,
+        p0.coords()[1].clone() - alpha,
+    ]);
+    Some((p0, p1))
+}
+
+/// The pieces of the line `p0 + s (p1 − p0)` inside the receiver, split at `roots` too, that
+/// `keep` accepts (it is given each piece's middle parameter), consecutive ones joined.
+fn line_pieces(
+    chart: &Chart,
+    p0: &Point2<Q>,
+    p1: &Point2<Q>,
+    mut ss: Vec<Q>,
+    keep: impl Fn(&Q) -> bool,
+) -> Vec<[Point2<Q>; 2]> {
+    let dir = [
+        p1.coords()[0].clone() - p0.coords()[0].clone(),
+        p1.coords()[1].clone() - p0.coords()[1].clone(),
+    ];
+    let side = |q: &Point2<Q>| {
+        let (p, w) = (p0.coords(), q.coords());
+        dir[0].clone() * (w[1].clone() - p[1].clone())
+            - dir[1].clone() * (w[0].clone() - p[0].clone())
+    };
+    let ax = if dir[0].is_zero() { 1 } else { 0 };
+    let nr = chart.ring.len();
+    for e in 0..nr {
+        let (c, d) = (&chart.ring[e], &chart.ring[(e + 1) % nr]);
+        let (sc, sd) = (side(c), side(d));
+        if sc.is_zero() && sd.is_zero() {
+            continue; // along the boundary: no crossing inside
+        }
+        if sc.exact_sign() == sd.exact_sign() && !sc.is_zero() {
+            continue;
+        }
+        let t = sc.clone() / (sc - sd);
+        let q = lerp2(c, d, &t);
+        ss.push((q.coords()[ax].clone() - p0.coords()[ax].clone()) / dir[ax].clone());
+    }
+    ss.sort();
+    ss.dedup();
+    let half = Q::from_ratio(1, 2);
+    let mut out: Vec<[Point2<Q>; 2]> = Vec::new();
+    for w in ss.windows(2) {
+        let mid = (w[0].clone() + w[1].clone()) * half.clone();
+        if point_in_polygon(&lerp2(p0, p1, &mid), &chart.ring) != Containment::Inside || !keep(&mid)
+        {
+            continue;
+        }
+        let (a2, b2) = (lerp2(p0, p1, &w[0]), lerp2(p0, p1, &w[1]));
+        match out.last_mut() {
+            Some(last) if last[1] == a2 => last[1] = b2,
+            _ => out.push([a2, b2]),
+        }
+    }
+    out
+}
+
+/// The parts of the receiver where the line from `x` through `a` meets the segment `b0 b1`:
+/// its supporting plane's line on the receiver, inside the double wedge at `a`; none when `a`,
+/// `b0`, `b1` are collinear or their plane is parallel to the receiver's.
+fn wedge_on_receiver(chart: &Chart, a: &[Q; 3], b0: &[Q; 3], b1: &[Q; 3]) -> Vec<[Point2<Q>; 2]> {
+    let (u0, u1) = (vec3::sub(b0, a), vec3::sub(b1, a));
+    let m = vec3::cross(&u0, &u1);
+    if m.iter().all(|c| c.is_zero()) {
+        return Vec::new();
+    }
+    let Some((p0, p1)) = plane_line(chart, &m, &vec3::dot(&m, a)) else {
+        return Vec::new();
+    };
+    // λ(x) = ((x − a) × u1) · m and μ(x) = (u0 × (x − a)) · m: x − a = λ u0 + μ u1 up to
+    // the positive |m|²; the double wedge is λ μ >= 0. Both affine along the line.
+    let lam = |x: &[Q; 3]| vec3::dot(&vec3::cross(&vec3::sub(x, a), &u1), &m);
+    let mu = |x: &[Q; 3]| vec3::dot(&vec3::cross(&u0, &vec3::sub(x, a)), &m);
+    let (x0, x1) = (chart.up(&p0), chart.up(&p1));
+    let (l0, l1, m0, m1) = (lam(&x0), lam(&x1), mu(&x0), mu(&x1));
+    let mut roots = Vec::new();
+    for (v0, v1) in [(&l0, &l1), (&m0, &m1)] {
+        if v0 != v1 {
+            roots.push(v0.clone() / (v0.clone() - v1.clone()));
+        }
+    }
+    line_pieces(chart, &p0, &p1, roots, |mid| {
+        let lm = l0.clone() + mid.clone() * (l1.clone() - l0.clone());
+        let mm = m0.clone() + mid.clone() * (m1.clone() - m0.clone());
+        lm.is_zero() || mm.is_zero() || lm.exact_sign() == mm.exact_sign()
+    })
+}
+
+/// The segment `a b` of the chart cut to the receiver.
+fn clip_to_ring(chart: &Chart, a: &Point2<Q>, b: &Point2<Q>) -> Vec<[Point2<Q>; 2]> {
+    let (zero, one) = (Q::zero(), Q::one());
+    line_pieces(chart, a, b, vec![zero.clone(), one.clone()], |mid| {
+        *mid > zero && *mid < one
+    })
+}
+
+/// The area light `light`'s discontinuity mesh on `receiver` (module docs).
+///
+/// # Example
+/// ```
+/// use penumbra::kernel::Point3;
+/// use penumbra::num::{RationalBackend, Q};
+/// use penumbra::scene::Scene;
+/// use penumbra::shadow::area_mesh;
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// let mut b = Scene::builder();
+/// b.add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)]);
+/// b.add_lamina(vec![p(-1, -1, 1), p(1, -1, 1), p(1, 1, 1), p(-1, 1, 1)]);
+/// let scene = b.build().unwrap();
+/// // a square light facing down at height 2, as wide as the blocker: from (a, b, 0) the
+/// // blocker covers the light's plane over [-2 - a, 2 - a] × [-2 - b, 2 - b]
+/// let light = vec![p(-1, -1, 2), p(-1, 1, 2), p(1, 1, 2), p(1, -1, 2)];
+/// let mesh = area_mesh(&scene, &light, 0);
+/// let (zero, one) = (Q::from_i64_exact(0), Q::from_i64_exact(1));
+/// // the umbra |a|, |b| <= 1 is one face, the lit region |a| > 3 or |b| > 3 another
+/// assert_eq!(mesh.faces.iter().filter(|f| f.view.fraction == zero).count(), 1);
+/// assert_eq!(mesh.faces.iter().filter(|f| f.view.fraction == one).count(), 1);
+/// assert!(mesh.conic_events_computed == false);
+/// ```
+pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> AreaMesh {
+    let r = &scene.polygons[receiver];
+    let k = dominant_axis(&r.normal);
+    let chart = Chart {
+        n: r.normal.clone(),
+        off: r.offset.clone(),
+        k,
+        ring: scene
+            .polygon_points(receiver)
+            .map(|p| drop_axis(p.coords(), k))
+            .collect(),
+    };
+    let refs: Vec<&Point3<Q>> = light.iter().collect();
+    let nl = newell_normal(&refs);
+    let cl = vec3::dot(&nl, light[0].coords());
+    let g_l = |x: &[Q; 3]| vec3::dot(&nl, x) - cl.clone(); // > 0 in front of the light
+    let h_r = |x: &[Q; 3]| r.signed_offset(x); // > 0 in front of the receiver
+    let pos = |q: &Q| q.exact_sign() == Sign::Positive;
+    let m = light.len();
+    let lpt = |i: usize| light[i % m].coords().clone();
+
+    // fixed points of the light's plane and fixed segments (light edges, sections)
+    let mut fixed_pts: Vec<[Q; 3]> = (0..m).map(lpt).collect();
+    let mut fixed_segs: Vec<[[Q; 3]; 2]> = (0..m).map(|i| [lpt(i), lpt(i + 1)]).collect();
+    for (pid, p) in scene.polygons.iter().enumerate() {
+        let pts: Vec<[Q; 3]> = scene
+            .polygon_points(pid)
+            .map(|v| v.coords().clone())
+            .collect();
+        let gs: Vec<Q> = pts.iter().map(&g_l).collect();
+        if gs.iter().all(pos) || gs.iter().all(|g| !pos(g) && !g.is_zero()) {
+            continue;
+        }
+        // its vertices in the plane, its edges' crossings, its section's pieces
+        let mut cross: Vec<[Q; 3]> = Vec::new();
+        let n = pts.len();
+        for i in 0..n {
+            let j = (i + 1) % n;
+            if gs[i].is_zero() {
+                fixed_pts.push(pts[i].clone());
+            }
+            if gs[i].exact_sign() == gs[j].exact_sign().flip() && !gs[i].is_zero() {
+                let t = gs[i].clone() / (gs[i].clone() - gs[j].clone());
+                let c = lerp3(&pts[i], &pts[j], &t);
+                fixed_pts.push(c.clone());
+                cross.push(c);
+            }
+        }
+        if gs.iter().all(|g| g.is_zero()) {
+            continue; // in the light's plane: hides nothing
+        }
+        // a section: the crossings (and vertices in the plane) sorted along it, in pairs
+        cross.extend((0..n).filter(|&i| gs[i].is_zero()).map(|i| pts[i].clone()));
+        let dir = vec3::cross(&p.normal, &nl);
+        cross.sort_by_cached_key(|c| vec3::dot(&dir, c));
+        cross.dedup();
+        for w in cross.windows(2) {
+            fixed_segs.push([w[0].clone(), w[1].clone()]);
+        }
+    }
+    // meets of two fixed segments, and of a fixed segment with the receiver's plane
+    let nseg = fixed_segs.len();
+    for a in 0..nseg {
+        let [p, q] = &fixed_segs[a];
+        let (hp, hq) = (h_r(p), h_r(q));
+        if hp.exact_sign() == hq.exact_sign().flip() && !hp.is_zero() {
+            fixed_pts.push(lerp3(p, q, &(hp.clone() / (hp - hq))));
+        }
+        for b in a + 1..nseg {
+            if let Some(c) = segment_meet(&fixed_segs[a], &fixed_segs[b], &nl) {
+                fixed_pts.push(c);
+            }
+        }
+    }
+    fixed_pts.sort();
+    fixed_pts.dedup();
+
+    // scene vertices and edges that can stand between the light and the receiver
+    let between =
+        |x: &[Q; 3]| g_l(x).exact_sign() != Sign::Negative && h_r(x).exact_sign() != Sign::Negative;
+    let verts: Vec<[Q; 3]> = scene
+        .vertices
+        .iter()
+        .map(|v| v.coords().clone())
+        .filter(|v| between(v))
+        .collect();
+    let edges: Vec<(EdgeId, [Q; 3], [Q; 3])> = scene
+        .edges
+        .iter()
+        .enumerate()
+        .map(|(e, ed)| {
+            (
+                e,
+                scene.vertices[ed.a].coords().clone(),
+                scene.vertices[ed.b].coords().clone(),
+            )
+        })
+        .filter(|(_, a, b)| (pos(&g_l(a)) || pos(&g_l(b))) && (pos(&h_r(a)) || pos(&h_r(b))))
+        .collect();
+
+    let mut cand: Vec<[Point2<Q>; 2]> = Vec::new();
+    for f in &fixed_pts {
+        for (_, a, b) in &edges {
+            cand.extend(wedge_on_receiver(&chart, f, a, b));
+        }
+    }
+    for v in &verts {
+        for [a, b] in &fixed_segs {
+            cand.extend(wedge_on_receiver(&chart, v, a, b));
+        }
+        for (_, a, b) in &edges {
+            if a != v && b != v {
+                cand.extend(wedge_on_receiver(&chart, v, a, b));
+            }
+        }
+    }
+    // contact edges: scene edges of other polygons lying in the receiver's plane, cut to it
+    for ed in &scene.edges {
+        let (a, b) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+        if h_r(a).is_zero() && h_r(b).is_zero() {
+            cand.extend(clip_to_ring(&chart, &drop_axis(a, k), &drop_axis(b, k)));
+        }
+    }
+    // the light's plane across the receiver
+    if let Some((p0, p1)) = plane_line(&chart, &nl, &cl) {
+        cand.extend(line_pieces(&chart, &p0, &p1, Vec::new(), |_| true));
+    }
+    cand.retain(|[a, b]| a != b);
+    cand.sort_by(|x, y| {
+        crate::arrangement::cmp_points(&x[0], &y[0])
+            .then(crate::arrangement::cmp_points(&x[1], &y[1]))
+    });
+    cand.dedup();
+    let candidates = cand.len();
+
+    let boundary: Vec<[Point2<Q>; 2]> = (0..chart.ring.len())
+        .map(|i| {
+            [
+                chart.ring[i].clone(),
+                chart.ring[(i + 1) % chart.ring.len()].clone(),
+            ]
+        })
+        .collect();
+    let nb = boundary.len();
+    let mut segs = boundary.clone();
+    segs.extend(cand);
+    let arr = Arrangement::build(&segs, &[]);
+    let views = face_views(scene, &chart, &arr, receiver, light);
+    let sig: Vec<Option<Vec<Vec<Vec<AreaDelimiter>>>>> = views
+        .iter()
+        .map(|v| v.as_ref().map(|(_, v)| view_signature(v)))
+        .collect();
+    let mut kept: Vec<[Point2<Q>; 2]> = boundary;
+    let mut dropped = 0;
+    for e in 0..arr.num_edges() {
+        if arr.edge_curves(e).iter().all(|&c| (c as usize) < nb) {
+            continue; // the receiver's boundary, already in
+        }
+        let (f, g) = arr.edge_faces(e);
+        match (&sig[f], &sig[g]) {
+            (Some(a), Some(b)) if a == b => dropped += 1,
+            (Some(_), Some(_)) => {
+                let (u, v) = arr.edge_endpoints(e);
+                kept.push([arr.point(u).clone(), arr.point(v).clone()]);
+            }
+            _ => {} // outside the receiver
+        }
+    }
+    let arrangement = Arrangement::build(&kept, &[]);
+    let faces = face_views(scene, &chart, &arrangement, receiver, light)
+        .into_iter()
+        .enumerate()
+        .filter_map(|(face, v)| {
+            v.map(|(sample_point, view)| AreaFace {
+                face,
+                sample_point,
+                view,
+            })
+        })
+        .collect();
+    AreaMesh {
+        receiver,
+        axis: k,
+        arrangement,
+        faces,
+        candidates,
+        dropped,
+        conic_events_computed: false,
+    }
+}
+
+/// Per face of `arr`: its sample point and view when inside the receiver.
+fn face_views(
+    scene: &Scene,
+    chart: &Chart,
+    arr: &Arrangement,
+    receiver: PolygonId,
+    light: &[Point3<Q>],
+) -> Vec<Option<([Q; 3], AreaView)>> {
+    (0..arr.num_faces())
+        .map(|f| {
+            if f == 0 {
+                return None;
+            }
+            let s = arr.sample_point(f);
+            if point_in_polygon(&s, &chart.ring) != Containment::Inside {
+                return None;
+            }
+            let x = chart.up(&s);
+            let v = visible_region(scene, receiver, &x, light);
+            Some((x, v))
+        })
+        .collect()
+}
+
+/// The common point of two segments of the light's plane (normal `n`) when they cross or
+/// touch at one point.
+fn segment_meet(s: &[[Q; 3]; 2], t: &[[Q; 3]; 2], n: &[Q; 3]) -> Option<[Q; 3]> {
+    let k = dominant_axis(n);
+    let (a, b) = (drop_axis(&s[0], k), drop_axis(&s[1], k));
+    let (c, d) = (drop_axis(&t[0], k), drop_axis(&t[1], k));
+    let cr = |p: &Point2<Q>, q: &Point2<Q>, r: &Point2<Q>| {
+        let (p, q, r) = (p.coords(), q.coords(), r.coords());
+        (q[0].clone() - p[0].clone()) * (r[1].clone() - p[1].clone())
+            - (q[1].clone() - p[1].clone()) * (r[0].clone() - p[0].clone())
+    };
+    let (d1, d2) = (cr(&a, &b, &c), cr(&a, &b, &d));
+    let (d3, d4) = (cr(&c, &d, &a), cr(&c, &d, &b));
+    let opposite = |x: &Q, y: &Q| x.exact_sign() != y.exact_sign() || x.is_zero() || y.is_zero();
+    if !(opposite(&d1, &d2) && opposite(&d3, &d4)) || d1 == d2 {
+        return None; // apart, or parallel / collinear
+    }
+    // c + u (d − c) on the line a b
+    let u = d1.clone() / (d1 - d2);
+    Some(lerp3(&t[0], &t[1], &u))
+}

@@ -1,0 +1,263 @@
+//! The area light's discontinuity mesh on a receiver (`shadow::area_mesh`): backprojection
+//! constancy — at random exact points of every face the combinatorial view of the light
+//! (`visible_region`, itself checked against ray casting in `area_view`) is the face's — and
+//! minimality — across every edge inside the receiver the views differ — on scenes whose
+//! occluder is one convex solid (no EEE events: the mesh's plane events are complete there),
+//! lattice and generic; and the paper's Fig. 20 by hand.
+#![cfg(feature = "proptest")]
+
+use penumbra::arrangement::Location;
+use penumbra::kernel::{lift_to_plane, Point2, Point3};
+use penumbra::num::{RationalBackend, Q};
+use penumbra::scene::Scene;
+use penumbra::shadow::{area_mesh, view_signature, visible_region, AreaMesh};
+use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use proptest::test_runner::TestRunner;
+
+fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
+    Point3::from_i64(x, y, z)
+}
+
+/// Checks constancy at `per_face` random points of every face and minimality; returns the
+/// points checked.
+fn check_mesh(
+    scene: &Scene,
+    light: &[Point3<Q>],
+    mesh: &AreaMesh,
+    runner: &mut TestRunner,
+    per_face: usize,
+    what: &str,
+) -> usize {
+    let arr = &mesh.arrangement;
+    let r = &scene.polygons[mesh.receiver];
+    let mut checked = 0;
+    let coord = |lo: f64, hi: f64, runner: &mut TestRunner| {
+        let t = (0i64..=1_000_003).new_tree(runner).unwrap().current();
+        let lo = Q::from_f64_exact(lo).unwrap();
+        let hi = Q::from_f64_exact(hi).unwrap();
+        lo.clone() + (hi - lo) * Q::from_ratio(t, 1_000_003)
+    };
+    for f in &mesh.faces {
+        let sig = view_signature(&f.view);
+        let ring: Vec<Point2<Q>> = arr
+            .face_outer(f.face)
+            .unwrap()
+            .into_iter()
+            .map(|v| arr.point(v).clone())
+            .collect();
+        let bound = |k: usize, pick: fn(f64, f64) -> f64| {
+            ring.iter()
+                .map(|p| p.approx()[k])
+                .fold(ring[0].approx()[k], pick)
+        };
+        let (lo, hi) = (
+            [bound(0, f64::min), bound(1, f64::min)],
+            [bound(0, f64::max), bound(1, f64::max)],
+        );
+        let mut got = 0;
+        for _ in 0..per_face * 20 {
+            if got == per_face {
+                break;
+            }
+            let s = Point2::new([coord(lo[0], hi[0], runner), coord(lo[1], hi[1], runner)]);
+            if arr.locate(&s) != Location::Face(f.face) {
+                continue;
+            }
+            let x = lift_to_plane(&s, mesh.axis, &r.normal, &r.offset);
+            let v = visible_region(scene, mesh.receiver, &x, light);
+            assert_eq!(
+                view_signature(&v),
+                sig,
+                "{what}: face {} (sample {:?}, fraction {}) and its point {:?} (fraction {}) see the light differently",
+                f.face,
+                f.sample_point.clone().map(|c| c.to_f64()),
+                f.view.fraction,
+                x.clone().map(|c| c.to_f64()),
+                v.fraction
+            );
+            got += 1;
+            checked += 1;
+        }
+    }
+    // minimality: the views differ across every edge inside the receiver
+    let sig_of: std::collections::HashMap<usize, _> = mesh
+        .faces
+        .iter()
+        .map(|f| (f.face, view_signature(&f.view)))
+        .collect();
+    for e in 0..arr.num_edges() {
+        let (f, g) = arr.edge_faces(e);
+        if let (Some(a), Some(b)) = (sig_of.get(&f), sig_of.get(&g)) {
+            assert_ne!(
+                a, b,
+                "{what}: edge {e} separates faces {f} and {g} that see the light alike"
+            );
+        }
+    }
+    checked
+}
+
+/// By hand (the paper's Fig. 20): a triangular light over one rectangular blocker, a floor
+/// below. The fully lit faces, penumbrae and the umbra are there; every mesh vertex inside the
+/// floor has degree 4 — a VE and an EV edge crossing, or an edge ending on two others — since
+/// the scene is generic enough (the triangle's edges are parallel to none of the blocker's).
+#[test]
+fn fig20_triangle_over_a_rectangle() {
+    let mut b = Scene::builder();
+    b.add_lamina(vec![
+        p(-30, -30, 0),
+        p(30, -30, 0),
+        p(30, 30, 0),
+        p(-30, 30, 0),
+    ]);
+    b.add_lamina(vec![p(-3, -2, 2), p(3, -2, 2), p(3, 2, 2), p(-3, 2, 2)]);
+    let scene = b.build().unwrap();
+    // facing down: clockwise seen from above
+    let light = vec![p(-1, -2, 4), p(0, 3, 4), p(2, -1, 4)];
+    let floor = (0..scene.polygons.len())
+        .find(|&r| {
+            scene.polygons[r].solid == 0 && scene.polygons[r].normal[2] > Q::from_i64_exact(0)
+        })
+        .unwrap();
+    let mesh = area_mesh(&scene, &light, floor);
+    let zero = Q::from_i64_exact(0);
+    let one = Q::from_i64_exact(1);
+    assert!(
+        mesh.faces.iter().any(|f| f.view.fraction == zero),
+        "an umbra"
+    );
+    assert!(mesh.faces.iter().any(|f| f.view.fraction == one), "lit");
+    assert!(
+        mesh.faces
+            .iter()
+            .filter(|f| f.view.fraction > zero && f.view.fraction < one)
+            .count()
+            >= 8
+    );
+    let arr = &mesh.arrangement;
+    let on_boundary = |v: usize| {
+        let c = arr.point(v).approx();
+        c[0].abs() == 30.0 || c[1].abs() == 30.0
+    };
+    let degrees: Vec<usize> = (0..arr.num_vertices())
+        .filter(|&v| !on_boundary(v))
+        .map(|v| arr.degree(v))
+        .collect();
+    assert!(!degrees.is_empty());
+    assert!(degrees.iter().all(|&d| d == 4), "degrees {degrees:?}");
+    let mut runner = TestRunner::deterministic();
+    check_mesh(&scene, &light, &mesh, &mut runner, 3, "fig20");
+}
+
+/// One box over or on the floor (lattice), a lattice rectangle light above, facing down.
+fn lattice_case() -> impl Strategy<Value = (Scene, Vec<Point3<Q>>)> {
+    (
+        (-2i64..=1, -2i64..=1, 0i64..=1),
+        (1i64..=2, 1i64..=2, 1i64..=2),
+        (-2i64..=1, -2i64..=1, 1i64..=3, 1i64..=3, 3i64..=5),
+    )
+        .prop_filter_map("valid", |((x, y, z), (dx, dy, dz), (lx, ly, w, h, lz))| {
+            if z + dz > lz {
+                return None;
+            }
+            let mut b = Scene::builder();
+            b.add_lamina(vec![
+                p(-12, -12, 0),
+                p(12, -12, 0),
+                p(12, 12, 0),
+                p(-12, 12, 0),
+            ]);
+            b.add_box(p(x, y, z), p(x + dx, y + dy, z + dz));
+            let scene = b.build().ok()?;
+            Some((
+                scene,
+                vec![
+                    p(lx, ly, lz),
+                    p(lx, ly + h, lz),
+                    p(lx + w, ly + h, lz),
+                    p(lx + w, ly, lz),
+                ],
+            ))
+        })
+}
+
+#[test]
+fn lattice_box_meshes_are_constant_and_minimal() {
+    let mut runner = TestRunner::deterministic();
+    let cases = lattice_case();
+    let mut checked = 0;
+    for case in 0..6 {
+        let (scene, light) = cases.new_tree(&mut runner).unwrap().current();
+        for r in 0..scene.polygons.len() {
+            let n = &scene.polygons[r].normal;
+            if n[2] <= Q::from_i64_exact(0) && case % 2 == 0 {
+                continue; // the side faces in every other case
+            }
+            let mesh = area_mesh(&scene, &light, r);
+            checked += check_mesh(
+                &scene,
+                &light,
+                &mesh,
+                &mut runner,
+                2,
+                &format!("lattice case {case}, receiver {r}"),
+            );
+        }
+    }
+    assert!(checked > 100, "{checked}");
+}
+
+#[test]
+fn generic_convex_occluder_meshes_are_constant_and_minimal() {
+    let mut runner = TestRunner::deterministic();
+    let pt = |lo: [i64; 3], hi: [i64; 3]| penumbra::generators::generic_point(lo, hi);
+    let tetra = (
+        pt([-2, -2, 1], [2, 2, 3]),
+        pt([-2, -2, 1], [2, 2, 3]),
+        pt([-2, -2, 1], [2, 2, 3]),
+        pt([-2, -2, 1], [2, 2, 3]),
+    );
+    let tri = (
+        pt([-3, -3, 5], [3, 3, 7]),
+        pt([-3, -3, 5], [3, 3, 7]),
+        pt([-3, -3, 5], [3, 3, 7]),
+    );
+    let mut checked = 0;
+    let mut done = 0;
+    while done < 4 {
+        let (a, b, c, d) = tetra.new_tree(&mut runner).unwrap().current();
+        let Some(solid) = penumbra::generators::tetrahedron(&[a, b, c, d]) else {
+            continue;
+        };
+        let (l0, l1, l2) = tri.new_tree(&mut runner).unwrap().current();
+        let mut sb = Scene::builder();
+        sb.add_lamina(vec![
+            p(-20, -20, 0),
+            p(20, -20, 0),
+            p(20, 20, 0),
+            p(-20, 20, 0),
+        ]);
+        sb.add_polyhedron(solid.0, solid.1);
+        let Ok(scene) = sb.build() else { continue };
+        // facing down
+        let up = penumbra::kernel::newell_normal(&[&l0, &l1, &l2])[2] > Q::from_i64_exact(0);
+        let light = if up {
+            vec![l0, l2, l1]
+        } else {
+            vec![l0, l1, l2]
+        };
+        let floor = 0;
+        let mesh = area_mesh(&scene, &light, floor);
+        checked += check_mesh(
+            &scene,
+            &light,
+            &mesh,
+            &mut runner,
+            2,
+            &format!("generic case {done}"),
+        );
+        done += 1;
+    }
+    assert!(checked > 40, "{checked}");
+}
