@@ -146,6 +146,37 @@ fn fig20_triangle_over_a_rectangle() {
         .collect();
     assert!(!degrees.is_empty());
     assert!(degrees.iter().all(|&d| d == 4), "degrees {degrees:?}");
+    // the paper's first two sets: VE edges from the light's vertices, EV edges from its edges
+    use penumbra::shadow::{AreaEvent, FixedPoint, FixedSegment};
+    let ve = |e: &AreaEvent| {
+        matches!(
+            e,
+            AreaEvent::PointEdge {
+                point: FixedPoint::LightVertex(_),
+                ..
+            }
+        )
+    };
+    let ev = |e: &AreaEvent| {
+        matches!(
+            e,
+            AreaEvent::VertexSegment {
+                segment: FixedSegment::LightEdge(_),
+                ..
+            }
+        )
+    };
+    assert!(
+        mesh.edges
+            .iter()
+            .all(|e| e.events.iter().any(|x| ve(x) || ev(x))),
+        "{:?}",
+        mesh.edges
+    );
+    assert!(
+        mesh.edges.iter().any(|e| e.events.iter().any(ve))
+            && mesh.edges.iter().any(|e| e.events.iter().any(ev))
+    );
     let mut runner = TestRunner::deterministic();
     check_mesh(&scene, &light, &mesh, &mut runner, 3, "fig20");
 }

@@ -36,7 +36,7 @@ use crate::kernel::{
     Point2, Point3,
 };
 use crate::num::{ExactRing, RationalBackend, Ring, Sign, Q};
-use crate::scene::{EdgeId, PolygonId, Scene};
+use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 
 /// The combinatorial view of an area light: each visible polygon's rings as cyclic sequences
 /// of delimiters, each rotated to its least rotation, holes sorted, polygons sorted. Two points
@@ -68,6 +68,80 @@ pub fn view_signature(view: &AreaView) -> Vec<Vec<Vec<AreaDelimiter>>> {
     polys
 }
 
+/// A point of the light's plane that does not move with the viewer: where the view's
+/// vertices can sit still.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum FixedPoint {
+    /// A vertex of the light.
+    LightVertex(usize),
+    /// A scene vertex lying in the light's plane.
+    SceneVertex(VertexId),
+    /// Where a scene edge crosses the light's plane.
+    Crossing(EdgeId),
+    /// Where two fixed segments meet.
+    Meet(FixedSegment, FixedSegment),
+    /// Where a fixed segment crosses the receiver's plane.
+    OnReceiverPlane(FixedSegment),
+}
+
+/// A segment of the light's plane that does not move with the viewer.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum FixedSegment {
+    /// Edge `k` of the light (from its vertex `k` to `k + 1`).
+    LightEdge(usize),
+    /// A piece of a polygon's section by the light's plane (between consecutive crossings).
+    Section {
+        /// The polygon.
+        polygon: PolygonId,
+        /// Which piece, along the section.
+        piece: usize,
+    },
+}
+
+/// What generates an area light's shadow edge (module docs).
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum AreaEvent {
+    /// A fixed point seen on an occluder edge: the plane through them (VE).
+    PointEdge {
+        /// The point.
+        point: FixedPoint,
+        /// The edge.
+        edge: EdgeId,
+    },
+    /// A scene vertex seen on a fixed segment: the plane through them (EV).
+    VertexSegment {
+        /// The vertex.
+        vertex: VertexId,
+        /// The segment.
+        segment: FixedSegment,
+    },
+    /// A scene vertex seen on a scene edge: the plane through them (EV inside the light, or a
+    /// polygon seen edge-on).
+    VertexEdge {
+        /// The vertex.
+        vertex: VertexId,
+        /// The edge.
+        edge: EdgeId,
+    },
+    /// A scene edge lying on the receiver.
+    Contact {
+        /// The edge.
+        edge: EdgeId,
+    },
+    /// The light's plane crossing the receiver.
+    LightPlane,
+}
+
+/// A shadow edge of an area light on a receiver: a segment of its chart and what generates it
+/// (every event whose candidate covers it).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct AreaEdge {
+    /// The segment, in the receiver's chart.
+    pub segment: [Point2<Q>; 2],
+    /// Its generators, sorted.
+    pub events: Vec<AreaEvent>,
+}
+
 /// A face of an [`AreaMesh`]: its arrangement face, exact sample point and view there.
 #[derive(Clone, Debug)]
 pub struct AreaFace {
@@ -86,8 +160,12 @@ pub struct AreaMesh {
     pub receiver: PolygonId,
     /// The axis dropped for the receiver's chart ([`drop_axis`]).
     pub axis: usize,
-    /// The arrangement, in that chart, of the receiver's boundary and the kept edges.
+    /// The arrangement, in that chart, of the receiver's boundary (its pieces `0..n`, `n`
+    /// the polygon's vertex count) and the shadow edges (piece `n + i` is `edges[i]`).
     pub arrangement: Arrangement,
+    /// The shadow edges: the candidates' arrangement edges with different views on their two
+    /// sides.
+    pub edges: Vec<AreaEdge>,
     /// Its bounded faces inside the receiver, each with its view.
     pub faces: Vec<AreaFace>,
     /// Candidate segments inserted (after cutting to the receiver and the wedges).
@@ -282,8 +360,12 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
     let lpt = |i: usize| light[i % m].coords().clone();
 
     // fixed points of the light's plane and fixed segments (light edges, sections)
-    let mut fixed_pts: Vec<[Q; 3]> = (0..m).map(lpt).collect();
-    let mut fixed_segs: Vec<[[Q; 3]; 2]> = (0..m).map(|i| [lpt(i), lpt(i + 1)]).collect();
+    let mut fixed_pts: Vec<([Q; 3], FixedPoint)> = (0..m)
+        .map(|i| (lpt(i), FixedPoint::LightVertex(i)))
+        .collect();
+    let mut fixed_segs: Vec<([[Q; 3]; 2], FixedSegment)> = (0..m)
+        .map(|i| ([lpt(i), lpt(i + 1)], FixedSegment::LightEdge(i)))
+        .collect();
     for (pid, p) in scene.polygons.iter().enumerate() {
         let pts: Vec<[Q; 3]> = scene
             .polygon_points(pid)
@@ -299,52 +381,64 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
         for i in 0..n {
             let j = (i + 1) % n;
             if gs[i].is_zero() {
-                fixed_pts.push(pts[i].clone());
+                fixed_pts.push((pts[i].clone(), FixedPoint::SceneVertex(p.vertices[i])));
+                cross.push(pts[i].clone());
             }
             if gs[i].exact_sign() == gs[j].exact_sign().flip() && !gs[i].is_zero() {
                 let t = gs[i].clone() / (gs[i].clone() - gs[j].clone());
                 let c = lerp3(&pts[i], &pts[j], &t);
-                fixed_pts.push(c.clone());
+                fixed_pts.push((c.clone(), FixedPoint::Crossing(p.edges[i])));
                 cross.push(c);
             }
         }
         if gs.iter().all(|g| g.is_zero()) {
             continue; // in the light's plane: hides nothing
         }
-        // a section: the crossings (and vertices in the plane) sorted along it, in pairs
-        cross.extend((0..n).filter(|&i| gs[i].is_zero()).map(|i| pts[i].clone()));
+        // the section: the crossings (and vertices in the plane) along it, consecutive
+        // pairs (a superset of its pieces)
         let dir = vec3::cross(&p.normal, &nl);
         cross.sort_by_cached_key(|c| vec3::dot(&dir, c));
         cross.dedup();
-        for w in cross.windows(2) {
-            fixed_segs.push([w[0].clone(), w[1].clone()]);
+        for (piece, w) in cross.windows(2).enumerate() {
+            fixed_segs.push((
+                [w[0].clone(), w[1].clone()],
+                FixedSegment::Section {
+                    polygon: pid,
+                    piece,
+                },
+            ));
         }
     }
     // meets of two fixed segments, and of a fixed segment with the receiver's plane
     let nseg = fixed_segs.len();
     for a in 0..nseg {
-        let [p, q] = &fixed_segs[a];
+        let ([p, q], sa) = &fixed_segs[a];
         let (hp, hq) = (h_r(p), h_r(q));
         if hp.exact_sign() == hq.exact_sign().flip() && !hp.is_zero() {
-            fixed_pts.push(lerp3(p, q, &(hp.clone() / (hp - hq))));
+            fixed_pts.push((
+                lerp3(p, q, &(hp.clone() / (hp - hq))),
+                FixedPoint::OnReceiverPlane(sa.clone()),
+            ));
         }
         for b in a + 1..nseg {
-            if let Some(c) = segment_meet(&fixed_segs[a], &fixed_segs[b], &nl) {
-                fixed_pts.push(c);
+            if let Some(c) = segment_meet(&fixed_segs[a].0, &fixed_segs[b].0, &nl) {
+                fixed_pts.push((c, FixedPoint::Meet(sa.clone(), fixed_segs[b].1.clone())));
             }
         }
     }
-    fixed_pts.sort();
-    fixed_pts.dedup();
+    // one generator per point (the first in this order)
+    fixed_pts.sort_by(|x, y| x.0.cmp(&y.0));
+    fixed_pts.dedup_by(|x, y| x.0 == y.0);
 
     // scene vertices and edges that can stand between the light and the receiver
     let between =
         |x: &[Q; 3]| g_l(x).exact_sign() != Sign::Negative && h_r(x).exact_sign() != Sign::Negative;
-    let verts: Vec<[Q; 3]> = scene
+    let verts: Vec<(VertexId, [Q; 3])> = scene
         .vertices
         .iter()
-        .map(|v| v.coords().clone())
-        .filter(|v| between(v))
+        .enumerate()
+        .map(|(i, v)| (i, v.coords().clone()))
+        .filter(|(_, v)| between(v))
         .collect();
     let edges: Vec<(EdgeId, [Q; 3], [Q; 3])> = scene
         .edges
@@ -360,40 +454,71 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
         .filter(|(_, a, b)| (pos(&g_l(a)) || pos(&g_l(b))) && (pos(&h_r(a)) || pos(&h_r(b))))
         .collect();
 
-    let mut cand: Vec<[Point2<Q>; 2]> = Vec::new();
-    for f in &fixed_pts {
-        for (_, a, b) in &edges {
-            cand.extend(wedge_on_receiver(&chart, f, a, b));
+    let mut cand: Vec<([Point2<Q>; 2], AreaEvent)> = Vec::new();
+    let mut add = |segs: Vec<[Point2<Q>; 2]>, ev: AreaEvent| {
+        cand.extend(segs.into_iter().map(|sg| (sg, ev.clone())));
+    };
+    for (f, fp) in &fixed_pts {
+        for (e, a, b) in &edges {
+            let ev = AreaEvent::PointEdge {
+                point: fp.clone(),
+                edge: *e,
+            };
+            add(wedge_on_receiver(&chart, f, a, b), ev);
         }
     }
-    for v in &verts {
-        for [a, b] in &fixed_segs {
-            cand.extend(wedge_on_receiver(&chart, v, a, b));
+    for (vi, v) in &verts {
+        for ([a, b], sg) in &fixed_segs {
+            let ev = AreaEvent::VertexSegment {
+                vertex: *vi,
+                segment: sg.clone(),
+            };
+            add(wedge_on_receiver(&chart, v, a, b), ev);
         }
-        for (_, a, b) in &edges {
+        for (e, a, b) in &edges {
             if a != v && b != v {
-                cand.extend(wedge_on_receiver(&chart, v, a, b));
+                let ev = AreaEvent::VertexEdge {
+                    vertex: *vi,
+                    edge: *e,
+                };
+                add(wedge_on_receiver(&chart, v, a, b), ev);
             }
         }
     }
-    // contact edges: scene edges of other polygons lying in the receiver's plane, cut to it
-    for ed in &scene.edges {
+    // contact edges: scene edges lying in the receiver's plane, cut to it
+    for (e, ed) in scene.edges.iter().enumerate() {
         let (a, b) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
         if h_r(a).is_zero() && h_r(b).is_zero() {
-            cand.extend(clip_to_ring(&chart, &drop_axis(a, k), &drop_axis(b, k)));
+            let segs = clip_to_ring(&chart, &drop_axis(a, k), &drop_axis(b, k));
+            add(segs, AreaEvent::Contact { edge: e });
         }
     }
     // the light's plane across the receiver
     if let Some((p0, p1)) = plane_line(&chart, &nl, &cl) {
-        cand.extend(line_pieces(&chart, &p0, &p1, Vec::new(), |_| true));
+        add(
+            line_pieces(&chart, &p0, &p1, Vec::new(), |_| true),
+            AreaEvent::LightPlane,
+        );
     }
-    cand.retain(|[a, b]| a != b);
-    cand.sort_by(|x, y| {
+    cand.retain(|([a, b], _)| a != b);
+    let cmp_seg = |x: &[Point2<Q>; 2], y: &[Point2<Q>; 2]| {
         crate::arrangement::cmp_points(&x[0], &y[0])
             .then(crate::arrangement::cmp_points(&x[1], &y[1]))
-    });
-    cand.dedup();
-    let candidates = cand.len();
+    };
+    cand.sort_by(|x, y| cmp_seg(&x.0, &y.0).then_with(|| x.1.cmp(&y.1)));
+    // equal segments once, with all their events
+    let mut unique: Vec<([Point2<Q>; 2], Vec<AreaEvent>)> = Vec::new();
+    for (sg, ev) in cand {
+        match unique.last_mut() {
+            Some((last, evs)) if *last == sg => {
+                if evs.last() != Some(&ev) {
+                    evs.push(ev)
+                }
+            }
+            _ => unique.push((sg, vec![ev])),
+        }
+    }
+    let candidates = unique.len();
 
     let boundary: Vec<[Point2<Q>; 2]> = (0..chart.ring.len())
         .map(|i| {
@@ -405,30 +530,43 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
         .collect();
     let nb = boundary.len();
     let mut segs = boundary.clone();
-    segs.extend(cand);
+    segs.extend(unique.iter().map(|(sg, _)| sg.clone()));
     let arr = Arrangement::build(&segs, &[]);
     let views = face_views(scene, &chart, &arr, receiver, light);
     let sig: Vec<Option<Vec<Vec<Vec<AreaDelimiter>>>>> = views
         .iter()
         .map(|v| v.as_ref().map(|(_, v)| view_signature(v)))
         .collect();
-    let mut kept: Vec<[Point2<Q>; 2]> = boundary;
+    let mut kept: Vec<AreaEdge> = Vec::new();
     let mut dropped = 0;
     for e in 0..arr.num_edges() {
         if arr.edge_curves(e).iter().all(|&c| (c as usize) < nb) {
-            continue; // the receiver's boundary, already in
+            continue; // the receiver's boundary, in anyway
         }
         let (f, g) = arr.edge_faces(e);
         match (&sig[f], &sig[g]) {
             (Some(a), Some(b)) if a == b => dropped += 1,
             (Some(_), Some(_)) => {
                 let (u, v) = arr.edge_endpoints(e);
-                kept.push([arr.point(u).clone(), arr.point(v).clone()]);
+                let mut events: Vec<AreaEvent> = arr
+                    .edge_curves(e)
+                    .iter()
+                    .filter_map(|&c| (c as usize).checked_sub(nb))
+                    .flat_map(|c| unique[c].1.iter().cloned())
+                    .collect();
+                events.sort();
+                events.dedup();
+                kept.push(AreaEdge {
+                    segment: [arr.point(u).clone(), arr.point(v).clone()],
+                    events,
+                });
             }
             _ => {} // outside the receiver
         }
     }
-    let arrangement = Arrangement::build(&kept, &[]);
+    let mut segs = boundary;
+    segs.extend(kept.iter().map(|e| e.segment.clone()));
+    let arrangement = Arrangement::build(&segs, &[]);
     let faces = face_views(scene, &chart, &arrangement, receiver, light)
         .into_iter()
         .enumerate()
@@ -444,6 +582,7 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
         receiver,
         axis: k,
         arrangement,
+        edges: kept,
         faces,
         candidates,
         dropped,

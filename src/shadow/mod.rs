@@ -37,7 +37,9 @@ mod receiver;
 mod seam;
 mod touch;
 
-pub use area_mesh::{area_mesh, view_signature, AreaFace, AreaMesh};
+pub use area_mesh::{
+    area_mesh, view_signature, AreaEdge, AreaEvent, AreaFace, AreaMesh, FixedPoint, FixedSegment,
+};
 pub use area_view::{visible_region, AreaDelimiter, AreaView, VisiblePolygon, VisibleRing};
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
 pub use contact::{ContactEdge, ContactEnd};
