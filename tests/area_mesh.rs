@@ -292,3 +292,123 @@ fn generic_convex_occluder_meshes_are_constant_and_minimal() {
     }
     assert!(checked > 40, "{checked}");
 }
+
+/// Through the pipeline and the report: a floor, the Fig. 20 blocker, a triangular area light
+/// and a point light. The floor's one arrangement holds both lights' edges; every face's area
+/// entry is the view at its sample point, the same at random points of the face
+/// (constancy on the unified arrangement); the report reads back as the typed `Report`; the
+/// light's entry counts its edges.
+#[test]
+fn area_lights_in_the_pipeline_and_the_report() {
+    use penumbra::io::schema::{FaceLightEntry, LightEntry, Report, ShadowEdgeEntry};
+    use penumbra::scene::Light;
+    let mut b = Scene::builder();
+    b.add_lamina(vec![
+        p(-30, -30, 0),
+        p(30, -30, 0),
+        p(30, 30, 0),
+        p(-30, 30, 0),
+    ]);
+    b.add_lamina(vec![p(-3, -2, 2), p(3, -2, 2), p(3, 2, 2), p(-3, 2, 2)]);
+    let light = vec![p(-1, -2, 4), p(0, 3, 4), p(2, -1, 4)];
+    b.add_light(Light::Point(p(1, 1, 6)));
+    b.add_light(Light::Area(light.clone()));
+    let scene = b.build().unwrap();
+    let s = penumbra::shadow::scene_shadows(&scene, &penumbra::shadow::Options::default()).unwrap();
+    assert_eq!(s.area.len(), 1);
+    let floor = 0;
+    let ra = &s.receivers[floor];
+    assert!(
+        !ra.area.is_empty() && !ra.shadow.is_empty(),
+        "both lights' edges on the floor"
+    );
+    let alone = area_mesh(&scene, &light, floor);
+    assert_eq!(ra.area.len(), alone.edges.len());
+    // constancy of the area light's view on the one arrangement's faces
+    let mut runner = TestRunner::deterministic();
+    let arr = ra.arrangement.segments().expect("rational segments only");
+    let mut checked = 0;
+    for k in 0..ra.faces.len() {
+        let x = ra.sample_point(&scene, k);
+        let here = view_signature(&visible_region(&scene, floor, &x, &light));
+        let f = ra.faces[k].face;
+        let ring: Vec<Point2<Q>> = arr
+            .face_outer(f)
+            .unwrap()
+            .into_iter()
+            .map(|v| arr.point(v).clone())
+            .collect();
+        let (lo, hi) = ring
+            .iter()
+            .fold(([f64::MAX; 2], [f64::MIN; 2]), |(lo, hi), p| {
+                let a = p.approx();
+                (
+                    [lo[0].min(a[0]), lo[1].min(a[1])],
+                    [hi[0].max(a[0]), hi[1].max(a[1])],
+                )
+            });
+        for _ in 0..40 {
+            let c = |l: f64, h: f64, runner: &mut TestRunner| {
+                let t = (0i64..=999_983).new_tree(runner).unwrap().current();
+                Q::from_f64_exact(l).unwrap()
+                    + (Q::from_f64_exact(h).unwrap() - Q::from_f64_exact(l).unwrap())
+                        * Q::from_ratio(t, 999_983)
+            };
+            let s2 = Point2::new([c(lo[0], hi[0], &mut runner), c(lo[1], hi[1], &mut runner)]);
+            if arr.locate(&s2) != Location::Face(f) {
+                continue;
+            }
+            let y = ra.lift(&scene, &s2);
+            assert_eq!(
+                view_signature(&visible_region(&scene, floor, &y, &light)),
+                here,
+                "face {f}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 50, "{checked}");
+    let report = penumbra::io::report::report(&scene, &s, false);
+    let text = serde_json::to_string(&report).unwrap();
+    let back = Report::from_json(&text).expect("reads back");
+    assert_eq!(back, report);
+    let Some(LightEntry::Area(entry)) = report.lights.iter().find(|l| l.light() == 1) else {
+        panic!("an area light entry")
+    };
+    assert_eq!(
+        entry.shadow_edges,
+        s.area[0]
+            .meshes
+            .iter()
+            .map(|m| m.edges.len())
+            .sum::<usize>()
+    );
+    assert!(!entry.conic_events_computed);
+    let rec = &report.receivers[floor];
+    assert_eq!(
+        rec.shadow_edges
+            .iter()
+            .filter(|e| matches!(e, ShadowEdgeEntry::Area(_)))
+            .count(),
+        ra.area.len()
+    );
+    let mut fractions = std::collections::BTreeSet::new();
+    for f in &rec.faces {
+        let Some(FaceLightEntry::Area {
+            visible_fraction,
+            visible,
+            irradiance,
+            ..
+        }) = f.lights.iter().find(|l| l.light() == 1)
+        else {
+            panic!("every face has an area entry")
+        };
+        assert_eq!(visible.is_empty(), visible_fraction == "0");
+        assert!(irradiance.f64 >= 0.0);
+        fractions.insert(visible_fraction.clone());
+    }
+    assert!(
+        fractions.contains("0") && fractions.contains("1"),
+        "{fractions:?}"
+    );
+}

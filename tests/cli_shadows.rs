@@ -32,7 +32,7 @@ fn shadows_writes_report_and_pictures() {
     assert_eq!(code, 0, "{stderr}");
     assert!(stdout.contains("22 receivers"), "{stdout}");
     let r = report(&out);
-    assert_eq!(r["schema_version"], 3, "the layout of docs/report.md");
+    assert_eq!(r["schema_version"], 4, "the layout of docs/report.md");
     // Every polygon is a receiver: floor lamina 2 + three boxes 3·6 + tilted lamina 2.
     let recv = r["receivers"].as_array().unwrap();
     assert_eq!(recv.len(), 22);
@@ -329,12 +329,6 @@ fn bad_input_writes_nothing() {
         format!(r#"{{"solids": [{floor}], "lights": [{{"point": [0,0,1], "colour": 1}}]}}"#)
             .as_bytes(),
         "colour",
-    );
-    refused(
-        "area-light",
-        format!(r#"{{"solids": [{floor}], "lights": [{{"area": [[0,0,1],[1,0,1],[1,1,1]]}}]}}"#)
-            .as_bytes(),
-        "not supported",
     );
     refused(
         "nan",

@@ -7,8 +7,9 @@
 use crate::common;
 use penumbra::io::report::report;
 use penumbra::io::schema::{
-    CastSource, CriticalKindEntry, EdgeShape, FaceLightEntry, LightDelimiterEntry, LightEntry,
-    Report, ReportError, ShadowEdgeEntry, TraceEndEntry, SCHEMA_VERSION,
+    AreaDelimiterEntry, AreaEventEntry, CastSource, CriticalKindEntry, EdgeShape, FaceLightEntry,
+    LightDelimiterEntry, LightEntry, Report, ReportError, ShadowEdgeEntry, TraceEndEntry,
+    SCHEMA_VERSION,
 };
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{scene_shadows, Options};
@@ -31,6 +32,7 @@ fn variants(r: &Report) -> BTreeSet<&'static str> {
     for l in &r.lights {
         match l {
             LightEntry::Point(_) => v.insert("point light"),
+            LightEntry::Area(_) => v.insert("area light"),
             LightEntry::Linear(l) => {
                 let ks: Vec<_> = l.critical_points.iter().map(|c| c.kind.clone()).collect();
                 kinds(&mut v, &ks);
@@ -70,6 +72,18 @@ fn variants(r: &Report) -> BTreeSet<&'static str> {
                 ShadowEdgeEntry::Contact(_) => {
                     v.insert("contact edge");
                 }
+                ShadowEdgeEntry::Area(a) => {
+                    v.insert("area edge");
+                    for e in &a.events {
+                        v.insert(match e {
+                            AreaEventEntry::PointEdge { .. } => "area event ve",
+                            AreaEventEntry::VertexSegment { .. } => "area event ev",
+                            AreaEventEntry::VertexEdge { .. } => "area event vertex-edge",
+                            AreaEventEntry::Contact(_) => "area event contact",
+                            AreaEventEntry::LightPlane => "area event light plane",
+                        });
+                    }
+                }
             }
         }
         for f in &rc.faces {
@@ -89,6 +103,20 @@ fn variants(r: &Report) -> BTreeSet<&'static str> {
                                 LightDelimiterEntry::End(_) => "delimiter end",
                                 LightDelimiterEntry::Edges(_) => "delimiter edges",
                                 LightDelimiterEntry::Plane(_) => "delimiter plane",
+                            });
+                        }
+                    }
+                    FaceLightEntry::Area { visible, .. } => {
+                        v.insert(if visible.is_empty() {
+                            "area unseen"
+                        } else {
+                            "area visible"
+                        });
+                        for d in visible.iter().flat_map(|p| p.delimiters.iter().flatten()) {
+                            v.insert(match d {
+                                AreaDelimiterEntry::LightEdge(_) => "area delimiter light edge",
+                                AreaDelimiterEntry::Edges(_) => "area delimiter edges",
+                                AreaDelimiterEntry::Plane(_) => "area delimiter plane",
                             });
                         }
                     }
@@ -193,6 +221,16 @@ fn reports_read_back_to_the_same_value_and_the_same_bytes() {
         "delimiter end",
         "delimiter edges",
         "delimiter plane",
+        "area light",
+        "area edge",
+        "area event ve",
+        "area event ev",
+        "area event vertex-edge",
+        "area event contact",
+        "area visible",
+        "area unseen",
+        "area delimiter light edge",
+        "area delimiter edges",
     ] {
         assert!(seen.contains(v), "no {v} met: {seen:?}");
     }
@@ -247,8 +285,12 @@ fn another_layout_is_a_typed_error_naming_what_is_wrong() {
         err(&extra)
     );
     let mut kind = v.clone();
+    kind["receivers"][0]["faces"][0]["lights"][0]["kind"] = "spot".into();
+    assert!(err(&kind).to_string().contains("spot"), "{}", err(&kind));
+    // a known kind with another kind's fields
+    let mut kind = v.clone();
     kind["receivers"][0]["faces"][0]["lights"][0]["kind"] = "area".into();
-    assert!(err(&kind).to_string().contains("area"), "{}", err(&kind));
+    assert!(err(&kind).to_string().contains("seen"), "{}", err(&kind));
     // not JSON
     assert!(matches!(
         Report::from_json("{\"schema_version\": 2,"),

@@ -38,4 +38,14 @@ pub const DEMOS: &[DemoScene] = &[
         about: "Figs. 15 and 18: EEE critical points (four-edge stabbers), conic arcs traced by apparent vertices, and a face critical point where the light crosses the box's top plane",
         json: include_str!("../../examples/scenes/linear-face.json"),
     },
+    DemoScene {
+        name: "area-triangle",
+        about: "Fig. 20: a triangular area light over one rectangular blocker; umbra, penumbrae and lit faces, every mesh vertex inside the floor of degree 4",
+        json: include_str!("../../examples/scenes/area-triangle.json"),
+    },
+    DemoScene {
+        name: "area-box",
+        about: "Fig. 23: a quadrilateral area light over a box on the floor; the three sets: edges cast from the light's vertices (VE), from its edges (EV), and from inside it (the box's vertices and edges aligned, its faces seen edge-on)",
+        json: include_str!("../../examples/scenes/area-box.json"),
+    },
 ];

@@ -5,6 +5,7 @@ pub mod arrange_json;
 pub mod demo;
 pub mod mode;
 pub mod report;
+mod report_area;
 pub mod report_linear;
 pub mod schema;
 pub mod shadows_cli;

@@ -229,6 +229,16 @@ fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) 
                                 .collect(),
                             irradiance,
                         },
+                        FaceLight::Area { light, view } => {
+                            let (visible_fraction, visible) =
+                                super::report_area::visible(scene, view);
+                            FaceLightEntry::Area {
+                                light: *light,
+                                visible_fraction,
+                                visible,
+                                irradiance,
+                            }
+                        }
                     }
                 })
                 .collect();
@@ -265,6 +275,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Report {
             .map(|&i| ShadowEdgeEntry::Cast(shadow_edge(scene, &s.edges[i], &mut tol)))
             .collect();
         shadow_edges.append(&mut linear_edges[r]);
+        shadow_edges.extend(super::report_area::edges(scene, ra, &mut tol));
         receivers.push(Receiver {
             solid: poly.solid,
             face: poly.face,
@@ -323,6 +334,11 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Report {
         s.linear
             .iter()
             .map(|l| LightEntry::Linear(report_linear::light_entry(l, scene))),
+    );
+    lights.extend(
+        s.area
+            .iter()
+            .map(|a| LightEntry::Area(super::report_area::light_entry(scene, a))),
     );
     lights.sort_by_key(LightEntry::light);
     let tied = s

@@ -48,11 +48,12 @@ pub type ExactPoint = [Exact; 3];
 /// A point rounded to doubles.
 pub type F64Point = [f64; 3];
 
-/// The version of the report's layout (`docs/report.md`): 3 since every face's entry for a
-/// light carries its `irradiance`; 2 when one arrangement per receiver came to hold every
+/// The version of the report's layout (`docs/report.md`): 4 since area lights (their light
+/// entries, shadow edges with `"source": "area"`, and faces' `"kind": "area"` entries); 3 since
+/// every face's entry for a light carries its `irradiance`; 2 when one arrangement per receiver came to hold every
 /// light's edges and every face to list every light (1: separate `linear_arrangement` and
 /// `linear_faces`, without this field).
-pub const SCHEMA_VERSION: u32 = 3;
+pub const SCHEMA_VERSION: u32 = 4;
 
 /// Why a report could not be read.
 #[derive(Debug)]
@@ -211,6 +212,8 @@ pub enum LightEntry {
     Point(PointLightEntry),
     /// `"linear"`.
     Linear(LinearLightEntry),
+    /// `"area"`.
+    Area(AreaLightEntry),
 }
 
 impl LightEntry {
@@ -219,8 +222,30 @@ impl LightEntry {
         match self {
             LightEntry::Point(l) => l.light,
             LightEntry::Linear(l) => l.light,
+            LightEntry::Area(l) => l.light,
         }
     }
+}
+
+/// An area light: its polygon and what its meshes took.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AreaLightEntry {
+    /// Index in the scene's lights.
+    pub light: usize,
+    /// Its vertices, rounded (counter-clockwise about the side it lights).
+    pub vertices: Vec<F64Point>,
+    /// Receivers it can reach (a mesh computed on each).
+    pub receivers: usize,
+    /// Candidate segments inserted, over those receivers.
+    pub candidates: usize,
+    /// Candidate edges dropped (the same view on both sides).
+    pub dropped_edges: usize,
+    /// Its shadow edges kept, over all receivers.
+    pub shadow_edges: usize,
+    /// Whether EEE events (conic shadow edges) were computed: not yet, so where three
+    /// occluder or light edges can align the mesh may miss edges.
+    pub conic_events_computed: bool,
 }
 
 /// A point light: its position and its visibility map's sizes.
@@ -394,6 +419,84 @@ pub enum ShadowEdgeEntry {
     Traced(TracedEdge),
     /// `"source": "contact"`: a scene edge lying on the receiver.
     Contact(ContactEdge),
+    /// `"source": "area"`: an area light's edge, with what generates it.
+    Area(AreaEdgeEntry),
+}
+
+/// An area light's shadow edge.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AreaEdgeEntry {
+    /// Always a segment (so far).
+    pub kind: EdgeShape,
+    /// The light.
+    pub light: usize,
+    /// Every event whose critical surface holds it.
+    pub events: Vec<AreaEventEntry>,
+    /// Its ends.
+    pub endpoints: Endpoints,
+}
+
+/// What generates an area light's shadow edge (`shadow::AreaEvent`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum AreaEventEntry {
+    /// A fixed point of the light's plane seen on an occluder edge.
+    PointEdge {
+        /// The point.
+        point: FixedPointEntry,
+        /// The edge.
+        edge: EdgeRef,
+    },
+    /// A scene vertex seen on a fixed segment.
+    VertexSegment {
+        /// The vertex.
+        vertex: VertexRef,
+        /// The segment.
+        segment: FixedSegmentEntry,
+    },
+    /// A scene vertex seen on a scene edge.
+    VertexEdge {
+        /// The vertex.
+        vertex: VertexRef,
+        /// The edge.
+        edge: EdgeRef,
+    },
+    /// A scene edge lying on the receiver.
+    Contact(EdgeRef),
+    /// The light's plane crossing the receiver.
+    LightPlane,
+}
+
+/// A fixed point of an area light's plane (`shadow::FixedPoint`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum FixedPointEntry {
+    /// A vertex of the light.
+    LightVertex(usize),
+    /// A scene vertex in the light's plane.
+    SceneVertex(VertexRef),
+    /// Where a scene edge crosses the light's plane.
+    Crossing(EdgeRef),
+    /// Where two fixed segments meet.
+    Meet([FixedSegmentEntry; 2]),
+    /// Where a fixed segment crosses the receiver's plane.
+    OnReceiverPlane(FixedSegmentEntry),
+}
+
+/// A fixed segment of an area light's plane (`shadow::FixedSegment`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum FixedSegmentEntry {
+    /// Edge `k` of the light.
+    LightEdge(usize),
+    /// A piece of a polygon's section by the light's plane.
+    Section {
+        /// The polygon.
+        polygon: PolygonRef,
+        /// Which piece along the section.
+        piece: usize,
+    },
 }
 
 /// A shadow edge in the point-light format.
@@ -629,6 +732,43 @@ pub enum FaceLightEntry {
         /// At the sample point (intensity 1 per unit length).
         irradiance: IrradianceEntry,
     },
+    /// `"area"`.
+    Area {
+        /// The light.
+        light: usize,
+        /// The visible area over the light's, exact.
+        visible_fraction: Exact,
+        /// The visible region (empty in the umbra).
+        visible: Vec<VisibleEntry>,
+        /// At the sample point (Lambertian, radiance 1).
+        irradiance: IrradianceEntry,
+    },
+}
+
+/// A visible region of an area light: exact rings (outer counter-clockwise about the light's
+/// normal, holes clockwise) and, ring by ring, what delimits each edge (`delimiters[0]` the
+/// outer ring's, then each hole's; edge `i` runs from point `i` to point `i + 1`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VisibleEntry {
+    /// The outer ring.
+    pub outer: Vec<ExactPoint>,
+    /// The holes.
+    pub holes: Vec<Vec<ExactPoint>>,
+    /// Per ring, per edge.
+    pub delimiters: Vec<Vec<AreaDelimiterEntry>>,
+}
+
+/// What delimits an edge of an area light's visible region.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum AreaDelimiterEntry {
+    /// `{"light_edge": k}`: edge `k` of the light.
+    LightEdge(usize),
+    /// `{"edges": [...]}`: occluder edges whose shadow runs along it.
+    Edges(Vec<EdgeRef>),
+    /// `{"plane": polygon}`: the polygon's plane meets the light's there.
+    Plane(PolygonRef),
 }
 
 /// An irradiance: the exact value lies within `error` of `f64` (`shadow::irradiance`).
@@ -645,7 +785,9 @@ impl FaceLightEntry {
     /// The light's index in the scene.
     pub fn light(&self) -> usize {
         match self {
-            FaceLightEntry::Point { light, .. } | FaceLightEntry::Linear { light, .. } => *light,
+            FaceLightEntry::Point { light, .. }
+            | FaceLightEntry::Linear { light, .. }
+            | FaceLightEntry::Area { light, .. } => *light,
         }
     }
 }
@@ -891,6 +1033,15 @@ struct PointSeen {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+struct AreaSeen {
+    light: usize,
+    visible_fraction: Exact,
+    visible: Vec<VisibleEntry>,
+    irradiance: IrradianceEntry,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct LinearParts {
     light: usize,
     parts: Vec<PartEntry>,
@@ -928,6 +1079,25 @@ impl Serialize for FaceLightEntry {
                 }
                 with_light_kind(s, *light, "linear", &P { parts, irradiance })
             }
+            FaceLightEntry::Area {
+                light,
+                visible_fraction,
+                visible,
+                irradiance,
+            } => {
+                #[derive(Serialize)]
+                struct P<'a> {
+                    visible_fraction: &'a Exact,
+                    visible: &'a [VisibleEntry],
+                    irradiance: &'a IrradianceEntry,
+                }
+                let p = P {
+                    visible_fraction,
+                    visible,
+                    irradiance,
+                };
+                with_light_kind(s, *light, "area", &p)
+            }
         }
     }
 }
@@ -952,7 +1122,16 @@ impl<'de> Deserialize<'de> for FaceLightEntry {
                     irradiance: p.irradiance,
                 })
             }
-            t => Err(unknown(t, &["point", "linear"])),
+            "area" => {
+                let p: AreaSeen = read(m)?;
+                Ok(FaceLightEntry::Area {
+                    light: p.light,
+                    visible_fraction: p.visible_fraction,
+                    visible: p.visible,
+                    irradiance: p.irradiance,
+                })
+            }
+            t => Err(unknown(t, &["point", "linear", "area"])),
         }
     }
 }
@@ -963,6 +1142,7 @@ impl Serialize for LightEntry {
         match self {
             LightEntry::Point(l) => with_light_kind(s, l.light, "point", l),
             LightEntry::Linear(l) => with_light_kind(s, l.light, "linear", l),
+            LightEntry::Area(l) => with_light_kind(s, l.light, "area", l),
         }
     }
 }
@@ -987,7 +1167,8 @@ impl<'de> Deserialize<'de> for LightEntry {
         match tag_str::<D::Error>("kind", tag)?.as_str() {
             "point" => Ok(LightEntry::Point(read(m)?)),
             "linear" => Ok(LightEntry::Linear(read(m)?)),
-            t => Err(unknown(t, &["point", "linear"])),
+            "area" => Ok(LightEntry::Area(read(m)?)),
+            t => Err(unknown(t, &["point", "linear", "area"])),
         }
     }
 }
@@ -1156,6 +1337,7 @@ impl Serialize for ShadowEdgeEntry {
             ShadowEdgeEntry::Cast(e) => e.serialize(s),
             ShadowEdgeEntry::Traced(e) => with_source(s, e, "traced"),
             ShadowEdgeEntry::Contact(e) => with_source(s, e, "contact"),
+            ShadowEdgeEntry::Area(e) => with_source(s, e, "area"),
         }
     }
 }
@@ -1184,7 +1366,8 @@ impl<'de> Deserialize<'de> for ShadowEdgeEntry {
         match source {
             Some(Value::String(s)) if s == "traced" => Ok(ShadowEdgeEntry::Traced(read(m)?)),
             Some(Value::String(s)) if s == "contact" => Ok(ShadowEdgeEntry::Contact(read(m)?)),
-            Some(Value::String(s)) => Err(unknown(&s, &["traced", "contact"])),
+            Some(Value::String(s)) if s == "area" => Ok(ShadowEdgeEntry::Area(read(m)?)),
+            Some(Value::String(s)) => Err(unknown(&s, &["traced", "contact", "area"])),
             other => {
                 if let Some(v) = other {
                     m.insert("source".into(), v);

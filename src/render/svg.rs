@@ -122,6 +122,7 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
                 .iter()
                 .map(|p| RationalBackend::to_f64(&(p.to.clone() - p.from.clone())))
                 .sum(),
+            FaceLight::Area { view, .. } => RationalBackend::to_f64(&view.fraction),
         };
         // no light computed: a neutral grey
         let t = if lights.is_empty() {

@@ -259,22 +259,30 @@ impl FaceLight {
     }
 
     /// The irradiance this label gives at `x`, a point of the face on receiver `receiver`
-    /// (module docs; [`FaceLight::parts_at`]): no visibility computed again. A label of
-    /// another kind than the scene's light of that index gives NaN with an infinite error.
+    /// (module docs; [`FaceLight::parts_at`]): no visibility computed again for point and
+    /// linear lights. For an area light the visible region at `x` is computed
+    /// ([`super::visible_region`]; moving its rings through their delimiters is not done yet).
+    /// A label of another kind than the scene's light of that index gives NaN with an infinite
+    /// error.
     pub fn irradiance_at(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
+        if let (FaceLight::Area { .. }, Light::Area(pts)) = (self, &scene.lights[self.light()]) {
+            let view = super::visible_region(scene, receiver, x, pts);
+            return area_irradiance(&scene.polygons[receiver].normal, &view, x);
+        }
         self.irradiance_with(scene, receiver, x, || {
             self.parts_at(scene, x).unwrap_or_default()
         })
     }
 
-    /// The irradiance at the point the label was read at (its parts' own parameters).
+    /// The irradiance at the point the label was read at (its parts' own parameters, its
+    /// own visible region).
     pub fn irradiance_here(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
         self.irradiance_with(scene, receiver, x, || match self {
             FaceLight::Linear { parts, .. } => parts
                 .iter()
                 .map(|p| (p.from.clone(), p.to.clone()))
                 .collect(),
-            FaceLight::Point { .. } => Vec::new(),
+            FaceLight::Point { .. } | FaceLight::Area { .. } => Vec::new(),
         })
     }
 
@@ -293,6 +301,7 @@ impl FaceLight {
             (FaceLight::Linear { .. }, Light::Linear([a, b])) => {
                 linear_irradiance(normal, [a.coords(), b.coords()], &parts(), x)
             }
+            (FaceLight::Area { view, .. }, Light::Area(_)) => area_irradiance(normal, view, x),
             _ => Irradiance {
                 value: f64::NAN,
                 error: f64::INFINITY,

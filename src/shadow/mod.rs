@@ -52,7 +52,8 @@ pub use model::{Model, ModelError};
 pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
 pub use progress::{Progress, Stage};
 pub use receiver::{
-    degree_histogram, ArrangementFailure, FaceLight, LightView, ReceiverArrangement, ReceiverFace,
+    degree_histogram, AreaEdgeRef, ArrangementFailure, FaceLight, LightView, ReceiverArrangement,
+    ReceiverFace,
 };
 pub use seam::free_parts;
 pub use touch::TouchEdge;
@@ -147,6 +148,20 @@ pub struct Timings {
     pub arrangements: Duration,
     /// Linear lights (critical points, traces, planar and endpoint edges).
     pub linear: Duration,
+    /// Area lights' meshes.
+    pub area: Duration,
+}
+
+/// An area light's results: its discontinuity mesh on every receiver it can reach (a point of
+/// the receiver strictly in front of the light, a point of the light strictly in front of the
+/// receiver), in polygon order; its shadow edges are pieces of [`Shadows::receivers`]
+/// ([`ReceiverArrangement::area`]).
+#[derive(Debug)]
+pub struct AreaShadows {
+    /// Index into the scene's lights.
+    pub light: usize,
+    /// One per receiver it can reach.
+    pub meshes: Vec<AreaMesh>,
 }
 
 /// Everything the point-light pipeline computed.
@@ -162,6 +177,8 @@ pub struct Shadows {
     /// Per linear light, in scene order (empty from [`point_light_shadows`]); their shadow
     /// edges are pieces of [`Shadows::receivers`] ([`ReceiverArrangement::linear`]).
     pub linear: Vec<LinearShadows>,
+    /// Per area light, in scene order (empty from [`point_light_shadows`]).
+    pub area: Vec<AreaShadows>,
     /// Filtered vs exact decisions made (point and linear lights).
     pub stats: Stats,
     /// The arithmetic the predicates decided in ([`Options::arithmetic`]).
@@ -199,10 +216,11 @@ pub fn point_light_shadows(scene: &Scene, opts: &Options) -> Result<Shadows, Sha
     pipeline(scene, opts, false)
 }
 
-/// Exact shadows of every point and linear light of `scene`: [`point_light_shadows`] for the
-/// point lights (their receiver arrangements), and [`linear_light_shadows`] for each linear
-/// light, the lights computed in parallel. Area lights are refused
-/// ([`ShadowError::UnsupportedLight`]).
+/// Exact shadows of every light of `scene`: [`point_light_shadows`] for the point lights
+/// (their receiver arrangements), [`linear_light_shadows`] for each linear light, and
+/// [`area_mesh`] for each area light on each receiver it can reach, computed in parallel;
+/// every light's edges in each receiver's one arrangement. An area light's EEE events (conic
+/// shadow edges) are not computed yet ([`AreaMesh::conic_events_computed`]).
 ///
 /// ```
 /// use penumbra::scene::{Light, Scene};
@@ -269,20 +287,16 @@ fn pipeline_in_mode(
 ) -> Result<Shadows, ShadowError> {
     let mut eyes = Vec::new();
     let mut linear = Vec::new();
+    let mut area = Vec::new();
     for (i, l) in scene.lights.iter().enumerate() {
         match l {
             Light::Point(p) => eyes.push((i, p.coords().clone())),
             Light::Linear(_) if with_linear => linear.push(i),
-            Light::Linear(_) => {
+            Light::Area(_) if with_linear => area.push(i),
+            _ => {
                 return Err(ShadowError::UnsupportedLight {
                     light: i,
-                    kind: "linear",
-                })
-            }
-            Light::Area(_) => {
-                return Err(ShadowError::UnsupportedLight {
-                    light: i,
-                    kind: "area",
+                    kind: l.kind(),
                 })
             }
         }
@@ -296,12 +310,12 @@ fn pipeline_in_mode(
     harvest(&acc);
     let (lights, edges, mut receivers, mut timings) = out?;
     let t = Instant::now();
-    // No linear light: nothing to trace or arrange (and no round trip to the workers).
-    let linear = if linear.is_empty() {
+    // No linear light: nothing to trace (and no round trip to the workers).
+    let linear: Vec<LinearShadows> = if linear.is_empty() {
         Vec::new()
     } else {
         let count = Counter::start(progress, Stage::LinearLights, linear.len());
-        let linear: Vec<LinearShadows> = pool.install(|| {
+        pool.install(|| {
             linear
                 .par_iter()
                 .map(|&i| {
@@ -311,24 +325,30 @@ fn pipeline_in_mode(
                     r
                 })
                 .collect::<Result<_, _>>()
-        })?;
+        })?
+    };
+    timings.linear = t.elapsed();
+    let t = Instant::now();
+    let area = area_shadows(scene, &area, &pool, &acc, progress);
+    timings.area = t.elapsed();
+    if !linear.is_empty() || !area.is_empty() {
         let by_receiver = linear_edges_by_receiver(scene, &linear);
+        let area_on = area_edges_by_receiver(scene, &area);
         let seen = receiver::seen_sets(&lights);
         let count = Counter::start(progress, Stage::LinearReceivers, receivers.len());
         pool.install(|| {
             receivers
                 .par_iter_mut()
-                .zip(by_receiver)
-                .try_for_each(|(ra, on)| {
+                .zip(by_receiver.into_par_iter().zip(area_on))
+                .try_for_each(|(ra, (on, ar))| {
                     let views = receiver::light_views(scene, &lights, &seen, ra.polygon);
-                    let r = receiver::add_linear(scene, ra, &edges, &linear, on, &views, None);
+                    let r = receiver::add_linear(scene, ra, &edges, &linear, on, ar, &views, None);
                     harvest(&acc);
                     count.tick();
                     r
                 })
         })?;
-        linear
-    };
+    }
     timings.linear = t.elapsed();
     let stats = acc.into_inner().expect("stats lock");
     Ok(Shadows {
@@ -336,10 +356,92 @@ fn pipeline_in_mode(
         edges,
         receivers,
         linear,
+        area,
         stats,
         arithmetic: mode,
         timings,
     })
+}
+
+/// Whether area light `light` can reach receiver `r`: a vertex of `r` strictly in front of
+/// the light's plane and a vertex of the light strictly in front of `r`'s.
+fn area_reaches(scene: &Scene, light: &[crate::kernel::Point3<Q>], r: usize) -> bool {
+    use crate::num::{ExactRing, Sign};
+    let refs: Vec<&crate::kernel::Point3<Q>> = light.iter().collect();
+    let n = crate::kernel::newell_normal(&refs);
+    let c = crate::kernel::vec3::dot(&n, light[0].coords());
+    let poly = &scene.polygons[r];
+    scene.polygon_points(r).any(|p| {
+        (crate::kernel::vec3::dot(&n, p.coords()) - c.clone()).exact_sign() == Sign::Positive
+    }) && light
+        .iter()
+        .any(|l| poly.signed_offset(l.coords()).exact_sign() == Sign::Positive)
+}
+
+/// Every area light's meshes on the receivers it can reach, (light, receiver) pairs in
+/// parallel, in order.
+fn area_shadows(
+    scene: &Scene,
+    area: &[usize],
+    pool: &rayon::ThreadPool,
+    acc: &Mutex<Stats>,
+    progress: Option<&Progress>,
+) -> Vec<AreaShadows> {
+    if area.is_empty() {
+        return Vec::new();
+    }
+    let pairs: Vec<(usize, usize)> = area
+        .iter()
+        .flat_map(|&i| {
+            let Light::Area(pts) = &scene.lights[i] else {
+                unreachable!("area lights only")
+            };
+            (0..scene.polygons.len())
+                .filter(move |&r| area_reaches(scene, pts, r))
+                .map(move |r| (i, r))
+        })
+        .collect();
+    let count = Counter::start(progress, Stage::AreaMeshes, pairs.len());
+    let meshes: Vec<AreaMesh> = pool.install(|| {
+        pairs
+            .par_iter()
+            .map(|&(i, r)| {
+                let Light::Area(pts) = &scene.lights[i] else {
+                    unreachable!("area lights only")
+                };
+                let m = area_mesh(scene, pts, r);
+                harvest(acc);
+                count.tick();
+                m
+            })
+            .collect()
+    });
+    let mut out: Vec<AreaShadows> = area
+        .iter()
+        .map(|&light| AreaShadows {
+            light,
+            meshes: Vec::new(),
+        })
+        .collect();
+    for ((i, _), m) in pairs.into_iter().zip(meshes) {
+        let k = area.iter().position(|&a| a == i).expect("an area light");
+        out[k].meshes.push(m);
+    }
+    out
+}
+
+/// Per receiver, the area lights' shadow edges on it.
+fn area_edges_by_receiver(scene: &Scene, area: &[AreaShadows]) -> Vec<Vec<AreaEdgeRef>> {
+    let mut out: Vec<Vec<AreaEdgeRef>> = vec![Vec::new(); scene.polygons.len()];
+    for a in area {
+        for m in &a.meshes {
+            out[m.receiver].extend(m.edges.iter().map(|e| AreaEdgeRef {
+                light: a.light,
+                edge: e.clone(),
+            }));
+        }
+    }
+    out
 }
 
 type RunOut = (

@@ -92,7 +92,18 @@ pub struct Model {
 
 impl Model {
     /// Computes the shadows of every light of `scene` ([`scene_shadows`]).
+    /// Area lights are not taken yet ([`ShadowError::UnsupportedLight`]).
     pub fn new(scene: Scene, options: Options) -> Result<Model, ShadowError> {
+        if let Some(i) = scene
+            .lights
+            .iter()
+            .position(|l| matches!(l, Light::Area(_)))
+        {
+            return Err(ShadowError::UnsupportedLight {
+                light: i,
+                kind: "area",
+            });
+        }
         let shadows = scene_shadows(&scene, &options)?;
         let recomputed = (0..scene.polygons.len()).collect();
         Ok(Model {
@@ -287,6 +298,7 @@ impl Model {
                             &s.edges,
                             &s.linear,
                             linear_on[r].clone(),
+                            Vec::new(),
                             &views,
                             Some(&s.receivers[r].arrangement),
                         )?;
@@ -364,6 +376,7 @@ fn placeholder(s: &Shadows) -> Shadows {
         edges: Vec::new(),
         receivers: Vec::new(),
         linear: Vec::new(),
+        area: Vec::new(),
         stats: Stats::default(),
         arithmetic: s.arithmetic,
         timings: Default::default(),

@@ -45,17 +45,20 @@ pub enum Stage {
     Receivers,
     /// The linear lights' critical points and edges (one per linear light).
     LinearLights,
-    /// The receivers' arrangements with the linear lights' edges (one per polygon).
+    /// The area lights' meshes (one per area light and receiver it can reach).
+    AreaMeshes,
+    /// The receivers' arrangements with the linear and area lights' edges (one per polygon).
     LinearReceivers,
 }
 
 impl Stage {
     /// Every stage, in order.
-    pub const ALL: [Stage; 5] = [
+    pub const ALL: [Stage; 6] = [
         Stage::VisibilityMaps,
         Stage::ShadowEdges,
         Stage::Receivers,
         Stage::LinearLights,
+        Stage::AreaMeshes,
         Stage::LinearReceivers,
     ];
 
@@ -66,7 +69,8 @@ impl Stage {
             Stage::ShadowEdges => "shadow edges",
             Stage::Receivers => "receivers",
             Stage::LinearLights => "linear lights",
-            Stage::LinearReceivers => "receivers with linear lights",
+            Stage::LinearReceivers => "receivers with linear and area lights",
+            Stage::AreaMeshes => "area lights' meshes",
         }
     }
 }

@@ -13,7 +13,9 @@
 use super::linear::LinearShadows;
 use super::linear_receiver::{edge_piece, LinearEdgeRef};
 use super::point::{lit_side, ShadowEdge};
-use super::{visible_parts, LightResult, ShadowError, VisiblePart};
+use super::{
+    visible_parts, visible_region, AreaEdge, AreaView, LightResult, ShadowError, VisiblePart,
+};
 use crate::arrangement::{Arrangement, CurveError, FaceError, Piece, UnifiedArrangement};
 use crate::kernel::{dominant_axis, drop_axis, Point2, Point3};
 use crate::num::{Sign, Q};
@@ -43,6 +45,15 @@ pub struct ReceiverFace {
     pub lights_seen: Vec<usize>,
 }
 
+/// An area light's shadow edge on a receiver: the light and the edge.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct AreaEdgeRef {
+    /// Index into the scene's lights.
+    pub light: usize,
+    /// The edge, in the receiver's chart.
+    pub edge: AreaEdge,
+}
+
 /// What a face sees of one light ([`ReceiverArrangement::face_lights`]).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum FaceLight {
@@ -61,6 +72,14 @@ pub enum FaceLight {
         /// The visible parts, in increasing parameter.
         parts: Vec<VisiblePart>,
     },
+    /// An area light: its visible region and fraction at the face's sample point (the same
+    /// view at every point of the face when the mesh is complete).
+    Area {
+        /// Index into the scene's lights.
+        light: usize,
+        /// The visible region.
+        view: AreaView,
+    },
 }
 
 impl FaceLight {
@@ -69,13 +88,16 @@ impl FaceLight {
         match self {
             FaceLight::Point { seen, .. } => *seen,
             FaceLight::Linear { parts, .. } => !parts.is_empty(),
+            FaceLight::Area { view, .. } => !view.polygons.is_empty(),
         }
     }
 
     /// The light's index in the scene.
     pub fn light(&self) -> usize {
         match self {
-            FaceLight::Point { light, .. } | FaceLight::Linear { light, .. } => *light,
+            FaceLight::Point { light, .. }
+            | FaceLight::Linear { light, .. }
+            | FaceLight::Area { light, .. } => *light,
         }
     }
 
@@ -118,7 +140,7 @@ pub struct ReceiverArrangement {
     pub axis: usize,
     /// Its pieces: the boundary edges `0..n_boundary`, then the point lights' shadow edges
     /// (`shadow[i]` is piece `n_boundary + i`), then the linear lights' (`linear[j]` is piece
-    /// `n_boundary + shadow.len() + j`).
+    /// `n_boundary + shadow.len() + j`), then the area lights' (`area[k]` after those).
     pub arrangement: UnifiedArrangement,
     /// Number of boundary edges.
     pub n_boundary: usize,
@@ -128,6 +150,8 @@ pub struct ReceiverArrangement {
     /// The linear lights' shadow edges on this receiver (the endpoints' contact edges left out:
     /// the contact edges contain them).
     pub linear: Vec<LinearEdgeRef>,
+    /// The area lights' shadow edges on this receiver (rational segments).
+    pub area: Vec<AreaEdgeRef>,
     /// The bounded faces with their point-light labels (the faces covering the polygon).
     pub faces: Vec<ReceiverFace>,
     /// Endpoints matched by signature (pairs of shadow-edge endpoints with equal signature,
@@ -157,34 +181,41 @@ impl ReceiverArrangement {
     /// What bounded face `faces[k]` sees of every light of the scene, in scene order: the
     /// point lights from the combinatorial labels, the linear lights by
     /// [`super::visible_parts`] at its sample point (on a face of the complete arrangement
-    /// every point sees the same parts, delimited alike). Area lights are not computed by
-    /// this pipeline and have no entry.
+    /// every point sees the same parts, delimited alike), the area lights by
+    /// [`super::visible_region`] there.
     pub fn face_lights(&self, scene: &Scene, k: usize) -> Vec<FaceLight> {
-        let needs_x = scene.lights.iter().any(|l| matches!(l, Light::Linear(_)));
+        let needs_x = scene.lights.iter().any(|l| !matches!(l, Light::Point(_)));
         let x = needs_x.then(|| self.sample_point(scene, k));
         self.face_lights_at(scene, k, x.as_ref())
     }
 
     /// [`ReceiverArrangement::face_lights`] with the face's sample point given (`x`, from
-    /// [`ReceiverArrangement::sample_point`]; needed only when the scene has linear lights).
+    /// [`ReceiverArrangement::sample_point`]; needed only when the scene has linear or area
+    /// lights).
     pub fn face_lights_at(&self, scene: &Scene, k: usize, x: Option<&[Q; 3]>) -> Vec<FaceLight> {
         scene
             .lights
             .iter()
             .enumerate()
-            .filter_map(|(light, l)| match l {
-                Light::Point(_) => Some(FaceLight::Point {
+            .map(|(light, l)| match l {
+                Light::Point(_) => FaceLight::Point {
                     light,
                     seen: self.faces[k].lights_seen.contains(&light),
-                }),
+                },
                 Light::Linear([a, b]) => {
                     let x = x.expect("a linear light needs the sample point");
-                    Some(FaceLight::Linear {
+                    FaceLight::Linear {
                         light,
                         parts: visible_parts(scene, self.polygon, x, a.coords(), b.coords()),
-                    })
+                    }
                 }
-                Light::Area(_) => None,
+                Light::Area(pts) => {
+                    let x = x.expect("an area light needs the sample point");
+                    FaceLight::Area {
+                        light,
+                        view: visible_region(scene, self.polygon, x, pts),
+                    }
+                }
             })
             .collect()
     }
@@ -206,6 +237,11 @@ impl ReceiverArrangement {
         for (j, e) in self.linear.iter().enumerate() {
             out.push(edge_piece(scene, linear, e, self.axis).map_err(|err| (j, err))?);
         }
+        out.extend(
+            self.area
+                .iter()
+                .map(|a| Piece::Segment(a.edge.segment.clone())),
+        );
         Ok(out)
     }
 
@@ -318,6 +354,7 @@ fn with_arrangement(
         n_boundary: scene.polygons[r].vertices.len(),
         shadow: edges.iter().map(|(i, _)| *i).collect(),
         linear: Vec::new(),
+        area: Vec::new(),
         faces,
         matched_endpoints: match_endpoints(edges)?,
         conic_edges: 0,
@@ -537,9 +574,10 @@ pub fn degree_histogram(arr: &UnifiedArrangement) -> BTreeMap<usize, usize> {
     arr.vertex_degrees()
 }
 
-/// Adds the linear lights' edges `linear` to receiver `ra` (built by [`build`], or a
-/// [`skeleton`], from the point lights' edges, indices into `edges`): the arrangement of every
-/// piece, its faces labelled for the point lights `lights` as [`build`] labels them. On a
+/// Adds the linear lights' edges `linear` and the area lights' `area` to receiver `ra` (built
+/// by [`build`], or a [`skeleton`], from the point lights' edges, indices into `edges`): the
+/// arrangement of every piece, its faces labelled for the point lights `lights` as [`build`]
+/// labels them. On a
 /// failure the point lights' arrangement stays (or is built), with
 /// [`ReceiverArrangement::failure`] set. `previous` is the receiver's arrangement before a
 /// light was inserted or removed, if any: what its curves' pairs have in common is not
@@ -551,13 +589,15 @@ pub(super) fn add_linear(
     edges: &[ShadowEdge],
     linear_shadows: &[LinearShadows],
     linear: Vec<LinearEdgeRef>,
+    area: Vec<AreaEdgeRef>,
     lights: &[LightView],
     previous: Option<&UnifiedArrangement>,
 ) -> Result<(), ShadowError> {
-    if linear.is_empty() {
+    if linear.is_empty() && area.is_empty() {
         return Ok(());
     }
     ra.linear = linear;
+    ra.area = area;
     for e in &ra.linear {
         match super::linear_receiver::edge_kind(linear_shadows, e, ra.axis) {
             super::linear_receiver::EdgeKind::Conic => ra.conic_edges += 1,

@@ -1,0 +1,126 @@
+//! The area lights' parts of `report.json` (`docs/report.md`): each light's entry, its shadow
+//! edges with what generates them, and what a face sees of it (the visible region, exact, with
+//! every edge's delimiter, and the visible fraction).
+
+use super::report::{edge_ref, edge_refs, exact_point, polygon_ref, vertex_ref, Tolerance};
+use super::schema::{
+    AreaDelimiterEntry, AreaEdgeEntry, AreaEventEntry, AreaLightEntry, EdgeShape, Endpoints,
+    FixedPointEntry, FixedSegmentEntry, ShadowEdgeEntry, VisibleEntry,
+};
+use crate::num::to_ratio_string;
+use crate::scene::{Light, Scene};
+use crate::shadow::{
+    AreaDelimiter, AreaEdgeRef, AreaEvent, AreaShadows, AreaView, FixedPoint, FixedSegment,
+    ReceiverArrangement,
+};
+
+/// An area light's entry in `lights`.
+pub(super) fn light_entry(scene: &Scene, a: &AreaShadows) -> AreaLightEntry {
+    let Light::Area(pts) = &scene.lights[a.light] else {
+        unreachable!("an area light's results")
+    };
+    AreaLightEntry {
+        light: a.light,
+        vertices: pts
+            .iter()
+            .map(|p| super::report::f64_point(p.coords()))
+            .collect(),
+        receivers: a.meshes.len(),
+        candidates: a.meshes.iter().map(|m| m.candidates).sum(),
+        dropped_edges: a.meshes.iter().map(|m| m.dropped).sum(),
+        shadow_edges: a.meshes.iter().map(|m| m.edges.len()).sum(),
+        conic_events_computed: a.meshes.iter().all(|m| m.conic_events_computed),
+    }
+}
+
+fn segment(scene: &Scene, s: &FixedSegment) -> FixedSegmentEntry {
+    match s {
+        FixedSegment::LightEdge(k) => FixedSegmentEntry::LightEdge(*k),
+        FixedSegment::Section { polygon, piece } => FixedSegmentEntry::Section {
+            polygon: polygon_ref(scene, *polygon),
+            piece: *piece,
+        },
+    }
+}
+
+fn point(scene: &Scene, p: &FixedPoint) -> FixedPointEntry {
+    match p {
+        FixedPoint::LightVertex(k) => FixedPointEntry::LightVertex(*k),
+        FixedPoint::SceneVertex(v) => FixedPointEntry::SceneVertex(vertex_ref(scene, *v)),
+        FixedPoint::Crossing(e) => FixedPointEntry::Crossing(edge_ref(scene, *e)),
+        FixedPoint::Meet(a, b) => FixedPointEntry::Meet([segment(scene, a), segment(scene, b)]),
+        FixedPoint::OnReceiverPlane(s) => FixedPointEntry::OnReceiverPlane(segment(scene, s)),
+    }
+}
+
+fn event(scene: &Scene, e: &AreaEvent) -> AreaEventEntry {
+    match e {
+        AreaEvent::PointEdge { point: p, edge } => AreaEventEntry::PointEdge {
+            point: point(scene, p),
+            edge: edge_ref(scene, *edge),
+        },
+        AreaEvent::VertexSegment { vertex, segment: s } => AreaEventEntry::VertexSegment {
+            vertex: vertex_ref(scene, *vertex),
+            segment: segment(scene, s),
+        },
+        AreaEvent::VertexEdge { vertex, edge } => AreaEventEntry::VertexEdge {
+            vertex: vertex_ref(scene, *vertex),
+            edge: edge_ref(scene, *edge),
+        },
+        AreaEvent::Contact { edge } => AreaEventEntry::Contact(edge_ref(scene, *edge)),
+        AreaEvent::LightPlane => AreaEventEntry::LightPlane,
+    }
+}
+
+/// The area lights' shadow edges on receiver `ra`.
+pub(super) fn edges(
+    scene: &Scene,
+    ra: &ReceiverArrangement,
+    tol: &mut Tolerance,
+) -> Vec<ShadowEdgeEntry> {
+    ra.area
+        .iter()
+        .map(|AreaEdgeRef { light, edge }| {
+            let [a, b] = &edge.segment;
+            let (a, b) = (ra.lift(scene, a), ra.lift(scene, b));
+            ShadowEdgeEntry::Area(AreaEdgeEntry {
+                kind: EdgeShape::Segment,
+                light: *light,
+                events: edge.events.iter().map(|e| event(scene, e)).collect(),
+                endpoints: Endpoints {
+                    exact: [exact_point(&a), exact_point(&b)],
+                    f64: [tol.point(&a), tol.point(&b)],
+                },
+            })
+        })
+        .collect()
+}
+
+fn delimiter(scene: &Scene, d: &AreaDelimiter) -> AreaDelimiterEntry {
+    match d {
+        AreaDelimiter::LightEdge(k) => AreaDelimiterEntry::LightEdge(*k),
+        AreaDelimiter::Edges(es) => AreaDelimiterEntry::Edges(edge_refs(scene, es)),
+        AreaDelimiter::Plane(p) => AreaDelimiterEntry::Plane(polygon_ref(scene, *p)),
+    }
+}
+
+/// A face's visible region of an area light, and its fraction as `"p/q"`.
+pub(super) fn visible(scene: &Scene, view: &AreaView) -> (String, Vec<VisibleEntry>) {
+    let regions = view
+        .polygons
+        .iter()
+        .map(|p| VisibleEntry {
+            outer: p.outer.points.iter().map(exact_point).collect(),
+            holes: p
+                .holes
+                .iter()
+                .map(|h| h.points.iter().map(exact_point).collect())
+                .collect(),
+            delimiters: std::iter::once(&p.outer)
+                .chain(&p.holes)
+                .map(|r| r.delimiters.iter().map(|d| delimiter(scene, d)).collect())
+                .collect(),
+        })
+        .collect();
+    (to_ratio_string(&view.fraction), regions)
+}
