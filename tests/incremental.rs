@@ -67,6 +67,12 @@ fn check(name: &str, scene: &Scene, orders: usize, rng: &mut common::raycast::Rn
                         .filter(|r| r.linear.iter().any(|e| s.linear[e.light()].light == at))
                         .map(|r| r.polygon),
                 )
+                .chain(
+                    s.receivers
+                        .iter()
+                        .filter(|r| r.area.iter().any(|e| e.light == at))
+                        .map(|r| r.polygon),
+                )
                 .collect();
             assert_eq!(
                 model.recomputed(),
@@ -117,6 +123,14 @@ fn lights_inserted_and_removed_in_any_order_equal_the_batch() {
         if matches!(scene.lights.as_slice(), [Light::Linear(_)]) {
             let (mixed, _) = crate::linear_arrangement::with_point_lights(d.json);
             scenes.push((format!("{} with point lights", d.name), mixed));
+        } else if matches!(scene.lights.as_slice(), [Light::Area(_)]) {
+            // the area light among a point and a linear light
+            let p = |x, y, z| penumbra::kernel::Point3::from_i64(x, y, z);
+            let mixed = scene
+                .with_light(0, Light::Point(p(1, 1, 7)))
+                .and_then(|s| s.with_light(2, Light::Linear([p(-2, 0, 6), p(2, 1, 6)])))
+                .unwrap();
+            scenes.push((format!("{} with point and linear lights", d.name), mixed));
         } else {
             scenes.push((d.name.to_string(), scene));
         }
@@ -180,9 +194,10 @@ fn bad_insertions_are_errors_that_change_nothing() {
         model.insert_light(0, Light::Linear([p(0, 0, 50), p(0, 0, 50)])),
         Err(ModelError::Scene(_))
     ));
+    // a degenerate area light (collinear vertices)
     assert!(matches!(
-        model.insert_light(0, Light::Area(vec![p(0, 0, 50), p(1, 0, 50), p(0, 1, 50)])),
-        Err(ModelError::Shadow(_))
+        model.insert_light(0, Light::Area(vec![p(0, 0, 50), p(1, 0, 50), p(2, 0, 50)])),
+        Err(ModelError::Scene(_))
     ));
     assert_eq!(text(model.scene(), model.shadows()), before);
 }

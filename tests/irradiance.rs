@@ -104,7 +104,7 @@ fn scenes() -> Vec<(String, Scene)> {
 
 #[test]
 fn report_irradiance_agrees_with_an_independent_computation() {
-    let mut checked = [0usize; 2];
+    let mut checked = [0usize; 3];
     for (name, scene) in scenes() {
         let s = scene_shadows(&scene, &Options::default()).unwrap();
         let r = report(&scene, &s, false);
@@ -116,7 +116,7 @@ fn report_irradiance_agrees_with_an_independent_computation() {
                 assert_eq!(f.sample_point, sample.each_ref().map(|c| c.to_string()));
                 let x = f3(&sample);
                 for l in &f.lights {
-                    let (truth, e) = match (l, &scene.lights[l.light()]) {
+                    let (truth, e, rel) = match (l, &scene.lights[l.light()]) {
                         (
                             FaceLightEntry::Point {
                                 seen, irradiance, ..
@@ -134,7 +134,7 @@ fn report_irradiance_agrees_with_an_independent_computation() {
                                 0.0
                             };
                             checked[0] += 1;
-                            (t, irradiance)
+                            (t, irradiance, 1e-7)
                         }
                         (
                             FaceLightEntry::Linear {
@@ -150,12 +150,51 @@ fn report_irradiance_agrees_with_an_independent_computation() {
                                 })
                                 .sum();
                             checked[1] += 1;
-                            (t, irradiance)
+                            (t, irradiance, 1e-7)
+                        }
+                        (
+                            FaceLightEntry::Area {
+                                visible,
+                                irradiance,
+                                ..
+                            },
+                            Light::Area(pts),
+                        ) => {
+                            // ∫ over the visible rings by signed fans from one point of the
+                            // light's plane (the unclamped integrand: the fans' signs cancel
+                            // what lies outside)
+                            let m = {
+                                let refs: Vec<_> = pts.iter().collect();
+                                f3(&penumbra::kernel::newell_normal(&refs))
+                            };
+                            let ring = |r: &Vec<[String; 3]>| -> Vec<[f64; 3]> {
+                                r.iter()
+                                    .map(|p| {
+                                        p.clone().map(|c| {
+                                            penumbra::num::parse_rational::<Q>(&c).unwrap().to_f64()
+                                        })
+                                    })
+                                    .collect()
+                            };
+                            let mut t = 0.0;
+                            if let Some(first) = visible.first() {
+                                let o = ring(&first.outer)[0];
+                                for v in visible {
+                                    for r in std::iter::once(&v.outer).chain(&v.holes) {
+                                        let r = ring(r);
+                                        for i in 0..r.len() {
+                                            t += fan(o, r[i], r[(i + 1) % r.len()], n, m, x);
+                                        }
+                                    }
+                                }
+                            }
+                            checked[2] += 1;
+                            (t, irradiance, 1e-5)
                         }
                         _ => panic!("{name}: a light entry of another kind"),
                     };
                     assert!(
-                        close(e.f64, e.error, truth, 1e-7),
+                        close(e.f64, e.error, truth, rel),
                         "{name}: irradiance {e:?}, independently {truth}"
                     );
                     assert!(
@@ -166,7 +205,52 @@ fn report_irradiance_agrees_with_an_independent_computation() {
             }
         }
     }
-    assert!(checked[0] > 50 && checked[1] > 50, "{checked:?}");
+    assert!(
+        checked[0] > 50 && checked[1] > 50 && checked[2] > 20,
+        "{checked:?}"
+    );
+}
+
+/// The signed integral of `(n̂·d)(m̂·(−d)) / |d|⁴`, `d = l − x`, over the triangle `o a b`
+/// (signed by its orientation about `m`): composite midpoint-of-edges rule on 4⁶ sub-triangles.
+fn fan(o: [f64; 3], a: [f64; 3], b: [f64; 3], n: [f64; 3], m: [f64; 3], x: [f64; 3]) -> f64 {
+    let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
+    let dot = |p: [f64; 3], q: [f64; 3]| p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+    let cross = |p: [f64; 3], q: [f64; 3]| {
+        [
+            p[1] * q[2] - p[2] * q[1],
+            p[2] * q[0] - p[0] * q[2],
+            p[0] * q[1] - p[1] * q[0],
+        ]
+    };
+    let (nl, ml) = (dot(n, n).sqrt(), dot(m, m).sqrt());
+    let g = |l: [f64; 3]| {
+        let d = sub(l, x);
+        let r2 = dot(d, d);
+        (dot(n, d) / nl) * (-dot(m, d) / ml) / (r2 * r2)
+    };
+    let area2 = dot(cross(sub(a, o), sub(b, o)), m) / ml; // signed, twice the area
+    let mid = |p: [f64; 3], q: [f64; 3]| {
+        [
+            (p[0] + q[0]) / 2.0,
+            (p[1] + q[1]) / 2.0,
+            (p[2] + q[2]) / 2.0,
+        ]
+    };
+    let mut tris = vec![[o, a, b]];
+    for _ in 0..6 {
+        tris = tris
+            .into_iter()
+            .flat_map(|[p, q, r]| {
+                let (pq, qr, rp) = (mid(p, q), mid(q, r), mid(r, p));
+                [[p, pq, rp], [pq, q, qr], [rp, qr, r], [pq, qr, rp]]
+            })
+            .collect();
+    }
+    let each = area2 / 2.0 / tris.len() as f64;
+    tris.iter()
+        .map(|&[p, q, r]| each * (g(mid(p, q)) + g(mid(q, r)) + g(mid(r, p))) / 3.0)
+        .sum()
 }
 
 #[test]

@@ -402,6 +402,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Report {
             shadow_edges: s.timings.shadow_edges.as_secs_f64() * 1e3,
             arrangements: s.timings.arrangements.as_secs_f64() * 1e3,
             linear_lights: s.timings.linear.as_secs_f64() * 1e3,
+            area_lights: s.timings.area.as_secs_f64() * 1e3,
         }),
     };
     Report {

@@ -954,6 +954,7 @@ pub struct TimeMs {
     pub shadow_edges: f64,
     pub arrangements: f64,
     pub linear_lights: f64,
+    pub area_lights: f64,
 }
 
 // ---------------------------------------------------------------------------------------------

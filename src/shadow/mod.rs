@@ -380,7 +380,7 @@ fn area_reaches(scene: &Scene, light: &[crate::kernel::Point3<Q>], r: usize) -> 
 
 /// Every area light's meshes on the receivers it can reach, (light, receiver) pairs in
 /// parallel, in order.
-fn area_shadows(
+pub(super) fn area_shadows(
     scene: &Scene,
     area: &[usize],
     pool: &rayon::ThreadPool,
@@ -431,7 +431,7 @@ fn area_shadows(
 }
 
 /// Per receiver, the area lights' shadow edges on it.
-fn area_edges_by_receiver(scene: &Scene, area: &[AreaShadows]) -> Vec<Vec<AreaEdgeRef>> {
+pub(super) fn area_edges_by_receiver(scene: &Scene, area: &[AreaShadows]) -> Vec<Vec<AreaEdgeRef>> {
     let mut out: Vec<Vec<AreaEdgeRef>> = vec![Vec::new(); scene.polygons.len()];
     for a in area {
         for m in &a.meshes {

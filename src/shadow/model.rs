@@ -13,7 +13,9 @@ use super::linear::{linear_light_shadows, LinearShadows};
 use super::linear_receiver::linear_edges_by_receiver;
 use super::point::{shadow_edges, ShadowEdge};
 use super::receiver::{self, ReceiverArrangement};
-use super::{guarded, harvest, pool, scene_shadows, LightResult, Options, ShadowError, Shadows};
+use super::{
+    guarded, harvest, pool, scene_shadows, AreaShadows, LightResult, Options, ShadowError, Shadows,
+};
 use crate::num::filter::{self, Stats};
 use crate::scene::{Light, PolygonId, Scene, SceneError};
 use crate::visibility::VisibilityMap;
@@ -140,13 +142,6 @@ impl Model {
                 lights: n,
             });
         }
-        if let Light::Area(_) = light {
-            return Err(ShadowError::UnsupportedLight {
-                light: at,
-                kind: "area",
-            }
-            .into());
-        }
         let scene = self.scene.with_light(at, light.clone())?;
         let opts = self.options.clone();
         let acc = Mutex::new(Stats::default());
@@ -170,7 +165,10 @@ impl Model {
                         )
                     }
                     Light::Linear(_) => NewLight::Linear(linear_light_shadows(&scene, at)?),
-                    Light::Area(_) => unreachable!("refused above"),
+                    Light::Area(_) => {
+                        let mut a = super::area_shadows(&scene, &[at], &pool, &acc, None);
+                        NewLight::Area(a.remove(0))
+                    }
                 };
                 harvest(&acc);
                 Ok(r)
@@ -199,6 +197,12 @@ impl Model {
                 }
                 let touched = linear_receivers_of(&scene, std::slice::from_ref(&ls));
                 s.linear.insert(pos, ls);
+                touched
+            }
+            NewLight::Area(a) => {
+                let pos = s.area.iter().filter(|m| m.light < at).count();
+                let touched = area_receivers_of(&a);
+                s.area.insert(pos, a);
                 touched
             }
         };
@@ -234,7 +238,15 @@ impl Model {
                 s.lights.retain(|l| l.index != i);
                 touched
             }
-            _ => {
+            Light::Area(_) => {
+                let pos = s.area.iter().position(|a| a.light == i).expect("computed");
+                let removed = s.area.remove(pos);
+                for ra in &mut s.receivers {
+                    ra.area.retain(|e| e.light != i);
+                }
+                area_receivers_of(&removed)
+            }
+            Light::Linear(_) => {
                 let pos = s
                     .linear
                     .iter()
@@ -281,13 +293,14 @@ impl Model {
             by_receiver[e.receiver].push((k, e));
         }
         let linear_on = linear_edges_by_receiver(scene, &s.linear);
+        let area_on = super::area_edges_by_receiver(scene, &s.area);
         let list: Vec<PolygonId> = touched.iter().copied().collect();
         let rebuilt: Vec<ReceiverArrangement> = guarded(self.options.arithmetic, || {
             pool.install(|| {
                 list.par_iter()
                     .map(|&r| {
                         let views = views(r);
-                        let mut ra = if linear_on[r].is_empty() {
+                        let mut ra = if linear_on[r].is_empty() && area_on[r].is_empty() {
                             receiver::build(scene, r, &by_receiver[r], &views)?
                         } else {
                             receiver::skeleton(scene, r, &by_receiver[r])?
@@ -298,7 +311,7 @@ impl Model {
                             &s.edges,
                             &s.linear,
                             linear_on[r].clone(),
-                            Vec::new(),
+                            area_on[r].clone(),
                             &views,
                             Some(&s.receivers[r].arrangement),
                         )?;
@@ -367,6 +380,16 @@ impl Model {
 enum NewLight {
     Point(LightResult, Vec<ShadowEdge>),
     Linear(LinearShadows),
+    Area(AreaShadows),
+}
+
+/// The receivers holding any of area light `a`'s edges.
+fn area_receivers_of(a: &AreaShadows) -> BTreeSet<PolygonId> {
+    a.meshes
+        .iter()
+        .filter(|m| !m.edges.is_empty())
+        .map(|m| m.receiver)
+        .collect()
 }
 
 /// An empty stand-in while the model's shadows are being changed.
@@ -419,11 +442,17 @@ fn shift(s: &mut Shadows, f: impl Fn(usize) -> usize) {
             e.light = f(e.light);
         }
     }
+    for a in &mut s.area {
+        a.light = f(a.light);
+    }
     for ra in &mut s.receivers {
         for face in &mut ra.faces {
             for l in &mut face.lights_seen {
                 *l = f(*l);
             }
+        }
+        for e in &mut ra.area {
+            e.light = f(e.light);
         }
     }
 }
