@@ -21,6 +21,8 @@ mod bytes;
 #[path = "../common/lattice.rs"]
 mod lattice;
 
+// only its `half`
+#[allow(dead_code)]
 #[path = "../common/linear_scene.rs"]
 mod linear_scene;
 

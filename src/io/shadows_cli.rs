@@ -52,6 +52,8 @@ pub struct Summary {
     pub lights: usize,
     /// Linear lights.
     pub linear_lights: usize,
+    /// Area lights.
+    pub area_lights: usize,
     /// SVG files written.
     pub svgs: usize,
 }
@@ -60,8 +62,13 @@ impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} receivers, {} shadow edges from {} point light(s) and {} linear light(s); report.json and {} SVG file(s)",
-            self.receivers, self.shadow_edges, self.lights, self.linear_lights, self.svgs
+            "{} receivers, {} shadow edges from {} point, {} linear and {} area light(s); report.json and {} SVG file(s)",
+            self.receivers,
+            self.shadow_edges,
+            self.lights,
+            self.linear_lights,
+            self.area_lights,
+            self.svgs
         )
     }
 }
@@ -87,7 +94,7 @@ pub fn run_scene(
         linear_on[r] = true;
     }
     for ra in &s.receivers {
-        if ra.shadow.is_empty() && !linear_on[ra.polygon] {
+        if ra.shadow.is_empty() && ra.area.is_empty() && !linear_on[ra.polygon] {
             continue;
         }
         let p = &scene.polygons[ra.polygon];
@@ -104,11 +111,13 @@ pub fn run_scene(
             .map_err(|e| RunError::Write(format!("{}: {e}", path.display())))?;
     }
     let linear_edges: usize = s.linear.iter().map(|l| l.edge_count()).sum();
+    let area_edges: usize = s.receivers.iter().map(|r| r.area.len()).sum();
     Ok(Summary {
         receivers: s.receivers.len(),
-        shadow_edges: s.edges.len() + linear_edges,
+        shadow_edges: s.edges.len() + linear_edges + area_edges,
         lights: s.lights.len(),
         linear_lights: s.linear.len(),
+        area_lights: s.area.len(),
         svgs,
     })
 }
@@ -190,6 +199,7 @@ pub fn run(src: Source<'_>, out: &Path, opts: &RunOptions) -> Result<Summary, Ru
             shadow_edges: s.shadow_edges,
             lights: s.lights,
             linear_lights: s.linear_lights,
+            area_lights: s.area_lights,
             svgs: s.svgs,
         });
     }

@@ -155,7 +155,17 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
             2.0,
         )
     });
-    for (a, b, stroke, w) in shadow.chain(boundary) {
+    // the area lights' edges green
+    let area = ra.area.iter().map(|a| {
+        let [p, q] = &a.edge.segment;
+        (
+            flat(&ra.lift(scene, p)),
+            flat(&ra.lift(scene, q)),
+            "#27ae60",
+            1.5,
+        )
+    });
+    for (a, b, stroke, w) in shadow.chain(area).chain(boundary) {
         let (x0, y0) = fit.map(a);
         let (x1, y1) = fit.map(b);
         let _ = writeln!(
@@ -203,6 +213,7 @@ fn legend(out: &mut String, scene: &Scene, ra: &ReceiverArrangement) {
         ("#8e44ad", "traced"),
         ("#2980b9", "planar"),
         ("#16a085", "contact"),
+        ("#27ae60", "area light"),
     ];
     let mut x = PAD;
     for (stroke, name) in kinds {
