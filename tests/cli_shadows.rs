@@ -139,7 +139,10 @@ fn linear_light_report_agrees_with_sympy() {
         let (code, stdout, stderr) =
             penumbra(&["shadows", &example(scene), "--out", out.to_str().unwrap()]);
         assert_eq!(code, 0, "{scene}: {stderr}");
-        assert!(stdout.contains("1 linear light"), "{stdout}");
+        assert!(
+            stdout.contains("0 point, 1 linear and 0 area light(s)"),
+            "{stdout}"
+        );
         let r = report(&out);
         let lights = r["lights"].as_array().unwrap();
         assert_eq!(lights.len(), 1);
