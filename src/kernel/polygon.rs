@@ -82,7 +82,7 @@ pub fn dominant_axis<R: RationalBackend>(n: &[R; 3]) -> usize {
 ///
 /// ```
 /// use penumbra::kernel::{newell_normal, Point3};
-/// use penumbra::num::Q;
+/// use penumbra::num::{RationalBackend, Q};
 /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
 /// let n = newell_normal(&[&p(0, 0, 5), &p(2, 0, 5), &p(2, 3, 5), &p(0, 3, 5)]);
 /// assert_eq!(n, [0, 0, 12].map(Q::from_i64_exact));
@@ -101,7 +101,7 @@ pub fn newell_normal<R: RationalBackend>(pts: &[&Point3<R>]) -> [R; 3] {
 ///
 /// ```
 /// use penumbra::kernel::{signed_area2, Point2};
-/// use penumbra::num::Q;
+/// use penumbra::num::{RationalBackend, Q};
 /// let p = |x, y| Point2::<Q>::from_i64(x, y);
 /// assert_eq!(signed_area2(&[p(0, 0), p(2, 0), p(0, 3)]), Q::from_i64_exact(6));
 /// assert_eq!(signed_area2(&[p(0, 0), p(0, 3), p(2, 0)]), Q::from_i64_exact(-6));
@@ -121,7 +121,7 @@ pub fn signed_area2<R: RationalBackend>(ring: &[Point2<R>]) -> R {
 ///
 /// ```
 /// use penumbra::kernel::{drop_axis, lift_to_plane, Point2};
-/// use penumbra::num::Q;
+/// use penumbra::num::{RationalBackend, Q};
 /// let n = [1, 1, 2].map(Q::from_i64_exact);
 /// let x = lift_to_plane(&Point2::from_i64(1, 1), 2, &n, &Q::from_i64_exact(4));
 /// assert_eq!(x, [1, 1, 1].map(Q::from_i64_exact));

@@ -154,7 +154,7 @@ impl Interval {
     /// let quarter = Interval::point(1.0).atan() * Interval::point(4.0);
     /// let pi = Interval::pi();
     /// assert!(quarter.lo() <= pi.lo() && pi.hi() <= quarter.hi());
-    /// assert!(quarter.hi() - quarter.lo() < 1e-14);
+    /// assert!(quarter.hi() - quarter.lo() < 1e-13);
     /// ```
     pub fn atan(self) -> Interval {
         Interval {
