@@ -384,6 +384,19 @@ fn area_lights_in_the_pipeline_and_the_report() {
             .sum::<usize>()
     );
     assert!(!entry.conic_events_computed);
+    // the paper's first two sets, and nothing else on this scene (one blocker parallel to
+    // the floor: no plane of it crosses the floor)
+    let sets = &entry.sets;
+    assert_eq!(
+        sets.vertices + sets.boundary + sets.interior + sets.contact + sets.light_plane,
+        entry.shadow_edges
+    );
+    assert!(sets.vertices > 0 && sets.boundary > 0, "{sets:?}");
+    assert_eq!(
+        (sets.interior, sets.contact, sets.light_plane),
+        (0, 0, 0),
+        "{sets:?}"
+    );
     let rec = &report.receivers[floor];
     assert_eq!(
         rec.shadow_edges

@@ -4,8 +4,8 @@
 
 use super::report::{edge_ref, edge_refs, exact_point, polygon_ref, vertex_ref, Tolerance};
 use super::schema::{
-    AreaDelimiterEntry, AreaEdgeEntry, AreaEventEntry, AreaLightEntry, EdgeShape, Endpoints,
-    FixedPointEntry, FixedSegmentEntry, ShadowEdgeEntry, VisibleEntry,
+    AreaDelimiterEntry, AreaEdgeEntry, AreaEventEntry, AreaLightEntry, AreaSetCounts, EdgeShape,
+    Endpoints, FixedPointEntry, FixedSegmentEntry, ShadowEdgeEntry, VisibleEntry,
 };
 use crate::num::to_ratio_string;
 use crate::scene::{Light, Scene};
@@ -29,8 +29,52 @@ pub(super) fn light_entry(scene: &Scene, a: &AreaShadows) -> AreaLightEntry {
         candidates: a.meshes.iter().map(|m| m.candidates).sum(),
         dropped_edges: a.meshes.iter().map(|m| m.dropped).sum(),
         shadow_edges: a.meshes.iter().map(|m| m.edges.len()).sum(),
+        sets: sets(a),
         conic_events_computed: a.meshes.iter().all(|m| m.conic_events_computed),
     }
+}
+
+/// The light's edges by set: each in the first of vertices, boundary, interior, contact, light
+/// plane that one of its events belongs to.
+fn sets(a: &AreaShadows) -> AreaSetCounts {
+    let mut c = AreaSetCounts {
+        vertices: 0,
+        boundary: 0,
+        interior: 0,
+        contact: 0,
+        light_plane: 0,
+    };
+    for e in a.meshes.iter().flat_map(|m| &m.edges) {
+        let has = |f: &dyn Fn(&AreaEvent) -> bool| e.events.iter().any(f);
+        if has(&|x| {
+            matches!(
+                x,
+                AreaEvent::PointEdge {
+                    point: FixedPoint::LightVertex(_),
+                    ..
+                }
+            )
+        }) {
+            c.vertices += 1;
+        } else if has(&|x| {
+            matches!(
+                x,
+                AreaEvent::VertexSegment {
+                    segment: FixedSegment::LightEdge(_),
+                    ..
+                }
+            )
+        }) {
+            c.boundary += 1;
+        } else if has(&|x| !matches!(x, AreaEvent::Contact { .. } | AreaEvent::LightPlane)) {
+            c.interior += 1;
+        } else if has(&|x| matches!(x, AreaEvent::Contact { .. })) {
+            c.contact += 1;
+        } else {
+            c.light_plane += 1;
+        }
+    }
+    c
 }
 
 fn segment(scene: &Scene, s: &FixedSegment) -> FixedSegmentEntry {

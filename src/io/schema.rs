@@ -243,6 +243,9 @@ pub struct AreaLightEntry {
     pub dropped_edges: usize,
     /// Its shadow edges kept, over all receivers.
     pub shadow_edges: usize,
+    /// Those edges by the paper's three sets (each edge in the first set one of its events
+    /// belongs to, in this order), and the edges of neither.
+    pub sets: AreaSetCounts,
     /// Whether EEE events (conic shadow edges) were computed: not yet, so where three
     /// occluder or light edges can align the mesh may miss edges.
     pub conic_events_computed: bool,
@@ -421,6 +424,23 @@ pub enum ShadowEdgeEntry {
     Contact(ContactEdge),
     /// `"source": "area"`: an area light's edge, with what generates it.
     Area(AreaEdgeEntry),
+}
+
+/// An area light's shadow edges by set (`docs/report.md`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AreaSetCounts {
+    /// Cast from a light vertex (VE with a light vertex: the point-light edges of the vertices).
+    pub vertices: usize,
+    /// Cast from a light edge (EV with a light edge: the linear-light edges of the boundary).
+    pub boundary: usize,
+    /// Critical curves inside the light (a scene vertex aligned with a scene edge, a section
+    /// or another fixed point of the light's plane).
+    pub interior: usize,
+    /// Scene edges lying on the receiver.
+    pub contact: usize,
+    /// The light's plane crossing the receiver.
+    pub light_plane: usize,
 }
 
 /// An area light's shadow edge.
