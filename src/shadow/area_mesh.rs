@@ -29,7 +29,8 @@
 //! the receiver's, in the part where the line from `x` through the generating point can meet
 //! the generating segment (a double wedge: an exact sign condition, affine along the line).
 
-use super::area_view::{visible_region, AreaDelimiter, AreaView};
+use super::area_view::{lerp2, visible_region, AreaDelimiter, AreaView};
+use super::linear::lerp_q;
 use crate::arrangement::Arrangement;
 use crate::kernel::{
     dominant_axis, drop_axis, lift_to_plane, newell_normal, point_in_polygon, vec3, Containment,
@@ -188,15 +189,6 @@ impl Chart {
     fn up(&self, p: &Point2<Q>) -> [Q; 3] {
         lift_to_plane(p, self.k, &self.n, &self.off)
     }
-}
-
-fn lerp3(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
-    [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
-}
-
-fn lerp2(a: &Point2<Q>, b: &Point2<Q>, t: &Q) -> Point2<Q> {
-    let (a, b) = (a.coords(), b.coords());
-    Point2::new([0, 1].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone())))
 }
 
 /// The line where the plane `m · x = c` meets the receiver's plane, as two chart points; `None`
@@ -386,7 +378,7 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
             }
             if gs[i].exact_sign() == gs[j].exact_sign().flip() && !gs[i].is_zero() {
                 let t = gs[i].clone() / (gs[i].clone() - gs[j].clone());
-                let c = lerp3(&pts[i], &pts[j], &t);
+                let c = lerp_q(&pts[i], &pts[j], &t);
                 fixed_pts.push((c.clone(), FixedPoint::Crossing(p.edges[i])));
                 cross.push(c);
             }
@@ -416,7 +408,7 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
         let (hp, hq) = (h_r(p), h_r(q));
         if hp.exact_sign() == hq.exact_sign().flip() && !hp.is_zero() {
             fixed_pts.push((
-                lerp3(p, q, &(hp.clone() / (hp - hq))),
+                lerp_q(p, q, &(hp.clone() / (hp - hq))),
                 FixedPoint::OnReceiverPlane(sa.clone()),
             ));
         }
@@ -633,5 +625,5 @@ fn segment_meet(s: &[[Q; 3]; 2], t: &[[Q; 3]; 2], n: &[Q; 3]) -> Option<[Q; 3]> 
     }
     // c + u (d − c) on the line a b
     let u = d1.clone() / (d1 - d2);
-    Some(lerp3(&t[0], &t[1], &u))
+    Some(lerp_q(&t[0], &t[1], &u))
 }

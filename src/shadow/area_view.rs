@@ -28,6 +28,7 @@
 //! Occluders are open, as for linear lights: a line of sight that only grazes a polygon's
 //! boundary is not blocked.
 
+use super::linear::lerp_q;
 use crate::arrangement::Arrangement;
 use crate::kernel::{
     dominant_axis, drop_axis, lift_to_plane, newell_normal, orient2d, point_in_polygon,
@@ -159,11 +160,8 @@ fn dedup_ring<P: PartialEq>(mut ring: Loop<P>) -> Loop<P> {
     ring
 }
 
-fn lerp3(a: &[Q; 3], b: &[Q; 3], t: &Q) -> [Q; 3] {
-    [0, 1, 2].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone()))
-}
-
-fn lerp2(a: &Point2<Q>, b: &Point2<Q>, t: &Q) -> Point2<Q> {
+/// `a + t (b − a)` in the plane.
+pub(super) fn lerp2(a: &Point2<Q>, b: &Point2<Q>, t: &Q) -> Point2<Q> {
     let (a, b) = (a.coords(), b.coords());
     Point2::new([0, 1].map(|k| a[k].clone() + t.clone() * (b[k].clone() - a[k].clone())))
 }
@@ -326,7 +324,7 @@ pub fn visible_region(
             ring = clip(
                 ring,
                 |y| vec3::dot(m, &vec3::sub(y, x)),
-                lerp3,
+                lerp_q,
                 &Source::Clip,
             );
             if ring.len() < 3 {
@@ -337,7 +335,7 @@ pub fn visible_region(
             ring = clip(
                 ring,
                 |y| vec3::dot(&n, y) - c.clone(),
-                lerp3,
+                lerp_q,
                 &Source::Plane(pid),
             );
         }
