@@ -6,7 +6,6 @@
 //!
 //! `cargo run --release --example area_light_profile -- [SCENES]` (default 8).
 
-use penumbra::arrangement::Location;
 use penumbra::kernel::{lift_to_plane, Point2, Point3};
 use penumbra::num::{RationalBackend, Q};
 use penumbra::scene::Scene;
@@ -27,9 +26,9 @@ fn main() {
     let (left, right) = (tetra([-3, -2, 1], [0, 2, 3]), tetra([0, -2, 1], [3, 2, 3]));
     let light = vec![p(-3, -3, 6), p(-3, 3, 6), p(3, 3, 6), p(3, -3, 6)];
     println!(
-        "| scene | faces | edges | candidates | dropped | seconds | points seeing otherwise |"
+        "| scene | faces | edges | EEE arcs kept | candidates | dropped | seconds | points seeing otherwise |"
     );
-    println!("|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---:|---:|---:|---:|---:|---:|---:|---:|");
     let (mut done, mut missing) = (0, 0);
     while done < want {
         let a = left.new_tree(&mut runner).unwrap().current();
@@ -54,52 +53,32 @@ fn main() {
         let t = Instant::now();
         let mesh = area_mesh(&scene, &light, 0);
         let secs = t.elapsed().as_secs_f64();
-        let (arr, r) = (&mesh.arrangement, &scene.polygons[0]);
+        let r = &scene.polygons[0];
         let (mut bad, mut n) = (0, 0);
-        let coord = |l: f64, h: f64, runner: &mut TestRunner| {
+        // random points of the floor, each checked against its face's label
+        let coord = |runner: &mut TestRunner| {
             let t = (0i64..=999_983).new_tree(runner).unwrap().current();
-            let (l, h) = (Q::from_f64_exact(l).unwrap(), Q::from_f64_exact(h).unwrap());
-            l.clone() + (h - l) * Q::from_ratio(t, 999_983)
+            Q::from_ratio(-20, 1) + Q::from_ratio(40 * t, 999_983)
         };
-        for f in &mesh.faces {
-            let sig = view_signature(&f.view);
-            let ring: Vec<[f64; 2]> = arr
-                .face_outer(f.face)
-                .unwrap()
-                .into_iter()
-                .map(|v| arr.point(v).approx())
-                .collect();
-            let (lo, hi) = ring
-                .iter()
-                .fold(([f64::MAX; 2], [f64::MIN; 2]), |(lo, hi), a| {
-                    (
-                        [lo[0].min(a[0]), lo[1].min(a[1])],
-                        [hi[0].max(a[0]), hi[1].max(a[1])],
-                    )
-                });
-            for _ in 0..20 {
-                let s = Point2::new([
-                    coord(lo[0], hi[0], &mut runner),
-                    coord(lo[1], hi[1], &mut runner),
-                ]);
-                if arr.locate(&s) != Location::Face(f.face) {
-                    continue;
-                }
-                let x = lift_to_plane(&s, mesh.axis, &r.normal, &r.offset);
-                n += 1;
-                if view_signature(&visible_region(&scene, 0, &x, &light)) != sig {
-                    bad += 1;
-                }
+        for _ in 0..20 * mesh.faces.len() {
+            let s = [coord(&mut runner), coord(&mut runner)];
+            let Some(f) = mesh.face_at(&s) else { continue };
+            let x = lift_to_plane(&Point2::new(s), mesh.axis, &r.normal, &r.offset);
+            n += 1;
+            if view_signature(&visible_region(&scene, 0, &x, &light)) != view_signature(&f.view) {
+                bad += 1;
             }
         }
         missing += usize::from(bad > 0);
         println!(
-            "| {done} | {} | {} | {} | {} | {secs:.2} | {bad} of {n} |",
+            "| {done} | {} | {} | {} of {} | {} | {} | {secs:.2} | {bad} of {n} |",
             mesh.faces.len(),
             mesh.edges.len(),
+            mesh.eee.kept,
+            mesh.eee.arcs,
             mesh.candidates,
             mesh.dropped
         );
     }
-    println!("\n{missing} of {done} meshes miss an edge (EEE events not computed)");
+    println!("\n{missing} of {done} meshes have a point seeing the light unlike its face");
 }

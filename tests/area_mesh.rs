@@ -2,11 +2,11 @@
 //! constancy — at random exact points of every face the combinatorial view of the light
 //! (`visible_region`, itself checked against ray casting in `area_view`) is the face's — and
 //! minimality — across every edge inside the receiver the views differ — on scenes whose
-//! occluder is one convex solid (no EEE events: the mesh's plane events are complete there),
-//! lattice and generic; and the paper's Fig. 20 by hand.
+//! occluder is one convex solid, lattice and generic, and on generic scenes of two solids,
+//! whose meshes need EEE events (conic arcs); and the paper's Fig. 20 by hand.
 #![cfg(feature = "proptest")]
 
-use penumbra::arrangement::Location;
+use crate::common::area::face_points;
 use penumbra::kernel::{lift_to_plane, Point2, Point3};
 use penumbra::num::{RationalBackend, Q};
 use penumbra::scene::Scene;
@@ -32,39 +32,11 @@ fn check_mesh(
     let arr = &mesh.arrangement;
     let r = &scene.polygons[mesh.receiver];
     let mut checked = 0;
-    let coord = |lo: f64, hi: f64, runner: &mut TestRunner| {
-        let t = (0i64..=1_000_003).new_tree(runner).unwrap().current();
-        let lo = Q::from_f64_exact(lo).unwrap();
-        let hi = Q::from_f64_exact(hi).unwrap();
-        lo.clone() + (hi - lo) * Q::from_ratio(t, 1_000_003)
-    };
     for f in &mesh.faces {
         let sig = view_signature(&f.view);
-        let ring: Vec<Point2<Q>> = arr
-            .face_outer(f.face)
-            .unwrap()
-            .into_iter()
-            .map(|v| arr.point(v).clone())
-            .collect();
-        let bound = |k: usize, pick: fn(f64, f64) -> f64| {
-            ring.iter()
-                .map(|p| p.approx()[k])
-                .fold(ring[0].approx()[k], pick)
-        };
-        let (lo, hi) = (
-            [bound(0, f64::min), bound(1, f64::min)],
-            [bound(0, f64::max), bound(1, f64::max)],
-        );
-        let mut got = 0;
-        for _ in 0..per_face * 20 {
-            if got == per_face {
-                break;
-            }
-            let s = Point2::new([coord(lo[0], hi[0], runner), coord(lo[1], hi[1], runner)]);
-            if arr.locate(&s) != Location::Face(f.face) {
-                continue;
-            }
-            let x = lift_to_plane(&s, mesh.axis, &r.normal, &r.offset);
+        let draw = || Q::from_ratio((0i64..=1_000_003).new_tree(runner).unwrap().current(), 1_000_003);
+        for s in face_points(arr, f.face, per_face, draw) {
+            let x = lift_to_plane(&Point2::new(s), mesh.axis, &r.normal, &r.offset);
             let v = visible_region(scene, mesh.receiver, &x, light);
             assert_eq!(
                 view_signature(&v),
@@ -76,7 +48,6 @@ fn check_mesh(
                 x.clone().map(|c| c.to_f64()),
                 v.fraction
             );
-            got += 1;
             checked += 1;
         }
     }
@@ -86,6 +57,8 @@ fn check_mesh(
         .iter()
         .map(|f| (f.face, view_signature(&f.view)))
         .collect();
+    assert_eq!(mesh.eee.partly_kept, 0, "{what}: an arc kept along a part only");
+    assert!(mesh.conic_events_computed, "{what}: {:?}", mesh.eee);
     for e in 0..arr.num_edges() {
         let (f, g) = arr.edge_faces(e);
         if let (Some(a), Some(b)) = (sig_of.get(&f), sig_of.get(&g)) {
@@ -135,7 +108,7 @@ fn fig20_triangle_over_a_rectangle() {
             .count()
             >= 8
     );
-    let arr = &mesh.arrangement;
+    let arr = mesh.arrangement.segments().expect("no EEE arcs here");
     let on_boundary = |v: usize| {
         let c = arr.point(v).approx();
         c[0].abs() == 30.0 || c[1].abs() == 30.0
@@ -293,6 +266,54 @@ fn generic_convex_occluder_meshes_are_constant_and_minimal() {
     assert!(checked > 40, "{checked}");
 }
 
+/// Two generic tetrahedra side by side under a square light: three edges, of both solids or
+/// with a light edge, can be seen through one point (EEE events), and the mesh's conic arcs
+/// are what keep it constant — at random points of every face the view is the face's, across
+/// every edge the views differ. Before the arcs, 1 of these 4 scenes (the 4th) had points
+/// seeing the light unlike their face (`docs/bench/area-light.md`).
+#[test]
+fn generic_two_solids_meshes_with_eee_arcs_are_constant_and_minimal() {
+    let mut runner = TestRunner::deterministic();
+    let pt = |lo: [i64; 3], hi: [i64; 3]| penumbra::generators::generic_point(lo, hi);
+    let tetra = |lo: [i64; 3], hi: [i64; 3]| (pt(lo, hi), pt(lo, hi), pt(lo, hi), pt(lo, hi));
+    let (left, right) = (tetra([-3, -2, 1], [0, 2, 3]), tetra([0, -2, 1], [3, 2, 3]));
+    let light = vec![p(-3, -3, 6), p(-3, 3, 6), p(3, 3, 6), p(3, -3, 6)];
+    let (mut done, mut checked, mut arcs) = (0, 0, 0);
+    while done < 4 {
+        let a = left.new_tree(&mut runner).unwrap().current();
+        let b = right.new_tree(&mut runner).unwrap().current();
+        let (Some(a), Some(b)) = (
+            penumbra::generators::tetrahedron(&[a.0, a.1, a.2, a.3]),
+            penumbra::generators::tetrahedron(&[b.0, b.1, b.2, b.3]),
+        ) else {
+            continue;
+        };
+        let mut sb = Scene::builder();
+        sb.add_lamina(vec![
+            p(-20, -20, 0),
+            p(20, -20, 0),
+            p(20, 20, 0),
+            p(-20, 20, 0),
+        ]);
+        sb.add_polyhedron(a.0, a.1);
+        sb.add_polyhedron(b.0, b.1);
+        let Ok(scene) = sb.build() else { continue };
+        let mesh = area_mesh(&scene, &light, 0);
+        arcs += mesh.eee.kept;
+        checked += check_mesh(
+            &scene,
+            &light,
+            &mesh,
+            &mut runner,
+            2,
+            &format!("two solids, case {done}"),
+        );
+        done += 1;
+    }
+    assert!(arcs > 0, "some scene keeps a conic arc");
+    assert!(checked > 200, "{checked}");
+}
+
 /// Through the pipeline and the report: a floor, the Fig. 20 blocker, a triangular area light
 /// and a point light. The floor's one arrangement holds both lights' edges; every face's area
 /// entry is the view at its sample point, the same at random points of the face
@@ -326,39 +347,15 @@ fn area_lights_in_the_pipeline_and_the_report() {
     assert_eq!(ra.area.len(), alone.edges.len());
     // constancy of the area light's view on the one arrangement's faces
     let mut runner = TestRunner::deterministic();
-    let arr = ra.arrangement.segments().expect("rational segments only");
+    let arr = &ra.arrangement;
     let mut checked = 0;
     for k in 0..ra.faces.len() {
         let x = ra.sample_point(&scene, k);
         let here = view_signature(&visible_region(&scene, floor, &x, &light));
         let f = ra.faces[k].face;
-        let ring: Vec<Point2<Q>> = arr
-            .face_outer(f)
-            .unwrap()
-            .into_iter()
-            .map(|v| arr.point(v).clone())
-            .collect();
-        let (lo, hi) = ring
-            .iter()
-            .fold(([f64::MAX; 2], [f64::MIN; 2]), |(lo, hi), p| {
-                let a = p.approx();
-                (
-                    [lo[0].min(a[0]), lo[1].min(a[1])],
-                    [hi[0].max(a[0]), hi[1].max(a[1])],
-                )
-            });
-        for _ in 0..40 {
-            let c = |l: f64, h: f64, runner: &mut TestRunner| {
-                let t = (0i64..=999_983).new_tree(runner).unwrap().current();
-                Q::from_f64_exact(l).unwrap()
-                    + (Q::from_f64_exact(h).unwrap() - Q::from_f64_exact(l).unwrap())
-                        * Q::from_ratio(t, 999_983)
-            };
-            let s2 = Point2::new([c(lo[0], hi[0], &mut runner), c(lo[1], hi[1], &mut runner)]);
-            if arr.locate(&s2) != Location::Face(f) {
-                continue;
-            }
-            let y = ra.lift(&scene, &s2);
+        let draw = || Q::from_ratio((0i64..=999_983).new_tree(&mut runner).unwrap().current(), 999_983);
+        for s2 in face_points(arr, f, 40, draw) {
+            let y = ra.lift(&scene, &Point2::new(s2));
             assert_eq!(
                 view_signature(&visible_region(&scene, floor, &y, &light)),
                 here,
@@ -383,7 +380,7 @@ fn area_lights_in_the_pipeline_and_the_report() {
             .map(|m| m.edges.len())
             .sum::<usize>()
     );
-    assert!(!entry.conic_events_computed);
+    assert!(entry.conic_events_computed);
     // the paper's first two sets, and nothing else on this scene (one blocker parallel to
     // the floor: no plane of it crosses the floor)
     let sets = &entry.sets;

@@ -10,11 +10,12 @@
 #![cfg(feature = "proptest")]
 
 use crate::common;
+use common::area::in_region;
 
 use penumbra::kernel::{newell_normal, point_in_polygon_3d, vec3, Containment, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::Scene;
-use penumbra::shadow::{visible_region, AreaDelimiter, AreaView};
+use penumbra::shadow::{visible_region, AreaDelimiter};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::TestRunner;
@@ -25,31 +26,6 @@ fn q(v: i64) -> Q {
 
 fn p(x: i64, y: i64, z: i64) -> Point3<Q> {
     Point3::from_i64(x, y, z)
-}
-
-/// Whether `l` (a point of the light's plane) lies in the region: `None` on a ring.
-fn in_region(view: &AreaView, l: &[Q; 3], normal: &[Q; 3]) -> Option<bool> {
-    let mut inside = false;
-    for poly in &view.polygons {
-        let test = |pts: &[[Q; 3]]| {
-            let ps: Vec<Point3<Q>> = pts.iter().map(|c| Point3::new(c.clone())).collect();
-            let refs: Vec<&Point3<Q>> = ps.iter().collect();
-            point_in_polygon_3d(l, &refs, normal)
-        };
-        let mut here = match test(&poly.outer.points) {
-            Containment::Boundary => return None,
-            c => c == Containment::Inside,
-        };
-        for h in &poly.holes {
-            match test(&h.points) {
-                Containment::Boundary => return None,
-                Containment::Inside => here = false,
-                Containment::Outside => {}
-            }
-        }
-        inside |= here;
-    }
-    Some(inside)
 }
 
 /// Checks the view from `x` on receiver `r` of `light` at `samples` interior light points

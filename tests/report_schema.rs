@@ -79,6 +79,7 @@ fn variants(r: &Report) -> BTreeSet<&'static str> {
                             AreaEventEntry::PointEdge { .. } => "area event ve",
                             AreaEventEntry::VertexSegment { .. } => "area event ev",
                             AreaEventEntry::VertexEdge { .. } => "area event vertex-edge",
+                            AreaEventEntry::Lines(_) => "area event lines",
                             AreaEventEntry::Contact(_) => "area event contact",
                             AreaEventEntry::LightPlane => "area event light plane",
                         });

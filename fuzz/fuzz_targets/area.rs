@@ -9,11 +9,17 @@
 //! on a ring of the region) inside the region exactly when the test suite's ray-casting oracle
 //! (`tests/common/raycast.rs`) finds the segment unblocked and the light point in front of
 //! the receiver and the point in front of the light; and the receiver's mesh builds, its faces'
-//! sample points inside the receiver, every kept edge between different views.
+//! sample points inside the receiver, every kept edge between different views, the point's
+//! face seeing the light as the point does.
 #![no_main]
 
 #[path = "../../tests/common/raycast.rs"]
 mod raycast;
+
+// only its `in_region`
+#[allow(dead_code)]
+#[path = "../../tests/common/area.rs"]
+mod area;
 
 #[path = "../common/bytes.rs"]
 mod bytes;
@@ -26,38 +32,15 @@ mod lattice;
 #[path = "../common/linear_scene.rs"]
 mod linear_scene;
 
+use area::in_region;
 use bytes::Bytes;
 use libfuzzer_sys::fuzz_target;
-use penumbra::kernel::{newell_normal, point_in_polygon_3d, vec3, Containment, Point3};
+use penumbra::kernel::{drop_axis, newell_normal, point_in_polygon_3d, vec3, Containment, Point3};
 use penumbra::num::{ExactRing, RationalBackend, Q};
 use penumbra::scene::{Light, Scene};
-use penumbra::shadow::{area_mesh, view_signature, visible_region, AreaView};
+use penumbra::shadow::{area_mesh, view_signature, visible_region};
 
 use linear_scene::half;
-
-fn in_region(view: &AreaView, l: &[Q; 3], n: &[Q; 3]) -> Option<bool> {
-    let mut inside = false;
-    for poly in &view.polygons {
-        let test = |pts: &[[Q; 3]]| {
-            let ps: Vec<Point3<Q>> = pts.iter().map(|c| Point3::new(c.clone())).collect();
-            let refs: Vec<&Point3<Q>> = ps.iter().collect();
-            point_in_polygon_3d(l, &refs, n)
-        };
-        let mut here = match test(&poly.outer.points) {
-            Containment::Boundary => return None,
-            c => c == Containment::Inside,
-        };
-        for h in &poly.holes {
-            match test(&h.points) {
-                Containment::Boundary => return None,
-                Containment::Inside => here = false,
-                Containment::Outside => {}
-            }
-        }
-        inside |= here;
-    }
-    Some(inside)
-}
 
 fuzz_target!(|data: &[u8]| {
     let mut b = Bytes(data, 0);
@@ -125,6 +108,10 @@ fuzz_target!(|data: &[u8]| {
     let mesh = area_mesh(&scene, &light, r);
     for f in &mesh.faces {
         assert_eq!(point_in_polygon_3d(&f.sample_point, &pts, &poly.normal), Containment::Inside);
+    }
+    // the point's face sees the light as the point does (unless the point is on an edge)
+    if let Some(f) = mesh.face_at(drop_axis(&x, mesh.axis).coords()) {
+        assert_eq!(view_signature(&f.view), view_signature(&view), "the point's face");
     }
     let sig: std::collections::HashMap<usize, _> =
         mesh.faces.iter().map(|f| (f.face, view_signature(&f.view))).collect();

@@ -7,7 +7,7 @@
 
 use super::{Arrangement, CurveFaces, CurveLocation, FaceError, Location, ParamCurve};
 use crate::kernel::Point2;
-use crate::num::{ExactRing, RationalBackend, Q};
+use crate::num::{ExactRing, RationalBackend, Ring, Surd, Q};
 use std::collections::{BTreeMap, HashMap};
 
 /// One input of a [`UnifiedArrangement`].
@@ -235,6 +235,31 @@ impl UnifiedArrangement {
                 .iter()
                 .map(|&c| inputs[c])
                 .collect(),
+        }
+    }
+
+    /// The two ends of edge `e` as exact points, in the order of the edge's parameter, when
+    /// both lie in quadratic fields: always on a segment (its meets with segments and conic
+    /// arcs are roots of quadratics), not always on an arc (two conics meet at roots of a
+    /// quartic).
+    pub fn edge_ends(&self, e: usize) -> Option<[[Surd<Q>; 2]; 2]> {
+        match self {
+            UnifiedArrangement::Segments(a) => {
+                let (u, v) = a.edge_endpoints(e);
+                let s = |p: &Point2<Q>| p.coords().clone().map(Surd::rational);
+                Some([s(a.point(u)), s(a.point(v))])
+            }
+            UnifiedArrangement::Curves { faces, .. } => {
+                let arr = faces.arrangement();
+                let (c, lo, hi) = &arr.edges[e].span;
+                let curve = &arr.curves[*c];
+                let at = |t: &crate::num::Algebraic<Q>| -> Option<[Surd<Q>; 2]> {
+                    let [x, y, w] = curve.at_surd(&t.to_surd()?);
+                    let wi = w.inv()?;
+                    Some([x * wi.clone(), y * wi])
+                };
+                Some([at(lo)?, at(hi)?])
+            }
         }
     }
 

@@ -4,14 +4,16 @@
 
 use super::report::{edge_ref, edge_refs, exact_point, polygon_ref, vertex_ref, Tolerance};
 use super::schema::{
-    AreaDelimiterEntry, AreaEdgeEntry, AreaEventEntry, AreaLightEntry, AreaSetCounts, EdgeShape,
-    Endpoints, FixedPointEntry, FixedSegmentEntry, ShadowEdgeEntry, VisibleEntry,
+    AreaDelimiterEntry, AreaEdgeEntry, AreaEventEntry, AreaLightEntry, AreaLineEntry, AreaSetCounts,
+    EdgeShape, EeeEntry, FixedPointEntry, FixedSegmentEntry, ShadowEdgeEntry, VisibleEntry,
 };
-use crate::num::to_ratio_string;
+use super::report_linear::surd_endpoints;
+use crate::arrangement::Piece;
+use crate::num::{to_ratio_string, Ring, Surd, Q};
 use crate::scene::{Light, Scene};
 use crate::shadow::{
-    AreaDelimiter, AreaEdgeRef, AreaEvent, AreaShadows, AreaView, FixedPoint, FixedSegment,
-    ReceiverArrangement,
+    AreaDelimiter, AreaEdgeRef, AreaEvent, AreaLine, AreaShadows, AreaView, FixedPoint,
+    FixedSegment, ReceiverArrangement,
 };
 
 /// An area light's entry in `lights`.
@@ -30,6 +32,22 @@ pub(super) fn light_entry(scene: &Scene, a: &AreaShadows) -> AreaLightEntry {
         dropped_edges: a.meshes.iter().map(|m| m.dropped).sum(),
         shadow_edges: a.meshes.iter().map(|m| m.edges.len()).sum(),
         sets: sets(a),
+        eee: a.meshes.iter().fold(
+            EeeEntry {
+                triples: 0,
+                arcs: 0,
+                kept: 0,
+                partly_kept: 0,
+                failures: 0,
+            },
+            |acc, m| EeeEntry {
+                triples: acc.triples + m.eee.triples,
+                arcs: acc.arcs + m.eee.arcs,
+                kept: acc.kept + m.eee.kept,
+                partly_kept: acc.partly_kept + m.eee.partly_kept,
+                failures: acc.failures + m.eee.failures,
+            },
+        ),
         conic_events_computed: a.meshes.iter().all(|m| m.conic_events_computed),
     }
 }
@@ -63,7 +81,9 @@ fn sets(a: &AreaShadows) -> AreaSetCounts {
                     segment: FixedSegment::LightEdge(_),
                     ..
                 }
-            )
+            ) || matches!(x, AreaEvent::Lines { lines } if lines.iter().any(|l| {
+                matches!(l, AreaLine::Segment(FixedSegment::LightEdge(_)))
+            }))
         }) {
             c.boundary += 1;
         } else if has(&|x| !matches!(x, AreaEvent::Contact { .. } | AreaEvent::LightPlane)) {
@@ -111,6 +131,10 @@ fn event(scene: &Scene, e: &AreaEvent) -> AreaEventEntry {
             vertex: vertex_ref(scene, *vertex),
             edge: edge_ref(scene, *edge),
         },
+        AreaEvent::Lines { lines } => AreaEventEntry::Lines(lines.clone().map(|l| match l {
+            AreaLine::Segment(s) => AreaLineEntry::Segment(segment(scene, &s)),
+            AreaLine::Edge(e) => AreaLineEntry::Edge(edge_ref(scene, e)),
+        })),
         AreaEvent::Contact { edge } => AreaEventEntry::Contact(edge_ref(scene, *edge)),
         AreaEvent::LightPlane => AreaEventEntry::LightPlane,
     }
@@ -125,19 +149,44 @@ pub(super) fn edges(
     ra.area
         .iter()
         .map(|AreaEdgeRef { light, edge }| {
-            let [a, b] = &edge.segment;
-            let (a, b) = (ra.lift(scene, a), ra.lift(scene, b));
+            let (kind, ends) = match &edge.piece {
+                Piece::Segment(s) => (
+                    EdgeShape::Segment,
+                    s.clone().map(|p| p.coords().clone().map(Surd::rational)),
+                ),
+                Piece::Curve(c) => (
+                    if c.is_conic() {
+                        EdgeShape::Conic
+                    } else {
+                        EdgeShape::Segment
+                    },
+                    c.ends(),
+                ),
+            };
+            let lift = |p: &[Surd<Q>; 2]| lift_surd(scene, ra, p);
             ShadowEdgeEntry::Area(AreaEdgeEntry {
-                kind: EdgeShape::Segment,
+                kind,
                 light: *light,
                 events: edge.events.iter().map(|e| event(scene, e)).collect(),
-                endpoints: Endpoints {
-                    exact: [exact_point(&a), exact_point(&b)],
-                    f64: [tol.point(&a), tol.point(&b)],
-                },
+                endpoints: surd_endpoints(&[lift(&ends[0]), lift(&ends[1])], tol),
             })
         })
         .collect()
+}
+
+/// A point of the receiver's chart with surd coordinates, on the receiver's plane.
+fn lift_surd(scene: &Scene, ra: &ReceiverArrangement, p: &[Surd<Q>; 2]) -> [Surd<Q>; 3] {
+    let r = &scene.polygons[ra.polygon];
+    let k = ra.axis;
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let q = |v: &Q| Surd::rational(v.clone());
+    // n_k x_k = off − n_i x_i − n_j x_j
+    let rest = q(&r.offset) - q(&r.normal[i]) * p[0].clone() - q(&r.normal[j]) * p[1].clone();
+    let mut out = [q(&Q::zero()), q(&Q::zero()), q(&Q::zero())];
+    out[k] = rest * q(&(Q::one() / r.normal[k].clone()));
+    out[i] = p[0].clone();
+    out[j] = p[1].clone();
+    out
 }
 
 fn delimiter(scene: &Scene, d: &AreaDelimiter) -> AreaDelimiterEntry {

@@ -91,7 +91,7 @@ fn generator_entry(scene: &Scene, g: &TraceGenerator) -> MapVertex {
     }
 }
 
-fn surd_endpoints(e: &[[Surd<Q>; 3]; 2], tol: &mut Tolerance) -> Endpoints {
+pub(super) fn surd_endpoints(e: &[[Surd<Q>; 3]; 2], tol: &mut Tolerance) -> Endpoints {
     Endpoints {
         exact: [exact_surd_point(&e[0]), exact_surd_point(&e[1])],
         f64: [tol.surd_point(&e[0]), tol.surd_point(&e[1])],

@@ -48,12 +48,13 @@ pub type ExactPoint = [Exact; 3];
 /// A point rounded to doubles.
 pub type F64Point = [f64; 3];
 
-/// The version of the report's layout (`docs/report.md`): 4 since area lights (their light
+/// The version of the report's layout (`docs/report.md`): 5 since area lights' EEE events
+/// (`"lines"` events, conic area edges, the light entry's `eee`); 4 since area lights (their light
 /// entries, shadow edges with `"source": "area"`, and faces' `"kind": "area"` entries); 3 since
 /// every face's entry for a light carries its `irradiance`; 2 when one arrangement per receiver came to hold every
 /// light's edges and every face to list every light (1: separate `linear_arrangement` and
 /// `linear_faces`, without this field).
-pub const SCHEMA_VERSION: u32 = 4;
+pub const SCHEMA_VERSION: u32 = 5;
 
 /// Why a report could not be read.
 #[derive(Debug)]
@@ -246,9 +247,28 @@ pub struct AreaLightEntry {
     /// Those edges by the paper's three sets (each edge in the first set one of its events
     /// belongs to, in this order), and the edges of neither.
     pub sets: AreaSetCounts,
-    /// Whether EEE events (conic shadow edges) were computed: not yet, so where three
-    /// occluder or light edges can align the mesh may miss edges.
+    /// The EEE events (three lines seen through one point: conic shadow edges), summed over
+    /// the receivers.
+    pub eee: EeeEntry,
+    /// Whether every EEE event was computed (`false` only when an arc could not be made an
+    /// exact curve or a curve arrangement failed: then the mesh may miss conic edges).
     pub conic_events_computed: bool,
+}
+
+/// What an area light's meshes did about EEE events (`shadow::EeeCounts`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EeeEntry {
+    /// Triples of pairwise skew lines (at most one fixed in the light's plane) examined.
+    pub triples: usize,
+    /// Candidate arcs inserted.
+    pub arcs: usize,
+    /// Arcs kept as shadow edges.
+    pub kept: usize,
+    /// Kept arcs with the same view on both sides along part of them.
+    pub partly_kept: usize,
+    /// Arcs that could not be made exact curves, and failed curve arrangements.
+    pub failures: usize,
 }
 
 /// A point light: its position and its visibility map's sizes.
@@ -482,10 +502,22 @@ pub enum AreaEventEntry {
         /// The edge.
         edge: EdgeRef,
     },
+    /// Three lines seen through one point (EEE), sorted.
+    Lines([AreaLineEntry; 3]),
     /// A scene edge lying on the receiver.
     Contact(EdgeRef),
     /// The light's plane crossing the receiver.
     LightPlane,
+}
+
+/// One line of an EEE event (`shadow::AreaLine`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum AreaLineEntry {
+    /// A light edge or a polygon's section in the light's plane.
+    Segment(FixedSegmentEntry),
+    /// A scene edge.
+    Edge(EdgeRef),
 }
 
 /// A fixed point of an area light's plane (`shadow::FixedPoint`).

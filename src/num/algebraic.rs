@@ -143,6 +143,51 @@ impl<R: RationalBackend> Algebraic<R> {
         }
     }
 
+    /// The number as a surd `a + b√d` when its defining polynomial has degree at most 2
+    /// (every rational, and every root of a rational quadratic); `None` for higher degrees.
+    ///
+    /// ```
+    /// use penumbra::num::{cmp_surds, Algebraic, Poly, RationalBackend, Surd, Q};
+    /// use std::cmp::Ordering;
+    /// let q = |v| Q::from_i64_exact(v);
+    /// // the roots of x² - 2x - 1 are 1 ∓ √2
+    /// let r = Algebraic::real_roots(&Poly::new(vec![q(-1), q(-2), q(1)]));
+    /// let (lo, hi) = (r[0].to_surd().unwrap(), r[1].to_surd().unwrap());
+    /// assert_eq!(cmp_surds(&lo, &Surd::new(q(1), q(-1), q(2))), Ordering::Equal);
+    /// assert_eq!(cmp_surds(&hi, &Surd::new(q(1), q(1), q(2))), Ordering::Equal);
+    /// // a root of x³ - 2 is not a surd of one square root
+    /// let c = Algebraic::real_roots(&Poly::new(vec![q(-2), q(0), q(0), q(1)]));
+    /// assert_eq!(c[0].to_surd(), None);
+    /// ```
+    pub fn to_surd(&self) -> Option<Surd<R>> {
+        let (poly, lo, hi) = match self {
+            Algebraic::Rational(r) => return Some(Surd::rational(r.clone())),
+            Algebraic::Root { poly, lo, hi } => (poly, lo, hi),
+        };
+        let c = poly.coeffs();
+        match c.len() {
+            2 => Some(Surd::rational(-c[0].clone() / c[1].clone())),
+            3 => {
+                // c₂x² + c₁x + c₀: (−c₁ ± √Δ) / 2c₂, the one in (lo, hi)
+                let disc = c[1].clone() * c[1].clone()
+                    - R::from_i64_exact(4) * c[0].clone() * c[2].clone();
+                if disc.exact_sign() == Sign::Negative {
+                    return None;
+                }
+                let two_a = R::from_i64_exact(2) * c[2].clone();
+                let base = -c[1].clone() / two_a.clone();
+                let unit = R::one() / two_a;
+                [unit.clone(), -unit].into_iter().find_map(|b| {
+                    let r = Surd::new(base.clone(), b, disc.clone());
+                    let above = (r.clone() - Surd::rational(lo.clone())).exact_sign();
+                    let below = (r.clone() - Surd::rational(hi.clone())).exact_sign();
+                    (above == Sign::Positive && below == Sign::Negative).then_some(r)
+                })
+            }
+            _ => None,
+        }
+    }
+
     /// Rational bounds `lo <= self <= hi` (equal for a rational).
     pub fn bounds(&self) -> (R, R) {
         match self {

@@ -1,5 +1,6 @@
 //! SVG output.
 
+use crate::arrangement::Piece;
 use crate::kernel::{drop_axis, Point2};
 use crate::num::{cmp_surds, Surd};
 use crate::num::{RationalBackend, Q};
@@ -155,17 +156,7 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
             2.0,
         )
     });
-    // the area lights' edges green
-    let area = ra.area.iter().map(|a| {
-        let [p, q] = &a.edge.segment;
-        (
-            flat(&ra.lift(scene, p)),
-            flat(&ra.lift(scene, q)),
-            "#27ae60",
-            1.5,
-        )
-    });
-    for (a, b, stroke, w) in shadow.chain(area).chain(boundary) {
+    for (a, b, stroke, w) in shadow.chain(boundary) {
         let (x0, y0) = fit.map(a);
         let (x1, y1) = fit.map(b);
         let _ = writeln!(
@@ -174,6 +165,7 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
         );
     }
     linear_overlay(&mut out, scene, s, ra, &fit);
+    area_overlay(&mut out, ra, &fit);
     legend(&mut out, scene, ra);
     out.push_str("</svg>\n");
     out
@@ -237,6 +229,44 @@ const ARC_SAMPLES: usize = 48;
 /// are not in the arrangement yet): endpoint and touch edges orange, traced segments and conic
 /// arcs purple, planar critical edges blue. Conic arcs follow their curve: every drawn point is
 /// the exact trace at a rational parameter inside the edge's interval, rounded for display.
+/// The area lights' edges, green: segments, and conic arcs through points sampled along their
+/// parameter (the chart is the drawing's plane).
+fn area_overlay(out: &mut String, ra: &ReceiverArrangement, fit: &Fit) {
+    for a in &ra.area {
+        let pts: Vec<[f64; 2]> = match &a.edge.piece {
+            Piece::Segment([p, q]) => vec![approx(p), approx(q)],
+            Piece::Curve(c) => {
+                let ends = c.ends().map(|p| p.map(|x| x.to_f64()));
+                let [lo, hi] = c.interval().map(|t| t.to_f64());
+                let mut pts = vec![ends[0]];
+                if c.is_conic() {
+                    for n in 1..ARC_SAMPLES {
+                        let t = lo + (hi - lo) * n as f64 / ARC_SAMPLES as f64;
+                        if let Some(p) = Q::from_f64_exact(t).and_then(|q| c.point_at(&q)) {
+                            pts.push(p.map(|x| RationalBackend::to_f64(&x)));
+                        }
+                    }
+                }
+                pts.push(ends[1]);
+                pts
+            }
+        };
+        let d: Vec<String> = pts
+            .iter()
+            .map(|p| {
+                let (x, y) = fit.map(*p);
+                format!("{x:.3},{y:.3}")
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"#27ae60\" stroke-width=\"1.5\"><title>light {}</title></polyline>",
+            d.join(" "),
+            a.light
+        );
+    }
+}
+
 fn linear_overlay(
     out: &mut String,
     scene: &Scene,

@@ -31,12 +31,13 @@
 
 use super::area_view::{lerp2, visible_region, AreaDelimiter, AreaView};
 use super::linear::lerp_q;
-use crate::arrangement::Arrangement;
+use super::area_eee::{eee_candidates, GenLine, LightChart};
+use crate::arrangement::{CurveLocation, FaceError, ParamCurve, Piece, UnifiedArrangement};
 use crate::kernel::{
     dominant_axis, drop_axis, lift_to_plane, newell_normal, point_in_polygon, vec3, Containment,
     Point2, Point3,
 };
-use crate::num::{ExactRing, RationalBackend, Ring, Sign, Q};
+use crate::num::{cmp_surds, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 
 /// The combinatorial view of an area light: each visible polygon's rings as cyclic sequences
@@ -99,6 +100,16 @@ pub enum FixedSegment {
     },
 }
 
+/// One of the three lines of an EEE event: a fixed segment of the light's plane or an
+/// occluder edge.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum AreaLine {
+    /// A light edge or a polygon's section.
+    Segment(FixedSegment),
+    /// A scene edge.
+    Edge(EdgeId),
+}
+
 /// What generates an area light's shadow edge (module docs).
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum AreaEvent {
@@ -124,6 +135,13 @@ pub enum AreaEvent {
         /// The edge.
         edge: EdgeId,
     },
+    /// Three lines seen through one point (EEE): `x` on the ruled quadric of the lines
+    /// meeting them (a conic arc of the receiver); or, for two edges crossing, on the plane
+    /// of the crossing and the third line. Sorted.
+    Lines {
+        /// The lines.
+        lines: [AreaLine; 3],
+    },
     /// A scene edge lying on the receiver.
     Contact {
         /// The edge.
@@ -133,12 +151,13 @@ pub enum AreaEvent {
     LightPlane,
 }
 
-/// A shadow edge of an area light on a receiver: a segment of its chart and what generates it
+/// A shadow edge of an area light on a receiver: a piece of its chart and what generates it
 /// (every event whose candidate covers it).
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct AreaEdge {
-    /// The segment, in the receiver's chart.
-    pub segment: [Point2<Q>; 2],
+    /// The edge in the receiver's chart: a segment (rational ends, or ends in `Q(√D)` where
+    /// it meets a conic arc) or an arc of a conic (an EEE event).
+    pub piece: Piece,
     /// Its generators, sorted.
     pub events: Vec<AreaEvent>,
 }
@@ -163,7 +182,7 @@ pub struct AreaMesh {
     pub axis: usize,
     /// The arrangement, in that chart, of the receiver's boundary (its pieces `0..n`, `n`
     /// the polygon's vertex count) and the shadow edges (piece `n + i` is `edges[i]`).
-    pub arrangement: Arrangement,
+    pub arrangement: UnifiedArrangement,
     /// The shadow edges: the candidates' arrangement edges with different views on their two
     /// sides.
     pub edges: Vec<AreaEdge>,
@@ -173,16 +192,48 @@ pub struct AreaMesh {
     pub candidates: usize,
     /// Edges of the candidates' arrangement dropped (the same view on both sides).
     pub dropped: usize,
-    /// Whether the EEE events (conic arcs) were computed: not yet.
+    /// The EEE events: what was examined and kept.
+    pub eee: EeeCounts,
+    /// Whether every EEE event was computed: `false` only when an arc could not be made an
+    /// exact curve or the curve arrangement failed an invariant ([`EeeCounts::failures`];
+    /// the plane events are complete all the same).
     pub conic_events_computed: bool,
 }
 
-/// The receiver's plane and chart.
-struct Chart {
-    n: [Q; 3],
-    off: Q,
-    k: usize,
-    ring: Vec<Point2<Q>>,
+impl AreaMesh {
+    /// The face holding the point `p` of the receiver's chart (coordinate [`AreaMesh::axis`]
+    /// dropped); `None` on an edge or a vertex, or outside the receiver.
+    pub fn face_at(&self, p: &[Q; 2]) -> Option<&AreaFace> {
+        match self.arrangement.locate(p) {
+            CurveLocation::Face(f) => self.faces.iter().find(|a| a.face == f),
+            _ => None,
+        }
+    }
+}
+
+/// What an [`AreaMesh`] did about EEE events.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct EeeCounts {
+    /// Triples of pairwise skew lines examined.
+    pub triples: usize,
+    /// Candidate arcs inserted (each between consecutive cuts, [`AreaEvent::Lines`]).
+    pub arcs: usize,
+    /// Arcs kept as shadow edges.
+    pub kept: usize,
+    /// Kept arcs along which the views differ on part of the arc only (kept whole: a face
+    /// of the mesh may then see the light alike on both sides of such an arc).
+    pub partly_kept: usize,
+    /// Arcs that could not be made exact curves, plus curve arrangements that failed (then
+    /// the conic candidates were left out).
+    pub failures: usize,
+}
+
+/// The receiver's plane `n · x = off` and its chart (axis `k` dropped), with the polygon.
+pub(super) struct Chart {
+    pub(super) n: [Q; 3],
+    pub(super) off: Q,
+    pub(super) k: usize,
+    pub(super) ring: Vec<Point2<Q>>,
 }
 
 impl Chart {
@@ -271,7 +322,7 @@ fn line_pieces(
 /// The parts of the receiver where the line from `x` through `a` meets the segment `b0 b1`:
 /// its supporting plane's line on the receiver, inside the double wedge at `a`; none when `a`,
 /// `b0`, `b1` are collinear or their plane is parallel to the receiver's.
-fn wedge_on_receiver(chart: &Chart, a: &[Q; 3], b0: &[Q; 3], b1: &[Q; 3]) -> Vec<[Point2<Q>; 2]> {
+pub(super) fn wedge_on_receiver(chart: &Chart, a: &[Q; 3], b0: &[Q; 3], b1: &[Q; 3]) -> Vec<[Point2<Q>; 2]> {
     let (u0, u1) = (vec3::sub(b0, a), vec3::sub(b1, a));
     let m = vec3::cross(&u0, &u1);
     if m.iter().all(|c| c.is_zero()) {
@@ -492,6 +543,40 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
             AreaEvent::LightPlane,
         );
     }
+    // the EEE events: triples of lines, at most one fixed
+    let ka = dominant_axis(&nl);
+    let light_chart = LightChart {
+        n: nl.clone(),
+        c: cl.clone(),
+        k: ka,
+        ring: light.iter().map(|p| drop_axis(p.coords(), ka)).collect(),
+    };
+    let mut lines: Vec<GenLine> = fixed_segs
+        .iter()
+        .map(|([a, b], sg)| GenLine {
+            id: AreaLine::Segment(sg.clone()),
+            a: a.clone(),
+            b: b.clone(),
+            planes: match sg {
+                FixedSegment::LightEdge(_) => Vec::new(),
+                FixedSegment::Section { polygon, .. } => {
+                    vec![scene.polygons[*polygon].normal.clone()]
+                }
+            },
+        })
+        .collect();
+    lines.extend(edges.iter().map(|(e, a, b)| GenLine {
+        id: AreaLine::Edge(*e),
+        a: a.clone(),
+        b: b.clone(),
+        planes: scene.edges[*e]
+            .polygons
+            .iter()
+            .map(|&p| scene.polygons[p].normal.clone())
+            .collect(),
+    }));
+    let conics = eee_candidates(&chart, &light_chart, &lines);
+    cand.extend(conics.segments.iter().cloned());
     cand.retain(|([a, b], _)| a != b);
     let cmp_seg = |x: &[Point2<Q>; 2], y: &[Point2<Q>; 2]| {
         crate::arrangement::cmp_points(&x[0], &y[0])
@@ -520,45 +605,31 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
             ]
         })
         .collect();
-    let nb = boundary.len();
-    let mut segs = boundary.clone();
-    segs.extend(unique.iter().map(|(sg, _)| sg.clone()));
-    let arr = Arrangement::build(&segs, &[]);
-    let views = face_views(scene, &chart, &arr, receiver, light);
-    let sig: Vec<Option<Vec<Vec<Vec<AreaDelimiter>>>>> = views
-        .iter()
-        .map(|v| v.as_ref().map(|(_, v)| view_signature(v)))
-        .collect();
-    let mut kept: Vec<AreaEdge> = Vec::new();
-    let mut dropped = 0;
-    for e in 0..arr.num_edges() {
-        if arr.edge_curves(e).iter().all(|&c| (c as usize) < nb) {
-            continue; // the receiver's boundary, in anyway
+    let mut eee = EeeCounts {
+        triples: conics.triples,
+        arcs: conics.curves.len(),
+        failures: conics.failures,
+        ..EeeCounts::default()
+    };
+    let (arrangement, kept, dropped) = match validate(
+        scene,
+        &chart,
+        receiver,
+        light,
+        &boundary,
+        &unique,
+        &conics.curves,
+        &mut eee,
+    ) {
+        Ok(r) => r,
+        Err(_) => {
+            eee.failures += 1;
+            eee.kept = 0;
+            eee.partly_kept = 0;
+            validate(scene, &chart, receiver, light, &boundary, &unique, &[], &mut eee)
+                .expect("segments only: the fast path has no failure")
         }
-        let (f, g) = arr.edge_faces(e);
-        match (&sig[f], &sig[g]) {
-            (Some(a), Some(b)) if a == b => dropped += 1,
-            (Some(_), Some(_)) => {
-                let (u, v) = arr.edge_endpoints(e);
-                let mut events: Vec<AreaEvent> = arr
-                    .edge_curves(e)
-                    .iter()
-                    .filter_map(|&c| (c as usize).checked_sub(nb))
-                    .flat_map(|c| unique[c].1.iter().cloned())
-                    .collect();
-                events.sort();
-                events.dedup();
-                kept.push(AreaEdge {
-                    segment: [arr.point(u).clone(), arr.point(v).clone()],
-                    events,
-                });
-            }
-            _ => {} // outside the receiver
-        }
-    }
-    let mut segs = boundary;
-    segs.extend(kept.iter().map(|e| e.segment.clone()));
-    let arrangement = Arrangement::build(&segs, &[]);
+    };
     let faces = face_views(scene, &chart, &arrangement, receiver, light)
         .into_iter()
         .enumerate()
@@ -576,17 +647,135 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
         arrangement,
         edges: kept,
         faces,
-        candidates,
+        candidates: candidates + eee.arcs,
         dropped,
-        conic_events_computed: false,
+        conic_events_computed: eee.failures == 0,
+        eee,
     }
+}
+
+/// The candidates' arrangement (boundary, segments `unique`, arcs `arcs`), its edges kept
+/// where the views on the two sides differ, and the arrangement of the boundary and the kept
+/// edges; with the number of edges dropped.
+#[allow(clippy::too_many_arguments)]
+fn validate(
+    scene: &Scene,
+    chart: &Chart,
+    receiver: PolygonId,
+    light: &[Point3<Q>],
+    boundary: &[[Point2<Q>; 2]],
+    unique: &[([Point2<Q>; 2], Vec<AreaEvent>)],
+    arcs: &[(ParamCurve, AreaEvent)],
+    eee: &mut EeeCounts,
+) -> Result<(UnifiedArrangement, Vec<AreaEdge>, usize), FaceError> {
+    let nb = boundary.len();
+    let ns = nb + unique.len();
+    let mut pieces: Vec<Piece> = boundary.iter().cloned().map(Piece::Segment).collect();
+    pieces.extend(unique.iter().map(|(sg, _)| Piece::Segment(sg.clone())));
+    pieces.extend(arcs.iter().map(|(c, _)| Piece::Curve(c.clone())));
+    let arr = UnifiedArrangement::build(&pieces, &[])?;
+    let sig: Vec<Option<Vec<Vec<Vec<AreaDelimiter>>>>> =
+        face_views(scene, chart, &arr, receiver, light)
+            .iter()
+            .map(|v| v.as_ref().map(|(_, v)| view_signature(v)))
+            .collect();
+    let mut kept: Vec<AreaEdge> = Vec::new();
+    let mut dropped = 0;
+    let (mut arc_differs, mut arc_same) = (vec![false; arcs.len()], vec![false; arcs.len()]);
+    for e in 0..arr.num_edges() {
+        let ps = arr.edge_pieces(e);
+        if ps.iter().all(|&c| c < nb) {
+            continue; // the receiver's boundary, in anyway
+        }
+        let (f, g) = arr.edge_faces(e);
+        let differ = match (&sig[f], &sig[g]) {
+            (Some(a), Some(b)) => a != b,
+            _ => continue, // outside the receiver
+        };
+        for &c in ps.iter().filter(|&&c| c >= ns) {
+            if differ {
+                arc_differs[c - ns] = true;
+            } else {
+                arc_same[c - ns] = true;
+            }
+        }
+        if !differ {
+            dropped += 1;
+            continue;
+        }
+        // a piece of a segment candidate: the arrangement edge itself
+        let Some(&line) = ps.iter().find(|&&c| c >= nb && c < ns) else {
+            continue;
+        };
+        let mut events: Vec<AreaEvent> = ps
+            .iter()
+            .filter(|&&c| c >= nb)
+            .flat_map(|&c| match c < ns {
+                true => unique[c - nb].1.clone(),
+                false => vec![arcs[c - ns].1.clone()],
+            })
+            .collect();
+        events.sort();
+        events.dedup();
+        let ends = arr
+            .edge_ends(e)
+            .expect("an edge on a segment has ends in quadratic fields");
+        kept.push(AreaEdge {
+            piece: segment_piece(&unique[line - nb].0, &ends),
+            events,
+        });
+    }
+    for (i, (c, ev)) in arcs.iter().enumerate() {
+        if arc_differs[i] {
+            eee.kept += 1;
+            if arc_same[i] {
+                eee.partly_kept += 1;
+            }
+            kept.push(AreaEdge {
+                piece: Piece::Curve(c.clone()),
+                events: vec![ev.clone()],
+            });
+        }
+    }
+    let mut pieces: Vec<Piece> = boundary.iter().cloned().map(Piece::Segment).collect();
+    pieces.extend(kept.iter().map(|e| e.piece.clone()));
+    let arrangement = UnifiedArrangement::build(&pieces, &[])?;
+    Ok((arrangement, kept, dropped))
+}
+
+/// The part from `ends[0]` to `ends[1]` of the segment `line`'s line: a rational segment when
+/// the ends are rational, else the line's map in its parameter between theirs.
+fn segment_piece(line: &[Point2<Q>; 2], ends: &[[Surd<Q>; 2]; 2]) -> Piece {
+    let rational = |p: &[Surd<Q>; 2]| -> Option<Point2<Q>> {
+        Some(Point2::new([
+            p[0].as_rational()?.clone(),
+            p[1].as_rational()?.clone(),
+        ]))
+    };
+    if let (Some(a), Some(b)) = (rational(&ends[0]), rational(&ends[1])) {
+        return Piece::Segment([a, b]);
+    }
+    let (a, b) = (line[0].coords(), line[1].coords());
+    let ax = if a[0] != b[0] { 0 } else { 1 };
+    let span = b[ax].clone() - a[ax].clone();
+    let param = |p: &[Surd<Q>; 2]| -> Surd<Q> {
+        (p[ax].clone() - Surd::rational(a[ax].clone())) * Surd::rational(Q::one() / span.clone())
+    };
+    let (mut t0, mut t1) = (param(&ends[0]), param(&ends[1]));
+    if cmp_surds(&t0, &t1) == std::cmp::Ordering::Greater {
+        std::mem::swap(&mut t0, &mut t1);
+    }
+    let lin = |i: usize| Poly::new(vec![a[i].clone(), b[i].clone() - a[i].clone()]);
+    ParamCurve::new([lin(0), lin(1), Poly::constant(Q::one())], t0, t1)
+        .map(Piece::Curve)
+        .expect("a nonempty piece of a line, ends in quadratic fields")
 }
 
 /// Per face of `arr`: its sample point and view when inside the receiver.
 fn face_views(
     scene: &Scene,
     chart: &Chart,
-    arr: &Arrangement,
+    arr: &UnifiedArrangement,
     receiver: PolygonId,
     light: &[Point3<Q>],
 ) -> Vec<Option<([Q; 3], AreaView)>> {
@@ -595,7 +784,7 @@ fn face_views(
             if f == 0 {
                 return None;
             }
-            let s = arr.sample_point(f);
+            let s = Point2::new(arr.sample_point(f));
             if point_in_polygon(&s, &chart.ring) != Containment::Inside {
                 return None;
             }

@@ -19,6 +19,7 @@
 //! Effects on demand: a light contributes nothing to a polygon facing away from it, and only
 //! polygons with shadow edges or seen by a light get more than their boundary.
 
+mod area_eee;
 mod area_mesh;
 mod area_view;
 mod backprojection;
@@ -38,7 +39,8 @@ mod seam;
 mod touch;
 
 pub use area_mesh::{
-    area_mesh, view_signature, AreaEdge, AreaEvent, AreaFace, AreaMesh, FixedPoint, FixedSegment,
+    area_mesh, view_signature, AreaEdge, AreaEvent, AreaFace, AreaLine, AreaMesh, EeeCounts, FixedPoint,
+    FixedSegment,
 };
 pub use area_view::{visible_region, AreaDelimiter, AreaView, VisiblePolygon, VisibleRing};
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};

@@ -46,7 +46,7 @@ pub struct ReceiverFace {
 }
 
 /// An area light's shadow edge on a receiver: the light and the edge.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct AreaEdgeRef {
     /// Index into the scene's lights.
     pub light: usize,
@@ -240,7 +240,7 @@ impl ReceiverArrangement {
         out.extend(
             self.area
                 .iter()
-                .map(|a| Piece::Segment(a.edge.segment.clone())),
+                .map(|a| a.edge.piece.clone()),
         );
         Ok(out)
     }

@@ -1,4 +1,5 @@
 //! Helpers shared by integration tests.
+pub mod area;
 pub mod backproj;
 pub mod cli;
 pub mod curve_oracle;
