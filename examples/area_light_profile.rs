@@ -1,15 +1,21 @@
-//! The area light's mesh on the floor (`shadow::area_mesh`, brute force) under scenes of two
-//! generic tetrahedra and one square light, for `docs/bench/area-light.md`: faces, kept edges,
-//! candidates, dropped edges and time per scene, and how many of 20 random points per face see
-//! the light unlike the face's label — the missing EEE events (conic shadow edges), which two
-//! occluders make possible and one convex occluder does not.
+//! The area light's mesh on the floor (`shadow::area_mesh_with`, brute force) under scenes of
+//! two generic tetrahedra and one square light, for `docs/bench/area-light.md`: per scene, with
+//! the EEE events (conic arcs) and without them, side by side: faces, kept edges, arcs,
+//! candidates, dropped edges, time, and how many random points of the faces (20 per face) see
+//! the light unlike their face's label — what the arcs fix, which two occluders make necessary
+//! and one convex occluder does not.
 //!
 //! `cargo run --release --example area_light_profile -- [SCENES]` (default 8).
+
+// only its `face_points`
+#[allow(dead_code)]
+#[path = "../tests/common/area.rs"]
+mod area;
 
 use penumbra::kernel::{lift_to_plane, Point2, Point3};
 use penumbra::num::{RationalBackend, Q};
 use penumbra::scene::Scene;
-use penumbra::shadow::{area_mesh, view_signature, visible_region};
+use penumbra::shadow::{area_mesh_with, view_signature, visible_region, AreaOptions};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
 use std::time::Instant;
@@ -26,10 +32,11 @@ fn main() {
     let (left, right) = (tetra([-3, -2, 1], [0, 2, 3]), tetra([0, -2, 1], [3, 2, 3]));
     let light = vec![p(-3, -3, 6), p(-3, 3, 6), p(3, 3, 6), p(3, -3, 6)];
     println!(
-        "| scene | faces | edges | EEE arcs kept | candidates | dropped | seconds | points seeing otherwise |"
+        "| scene | EEE | faces | edges | arcs kept of | candidates | dropped | seconds | points seeing otherwise |"
     );
-    println!("|---:|---:|---:|---:|---:|---:|---:|---:|");
-    let (mut done, mut missing) = (0, 0);
+    println!("|---:|:---|---:|---:|---:|---:|---:|---:|---:|");
+    let mut sampler = TestRunner::deterministic();
+    let (mut done, mut missing) = (0, [0, 0]);
     while done < want {
         let a = left.new_tree(&mut runner).unwrap().current();
         let b = right.new_tree(&mut runner).unwrap().current();
@@ -50,35 +57,44 @@ fn main() {
         sb.add_polyhedron(b.0, b.1);
         let Ok(scene) = sb.build() else { continue };
         done += 1;
-        let t = Instant::now();
-        let mesh = area_mesh(&scene, &light, 0);
-        let secs = t.elapsed().as_secs_f64();
-        let r = &scene.polygons[0];
-        let (mut bad, mut n) = (0, 0);
-        // random points of the floor, each checked against its face's label
-        let coord = |runner: &mut TestRunner| {
-            let t = (0i64..=999_983).new_tree(runner).unwrap().current();
-            Q::from_ratio(-20, 1) + Q::from_ratio(40 * t, 999_983)
-        };
-        for _ in 0..20 * mesh.faces.len() {
-            let s = [coord(&mut runner), coord(&mut runner)];
-            let Some(f) = mesh.face_at(&s) else { continue };
-            let x = lift_to_plane(&Point2::new(s), mesh.axis, &r.normal, &r.offset);
-            n += 1;
-            if view_signature(&visible_region(&scene, 0, &x, &light)) != view_signature(&f.view) {
-                bad += 1;
+        for eee in [false, true] {
+            let t = Instant::now();
+            let mesh = area_mesh_with(&scene, &light, 0, &AreaOptions { eee });
+            let secs = t.elapsed().as_secs_f64();
+            let r = &scene.polygons[0];
+            let (mut bad, mut n) = (0, 0);
+            // 20 random points of each face (in the box of its outer ring), checked against
+            // the face's label
+            for f in &mesh.faces {
+                let draw = || {
+                    let t = (0i64..=999_983).new_tree(&mut sampler).unwrap().current();
+                    Q::from_ratio(t, 999_983)
+                };
+                for s in area::face_points(&mesh.arrangement, f.face, 20, draw) {
+                    let x = lift_to_plane(&Point2::new(s), mesh.axis, &r.normal, &r.offset);
+                    n += 1;
+                    if view_signature(&visible_region(&scene, 0, &x, &light))
+                        != view_signature(&f.view)
+                    {
+                        bad += 1;
+                    }
+                }
             }
+            missing[usize::from(eee)] += usize::from(bad > 0);
+            println!(
+                "| {done} | {} | {} | {} | {} of {} | {} | {} | {secs:.2} | {bad} of {n} |",
+                if eee { "yes" } else { "no" },
+                mesh.faces.len(),
+                mesh.edges.len(),
+                mesh.eee.kept,
+                mesh.eee.arcs,
+                mesh.candidates,
+                mesh.dropped
+            );
         }
-        missing += usize::from(bad > 0);
-        println!(
-            "| {done} | {} | {} | {} of {} | {} | {} | {secs:.2} | {bad} of {n} |",
-            mesh.faces.len(),
-            mesh.edges.len(),
-            mesh.eee.kept,
-            mesh.eee.arcs,
-            mesh.candidates,
-            mesh.dropped
-        );
     }
-    println!("\n{missing} of {done} meshes have a point seeing the light unlike its face");
+    println!(
+        "\nmeshes with a point seeing the light unlike its face: {} of {done} without EEE events, {} of {done} with them",
+        missing[0], missing[1]
+    );
 }

@@ -10,7 +10,9 @@ use crate::common::area::face_points;
 use penumbra::kernel::{lift_to_plane, Point2, Point3};
 use penumbra::num::{RationalBackend, Q};
 use penumbra::scene::Scene;
-use penumbra::shadow::{area_mesh, view_signature, visible_region, AreaMesh};
+use penumbra::shadow::{
+    area_mesh, area_mesh_with, view_signature, visible_region, AreaMesh, AreaOptions,
+};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::TestRunner;
@@ -34,7 +36,12 @@ fn check_mesh(
     let mut checked = 0;
     for f in &mesh.faces {
         let sig = view_signature(&f.view);
-        let draw = || Q::from_ratio((0i64..=1_000_003).new_tree(runner).unwrap().current(), 1_000_003);
+        let draw = || {
+            Q::from_ratio(
+                (0i64..=1_000_003).new_tree(runner).unwrap().current(),
+                1_000_003,
+            )
+        };
         for s in face_points(arr, f.face, per_face, draw) {
             let x = lift_to_plane(&Point2::new(s), mesh.axis, &r.normal, &r.offset);
             let v = visible_region(scene, mesh.receiver, &x, light);
@@ -57,7 +64,10 @@ fn check_mesh(
         .iter()
         .map(|f| (f.face, view_signature(&f.view)))
         .collect();
-    assert_eq!(mesh.eee.partly_kept, 0, "{what}: an arc kept along a part only");
+    assert_eq!(
+        mesh.eee.partly_kept, 0,
+        "{what}: an arc kept along a part only"
+    );
     assert!(mesh.conic_events_computed, "{what}: {:?}", mesh.eee);
     for e in 0..arr.num_edges() {
         let (f, g) = arr.edge_faces(e);
@@ -269,16 +279,18 @@ fn generic_convex_occluder_meshes_are_constant_and_minimal() {
 /// Two generic tetrahedra side by side under a square light: three edges, of both solids or
 /// with a light edge, can be seen through one point (EEE events), and the mesh's conic arcs
 /// are what keep it constant — at random points of every face the view is the face's, across
-/// every edge the views differ. Before the arcs, 1 of these 4 scenes (the 4th) had points
-/// seeing the light unlike their face (`docs/bench/area-light.md`).
+/// every edge the views differ. Without the arcs, 2 of these 4 scenes (the 2nd and the 4th)
+/// have points seeing the light unlike their face (`docs/bench/area-light.md`).
 #[test]
 fn generic_two_solids_meshes_with_eee_arcs_are_constant_and_minimal() {
-    let mut runner = TestRunner::deterministic();
+    // scenes drawn from one runner, points from another: the scenes are the first four of
+    // `examples/area_light_profile.rs` whatever the sampling
+    let (mut runner, mut sampler) = (TestRunner::deterministic(), TestRunner::deterministic());
     let pt = |lo: [i64; 3], hi: [i64; 3]| penumbra::generators::generic_point(lo, hi);
     let tetra = |lo: [i64; 3], hi: [i64; 3]| (pt(lo, hi), pt(lo, hi), pt(lo, hi), pt(lo, hi));
     let (left, right) = (tetra([-3, -2, 1], [0, 2, 3]), tetra([0, -2, 1], [3, 2, 3]));
     let light = vec![p(-3, -3, 6), p(-3, 3, 6), p(3, 3, 6), p(3, -3, 6)];
-    let (mut done, mut checked, mut arcs) = (0, 0, 0);
+    let (mut done, mut checked, mut arcs, mut plane_only_misses) = (0, 0, 0, 0);
     while done < 4 {
         let a = left.new_tree(&mut runner).unwrap().current();
         let b = right.new_tree(&mut runner).unwrap().current();
@@ -304,13 +316,49 @@ fn generic_two_solids_meshes_with_eee_arcs_are_constant_and_minimal() {
             &scene,
             &light,
             &mesh,
-            &mut runner,
+            &mut sampler,
             2,
             &format!("two solids, case {done}"),
         );
+        // the same mesh without the arcs: somewhere, a point sees the light unlike its face
+        // (what makes the check above able to fail)
+        let plain = area_mesh_with(&scene, &light, 0, &AreaOptions { eee: false });
+        let r0 = &scene.polygons[0];
+        for f in &plain.faces {
+            let draw = || {
+                Q::from_ratio(
+                    (0i64..=1_000_003).new_tree(&mut sampler).unwrap().current(),
+                    1_000_003,
+                )
+            };
+            for s in face_points(&plain.arrangement, f.face, 4, draw) {
+                let x = lift_to_plane(&Point2::new(s), plain.axis, &r0.normal, &r0.offset);
+                if view_signature(&visible_region(&scene, 0, &x, &light)) != view_signature(&f.view)
+                {
+                    plane_only_misses += 1;
+                }
+            }
+        }
+        // in the first two scenes the solids' faces too: the other solid's edges cross
+        // their planes (EEE events with the receiver's plane's trace)
+        for r in (1..scene.polygons.len()).filter(|_| done < 2) {
+            let mesh = area_mesh(&scene, &light, r);
+            checked += check_mesh(
+                &scene,
+                &light,
+                &mesh,
+                &mut sampler,
+                2,
+                &format!("two solids, case {done}, receiver {r}"),
+            );
+        }
         done += 1;
     }
     assert!(arcs > 0, "some scene keeps a conic arc");
+    assert!(
+        plane_only_misses > 0,
+        "without arcs, some point sees otherwise"
+    );
     assert!(checked > 200, "{checked}");
 }
 
@@ -353,7 +401,12 @@ fn area_lights_in_the_pipeline_and_the_report() {
         let x = ra.sample_point(&scene, k);
         let here = view_signature(&visible_region(&scene, floor, &x, &light));
         let f = ra.faces[k].face;
-        let draw = || Q::from_ratio((0i64..=999_983).new_tree(&mut runner).unwrap().current(), 999_983);
+        let draw = || {
+            Q::from_ratio(
+                (0i64..=999_983).new_tree(&mut runner).unwrap().current(),
+                999_983,
+            )
+        };
         for s2 in face_points(arr, f, 40, draw) {
             let y = ra.lift(&scene, &Point2::new(s2));
             assert_eq!(

@@ -46,32 +46,9 @@ fn every_stage_reports_from_zero_to_its_total() {
             .filter(|l| matches!(l, Light::Linear(_)))
             .count();
         let polygons = scene.polygons.len();
-        // an area light meshes the receivers it can reach: in front of it, and with some of
-        // it in front of them
-        let reached: usize = scene
-            .lights
-            .iter()
-            .filter_map(|l| match l {
-                Light::Area(pts) => Some(pts),
-                _ => None,
-            })
-            .map(|pts| {
-                let refs: Vec<_> = pts.iter().collect();
-                let n = penumbra::kernel::newell_normal(&refs);
-                let c = penumbra::kernel::vec3::dot(&n, pts[0].coords());
-                (0..polygons)
-                    .filter(|&r| {
-                        let poly = &scene.polygons[r];
-                        scene
-                            .polygon_points(r)
-                            .any(|p| penumbra::kernel::vec3::dot(&n, p.coords()) > c)
-                            && pts.iter().any(|l| {
-                                poly.signed_offset(l.coords()) > <penumbra::num::Q as penumbra::num::RationalBackend>::from_i64_exact(0)
-                            })
-                    })
-                    .count()
-            })
-            .sum();
+        // an area light ticks once per receiver it meshes (those it can reach)
+        let plain = scene_shadows(scene, &Options::default()).unwrap();
+        let reached: usize = plain.area.iter().map(|a| a.meshes.len()).sum();
         let area = scene.lights.len() - points - linear;
         let mut expect = BTreeMap::from([
             (Stage::VisibilityMaps, points),
@@ -87,7 +64,6 @@ fn every_stage_reports_from_zero_to_its_total() {
         if linear + area > 0 {
             expect.insert(Stage::LinearReceivers, polygons);
         }
-        let plain = scene_shadows(scene, &Options::default()).unwrap();
         for threads in [1, 2] {
             let (opts, log) = observed(threads);
             let s = scene_shadows(scene, &opts).unwrap();

@@ -1108,11 +1108,10 @@ fn crossings(
             &all
         }
     };
-    let enc = |v: &Q| {
-        let (lo, hi) = RationalBackend::enclose(v);
-        Interval::new(lo, hi)
-    };
-    let (pi, di) = (p.each_ref().map(enc), d.each_ref().map(enc));
+    let (pi, di) = (
+        p.each_ref().map(Interval::enclosing),
+        d.each_ref().map(Interval::enclosing),
+    );
     for &e in edges {
         let ed = &arr.edges[e];
         let (c, a, b) = &ed.span;

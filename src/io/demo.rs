@@ -48,4 +48,9 @@ pub const DEMOS: &[DemoScene] = &[
         about: "Fig. 23: a quadrilateral area light over a box on the floor; the three sets: edges cast from the light's vertices (VE), from its edges (EV), and from inside it (the box's vertices and edges aligned, its faces seen edge-on)",
         json: include_str!("../../examples/scenes/area-box.json"),
     },
+    DemoScene {
+        name: "area-eee",
+        about: "Interior critical conics (paper §4): a quadrilateral area light over a tower and a bar whose edges, with a light edge or with each other, are seen aligned three at a time (EEE); their shadow edges are exact conic arcs",
+        json: include_str!("../../examples/scenes/area-eee.json"),
+    },
 ];

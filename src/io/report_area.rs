@@ -3,11 +3,12 @@
 //! every edge's delimiter, and the visible fraction).
 
 use super::report::{edge_ref, edge_refs, exact_point, polygon_ref, vertex_ref, Tolerance};
-use super::schema::{
-    AreaDelimiterEntry, AreaEdgeEntry, AreaEventEntry, AreaLightEntry, AreaLineEntry, AreaSetCounts,
-    EdgeShape, EeeEntry, FixedPointEntry, FixedSegmentEntry, ShadowEdgeEntry, VisibleEntry,
-};
 use super::report_linear::surd_endpoints;
+use super::schema::{
+    AreaDelimiterEntry, AreaEdgeEntry, AreaEventEntry, AreaLightEntry, AreaLineEntry,
+    AreaSetCounts, EdgeShape, EeeEntry, FixedPointEntry, FixedSegmentEntry, ShadowEdgeEntry,
+    VisibleEntry,
+};
 use crate::arrangement::Piece;
 use crate::num::{to_ratio_string, Ring, Surd, Q};
 use crate::scene::{Light, Scene};
@@ -100,6 +101,7 @@ fn sets(a: &AreaShadows) -> AreaSetCounts {
 fn segment(scene: &Scene, s: &FixedSegment) -> FixedSegmentEntry {
     match s {
         FixedSegment::LightEdge(k) => FixedSegmentEntry::LightEdge(*k),
+        FixedSegment::ReceiverPlane => FixedSegmentEntry::ReceiverPlane,
         FixedSegment::Section { polygon, piece } => FixedSegmentEntry::Section {
             polygon: polygon_ref(scene, *polygon),
             piece: *piece,

@@ -549,6 +549,9 @@ pub enum FixedSegmentEntry {
         /// Which piece along the section.
         piece: usize,
     },
+    /// The receiver's plane's trace on the light's plane (beyond it the light is behind the
+    /// receiver).
+    ReceiverPlane,
 }
 
 /// A shadow edge in the point-light format.
@@ -734,9 +737,9 @@ pub struct ArrangementCounts {
     pub vertex_degrees: BTreeMap<usize, usize>,
     /// Arrangement edges covered twice or more.
     pub overlapping_edges: usize,
-    /// Linear lights' edges on conic arcs.
+    /// Linear and area lights' edges on conic arcs.
     pub conic_edges: usize,
-    /// Straight linear lights' edges with an end in `Q(√D)`.
+    /// Straight linear and area lights' edges with an end in `Q(√D)`.
     pub irrational_endpoint_edges: usize,
     /// Coordinates or curve parameters.
     pub decided_in: DecidedIn,

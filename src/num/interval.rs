@@ -5,6 +5,7 @@
 //! Round-to-nearest is within half an ulp of the exact result, so the widened interval always
 //! contains it: a sign read off an interval that excludes 0 is proven.
 
+use super::rational::RationalBackend;
 use super::ring::{Ring, Sign};
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -96,6 +97,18 @@ impl Interval {
     #[inline]
     pub fn point(v: f64) -> Interval {
         Interval { lo: v, hi: v }
+    }
+    /// The tightest interval of doubles holding the exact rational `q`.
+    ///
+    /// ```
+    /// use penumbra::num::{Interval, RationalBackend, Q};
+    /// let third = Interval::enclosing(&Q::from_ratio(1, 3));
+    /// assert!(third.lo() < third.hi() && third.lo() < 1.0 / 3.0 + 1e-16);
+    /// assert_eq!(Interval::enclosing(&Q::from_ratio(1, 4)).lo(), 0.25);
+    /// ```
+    pub fn enclosing<R: RationalBackend>(q: &R) -> Interval {
+        let (lo, hi) = q.enclose();
+        Interval::new(lo, hi)
     }
     /// `[lo, hi]`; requires `lo <= hi`.
     #[inline]

@@ -225,10 +225,7 @@ impl<R: RationalBackend> Surd<R> {
     }
     /// An enclosing f64 interval.
     pub fn enclose(&self) -> Interval {
-        let iv = |r: &R| {
-            let (lo, hi) = r.enclose();
-            Interval::new(lo, hi)
-        };
+        let iv = Interval::enclosing::<R>;
         match &self.0 {
             Repr::Quad { a, b, .. } if b.is_zero() => iv(a),
             Repr::Quad { a, b, d } => iv(a) + iv(b) * iv(d).sqrt(),

@@ -103,7 +103,10 @@ fn roots01(p: &Poly<Q>, out: &mut Vec<Algebraic<Q>>) {
     if p.degree().unwrap_or(0) == 0 {
         return;
     }
-    let (zero, one) = (Algebraic::Rational(Q::zero()), Algebraic::Rational(Q::one()));
+    let (zero, one) = (
+        Algebraic::Rational(Q::zero()),
+        Algebraic::Rational(Q::one()),
+    );
     out.extend(
         Algebraic::real_roots(p)
             .into_iter()
@@ -137,7 +140,11 @@ fn in_unit(num: &Poly<Q>, den: &Poly<Q>, s: &Q) -> Option<Q> {
 }
 
 /// The EEE candidates of the lines `lines` on the receiver `chart` (module docs).
-pub(super) fn eee_candidates(chart: &Chart, light: &LightChart, lines: &[GenLine]) -> EeeCandidates {
+pub(super) fn eee_candidates(
+    chart: &Chart,
+    light: &LightChart,
+    lines: &[GenLine],
+) -> EeeCandidates {
     let mut out = EeeCandidates::default();
     let n = lines.len();
     for i in 0..n {
@@ -240,7 +247,11 @@ fn conic(
         let side = h[1]
             .sub(&w.scale(&c[1]))
             .scale(&(f[0].clone() - c[0].clone()))
-            .sub(&h[0].sub(&w.scale(&c[0])).scale(&(f[1].clone() - c[1].clone())));
+            .sub(
+                &h[0]
+                    .sub(&w.scale(&c[0]))
+                    .scale(&(f[1].clone() - c[1].clone())),
+            );
         roots01(&side, &mut cuts);
     }
     let inside = |s: &Q| -> bool {
@@ -276,10 +287,7 @@ fn conic(
         roots01(&vdot(&d, nrm), &mut fine);
     }
     // x crossing the light's plane
-    roots01(
-        &vdot(&x, &light.n).sub(&w.scale(&light.c)),
-        &mut fine,
-    );
+    roots01(&vdot(&x, &light.n).sub(&w.scale(&light.c)), &mut fine);
     // the line through a point where L₂ or L₃ crosses the receiver's plane or Π
     for (gi, go) in [(l2, l3), (l3, l2)] {
         let ui = u(gi);

@@ -20,18 +20,17 @@
 //!   (EV inside the light, and, for `v` and `e` of one polygon or coplanar edges, `x` seeing
 //!   them edge-on);
 //! * three lines meeting, one fixed (EEE with a light edge or a section) or none (EEE inside
-//!   the light): `x` on a ruled quadric — conic arcs on the receiver, **not computed here**
-//!   ([`AreaMesh::conic_events_computed`] is `false`; scenes whose occluders are one convex
-//!   solid or coplanar-edged polygons have none of them);
+//!   the light): `x` on a ruled quadric — conic arcs on the receiver, cut exactly where the
+//!   event can start or stop (`area_eee`), validated like the rest and kept whole;
 //!
 //! plus where `x` leaves a solid's face lying on the receiver (contact edges) and where the
 //! light's plane crosses the receiver. Each plane event lies on the line where its plane meets
 //! the receiver's, in the part where the line from `x` through the generating point can meet
 //! the generating segment (a double wedge: an exact sign condition, affine along the line).
 
+use super::area_eee::{eee_candidates, EeeCandidates, GenLine, LightChart};
 use super::area_view::{lerp2, visible_region, AreaDelimiter, AreaView};
 use super::linear::lerp_q;
-use super::area_eee::{eee_candidates, GenLine, LightChart};
 use crate::arrangement::{CurveLocation, FaceError, ParamCurve, Piece, UnifiedArrangement};
 use crate::kernel::{
     dominant_axis, drop_axis, lift_to_plane, newell_normal, point_in_polygon, vec3, Containment,
@@ -39,6 +38,7 @@ use crate::kernel::{
 };
 use crate::num::{cmp_surds, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
+use std::cmp::Ordering;
 
 /// The combinatorial view of an area light: each visible polygon's rings as cyclic sequences
 /// of delimiters, each rotated to its least rotation, holes sorted, polygons sorted. Two points
@@ -98,6 +98,11 @@ pub enum FixedSegment {
         /// Which piece, along the section.
         piece: usize,
     },
+    /// The line where the receiver's plane meets the light's (the visible region's boundary
+    /// where the light goes behind the receiver). In EEE events only: with two edges crossing
+    /// the receiver's plane at `c₂`, `c₃`, the point sees them aligned on it along the line
+    /// `c₂ c₃` of the receiver's plane.
+    ReceiverPlane,
 }
 
 /// One of the three lines of an EEE event: a fixed segment of the light's plane or an
@@ -322,7 +327,12 @@ fn line_pieces(
 /// The parts of the receiver where the line from `x` through `a` meets the segment `b0 b1`:
 /// its supporting plane's line on the receiver, inside the double wedge at `a`; none when `a`,
 /// `b0`, `b1` are collinear or their plane is parallel to the receiver's.
-pub(super) fn wedge_on_receiver(chart: &Chart, a: &[Q; 3], b0: &[Q; 3], b1: &[Q; 3]) -> Vec<[Point2<Q>; 2]> {
+pub(super) fn wedge_on_receiver(
+    chart: &Chart,
+    a: &[Q; 3],
+    b0: &[Q; 3],
+    b1: &[Q; 3],
+) -> Vec<[Point2<Q>; 2]> {
     let (u0, u1) = (vec3::sub(b0, a), vec3::sub(b1, a));
     let m = vec3::cross(&u0, &u1);
     if m.iter().all(|c| c.is_zero()) {
@@ -379,9 +389,51 @@ fn clip_to_ring(chart: &Chart, a: &Point2<Q>, b: &Point2<Q>) -> Vec<[Point2<Q>; 
 /// // the umbra |a|, |b| <= 1 is one face, the lit region |a| > 3 or |b| > 3 another
 /// assert_eq!(mesh.faces.iter().filter(|f| f.view.fraction == zero).count(), 1);
 /// assert_eq!(mesh.faces.iter().filter(|f| f.view.fraction == one).count(), 1);
-/// assert!(mesh.conic_events_computed == false);
+/// assert!(mesh.conic_events_computed); // none here: the blocker's edges are coplanar
 /// ```
 pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> AreaMesh {
+    area_mesh_with(scene, light, receiver, &AreaOptions::default())
+}
+
+/// Options of [`area_mesh_with`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AreaOptions {
+    /// Compute the EEE events (conic arcs); default `true`. Without them the mesh is complete
+    /// only where no three lines can align (one convex occluder, coplanar-edged occluders),
+    /// and says so ([`AreaMesh::conic_events_computed`] is `false`): what the arcs cost,
+    /// side by side (`examples/area_light_profile.rs`).
+    pub eee: bool,
+}
+
+impl Default for AreaOptions {
+    fn default() -> Self {
+        AreaOptions { eee: true }
+    }
+}
+
+/// [`area_mesh`] with options.
+///
+/// ```
+/// use penumbra::kernel::Point3;
+/// use penumbra::num::Q;
+/// use penumbra::scene::Scene;
+/// use penumbra::shadow::{area_mesh_with, AreaOptions};
+/// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+/// let mut b = Scene::builder();
+/// b.add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)]);
+/// b.add_lamina(vec![p(-1, -1, 1), p(1, -1, 1), p(1, 1, 1), p(-1, 1, 1)]);
+/// let scene = b.build().unwrap();
+/// let light = vec![p(-1, -1, 2), p(-1, 1, 2), p(1, 1, 2), p(1, -1, 2)];
+/// let plane_only = area_mesh_with(&scene, &light, 0, &AreaOptions { eee: false });
+/// assert!(!plane_only.conic_events_computed);
+/// assert_eq!(plane_only.eee.triples, 0);
+/// ```
+pub fn area_mesh_with(
+    scene: &Scene,
+    light: &[Point3<Q>],
+    receiver: PolygonId,
+    options: &AreaOptions,
+) -> AreaMesh {
     let r = &scene.polygons[receiver];
     let k = dominant_axis(&r.normal);
     let chart = Chart {
@@ -528,6 +580,30 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
             }
         }
     }
+    // EEE with the receiver's plane's trace: two edges crossing the receiver's plane, at
+    // inner points c₂ and c₃, seen aligned from x on the line c₂ c₃ beyond both
+    for (e2, a2, b2) in &edges {
+        let (ha, hb) = (h_r(a2), h_r(b2));
+        if ha.is_zero() || hb.is_zero() || ha.exact_sign() == hb.exact_sign() {
+            continue;
+        }
+        let c2 = lerp_q(a2, b2, &(ha.clone() / (ha - hb)));
+        for (e3, a3, b3) in &edges {
+            if e3 == e2 {
+                continue;
+            }
+            let mut lines = [
+                AreaLine::Segment(FixedSegment::ReceiverPlane),
+                AreaLine::Edge(*e2),
+                AreaLine::Edge(*e3),
+            ];
+            lines.sort();
+            add(
+                wedge_on_receiver(&chart, &c2, a3, b3),
+                AreaEvent::Lines { lines },
+            );
+        }
+    }
     // contact edges: scene edges lying in the receiver's plane, cut to it
     for (e, ed) in scene.edges.iter().enumerate() {
         let (a, b) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
@@ -558,24 +634,30 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
             a: a.clone(),
             b: b.clone(),
             planes: match sg {
-                FixedSegment::LightEdge(_) => Vec::new(),
+                FixedSegment::LightEdge(_) | FixedSegment::ReceiverPlane => Vec::new(),
                 FixedSegment::Section { polygon, .. } => {
                     vec![scene.polygons[*polygon].normal.clone()]
                 }
             },
         })
         .collect();
-    lines.extend(edges.iter().map(|(e, a, b)| GenLine {
-        id: AreaLine::Edge(*e),
-        a: a.clone(),
-        b: b.clone(),
-        planes: scene.edges[*e]
-            .polygons
-            .iter()
-            .map(|&p| scene.polygons[p].normal.clone())
-            .collect(),
+    lines.extend(edges.iter().map(|(e, a, b)| {
+        GenLine {
+            id: AreaLine::Edge(*e),
+            a: a.clone(),
+            b: b.clone(),
+            planes: scene.edges[*e]
+                .polygons
+                .iter()
+                .map(|&p| scene.polygons[p].normal.clone())
+                .collect(),
+        }
     }));
-    let conics = eee_candidates(&chart, &light_chart, &lines);
+    let conics = if options.eee {
+        eee_candidates(&chart, &light_chart, &lines)
+    } else {
+        EeeCandidates::default()
+    };
     cand.extend(conics.segments.iter().cloned());
     cand.retain(|([a, b], _)| a != b);
     let cmp_seg = |x: &[Point2<Q>; 2], y: &[Point2<Q>; 2]| {
@@ -626,8 +708,17 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
             eee.failures += 1;
             eee.kept = 0;
             eee.partly_kept = 0;
-            validate(scene, &chart, receiver, light, &boundary, &unique, &[], &mut eee)
-                .expect("segments only: the fast path has no failure")
+            validate(
+                scene,
+                &chart,
+                receiver,
+                light,
+                &boundary,
+                &unique,
+                &[],
+                &mut eee,
+            )
+            .expect("segments only: the fast path has no failure")
         }
     };
     let faces = face_views(scene, &chart, &arrangement, receiver, light)
@@ -649,7 +740,7 @@ pub fn area_mesh(scene: &Scene, light: &[Point3<Q>], receiver: PolygonId) -> Are
         faces,
         candidates: candidates + eee.arcs,
         dropped,
-        conic_events_computed: eee.failures == 0,
+        conic_events_computed: options.eee && eee.failures == 0,
         eee,
     }
 }
@@ -680,6 +771,10 @@ fn validate(
             .map(|v| v.as_ref().map(|(_, v)| view_signature(v)))
             .collect();
     let mut kept: Vec<AreaEdge> = Vec::new();
+    // kept pieces of segment candidates: the candidate, the ends (parameter along it and
+    // point) in increasing order, the events
+    type Run = (usize, [(Surd<Q>, [Surd<Q>; 2]); 2], Vec<AreaEvent>);
+    let mut runs: Vec<Run> = Vec::new();
     let mut dropped = 0;
     let (mut arc_differs, mut arc_same) = (vec![false; arcs.len()], vec![false; arcs.len()]);
     for e in 0..arr.num_edges() {
@@ -720,55 +815,100 @@ fn validate(
         let ends = arr
             .edge_ends(e)
             .expect("an edge on a segment has ends in quadratic fields");
+        let seg = &unique[line - nb].0;
+        let mut run = ends.map(|p| (line_param(seg, &p), p));
+        if cmp_surds(&run[0].0, &run[1].0) == Ordering::Greater {
+            run.swap(0, 1);
+        }
+        runs.push((line, run, events));
+    }
+    // consecutive kept pieces of one candidate with the same events joined (no vertex of
+    // degree 2 where a dropped candidate crossed)
+    runs.sort_by(|a, b| a.0.cmp(&b.0).then_with(|| cmp_surds(&a.1[0].0, &b.1[0].0)));
+    let mut joined: Vec<Run> = Vec::new();
+    for r in runs {
+        match joined.last_mut() {
+            Some(last)
+                if last.0 == r.0
+                    && last.2 == r.2
+                    && cmp_surds(&last.1[1].0, &r.1[0].0) == Ordering::Equal =>
+            {
+                last.1[1] = r.1[1].clone()
+            }
+            _ => joined.push(r),
+        }
+    }
+    for (line, run, events) in joined {
         kept.push(AreaEdge {
-            piece: segment_piece(&unique[line - nb].0, &ends),
+            piece: segment_piece(&unique[line - nb].0, &run),
             events,
         });
     }
+    // kept arcs, consecutive pieces of one conic with the same event joined
+    let mut arcs_kept: Vec<(ParamCurve, AreaEvent)> = Vec::new();
     for (i, (c, ev)) in arcs.iter().enumerate() {
-        if arc_differs[i] {
-            eee.kept += 1;
-            if arc_same[i] {
-                eee.partly_kept += 1;
-            }
-            kept.push(AreaEdge {
-                piece: Piece::Curve(c.clone()),
-                events: vec![ev.clone()],
-            });
+        if !arc_differs[i] {
+            continue;
         }
+        eee.kept += 1;
+        if arc_same[i] {
+            eee.partly_kept += 1;
+        }
+        if let Some((last, lev)) = arcs_kept.last_mut() {
+            if lev == ev
+                && last.coords() == c.coords()
+                && cmp_surds(last.interval()[1], c.interval()[0]) == Ordering::Equal
+            {
+                let lo = last.interval()[0].clone();
+                if let Ok(j) = ParamCurve::new(c.coords().clone(), lo, c.interval()[1].clone()) {
+                    *last = j;
+                    continue;
+                }
+            }
+        }
+        arcs_kept.push((c.clone(), ev.clone()));
     }
+    kept.extend(arcs_kept.into_iter().map(|(c, ev)| AreaEdge {
+        piece: Piece::Curve(c),
+        events: vec![ev],
+    }));
     let mut pieces: Vec<Piece> = boundary.iter().cloned().map(Piece::Segment).collect();
     pieces.extend(kept.iter().map(|e| e.piece.clone()));
     let arrangement = UnifiedArrangement::build(&pieces, &[])?;
     Ok((arrangement, kept, dropped))
 }
 
-/// The part from `ends[0]` to `ends[1]` of the segment `line`'s line: a rational segment when
-/// the ends are rational, else the line's map in its parameter between theirs.
-fn segment_piece(line: &[Point2<Q>; 2], ends: &[[Surd<Q>; 2]; 2]) -> Piece {
+/// The parameter of the point `p` of the segment `line`'s line (0 at its first end, 1 at its
+/// second).
+fn line_param(line: &[Point2<Q>; 2], p: &[Surd<Q>; 2]) -> Surd<Q> {
+    let (a, b) = (line[0].coords(), line[1].coords());
+    let ax = if a[0] != b[0] { 0 } else { 1 };
+    let span = b[ax].clone() - a[ax].clone();
+    (p[ax].clone() - Surd::rational(a[ax].clone())) * Surd::rational(Q::one() / span)
+}
+
+/// The part of the segment `line`'s line between the two ends `run` (parameter and point,
+/// increasing): a rational segment when the points are rational, else the line's map in its
+/// parameter between theirs.
+fn segment_piece(line: &[Point2<Q>; 2], run: &[(Surd<Q>, [Surd<Q>; 2]); 2]) -> Piece {
     let rational = |p: &[Surd<Q>; 2]| -> Option<Point2<Q>> {
         Some(Point2::new([
             p[0].as_rational()?.clone(),
             p[1].as_rational()?.clone(),
         ]))
     };
-    if let (Some(a), Some(b)) = (rational(&ends[0]), rational(&ends[1])) {
+    if let (Some(a), Some(b)) = (rational(&run[0].1), rational(&run[1].1)) {
         return Piece::Segment([a, b]);
     }
     let (a, b) = (line[0].coords(), line[1].coords());
-    let ax = if a[0] != b[0] { 0 } else { 1 };
-    let span = b[ax].clone() - a[ax].clone();
-    let param = |p: &[Surd<Q>; 2]| -> Surd<Q> {
-        (p[ax].clone() - Surd::rational(a[ax].clone())) * Surd::rational(Q::one() / span.clone())
-    };
-    let (mut t0, mut t1) = (param(&ends[0]), param(&ends[1]));
-    if cmp_surds(&t0, &t1) == std::cmp::Ordering::Greater {
-        std::mem::swap(&mut t0, &mut t1);
-    }
     let lin = |i: usize| Poly::new(vec![a[i].clone(), b[i].clone() - a[i].clone()]);
-    ParamCurve::new([lin(0), lin(1), Poly::constant(Q::one())], t0, t1)
-        .map(Piece::Curve)
-        .expect("a nonempty piece of a line, ends in quadratic fields")
+    ParamCurve::new(
+        [lin(0), lin(1), Poly::constant(Q::one())],
+        run[0].0.clone(),
+        run[1].0.clone(),
+    )
+    .map(Piece::Curve)
+    .expect("a nonempty piece of a line, ends in quadratic fields")
 }
 
 /// Per face of `arr`: its sample point and view when inside the receiver.

@@ -32,7 +32,7 @@ use super::linear::lerp_q;
 use crate::arrangement::Arrangement;
 use crate::kernel::{
     dominant_axis, drop_axis, lift_to_plane, newell_normal, orient2d, point_in_polygon,
-    point_in_polygon_3d, signed_area2, vec3, Containment, Point2, Point3,
+    signed_area2, vec3, Containment, Point2, Point3,
 };
 use crate::num::{ExactRing, Interval, RationalBackend, Ring, Sign, Q};
 use crate::scene::{EdgeId, Polygon, PolygonId, Scene};
@@ -175,11 +175,6 @@ fn proven_outside(scene: &Scene, p: &Polygon, m_iv: &[Interval; 3], d_iv: Interv
     })
 }
 
-fn enclose(q: &Q) -> Interval {
-    let (lo, hi) = RationalBackend::enclose(q);
-    Interval::new(lo, hi)
-}
-
 /// The visible region of the area light `light` (a simple planar polygon, emitting on the side
 /// of its counter-clockwise normal) from the point `x` of polygon `receiver`: exact polygons
 /// with holes and the delimiter of every edge, and the visible fraction of the light's area.
@@ -274,16 +269,19 @@ pub fn visible_region(
         })
         .collect();
     // the planes as intervals, for skipping polygons proven outside the pyramid
-    let x_iv = x.each_ref().map(enclose);
+    let x_iv = x.each_ref().map(Interval::enclosing);
     let mut filters: Vec<([Interval; 3], Interval)> = sides
         .iter()
         .map(|m| {
-            let m_iv = m.each_ref().map(enclose);
+            let m_iv = m.each_ref().map(Interval::enclosing);
             let d = vec3::dot(&m_iv, &x_iv);
             (m_iv, d)
         })
         .collect();
-    filters.push((n.each_ref().map(enclose), enclose(&c)));
+    filters.push((
+        n.each_ref().map(Interval::enclosing),
+        Interval::enclosing(&c),
+    ));
 
     let mut hidden: Vec<Loop<Point2<Q>>> = Vec::new();
     // strictly behind the receiver's plane
@@ -302,15 +300,8 @@ pub fn visible_region(
         }
         let hx = p.signed_offset(x);
         if hx.is_zero() {
-            if scene.solids[p.solid].kind.is_closed_volume() {
-                let pts: Vec<&Point3<Q>> = scene.polygon_points(pid).collect();
-                if point_in_polygon_3d(x, &pts, &p.normal) != Containment::Outside {
-                    match touching.iter_mut().find(|(s, _)| *s == p.solid) {
-                        Some((_, v)) => v.push(pid),
-                        None => touching.push((p.solid, vec![pid])),
-                    }
-                    holding.push(pid);
-                }
+            if super::backprojection::note_touching(scene, pid, x, &mut touching) {
+                holding.push(pid);
             }
             continue;
         }

@@ -170,11 +170,10 @@ pub fn visible_parts(
     push(behind);
     // closed solids whose surface x lies on: their faces through x
     let mut touching: Vec<(usize, Vec<PolygonId>)> = Vec::new();
-    let iv = |q: &Q| {
-        let (lo, hi) = RationalBackend::enclose(q);
-        Interval::new(lo, hi)
-    };
-    let (n_iv, x_iv) = (n_pi.each_ref().map(iv), x.each_ref().map(iv));
+    let (n_iv, x_iv) = (
+        n_pi.each_ref().map(Interval::enclosing),
+        x.each_ref().map(Interval::enclosing),
+    );
     for (pid, p) in scene.polygons.iter().enumerate() {
         // A polygon whose vertices are all proven strictly on one side of the plane Π of x
         // and the light neither holds x nor meets a line from x to the light: skipped (an
@@ -184,15 +183,7 @@ pub fn visible_parts(
         }
         let hx = p.signed_offset(x);
         if hx.is_zero() {
-            if scene.solids[p.solid].kind.is_closed_volume() {
-                let pts: Vec<&Point3<Q>> = scene.polygon_points(pid).collect();
-                if point_in_polygon_3d(x, &pts, &p.normal) != Containment::Outside {
-                    match touching.iter_mut().find(|(s, _)| *s == p.solid) {
-                        Some((_, v)) => v.push(pid),
-                        None => touching.push((p.solid, vec![pid])),
-                    }
-                }
-            }
+            note_touching(scene, pid, x, &mut touching);
             continue;
         }
         for part in section_hidden(scene, pid, x, a, b, &n_pi, &hx) {
@@ -441,4 +432,28 @@ fn complement(mut hidden: Vec<Hidden>) -> Vec<VisiblePart> {
         });
     }
     out
+}
+
+/// Whether the point `x`, in the plane of polygon `pid`, lies on it (inside or on its
+/// boundary) with `pid` a face of a closed solid; if so, records `pid` among that solid's faces
+/// through `x` in `touching` (a light point behind all of them is inside the solid).
+pub(super) fn note_touching(
+    scene: &Scene,
+    pid: PolygonId,
+    x: &[Q; 3],
+    touching: &mut Vec<(usize, Vec<PolygonId>)>,
+) -> bool {
+    let p = &scene.polygons[pid];
+    if !scene.solids[p.solid].kind.is_closed_volume() {
+        return false;
+    }
+    let pts: Vec<&Point3<Q>> = scene.polygon_points(pid).collect();
+    if point_in_polygon_3d(x, &pts, &p.normal) == Containment::Outside {
+        return false;
+    }
+    match touching.iter_mut().find(|(s, _)| *s == p.solid) {
+        Some((_, v)) => v.push(pid),
+        None => touching.push((p.solid, vec![pid])),
+    }
+    true
 }

@@ -63,11 +63,6 @@ impl Irradiance {
     }
 }
 
-fn enc(x: &Q) -> Interval {
-    let (lo, hi) = RationalBackend::enclose(x);
-    Interval::new(lo, hi)
-}
-
 fn div(a: Interval, b: Interval) -> Interval {
     match b.inv() {
         Some(i) => a * i,
@@ -85,8 +80,10 @@ pub fn point_irradiance(normal: &[Q; 3], light: &[Q; 3], x: &[Q; 3]) -> Irradian
     }
     let (nn, vv) = (vec3::dot(normal, normal), vec3::dot(&v, &v));
     // (n·v) / (|n| |v|³)
-    let den = enc(&nn).sqrt() * enc(&vv) * enc(&vv).sqrt();
-    Irradiance::of(div(enc(&nv), den))
+    let den = Interval::enclosing(&nn).sqrt()
+        * Interval::enclosing(&vv)
+        * Interval::enclosing(&vv).sqrt();
+    Irradiance::of(div(Interval::enclosing(&nv), den))
 }
 
 /// The irradiance at `x` of the parts `[t0, t1]` of the linear light `a b` (isotropic,
@@ -121,7 +118,7 @@ pub fn linear_irradiance(
         let f = nw.clone() * (two.clone() * big_a.clone() * t.clone() + big_b.clone())
             - nd.clone() * (big_b.clone() * t.clone() + two.clone() * big_c.clone());
         let u = big_a.clone() * t.clone() * t.clone() + big_b.clone() * t.clone() + big_c.clone();
-        div(enc(&f), enc(&u).sqrt())
+        div(Interval::enclosing(&f), Interval::enclosing(&u).sqrt())
     };
     let mut sum = Interval::ZERO;
     for (t0, t1) in parts {
@@ -129,8 +126,8 @@ pub fn linear_irradiance(
     }
     let nn = vec3::dot(normal, normal);
     let scale = div(
-        Interval::point(2.0) * enc(&big_a).sqrt(),
-        enc(&nn).sqrt() * enc(&delta),
+        Interval::point(2.0) * Interval::enclosing(&big_a).sqrt(),
+        Interval::enclosing(&nn).sqrt() * Interval::enclosing(&delta),
     );
     let e = scale * sum;
     // the integrand is nonnegative on visible parts: clamp the enclosure's lower end
@@ -181,16 +178,16 @@ pub fn area_irradiance(normal: &[Q; 3], view: &super::AreaView, x: &[Q; 3]) -> I
                 vec3::sub(&ring.points[(i + 1) % m], x),
             );
             let c = vec3::cross(&ri, &rj);
-            let sin = enc(&vec3::dot(&c, &c)).sqrt(); // |r_i| |r_j| sin Θ
-            let cos = enc(&vec3::dot(&ri, &rj)); // |r_i| |r_j| cos Θ
+            let sin = Interval::enclosing(&vec3::dot(&c, &c)).sqrt(); // |r_i| |r_j| sin Θ
+            let cos = Interval::enclosing(&vec3::dot(&ri, &rj)); // |r_i| |r_j| cos Θ
             let theta = Interval::angle(sin, cos);
-            sum = sum + theta * div(enc(&vec3::dot(normal, &c)), sin);
+            sum = sum + theta * div(Interval::enclosing(&vec3::dot(normal, &c)), sin);
         }
     }
     let e = sum
         * div(
             Interval::point(-0.5),
-            enc(&vec3::dot(normal, normal)).sqrt(),
+            Interval::enclosing(&vec3::dot(normal, normal)).sqrt(),
         );
     Irradiance::of(Interval::new(e.lo().max(0.0), e.hi().max(0.0)))
 }

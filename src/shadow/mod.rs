@@ -39,8 +39,8 @@ mod seam;
 mod touch;
 
 pub use area_mesh::{
-    area_mesh, view_signature, AreaEdge, AreaEvent, AreaFace, AreaLine, AreaMesh, EeeCounts, FixedPoint,
-    FixedSegment,
+    area_mesh, area_mesh_with, view_signature, AreaEdge, AreaEvent, AreaFace, AreaLine, AreaMesh,
+    AreaOptions, EeeCounts, FixedPoint, FixedSegment,
 };
 pub use area_view::{visible_region, AreaDelimiter, AreaView, VisiblePolygon, VisibleRing};
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
@@ -221,8 +221,8 @@ pub fn point_light_shadows(scene: &Scene, opts: &Options) -> Result<Shadows, Sha
 /// Exact shadows of every light of `scene`: [`point_light_shadows`] for the point lights
 /// (their receiver arrangements), [`linear_light_shadows`] for each linear light, and
 /// [`area_mesh`] for each area light on each receiver it can reach, computed in parallel;
-/// every light's edges in each receiver's one arrangement. An area light's EEE events (conic
-/// shadow edges) are not computed yet ([`AreaMesh::conic_events_computed`]).
+/// every light's edges in each receiver's one arrangement, an area light's conic arcs (EEE
+/// events) among them.
 ///
 /// ```
 /// use penumbra::scene::{Light, Scene};

@@ -150,16 +150,16 @@ pub struct ReceiverArrangement {
     /// The linear lights' shadow edges on this receiver (the endpoints' contact edges left out:
     /// the contact edges contain them).
     pub linear: Vec<LinearEdgeRef>,
-    /// The area lights' shadow edges on this receiver (rational segments).
+    /// The area lights' shadow edges on this receiver (segments and conic arcs).
     pub area: Vec<AreaEdgeRef>,
     /// The bounded faces with their point-light labels (the faces covering the polygon).
     pub faces: Vec<ReceiverFace>,
     /// Endpoints matched by signature (pairs of shadow-edge endpoints with equal signature,
     /// checked to coincide exactly).
     pub matched_endpoints: usize,
-    /// Linear-light edges on conic arcs.
+    /// Linear- and area-light edges on conic arcs.
     pub conic_edges: usize,
-    /// Linear-light straight edges with an endpoint in `Q(√D)`, `D` not a square.
+    /// Linear- and area-light straight edges with an endpoint in `Q(√D)`, `D` not a square.
     pub irrational_endpoint_edges: usize,
     /// Set when the linear lights' edges could not be arranged (the arrangement then holds
     /// the point lights' edges only).
@@ -237,11 +237,7 @@ impl ReceiverArrangement {
         for (j, e) in self.linear.iter().enumerate() {
             out.push(edge_piece(scene, linear, e, self.axis).map_err(|err| (j, err))?);
         }
-        out.extend(
-            self.area
-                .iter()
-                .map(|a| a.edge.piece.clone()),
-        );
+        out.extend(self.area.iter().map(|a| a.edge.piece.clone()));
         Ok(out)
     }
 
@@ -603,6 +599,13 @@ pub(super) fn add_linear(
             super::linear_receiver::EdgeKind::Conic => ra.conic_edges += 1,
             super::linear_receiver::EdgeKind::Irrational => ra.irrational_endpoint_edges += 1,
             super::linear_receiver::EdgeKind::Rational => {}
+        }
+    }
+    for a in &ra.area {
+        match &a.edge.piece {
+            Piece::Curve(c) if c.is_conic() => ra.conic_edges += 1,
+            Piece::Curve(_) => ra.irrational_endpoint_edges += 1,
+            Piece::Segment(_) => {}
         }
     }
     let point: Vec<(usize, &ShadowEdge)> = ra.shadow.iter().map(|&i| (i, &edges[i])).collect();

@@ -26,13 +26,12 @@ use crate::kernel::box_tree::{
     boxes_meet, enclosing_box, segment_meets_box, Box3, BoxTree, PlaneFamily,
 };
 use crate::kernel::vec3::{cross, sub};
-use crate::num::{Interval, RationalBackend, Q};
+use crate::num::{Interval, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 
 /// The enclosure of a rational.
 pub(super) fn interval(q: &Q) -> Interval {
-    let (lo, hi) = q.enclose();
-    Interval::new(lo, hi)
+    Interval::enclosing(q)
 }
 
 fn point(c: &[Q; 3]) -> [Interval; 3] {
