@@ -6,7 +6,8 @@
 //! the area of the returned rings (their Newell normals against the light's). On lattice
 //! scenes (boxes touching, stacked, coplanar laminae) at lattice points of the receivers, with
 //! lattice lights (touching box tops, in the plane of faces), and on generic rational scenes
-//! at generic points, with generic lights. Plus cases derived by hand.
+//! at generic points, with generic lights; the fraction against the share of random light
+//! points ray casting finds unblocked. Plus cases derived by hand.
 #![cfg(feature = "proptest")]
 
 use crate::common;
@@ -405,5 +406,63 @@ fn the_receiver_plane_and_a_solid_underfoot_hide() {
             .count(),
         1,
         "{d:?}"
+    );
+}
+
+/// Sampling (the second oracle): at generic points of the floor under generic solids,
+/// the share of 1,500 uniformly drawn points of a square light that exact ray casting finds
+/// unblocked agrees with the exact `visible_fraction` within the sampling error (four standard
+/// deviations of a binomial, plus one sample).
+#[test]
+fn the_fraction_is_what_ray_casting_samples() {
+    let mut runner = TestRunner::deterministic();
+    let family = penumbra::generators::generic_families();
+    // a square light at height 8 facing down (clockwise seen from above)
+    let light = vec![p(-3, -3, 8), p(-3, 3, 8), p(3, 3, 8), p(3, -3, 8)];
+    let coord = penumbra::generators::generic_coord(-4, 4);
+    let n = 1_500;
+    let (mut partial, mut compared) = (0, 0);
+    for case in 0..6 {
+        let scene = family.new_tree(&mut runner).unwrap().current();
+        let floor = (0..scene.polygons.len())
+            .find(|&r| {
+                let pr = &scene.polygons[r];
+                pr.offset.is_zero()
+                    && pr.normal[0].is_zero()
+                    && pr.normal[1].is_zero()
+                    && pr.normal[2] > q(0)
+            })
+            .expect("the wide floor");
+        for _ in 0..3 {
+            let x = [
+                coord.new_tree(&mut runner).unwrap().current(),
+                coord.new_tree(&mut runner).unwrap().current(),
+                q(0),
+            ];
+            let view = visible_region(&scene, floor, &x, &light);
+            let exact = view.fraction.to_f64();
+            let mut lit = 0;
+            for _ in 0..n {
+                let mut u = || {
+                    let t = (0i64..=1_000_003).new_tree(&mut runner).unwrap().current();
+                    q(-3) + q(6) * Q::from_ratio(t, 1_000_003)
+                };
+                let l = [u(), u(), q(8)];
+                lit += usize::from(!common::raycast::blocked(&scene, &x, &l));
+            }
+            let share = lit as f64 / n as f64;
+            let sigma = (exact * (1.0 - exact) / n as f64).sqrt();
+            assert!(
+                (share - exact).abs() <= 4.0 * sigma + 1.0 / n as f64,
+                "case {case}: sampled {share}, exact {exact} (x = {:?})",
+                x.clone().map(|c| c.to_f64())
+            );
+            partial += usize::from(exact > 0.0 && exact < 1.0);
+            compared += 1;
+        }
+    }
+    assert!(
+        compared == 18 && partial >= 3,
+        "{partial} partly lit of {compared}"
     );
 }

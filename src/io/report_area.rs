@@ -36,6 +36,7 @@ pub(super) fn light_entry(scene: &Scene, a: &AreaShadows) -> AreaLightEntry {
         eee: a.meshes.iter().fold(
             EeeEntry {
                 triples: 0,
+                stabbers: 0,
                 arcs: 0,
                 kept: 0,
                 partly_kept: 0,
@@ -43,6 +44,7 @@ pub(super) fn light_entry(scene: &Scene, a: &AreaShadows) -> AreaLightEntry {
             },
             |acc, m| EeeEntry {
                 triples: acc.triples + m.eee.triples,
+                stabbers: acc.stabbers + m.eee.stabbers,
                 arcs: acc.arcs + m.eee.arcs,
                 kept: acc.kept + m.eee.kept,
                 partly_kept: acc.partly_kept + m.eee.partly_kept,

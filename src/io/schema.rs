@@ -261,6 +261,8 @@ pub struct AreaLightEntry {
 pub struct EeeEntry {
     /// Triples of pairwise skew lines (at most one fixed in the light's plane) examined.
     pub triples: usize,
+    /// Four-line stabbers found (a fourth line cutting a triple's conic).
+    pub stabbers: usize,
     /// Candidate arcs inserted.
     pub arcs: usize,
     /// Arcs kept as shadow edges.

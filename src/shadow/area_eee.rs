@@ -68,6 +68,9 @@ pub(super) struct EeeCandidates {
     pub(super) segments: Vec<([Point2<Q>; 2], AreaEvent)>,
     /// Triples of pairwise skew lines examined.
     pub(super) triples: usize,
+    /// Four-line stabbers found (a fourth line met by a critical line of a triple, inside the
+    /// parameter range where the triple's arcs can lie).
+    pub(super) stabbers: usize,
     /// Arcs that could not be made curves (an end not in a quadratic field, a map that folds):
     /// nonzero means the EEE events are incomplete.
     pub(super) failures: usize,
@@ -281,7 +284,9 @@ fn conic(
         }
         let wq = u(q);
         let side = vdot(&d, &vec3::cross(&q.a, &wq)).add(&vdot(&m, &wq));
+        let before = fine.len();
         roots01(&side, &mut fine);
+        out.stabbers += fine.len() - before;
     }
     for nrm in t.iter().flat_map(|g| g.planes.iter()).chain([&light.n]) {
         roots01(&vdot(&d, nrm), &mut fine);

@@ -221,6 +221,8 @@ impl AreaMesh {
 pub struct EeeCounts {
     /// Triples of pairwise skew lines examined.
     pub triples: usize,
+    /// Four-line stabbers found (where a fourth line cuts a triple's conic).
+    pub stabbers: usize,
     /// Candidate arcs inserted (each between consecutive cuts, [`AreaEvent::Lines`]).
     pub arcs: usize,
     /// Arcs kept as shadow edges.
@@ -689,6 +691,7 @@ pub fn area_mesh_with(
         .collect();
     let mut eee = EeeCounts {
         triples: conics.triples,
+        stabbers: conics.stabbers,
         arcs: conics.curves.len(),
         failures: conics.failures,
         ..EeeCounts::default()
