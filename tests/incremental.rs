@@ -119,6 +119,9 @@ fn lights_inserted_and_removed_in_any_order_equal_the_batch() {
     let mut kinds = [0usize; 2];
     let mut scenes: Vec<(String, Scene)> = Vec::new();
     for d in penumbra::io::demo::DEMOS {
+        if d.name == "area-eee" && !cfg!(feature = "rug") {
+            continue; // its conic arcs take minutes with the pure-Rust backend
+        }
         let scene = Scene::from_json_str(d.json, std::path::Path::new(".")).unwrap();
         if matches!(scene.lights.as_slice(), [Light::Linear(_)]) {
             let (mixed, _) = crate::linear_arrangement::with_point_lights(d.json);
