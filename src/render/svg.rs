@@ -251,20 +251,31 @@ fn area_overlay(out: &mut String, ra: &ReceiverArrangement, fit: &Fit) {
                 pts
             }
         };
-        let d: Vec<String> = pts
-            .iter()
-            .map(|p| {
-                let (x, y) = fit.map(*p);
-                format!("{x:.3},{y:.3}")
-            })
-            .collect();
-        let _ = writeln!(
+        polyline(
             out,
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"#27ae60\" stroke-width=\"1.5\"><title>light {}</title></polyline>",
-            d.join(" "),
-            a.light
+            fit,
+            &pts,
+            "#27ae60",
+            1.5,
+            &format!("light {}", a.light),
         );
     }
+}
+
+/// A polyline through `pts` (in the drawing's plane) with a title.
+fn polyline(out: &mut String, fit: &Fit, pts: &[[f64; 2]], stroke: &str, width: f64, title: &str) {
+    let d: Vec<String> = pts
+        .iter()
+        .map(|p| {
+            let (x, y) = fit.map(*p);
+            format!("{x:.3},{y:.3}")
+        })
+        .collect();
+    let _ = writeln!(
+        out,
+        "<polyline points=\"{}\" fill=\"none\" stroke=\"{stroke}\" stroke-width=\"{width}\"><title>{title}</title></polyline>",
+        d.join(" ")
+    );
 }
 
 fn linear_overlay(
@@ -278,20 +289,8 @@ fn linear_overlay(
     let (i, j) = ((k + 1) % 3, (k + 2) % 3);
     let flat = |x: [f64; 3]| [x[i], x[j]];
     let q3 = |x: &[Q; 3]| flat(x.clone().map(|c| RationalBackend::to_f64(&c)));
-    let mut line = |pts: &[[f64; 2]], stroke: &str, title: &str| {
-        let d: Vec<String> = pts
-            .iter()
-            .map(|p| {
-                let (x, y) = fit.map(*p);
-                format!("{x:.3},{y:.3}")
-            })
-            .collect();
-        let _ = writeln!(
-            out,
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"{stroke}\" stroke-width=\"2\"><title>{title}</title></polyline>",
-            d.join(" ")
-        );
-    };
+    let mut line =
+        |pts: &[[f64; 2]], stroke: &str, title: &str| polyline(out, fit, pts, stroke, 2.0, title);
     for l in &s.linear {
         for (end, es) in l.endpoint_edges.iter().enumerate() {
             for e in es.iter().filter(|e| e.receiver == ra.polygon) {

@@ -696,32 +696,19 @@ pub fn area_mesh_with(
         failures: conics.failures,
         ..EeeCounts::default()
     };
-    let (arrangement, kept, dropped) = match validate(
-        scene,
-        &chart,
-        receiver,
-        light,
-        &boundary,
-        &unique,
-        &conics.curves,
-        &mut eee,
-    ) {
+    let run = |arcs: &[(ParamCurve, AreaEvent)], eee: &mut EeeCounts| {
+        validate(
+            scene, &chart, receiver, light, &boundary, &unique, arcs, eee,
+        )
+    };
+    let (arrangement, kept, dropped) = match run(&conics.curves, &mut eee) {
         Ok(r) => r,
         Err(_) => {
+            // the curve arrangement failed: the plane events alone, counted as a failure
             eee.failures += 1;
             eee.kept = 0;
             eee.partly_kept = 0;
-            validate(
-                scene,
-                &chart,
-                receiver,
-                light,
-                &boundary,
-                &unique,
-                &[],
-                &mut eee,
-            )
-            .expect("segments only: the fast path has no failure")
+            run(&[], &mut eee).expect("segments only: the fast path has no failure")
         }
     };
     let faces = face_views(scene, &chart, &arrangement, receiver, light)
