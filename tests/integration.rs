@@ -26,6 +26,7 @@ mod cli_shadows;
 mod critical_points;
 mod curve_arrangement;
 mod curve_faces;
+mod distant;
 mod fuzz_regressions;
 mod generators;
 mod generic;

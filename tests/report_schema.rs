@@ -33,6 +33,8 @@ fn variants(r: &Report) -> BTreeSet<&'static str> {
         match l {
             LightEntry::Point(_) => v.insert("point light"),
             LightEntry::Area(_) => v.insert("area light"),
+            LightEntry::Distant(_) => v.insert("distant light"),
+            LightEntry::DistantArea(_) => v.insert("distant area light"),
             LightEntry::Linear(l) => {
                 let ks: Vec<_> = l.critical_points.iter().map(|c| c.kind.clone()).collect();
                 kinds(&mut v, &ks);
@@ -223,6 +225,8 @@ fn reports_read_back_to_the_same_value_and_the_same_bytes() {
         "delimiter edges",
         "delimiter plane",
         "area light",
+        "distant light",
+        "distant area light",
         "area edge",
         "area event ve",
         "area event ev",

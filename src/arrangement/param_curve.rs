@@ -181,6 +181,28 @@ impl ParamCurve {
         })
     }
 
+    /// The image of the curve under the projective map of the plane with homogeneous matrix
+    /// `m` (`(x : y : w) ↦ m·(x, y, w)`), over the same interval; an error if the image
+    /// passes through infinity.
+    ///
+    /// ```
+    /// use penumbra::arrangement::ParamCurve;
+    /// use penumbra::kernel::Point2;
+    /// use penumbra::num::{Q, RationalBackend};
+    /// let q = |v: i64| Q::from_i64_exact(v);
+    /// let p = |x: i64, y: i64| Point2::new([q(x), q(y)]);
+    /// let s = ParamCurve::segment(&p(0, 0), &p(2, 0)).unwrap();
+    /// // (x, y) ↦ (x, y) / (x + 1)
+    /// let m = [[q(1), q(0), q(0)], [q(0), q(1), q(0)], [q(1), q(0), q(1)]];
+    /// let t = s.transformed(&m).unwrap();
+    /// assert_eq!(t.point_at(&q(1)), Some([Q::from_ratio(2, 3), q(0)]));
+    /// ```
+    pub fn transformed(&self, m: &[[Q; 3]; 3]) -> Result<ParamCurve, CurveError> {
+        let h = [0, 1, 2]
+            .map(|i| (0..3).fold(Poly::zero(), |acc, j| acc.add(&self.h[j].scale(&m[i][j]))));
+        ParamCurve::new(h, self.lo.clone(), self.hi.clone())
+    }
+
     /// The segment from `a` to `b` (`t ∈ [0, 1]`).
     pub fn segment(a: &Point2<Q>, b: &Point2<Q>) -> Result<ParamCurve, CurveError> {
         let (h, lo, hi) = ParamCurve::segment_map(a, b);

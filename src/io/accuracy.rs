@@ -290,10 +290,18 @@ impl Case {
             Case::Scene(s) => {
                 let mut t: Vec<String> = s.vertices.iter().map(p).collect();
                 t.extend(s.polygons.iter().map(|f| format!("{:?}", f.vertices)));
-                t.extend(s.lights.iter().map(|l| match l {
-                    Light::Point(a) => p(a),
-                    Light::Linear([a, b]) => format!("{} | {}", p(a), p(b)),
-                    Light::Area(v) => v.iter().map(p).collect::<Vec<_>>().join(" | "),
+                t.extend(s.lights.iter().map(|l| {
+                    match l {
+                        Light::Point(a) => p(a),
+                        Light::Linear([a, b]) => format!("{} | {}", p(a), p(b)),
+                        Light::Area(v) => v.iter().map(p).collect::<Vec<_>>().join(" | "),
+                        Light::Distant(d) => format!("distant {}", p(&Point3::new(d.clone()))),
+                        Light::DistantArea(v) => v
+                            .iter()
+                            .map(|d| p(&Point3::new(d.clone())))
+                            .collect::<Vec<_>>()
+                            .join(" | "),
+                    }
                 }));
                 t.join("\n")
             }

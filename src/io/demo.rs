@@ -53,4 +53,9 @@ pub const DEMOS: &[DemoScene] = &[
         about: "Interior critical conics (paper §4): a quadrilateral area light over a tower and a bar whose edges, with a light edge or with each other, are seen aligned three at a time (EEE); their shadow edges are exact conic arcs",
         json: include_str!("../../examples/scenes/area-eee.json"),
     },
+    DemoScene {
+        name: "sun",
+        about: "Lights at infinity, exactly: a distant point light (parallel shadows) and a 6-sided sun 5 degrees across (a polygon of directions); each computed as a finite light in its own exact projective frame",
+        json: include_str!("../../examples/scenes/sun.json"),
+    },
 ];

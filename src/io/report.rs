@@ -7,15 +7,16 @@
 use super::report_linear;
 use super::schema::IrradianceEntry;
 use super::schema::{
-    ArrangementCounts, CastEdge, DecidedIn, Degeneracies, Delimiter as DelimiterEntry, EdgeRef,
-    EdgeShape, Endpoints, ExactPoint, F64Point, FaceEntry, FaceLightEntry, LightEntry, MapCounts,
-    MapSize, MapVertex, PathCounts, PointLightEntry, PolygonRef, PredicateStats, Receiver, Report,
-    RunStats, SceneCounts, ShadowEdgeEntry, TimeMs, VertexRef, SCHEMA_VERSION,
+    ArrangementCounts, CastEdge, DecidedIn, Degeneracies, Delimiter as DelimiterEntry,
+    DistantLightEntry, EdgeRef, EdgeShape, Endpoints, ExactPoint, F64Point, FaceEntry,
+    FaceLightEntry, LightEntry, MapCounts, MapSize, MapVertex, PathCounts, PointLightEntry,
+    PolygonRef, PredicateStats, Receiver, Report, RunStats, SceneCounts, ShadowEdgeEntry, TimeMs,
+    VertexRef, SCHEMA_VERSION,
 };
 use crate::arrangement::UnifiedArrangement;
 use crate::kernel::{drop_axis, Point2};
 use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
-use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
+use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
 use crate::shadow::{
     degree_histogram, Delimiter, FaceLight, ReceiverArrangement, ShadowEdge, Shadows,
 };
@@ -289,57 +290,63 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Report {
             faces,
         });
     }
-    let point_lights: Vec<PointLightEntry> = s
+    let map_counts = |m: &crate::visibility::VisibilityMap| {
+        let real = m
+            .vertices
+            .iter()
+            .filter(|v| matches!(v.kind, VertexKind::Real(_)))
+            .count();
+        MapCounts {
+            vertices: m.vertices.len(),
+            real_vertices: real,
+            apparent_vertices: m.vertices.len() - real,
+            edges: m.edges.len(),
+            faces: m.faces.len(),
+            components: m.components,
+            front_polygons: m.front_polygons,
+            frame: m.frame.index,
+            sector_arrangement_edges: m.sectors.iter().map(|x| x.arrangement.num_edges()).sum(),
+        }
+    };
+    let visibility_maps = s
         .lights
         .iter()
-        .map(|l| {
-            let m = &l.map;
-            let real = m
-                .vertices
-                .iter()
-                .filter(|v| matches!(v.kind, VertexKind::Real(_)))
-                .count();
-            PointLightEntry {
+        .map(|l| MapSize {
+            light: l.index,
+            vertices: l.map.vertices.len(),
+            edges: l.map.edges.len(),
+            faces: l.map.faces.len(),
+        })
+        .collect();
+    let mut lights: Vec<LightEntry> = s
+        .lights
+        .iter()
+        .map(|l| match &scene.lights[l.index] {
+            Light::Distant(d) => LightEntry::Distant(DistantLightEntry {
+                light: l.index,
+                direction: exact_point(d),
+                visibility_map: map_counts(&l.map),
+            }),
+            _ => LightEntry::Point(PointLightEntry {
                 light: l.index,
                 position: f64_point(&l.eye),
-                visibility_map: MapCounts {
-                    vertices: m.vertices.len(),
-                    real_vertices: real,
-                    apparent_vertices: m.vertices.len() - real,
-                    edges: m.edges.len(),
-                    faces: m.faces.len(),
-                    components: m.components,
-                    front_polygons: m.front_polygons,
-                    frame: m.frame.index,
-                    sector_arrangement_edges: m
-                        .sectors
-                        .iter()
-                        .map(|x| x.arrangement.num_edges())
-                        .sum(),
-                },
-            }
+                visibility_map: map_counts(&l.map),
+            }),
         })
         .collect();
-    let visibility_maps = point_lights
-        .iter()
-        .map(|l| MapSize {
-            light: l.light,
-            vertices: l.visibility_map.vertices,
-            edges: l.visibility_map.edges,
-            faces: l.visibility_map.faces,
-        })
-        .collect();
-    let mut lights: Vec<LightEntry> = point_lights.into_iter().map(LightEntry::Point).collect();
     lights.extend(
         s.linear
             .iter()
             .map(|l| LightEntry::Linear(report_linear::light_entry(l, scene))),
     );
-    lights.extend(
-        s.area
-            .iter()
-            .map(|a| LightEntry::Area(super::report_area::light_entry(scene, a))),
-    );
+    lights.extend(s.area.iter().map(|a| {
+        let e = super::report_area::light_entry(scene, a);
+        if scene.lights[a.light].is_distant() {
+            LightEntry::DistantArea(e)
+        } else {
+            LightEntry::Area(e)
+        }
+    }));
     lights.sort_by_key(LightEntry::light);
     let tied = s
         .lights
@@ -358,10 +365,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Report {
         .iter()
         .map(|l| {
             (0..scene.polygons.len())
-                .filter(|&p| {
-                    scene.is_front_facing(p, &crate::kernel::Point3::new(l.eye.clone()))
-                        == crate::num::Sign::Zero
-                })
+                .filter(|&p| l.front_facing(scene, p) == crate::num::Sign::Zero)
                 .count()
         })
         .sum::<usize>();

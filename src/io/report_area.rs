@@ -19,15 +19,23 @@ use crate::shadow::{
 
 /// An area light's entry in `lights`.
 pub(super) fn light_entry(scene: &Scene, a: &AreaShadows) -> AreaLightEntry {
-    let Light::Area(pts) = &scene.lights[a.light] else {
-        unreachable!("an area light's results")
+    let (vertices, pole) = match &scene.lights[a.light] {
+        Light::Area(pts) => (pts.iter().map(|p| p.coords().clone()).collect(), None),
+        Light::DistantArea(ds) => (
+            ds.clone(),
+            scene
+                .distant_frame(a.light)
+                .map(|f| super::report::exact_point(&f.pole)),
+        ),
+        _ => unreachable!("an area light's results"),
     };
     AreaLightEntry {
         light: a.light,
-        vertices: pts
+        vertices: vertices
             .iter()
-            .map(|p| super::report::f64_point(p.coords()))
+            .map(|p: &[Q; 3]| super::report::f64_point(p))
             .collect(),
+        pole,
         receivers: a.meshes.len(),
         candidates: a.meshes.iter().map(|m| m.candidates).sum(),
         dropped_edges: a.meshes.iter().map(|m| m.dropped).sum(),

@@ -48,13 +48,14 @@ pub type ExactPoint = [Exact; 3];
 /// A point rounded to doubles.
 pub type F64Point = [f64; 3];
 
-/// The version of the report's layout (`docs/report.md`): 5 since area lights' EEE events
+/// The version of the report's layout (`docs/report.md`): 6 since lights at infinity
+/// (`"distant"` and `"distant_area"` light entries, an area entry's `pole`); 5 since area lights' EEE events
 /// (`"lines"` events, conic area edges, the light entry's `eee`); 4 since area lights (their light
 /// entries, shadow edges with `"source": "area"`, and faces' `"kind": "area"` entries); 3 since
 /// every face's entry for a light carries its `irradiance`; 2 when one arrangement per receiver came to hold every
 /// light's edges and every face to list every light (1: separate `linear_arrangement` and
 /// `linear_faces`, without this field).
-pub const SCHEMA_VERSION: u32 = 5;
+pub const SCHEMA_VERSION: u32 = 6;
 
 /// Why a report could not be read.
 #[derive(Debug)]
@@ -215,6 +216,11 @@ pub enum LightEntry {
     Linear(LinearLightEntry),
     /// `"area"`.
     Area(AreaLightEntry),
+    /// `"distant"`: a point light at infinity.
+    Distant(DistantLightEntry),
+    /// `"distant_area"`: a polygon of directions at infinity (`vertices` are its directions,
+    /// `pole` names its chart).
+    DistantArea(AreaLightEntry),
 }
 
 impl LightEntry {
@@ -223,9 +229,23 @@ impl LightEntry {
         match self {
             LightEntry::Point(l) => l.light,
             LightEntry::Linear(l) => l.light,
-            LightEntry::Area(l) => l.light,
+            LightEntry::Area(l) | LightEntry::DistantArea(l) => l.light,
+            LightEntry::Distant(l) => l.light,
         }
     }
+}
+
+/// A point light at infinity: its direction and its visibility map's sizes (the map of its
+/// exact frame, `scene::DistantFrame`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DistantLightEntry {
+    /// Index in the scene's lights.
+    pub light: usize,
+    /// The direction towards it, exact.
+    pub direction: ExactPoint,
+    /// Its visibility map.
+    pub visibility_map: MapCounts,
 }
 
 /// An area light: its polygon and what its meshes took.
@@ -234,8 +254,13 @@ impl LightEntry {
 pub struct AreaLightEntry {
     /// Index in the scene's lights.
     pub light: usize,
-    /// Its vertices, rounded (counter-clockwise about the side it lights).
+    /// Its vertices, rounded (counter-clockwise about the side it lights); for a distant
+    /// area light its directions as the scene gives them (rounded; exact in the scene).
     pub vertices: Vec<F64Point>,
+    /// For a distant area light, the pole `h` of its chart of directions (the plane
+    /// `h·d = 1`, where its visible regions and fractions are measured: `scene::DistantFrame`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pole: Option<ExactPoint>,
     /// Receivers it can reach (a mesh computed on each).
     pub receivers: usize,
     /// Candidate segments inserted, over those receivers.
@@ -1201,6 +1226,8 @@ impl Serialize for LightEntry {
             LightEntry::Point(l) => with_light_kind(s, l.light, "point", l),
             LightEntry::Linear(l) => with_light_kind(s, l.light, "linear", l),
             LightEntry::Area(l) => with_light_kind(s, l.light, "area", l),
+            LightEntry::Distant(l) => with_light_kind(s, l.light, "distant", l),
+            LightEntry::DistantArea(l) => with_light_kind(s, l.light, "distant_area", l),
         }
     }
 }
@@ -1226,7 +1253,12 @@ impl<'de> Deserialize<'de> for LightEntry {
             "point" => Ok(LightEntry::Point(read(m)?)),
             "linear" => Ok(LightEntry::Linear(read(m)?)),
             "area" => Ok(LightEntry::Area(read(m)?)),
-            t => Err(unknown(t, &["point", "linear", "area"])),
+            "distant" => Ok(LightEntry::Distant(read(m)?)),
+            "distant_area" => Ok(LightEntry::DistantArea(read(m)?)),
+            t => Err(unknown(
+                t,
+                &["point", "linear", "area", "distant", "distant_area"],
+            )),
         }
     }
 }

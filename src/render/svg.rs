@@ -176,19 +176,11 @@ const LEGEND: f64 = 56.0;
 
 /// The lights (index and kind) and the kinds of edges drawn, under the drawing.
 fn legend(out: &mut String, scene: &Scene, ra: &ReceiverArrangement) {
-    use crate::scene::Light;
     let lights: Vec<String> = scene
         .lights
         .iter()
         .enumerate()
-        .map(|(i, l)| {
-            let kind = match l {
-                Light::Point(_) => "point",
-                Light::Linear(_) => "linear",
-                Light::Area(_) => "area",
-            };
-            format!("{i} {kind}")
-        })
+        .map(|(i, l)| format!("{i} {}", l.kind()))
         .collect();
     let y0 = SIZE + 16.0;
     let _ = writeln!(

@@ -229,6 +229,7 @@ impl SceneBuilder {
             solids: Vec::with_capacity(self.solids.len()),
             lights: self.lights.clone(),
             adjacency: HashSet::new(),
+            frames: Default::default(),
         };
         for (s, pend) in self.solids.iter().enumerate() {
             add_solid(&mut scene, s, pend)?;

@@ -105,6 +105,55 @@ fn point(v: &Value, path: &str) -> Result<Point3<Q>, SceneError> {
     ]))
 }
 
+/// A finite f64 field of a `sun` object, within `range` (inclusive).
+fn sun_number(
+    m: &Map<String, Value>,
+    path: &str,
+    key: &str,
+    range: std::ops::RangeInclusive<f64>,
+) -> Result<f64, SceneError> {
+    let p = join(path, key);
+    let x = m
+        .get(key)
+        .and_then(Value::as_f64)
+        .ok_or_else(|| schema(&p, "expected a number"))?;
+    if !x.is_finite() || !range.contains(&x) {
+        return Err(schema(
+            &p,
+            format!("expected a number in [{}, {}]", range.start(), range.end()),
+        ));
+    }
+    Ok(x)
+}
+
+/// The `sun` helper, expanded once into a `distant_area` light (`super::sun`).
+fn sun(v: &Value, path: &str) -> Result<Light, SceneError> {
+    let m = object(v, path)?;
+    let keys = ["azimuth", "elevation", "diameter_arcmin", "sides", "up"];
+    fields(m, path, &keys, &keys[..4])?;
+    let azimuth = sun_number(m, path, "azimuth", -360.0..=360.0)?;
+    let elevation = sun_number(m, path, "elevation", -90.0..=90.0)?;
+    let diameter = sun_number(m, path, "diameter_arcmin", 1e-3..=600.0)?;
+    let sides = m
+        .get("sides")
+        .and_then(Value::as_u64)
+        .filter(|k| (3..=64).contains(k))
+        .ok_or_else(|| schema(&join(path, "sides"), "expected an integer from 3 to 64"))?;
+    let up = match m.get("up").map(|u| u.as_str()) {
+        None | Some(Some("y")) => super::sun::Up::Y,
+        Some(Some("z")) => super::sun::Up::Z,
+        _ => return Err(schema(&join(path, "up"), "expected \"y\" or \"z\"")),
+    };
+    let sun = super::sun::Sun {
+        azimuth_deg: azimuth,
+        elevation_deg: elevation,
+        diameter_arcmin: diameter,
+        sides: sides as usize,
+        up,
+    };
+    Ok(Light::DistantArea(sun.directions()))
+}
+
 fn points(v: &Value, path: &str) -> Result<Vec<Point3<Q>>, SceneError> {
     array(v, path)?
         .iter()
@@ -194,7 +243,11 @@ pub(crate) fn parse(text: &str, base_dir: &Path) -> Result<SceneBuilder, SceneEr
     if let Some(lights) = top.get("lights") {
         for (i, l) in array(lights, "lights")?.iter().enumerate() {
             let path = format!("lights[{i}]");
-            let (kind, body) = one_of(l, &path, &["point", "linear", "area"])?;
+            let (kind, body) = one_of(
+                l,
+                &path,
+                &["point", "linear", "area", "distant", "distant_area", "sun"],
+            )?;
             let path = join(&path, kind);
             let light = match kind {
                 "point" => Light::Point(point(body, &path)?),
@@ -205,7 +258,15 @@ pub(crate) fn parse(text: &str, base_dir: &Path) -> Result<SceneBuilder, SceneEr
                         .map_err(|_| schema(&path, "a linear light has exactly two points"))?;
                     Light::Linear(pair)
                 }
-                _ => Light::Area(points(body, &path)?),
+                "area" => Light::Area(points(body, &path)?),
+                "distant" => Light::Distant(point(body, &path)?.coords().clone()),
+                "distant_area" => Light::DistantArea(
+                    points(body, &path)?
+                        .into_iter()
+                        .map(|p| p.coords().clone())
+                        .collect(),
+                ),
+                _ => sun(body, &path)?,
             };
             b.add_light(light);
         }

@@ -49,6 +49,61 @@ pub(crate) fn check_degenerate(index: usize, light: &Light) -> Result<(), SceneE
                 Err(Defect::SelfIntersecting) => err("area light polygon intersects itself"),
             }
         }
+        Light::Distant(d) => {
+            if d.iter().all(|c| c.is_zero()) {
+                err("zero direction of a distant light")
+            } else {
+                Ok(())
+            }
+        }
+        Light::DistantArea(ds) => check_directions(ds).map_err(|m| SceneError::DegenerateLight {
+            light: index,
+            message: m,
+        }),
+    }
+}
+
+/// A polygon of directions: at least three, nonzero, no two the same direction, in one open
+/// hemisphere and not on one great circle, and simple in its gnomonic chart
+/// ([`super::DistantFrame`]).
+fn check_directions(ds: &[[Q; 3]]) -> Result<(), String> {
+    if ds.len() < 3 {
+        return Err("a distant area light has fewer than 3 directions".into());
+    }
+    if let Some(i) = ds.iter().position(|d| d.iter().all(|c| c.is_zero())) {
+        return Err(format!("distant area light direction {i} is zero"));
+    }
+    for (i, a) in ds.iter().enumerate() {
+        for b in &ds[..i] {
+            let same = vec3::cross(a, b).iter().all(|c| c.is_zero())
+                && vec3::dot(a, b).exact_sign() == Sign::Positive;
+            if same {
+                return Err(format!("distant area light direction {i} is repeated"));
+            }
+        }
+    }
+    let Some(h) = super::distant::pole(ds) else {
+        return Err(
+            "the directions of a distant area light are not in one open hemisphere (or lie on \
+             one great circle)"
+                .into(),
+        );
+    };
+    let chart: Vec<Point3<Q>> = ds
+        .iter()
+        .map(|d| {
+            let w = vec3::dot(&h, d);
+            Point3::new(d.clone().map(|c| c / w.clone()))
+        })
+        .collect();
+    let refs: Vec<&Point3<Q>> = chart.iter().collect();
+    match check_polygon(&refs) {
+        Ok(_) => Ok(()),
+        Err(Defect::Degenerate | Defect::NonPlanar) => {
+            Err("degenerate distant area light (zero area in its chart of directions)".into())
+        }
+        Err(Defect::Repeated(i)) => Err(format!("distant area light direction {i} is repeated")),
+        Err(Defect::SelfIntersecting) => Err("distant area light polygon intersects itself".into()),
     }
 }
 
@@ -65,6 +120,9 @@ pub(crate) fn check_light_inside(
 ) -> Result<(), SceneError> {
     {
         let light = &scene.lights[li];
+        if light.is_distant() {
+            return Ok(()); // at infinity: inside no solid
+        }
         let area = match light {
             Light::Area(pts) => {
                 let refs: Vec<&Point3<Q>> = pts.iter().collect();
@@ -84,6 +142,7 @@ pub(crate) fn check_light_inside(
                 Light::Area(_) => {
                     face_enters(scene, geo, area.as_ref().expect("area geometry"), si, false)
                 }
+                Light::Distant(_) | Light::DistantArea(_) => false,
             };
             if inside {
                 return Err(SceneError::LightInsideSolid {

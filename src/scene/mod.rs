@@ -28,6 +28,7 @@
 //! ```
 
 mod build;
+mod distant;
 mod error;
 mod geom;
 pub mod grid;
@@ -37,9 +38,11 @@ mod json;
 mod lights;
 mod mesh;
 mod model;
+mod sun;
 mod validate;
 
 pub use build::{SceneBuilder, MAX_FACE_VERTICES, MAX_LIGHTS, MAX_POLYGONS, MAX_VERTICES};
+pub use distant::DistantFrame;
 pub use error::SceneError;
 pub use model::{EdgeId, Light, Polygon, PolygonId, Scene, SceneEdge, Solid, SolidKind, VertexId};
 

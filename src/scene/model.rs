@@ -30,6 +30,8 @@ pub struct Scene {
     pub lights: Vec<Light>,
     /// Pairs `(p, q)`, `p < q`, of polygons sharing an edge.
     pub(crate) adjacency: HashSet<(PolygonId, PolygonId)>,
+    /// The frames of the lights at infinity, made on first use ([`Scene::distant_frame`]).
+    pub(crate) frames: super::distant::FrameCache,
 }
 
 /// One face of a solid: a simple planar polygon.
@@ -124,24 +126,40 @@ pub enum Light {
     Linear([Point3<Q>; 2]),
     /// A planar polygonal light.
     Area(Vec<Point3<Q>>),
+    /// A point light at infinity: the direction towards it (exact, nonzero). Its light
+    /// reaches a point `x` along the ray `x + t·d`, `t > 0`.
+    Distant([Q; 3]),
+    /// A polygon of directions at infinity (the sun, a window of sky): the directions towards
+    /// its vertices, all in one open hemisphere, the polygon simple in the gnomonic chart
+    /// ([`crate::scene::DistantFrame`]); orientation not significant.
+    DistantArea(Vec<[Q; 3]>),
 }
 
 impl Light {
-    /// `"point"`, `"linear"` or `"area"`.
+    /// `"point"`, `"linear"`, `"area"`, `"distant"` or `"distant_area"`.
     pub fn kind(&self) -> &'static str {
         match self {
             Light::Point(_) => "point",
             Light::Linear(_) => "linear",
             Light::Area(_) => "area",
+            Light::Distant(_) => "distant",
+            Light::DistantArea(_) => "distant_area",
         }
     }
-    /// The light's points (one, two, or the polygon's vertices).
+    /// The light's points (one, two, or the polygon's vertices); none for a light at
+    /// infinity.
     pub fn points(&self) -> &[Point3<Q>] {
         match self {
             Light::Point(p) => std::slice::from_ref(p),
             Light::Linear(s) => s,
             Light::Area(v) => v,
+            Light::Distant(_) | Light::DistantArea(_) => &[],
         }
+    }
+
+    /// Whether the light is at infinity (`Distant`, `DistantArea`).
+    pub fn is_distant(&self) -> bool {
+        matches!(self, Light::Distant(_) | Light::DistantArea(_))
     }
 }
 

@@ -30,6 +30,11 @@ use crate::kernel::vec3;
 use crate::num::{ExactRing, Interval, RationalBackend, Ring, Q};
 use crate::scene::{Light, PolygonId, Scene};
 
+/// The origin: where a distant area light's chart of directions is seen from.
+fn origin() -> [Q; 3] {
+    [Q::zero(), Q::zero(), Q::zero()]
+}
+
 /// An irradiance and a proven bound on its error: the exact value lies in
 /// `[value − error, value + error]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -84,6 +89,28 @@ pub fn point_irradiance(normal: &[Q; 3], light: &[Q; 3], x: &[Q; 3]) -> Irradian
         * Interval::enclosing(&vv)
         * Interval::enclosing(&vv).sqrt();
     Irradiance::of(div(Interval::enclosing(&nv), den))
+}
+
+/// The irradiance of a point light at infinity in direction `d` (intensity 1: irradiance 1
+/// on a surface facing it), on a surface of outward normal `normal`: `max(0, cos θ)`.
+/// Visibility is the caller's.
+///
+/// ```
+/// use penumbra::num::{RationalBackend, Q};
+/// use penumbra::shadow::irradiance::distant_irradiance;
+/// let q = |v| Q::from_i64_exact(v);
+/// // the sun 3-4-5 above the horizon: cos θ = 4/5
+/// let e = distant_irradiance(&[q(0), q(0), q(7)], &[q(3), q(0), q(4)]);
+/// assert!((e.value - 0.8).abs() <= e.error + 1e-17);
+/// ```
+pub fn distant_irradiance(normal: &[Q; 3], d: &[Q; 3]) -> Irradiance {
+    let nd = vec3::dot(normal, d);
+    if nd <= Q::zero() {
+        return Irradiance::ZERO;
+    }
+    let den = Interval::enclosing(&vec3::dot(normal, normal)).sqrt()
+        * Interval::enclosing(&vec3::dot(d, d)).sqrt();
+    Irradiance::of(div(Interval::enclosing(&nd), den))
 }
 
 /// The irradiance at `x` of the parts `[t0, t1]` of the linear light `a b` (isotropic,
@@ -262,9 +289,17 @@ impl FaceLight {
     /// A label of another kind than the scene's light of that index gives NaN with an infinite
     /// error.
     pub fn irradiance_at(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
-        if let (FaceLight::Area { .. }, Light::Area(pts)) = (self, &scene.lights[self.light()]) {
-            let view = super::visible_region(scene, receiver, x, pts);
-            return area_irradiance(&scene.polygons[receiver].normal, &view, x);
+        let normal = &scene.polygons[receiver].normal;
+        match (self, &scene.lights[self.light()]) {
+            (FaceLight::Area { .. }, Light::Area(pts)) => {
+                let view = super::visible_region(scene, receiver, x, pts);
+                return area_irradiance(normal, &view, x);
+            }
+            (FaceLight::Area { light, .. }, Light::DistantArea(_)) => {
+                let view = super::distant::visible_region(scene, *light, receiver, x);
+                return area_irradiance(normal, &view, &origin());
+            }
+            _ => {}
         }
         self.irradiance_with(scene, receiver, x, || {
             self.parts_at(scene, x).unwrap_or_default()
@@ -295,10 +330,15 @@ impl FaceLight {
         match (self, &scene.lights[self.light()]) {
             (FaceLight::Point { seen: false, .. }, _) => Irradiance::ZERO,
             (FaceLight::Point { .. }, Light::Point(l)) => point_irradiance(normal, l.coords(), x),
+            (FaceLight::Point { .. }, Light::Distant(d)) => distant_irradiance(normal, d),
             (FaceLight::Linear { .. }, Light::Linear([a, b])) => {
                 linear_irradiance(normal, [a.coords(), b.coords()], &parts(), x)
             }
             (FaceLight::Area { view, .. }, Light::Area(_)) => area_irradiance(normal, view, x),
+            // the view's rings are directions (points of the chart `h·d = 1`): seen from 0
+            (FaceLight::Area { view, .. }, Light::DistantArea(_)) => {
+                area_irradiance(normal, view, &origin())
+            }
             _ => Irradiance {
                 value: f64::NAN,
                 error: f64::INFINITY,

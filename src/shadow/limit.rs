@@ -163,6 +163,7 @@ pub(super) fn end_edges_of(
         if let Some(nl) = leading(&pcross(&dirs[0], &dirs[1])) {
             se.lit_normal = if flip { nl.map(|c| -c) } else { nl };
         }
+        se.lit_offset = vec3::dot(&se.lit_normal, end);
         se.endpoints = [e0, e1];
         out.push(se);
     }

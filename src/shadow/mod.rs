@@ -25,6 +25,7 @@ mod area_view;
 mod backprojection;
 mod closing;
 mod contact;
+mod distant;
 pub mod irradiance;
 mod limit;
 mod linear;
@@ -45,6 +46,7 @@ pub use area_mesh::{
 pub use area_view::{visible_region, AreaDelimiter, AreaView, VisiblePolygon, VisibleRing};
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
 pub use contact::{ContactEdge, ContactEnd};
+pub use distant::visible_region as distant_visible_region;
 pub use linear::{
     linear_light_shadows, on_conic, LinearShadows, LinearStats, PlanarEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge,
@@ -62,9 +64,10 @@ pub use touch::TouchEdge;
 
 use crate::num::filter::{self, Arithmetic, Stats};
 use crate::num::Q;
-use crate::scene::{Light, Scene};
+use crate::scene::{DistantFrame, Light, Scene};
 use crate::visibility::{VisibilityError, VisibilityMap};
 use rayon::prelude::*;
+use std::sync::Arc;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
@@ -128,15 +131,79 @@ pub struct Options {
     pub progress: Option<Progress>,
 }
 
-/// One point light's results.
+/// One point light's results (a finite point light, or a point light at infinity).
 #[derive(Debug)]
 pub struct LightResult {
     /// Index into the scene's lights.
     pub index: usize,
-    /// Its position.
+    /// Its position: in the scene, or for a light at infinity in its frame (the image of its
+    /// direction).
     pub eye: [Q; 3],
-    /// Its visibility map.
+    /// Its visibility map (in the frame's scene for a light at infinity: the scene seen from
+    /// the eye there is the scene seen along the direction).
     pub map: VisibilityMap,
+    /// For a light at infinity, the exact frame in which it is the finite light `eye`
+    /// ([`DistantFrame`]); `None` for a finite light.
+    pub frame: Option<Arc<DistantFrame>>,
+}
+
+impl LightResult {
+    /// The map and shadow edges of point light `index` of `scene`, finite or at infinity (then
+    /// computed in its frame and brought back: [`DistantFrame`]).
+    pub(crate) fn compute(
+        scene: &Scene,
+        index: usize,
+    ) -> Result<(LightResult, Vec<ShadowEdge>), ShadowError> {
+        let l = LightResult::map_of(scene, index)?;
+        let edges = l.shadow_edges(scene)?;
+        Ok((l, edges))
+    }
+
+    /// The visibility map of point light `index` (finite or at infinity).
+    fn map_of(scene: &Scene, index: usize) -> Result<LightResult, ShadowError> {
+        let frame = match &scene.lights[index] {
+            Light::Point(_) => None,
+            Light::Distant(_) => Some(scene.distant_frame(index).ok_or_else(|| {
+                ShadowError::Inconsistent(format!("light {index}: no frame at infinity"))
+            })?),
+            l => {
+                return Err(ShadowError::UnsupportedLight {
+                    light: index,
+                    kind: l.kind(),
+                })
+            }
+        };
+        let in_scene = frame.as_ref().map_or(scene, |f| &f.scene);
+        let Some(Light::Point(p)) = in_scene.lights.get(if frame.is_some() { 0 } else { index })
+        else {
+            unreachable!("a point light, in the scene or its frame")
+        };
+        let eye = p.coords().clone();
+        let map = VisibilityMap::build(in_scene, &eye)?;
+        Ok(LightResult {
+            index,
+            eye,
+            map,
+            frame,
+        })
+    }
+
+    /// The shadow edges read off the map, in the scene's coordinates.
+    fn shadow_edges(&self, scene: &Scene) -> Result<Vec<ShadowEdge>, ShadowError> {
+        match &self.frame {
+            None => shadow_edges(scene, self.index, &self.eye, &self.map),
+            Some(f) => Ok(shadow_edges(&f.scene, self.index, &self.eye, &self.map)?
+                .into_iter()
+                .map(|e| distant::edge_from_frame(f, e))
+                .collect()),
+        }
+    }
+
+    /// Whether polygon `r` faces the light (`Positive`), is edge-on (`Zero`) or faces away.
+    pub fn front_facing(&self, scene: &Scene, r: crate::scene::PolygonId) -> crate::num::Sign {
+        let in_scene = self.frame.as_ref().map_or(scene, |f| &f.scene);
+        in_scene.is_front_facing(r, &crate::kernel::Point3::new(self.eye.clone()))
+    }
 }
 
 /// Wall-clock time per stage (not part of the deterministic report unless asked for).
@@ -292,9 +359,9 @@ fn pipeline_in_mode(
     let mut area = Vec::new();
     for (i, l) in scene.lights.iter().enumerate() {
         match l {
-            Light::Point(p) => eyes.push((i, p.coords().clone())),
+            Light::Point(_) | Light::Distant(_) => eyes.push(i),
             Light::Linear(_) if with_linear => linear.push(i),
-            Light::Area(_) if with_linear => area.push(i),
+            Light::Area(_) | Light::DistantArea(_) if with_linear => area.push(i),
             _ => {
                 return Err(ShadowError::UnsupportedLight {
                     light: i,
@@ -392,26 +459,38 @@ pub(super) fn area_shadows(
     if area.is_empty() {
         return Vec::new();
     }
-    let pairs: Vec<(usize, usize)> = area
-        .iter()
-        .flat_map(|&i| {
-            let Light::Area(pts) = &scene.lights[i] else {
-                unreachable!("area lights only")
-            };
+    // each light in the scene, or its frame's image if it is at infinity
+    let sources: Vec<(usize, Option<Arc<DistantFrame>>)> =
+        area.iter().map(|&i| (i, scene.distant_frame(i))).collect();
+    let source = |k: usize| -> (&Scene, &[crate::kernel::Point3<Q>]) {
+        match &sources[k].1 {
+            Some(f) => (&f.scene, distant::frame_polygon(f)),
+            None => match &scene.lights[sources[k].0] {
+                Light::Area(pts) => (scene, pts),
+                _ => unreachable!("area lights only"),
+            },
+        }
+    };
+    let pairs: Vec<(usize, usize)> = (0..sources.len())
+        .flat_map(|k| {
+            let (sc, pts) = source(k);
             (0..scene.polygons.len())
-                .filter(move |&r| area_reaches(scene, pts, r))
-                .map(move |r| (i, r))
+                .filter(move |&r| area_reaches(sc, pts, r))
+                .map(move |r| (k, r))
         })
         .collect();
     let count = Counter::start(progress, Stage::AreaMeshes, pairs.len());
     let meshes: Vec<AreaMesh> = pool.install(|| {
         pairs
             .par_iter()
-            .map(|&(i, r)| {
-                let Light::Area(pts) = &scene.lights[i] else {
-                    unreachable!("area lights only")
+            .map(|&(k, r)| {
+                let (sc, pts) = source(k);
+                let m = area_mesh(sc, pts, r);
+                let m = match &sources[k].1 {
+                    None => m,
+                    Some(f) => distant::mesh_from_frame(scene, f, m)
+                        .expect("a mesh in a light's frame maps back to the scene"),
                 };
-                let m = area_mesh(scene, pts, r);
                 harvest(acc);
                 count.tick();
                 m
@@ -425,8 +504,7 @@ pub(super) fn area_shadows(
             meshes: Vec::new(),
         })
         .collect();
-    for ((i, _), m) in pairs.into_iter().zip(meshes) {
-        let k = area.iter().position(|&a| a == i).expect("an area light");
+    for ((k, _), m) in pairs.into_iter().zip(meshes) {
         out[k].meshes.push(m);
     }
     out
@@ -455,7 +533,7 @@ type RunOut = (
 
 fn run(
     scene: &Scene,
-    eyes: &[(usize, [Q; 3])],
+    eyes: &[usize],
     acc: &Mutex<Stats>,
     progress: Option<&Progress>,
 ) -> Result<RunOut, ShadowError> {
@@ -464,15 +542,11 @@ fn run(
     let count = Counter::start(progress, Stage::VisibilityMaps, eyes.len());
     let lights: Vec<LightResult> = eyes
         .par_iter()
-        .map(|(i, eye)| {
-            let m = VisibilityMap::build(scene, eye);
+        .map(|&i| {
+            let m = LightResult::map_of(scene, i);
             harvest(acc);
             count.tick();
-            m.map(|map| LightResult {
-                index: *i,
-                eye: eye.clone(),
-                map,
-            })
+            m
         })
         .collect::<Result<_, _>>()?;
     timings.visibility = t0.elapsed();
@@ -481,7 +555,7 @@ fn run(
     let per_light: Vec<Vec<ShadowEdge>> = lights
         .par_iter()
         .map(|l| {
-            let r = shadow_edges(scene, l.index, &l.eye, &l.map);
+            let r = l.shadow_edges(scene);
             harvest(acc);
             count.tick();
             r

@@ -11,14 +11,13 @@
 
 use super::linear::{linear_light_shadows, LinearShadows};
 use super::linear_receiver::linear_edges_by_receiver;
-use super::point::{shadow_edges, ShadowEdge};
+use super::point::ShadowEdge;
 use super::receiver::{self, ReceiverArrangement};
 use super::{
     guarded, harvest, pool, scene_shadows, AreaShadows, LightResult, Options, ShadowError, Shadows,
 };
 use crate::num::filter::{self, Stats};
 use crate::scene::{Light, PolygonId, Scene, SceneError};
-use crate::visibility::VisibilityMap;
 use rayon::prelude::*;
 use std::collections::BTreeSet;
 use std::sync::Mutex;
@@ -151,21 +150,12 @@ impl Model {
         let new = guarded(opts.arithmetic, || {
             pool.install(|| -> Result<NewLight, ShadowError> {
                 let r = match &light {
-                    Light::Point(p) => {
-                        let eye = p.coords().clone();
-                        let map = VisibilityMap::build(&scene, &eye)?;
-                        let edges = shadow_edges(&scene, at, &eye, &map)?;
-                        NewLight::Point(
-                            LightResult {
-                                index: at,
-                                eye,
-                                map,
-                            },
-                            edges,
-                        )
+                    Light::Point(_) | Light::Distant(_) => {
+                        let (l, edges) = LightResult::compute(&scene, at)?;
+                        NewLight::Point(l, edges)
                     }
                     Light::Linear(_) => NewLight::Linear(linear_light_shadows(&scene, at)?),
-                    Light::Area(_) => {
+                    Light::Area(_) | Light::DistantArea(_) => {
                         let mut a = super::area_shadows(&scene, &[at], &pool, &acc, None);
                         NewLight::Area(a.remove(0))
                     }
@@ -227,7 +217,7 @@ impl Model {
         let empty = placeholder(&self.shadows);
         let mut s = std::mem::replace(&mut self.shadows, empty);
         let touched: BTreeSet<PolygonId> = match self.scene.lights[i] {
-            Light::Point(_) => {
+            Light::Point(_) | Light::Distant(_) => {
                 let touched = s
                     .edges
                     .iter()
@@ -238,7 +228,7 @@ impl Model {
                 s.lights.retain(|l| l.index != i);
                 touched
             }
-            Light::Area(_) => {
+            Light::Area(_) | Light::DistantArea(_) => {
                 let pos = s.area.iter().position(|a| a.light == i).expect("computed");
                 let removed = s.area.remove(pos);
                 for ra in &mut s.receivers {

@@ -37,8 +37,11 @@ pub struct ShadowEdge {
     /// The delimiters at the two endpoints.
     pub delimiters: [Delimiter; 2],
     /// The normal of the plane through the light and the edge, oriented so that a point `x` of
-    /// the receiver is on the lit side iff `lit_normal · (x − light) > 0`.
+    /// the receiver is on the lit side iff `lit_normal · x > lit_offset` ([`lit_side`]).
     pub lit_normal: [Q; 3],
+    /// The plane's offset: `lit_normal · light` for a finite light (the plane holds a light
+    /// at infinity's direction).
+    pub lit_offset: Q,
 }
 
 /// The shadow edges cast by the point light `light` at `eye`, from its visibility map.
@@ -168,6 +171,7 @@ pub(super) fn shadow_edges_of(
                     map_edge: mi,
                     endpoints: [e0, e1],
                     delimiters: [l0, l1],
+                    lit_offset: vec3::dot(&lit_normal, eye),
                     lit_normal,
                 });
             }
@@ -232,9 +236,10 @@ impl ShadowEdge {
     }
 }
 
-/// Whether the point `x` (on the receiver of `e`) lies strictly on the lit side of `e`'s plane.
-pub fn lit_side(e: &ShadowEdge, eye: &[Q; 3], x: &[Q; 3]) -> Sign {
-    vec3::dot(&e.lit_normal, &vec3::sub(x, eye)).exact_sign()
+/// Whether the point `x` (on the receiver of `e`) lies strictly on the lit side of `e`'s plane
+/// through the light (`Positive`), on it, or on the shadowed side.
+pub fn lit_side(e: &ShadowEdge, x: &[Q; 3]) -> Sign {
+    (vec3::dot(&e.lit_normal, x) - e.lit_offset.clone()).exact_sign()
 }
 
 /// The scene vertex a delimiter names, if it is a real vertex.

@@ -17,7 +17,7 @@ use super::{
     visible_parts, visible_region, AreaEdge, AreaView, LightResult, ShadowError, VisiblePart,
 };
 use crate::arrangement::{Arrangement, CurveError, FaceError, Piece, UnifiedArrangement};
-use crate::kernel::{dominant_axis, drop_axis, Point2, Point3};
+use crate::kernel::{dominant_axis, drop_axis, Point2};
 use crate::num::{Sign, Q};
 use crate::scene::{Light, PolygonId, Scene};
 use crate::visibility::VertexKind;
@@ -28,8 +28,6 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 pub struct LightView {
     /// Index into the scene's lights.
     pub index: usize,
-    /// Its position.
-    pub eye: [Q; 3],
     /// Whether the receiver is front-facing from the light.
     pub front: bool,
     /// Whether some face of the light's visibility map is labelled with the receiver.
@@ -184,7 +182,10 @@ impl ReceiverArrangement {
     /// every point sees the same parts, delimited alike), the area lights by
     /// [`super::visible_region`] there.
     pub fn face_lights(&self, scene: &Scene, k: usize) -> Vec<FaceLight> {
-        let needs_x = scene.lights.iter().any(|l| !matches!(l, Light::Point(_)));
+        let needs_x = scene
+            .lights
+            .iter()
+            .any(|l| !matches!(l, Light::Point(_) | Light::Distant(_)));
         let x = needs_x.then(|| self.sample_point(scene, k));
         self.face_lights_at(scene, k, x.as_ref())
     }
@@ -198,7 +199,7 @@ impl ReceiverArrangement {
             .iter()
             .enumerate()
             .map(|(light, l)| match l {
-                Light::Point(_) => FaceLight::Point {
+                Light::Point(_) | Light::Distant(_) => FaceLight::Point {
                     light,
                     seen: self.faces[k].lights_seen.contains(&light),
                 },
@@ -214,6 +215,13 @@ impl ReceiverArrangement {
                     FaceLight::Area {
                         light,
                         view: visible_region(scene, self.polygon, x, pts),
+                    }
+                }
+                Light::DistantArea(_) => {
+                    let x = x.expect("an area light needs the sample point");
+                    FaceLight::Area {
+                        light,
+                        view: super::distant::visible_region(scene, light, self.polygon, x),
                     }
                 }
             })
@@ -493,7 +501,7 @@ fn label_light(
             // A point off the shadow edge's line, to its left in the plane.
             let c = Point2::new([a[0].clone() - dir[1].clone(), a[1].clone() + dir[0].clone()]);
             let x = lift(scene, r, k, &c);
-            let left_lit = match lit_side(se, &l.eye, &x) {
+            let left_lit = match lit_side(se, &x) {
                 Sign::Positive => true,
                 Sign::Negative => false,
                 Sign::Zero => {
@@ -654,8 +662,7 @@ pub(super) fn light_views(
         .zip(seen)
         .map(|(l, s)| LightView {
             index: l.index,
-            eye: l.eye.clone(),
-            front: scene.is_front_facing(r, &Point3::new(l.eye.clone())) == Sign::Positive,
+            front: l.front_facing(scene, r) == Sign::Positive,
             seen_somewhere: s.contains(&r),
         })
         .collect()
