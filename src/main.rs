@@ -92,6 +92,37 @@ enum Bench {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
+    /// The public discontinuity-meshing benchmark as published: box-stack grids N = 1, 2, …
+    /// under its sun (a distant area light), seconds per N with one thread and all threads,
+    /// beside the published figures and the public mesher measured here
+    BoxStack {
+        /// Sides of the sun's polygon
+        #[arg(long, default_value_t = 6, value_parser = sun_sides)]
+        sides: usize,
+        /// The largest grid step
+        #[arg(long, value_name = "N", default_value_t = 3, value_parser = positive)]
+        max_n: usize,
+        /// The benchmark's mesh
+        #[arg(
+            long,
+            value_name = "FILE",
+            default_value = "../shared/testdata/discontinuitymesh/box-stack.obj"
+        )]
+        obj: PathBuf,
+        /// One thread only (no second run on all cores)
+        #[arg(long)]
+        one_thread: bool,
+        /// Rows as JSON on stdout instead of the table
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn sun_sides(s: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(n @ (6 | 12)) => Ok(n),
+        _ => Err("the benchmark's sun has 6 or 12 sides".into()),
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -259,11 +290,45 @@ fn main() -> ExitCode {
                     out,
                 },
         } => bench_accuracy(quick, json, cases, family, out),
+        Command::Bench {
+            which:
+                Bench::BoxStack {
+                    sides,
+                    max_n,
+                    obj,
+                    one_thread,
+                    json,
+                },
+        } => bench_box_stack(sides, max_n, &obj, !one_thread, json),
         Command::Completions { shell } => {
             let mut script = Vec::new();
             clap_complete::generate(shell, &mut Cli::command(), "penumbra", &mut script);
             say(&String::from_utf8_lossy(&script))
         }
+    }
+}
+
+fn bench_box_stack(sides: usize, max_n: usize, obj: &Path, all: bool, json: bool) -> ExitCode {
+    use penumbra::io::box_stack;
+    let text = match read_text(obj) {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
+    let tty = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let rows = box_stack::run(&text, sides, max_n, all, |r| {
+        if tty {
+            eprintln!(
+                "N = {}: {} faces, {:.2} s",
+                r.n, r.faces, r.seconds_one_thread
+            );
+        }
+    });
+    match rows {
+        Ok(rows) if json => {
+            say(&(serde_json::to_string_pretty(&rows).expect("serializable") + "\n"))
+        }
+        Ok(rows) => say(&box_stack::table(&rows, sides)),
+        Err(e) => fail(&format!("bench box-stack: {e}")),
     }
 }
 

@@ -2,6 +2,7 @@
 #[cfg(feature = "proptest")]
 pub mod accuracy;
 pub mod arrange_json;
+pub mod box_stack;
 pub mod demo;
 pub mod mode;
 pub mod report;

@@ -19,16 +19,19 @@
 //! is the image of the one in the scene. Nothing is approximated: `T` has rational
 //! coefficients.
 //!
-//! The pole of a distant point light is its direction. For a polygon of directions it is the
-//! sum of the extreme rays of the closed cone of vectors with `h·dᵢ ≥ 0` (every `±dᵢ × dⱼ`
-//! in that cone): positive on every `dᵢ` exactly when the directions lie in one open
-//! hemisphere and not on one great circle. The light's plane in the frame, `h·y = 1`, is the
+//! The pole starts from a distant point light's direction, or for a polygon of directions
+//! from the sum of the extreme rays of the closed cone of vectors with `h·dᵢ ≥ 0` (every
+//! `±dᵢ × dⱼ` in that cone): positive on every `dᵢ` exactly when the directions lie in one
+//! open hemisphere and not on one great circle. Of the valid poles, the first one found with
+//! small integer coordinates near that vector is taken (rounded to 2, 4, …, 32 bits, each
+//! checked exactly), and the shift is a power of two: small numbers in the frame make every
+//! later computation cheaper, and every valid pole gives the same shadows. The light's plane in the frame, `h·y = 1`, is the
 //! gnomonic chart of the directions about `h`: a distant area light's visible region and its
 //! visible fraction are measured there (areas in that plane).
 
 use super::model::{Light, Scene};
 use crate::kernel::{newell_normal, vec3, Point3};
-use crate::num::{ExactRing, Ring, Sign, Q};
+use crate::num::{ExactRing, RationalBackend, Ring, Sign, Q};
 use std::sync::{Arc, OnceLock};
 
 /// The frames of a scene's lights at infinity, made once, on first use. A clone starts empty
@@ -109,8 +112,11 @@ impl DistantFrame {
             .map(|v| vec3::dot(&pole, v.coords()))
             .min_by(|a, b| a.partial_cmp(b).expect("rationals are ordered"))
             .unwrap_or_else(Q::zero);
-        let one = Q::one();
-        let shift = if min < Q::zero() { one - min } else { one };
+        // the least integer c ≥ 1 with h·x + c ≥ 1 everywhere: c ≥ 1 − min
+        let mut shift = Q::one();
+        while shift.clone() + min.clone() < Q::one() {
+            shift = shift.clone() + shift.clone();
+        }
         let mut f = DistantFrame {
             light,
             pole,
@@ -177,8 +183,33 @@ impl DistantFrame {
 }
 
 /// The pole of a set of directions ([module docs](self)), `None` unless they lie in one open
-/// hemisphere and not on one great circle (one direction: itself, if nonzero).
+/// hemisphere and not on one great circle (one direction: itself, if nonzero). Of the valid
+/// poles, a short one: the exact pole's direction rounded to `k` bits per coordinate for
+/// `k = 2, 4, 8, …, 32`, the first that is valid (exactly checked), else the exact pole —
+/// small numbers in the frame make every later computation cheaper, and any valid pole gives
+/// the same shadows.
 pub(crate) fn pole(dirs: &[[Q; 3]]) -> Option<[Q; 3]> {
+    let exact = exact_pole(dirs)?;
+    let valid = |h: &[Q; 3]| {
+        dirs.iter()
+            .all(|d| vec3::dot(h, d).exact_sign() == Sign::Positive)
+    };
+    let f = exact.clone().map(|c| c.to_f64());
+    let len = f.iter().map(|c| c.abs()).fold(0.0, f64::max);
+    if len.is_finite() && len > 0.0 {
+        for bits in [2, 4, 8, 16, 32] {
+            let scale = f64::from(1u32 << (bits - 1).min(31));
+            let h = f.map(|c| Q::from_i64_exact((c / len * scale).round() as i64));
+            if valid(&h) {
+                return Some(h);
+            }
+        }
+    }
+    Some(exact)
+}
+
+/// The sum of the extreme rays of the directions' dual cone ([module docs](self)).
+fn exact_pole(dirs: &[[Q; 3]]) -> Option<[Q; 3]> {
     let positive = |h: &[Q; 3]| {
         dirs.iter()
             .all(|d| vec3::dot(h, d).exact_sign() == Sign::Positive)

@@ -88,6 +88,33 @@ pub fn box_stack_benchmark(obj_text: &str, n: usize) -> Result<super::Scene, Sce
     b.build()
 }
 
+/// The benchmark scene of step `n` as published: the grid under the benchmark's sun, a
+/// distant area light (azimuth 210°, elevation 65°, `"up": "y"`, angular diameter 32.25
+/// arcminutes) as a regular polygon of `sides` directions (the `sun` helper of the scene
+/// file, `super::sun`: rational directions, exactly those doubles).
+pub fn box_stack_sun_benchmark(
+    obj_text: &str,
+    n: usize,
+    sides: usize,
+) -> Result<super::Scene, SceneError> {
+    let mut b = super::Scene::builder();
+    let (vs, fs) = read_obj(obj_text, "box-stack.obj")?;
+    add_box_stack_grid(&mut b, &vs, &fs, n);
+    b.add_light(super::Light::DistantArea(benchmark_sun(sides).directions()));
+    b.build()
+}
+
+/// The box-stack benchmark's sun with `sides` sides.
+pub fn benchmark_sun(sides: usize) -> super::sun::Sun {
+    super::sun::Sun {
+        azimuth_deg: 210.0,
+        elevation_deg: 65.0,
+        diameter_arcmin: 32.25,
+        sides,
+        up: super::sun::Up::Y,
+    }
+}
+
 /// The box-stack grid of step `n` under a linear light: the segment of length 10 along x
 /// centred where [`box_stack_benchmark`] puts its point light.
 pub fn box_stack_linear_benchmark(obj_text: &str, n: usize) -> Result<super::Scene, SceneError> {

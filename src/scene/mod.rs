@@ -38,7 +38,7 @@ mod json;
 mod lights;
 mod mesh;
 mod model;
-mod sun;
+pub mod sun;
 mod validate;
 
 pub use build::{SceneBuilder, MAX_FACE_VERTICES, MAX_LIGHTS, MAX_POLYGONS, MAX_VERTICES};

@@ -10,10 +10,10 @@
 //! `v = c × u`.
 //!
 //! **Rounding**: these are evaluated in f64 (the platform's `sin`/`cos`), and each coordinate is
-//! the exact rational value of the resulting double: the directions are those of the unrounded
-//! polygon to about 1e-16 relative, i.e. about 2e-11 arcminutes. Everything after is exact
-//! (the light is then the `distant_area` polygon of these rational directions; the report
-//! lists them).
+//! rounded to the nearest multiple of 2⁻³² (an error of at most 2⁻³³ ≈ 1.2·10⁻¹⁰ per
+//! coordinate of a unit vector, under 10⁻⁶ arcminutes in direction; small denominators keep
+//! the exact computation after cheap). Everything after is exact: the light is the
+//! `distant_area` polygon of these rational directions, which the report lists.
 
 use crate::num::{RationalBackend, Q};
 
@@ -73,7 +73,8 @@ impl Sun {
                 let (cr, sr) = (r.cos(), r.sin());
                 [0, 1, 2].map(|k| {
                     let x = cr * c[k] + sr * (phi.cos() * u[k] + phi.sin() * v[k]);
-                    Q::from_f64_exact(x).expect("finite")
+                    // to the nearest multiple of 2⁻³² (exact: |x| ≤ 1)
+                    Q::from_ratio((x * 4_294_967_296.0).round() as i64, 1 << 32)
                 })
             })
             .collect()

@@ -37,6 +37,7 @@ mod progress;
 use progress::Counter;
 mod receiver;
 mod seam;
+mod shaft;
 mod touch;
 
 pub use area_mesh::{
