@@ -6,6 +6,7 @@ use clap_complete::Shell;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use penumbra::io::demo::DEMOS;
 use penumbra::io::mode::Mode;
+use penumbra::io::render_cli::{run_export, run_render, RenderOptions};
 use penumbra::io::shadows_cli::{run, RunOptions, Source};
 use penumbra::io::stab_json::run_stab;
 use penumbra::num::Q;
@@ -44,6 +45,42 @@ enum Command {
         out: PathBuf,
         #[command(flatten)]
         run: RunArgs,
+    },
+    /// The scene through a pinhole camera as a PNG: each pixel's irradiance from the face of
+    /// the exact mesh it shows (or, with --samples, by Monte Carlo); docs/cli.md
+    Render {
+        /// The scene file (docs/scene.md; its optional `camera`)
+        scene: PathBuf,
+        /// The PNG file to write
+        #[arg(long, value_name = "FILE.png")]
+        out: PathBuf,
+        /// Override camera fields: `eye=X,Y,Z;look_at=X,Y,Z;up=X,Y,Z;fov_deg=F` (any of them)
+        #[arg(long, value_name = "FIELDS")]
+        camera: Option<String>,
+        /// Image size in pixels
+        #[arg(long, value_name = "WxH", default_value = "320x240", value_parser = size)]
+        size: (u32, u32),
+        /// Render by Monte Carlo with N light samples per light and pixel instead
+        #[arg(long, value_name = "N", value_parser = positive)]
+        samples: Option<usize>,
+        /// Exposure: irradiance times it is white [default: 1 / the greatest irradiance]
+        #[arg(long, value_name = "X", value_parser = exposure)]
+        exposure: Option<f64>,
+        /// Worker threads (default: all cores); the image does not depend on it
+        #[arg(long, value_name = "N", value_parser = positive)]
+        threads: Option<usize>,
+    },
+    /// The receivers' faces as a triangle mesh in ASCII PLY, with per-face irradiance and
+    /// lights seen (docs/cli.md)
+    Export {
+        /// The scene file (docs/scene.md)
+        scene: PathBuf,
+        /// The PLY file to write
+        #[arg(long, value_name = "FILE.ply")]
+        out: PathBuf,
+        /// Worker threads (default: all cores); the output does not depend on it
+        #[arg(long, value_name = "N", value_parser = positive)]
+        threads: Option<usize>,
     },
     /// Lines through four lines or segments (JSON in, JSON out)
     Stab {
@@ -197,6 +234,25 @@ fn positive(s: &str) -> Result<usize, String> {
     }
 }
 
+/// `WxH`, both from 1 to 16384.
+fn size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WxH, found {s:?}"))?;
+    let side = |v: &str| match v.trim().parse::<u32>() {
+        Ok(n) if (1..=16384).contains(&n) => Ok(n),
+        _ => Err(format!("{v:?} is not a side from 1 to 16384")),
+    };
+    Ok((side(w)?, side(h)?))
+}
+
+fn exposure(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
+        _ => Err(format!("not a positive finite number: {s:?}")),
+    }
+}
+
 fn mode(s: &str) -> Result<Mode, String> {
     Mode::parse(s).map_err(|e| e.to_string())
 }
@@ -246,6 +302,44 @@ fn main() -> ExitCode {
                 }
             }
             ExitCode::SUCCESS
+        }
+        Command::Render {
+            scene,
+            out,
+            camera,
+            size,
+            samples,
+            exposure,
+            threads,
+        } => {
+            let bar = Bar::on_terminal();
+            let opts = RenderOptions {
+                size,
+                samples,
+                threads,
+                camera,
+                exposure,
+                progress: bar.as_ref().map(Bar::progress),
+            };
+            let result = run_render(&scene, &out, &opts);
+            drop(bar);
+            match result {
+                Ok(s) => say(&format!("penumbra: {s}, in {}\n", out.display())),
+                Err(e) => fail(&format!("{}: {e}", scene.display())),
+            }
+        }
+        Command::Export {
+            scene,
+            out,
+            threads,
+        } => {
+            let bar = Bar::on_terminal();
+            let result = run_export(&scene, &out, threads, bar.as_ref().map(Bar::progress));
+            drop(bar);
+            match result {
+                Ok(s) => say(&format!("penumbra: {s}, in {}\n", out.display())),
+                Err(e) => fail(&format!("{}: {e}", scene.display())),
+            }
         }
         Command::Stab { file } => stab(&file),
         Command::Arrange { file, compare } => arrange(&file, compare),

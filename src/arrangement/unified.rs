@@ -366,6 +366,38 @@ impl UnifiedArrangement {
         }
     }
 
+    /// The bounded face a point of the arrangement's plane belongs to, decided exactly: the
+    /// face containing `p`; for `p` on an edge or at a vertex, the least-numbered bounded face
+    /// beside it (the faces meeting there see the light alike but for the edge itself). 0 when
+    /// `p` lies in no bounded face's closure.
+    pub fn face_at(&self, p: &[Q; 2]) -> usize {
+        let bounded = |(l, r): (usize, usize)| match (l, r) {
+            (0, 0) => None,
+            (0, f) | (f, 0) => Some(f),
+            (l, r) => Some(l.min(r)),
+        };
+        match self.locate(p) {
+            CurveLocation::Face(f) => f,
+            CurveLocation::OnEdge(e) => bounded(self.edge_faces(e)).unwrap_or(0),
+            CurveLocation::OnVertex(v) => (0..self.num_edges())
+                .filter(|&e| self.edge_vertices(e).contains(&v))
+                .filter_map(|e| bounded(self.edge_faces(e)))
+                .min()
+                .unwrap_or(0),
+        }
+    }
+
+    /// The end vertices of edge `e`.
+    pub fn edge_vertices(&self, e: usize) -> [usize; 2] {
+        match self {
+            UnifiedArrangement::Segments(a) => {
+                let (u, v) = a.edge_endpoints(e);
+                [u, v]
+            }
+            UnifiedArrangement::Curves { faces, .. } => faces.arrangement().edges[e].ends,
+        }
+    }
+
     /// An exact rational point strictly inside face `f`.
     pub fn sample_point(&self, f: usize) -> [Q; 2] {
         match self {

@@ -3,7 +3,9 @@
 pub mod accuracy;
 pub mod arrange_json;
 pub mod demo;
+pub mod export;
 pub mod mode;
+pub mod render_cli;
 pub mod report;
 mod report_area;
 pub mod report_linear;

@@ -15,6 +15,7 @@ mod stab_filter;
 mod stab_segments;
 mod swath;
 mod through_point;
+mod triangulate;
 
 pub use aligned::{aligned_parameters, Aligned};
 pub use line::{plane_frame, HPoint, Line, Plane};
@@ -43,3 +44,4 @@ pub use swath::{
     classify_conic, on_quadric, section, swath, Conic, ConicKind, Quadric, SwathDegeneracy,
 };
 pub use through_point::{line_through_point, ThroughPoint};
+pub use triangulate::{triangulate, TriangulateError};

@@ -10,7 +10,7 @@ use crate::num::{rational_from_json, Q};
 use serde_json::{Map, Value};
 use std::path::Path;
 
-fn schema(path: &str, message: impl Into<String>) -> SceneError {
+pub(super) fn schema(path: &str, message: impl Into<String>) -> SceneError {
     SceneError::Schema {
         path: if path.is_empty() {
             "(root)".to_string()
@@ -29,7 +29,7 @@ fn join(path: &str, key: &str) -> String {
     }
 }
 
-fn object<'a>(v: &'a Value, path: &str) -> Result<&'a Map<String, Value>, SceneError> {
+pub(super) fn object<'a>(v: &'a Value, path: &str) -> Result<&'a Map<String, Value>, SceneError> {
     v.as_object()
         .ok_or_else(|| schema(path, "expected an object"))
 }
@@ -40,7 +40,7 @@ fn array<'a>(v: &'a Value, path: &str) -> Result<&'a Vec<Value>, SceneError> {
 }
 
 /// Checks that `m` has only `allowed` keys and all `required` ones.
-fn fields(
+pub(super) fn fields(
     m: &Map<String, Value>,
     path: &str,
     allowed: &[&str],
@@ -90,7 +90,7 @@ fn coordinate(v: &Value, path: &str) -> Result<Q, SceneError> {
     })
 }
 
-fn point(v: &Value, path: &str) -> Result<Point3<Q>, SceneError> {
+pub(super) fn point(v: &Value, path: &str) -> Result<Point3<Q>, SceneError> {
     let a = array(v, path)?;
     if a.len() != 3 {
         return Err(schema(
@@ -142,7 +142,10 @@ pub(crate) fn parse(text: &str, base_dir: &Path) -> Result<SceneBuilder, SceneEr
         message: e.to_string(),
     })?;
     let top = object(&v, "")?;
-    fields(top, "", &["solids", "lights"], &["solids"])?;
+    fields(top, "", &["solids", "lights", "camera"], &["solids"])?;
+    if let Some(c) = top.get("camera") {
+        super::camera::parse(c, "camera")?; // checked here; `render` reads it (`load_camera`)
+    }
     let mut b = SceneBuilder::new();
     for (i, s) in array(&top["solids"], "solids")?.iter().enumerate() {
         let path = format!("solids[{i}]");

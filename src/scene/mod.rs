@@ -28,6 +28,7 @@
 //! ```
 
 mod build;
+mod camera;
 mod error;
 mod geom;
 pub mod grid;
@@ -40,6 +41,7 @@ mod model;
 mod validate;
 
 pub use build::{SceneBuilder, MAX_FACE_VERTICES, MAX_LIGHTS, MAX_POLYGONS, MAX_VERTICES};
+pub use camera::{camera_from_json_str, load_camera, CameraSpec, DEFAULT_FOV_DEG};
 pub use error::SceneError;
 pub use model::{EdgeId, Light, Polygon, PolygonId, Scene, SceneEdge, Solid, SolidKind, VertexId};
 
