@@ -77,7 +77,8 @@ fn shadows_writes_report_and_pictures() {
                 .starts_with("receiver-")
         })
         .count();
-    assert_eq!(svgs, with_edges);
+    // an SVG and a PNG per receiver with shadow edges
+    assert_eq!(svgs, 2 * with_edges);
     let _ = std::fs::remove_dir_all(&out);
 }
 

@@ -4,7 +4,10 @@
 
 use super::mode::{Mode, ModeError};
 use super::report::report;
-use crate::render::{overview_svg, receiver_svg};
+use super::schema::{FaceEntry, FaceLightEntry, Report};
+use crate::kernel::dominant_axis;
+use crate::num::{RationalBackend, Q};
+use crate::render::{encode_png, overview_svg, receiver_image, receiver_svg};
 use crate::scene::{Scene, SceneError};
 use crate::shadow::{scene_shadows, Options, Progress, ShadowError};
 use std::fmt;
@@ -56,25 +59,30 @@ pub struct Summary {
     pub area_lights: usize,
     /// SVG files written.
     pub svgs: usize,
+    /// PNG files written (one beside each receiver's SVG).
+    pub pngs: usize,
 }
 
 impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} receivers, {} shadow edges from {} point, {} linear and {} area light(s); report.json and {} SVG file(s)",
+            "{} receivers, {} shadow edges from {} point, {} linear and {} area light(s); report.json, {} SVG and {} PNG file(s)",
             self.receivers,
             self.shadow_edges,
             self.lights,
             self.linear_lights,
             self.area_lights,
-            self.svgs
+            self.svgs,
+            self.pngs
         )
     }
 }
 
 /// Computes the shadows of `scene` and writes `out/report.json`, `out/light-L.svg` (the scene
-/// seen from light L) and `out/receiver-S-F.svg` for every receiver with shadow edges.
+/// seen from light L) and `out/receiver-S-F.svg` for every receiver with shadow edges, with
+/// `out/receiver-S-F.png` beside it (its faces filled with the grey of their irradiance,
+/// [`crate::render::receiver_image`]; one exposure for the scene, the brightest face white).
 pub fn run_scene(
     scene: &Scene,
     out: &Path,
@@ -83,11 +91,16 @@ pub fn run_scene(
 ) -> Result<Summary, RunError> {
     let s = scene_shadows(scene, opts).map_err(RunError::Shadow)?;
     let rep = report(scene, &s, timings);
-    let mut files: Vec<(String, String)> = Vec::new();
-    files.push(("report.json".into(), rep.to_json()));
+    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+    files.push(("report.json".into(), rep.to_json().into_bytes()));
     for l in &s.lights {
-        files.push((format!("light-{}.svg", l.index), overview_svg(&l.map)));
+        files.push((
+            format!("light-{}.svg", l.index),
+            overview_svg(&l.map).into_bytes(),
+        ));
     }
+    let exposure = 1.0 / max_face_irradiance(&rep).max(f64::MIN_POSITIVE);
+    let mut pngs = 0;
     let mut svgs = s.lights.len();
     let mut linear_on = vec![false; scene.polygons.len()];
     for r in s.linear.iter().flat_map(|l| l.receivers()) {
@@ -100,9 +113,15 @@ pub fn run_scene(
         let p = &scene.polygons[ra.polygon];
         files.push((
             format!("receiver-{}-{}.svg", p.solid, p.face),
-            receiver_svg(scene, &s, ra),
+            receiver_svg(scene, &s, ra).into_bytes(),
         ));
         svgs += 1;
+        let n = &p.normal;
+        let faces = receiver_faces_2d(&rep, ra.polygon, n);
+        let img = receiver_image(&faces, RECEIVER_PNG_SIDE, exposure);
+        let png = encode_png(img.width, img.height, &img.rgb).map_err(RunError::Write)?;
+        files.push((format!("receiver-{}-{}.png", p.solid, p.face), png));
+        pngs += 1;
     }
     std::fs::create_dir_all(out).map_err(|e| RunError::Write(format!("{}: {e}", out.display())))?;
     for (name, text) in files {
@@ -119,7 +138,55 @@ pub fn run_scene(
         linear_lights: s.linear.len(),
         area_lights: s.area.len(),
         svgs,
+        pngs,
     })
+}
+
+/// The longer side of a receiver's PNG, in pixels.
+pub const RECEIVER_PNG_SIDE: u32 = 240;
+
+/// A face's irradiance at its sample point, summed over the lights.
+fn face_irradiance(f: &FaceEntry) -> f64 {
+    f.lights
+        .iter()
+        .map(|l| match l {
+            FaceLightEntry::Point { irradiance, .. }
+            | FaceLightEntry::Linear { irradiance, .. }
+            | FaceLightEntry::Area { irradiance, .. } => irradiance.f64,
+        })
+        .sum()
+}
+
+/// The greatest face irradiance of the report (0 without faces).
+fn max_face_irradiance(rep: &Report) -> f64 {
+    rep.receivers
+        .iter()
+        .flat_map(|r| &r.faces)
+        .map(face_irradiance)
+        .filter(|e| e.is_finite())
+        .fold(0.0, f64::max)
+}
+
+/// Receiver `r`'s faces from the report in its chart seen from outside (the dominant normal
+/// axis dropped, mirrored when that axis points inwards), with their irradiance.
+fn receiver_faces_2d(rep: &Report, r: usize, n: &[Q; 3]) -> Vec<(Vec<Vec<[f64; 2]>>, f64)> {
+    let k = dominant_axis(n);
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let mirror = if RationalBackend::to_f64(&n[k]) < 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
+    let flat = |ring: &Vec<[f64; 3]>| ring.iter().map(|p| [mirror * p[i], p[j]]).collect();
+    rep.receivers[r]
+        .faces
+        .iter()
+        .filter_map(|f| {
+            let mut rings: Vec<Vec<[f64; 2]>> = vec![flat(f.outer.as_ref()?)];
+            rings.extend(f.holes.iter().flatten().map(flat));
+            Some((rings, face_irradiance(f)))
+        })
+        .collect()
 }
 
 /// How to run: threads, mode and whether to record timings — [`Options`] with the four
@@ -201,6 +268,7 @@ pub fn run(src: Source<'_>, out: &Path, opts: &RunOptions) -> Result<Summary, Ru
             linear_lights: s.linear_lights,
             area_lights: s.area_lights,
             svgs: s.svgs,
+            pngs: s.pngs,
         });
     }
     Err(RunError::Mode(ModeError::Unavailable(opts.mode)))
