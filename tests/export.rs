@@ -30,7 +30,7 @@ fn abs(q: Q) -> Q {
 fn ring_area2(outer: &[Point2<Q>], holes: &[Vec<Point2<Q>>]) -> Q {
     let mut a = abs(signed_area2(outer));
     for h in holes {
-        a = a - abs(signed_area2(h));
+        a -= abs(signed_area2(h));
     }
     a
 }
@@ -95,10 +95,10 @@ fn check_tiling(scene_file: &str) {
                 let n = vec3::cross(&vec3::sub(&c[1], &c[0]), &vec3::sub(&c[2], &c[0]));
                 assert_eq!(vec3::dot(&n, &poly.normal).exact_sign(), Sign::Positive);
                 let flat: Vec<Point2<Q>> = c.iter().map(|v| drop_axis(v, ra.axis)).collect();
-                sum = sum + abs(signed_area2(&flat));
+                sum += abs(signed_area2(&flat));
             }
             assert_eq!(sum, face_area2, "{scene_file}: receiver {r} face {k}: area");
-            faces_area2 = faces_area2 + face_area2;
+            faces_area2 += face_area2;
         }
         if !curved {
             assert_eq!(
@@ -221,7 +221,7 @@ fn triangles_area2(pts: &[Point2<Q>], tris: &[[usize; 3]]) -> Q {
     for t in tris {
         let a = signed_area2(&t.map(|i| pts[i].clone()));
         assert_eq!(a.exact_sign(), Sign::Positive, "{t:?}");
-        sum = sum + a;
+        sum += a;
     }
     sum
 }

@@ -42,14 +42,13 @@ pub struct FaceMesh {
     pub skipped: Vec<(usize, usize)>,
 }
 
+/// A polygon's outer ring and holes.
+pub type Rings = (Vec<Point2<Q>>, Vec<Vec<Point2<Q>>>);
+
 /// The exact rational rings of face `k` of receiver `ra` (its vertices on the fast path, the
 /// report's polylines of curved boundaries otherwise), `None` when a curved boundary cannot
 /// be made one.
-pub fn face_rings(
-    scene: &Scene,
-    ra: &ReceiverArrangement,
-    k: usize,
-) -> Option<(Vec<Point2<Q>>, Vec<Vec<Point2<Q>>>)> {
+pub fn face_rings(scene: &Scene, ra: &ReceiverArrangement, k: usize) -> Option<Rings> {
     let pts: Vec<Point2<Q>> = scene
         .polygon_points(ra.polygon)
         .map(|p| crate::kernel::drop_axis(p.coords(), ra.axis))
