@@ -13,6 +13,7 @@ mod algebraic;
 mod aligned;
 mod area_irradiance;
 mod area_mesh;
+mod area_moved;
 mod area_view;
 mod arrangement_cgal;
 mod arrangement_props;

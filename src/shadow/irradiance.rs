@@ -10,7 +10,8 @@
 //! light's `seen`, and a linear light's visible parts moved to that point through their
 //! delimiters (an end of the light stays, a plane the light crosses stays, the plane through
 //! the point and a grazed edge meets the light where the part now ends) — no visibility is
-//! computed again.
+//! computed again. An area light's visible region is moved the same way
+//! ([`super::AreaView::moved_to`]: each ring corner the meet of its two delimiters' lines).
 //!
 //! ```
 //! use penumbra::num::{RationalBackend, Q};
@@ -257,14 +258,20 @@ impl FaceLight {
 
     /// The irradiance this label gives at `x`, a point of the face on receiver `receiver`
     /// (module docs; [`FaceLight::parts_at`]): no visibility computed again for point and
-    /// linear lights. For an area light the visible region at `x` is computed
-    /// ([`super::visible_region`]; moving its rings through their delimiters is not done yet).
+    /// linear lights. For an area light the visible region is moved to `x` through its
+    /// delimiters ([`super::AreaView::moved_to`]), computed again at `x`
+    /// ([`super::visible_region`]) only when that fails.
     /// A label of another kind than the scene's light of that index gives NaN with an infinite
     /// error.
     pub fn irradiance_at(&self, scene: &Scene, receiver: PolygonId, x: &[Q; 3]) -> Irradiance {
-        if let (FaceLight::Area { .. }, Light::Area(pts)) = (self, &scene.lights[self.light()]) {
-            let view = super::visible_region(scene, receiver, x, pts);
-            return area_irradiance(&scene.polygons[receiver].normal, &view, x);
+        if let (FaceLight::Area { view, .. }, Light::Area(pts)) =
+            (self, &scene.lights[self.light()])
+        {
+            let normal = &scene.polygons[receiver].normal;
+            return match view.moved_to(scene, pts, x) {
+                Some(moved) => area_irradiance(normal, &moved, x),
+                None => area_irradiance(normal, &super::visible_region(scene, receiver, x, pts), x),
+            };
         }
         self.irradiance_with(scene, receiver, x, || {
             self.parts_at(scene, x).unwrap_or_default()

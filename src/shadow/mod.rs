@@ -21,6 +21,7 @@
 
 mod area_eee;
 mod area_mesh;
+mod area_move;
 mod area_view;
 mod backprojection;
 mod closing;
