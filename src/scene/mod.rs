@@ -28,6 +28,7 @@
 //! ```
 
 mod build;
+mod camera;
 mod distant;
 mod error;
 mod geom;
@@ -42,6 +43,7 @@ pub mod sun;
 mod validate;
 
 pub use build::{SceneBuilder, MAX_FACE_VERTICES, MAX_LIGHTS, MAX_POLYGONS, MAX_VERTICES};
+pub use camera::{camera_from_json_str, load_camera, CameraSpec, DEFAULT_FOV_DEG};
 pub use distant::DistantFrame;
 pub use error::SceneError;
 pub use model::{EdgeId, Light, Polygon, PolygonId, Scene, SceneEdge, Solid, SolidKind, VertexId};

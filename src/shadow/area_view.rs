@@ -175,6 +175,30 @@ fn proven_outside(scene: &Scene, p: &Polygon, m_iv: &[Interval; 3], d_iv: Interv
     })
 }
 
+/// The side planes `m · (y − x) > 0` inside of the pyramid from `x` over the chart box
+/// `[lo, hi]` of the light's plane.
+fn pyramid_sides(chart: &Chart, x: &[Q; 3], lo: &[Q; 2], hi: &[Q; 2]) -> Vec<[Q; 3]> {
+    let corner = |u: &Q, v: &Q| Point2::new([u.clone(), v.clone()]);
+    let b2 = [
+        corner(&lo[0], &lo[1]),
+        corner(&hi[0], &lo[1]),
+        corner(&hi[0], &hi[1]),
+        corner(&lo[0], &hi[1]),
+    ];
+    let b3 = b2.each_ref().map(|p| chart.up(p));
+    let centre = chart.up(&lerp2(&b2[0], &b2[2], &Q::from_ratio(1, 2)));
+    (0..4)
+        .map(|i| {
+            let m = vec3::cross(&vec3::sub(&b3[i], x), &vec3::sub(&b3[(i + 1) % 4], x));
+            if vec3::dot(&m, &vec3::sub(&centre, x)).exact_sign() == Sign::Negative {
+                m.map(|v| Q::zero() - v)
+            } else {
+                m
+            }
+        })
+        .collect()
+}
+
 /// The visible region of the area light `light` (a simple planar polygon, emitting on the side
 /// of its counter-clockwise normal) from the point `x` of polygon `receiver`: exact polygons
 /// with holes and the delimiter of every edge, and the visible fraction of the light's area.
@@ -245,6 +269,8 @@ pub fn visible_region(
             }
         }
     }
+    // polygons proven outside the pyramid over the light's own chart box hide none of it
+    let skip_planes = pyramid_sides(&chart, x, &lo, &hi);
     let w = (hi[0].clone() - lo[0].clone()).max(hi[1].clone() - lo[1].clone());
     let (lo, hi) = (lo.map(|v| v - w.clone()), hi.map(|v| v + w.clone()));
     let corner = |u: &Q, v: &Q| Point2::new([u.clone(), v.clone()]);
@@ -256,21 +282,10 @@ pub fn visible_region(
     ];
     let box_ring = || -> Loop<Point2<Q>> { b2.iter().map(|p| (p.clone(), Source::Clip)).collect() };
     // the pyramid over B: side planes m · (y − x) > 0 inside
-    let b3 = b2.each_ref().map(|p| chart.up(p));
-    let centre = chart.up(&lerp2(&b2[0], &b2[2], &Q::from_ratio(1, 2)));
-    let sides: Vec<[Q; 3]> = (0..4)
-        .map(|i| {
-            let m = vec3::cross(&vec3::sub(&b3[i], x), &vec3::sub(&b3[(i + 1) % 4], x));
-            if vec3::dot(&m, &vec3::sub(&centre, x)).exact_sign() == Sign::Negative {
-                m.map(|v| Q::zero() - v)
-            } else {
-                m
-            }
-        })
-        .collect();
+    let sides = pyramid_sides(&chart, x, &lo, &hi);
     // the planes as intervals, for skipping polygons proven outside the pyramid
     let x_iv = x.each_ref().map(Interval::enclosing);
-    let mut filters: Vec<([Interval; 3], Interval)> = sides
+    let mut filters: Vec<([Interval; 3], Interval)> = skip_planes
         .iter()
         .map(|m| {
             let m_iv = m.each_ref().map(Interval::enclosing);
