@@ -194,6 +194,8 @@ fn render_monte_carlo_converges_to_the_exact_image() {
     let lights = [
         r#"{"linear": [[-1, 1, 3], [2, 0, 3]]}"#,
         r#"{"area": [[-1, -1, 3], [-1, 1, 3], [1, 2, 3], [2, -1, 3]]}"#,
+        // a window of sky about 25 degrees across: directions, sampled in its chart
+        r#"{"distant_area": [[1, 0, 4], [2, 1, 4], [1, 2, 4], [0, 1, 4]]}"#,
     ];
     let (w, h) = if cfg!(feature = "rug") {
         (32, 24)
