@@ -152,6 +152,9 @@ enum Bench {
         /// Rows as JSON on stdout instead of the table
         #[arg(long)]
         json: bool,
+        /// Also write the plot of time against faces, DIR/sun-SIDES.svg
+        #[arg(long, value_name = "DIR")]
+        plot: Option<PathBuf>,
     },
 }
 
@@ -392,8 +395,9 @@ fn main() -> ExitCode {
                     obj,
                     one_thread,
                     json,
+                    plot,
                 },
-        } => bench_box_stack(sides, max_n, &obj, !one_thread, json),
+        } => bench_box_stack(sides, max_n, &obj, !one_thread, json, plot),
         Command::Completions { shell } => {
             let mut script = Vec::new();
             clap_complete::generate(shell, &mut Cli::command(), "penumbra", &mut script);
@@ -402,7 +406,14 @@ fn main() -> ExitCode {
     }
 }
 
-fn bench_box_stack(sides: usize, max_n: usize, obj: &Path, all: bool, json: bool) -> ExitCode {
+fn bench_box_stack(
+    sides: usize,
+    max_n: usize,
+    obj: &Path,
+    all: bool,
+    json: bool,
+    plot: Option<PathBuf>,
+) -> ExitCode {
     use penumbra::io::box_stack;
     let text = match read_text(obj) {
         Ok(t) => t,
@@ -417,6 +428,12 @@ fn bench_box_stack(sides: usize, max_n: usize, obj: &Path, all: bool, json: bool
             );
         }
     });
+    if let (Ok(rows), Some(dir)) = (&rows, &plot) {
+        let file = dir.join(format!("sun-{sides}.svg"));
+        if let Err(e) = std::fs::write(&file, box_stack::plot_svg(rows, sides)) {
+            return fail(&format!("cannot write {}: {e}", file.display()));
+        }
+    }
     match rows {
         Ok(rows) if json => {
             say(&(serde_json::to_string_pretty(&rows).expect("serializable") + "\n"))

@@ -10,7 +10,7 @@
 use crate::num::filter::Arithmetic;
 use crate::scene::grid::box_stack_sun_benchmark;
 use crate::shadow::{scene_shadows, Options};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
 /// Published figures (faces, seconds; the author's machine, 2009).
@@ -39,7 +39,7 @@ pub const MEASURED: &[(usize, Option<f64>, Option<f64>)] = &[
 ];
 
 /// One grid's row.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Row {
     /// The grid's step.
     pub n: usize,
@@ -138,5 +138,90 @@ pub fn table(rows: &[Row], sides: usize) -> String {
             f(r.measured)
         ));
     }
+    out
+}
+
+/// Time against faces on logarithmic axes (SVG): penumbra's rows (one thread), the published
+/// figures and the public mesher measured here with a sun of `sides` sides.
+pub fn plot_svg(rows: &[Row], sides: usize) -> String {
+    let ours: Vec<(f64, f64)> = rows
+        .iter()
+        .map(|r| (r.faces as f64, r.seconds_one_thread))
+        .collect();
+    let published: Vec<(f64, f64)> = PUBLISHED.iter().map(|&(f, s)| (f as f64, s)).collect();
+    let measured: Vec<(f64, f64)> = MEASURED
+        .iter()
+        .filter_map(|&(f, six, twelve)| {
+            let s = if sides == 12 { twelve } else { six };
+            s.map(|s| (f as f64, s))
+        })
+        .collect();
+    let series = [
+        (
+            "penumbra, complete exact meshes (1 thread)",
+            "#c0392b",
+            &ours,
+        ),
+        ("published figures (2009)", "#7f8c8d", &published),
+        ("public mesher here (VE/EV, f64)", "#2471a3", &measured),
+    ];
+    let all: Vec<(f64, f64)> = series.iter().flat_map(|s| s.2.iter().copied()).collect();
+    let (w, h, m) = (640.0, 420.0, 60.0);
+    let lx = |v: f64| v.log10();
+    let (x0, x1) = (lx(40.0), lx(4000.0));
+    let ymin = all.iter().map(|p| p.1).fold(f64::MAX, f64::min).max(1e-3);
+    let ymax = all.iter().map(|p| p.1).fold(0.0, f64::max).max(1.0);
+    let (y0, y1) = (ymin.log10().floor(), ymax.log10().ceil());
+    let px = |f: f64| m + (lx(f) - x0) / (x1 - x0) * (w - 2.0 * m);
+    let py = |s: f64| h - m - (s.max(1e-3).log10() - y0) / (y1 - y0) * (h - 2.0 * m);
+    let mut out = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n"
+    );
+    for f in [48.0, 192.0, 432.0, 768.0, 1200.0, 1728.0, 3072.0] {
+        out.push_str(&format!(
+            "<line x1=\"{0:.1}\" y1=\"{1}\" x2=\"{0:.1}\" y2=\"{2}\" stroke=\"#ddd\"/><text x=\"{0:.1}\" y=\"{3}\" text-anchor=\"middle\">{4}</text>\n",
+            px(f), m, h - m, h - m + 14.0, f
+        ));
+    }
+    let mut e = y0;
+    while e <= y1 {
+        let y = py(10f64.powf(e));
+        out.push_str(&format!(
+            "<line x1=\"{m}\" y1=\"{y:.1}\" x2=\"{}\" y2=\"{y:.1}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>\n",
+            w - m, m - 4.0, y + 4.0, 10f64.powf(e)
+        ));
+        e += 1.0;
+    }
+    out.push_str(&format!(
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">faces (log)</text><text x=\"14\" y=\"{}\" transform=\"rotate(-90 14 {})\" text-anchor=\"middle\">seconds (log)</text>\n",
+        w / 2.0, h - 20.0, h / 2.0, h / 2.0
+    ));
+    for (i, (name, colour, pts)) in series.iter().enumerate() {
+        let path: Vec<String> = pts
+            .iter()
+            .map(|&(f, s)| format!("{:.1},{:.1}", px(f), py(s)))
+            .collect();
+        out.push_str(&format!(
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\"/>\n",
+            path.join(" ")
+        ));
+        for &(f, s) in pts.iter() {
+            out.push_str(&format!(
+                "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3\" fill=\"{colour}\"/>\n",
+                px(f),
+                py(s)
+            ));
+        }
+        let ly = m - 30.0 + 13.0 * i as f64;
+        out.push_str(&format!(
+            "<rect x=\"{}\" y=\"{:.1}\" width=\"12\" height=\"3\" fill=\"{colour}\"/><text x=\"{}\" y=\"{:.1}\">{name}</text>\n",
+            m + 4.0, ly - 3.0, m + 20.0, ly
+        ));
+    }
+    out.push_str(&format!(
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">box-stack grids, {sides}-sided sun</text>\n</svg>\n",
+        w - m,
+        m - 30.0
+    ));
     out
 }
