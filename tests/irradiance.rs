@@ -191,6 +191,57 @@ fn report_irradiance_agrees_with_an_independent_computation() {
                             checked[2] += 1;
                             (t, irradiance, 1e-5)
                         }
+                        (
+                            FaceLightEntry::Point {
+                                seen, irradiance, ..
+                            },
+                            Light::Distant(d),
+                        ) => {
+                            // intensity 1 at infinity: cos θ when seen
+                            let d = f3(d);
+                            let nl = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+                            let dl = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                            let c = (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / (nl * dl);
+                            checked[0] += 1;
+                            (if *seen { c.max(0.0) } else { 0.0 }, irradiance, 1e-7)
+                        }
+                        (
+                            FaceLightEntry::Area {
+                                visible,
+                                irradiance,
+                                ..
+                            },
+                            Light::DistantArea(_),
+                        ) => {
+                            // radiance 1 over the visible directions: the rings are points
+                            // d/(h·d) of the chart h·y = 1, seen from the origin, the chart's
+                            // normal towards the origin −h
+                            let h = f3(&scene.distant_frame(l.light()).unwrap().pole);
+                            let m = h.map(|c| -c);
+                            let ring = |r: &Vec<[String; 3]>| -> Vec<[f64; 3]> {
+                                r.iter()
+                                    .map(|p| {
+                                        p.clone().map(|c| {
+                                            penumbra::num::parse_rational::<Q>(&c).unwrap().to_f64()
+                                        })
+                                    })
+                                    .collect()
+                            };
+                            let mut t = 0.0;
+                            if let Some(first) = visible.first() {
+                                let o = ring(&first.outer)[0];
+                                for v in visible {
+                                    for r in std::iter::once(&v.outer).chain(&v.holes) {
+                                        let r = ring(r);
+                                        for i in 0..r.len() {
+                                            t += fan(o, r[i], r[(i + 1) % r.len()], n, m, [0.0; 3]);
+                                        }
+                                    }
+                                }
+                            }
+                            checked[2] += 1;
+                            (t, irradiance, 1e-5)
+                        }
                         _ => panic!("{name}: a light entry of another kind"),
                     };
                     assert!(

@@ -38,7 +38,7 @@ fn every_stage_reports_from_zero_to_its_total() {
         let points = scene
             .lights
             .iter()
-            .filter(|l| matches!(l, Light::Point(_)))
+            .filter(|l| matches!(l, Light::Point(_) | Light::Distant(_)))
             .count();
         let linear = scene
             .lights
