@@ -62,7 +62,7 @@ impl Scene {
 /// The exact projective frame of a light at infinity ([module docs](self)).
 ///
 /// ```
-/// use penumbra::kernel::Point3;
+/// use penumbra::kernel::{vec3, Point3};
 /// use penumbra::num::{Q, RationalBackend};
 /// use penumbra::scene::{DistantFrame, Light, Scene};
 /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
@@ -73,8 +73,10 @@ impl Scene {
 ///     .build()
 ///     .unwrap();
 /// let f = DistantFrame::new(&scene, 0).unwrap();
-/// // the light is the finite point d / (d·d) of the frame
-/// assert_eq!(f.scene.lights[0], Light::Point(Point3::new([1, 2, 3].map(|k| Q::from_ratio(k, 14)))));
+/// // the light is a finite point of the frame: on the chart plane h·y = 1, along d
+/// let Light::Point(l) = &f.scene.lights[0] else { panic!("a point light") };
+/// assert_eq!(vec3::dot(&f.pole, l.coords()), q(1));
+/// assert!(vec3::cross(l.coords(), &[q(1), q(2), q(3)]).iter().all(|c| *c == q(0)));
 /// // the map and its inverse
 /// let x = [q(1), q(0), q(1)];
 /// assert_eq!(f.from_frame(&f.to_frame(&x)), x);
