@@ -30,8 +30,8 @@
 
 use super::area_eee::{eee_candidates, EeeCandidates, GenLine, LightChart};
 use super::area_view::{lerp2, visible_region, AreaDelimiter, AreaView};
+use super::contour::may_be_contour;
 use super::linear::lerp_q;
-use super::shaft::{may_be_contour, Shaft};
 use crate::arrangement::{CurveLocation, FaceError, ParamCurve, Piece, UnifiedArrangement};
 use crate::kernel::{
     dominant_axis, drop_axis, lift_to_plane, newell_normal, point_in_polygon, vec3, Containment,
@@ -528,18 +528,11 @@ pub fn area_mesh_with(
     fixed_pts.sort_by(|x, y| x.0.cmp(&y.0));
     fixed_pts.dedup_by(|x, y| x.0 == y.0);
 
-    // scene vertices and edges that can stand between the light and the receiver, in the
-    // shaft between them, contours from some point of the light (`shaft`: necessary
-    // conditions for generating an event)
+    // scene vertices and edges that can stand between the light and the receiver, contours
+    // from some point of the light (`contour`: a necessary condition for an event)
     let between =
         |x: &[Q; 3]| g_l(x).exact_sign() != Sign::Negative && h_r(x).exact_sign() != Sign::Negative;
     let light_pts: Vec<[Q; 3]> = light.iter().map(|p| p.coords().clone()).collect();
-    let mut hull_pts: Vec<[Q; 3]> = scene
-        .polygon_points(receiver)
-        .map(|p| p.coords().clone())
-        .collect();
-    hull_pts.extend(light_pts.iter().cloned());
-    let shaft = Shaft::new(&hull_pts);
     let edges: Vec<(EdgeId, [Q; 3], [Q; 3])> = scene
         .edges
         .iter()
@@ -554,7 +547,6 @@ pub fn area_mesh_with(
         .filter(|(e, a, b)| {
             (pos(&g_l(a)) || pos(&g_l(b)))
                 && (pos(&h_r(a)) || pos(&h_r(b)))
-                && shaft.meets(a, b)
                 && may_be_contour(scene, *e, &light_pts)
         })
         .collect();
@@ -571,7 +563,7 @@ pub fn area_mesh_with(
         .iter()
         .enumerate()
         .map(|(i, v)| (i, v.coords().clone()))
-        .filter(|(i, v)| on_contour[*i] && between(v) && shaft.contains(v))
+        .filter(|(i, v)| on_contour[*i] && between(v))
         .collect();
 
     let mut cand: Vec<([Point2<Q>; 2], AreaEvent)> = Vec::new();

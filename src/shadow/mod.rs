@@ -26,6 +26,7 @@ mod area_view;
 mod backprojection;
 mod closing;
 mod contact;
+mod contour;
 mod distant;
 pub mod irradiance;
 mod limit;
@@ -38,7 +39,6 @@ mod progress;
 use progress::Counter;
 mod receiver;
 mod seam;
-mod shaft;
 mod touch;
 
 pub use area_mesh::{
