@@ -167,27 +167,7 @@ fn report_irradiance_agrees_with_an_independent_computation() {
                                 let refs: Vec<_> = pts.iter().collect();
                                 f3(&penumbra::kernel::newell_normal(&refs))
                             };
-                            let ring = |r: &Vec<[String; 3]>| -> Vec<[f64; 3]> {
-                                r.iter()
-                                    .map(|p| {
-                                        p.clone().map(|c| {
-                                            penumbra::num::parse_rational::<Q>(&c).unwrap().to_f64()
-                                        })
-                                    })
-                                    .collect()
-                            };
-                            let mut t = 0.0;
-                            if let Some(first) = visible.first() {
-                                let o = ring(&first.outer)[0];
-                                for v in visible {
-                                    for r in std::iter::once(&v.outer).chain(&v.holes) {
-                                        let r = ring(r);
-                                        for i in 0..r.len() {
-                                            t += fan(o, r[i], r[(i + 1) % r.len()], n, m, x);
-                                        }
-                                    }
-                                }
-                            }
+                            let t = fans(visible, n, m, x);
                             checked[2] += 1;
                             (t, irradiance, 1e-5)
                         }
@@ -218,27 +198,7 @@ fn report_irradiance_agrees_with_an_independent_computation() {
                             // normal towards the origin −h
                             let h = f3(&scene.distant_frame(l.light()).unwrap().pole);
                             let m = h.map(|c| -c);
-                            let ring = |r: &Vec<[String; 3]>| -> Vec<[f64; 3]> {
-                                r.iter()
-                                    .map(|p| {
-                                        p.clone().map(|c| {
-                                            penumbra::num::parse_rational::<Q>(&c).unwrap().to_f64()
-                                        })
-                                    })
-                                    .collect()
-                            };
-                            let mut t = 0.0;
-                            if let Some(first) = visible.first() {
-                                let o = ring(&first.outer)[0];
-                                for v in visible {
-                                    for r in std::iter::once(&v.outer).chain(&v.holes) {
-                                        let r = ring(r);
-                                        for i in 0..r.len() {
-                                            t += fan(o, r[i], r[(i + 1) % r.len()], n, m, [0.0; 3]);
-                                        }
-                                    }
-                                }
-                            }
+                            let t = fans(visible, n, m, [0.0; 3]);
                             checked[2] += 1;
                             (t, irradiance, 1e-5)
                         }
@@ -264,6 +224,37 @@ fn report_irradiance_agrees_with_an_independent_computation() {
 
 /// The signed integral of `(n̂·d)(m̂·(−d)) / |d|⁴`, `d = l − x`, over the triangle `o a b`
 /// (signed by its orientation about `m`): composite midpoint-of-edges rule on 4⁶ sub-triangles.
+/// The integral over the visible rings (exact strings, read as f64) by signed fans from the
+/// first ring's first point ([`fan`]).
+fn fans(
+    visible: &[penumbra::io::schema::VisibleEntry],
+    n: [f64; 3],
+    m: [f64; 3],
+    x: [f64; 3],
+) -> f64 {
+    let ring = |r: &Vec<[String; 3]>| -> Vec<[f64; 3]> {
+        r.iter()
+            .map(|p| {
+                p.clone()
+                    .map(|c| penumbra::num::parse_rational::<Q>(&c).unwrap().to_f64())
+            })
+            .collect()
+    };
+    let mut t = 0.0;
+    if let Some(first) = visible.first() {
+        let o = ring(&first.outer)[0];
+        for v in visible {
+            for r in std::iter::once(&v.outer).chain(&v.holes) {
+                let r = ring(r);
+                for i in 0..r.len() {
+                    t += fan(o, r[i], r[(i + 1) % r.len()], n, m, x);
+                }
+            }
+        }
+    }
+    t
+}
+
 fn fan(o: [f64; 3], a: [f64; 3], b: [f64; 3], n: [f64; 3], m: [f64; 3], x: [f64; 3]) -> f64 {
     let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
     let dot = |p: [f64; 3], q: [f64; 3]| p[0] * q[0] + p[1] * q[1] + p[2] * q[2];

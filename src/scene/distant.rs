@@ -192,10 +192,7 @@ impl DistantFrame {
 /// the same shadows.
 pub(crate) fn pole(dirs: &[[Q; 3]]) -> Option<[Q; 3]> {
     let exact = exact_pole(dirs)?;
-    let valid = |h: &[Q; 3]| {
-        dirs.iter()
-            .all(|d| vec3::dot(h, d).exact_sign() == Sign::Positive)
-    };
+    let valid = |h: &[Q; 3]| positive_on(dirs, h);
     let f = exact.clone().map(|c| c.to_f64());
     let len = f.iter().map(|c| c.abs()).fold(0.0, f64::max);
     if len.is_finite() && len > 0.0 {
@@ -210,12 +207,15 @@ pub(crate) fn pole(dirs: &[[Q; 3]]) -> Option<[Q; 3]> {
     Some(exact)
 }
 
+/// Whether `h·d > 0` for every direction `d`.
+fn positive_on(dirs: &[[Q; 3]], h: &[Q; 3]) -> bool {
+    dirs.iter()
+        .all(|d| vec3::dot(h, d).exact_sign() == Sign::Positive)
+}
+
 /// The sum of the extreme rays of the directions' dual cone ([module docs](self)).
 fn exact_pole(dirs: &[[Q; 3]]) -> Option<[Q; 3]> {
-    let positive = |h: &[Q; 3]| {
-        dirs.iter()
-            .all(|d| vec3::dot(h, d).exact_sign() == Sign::Positive)
-    };
+    let positive = |h: &[Q; 3]| positive_on(dirs, h);
     if dirs.len() == 1 {
         return positive(&dirs[0]).then(|| dirs[0].clone());
     }

@@ -533,6 +533,9 @@ pub fn area_mesh_with(
     let between =
         |x: &[Q; 3]| g_l(x).exact_sign() != Sign::Negative && h_r(x).exact_sign() != Sign::Negative;
     let light_pts: Vec<[Q; 3]> = light.iter().map(|p| p.coords().clone()).collect();
+    let contour: Vec<bool> = (0..scene.edges.len())
+        .map(|e| may_be_contour(scene, e, &light_pts))
+        .collect();
     let edges: Vec<(EdgeId, [Q; 3], [Q; 3])> = scene
         .edges
         .iter()
@@ -545,15 +548,13 @@ pub fn area_mesh_with(
             )
         })
         .filter(|(e, a, b)| {
-            (pos(&g_l(a)) || pos(&g_l(b)))
-                && (pos(&h_r(a)) || pos(&h_r(b)))
-                && may_be_contour(scene, *e, &light_pts)
+            (pos(&g_l(a)) || pos(&g_l(b))) && (pos(&h_r(a)) || pos(&h_r(b))) && contour[*e]
         })
         .collect();
     // a vertex generates events only as an end of a contour edge
     let mut on_contour = vec![false; scene.vertices.len()];
     for (e, ed) in scene.edges.iter().enumerate() {
-        if may_be_contour(scene, e, &light_pts) {
+        if contour[e] {
             on_contour[ed.a] = true;
             on_contour[ed.b] = true;
         }

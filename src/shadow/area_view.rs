@@ -175,16 +175,21 @@ fn proven_outside(scene: &Scene, p: &Polygon, m_iv: &[Interval; 3], d_iv: Interv
     })
 }
 
-/// The side planes `m · (y − x) > 0` inside of the pyramid from `x` over the chart box
-/// `[lo, hi]` of the light's plane.
-fn pyramid_sides(chart: &Chart, x: &[Q; 3], lo: &[Q; 2], hi: &[Q; 2]) -> Vec<[Q; 3]> {
+/// The corners of the chart box `[lo, hi]`, counter-clockwise from `lo`.
+fn box_corners(lo: &[Q; 2], hi: &[Q; 2]) -> [Point2<Q>; 4] {
     let corner = |u: &Q, v: &Q| Point2::new([u.clone(), v.clone()]);
-    let b2 = [
+    [
         corner(&lo[0], &lo[1]),
         corner(&hi[0], &lo[1]),
         corner(&hi[0], &hi[1]),
         corner(&lo[0], &hi[1]),
-    ];
+    ]
+}
+
+/// The side planes `m · (y − x) > 0` inside of the pyramid from `x` over the chart box
+/// `[lo, hi]` of the light's plane.
+fn pyramid_sides(chart: &Chart, x: &[Q; 3], lo: &[Q; 2], hi: &[Q; 2]) -> Vec<[Q; 3]> {
+    let b2 = box_corners(lo, hi);
     let b3 = b2.each_ref().map(|p| chart.up(p));
     let centre = chart.up(&lerp2(&b2[0], &b2[2], &Q::from_ratio(1, 2)));
     (0..4)
@@ -273,13 +278,7 @@ pub fn visible_region(
     let skip_planes = pyramid_sides(&chart, x, &lo, &hi);
     let w = (hi[0].clone() - lo[0].clone()).max(hi[1].clone() - lo[1].clone());
     let (lo, hi) = (lo.map(|v| v - w.clone()), hi.map(|v| v + w.clone()));
-    let corner = |u: &Q, v: &Q| Point2::new([u.clone(), v.clone()]);
-    let b2 = [
-        corner(&lo[0], &lo[1]),
-        corner(&hi[0], &lo[1]),
-        corner(&hi[0], &hi[1]),
-        corner(&lo[0], &hi[1]),
-    ];
+    let b2 = box_corners(&lo, &hi);
     let box_ring = || -> Loop<Point2<Q>> { b2.iter().map(|p| (p.clone(), Source::Clip)).collect() };
     // the pyramid over B: side planes m · (y − x) > 0 inside
     let sides = pyramid_sides(&chart, x, &lo, &hi);
