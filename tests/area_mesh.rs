@@ -483,3 +483,40 @@ fn area_lights_in_the_pipeline_and_the_report() {
         "{fractions:?}"
     );
 }
+
+/// The `area` fuzz target's input `AAAAGQQkAPWAgARAK+wAAACAgIDy` (base64; 2026-12-24), decoded
+/// by the target: the floor, the box `[-2, -1] × [-1, 0] × [1, 3]` and a triangular light with
+/// one vertex on the floor, `(-1, -2, 0)`. A candidate filter that kept only features inside the
+/// hull of the receiver and the light (tried, then removed) made the mesh of receiver 2 (a face
+/// of the box) non-minimal: "edge 26 between faces that see the light alike", and here, with
+/// every receiver checked for constancy and minimality, the floor's mesh not constant (a face
+/// whose random point has box edge 4 where the face's sample point has edge 7 on its visible
+/// region's boundary): checked against that code, this test fails.
+#[test]
+fn fuzz_area_light_touching_the_floor_beside_a_box() {
+    let mut b = Scene::builder();
+    b.add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)]);
+    b.add_box(p(-2, -1, 1), p(-1, 0, 3));
+    let h = |n: i64| Q::from_ratio(n, 2);
+    let light = vec![
+        Point3::new([h(5), h(-2), h(9)]),
+        p(-1, -2, 0),
+        Point3::new([h(-6), h(-6), h(7)]),
+    ];
+    b.add_light(penumbra::scene::Light::Area(light.clone()));
+    let scene = b.build().expect("the fuzz target's scene is valid");
+    let mut runner = TestRunner::deterministic();
+    let mut checked = 0;
+    for r in 0..scene.polygons.len() {
+        let mesh = area_mesh(&scene, &light, r);
+        checked += check_mesh(
+            &scene,
+            &light,
+            &mesh,
+            &mut runner,
+            2,
+            &format!("receiver {r}"),
+        );
+    }
+    assert!(checked > 0);
+}
