@@ -139,3 +139,45 @@ fn hand_values() {
     let p = Poly::interpolate(&[q(0, 1), q(1, 1), q(2, 1)], &[q(1, 1), q(2, 1), q(5, 1)]);
     assert_eq!(p, poly(&[1, 0, 1]));
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    /// The roots between two rationals (the Bernstein filter, then isolation on the interval
+    /// alone) against the roots known by construction: products of rational linear factors
+    /// (repeated ones too) and of an irreducible quadratic, the interval's ends on roots or
+    /// not.
+    #[test]
+    fn roots_between_two_rationals_are_the_known_ones(
+        roots in prop::collection::vec((-8i64..=8, 1i64..=4), 1..5),
+        quadratic in prop::option::of(prop::sample::select(vec![2i64, 3, 5])),
+        ends in ((-8i64..=8, 1i64..=4), (-8i64..=8, 1i64..=4)),
+        scale in -3i64..=3,
+    ) {
+        prop_assume!(scale != 0);
+        let (a, b) = (q(ends.0 .0, ends.0 .1), q(ends.1 .0, ends.1 .1));
+        prop_assume!(a != b);
+        let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+        let mut p = poly(&[scale]);
+        let mut known: Vec<Algebraic<Q>> = Vec::new();
+        for &(n, d) in &roots {
+            p = p.mul(&Poly::new(vec![q(-n, 1), q(d, 1)])); // d t − n
+            known.push(Algebraic::Rational(q(n, d)));
+        }
+        if let Some(d) = quadratic {
+            p = p.mul(&poly(&[-d, 0, 1]));
+            for s in [-1, 1] {
+                known.push(Algebraic::from_surd(&Surd::new(q(0, 1), q(s, 1), q(d, 1))));
+            }
+        }
+        let (l, h) = (Algebraic::Rational(lo.clone()), Algebraic::Rational(hi.clone()));
+        let mut expected: Vec<Algebraic<Q>> =
+            known.into_iter().filter(|r| *r > l && *r < h).collect();
+        expected.sort();
+        expected.dedup();
+        let got = Algebraic::real_roots_between(&p, &lo, &hi);
+        prop_assert_eq!(got.len(), expected.len());
+        for (g, e) in got.iter().zip(&expected) {
+            prop_assert_eq!(g.cmp(e), Ordering::Equal);
+        }
+    }
+}

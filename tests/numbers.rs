@@ -3,8 +3,8 @@
 //! backends against each other.
 
 use penumbra::num::{
-    cmp_surds, convert, parse_rational, rational_from_json, ExactRing, Interval, NumQ, NumberError,
-    RationalBackend, Ring, Sign, Surd, Q,
+    cmp_surds, convert, parse_rational, rational_from_json, simplest_between, ExactRing, Interval,
+    NumQ, NumberError, RationalBackend, Ring, Sign, Surd, Q,
 };
 use proptest::prelude::*;
 use std::cmp::Ordering;
@@ -291,5 +291,70 @@ proptest! {
         }
         let alg = penumbra::num::Algebraic::from_surd(&w);
         prop_assert_eq!(alg.cmp(&penumbra::num::Algebraic::Rational(Q::from_i64_exact(0))) as i32, s as i32);
+    }
+}
+
+/// The smallest denominator, then the smallest |numerator|, of a rational strictly inside
+/// `(lo, hi)`, by search over denominators.
+fn simplest_by_search(lo: &Q, hi: &Q) -> Q {
+    for d in 1i64.. {
+        let dq = Q::from_i64_exact(d);
+        let mut best: Option<Q> = None;
+        // the integers n with lo·d < n < hi·d, the one of least |n|
+        let (l, h) = (
+            (lo.clone() * dq.clone()).to_f64(),
+            (hi.clone() * dq).to_f64(),
+        );
+        for n in (l.floor() as i64 - 1)..=(h.ceil() as i64 + 1) {
+            let x = Q::from_ratio(n, d);
+            if &x > lo
+                && &x < hi
+                && best
+                    .as_ref()
+                    .is_none_or(|b| RationalBackend::abs(&x) < RationalBackend::abs(b))
+            {
+                best = Some(x);
+            }
+        }
+        if let Some(b) = best {
+            return b;
+        }
+    }
+    unreachable!()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    /// `simplest_between` against the search over denominators, on intervals with small ends
+    /// of either sign, touching integers or not.
+    #[test]
+    fn simplest_between_is_the_least_denominator(
+        a in -60i64..60, b in 1i64..40, c in -60i64..60, d in 1i64..40,
+    ) {
+        let (x, y) = (Q::from_ratio(a, b), Q::from_ratio(c, d));
+        prop_assume!(x != y);
+        let (lo, hi) = if x < y { (x, y) } else { (y, x) };
+        prop_assert_eq!(simplest_between(&lo, &hi), simplest_by_search(&lo, &hi));
+    }
+
+    /// On ends of hundreds of bits: strictly inside, and its denominator at most
+    /// `⌈1 / (hi − lo)⌉` (an interval that long holds a fraction with that denominator).
+    #[test]
+    fn simplest_between_long_ends(
+        n in prop::collection::vec(any::<u64>(), 8), shift in 0u32..200,
+    ) {
+        let big = |w: &[u64]| w.iter().fold(Q::from_i64_exact(0), |acc, &v| {
+            acc * Q::from_i64_exact(1 << 32) * Q::from_i64_exact(1 << 32)
+                + Q::from_bigints(&num_bigint::BigInt::from(v), &num_bigint::BigInt::from(1))
+        });
+        let (p, q) = (big(&n[..4]), big(&n[4..]) + Q::from_i64_exact(1));
+        let x = p / q;
+        let w = Q::from_bigints(&1.into(), &(num_bigint::BigInt::from(1) << shift));
+        let (lo, hi) = (x.clone() - w.clone(), x + w.clone());
+        let s = simplest_between(&lo, &hi);
+        prop_assert!(s > lo && s < hi);
+        let (_, den) = s.to_bigints();
+        let bound = (num_bigint::BigInt::from(1) << shift) / 2 + 1;
+        prop_assert!(den <= bound, "{} > {}", den, bound);
     }
 }

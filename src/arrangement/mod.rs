@@ -16,7 +16,7 @@ pub use param_curve::{CurveError, ParamCurve};
 pub use unified::{FaceRings, Piece, UnifiedArrangement};
 
 use crate::kernel::{orient2d, Point2};
-use crate::num::{div_decided, RationalBackend, Sign, Q};
+use crate::num::{div_decided, simplest_between, RationalBackend, Sign, Q};
 use crate::topology::{FaceId, FaceSpec, HalfEdgeId, PlanarMap, RotationSystem, VertexId};
 use std::cmp::Ordering;
 
@@ -658,10 +658,12 @@ impl Arrangement {
         es
     }
 
-    /// An exact point strictly inside face `f` (deterministic): the midpoint `m` of the first
-    /// boundary edge of `f`, moved halfway to the nearest point of `f`'s own boundary (its
-    /// cycles and isolated vertices) met by the axis-parallel ray from `m` into `f` (or by one
-    /// unit if there is none). Linear in the size of `f`'s boundary.
+    /// An exact point strictly inside face `f` (deterministic), with short coordinates: on the
+    /// first boundary edge of `f`, the point `m` whose x (y for a vertical edge) is the
+    /// simplest rational between the edge's ends' ([`simplest_between`]); then along the
+    /// axis-parallel ray from `m` into `f`, the simplest rational short of the nearest point of
+    /// `f`'s own boundary (its cycles and isolated vertices) met by the ray (or of one unit on,
+    /// if there is none). Linear in the size of `f`'s boundary.
     ///
     /// # Example
     /// ```
@@ -673,7 +675,9 @@ impl Arrangement {
     /// for f in 0..arr.num_faces() {
     ///     assert_eq!(arr.locate(&arr.sample_point(f)), Location::Face(f));
     /// }
-    /// assert_eq!(arr.sample_point(1), Point2::<Q>::from_i64(1, 2));
+    /// // on the edge from (0, 0) to (4, 0): x = 1, the simplest rational in (0, 4); up from it
+    /// // to the hypotenuse at y = 3: y = 1, the simplest in (0, 3)
+    /// assert_eq!(arr.sample_point(1), Point2::<Q>::from_i64(1, 1));
     /// ```
     pub fn sample_point(&self, f: FaceId) -> Point2<Q> {
         let h = match self
@@ -697,9 +701,6 @@ impl Arrangement {
             &self.points[self.map.origin(h)],
             &self.points[self.map.target(h)],
         );
-        let two = Q::from_i64_exact(2);
-        let m: [Q; 2] =
-            [0, 1].map(|i| (a.coords()[i].clone() + b.coords()[i].clone()) / two.clone());
         // moving axis k, direction s (+1 / -1): the left of h
         let (k, up) = if a.coords()[0] != b.coords()[0] {
             (1, a.coords()[0] < b.coords()[0]) // vertical ray: up if h runs to the right
@@ -707,6 +708,19 @@ impl Arrangement {
             (0, a.coords()[1] > b.coords()[1]) // horizontal ray: right if h runs down
         };
         let fx = 1 - k;
+        // the point of h's relative interior whose fixed coordinate is the simplest rational
+        // between its ends' (short numbers, whatever the size of the ends')
+        let (af, bf) = (&a.coords()[fx], &b.coords()[fx]);
+        let mfx = if af < bf {
+            simplest_between(af, bf)
+        } else {
+            simplest_between(bf, af)
+        };
+        let mut m: [Q; 2] = [Q::from_i64_exact(0), Q::from_i64_exact(0)];
+        m[k] = a.coords()[k].clone()
+            + (b.coords()[k].clone() - a.coords()[k].clone()) * (mfx.clone() - af.clone())
+                / (bf.clone() - af.clone());
+        m[fx] = mfx;
         let mf = &m[fx];
         let (mlo, mhi) = mf.enclose();
         let ahead = |t: &Q| if up { t > &m[k] } else { t < &m[k] };
@@ -753,17 +767,21 @@ impl Arrangement {
                 consider(self.points[v].coords()[k].clone());
             }
         }
-        let mut out = m.clone();
-        out[k] = match best {
-            Some(t) => (m[k].clone() + t) / two,
-            None => {
-                let one = Q::from_i64_exact(1);
-                if up {
-                    m[k].clone() + one
-                } else {
-                    m[k].clone() - one
-                }
+        // the simplest rational strictly between h and what the ray meets first (one unit on
+        // if it meets nothing)
+        let far = best.unwrap_or_else(|| {
+            let one = Q::from_i64_exact(1);
+            if up {
+                m[k].clone() + one
+            } else {
+                m[k].clone() - one
             }
+        });
+        let mut out = m.clone();
+        out[k] = if up {
+            simplest_between(&m[k], &far)
+        } else {
+            simplest_between(&far, &m[k])
         };
         Point2::new(out)
     }

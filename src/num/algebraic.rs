@@ -2,8 +2,9 @@
 //! in an open rational interval. Exact comparison (equality by the gcd of the two
 //! polynomials), exact signs of polynomials at them, refinement by bisection.
 
+use super::filter::{record, Pred};
 use super::poly::{roots_between, Poly};
-use super::{ExactRing, RationalBackend, Sign, Surd};
+use super::{ExactRing, Interval, RationalBackend, Sign, Surd};
 use std::cmp::Ordering;
 
 /// A real algebraic number.
@@ -53,33 +54,76 @@ impl<R: RationalBackend> Algebraic<R> {
         }
         let seq = p.sturm();
         let b = p.root_bound();
-        let mut out = Vec::new();
-        // (lo, hi, roots inside), ends never roots
-        let mut stack = vec![(-b.clone(), b.clone())];
-        while let Some((lo, hi)) = stack.pop() {
-            let n = roots_between(&seq, &lo, &hi);
-            if n == 0 {
-                continue;
-            }
-            if n == 1 {
-                out.push(Algebraic::Root {
-                    poly: p.clone(),
-                    lo,
-                    hi,
-                });
-                continue;
-            }
-            let m = split_point(&p, &lo, &hi, &mut out);
-            stack.push((lo, m.clone()));
-            stack.push((m, hi));
-        }
-        out.sort();
-        out.dedup_by(|a, b| *a == *b);
-        out
+        isolate(&p, &seq, -b.clone(), b)
     }
 
-    /// The real roots of `p` in the closed interval `[lo, hi]`, increasing.
+    /// The real roots of `p` strictly between the rationals `lo < hi`, increasing.
+    ///
+    /// A filter decides first (counted as [`Pred::RootIsolation`]): when the Bernstein
+    /// coefficients of `p` on `[lo, hi]`, enclosed in outward-rounded interval arithmetic,
+    /// share one strict sign, `p` has that sign on all of `[lo, hi]` (a convex combination of
+    /// them there) and has no root; otherwise the roots are isolated exactly, by a Sturm
+    /// sequence on `(lo, hi)` alone.
+    ///
+    /// # Example
+    /// ```
+    /// use penumbra::num::{Algebraic, Poly, RationalBackend, Q};
+    /// // (2t − 1)(t² − 2): roots 1/2 and ±√2
+    /// let p = Poly::new(vec![2, -4, -1, 2].into_iter().map(Q::from_i64_exact).collect());
+    /// let r = Algebraic::real_roots_between(&p, &Q::from_i64_exact(0), &Q::from_i64_exact(1));
+    /// assert_eq!(r, vec![Algebraic::Rational(Q::from_ratio(1, 2))]);
+    /// assert_eq!(Algebraic::real_roots_between(&p, &Q::from_i64_exact(2), &Q::from_i64_exact(9)), vec![]);
+    /// ```
+    pub fn real_roots_between(p: &Poly<R>, lo: &R, hi: &R) -> Vec<Algebraic<R>> {
+        assert!(
+            !p.is_zero(),
+            "Algebraic::real_roots_between of the zero polynomial"
+        );
+        assert!(lo < hi, "Algebraic::real_roots_between: an empty interval");
+        let proven = bernstein_sign(p, lo, hi).is_some();
+        record(Pred::RootIsolation, proven);
+        if proven {
+            return Vec::new();
+        }
+        let p = p.square_free();
+        let inside = |r: &R| r > lo && r < hi;
+        match p.degree() {
+            Some(0) => return Vec::new(),
+            Some(1) => {
+                let c = p.coeffs();
+                let r = -c[0].clone() / c[1].clone();
+                return if inside(&r) {
+                    vec![Algebraic::Rational(r)]
+                } else {
+                    Vec::new()
+                };
+            }
+            _ => {}
+        }
+        if p.sign_at(lo) == Sign::Zero || p.sign_at(hi) == Sign::Zero {
+            // an end is a root: isolate on the whole line and keep the roots inside
+            let (l, h) = (
+                Algebraic::Rational(lo.clone()),
+                Algebraic::Rational(hi.clone()),
+            );
+            return Algebraic::real_roots(&p)
+                .into_iter()
+                .filter(|r| *r > l && *r < h)
+                .collect();
+        }
+        let seq = p.sturm();
+        isolate(&p, &seq, lo.clone(), hi.clone())
+    }
+
+    /// The real roots of `p` in the closed interval `[lo, hi]`, increasing. The Bernstein
+    /// filter of [`Algebraic::real_roots_between`] first, on rational bounds around `[lo, hi]`.
     pub fn real_roots_in(p: &Poly<R>, lo: &Algebraic<R>, hi: &Algebraic<R>) -> Vec<Algebraic<R>> {
+        let ((l, _), (_, h)) = (lo.bounds(), hi.bounds());
+        let proven = l < h && bernstein_sign(p, &l, &h).is_some();
+        record(Pred::RootIsolation, proven);
+        if proven {
+            return Vec::new();
+        }
         Algebraic::real_roots(p)
             .into_iter()
             .filter(|r| r.cmp(lo) != Ordering::Less && r.cmp(hi) != Ordering::Greater)
@@ -354,7 +398,9 @@ impl<R: RationalBackend> Algebraic<R> {
         matches!(self, Algebraic::Rational(_))
     }
 
-    /// A rational strictly between `self` and a larger `o`.
+    /// A rational strictly between `self` and a larger `o`: the simplest one
+    /// ([`simplest_between`](super::simplest_between)) between the bounds that first separate
+    /// the two (both refined in turn).
     ///
     /// # Panics
     /// When `o <= self`.
@@ -369,7 +415,7 @@ impl<R: RationalBackend> Algebraic<R> {
             let (_, ah) = a.bounds();
             let (bl, _) = b.bounds();
             if ah < bl {
-                return (ah + bl) / R::from_i64_exact(2);
+                return super::rational::simplest_between(&ah, &bl);
             }
             if ah == bl && !a.is_rational() && !b.is_rational() {
                 return ah;
@@ -421,6 +467,88 @@ fn cmp_root_rational<R: RationalBackend>(a: &Algebraic<R>, r: &R) -> Ordering {
     } else {
         Ordering::Less
     }
+}
+
+/// The roots of the square-free `p` (Sturm sequence `seq`) in `(lo, hi)`, whose ends are not
+/// roots, each in an isolating interval, increasing.
+fn isolate<R: RationalBackend>(p: &Poly<R>, seq: &[Poly<R>], lo: R, hi: R) -> Vec<Algebraic<R>> {
+    let mut out = Vec::new();
+    // (lo, hi, roots inside), ends never roots
+    let mut stack = vec![(lo, hi)];
+    while let Some((lo, hi)) = stack.pop() {
+        let n = roots_between(seq, &lo, &hi);
+        if n == 0 {
+            continue;
+        }
+        if n == 1 {
+            out.push(Algebraic::Root {
+                poly: p.clone(),
+                lo,
+                hi,
+            });
+            continue;
+        }
+        let m = split_point(p, &lo, &hi, &mut out);
+        stack.push((lo, m.clone()));
+        stack.push((m, hi));
+    }
+    out.sort();
+    out.dedup_by(|a, b| *a == *b);
+    out
+}
+
+/// The sign `p` has on all of `[lo, hi]` when interval arithmetic proves one: `p(lo + w s)`,
+/// `w = hi − lo`, in the Bernstein basis of degree `n` on `s ∈ [0, 1]` has the coefficients
+/// `β_j / C(n, j)` with `β_j = Σ_{i ≤ j} C(n − i, j − i) a_i` (`a` the shifted and scaled
+/// coefficients), so the sign of every `β_j` strictly alike proves it.
+fn bernstein_sign<R: RationalBackend>(p: &Poly<R>, lo: &R, hi: &R) -> Option<Sign> {
+    let c = p.coeffs();
+    let n = c.len().checked_sub(1)?;
+    if n > 50 {
+        return None; // binomials (and their partial products) past f64's exact integers
+    }
+    let (l, w) = (
+        Interval::enclosing(lo),
+        Interval::enclosing(&(hi.clone() - lo.clone())),
+    );
+    let mut a: Vec<Interval> = c.iter().map(Interval::enclosing).collect();
+    // Taylor shift by l: a(s) = p(l + s)
+    for i in 0..n {
+        for j in (i..n).rev() {
+            a[j] = a[j] + l * a[j + 1];
+        }
+    }
+    let mut wk = Interval::point(1.0);
+    for ak in a.iter_mut() {
+        *ak = *ak * wk;
+        wk = wk * w;
+    }
+    let binom = |m: usize, k: usize| -> f64 {
+        let mut b = 1.0f64;
+        for t in 0..k {
+            b = b * (m - t) as f64 / (t + 1) as f64;
+        }
+        b.round()
+    };
+    let mut sign = None;
+    for j in 0..=n {
+        let mut b = Interval::point(0.0);
+        for (i, ai) in a.iter().enumerate().take(j + 1) {
+            b = b + *ai * Interval::point(binom(n - i, j - i));
+        }
+        let s = if b.lo() > 0.0 {
+            Sign::Positive
+        } else if b.hi() < 0.0 {
+            Sign::Negative
+        } else {
+            return None;
+        };
+        if sign.is_some_and(|t| t != s) {
+            return None;
+        }
+        sign = Some(s);
+    }
+    sign
 }
 
 /// A rational in `(lo, hi)` that is not a root of `p`, splitting the interval; roots hit on

@@ -37,6 +37,9 @@ named_enum!(
         SurdCompare => "surd_compare",
         /// The four-line stabber's decisions (rank, discriminant, affine checks).
         Stab => "stab",
+        /// Whether a polynomial has roots between two rationals (a Bernstein enclosure proves
+        /// none; otherwise exact isolation).
+        RootIsolation => "root_isolation",
     }
 );
 
@@ -52,7 +55,7 @@ named_enum!(
     }
 );
 
-const NP: usize = 6;
+const NP: usize = 7;
 const NC: usize = 3;
 
 thread_local! {

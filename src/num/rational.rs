@@ -133,6 +133,68 @@ pub fn div_decided<R: RationalBackend>(a: R, b: R) -> R {
     a / b
 }
 
+/// The simplest rational strictly between `lo` and `hi` (`lo < hi`): the one with the smallest
+/// denominator, and among those the smallest numerator in absolute value — the first rational
+/// of the interval in the Stern–Brocot tree (continued fractions). It depends on the interval
+/// alone, and its size on the interval's width, not on the size of its ends: where a midpoint
+/// of two 300-bit rationals has 300 bits, this has about `log2(1 / (hi − lo))`.
+///
+/// Panics unless `lo < hi`.
+///
+/// # Example
+/// ```
+/// use penumbra::num::{simplest_between, RationalBackend, Q};
+/// let q = |n, d| Q::from_ratio(n, d);
+/// assert_eq!(simplest_between(&q(1, 3), &q(1, 2)), q(2, 5));
+/// assert_eq!(simplest_between(&q(-7, 2), &q(5, 3)), q(0, 1));
+/// assert_eq!(simplest_between(&q(3, 1), &q(4, 1)), q(7, 2));
+/// assert_eq!(simplest_between(&q(-22, 7), &q(-3, 1)), q(-25, 8));
+/// ```
+pub fn simplest_between<R: RationalBackend>(lo: &R, hi: &R) -> R {
+    use num_integer::Integer;
+    assert!(lo < hi, "simplest_between: an empty interval");
+    let (zero, one) = (BigInt::zero(), BigInt::from(1));
+    let ((mut an, mut ad), (mut bn, mut bd)) = (lo.to_bigints(), hi.to_bigints());
+    let negate = bn <= zero;
+    if an < zero && bn > zero {
+        return R::zero();
+    }
+    if negate {
+        // (lo, hi) ⊂ (−∞, 0]: the mirror image of the simplest in (−hi, −lo)
+        (an, ad, bn, bd) = (-bn, bd, -an, ad);
+    }
+    // 0 ≤ a = an/ad < b = bn/bd: the continued fraction [t0; t1, …] of the answer, term by term
+    let mut terms: Vec<BigInt> = Vec::new();
+    loop {
+        let fl = an.div_floor(&ad);
+        let next = &fl + &one;
+        if &next * &bd < bn {
+            terms.push(next); // an integer strictly inside: the smallest one
+            break;
+        }
+        // b ≤ fl + 1: both in [fl, fl + 1]; continue with the reciprocals of the fractional parts
+        let (ar, br) = (&an - &fl * &ad, &bn - &fl * &bd);
+        terms.push(fl);
+        if ar.is_zero() {
+            // (0, b'): 1/k for the least k with 1/k < b' = br/bd
+            terms.push(bd.div_floor(&br) + &one);
+            break;
+        }
+        // (a', b') ↦ (1/b', 1/a')
+        (an, ad, bn, bd) = (bd, br, ad, ar);
+    }
+    // the convergent p/q of [t0; t1, …, tk], from the last term up
+    let mut it = terms.into_iter().rev();
+    let (mut p, mut q) = (it.next().expect("one term"), one);
+    for t in it {
+        (p, q) = (t * &p + q, p);
+    }
+    if negate {
+        p = -p;
+    }
+    R::from_bigints(&p, &q)
+}
+
 /// The name of [`Q`]'s backend: `"rug"` (GMP) or `"num"` (num-rational).
 pub const BACKEND: &str = <Q as RationalBackend>::NAME;
 

@@ -106,15 +106,7 @@ fn roots01(p: &Poly<Q>, out: &mut Vec<Algebraic<Q>>) {
     if p.degree().unwrap_or(0) == 0 {
         return;
     }
-    let (zero, one) = (
-        Algebraic::Rational(Q::zero()),
-        Algebraic::Rational(Q::one()),
-    );
-    out.extend(
-        Algebraic::real_roots(p)
-            .into_iter()
-            .filter(|r| *r > zero && *r < one),
-    );
+    out.extend(Algebraic::real_roots_between(p, &Q::zero(), &Q::one()));
 }
 
 /// The parameter intervals between consecutive cuts (`0` and `1` included), each with a

@@ -34,6 +34,7 @@ use crate::kernel::{
     dominant_axis, drop_axis, lift_to_plane, newell_normal, orient2d, point_in_polygon,
     signed_area2, vec3, Containment, Point2, Point3,
 };
+use crate::num::filter::{record_many, Pred};
 use crate::num::{ExactRing, Interval, RationalBackend, Ring, Sign, Q};
 use crate::scene::{EdgeId, Polygon, PolygonId, Scene};
 
@@ -297,6 +298,17 @@ pub fn visible_region(
         Interval::enclosing(&c),
     ));
 
+    // the same planes as intervals, `m · y − m · x > 0` inside, and the light's `n · y − c`
+    let side_ivs: Vec<([Interval; 3], Interval)> = sides
+        .iter()
+        .map(|m| {
+            let m_iv = m.each_ref().map(Interval::enclosing);
+            let d = vec3::dot(&m_iv, &x_iv);
+            (m_iv, d)
+        })
+        .collect();
+    let plane_iv = filters.last().expect("the light's plane").clone();
+
     let mut hidden: Vec<Loop<Point2<Q>>> = Vec::new();
     // strictly behind the receiver's plane
     let behind = clip(
@@ -325,7 +337,27 @@ pub fn visible_region(
             .zip(&p.edges)
             .map(|(&v, &e)| (scene.vertices[v].coords().clone(), Source::Edge(e)))
             .collect();
-        for m in &sides {
+        // a clip leaves the ring as it is when every corner is strictly inside: proven for
+        // p's own corners in interval arithmetic, that clip is skipped (counted as orient3d
+        // decisions: the side of a corner is the orientation of it and the plane's points)
+        let corners = p.vertices.len() as u64;
+        let mut own = true; // the ring is still p's own corners
+        let inside = |(m, d): &([Interval; 3], Interval)| {
+            let proven = p
+                .vertices
+                .iter()
+                .all(|&v| (vec3::dot(m, &scene.vertices[v].enclose()) - *d).lo() > 0.0);
+            if proven {
+                record_many(Pred::Orient3d, corners, 0);
+            }
+            proven
+        };
+        for (m, iv) in sides.iter().zip(&side_ivs) {
+            if own && inside(iv) {
+                continue;
+            }
+            record_many(Pred::Orient3d, 0, ring.len() as u64);
+            own = false;
             ring = clip(
                 ring,
                 |y| vec3::dot(m, &vec3::sub(y, x)),
@@ -336,7 +368,8 @@ pub fn visible_region(
                 break;
             }
         }
-        if ring.len() >= 3 {
+        if ring.len() >= 3 && !(own && inside(&plane_iv)) {
+            record_many(Pred::Orient3d, 0, ring.len() as u64);
             ring = clip(
                 ring,
                 |y| vec3::dot(&n, y) - c.clone(),
