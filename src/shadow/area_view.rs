@@ -307,7 +307,7 @@ pub fn visible_region(
             (m_iv, d)
         })
         .collect();
-    let plane_iv = filters.last().expect("the light's plane").clone();
+    let plane_iv = *filters.last().expect("the light's plane");
 
     let mut hidden: Vec<Loop<Point2<Q>>> = Vec::new();
     // strictly behind the receiver's plane
