@@ -710,12 +710,15 @@ impl Arrangement {
         let fx = 1 - k;
         // the point of h's relative interior whose fixed coordinate is the simplest rational
         // between its ends' (short numbers, whatever the size of the ends')
-        let (af, bf) = (&a.coords()[fx], &b.coords()[fx]);
-        let mfx = if af < bf {
-            simplest_between(af, bf)
-        } else {
-            simplest_between(bf, af)
+        let between = |u: &Q, v: &Q| {
+            if u < v {
+                simplest_between(u, v)
+            } else {
+                simplest_between(v, u)
+            }
         };
+        let (af, bf) = (&a.coords()[fx], &b.coords()[fx]);
+        let mfx = between(af, bf);
         let mut m: [Q; 2] = [Q::from_i64_exact(0), Q::from_i64_exact(0)];
         m[k] = a.coords()[k].clone()
             + (b.coords()[k].clone() - a.coords()[k].clone()) * (mfx.clone() - af.clone())
@@ -778,11 +781,7 @@ impl Arrangement {
             }
         });
         let mut out = m.clone();
-        out[k] = if up {
-            simplest_between(&m[k], &far)
-        } else {
-            simplest_between(&far, &m[k])
-        };
+        out[k] = between(&m[k], &far);
         Point2::new(out)
     }
 

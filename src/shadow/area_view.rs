@@ -283,31 +283,27 @@ pub fn visible_region(
     let box_ring = || -> Loop<Point2<Q>> { b2.iter().map(|p| (p.clone(), Source::Clip)).collect() };
     // the pyramid over B: side planes m · (y − x) > 0 inside
     let sides = pyramid_sides(&chart, x, &lo, &hi);
-    // the planes as intervals, for skipping polygons proven outside the pyramid
+    // planes through x as intervals, `m · y − m · x > 0` inside, and the light's `n · y − c`:
+    // the pyramid over the light's box for skipping polygons proven outside it, the pyramid
+    // over B for skipping clips proven idle
     let x_iv = x.each_ref().map(Interval::enclosing);
-    let mut filters: Vec<([Interval; 3], Interval)> = skip_planes
-        .iter()
-        .map(|m| {
-            let m_iv = m.each_ref().map(Interval::enclosing);
-            let d = vec3::dot(&m_iv, &x_iv);
-            (m_iv, d)
-        })
-        .collect();
-    filters.push((
+    let through_x = |planes: &[[Q; 3]]| -> Vec<([Interval; 3], Interval)> {
+        planes
+            .iter()
+            .map(|m| {
+                let m_iv = m.each_ref().map(Interval::enclosing);
+                let d = vec3::dot(&m_iv, &x_iv);
+                (m_iv, d)
+            })
+            .collect()
+    };
+    let plane_iv = (
         n.each_ref().map(Interval::enclosing),
         Interval::enclosing(&c),
-    ));
-
-    // the same planes as intervals, `m · y − m · x > 0` inside, and the light's `n · y − c`
-    let side_ivs: Vec<([Interval; 3], Interval)> = sides
-        .iter()
-        .map(|m| {
-            let m_iv = m.each_ref().map(Interval::enclosing);
-            let d = vec3::dot(&m_iv, &x_iv);
-            (m_iv, d)
-        })
-        .collect();
-    let plane_iv = *filters.last().expect("the light's plane");
+    );
+    let mut filters = through_x(&skip_planes);
+    filters.push(plane_iv);
+    let side_ivs = through_x(&sides);
 
     let mut hidden: Vec<Loop<Point2<Q>>> = Vec::new();
     // strictly behind the receiver's plane
