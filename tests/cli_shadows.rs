@@ -32,7 +32,7 @@ fn shadows_writes_report_and_pictures() {
     assert_eq!(code, 0, "{stderr}");
     assert!(stdout.contains("22 receivers"), "{stdout}");
     let r = report(&out);
-    assert_eq!(r["schema_version"], 6, "the layout of docs/report.md");
+    assert_eq!(r["schema_version"], 7, "the layout of docs/report.md");
     // Every polygon is a receiver: floor lamina 2 + three boxes 3·6 + tilted lamina 2.
     let recv = r["receivers"].as_array().unwrap();
     assert_eq!(recv.len(), 22);

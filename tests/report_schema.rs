@@ -82,6 +82,7 @@ fn variants(r: &Report) -> BTreeSet<&'static str> {
                             AreaEventEntry::VertexSegment { .. } => "area event ev",
                             AreaEventEntry::VertexEdge { .. } => "area event vertex-edge",
                             AreaEventEntry::Lines(_) => "area event lines",
+                            AreaEventEntry::FacePlane(_) => "area event face plane",
                             AreaEventEntry::Contact(_) => "area event contact",
                             AreaEventEntry::LightPlane => "area event light plane",
                         });
@@ -231,6 +232,7 @@ fn reports_read_back_to_the_same_value_and_the_same_bytes() {
         "area event ve",
         "area event ev",
         "area event vertex-edge",
+        "area event face plane",
         "area event contact",
         "area visible",
         "area unseen",

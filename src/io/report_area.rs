@@ -147,6 +147,7 @@ fn event(scene: &Scene, e: &AreaEvent) -> AreaEventEntry {
             AreaLine::Segment(s) => AreaLineEntry::Segment(segment(scene, &s)),
             AreaLine::Edge(e) => AreaLineEntry::Edge(edge_ref(scene, e)),
         })),
+        AreaEvent::FacePlane { polygon } => AreaEventEntry::FacePlane(polygon_ref(scene, *polygon)),
         AreaEvent::Contact { edge } => AreaEventEntry::Contact(edge_ref(scene, *edge)),
         AreaEvent::LightPlane => AreaEventEntry::LightPlane,
     }

@@ -48,14 +48,15 @@ pub type ExactPoint = [Exact; 3];
 /// A point rounded to doubles.
 pub type F64Point = [f64; 3];
 
-/// The version of the report's layout (`docs/report.md`): 6 since lights at infinity
+/// The version of the report's layout (`docs/report.md`): 7 since area edges' `"face_plane"`
+/// events (a polygon seen edge-on); 6 since lights at infinity
 /// (`"distant"` and `"distant_area"` light entries, an area entry's `pole`); 5 since area lights' EEE events
 /// (`"lines"` events, conic area edges, the light entry's `eee`); 4 since area lights (their light
 /// entries, shadow edges with `"source": "area"`, and faces' `"kind": "area"` entries); 3 since
 /// every face's entry for a light carries its `irradiance`; 2 when one arrangement per receiver came to hold every
 /// light's edges and every face to list every light (1: separate `linear_arrangement` and
 /// `linear_faces`, without this field).
-pub const SCHEMA_VERSION: u32 = 6;
+pub const SCHEMA_VERSION: u32 = 7;
 
 /// Why a report could not be read.
 #[derive(Debug)]
@@ -531,6 +532,8 @@ pub enum AreaEventEntry {
     },
     /// Three lines seen through one point (EEE), sorted.
     Lines([AreaLineEntry; 3]),
+    /// A polygon seen edge-on (its plane).
+    FacePlane(PolygonRef),
     /// A scene edge lying on the receiver.
     Contact(EdgeRef),
     /// The light's plane crossing the receiver.

@@ -1,10 +1,7 @@
 //! Which scene edges can generate an area light's events: the necessary condition that
 //! restricts the candidates of `area_mesh` (exact; it drops no event).
 //!
-//! (A second condition, the shaft — features in the hull of receiver and light — was tried and
-//! removed: the `area` fuzz target found a mesh that it made non-minimal; some event involves a
-//! feature outside the hull, likely through the receiver's plane or a solid under the point,
-//! which hide part of the light too. Not understood yet.)
+//! (The other condition, the shaft, is [`super::shaft`].)
 //!
 //! * **Contours.** What `x` sees of the light is bounded by the projections of contour edges
 //!   (the two polygons of the edge face `x` differently) and the light's own edges. Along an

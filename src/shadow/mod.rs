@@ -28,6 +28,7 @@ mod closing;
 mod contact;
 mod contour;
 mod distant;
+mod face_plane;
 pub mod irradiance;
 mod limit;
 mod linear;
@@ -39,6 +40,7 @@ mod progress;
 use progress::Counter;
 mod receiver;
 mod seam;
+mod shaft;
 mod touch;
 
 pub use area_mesh::{
