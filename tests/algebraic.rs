@@ -181,3 +181,41 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    /// The filtered sign of a polynomial at a rational against the product of its factors'
+    /// signs: products of rational linear factors `d t − n`, evaluated at points on a root,
+    /// near one (within `10⁻³⁰`, where the interval Horner cannot decide) and anywhere.
+    #[test]
+    fn poly_sign_is_the_product_of_its_factors_signs(
+        roots in prop::collection::vec((-50i64..=50, 1i64..=7), 1..7),
+        at in 0usize..6,
+        offset in prop::sample::select(vec![0i64, 1, -1]),
+        free in (-400i64..=400, 1i64..=9),
+        scale in prop::sample::select(vec![-5i64, -1, 1, 3]),
+    ) {
+        let mut p = poly(&[scale]);
+        for &(n, d) in &roots {
+            p = p.mul(&Poly::new(vec![q(-n, 1), q(d, 1)]));
+        }
+        let tiny = Q::from_ratio(1, 1_000_000_000_000_000) * Q::from_ratio(1, 1_000_000_000_000_000);
+        let x = match roots.get(at) {
+            Some(&(n, d)) => q(n, d) + tiny * q(offset, 1),
+            None => q(free.0, free.1),
+        };
+        let mut expected = if scale > 0 { Sign::Positive } else { Sign::Negative };
+        for &(n, d) in &roots {
+            let f = q(d, 1) * x.clone() - q(n, 1);
+            expected = match f.exact_sign() {
+                Sign::Zero => Sign::Zero,
+                Sign::Negative => expected.flip(),
+                Sign::Positive => expected,
+            };
+            if expected == Sign::Zero {
+                break;
+            }
+        }
+        prop_assert_eq!(p.sign_at(&x), expected);
+    }
+}

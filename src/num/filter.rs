@@ -40,6 +40,9 @@ named_enum!(
         /// Whether a polynomial has roots between two rationals (a Bernstein enclosure proves
         /// none; otherwise exact isolation).
         RootIsolation => "root_isolation",
+        /// The sign of a polynomial at a rational (interval Horner, else exact): Sturm
+        /// sequences' signs in root isolation and refinement.
+        PolySign => "poly_sign",
     }
 );
 
@@ -55,7 +58,7 @@ named_enum!(
     }
 );
 
-const NP: usize = 7;
+const NP: usize = 8;
 const NC: usize = 3;
 
 thread_local! {

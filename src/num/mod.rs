@@ -21,7 +21,8 @@ pub use poly::Poly;
 #[cfg(feature = "rug")]
 pub use rational::RugQ;
 pub use rational::{
-    convert, div_decided, simplest_between, to_ratio_string, NumQ, RationalBackend, BACKEND, Q,
+    convert, div_decided, primitive_multiple, simplest_between, to_ratio_string, NumQ,
+    RationalBackend, BACKEND, Q,
 };
 pub use ring::{ExactRing, Ring, Sign};
 pub use surd::{cmp_surds, Surd};

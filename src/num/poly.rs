@@ -2,6 +2,8 @@
 //! square-free parts, interpolation and Sturm sequences — what [`super::Algebraic`] needs to
 //! isolate and compare real roots exactly.
 
+use super::filter::{record, Pred};
+use super::interval::Interval;
 use super::{RationalBackend, Sign};
 use std::cmp::Ordering;
 
@@ -66,8 +68,34 @@ impl<R: RationalBackend> Poly<R> {
         acc
     }
 
-    /// The exact sign of the value at `x`.
+    /// The exact sign of the value at `x`: Horner's scheme in outward-rounded intervals
+    /// decides when its enclosure excludes zero, else the exact value (counted as
+    /// [`Pred::PolySign`]).
+    ///
+    /// ```
+    /// use penumbra::num::{Poly, RationalBackend, Sign, Q};
+    /// let q = |n, d| Q::from_ratio(n, d);
+    /// // (3t - 1)(t + 2) = 3t² + 5t - 2
+    /// let p = Poly::new(vec![q(-2, 1), q(5, 1), q(3, 1)]);
+    /// assert_eq!(p.sign_at(&q(1, 3)), Sign::Zero);
+    /// assert_eq!(p.sign_at(&q(1, 2)), Sign::Positive);
+    /// assert_eq!(p.sign_at(&q(-1, 1)), Sign::Negative);
+    /// ```
     pub fn sign_at(&self, x: &R) -> Sign {
+        let xi = Interval::enclosing(x);
+        let mut acc = Interval::point(0.0);
+        for c in self.c.iter().rev() {
+            acc = acc * xi + Interval::enclosing(c);
+        }
+        if acc.is_finite() && acc.lo() > 0.0 {
+            record(Pred::PolySign, true);
+            return Sign::Positive;
+        }
+        if acc.is_finite() && acc.hi() < 0.0 {
+            record(Pred::PolySign, true);
+            return Sign::Negative;
+        }
+        record(Pred::PolySign, false);
         self.eval(x).exact_sign()
     }
 

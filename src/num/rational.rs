@@ -133,6 +133,33 @@ pub fn div_decided<R: RationalBackend>(a: R, b: R) -> R {
     a / b
 }
 
+/// The primitive integer vector of the direction of `v`: its positive multiple with integer
+/// coordinates of gcd 1 (`v` itself when zero). A plane's normal or a direction carried with
+/// the least digits: every sign and ratio it enters is the same.
+///
+/// # Example
+/// ```
+/// use penumbra::num::{primitive_multiple, RationalBackend, Q};
+/// let q = |n, d| Q::from_ratio(n, d);
+/// assert_eq!(
+///     primitive_multiple(&[q(3, 4), q(-3, 2), q(0, 1)]),
+///     [q(1, 1), q(-2, 1), q(0, 1)]
+/// );
+/// assert_eq!(primitive_multiple(&[q(0, 1), q(0, 1), q(12, 1)]), [0, 0, 1].map(|v| q(v, 1)));
+/// ```
+pub fn primitive_multiple<R: RationalBackend>(v: &[R; 3]) -> [R; 3] {
+    use num_integer::Integer;
+    let parts = v.each_ref().map(|c| c.to_bigints());
+    let lcm = parts.iter().fold(BigInt::from(1), |l, (_, d)| l.lcm(d));
+    let ints = parts.map(|(n, d)| n * (&lcm / d));
+    let g = ints.iter().fold(BigInt::zero(), |g, n| g.gcd(n));
+    if g.is_zero() {
+        return v.clone();
+    }
+    let one = BigInt::from(1);
+    ints.map(|n| R::from_bigints(&(n / &g), &one))
+}
+
 /// The simplest rational strictly between `lo` and `hi` (`lo < hi`): the one with the smallest
 /// denominator, and among those the smallest numerator in absolute value — the first rational
 /// of the interval in the Stern–Brocot tree (continued fractions). It depends on the interval

@@ -31,7 +31,7 @@
 
 use super::model::{Light, Scene};
 use crate::kernel::{newell_normal, vec3, Point3};
-use crate::num::{ExactRing, RationalBackend, Ring, Sign, Q};
+use crate::num::{primitive_multiple, ExactRing, RationalBackend, Ring, Sign, Q};
 use std::sync::{Arc, OnceLock};
 
 /// The frames of a scene's lights at infinity, made once, on first use. A clone starts empty
@@ -133,7 +133,7 @@ impl DistantFrame {
         f.scene.vertices = moved;
         for pi in 0..f.scene.polygons.len() {
             let pts: Vec<&Point3<Q>> = f.scene.polygon_points(pi).collect();
-            let n = newell_normal(&pts);
+            let n = primitive_multiple(&newell_normal(&pts));
             let o = vec3::dot(&n, pts[0].coords());
             let poly = &mut f.scene.polygons[pi];
             poly.normal = n;

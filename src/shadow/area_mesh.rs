@@ -41,7 +41,9 @@ use crate::kernel::{
     dominant_axis, drop_axis, lift_to_plane, newell_normal, point_in_polygon, vec3, Containment,
     Point2, Point3,
 };
-use crate::num::{cmp_surds, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q};
+use crate::num::{
+    cmp_surds, primitive_multiple, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q,
+};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 use std::cmp::Ordering;
 
@@ -459,7 +461,7 @@ pub fn area_mesh_with(
             .collect(),
     };
     let refs: Vec<&Point3<Q>> = light.iter().collect();
-    let nl = newell_normal(&refs);
+    let nl = primitive_multiple(&newell_normal(&refs));
     let cl = vec3::dot(&nl, light[0].coords());
     let g_l = |x: &[Q; 3]| vec3::dot(&nl, x) - cl.clone(); // > 0 in front of the light
     let h_r = |x: &[Q; 3]| r.signed_offset(x); // > 0 in front of the receiver

@@ -35,7 +35,9 @@ use crate::kernel::{
     signed_area2, vec3, Containment, Point2, Point3,
 };
 use crate::num::filter::{record_many, Pred};
-use crate::num::{ExactRing, Interval, RationalBackend, Ring, Sign, Q};
+use crate::num::{
+    primitive_multiple, simplest_between, ExactRing, Interval, RationalBackend, Ring, Sign, Q,
+};
 use crate::scene::{EdgeId, Polygon, PolygonId, Scene};
 
 /// What bounds the visible region of an area light, seen from a point, along one edge.
@@ -195,7 +197,10 @@ fn pyramid_sides(chart: &Chart, x: &[Q; 3], lo: &[Q; 2], hi: &[Q; 2]) -> Vec<[Q;
     let centre = chart.up(&lerp2(&b2[0], &b2[2], &Q::from_ratio(1, 2)));
     (0..4)
         .map(|i| {
-            let m = vec3::cross(&vec3::sub(&b3[i], x), &vec3::sub(&b3[(i + 1) % 4], x));
+            let m = primitive_multiple(&vec3::cross(
+                &vec3::sub(&b3[i], x),
+                &vec3::sub(&b3[(i + 1) % 4], x),
+            ));
             if vec3::dot(&m, &vec3::sub(&centre, x)).exact_sign() == Sign::Negative {
                 m.map(|v| Q::zero() - v)
             } else {
@@ -242,7 +247,7 @@ pub fn visible_region(
         fraction: Q::zero(),
     };
     let refs: Vec<&Point3<Q>> = light.iter().collect();
-    let n = newell_normal(&refs);
+    let n = primitive_multiple(&newell_normal(&refs));
     let c = vec3::dot(&n, light[0].coords());
     let dx = vec3::dot(&n, x) - c.clone();
     if dx.exact_sign() != Sign::Positive {
@@ -277,8 +282,12 @@ pub fn visible_region(
     }
     // polygons proven outside the pyramid over the light's own chart box hide none of it
     let skip_planes = pyramid_sides(&chart, x, &lo, &hi);
+    // (the simplest rationals within the extent: B's corners short, so its sides' planes)
     let w = (hi[0].clone() - lo[0].clone()).max(hi[1].clone() - lo[1].clone());
-    let (lo, hi) = (lo.map(|v| v - w.clone()), hi.map(|v| v + w.clone()));
+    let (lo, hi) = (
+        lo.map(|v| simplest_between(&(v.clone() - w.clone()), &v)),
+        hi.map(|v| simplest_between(&v, &(v.clone() + w.clone()))),
+    );
     let b2 = box_corners(&lo, &hi);
     let box_ring = || -> Loop<Point2<Q>> { b2.iter().map(|p| (p.clone(), Source::Clip)).collect() };
     // the pyramid over B: side planes m · (y − x) > 0 inside
@@ -354,9 +363,10 @@ pub fn visible_region(
             }
             record_many(Pred::Orient3d, 0, ring.len() as u64);
             own = false;
+            let mx = vec3::dot(m, x);
             ring = clip(
                 ring,
-                |y| vec3::dot(m, &vec3::sub(y, x)),
+                |y| vec3::dot(m, y) - mx.clone(),
                 lerp_q,
                 &Source::Clip,
             );
