@@ -358,3 +358,24 @@ proptest! {
         prop_assert!(den <= bound, "{} > {}", den, bound);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    /// `primitive_multiple` of a positive rational multiple of an integer vector is that vector
+    /// divided by the gcd of its entries (computed here by Euclid on `i64`): signs kept, zero
+    /// entries kept, the zero vector itself.
+    #[test]
+    fn primitive_multiple_is_the_reduced_integer_vector(
+        v in prop::array::uniform3(-60i64..=60),
+        scale in (1i64..=1_000_000_007, 1i64..=999_983),
+    ) {
+        fn gcd(a: i64, b: i64) -> i64 {
+            if b == 0 { a.abs() } else { gcd(b, a % b) }
+        }
+        let g = v.iter().fold(0, |g, &x| gcd(g, x));
+        let s = Q::from_ratio(scale.0, scale.1);
+        let scaled = v.map(|x| Q::from_i64_exact(x) * s.clone());
+        let expected = if g == 0 { scaled.clone() } else { v.map(|x| Q::from_i64_exact(x / g)) };
+        prop_assert_eq!(penumbra::num::primitive_multiple(&scaled), expected);
+    }
+}

@@ -748,23 +748,31 @@ impl CurveFaces {
 
     /// The vertex or edge `p` lies on, if any.
     fn on_skeleton(&self, p: &[Q; 2]) -> Option<CurveLocation> {
-        for (v, vx) in self.arr.vertices.iter().enumerate() {
-            let at = match &vx.site {
-                VertexSite::Isolated(c) => c == p,
-                VertexSite::OnCurve { curve, param } => {
-                    let [x, y, w] = self.arr.curves[*curve].coords();
-                    param.sign_of(&x.sub(&w.scale(&p[0]))) == Sign::Zero
-                        && param.sign_of(&y.sub(&w.scale(&p[1]))) == Sign::Zero
-                }
-            };
-            if at {
-                return Some(CurveLocation::OnVertex(v));
+        let at_vertex = |v: usize| match &self.arr.vertices[v].site {
+            VertexSite::Isolated(c) => c == p,
+            VertexSite::OnCurve { curve, param } => {
+                let [x, y, w] = self.arr.curves[*curve].coords();
+                param.sign_of(&x.sub(&w.scale(&p[0]))) == Sign::Zero
+                    && param.sign_of(&y.sub(&w.scale(&p[1]))) == Sign::Zero
             }
+        };
+        // vertices without edges by themselves; the others as ends of their edges
+        if let Some(v) =
+            (0..self.arr.vertices.len()).find(|&v| self.arr.vertices[v].degree == 0 && at_vertex(v))
+        {
+            return Some(CurveLocation::OnVertex(v));
         }
         let hp = [p[0].clone(), p[1].clone(), Q::one()];
+        let (px, py) = (Interval::enclosing(&p[0]), Interval::enclosing(&p[1]));
         for (e, ed) in self.arr.edges.iter().enumerate() {
             let (c, a, b) = &ed.span;
             let cv = &self.arr.curves[*c];
+            // the curve's box of doubles holds the edge: a point outside is off it
+            if let Some([xl, xh, yl, yh]) = cv.bbox() {
+                if px.hi() < xl || px.lo() > xh || py.hi() < yl || py.lo() > yh {
+                    continue;
+                }
+            }
             if !cv.on_support(&hp) {
                 continue;
             }
@@ -772,8 +780,11 @@ impl CurveFaces {
                 continue;
             };
             let u = Algebraic::from_surd(&u);
-            if u > *a && u < *b {
-                return Some(CurveLocation::OnEdge(e));
+            match (u.cmp(a), u.cmp(b)) {
+                (Ordering::Equal, _) => return Some(CurveLocation::OnVertex(ed.ends[0])),
+                (_, Ordering::Equal) => return Some(CurveLocation::OnVertex(ed.ends[1])),
+                (Ordering::Greater, Ordering::Less) => return Some(CurveLocation::OnEdge(e)),
+                _ => {}
             }
         }
         None

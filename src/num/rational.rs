@@ -43,6 +43,19 @@ pub trait RationalBackend:
     fn from_bigints(n: &BigInt, d: &BigInt) -> Self;
     /// Numerator and denominator (denominator > 0, lowest terms) as `num_bigint` values.
     fn to_bigints(&self) -> (BigInt, BigInt);
+    /// [`primitive_multiple`] (a backend may do it in its own integers).
+    fn primitive_multiple3(v: &[Self; 3]) -> [Self; 3] {
+        use num_integer::Integer;
+        let parts = v.each_ref().map(|c| c.to_bigints());
+        let lcm = parts.iter().fold(BigInt::from(1), |l, (_, d)| l.lcm(d));
+        let ints = parts.map(|(n, d)| n * (&lcm / d));
+        let g = ints.iter().fold(BigInt::zero(), |g, n| g.gcd(n));
+        if g.is_zero() {
+            return v.clone();
+        }
+        let one = BigInt::from(1);
+        ints.map(|n| Self::from_bigints(&(n / &g), &one))
+    }
     /// The nearest `f64` (ties to even), or ±inf/0 on overflow/underflow. On `rug::Rational`
     /// call it as `RationalBackend::to_f64(&x)` outside generic code: the inherent
     /// `Rational::to_f64` takes precedence and truncates (GMP's `mpq_get_d`).
@@ -148,16 +161,7 @@ pub fn div_decided<R: RationalBackend>(a: R, b: R) -> R {
 /// assert_eq!(primitive_multiple(&[q(0, 1), q(0, 1), q(12, 1)]), [0, 0, 1].map(|v| q(v, 1)));
 /// ```
 pub fn primitive_multiple<R: RationalBackend>(v: &[R; 3]) -> [R; 3] {
-    use num_integer::Integer;
-    let parts = v.each_ref().map(|c| c.to_bigints());
-    let lcm = parts.iter().fold(BigInt::from(1), |l, (_, d)| l.lcm(d));
-    let ints = parts.map(|(n, d)| n * (&lcm / d));
-    let g = ints.iter().fold(BigInt::zero(), |g, n| g.gcd(n));
-    if g.is_zero() {
-        return v.clone();
-    }
-    let one = BigInt::from(1);
-    ints.map(|n| R::from_bigints(&(n / &g), &one))
+    R::primitive_multiple3(v)
 }
 
 /// The simplest rational strictly between `lo` and `hi` (`lo < hi`): the one with the smallest
@@ -385,6 +389,25 @@ mod rug_impl {
             let n = rug::Integer::from_str_radix(&n.to_str_radix(16), 16).expect("hex digits");
             let d = rug::Integer::from_str_radix(&d.to_str_radix(16), 16).expect("hex digits");
             Rational::from((n, d))
+        }
+        fn primitive_multiple3(v: &[Self; 3]) -> [Self; 3] {
+            let mut lcm = rug::Integer::from(1);
+            for c in v {
+                lcm.lcm_mut(c.denom());
+            }
+            let ints = v.each_ref().map(|c| {
+                let mut n = rug::Integer::from(&lcm / c.denom());
+                n *= c.numer();
+                n
+            });
+            let mut g = rug::Integer::new();
+            for n in &ints {
+                g.gcd_mut(n);
+            }
+            if g == 0 {
+                return v.clone();
+            }
+            ints.map(|n| Rational::from(n.div_exact(&g)))
         }
         fn to_bigints(&self) -> (BigInt, BigInt) {
             let n = BigInt::parse_bytes(self.numer().to_string_radix(16).as_bytes(), 16)
