@@ -139,8 +139,8 @@ pub enum AreaEvent {
         /// The segment.
         segment: FixedSegment,
     },
-    /// A scene vertex seen on a scene edge: the plane through them (EV inside the light; for a
-    /// vertex and an edge of one polygon, part of that polygon's [`AreaEvent::FacePlane`]).
+    /// A scene vertex seen on a scene edge: the plane through them (EV inside the light; never
+    /// a vertex and an edge of one polygon, which are that polygon's [`AreaEvent::FacePlane`]).
     VertexEdge {
         /// The vertex.
         vertex: VertexId,
@@ -611,7 +611,12 @@ pub fn area_mesh_with(
             add(wedge_on_receiver(&chart, v, a, b), ev);
         }
         for (e, a, b) in &edges {
-            if a != v && b != v {
+            // a vertex and an edge of one polygon: part of that polygon's plane event
+            let cofacial = scene.edges[*e]
+                .polygons
+                .iter()
+                .any(|&p| scene.polygons[p].vertices.contains(vi));
+            if a != v && b != v && !cofacial {
                 let ev = AreaEvent::VertexEdge {
                     vertex: *vi,
                     edge: *e,
