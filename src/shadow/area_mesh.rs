@@ -45,6 +45,7 @@ use crate::num::{
     cmp_surds, primitive_multiple, ExactRing, Poly, RationalBackend, Ring, Sign, Surd, Q,
 };
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
+use crate::topology::UnionFind;
 use std::cmp::Ordering;
 
 /// The combinatorial view of an area light: each visible polygon's rings as cyclic sequences
@@ -758,7 +759,7 @@ pub fn area_mesh_with(
             scene, &chart, receiver, light, &boundary, &unique, arcs, eee,
         )
     };
-    let (arrangement, kept, dropped) = match run(&conics.curves, &mut eee) {
+    let (arrangement, kept, dropped, views) = match run(&conics.curves, &mut eee) {
         Ok(r) => r,
         Err(_) => {
             // the curve arrangement failed: the plane events alone, counted as a failure
@@ -768,7 +769,7 @@ pub fn area_mesh_with(
             run(&[], &mut eee).expect("segments only: the fast path has no failure")
         }
     };
-    let faces = face_views(scene, &chart, &arrangement, receiver, light)
+    let faces = views
         .into_iter()
         .enumerate()
         .filter_map(|(face, v)| {
@@ -792,9 +793,16 @@ pub fn area_mesh_with(
     }
 }
 
+/// Per face of an arrangement: its sample point lifted to the receiver and the view there,
+/// `None` outside the receiver.
+type FaceViews = Vec<Option<([Q; 3], AreaView)>>;
+
 /// The candidates' arrangement (boundary, segments `unique`, arcs `arcs`), its edges kept
 /// where the views on the two sides differ, and the arrangement of the boundary and the kept
-/// edges; with the number of edges dropped.
+/// edges; with the number of edges dropped and the views at that arrangement's faces: a
+/// final face is the union of candidate faces joined across dropped edges, so its view is
+/// the view of any of them (the first, at its sample point), found by locating that sample
+/// point among the final faces.
 #[allow(clippy::too_many_arguments)]
 fn validate(
     scene: &Scene,
@@ -805,24 +813,26 @@ fn validate(
     unique: &[([Point2<Q>; 2], Vec<AreaEvent>)],
     arcs: &[(ParamCurve, AreaEvent)],
     eee: &mut EeeCounts,
-) -> Result<(UnifiedArrangement, Vec<AreaEdge>, usize), FaceError> {
+) -> Result<(UnifiedArrangement, Vec<AreaEdge>, usize, FaceViews), FaceError> {
     let nb = boundary.len();
     let ns = nb + unique.len();
     let mut pieces: Vec<Piece> = boundary.iter().cloned().map(Piece::Segment).collect();
     pieces.extend(unique.iter().map(|(sg, _)| Piece::Segment(sg.clone())));
     pieces.extend(arcs.iter().map(|(c, _)| Piece::Curve(c.clone())));
     let arr = UnifiedArrangement::build(&pieces, &[])?;
-    let sig: Vec<Option<Vec<Vec<Vec<AreaDelimiter>>>>> =
-        face_views(scene, chart, &arr, receiver, light)
-            .iter()
-            .map(|v| v.as_ref().map(|(_, v)| view_signature(v)))
-            .collect();
+    let cand_views = face_views(scene, chart, &arr, receiver, light);
+    let sig: Vec<Option<Vec<Vec<Vec<AreaDelimiter>>>>> = cand_views
+        .iter()
+        .map(|v| v.as_ref().map(|(_, v)| view_signature(v)))
+        .collect();
     let mut kept: Vec<AreaEdge> = Vec::new();
     // kept pieces of segment candidates: the candidate, the ends (parameter along it and
     // point) in increasing order, the events
     type Run = (usize, [(Surd<Q>, [Surd<Q>; 2]); 2], Vec<AreaEvent>);
     let mut runs: Vec<Run> = Vec::new();
     let mut dropped = 0;
+    // candidate faces joined across dropped edges: the faces of the final arrangement
+    let mut groups = UnionFind::new(arr.num_faces());
     let (mut arc_differs, mut arc_same) = (vec![false; arcs.len()], vec![false; arcs.len()]);
     for e in 0..arr.num_edges() {
         let ps = arr.edge_pieces(e);
@@ -843,6 +853,7 @@ fn validate(
         }
         if !differ {
             dropped += 1;
+            groups.union(f, g);
             continue;
         }
         // a piece of a segment candidate: the arrangement edge itself
@@ -922,7 +933,34 @@ fn validate(
     let mut pieces: Vec<Piece> = boundary.iter().cloned().map(Piece::Segment).collect();
     pieces.extend(kept.iter().map(|e| e.piece.clone()));
     let arrangement = UnifiedArrangement::build(&pieces, &[])?;
-    Ok((arrangement, kept, dropped))
+    // each final face's view: that of its group's first candidate face, at that face's
+    // sample point (inside the final face: no kept edge crosses a candidate face)
+    let mut views: FaceViews = vec![None; arrangement.num_faces()];
+    let mut cand_views = cand_views;
+    let mut done = vec![false; arr.num_faces()];
+    for c in 0..arr.num_faces() {
+        let root = groups.find(c);
+        if cand_views[c].is_none() || done[root] {
+            continue;
+        }
+        done[root] = true;
+        if let CurveLocation::Face(f) = arrangement.locate(&arr.sample_point(c)) {
+            if f != 0 && views[f].is_none() {
+                views[f] = cand_views[c].take();
+            }
+        }
+    }
+    // (a face inside the receiver without a view would be a bug of the above: computed then)
+    for (f, v) in views.iter_mut().enumerate().skip(1) {
+        if v.is_none() {
+            let s = Point2::new(arrangement.sample_point(f));
+            if point_in_polygon(&s, &chart.ring) == Containment::Inside {
+                let x = chart.up(&s);
+                *v = Some((x.clone(), visible_region(scene, receiver, &x, light)));
+            }
+        }
+    }
+    Ok((arrangement, kept, dropped, views))
 }
 
 /// The parameter of the point `p` of the segment `line`'s line (0 at its first end, 1 at its

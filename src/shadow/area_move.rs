@@ -10,7 +10,7 @@
 
 use super::{AreaDelimiter, AreaView, VisiblePolygon, VisibleRing};
 use crate::kernel::{dominant_axis, newell_normal, signed_area2, vec3, Point2, Point3};
-use crate::num::{ExactRing, RationalBackend, Sign, Q};
+use crate::num::{primitive_multiple, ExactRing, RationalBackend, Sign, Q};
 use crate::scene::Scene;
 
 /// A line `a u + b v = c` of the chart.
@@ -120,7 +120,7 @@ impl AreaView {
             return Some(self.clone());
         }
         let refs: Vec<&Point3<Q>> = light.iter().collect();
-        let n = newell_normal(&refs);
+        let n = primitive_multiple(&newell_normal(&refs));
         let plane = Plane {
             k: dominant_axis(&n),
             c: vec3::dot(&n, light.first()?.coords()),
