@@ -466,3 +466,41 @@ fn the_fraction_is_what_ray_casting_samples() {
         "{partial} partly lit of {compared}"
     );
 }
+
+/// The `area` fuzz target's input `+QAf9wACGiQAEIYrhoaGgqq0ALQK` (base64; 2026-12-24): the
+/// floor, a unit box standing on it at `[1, 2] × [1, 2]`, a triangular light off to the side,
+/// and the point `(1, 1, 0)` at the box's foot corner. Its three faces through the point
+/// decide which light points lie inside the box from there (none: the light is at `x < 1`).
+/// With exact interval bounds (the pyramid's sides as primitive integer vectors) the two side
+/// faces were proven outside the pyramid over the light's box and skipped before the point was
+/// found on them, so the bottom face alone made the whole half-space above the floor "inside
+/// the solid": the light's centroid, unblocked by ray casting, was reported hidden. A polygon
+/// through the point is never skipped now.
+#[test]
+fn fuzz_point_at_the_foot_corner_of_a_box() {
+    let mut b = Scene::builder();
+    b.add_lamina(vec![p(-4, -4, 0), p(4, -4, 0), p(4, 4, 0), p(-4, 4, 0)]);
+    b.add_box(p(1, 1, 0), p(2, 2, 1));
+    let scene = b.build().unwrap();
+    let light = vec![
+        Point3::new([q(-3) / q(2), q(-1), q(5)]),
+        p(-1, -1, 1),
+        Point3::new([q(-3), q(-5) / q(2), q(2)]),
+    ];
+    let x = [q(1), q(1), q(0)];
+    let view = visible_region(&scene, 0, &x, &light);
+    let refs: Vec<&Point3<Q>> = light.iter().collect();
+    let n = newell_normal(&refs);
+    let centroid: [Q; 3] =
+        std::array::from_fn(|k| light.iter().fold(q(0), |s, l| s + l.coords()[k].clone()) / q(3));
+    assert!(
+        !common::raycast::blocked(&scene, &x, &centroid),
+        "the oracle: unblocked"
+    );
+    assert_eq!(
+        in_region(&view, &centroid, &n),
+        Some(true),
+        "{}",
+        view.fraction
+    );
+}

@@ -326,7 +326,11 @@ pub fn visible_region(
     let mut holding: Vec<PolygonId> = vec![receiver];
     let mut touching: Vec<(usize, Vec<PolygonId>)> = Vec::new();
     for (pid, p) in scene.polygons.iter().enumerate() {
-        if filters.iter().any(|(m, d)| proven_outside(scene, p, m, *d)) {
+        // (a polygon through x is never skipped: it may be a face of a solid x lies on, whose
+        // faces through x together decide which light points lie inside the solid from x)
+        if filters.iter().any(|(m, d)| proven_outside(scene, p, m, *d))
+            && !p.signed_offset(x).is_zero()
+        {
             continue;
         }
         let hx = p.signed_offset(x);
