@@ -16,7 +16,7 @@
 //! skipped.
 
 use crate::kernel::vec3::{cross, dot, sub};
-use crate::kernel::{dominant_axis, drop_axis, orient2d, Point2};
+use crate::kernel::{clip_closed, dominant_axis, drop_axis, orient2d, Point2};
 use crate::num::{ExactRing, Sign, Q};
 use crate::scene::{PolygonId, Scene};
 
@@ -97,27 +97,6 @@ pub fn ear_clip(pts: &[Point2<Q>]) -> Vec<[usize; 3]> {
     }
     if idx.len() == 3 && orient2d(&pts[idx[0]], &pts[idx[1]], &pts[idx[2]]) == Sign::Positive {
         out.push([idx[0], idx[1], idx[2]]);
-    }
-    out
-}
-
-/// Keeps the part of the convex polygon `poly` where `f(x) = h·x − d ≥ 0`.
-fn clip(poly: &[V3], h: &V3, d: &Q) -> Vec<V3> {
-    let f: Vec<Q> = poly.iter().map(|x| dot(h, x) - d.clone()).collect();
-    let n = poly.len();
-    let mut out = Vec::new();
-    for i in 0..n {
-        let j = (i + 1) % n;
-        let (si, sj) = (f[i].exact_sign(), f[j].exact_sign());
-        if si != Sign::Negative {
-            out.push(poly[i].clone());
-        }
-        if (si == Sign::Positive && sj == Sign::Negative)
-            || (si == Sign::Negative && sj == Sign::Positive)
-        {
-            let t = f[i].clone() / (f[i].clone() - f[j].clone());
-            out.push(lerp(&poly[i], &poly[j], &t));
-        }
     }
     out
 }
@@ -217,7 +196,7 @@ pub fn occluder_projections(
             }
             let mut poly = tri;
             for (h, d) in &halves {
-                poly = clip(&poly, h, d);
+                poly = clip_closed(&poly, |x| dot(h, x) - d.clone());
                 if poly.len() < 3 {
                     break;
                 }

@@ -22,8 +22,8 @@ pub use line::{plane_frame, HPoint, Line, Plane};
 pub use point::{is_zero_vec, vec3, Point3};
 pub use point_set::PointSet3;
 pub use polygon::{
-    dominant_axis, drop_axis, lift_to_plane, newell_normal, point_in_polygon, point_in_polygon_3d,
-    signed_area2, Containment,
+    clip_closed, dominant_axis, drop_axis, lift_to_plane, newell_normal, point_in_polygon,
+    point_in_polygon_3d, signed_area2, Containment,
 };
 pub use predicates::{
     orient2d, orient2d_exact, orient2d_f64, orient2d_in, orient2d_static, orient3d,

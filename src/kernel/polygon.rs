@@ -161,3 +161,37 @@ pub fn point_in_polygon_3d<R: RationalBackend>(
     let q: Vec<Point2<R>> = poly.iter().map(|v| v.drop_axis(k)).collect();
     point_in_polygon(&drop_axis(x, k), &q)
 }
+
+/// The part of the ring `poly` (points of space) where `f ≥ 0`, closed (exact
+/// Sutherland–Hodgman: corners with `f ≥ 0` kept, a crossing point added on every edge whose
+/// ends have strictly opposite signs). For a non-convex ring the result's corners include
+/// every corner of the clipped region.
+///
+/// ```
+/// use penumbra::kernel::clip_closed;
+/// use penumbra::num::{RationalBackend, Q};
+/// let p = |x, y| [x, y, 0].map(Q::from_i64_exact);
+/// let square = [p(0, 0), p(2, 0), p(2, 2), p(0, 2)];
+/// // x ≤ 1: the left half, the corner on the cut kept
+/// let half = clip_closed(&square, |v| Q::from_i64_exact(1) - v[0].clone());
+/// assert_eq!(half, vec![p(0, 0), p(1, 0), p(1, 2), p(0, 2)]);
+/// ```
+pub fn clip_closed<R: RationalBackend>(poly: &[[R; 3]], f: impl Fn(&[R; 3]) -> R) -> Vec<[R; 3]> {
+    let fs: Vec<R> = poly.iter().map(&f).collect();
+    let n = poly.len();
+    let mut out = Vec::new();
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let (si, sj) = (fs[i].exact_sign(), fs[j].exact_sign());
+        if si != Sign::Negative {
+            out.push(poly[i].clone());
+        }
+        if si != Sign::Zero && sj == si.flip() {
+            let t = fs[i].clone() / (fs[i].clone() - fs[j].clone());
+            out.push(std::array::from_fn(|k| {
+                poly[i][k].clone() + t.clone() * (poly[j][k].clone() - poly[i][k].clone())
+            }));
+        }
+    }
+    out
+}

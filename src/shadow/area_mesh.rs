@@ -951,13 +951,9 @@ fn validate(
         }
     }
     // (a face inside the receiver without a view would be a bug of the above: computed then)
-    for (f, v) in views.iter_mut().enumerate().skip(1) {
+    for (f, v) in views.iter_mut().enumerate() {
         if v.is_none() {
-            let s = Point2::new(arrangement.sample_point(f));
-            if point_in_polygon(&s, &chart.ring) == Containment::Inside {
-                let x = chart.up(&s);
-                *v = Some((x.clone(), visible_region(scene, receiver, &x, light)));
-            }
+            *v = face_view(scene, chart, &arrangement, f, receiver, light);
         }
     }
     Ok((arrangement, kept, dropped, views))
@@ -1003,21 +999,32 @@ fn face_views(
     arr: &UnifiedArrangement,
     receiver: PolygonId,
     light: &[Point3<Q>],
-) -> Vec<Option<([Q; 3], AreaView)>> {
+) -> FaceViews {
     (0..arr.num_faces())
-        .map(|f| {
-            if f == 0 {
-                return None;
-            }
-            let s = Point2::new(arr.sample_point(f));
-            if point_in_polygon(&s, &chart.ring) != Containment::Inside {
-                return None;
-            }
-            let x = chart.up(&s);
-            let v = visible_region(scene, receiver, &x, light);
-            Some((x, v))
-        })
+        .map(|f| face_view(scene, chart, arr, f, receiver, light))
         .collect()
+}
+
+/// Face `f`'s sample point lifted to the receiver and the view there; `None` for the
+/// unbounded face and faces outside the receiver.
+fn face_view(
+    scene: &Scene,
+    chart: &Chart,
+    arr: &UnifiedArrangement,
+    f: usize,
+    receiver: PolygonId,
+    light: &[Point3<Q>],
+) -> Option<([Q; 3], AreaView)> {
+    if f == 0 {
+        return None;
+    }
+    let s = Point2::new(arr.sample_point(f));
+    if point_in_polygon(&s, &chart.ring) != Containment::Inside {
+        return None;
+    }
+    let x = chart.up(&s);
+    let v = visible_region(scene, receiver, &x, light);
+    Some((x, v))
 }
 
 /// The common point of two segments of the light's plane (normal `n`) when they cross or

@@ -328,12 +328,10 @@ pub fn visible_region(
     for (pid, p) in scene.polygons.iter().enumerate() {
         // (a polygon through x is never skipped: it may be a face of a solid x lies on, whose
         // faces through x together decide which light points lie inside the solid from x)
-        if filters.iter().any(|(m, d)| proven_outside(scene, p, m, *d))
-            && !p.signed_offset(x).is_zero()
-        {
+        let hx = p.signed_offset(x);
+        if !hx.is_zero() && filters.iter().any(|(m, d)| proven_outside(scene, p, m, *d)) {
             continue;
         }
-        let hx = p.signed_offset(x);
         if hx.is_zero() {
             if super::backprojection::note_touching(scene, pid, x, &mut touching) {
                 holding.push(pid);

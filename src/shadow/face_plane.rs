@@ -23,7 +23,7 @@
 use super::area_mesh::{clip_to_ring, line_pieces, plane_line, wedge_on_receiver, Chart};
 use super::linear::lerp_q;
 use crate::arrangement::cmp_points;
-use crate::kernel::{drop_axis, vec3, Point2};
+use crate::kernel::{clip_closed, drop_axis, vec3, Point2};
 use crate::num::{ExactRing, Sign, Q};
 use crate::scene::{Polygon, PolygonId, Scene};
 use std::cmp::Ordering;
@@ -50,7 +50,7 @@ pub(super) fn face_plane_on_receiver(
         .polygon_points(pid)
         .map(|v| v.coords().clone())
         .collect();
-    let k = clip(&clip(&ring, g_l), h_r);
+    let k = clip_closed(&clip_closed(&ring, g_l), h_r);
     if k.is_empty() {
         return Vec::new();
     }
@@ -148,30 +148,6 @@ fn light_section(
             Some([lo, c])
         }
     }
-}
-
-/// The ring `pts` clipped to `f ≥ 0` (Sutherland–Hodgman; a non-convex ring gives a ring whose
-/// corners include every corner of the clipped region).
-fn clip(pts: &[[Q; 3]], f: &dyn Fn(&[Q; 3]) -> Q) -> Vec<[Q; 3]> {
-    let n = pts.len();
-    let fs: Vec<Q> = pts.iter().map(f).collect();
-    let mut out: Vec<[Q; 3]> = Vec::new();
-    for i in 0..n {
-        let j = (i + 1) % n;
-        if fs[i].exact_sign() != Sign::Negative {
-            out.push(pts[i].clone());
-        }
-        let (si, sj) = (fs[i].exact_sign(), fs[j].exact_sign());
-        if si != Sign::Zero && sj == si.flip() {
-            let t = fs[i].clone() / (fs[i].clone() - fs[j].clone());
-            out.push(lerp_q(&pts[i], &pts[j], &t));
-        }
-    }
-    out.dedup();
-    if out.len() > 1 && out.first() == out.last() {
-        out.pop();
-    }
-    out
 }
 
 /// The union of collinear pieces, as disjoint pieces in order.
