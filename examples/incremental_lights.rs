@@ -11,9 +11,10 @@
 //!
 //! `cargo run --release --example incremental_lights -- [GRID_STEPS]` (comma-separated,
 //! default `2,3`). `-- N repeat K` instead inserts and removes the last point light K times
-//! on grid N (with the linear light), for a profiler: `perf record --call-graph dwarf`.
-//! `-- N count with|without|insert [points]` runs one task for an instruction counter
-//! (`valgrind --tool=callgrind`; `points`: the scene without its linear light), which
+//! on grid N (with the linear light; `-- N repeat K points`: without it), for a profiler:
+//! `perf record --call-graph dwarf`. `-- N count with|without|insert [points]` runs one task
+//! for an instruction counter (`valgrind --tool=callgrind`; `points`: the scene without its
+//! linear light), which
 //! `scripts/incremental-instructions` runs and subtracts.
 
 #[path = "../benches/support/box_stack.rs"]
@@ -141,19 +142,13 @@ fn main() {
                 .expect("valid light");
         }
         let points = scene.without_light(0);
+        let only_points = args.get(4).map(String::as_str) == Some("points");
         if let Some(k) = repeats {
-            repeat(&scene, k);
+            repeat(if only_points { &points } else { &scene }, k);
             continue;
         }
         if let Some(t) = task {
-            count(
-                if args.get(4).map(String::as_str) == Some("points") {
-                    &points
-                } else {
-                    &scene
-                },
-                t,
-            );
+            count(if only_points { &points } else { &scene }, t);
             continue;
         }
         for (name, scene, last) in [

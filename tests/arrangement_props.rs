@@ -416,3 +416,103 @@ fn random_general_segments_match_brute_force() {
         }
     }
 }
+
+// ------------------------------------------------ reusing a previous arrangement's points
+
+/// Generic rational segments: coordinates `n / d`, `d` in `1..=29`, never on a common grid.
+fn generic_input(max_n: usize) -> impl Strategy<Value = Vec<[P; 2]>> {
+    let c = || (-200i64..200, 1i64..30).prop_map(|(n, d)| q(n, d));
+    let point = move || (c(), c()).prop_map(|(x, y)| pt(x, y));
+    prop::collection::vec((point(), point()).prop_map(|(a, b)| [a, b]), 0..max_n)
+}
+
+/// Everything an arrangement exposes, in its own numbering.
+#[allow(clippy::type_complexity)]
+fn whole(arr: &Arrangement) -> (Vec<(Q, Q)>, Vec<(usize, usize, Vec<u32>)>, Vec<String>) {
+    let points = arr.points().iter().map(xy).collect();
+    let edges = (0..arr.num_edges())
+        .map(|e| {
+            let (u, v) = arr.edge_endpoints(e);
+            (u, v, arr.edge_curves(e).to_vec())
+        })
+        .collect();
+    let faces = (0..arr.num_faces())
+        .map(|f| {
+            format!(
+                "{:?} {:?} {:?} {:?}",
+                arr.face_outer(f),
+                arr.face_holes(f),
+                arr.face_isolated(f),
+                (f > 0).then(|| xy(&arr.sample_point(f)))
+            )
+        })
+        .collect();
+    (points, edges, faces)
+}
+
+/// `build_reusing(segs, iso, previous)` equals `build(segs, iso)` (numbering, curves, faces,
+/// sample points), for `previous` built from the segments `keep` selects (a sub-multiset:
+/// the reused path) and, as a fallback check, from all of them plus one more (a removal).
+/// Returns the orientation decisions of the reused and the fresh build.
+fn reuse_agrees(segs: &[[P; 2]], iso: &[P], keep: &[bool]) -> Result<(u64, u64), TestCaseError> {
+    use penumbra::num::filter::{self, Pred};
+    let sub: Vec<[P; 2]> = segs
+        .iter()
+        .zip(keep.iter().cycle())
+        .filter(|(_, &k)| k)
+        .map(|(s, _)| s.clone())
+        .collect();
+    let previous = Arrangement::build(&sub, &[]);
+    filter::take();
+    let fresh = Arrangement::build(segs, iso);
+    let fresh_decisions = filter::take();
+    let reused = Arrangement::build_reusing(segs, iso, Some(&previous));
+    let reused_decisions = filter::take();
+    prop_assert_eq!(reused.map().validate(), Ok(()));
+    prop_assert_eq!(whole(&reused), whole(&fresh));
+    let mut more = segs.to_vec();
+    more.push([pt(q(-7, 3), q(1, 5)), pt(q(11, 2), q(-3, 7))]);
+    let superset = Arrangement::build(&more, &[]);
+    prop_assert_eq!(
+        whole(&Arrangement::build_reusing(segs, iso, Some(&superset))),
+        whole(&fresh)
+    );
+    let n = |s: &filter::Stats| s.filtered(Pred::Orient2d) + s.exact(Pred::Orient2d);
+    Ok((n(&reused_decisions), n(&fresh_decisions)))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn reusing_a_sub_arrangement_changes_nothing_on_a_lattice(
+        (segs, iso) in input(4, 1, 16),
+        keep in prop::collection::vec(any::<bool>(), 1..8),
+    ) {
+        let (reused, fresh) = reuse_agrees(&segs, &iso, &keep)?;
+        prop_assert!(reused <= fresh, "{reused} orientations reusing, {fresh} fresh");
+    }
+
+    #[test]
+    fn reusing_a_sub_arrangement_changes_nothing_on_generic_segments(
+        segs in generic_input(14),
+        keep in prop::collection::vec(any::<bool>(), 1..8),
+    ) {
+        let (reused, fresh) = reuse_agrees(&segs, &[], &keep)?;
+        prop_assert!(reused <= fresh, "{reused} orientations reusing, {fresh} fresh");
+    }
+}
+
+#[test]
+fn reusing_skips_the_pairs_the_previous_arrangement_met() {
+    // two crossing diagonals, then a third segment: the diagonals' crossing is not tested again
+    let p = |x, y| P::from_i64(x, y);
+    let x = vec![[p(0, 0), p(4, 4)], [p(0, 4), p(4, 0)]];
+    let mut all = x.clone();
+    all.push([p(0, 1), p(4, 1)]);
+    let (reused, fresh) = reuse_agrees(&all, &[], &[true, true, false]).unwrap();
+    assert!(
+        reused < fresh,
+        "{reused} orientations reusing, {fresh} fresh"
+    );
+}

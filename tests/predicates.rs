@@ -251,3 +251,89 @@ fn zero_column_is_zero_without_exact_arithmetic() {
     ];
     assert!(orient3d_doubles(&inf[0], &inf[1], &inf[2], &inf[3]).is_err());
 }
+
+/// `lit_left_in` against its definition: the plane's sign at the chart point left of the
+/// segment, lifted to the receiver's plane, in plain exact rationals; generic rational planes,
+/// both arithmetic modes.
+fn lit_left_case(n: [i64; 3], o: (i64, i64), l: [i64; 3], ol: (i64, i64), t: (i64, i64)) {
+    use penumbra::num::filter::{with_arithmetic, Arithmetic};
+    use penumbra::num::Q;
+    use penumbra::shadow::lit_left_in;
+    let qi = Q::from_i64_exact;
+    let (n, l) = (n.map(qi), l.map(qi));
+    let (o, ol, t) = (
+        Q::from_ratio(o.0, o.1),
+        Q::from_ratio(ol.0, ol.1),
+        Q::from_ratio(t.0, t.1),
+    );
+    let cross = |a: &[Q; 3], b: &[Q; 3]| {
+        [0, 1, 2].map(|i| {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            a[j].clone() * b[k].clone() - a[k].clone() * b[j].clone()
+        })
+    };
+    let dot = |a: &[Q; 3], b: &[Q; 3]| (0..3).fold(qi(0), |s, i| s + a[i].clone() * b[i].clone());
+    let d = cross(&l, &n);
+    if dot(&d, &d) == qi(0) {
+        return; // parallel planes: no segment
+    }
+    // the point of both planes on the plane d · x = 0 (Cramer: the rows l, n, d)
+    let det = dot(&d, &d);
+    let (ln, nd) = (cross(&n, &d), cross(&d, &l));
+    let a: [Q; 3] =
+        [0, 1, 2].map(|i| (ol.clone() * ln[i].clone() + o.clone() * nd[i].clone()) / det.clone());
+    let b: [Q; 3] = [0, 1, 2].map(|i| a[i].clone() + t.clone() * d[i].clone());
+    assert_eq!(dot(&l, &a), ol);
+    assert_eq!(dot(&n, &b), o);
+    let k = (0..3).max_by_key(|&i| n[i].clone().abs()).unwrap();
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let (ci, cj) = (
+        a[i].clone() - (b[j].clone() - a[j].clone()),
+        a[j].clone() + (b[i].clone() - a[i].clone()),
+    );
+    let mut x = [qi(0), qi(0), qi(0)];
+    x[k] = (o.clone() - n[i].clone() * ci.clone() - n[j].clone() * cj.clone()) / n[k].clone();
+    x[i] = ci;
+    x[j] = cj;
+    let v = dot(&l, &x) - ol;
+    let want = if v > 0 {
+        Sign::Positive
+    } else if v < 0 {
+        Sign::Negative
+    } else {
+        Sign::Zero
+    };
+    let (pa, pb) = (Point3::new(a), Point3::new(b));
+    for mode in [Arithmetic::Filtered, Arithmetic::Exact] {
+        let got = with_arithmetic(mode, || lit_left_in(&l, &n, k, &pa, &pb));
+        assert_eq!(got, want, "{mode:?}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    #[test]
+    fn lit_left_is_the_plane_sign_left_of_the_segment(
+        n in prop::array::uniform3(-9i64..10),
+        o in (-50i64..50, 1i64..40),
+        l in prop::array::uniform3(-9i64..10),
+        ol in (-50i64..50, 1i64..40),
+        t in (-30i64..30, 1i64..17),
+    ) {
+        prop_assume!(n.iter().any(|&c| c != 0) && t.0 != 0);
+        lit_left_case(n, o, l, ol, t);
+    }
+}
+
+#[test]
+fn lit_left_on_a_receiver_seen_edge_on_by_huge_and_tiny_planes() {
+    // nearly parallel planes: the gradient along the receiver is tiny against the normals
+    lit_left_case(
+        [1, 0, 1 << 20],
+        (3, 7),
+        [1, 1, (1 << 20) + 1],
+        (5, 3),
+        (1, 1 << 30),
+    );
+    lit_left_case([0, 0, 1], (0, 1), [1, 0, 0], (1, 1), (-1, 3));
+}

@@ -74,6 +74,9 @@ pub struct Arrangement {
     degree: Vec<usize>,
     rotation: Vec<Vec<HalfEdgeId>>,
     xindex: XIndex,
+    /// Points given as points (isolated points and zero-length segments) at the build: an
+    /// arrangement built without any can be reused ([`Arrangement::build_reusing`]).
+    point_inputs: usize,
 }
 
 /// Lexicographic exact comparison of points; the f64 shadows decide when they differ (both
@@ -96,9 +99,8 @@ pub fn cmp_points(a: &Point2<Q>, b: &Point2<Q>) -> Ordering {
 }
 
 fn pbox(p: &Point2<Q>) -> [f64; 4] {
-    let (xl, xh) = p.coords()[0].enclose();
-    let (yl, yh) = p.coords()[1].enclose();
-    [xl, xh, yl, yh]
+    let [x, y] = p.enclose();
+    [x.lo(), x.hi(), y.lo(), y.hi()]
 }
 
 /// `p` strictly between `a` and `b` in lexicographic order (`a < b`).
@@ -222,6 +224,42 @@ impl Arrangement {
     /// segment counts as an isolated point) and `isolated` points (a point on a segment splits
     /// it, a point on a vertex adds nothing, a point inside a face becomes an isolated vertex).
     pub fn build(segments: &[[Point2<Q>; 2]], isolated: &[Point2<Q>]) -> Arrangement {
+        Arrangement::build_reusing(segments, isolated, None)
+    }
+
+    /// [`Arrangement::build`], reusing the common points of the pairs of segments that
+    /// `previous` holds: when `previous` was built from segments that are all among
+    /// `segments` (as a multiset) and no points, each of those segments starts from its
+    /// vertices in `previous` (its ends and its meetings with the others, as a fresh build
+    /// finds them: the same values) and only the pairs with a segment new to `previous` are
+    /// intersected. The result is the same as the fresh build's, numbering included; with
+    /// any other `previous` (a segment of it missing, points among its inputs) it is a fresh
+    /// build. Inserting a light's shadow edges into a receiver is this with the receiver's
+    /// arrangement before.
+    ///
+    /// ```
+    /// use penumbra::arrangement::Arrangement;
+    /// use penumbra::kernel::Point2;
+    /// use penumbra::num::Q;
+    /// let p = |x, y| Point2::<Q>::from_i64(x, y);
+    /// let square = vec![
+    ///     [p(0, 0), p(4, 0)], [p(4, 0), p(4, 4)], [p(4, 4), p(0, 4)], [p(0, 4), p(0, 0)],
+    /// ];
+    /// let before = Arrangement::build(&square, &[]);
+    /// let mut more = square.clone();
+    /// more.insert(1, [p(0, 0), p(4, 4)]);
+    /// let reused = Arrangement::build_reusing(&more, &[], Some(&before));
+    /// let fresh = Arrangement::build(&more, &[]);
+    /// assert_eq!(reused.points(), fresh.points());
+    /// assert_eq!(reused.num_faces(), 3);
+    /// assert_eq!((0..5).map(|e| reused.edge_curves(e).to_vec()).collect::<Vec<_>>(),
+    ///            (0..5).map(|e| fresh.edge_curves(e).to_vec()).collect::<Vec<_>>());
+    /// ```
+    pub fn build_reusing(
+        segments: &[[Point2<Q>; 2]],
+        isolated: &[Point2<Q>],
+        previous: Option<&Arrangement>,
+    ) -> Arrangement {
         // 1. normalised segments (a < b) and isolated points
         let mut seg: Vec<(Point2<Q>, Point2<Q>, u32)> = Vec::with_capacity(segments.len());
         let mut pts: Vec<Point2<Q>> = isolated.to_vec();
@@ -240,11 +278,29 @@ impl Arrangement {
             boxes.push([ba[0], bb[1], ba[2].min(bb[2]), ba[3].max(bb[3])]);
         }
         boxes.extend(pts.iter().map(pbox));
-        // 3. split points of every segment, from candidate pairs (sweep over x-intervals)
-        let mut splits: Vec<Vec<Point2<Q>>> = seg
-            .iter()
-            .map(|(a, b, _)| vec![a.clone(), b.clone()])
-            .collect();
+        // 3. split points of every segment, from candidate pairs (sweep over x-intervals);
+        // a segment `previous` holds starts from its vertices there
+        let reused = previous.and_then(|p| p.curves_of(&seg));
+        let mut splits: Vec<Vec<Point2<Q>>> = match (&reused, previous) {
+            (Some(old), Some(p)) => {
+                let on = p.vertices_on_curves();
+                seg.iter()
+                    .zip(old)
+                    .map(|((a, b, _), c)| match c {
+                        Some(c) => on[*c as usize]
+                            .iter()
+                            .map(|&v| p.points[v].clone())
+                            .collect(),
+                        None => vec![a.clone(), b.clone()],
+                    })
+                    .collect()
+            }
+            _ => seg
+                .iter()
+                .map(|(a, b, _)| vec![a.clone(), b.clone()])
+                .collect(),
+        };
+        let known = |i: usize| reused.as_ref().is_some_and(|o| o[i].is_some());
         let mut order: Vec<usize> = (0..boxes.len()).collect();
         order.sort_by(|&i, &j| boxes[i][0].total_cmp(&boxes[j][0]));
         for (oi, &i) in order.iter().enumerate() {
@@ -258,6 +314,7 @@ impl Arrangement {
                     continue;
                 }
                 match (i < ns, j < ns) {
+                    (true, true) if known(i) && known(j) => {}
                     (true, true) => Self::intersect(&seg, &mut splits, i, j),
                     (true, false) => Self::point_on(&seg, &mut splits, i, &pts[j - ns]),
                     (false, true) => Self::point_on(&seg, &mut splits, j, &pts[i - ns]),
@@ -385,6 +442,7 @@ impl Arrangement {
             degree,
             rotation,
             xindex,
+            point_inputs: pts.len(),
         };
         let mut holes: Vec<usize> = (0..nc).filter(|&c| is_hole[c]).collect();
         holes.sort_by_key(|&c| min_vertex[c]);
@@ -423,6 +481,64 @@ impl Arrangement {
         }
         arr.map = rs.into_map(faces).expect("valid planar map");
         arr
+    }
+
+    /// For each of the normalised segments `seg` (`a < b`), the curve of this arrangement that
+    /// is the same segment, when this arrangement was built from segments all among them (a
+    /// multiset) and no points; `None` otherwise.
+    fn curves_of(&self, seg: &[(Point2<Q>, Point2<Q>, u32)]) -> Option<Vec<Option<u32>>> {
+        if self.point_inputs > 0 {
+            return None;
+        }
+        // each curve's ends: its least and greatest vertex (vertices are in lexicographic order)
+        let mut ends: Vec<(VertexId, VertexId)> = Vec::new();
+        for (e, &(u, v)) in self.edges.iter().enumerate() {
+            for &c in &self.curves[e] {
+                let c = c as usize;
+                if c >= ends.len() {
+                    ends.resize(c + 1, (usize::MAX, 0));
+                }
+                ends[c] = (ends[c].0.min(u), ends[c].1.max(v));
+            }
+        }
+        if ends.iter().any(|&(u, _)| u == usize::MAX) {
+            return None; // a curve id without edges: not a plain segment input
+        }
+        let mut by_ends: std::collections::HashMap<(VertexId, VertexId), Vec<u32>> =
+            std::collections::HashMap::new();
+        for (c, &key) in ends.iter().enumerate().rev() {
+            by_ends.entry(key).or_default().push(c as u32);
+        }
+        let find = |p: &Point2<Q>| self.points.binary_search_by(|q| cmp_points(q, p)).ok();
+        let mut matched = 0;
+        let old = seg
+            .iter()
+            .map(|(a, b, _)| {
+                let c = by_ends.get_mut(&(find(a)?, find(b)?))?.pop()?;
+                matched += 1;
+                Some(c)
+            })
+            .collect();
+        (matched == ends.len()).then_some(old)
+    }
+
+    /// The vertices on each curve, increasing.
+    fn vertices_on_curves(&self) -> Vec<Vec<VertexId>> {
+        let mut on: Vec<Vec<VertexId>> = Vec::new();
+        for (e, &(u, v)) in self.edges.iter().enumerate() {
+            for &c in &self.curves[e] {
+                let c = c as usize;
+                if c >= on.len() {
+                    on.resize(c + 1, Vec::new());
+                }
+                on[c].extend([u, v]);
+            }
+        }
+        for l in &mut on {
+            l.sort_unstable();
+            l.dedup();
+        }
+        on
     }
 
     fn make_index(edges: &[(VertexId, VertexId)], vbox: &[[f64; 4]]) -> XIndex {

@@ -169,9 +169,10 @@ impl UnifiedArrangement {
             })
             .collect();
         if let Some(segs) = segments {
-            return Ok(UnifiedArrangement::Segments(Box::new(Arrangement::build(
-                &segs, isolated,
-            ))));
+            let prev = previous.and_then(UnifiedArrangement::segments);
+            return Ok(UnifiedArrangement::Segments(Box::new(
+                Arrangement::build_reusing(&segs, isolated, prev),
+            )));
         }
         let prev = previous.and_then(UnifiedArrangement::curve_faces);
         let (curves, inputs, zero_length) = Piece::split_reusing(pieces, prev);
@@ -274,21 +275,25 @@ impl UnifiedArrangement {
         }
     }
 
-    /// The faces left and right of edge `e` traversed in direction `dir` (along `e`'s line),
-    /// when `e` is straight (a segment's piece covers it); `None` for an arc or a zero `dir`.
-    pub fn edge_faces_along(&self, e: usize, dir: &[Q; 2]) -> Option<(usize, usize)> {
+    /// The faces left and right of edge `e` traversed in a direction along `e`'s line whose
+    /// lexicographic sign is `lex` (the sign of its x component, or of its y component when
+    /// that is 0), when `e` is straight (a segment's piece covers it); `None` for an arc or a
+    /// zero `lex`.
+    pub fn edge_faces_along(&self, e: usize, lex: crate::num::Sign) -> Option<(usize, usize)> {
         // on one line, two directions agree iff their lexicographic signs do; an edge of the
         // fast path runs from its lexicographically smaller end, so its sign is positive
-        let lex = |d: &[Q; 2]| match d[0].exact_sign() {
-            crate::num::Sign::Zero => d[1].exact_sign(),
-            s => s,
-        };
         let along = match self {
             UnifiedArrangement::Segments(_) => crate::num::Sign::Positive,
-            UnifiedArrangement::Curves { faces, .. } => lex(&faces.segment_direction(e)?),
+            UnifiedArrangement::Curves { faces, .. } => {
+                let d = faces.segment_direction(e)?;
+                match d[0].exact_sign() {
+                    crate::num::Sign::Zero => d[1].exact_sign(),
+                    s => s,
+                }
+            }
         };
         let (l, r) = self.edge_faces(e);
-        match along.times(lex(dir)) {
+        match along.times(lex) {
             crate::num::Sign::Positive => Some((l, r)),
             crate::num::Sign::Negative => Some((r, l)),
             crate::num::Sign::Zero => None,

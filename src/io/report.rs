@@ -365,7 +365,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Report {
         .iter()
         .map(|l| {
             (0..scene.polygons.len())
-                .filter(|&p| l.front_facing(scene, p) == crate::num::Sign::Zero)
+                .filter(|&p| l.front_facing(p) == crate::num::Sign::Zero)
                 .count()
         })
         .sum::<usize>();

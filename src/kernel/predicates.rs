@@ -80,7 +80,8 @@ impl<R: RationalBackend> Point2<R> {
     pub fn approx(&self) -> [f64; 2] {
         self.approx
     }
-    fn enclose(&self) -> [Interval; 2] {
+    /// Enclosing intervals of the coordinates (computed once, at construction).
+    pub fn enclose(&self) -> [Interval; 2] {
         self.enc
     }
 }

@@ -43,6 +43,9 @@ named_enum!(
         /// The sign of a polynomial at a rational (interval Horner, else exact): Sturm
         /// sequences' signs in root isolation and refinement.
         PolySign => "poly_sign",
+        /// Which side of a point light's shadow edge on its receiver is lit, in the receiver's
+        /// chart ([`crate::shadow::lit_left`]).
+        LitSide => "lit_side",
     }
 );
 
@@ -58,7 +61,7 @@ named_enum!(
     }
 );
 
-const NP: usize = 8;
+const NP: usize = 9;
 const NC: usize = 3;
 
 thread_local! {

@@ -230,6 +230,7 @@ impl SceneBuilder {
             lights: self.lights.clone(),
             adjacency: HashSet::new(),
             frames: Default::default(),
+            geometry: Default::default(),
         };
         for (s, pend) in self.solids.iter().enumerate() {
             add_solid(&mut scene, s, pend)?;
@@ -244,6 +245,7 @@ impl SceneBuilder {
         let geo = Geometry::new(&scene);
         interpenetration::check_solids(&scene, &geo)?;
         lights::check_inside(&scene, &geo)?;
+        scene.geometry = Some(std::sync::Arc::new(geo));
         Ok(scene)
     }
 }
@@ -274,8 +276,15 @@ impl Scene {
         lights::check_degenerate(at, &light)?;
         let mut scene = self.clone();
         scene.lights.insert(at, light);
-        let geo = Geometry::new(&scene);
-        lights::check_light_inside(&scene, &geo, at)?;
+        let fresh;
+        let geo = match &self.geometry {
+            Some(g) => g.as_ref(),
+            None => {
+                fresh = Geometry::new(&scene);
+                &fresh
+            }
+        };
+        lights::check_light_inside(&scene, geo, at)?;
         Ok(scene)
     }
 

@@ -131,6 +131,7 @@ impl DistantFrame {
             .map(|v| Point3::new(f.to_frame(v.coords())))
             .collect();
         f.scene.vertices = moved;
+        f.scene.geometry = None; // the solids' geometry was the unmoved scene's
         for pi in 0..f.scene.polygons.len() {
             let pts: Vec<&Point3<Q>> = f.scene.polygon_points(pi).collect();
             let n = primitive_multiple(&newell_normal(&pts));

@@ -32,6 +32,11 @@ pub struct Scene {
     pub(crate) adjacency: HashSet<(PolygonId, PolygonId)>,
     /// The frames of the lights at infinity, made on first use ([`Scene::distant_frame`]).
     pub(crate) frames: super::distant::FrameCache,
+    /// The solids' face geometry the validation uses (boxes, projected polygons), made once at
+    /// build time and shared by clones: it does not depend on the lights, so a light inserted
+    /// later ([`Scene::with_light`]) is checked against it without deriving it again. `None`
+    /// where the vertices were moved after the build (a distant light's frame).
+    pub(crate) geometry: Option<std::sync::Arc<super::inside::Geometry>>,
 }
 
 /// One face of a solid: a simple planar polygon.
@@ -69,6 +74,39 @@ impl Polygon {
     /// ```
     pub fn signed_offset(&self, x: &[Q; 3]) -> Q {
         vec3::dot(&self.normal, x) - self.offset.clone()
+    }
+
+    /// The exact sign of [`Polygon::signed_offset`] at `x`: outward-rounded intervals decide
+    /// when their enclosure excludes zero, else the exact value (counted as an
+    /// [`Pred::Orient3d`](crate::num::filter::Pred::Orient3d) decision: the side of a plane).
+    ///
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::{ExactRing, Q, RationalBackend, Sign};
+    /// use penumbra::scene::Scene;
+    /// let p = |x, y, z| Point3::from_i64(x, y, z);
+    /// let scene = Scene::builder().add_box(p(0, 0, 0), p(1, 1, 3)).build().unwrap();
+    /// let up = |f: &&penumbra::scene::Polygon| f.normal[2].exact_sign() == Sign::Positive;
+    /// let top = scene.polygons.iter().find(up).unwrap();
+    /// let third = Q::from_ratio(1, 3);
+    /// assert_eq!(top.side(&[third.clone(), third.clone(), Q::from_ratio(10, 3)]), Sign::Positive);
+    /// assert_eq!(top.side(&[third.clone(), third, Q::from_i64_exact(3)]), Sign::Zero);
+    /// ```
+    pub fn side(&self, x: &[Q; 3]) -> Sign {
+        use crate::num::filter::{arithmetic, record, Arithmetic, Pred};
+        use crate::num::{Interval, Ring};
+        if arithmetic() == Arithmetic::Filtered {
+            let iv = Interval::enclosing::<Q>;
+            let v = (0..3).fold(-iv(&self.offset), |acc, i| {
+                acc + iv(&self.normal[i]) * iv(&x[i])
+            });
+            if let (true, Some(s)) = (v.is_finite(), v.sign()) {
+                record(Pred::Orient3d, true);
+                return s;
+            }
+        }
+        record(Pred::Orient3d, false);
+        self.signed_offset(x).exact_sign()
     }
 }
 
@@ -275,7 +313,7 @@ impl Scene {
     /// The sign of `normal · eye - offset`: `Positive` when `eye` is strictly on the outer side
     /// of polygon `p`'s plane, `Zero` when it lies in the plane.
     pub fn is_front_facing(&self, p: PolygonId, eye: &Point3<Q>) -> Sign {
-        self.polygons[p].signed_offset(eye.coords()).exact_sign()
+        self.polygons[p].side(eye.coords())
     }
 
     /// The polygons of solid `s`.

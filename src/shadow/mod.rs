@@ -57,7 +57,9 @@ pub use linear::{
 };
 pub use linear_receiver::{edge_curve, edge_piece, linear_edges_by_receiver, LinearEdgeRef};
 pub use model::{Model, ModelError};
-pub use point::{lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge};
+pub use point::{
+    lit_left, lit_left_in, lit_side, real_vertex, shadow_edges, Delimiter, ShadowEdge,
+};
 pub use progress::{Progress, Stage};
 pub use receiver::{
     degree_histogram, AreaEdgeRef, ArrangementFailure, FaceLight, LightView, ReceiverArrangement,
@@ -149,6 +151,8 @@ pub struct LightResult {
     /// For a light at infinity, the exact frame in which it is the finite light `eye`
     /// ([`DistantFrame`]); `None` for a finite light.
     pub frame: Option<Arc<DistantFrame>>,
+    /// Per polygon, whether it faces the light ([`LightResult::front_facing`]), decided once.
+    front: Vec<crate::num::Sign>,
 }
 
 impl LightResult {
@@ -184,11 +188,13 @@ impl LightResult {
         };
         let eye = p.coords().clone();
         let map = VisibilityMap::build(in_scene, &eye)?;
+        let front = in_scene.polygons.iter().map(|p| p.side(&eye)).collect();
         Ok(LightResult {
             index,
             eye,
             map,
             frame,
+            front,
         })
     }
 
@@ -203,10 +209,10 @@ impl LightResult {
         }
     }
 
-    /// Whether polygon `r` faces the light (`Positive`), is edge-on (`Zero`) or faces away.
-    pub fn front_facing(&self, scene: &Scene, r: crate::scene::PolygonId) -> crate::num::Sign {
-        let in_scene = self.frame.as_ref().map_or(scene, |f| &f.scene);
-        in_scene.is_front_facing(r, &crate::kernel::Point3::new(self.eye.clone()))
+    /// Whether polygon `r` faces the light (`Positive`), is edge-on (`Zero`) or faces away
+    /// (decided once, when the light's map was built; for a light at infinity in its frame).
+    pub fn front_facing(&self, r: crate::scene::PolygonId) -> crate::num::Sign {
+        self.front[r]
     }
 }
 
@@ -414,7 +420,7 @@ fn pipeline_in_mode(
                 .par_iter_mut()
                 .zip(by_receiver.into_par_iter().zip(area_on))
                 .try_for_each(|(ra, (on, ar))| {
-                    let views = receiver::light_views(scene, &lights, &seen, ra.polygon);
+                    let views = receiver::light_views(&lights, &seen, ra.polygon);
                     let r = receiver::add_linear(scene, ra, &edges, &linear, on, ar, &views, None);
                     harvest(&acc);
                     count.tick();
@@ -577,7 +583,7 @@ fn run(
     let receivers: Vec<ReceiverArrangement> = (0..scene.polygons.len())
         .into_par_iter()
         .map(|r| {
-            let views = receiver::light_views(scene, &lights, &seen, r);
+            let views = receiver::light_views(&lights, &seen, r);
             let a = receiver::build(scene, r, &by_receiver[r], &views);
             harvest(acc);
             count.tick();

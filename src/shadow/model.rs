@@ -276,7 +276,7 @@ impl Model {
         acc: &Mutex<Stats>,
     ) -> Result<(), ShadowError> {
         let seen = receiver::seen_sets(&s.lights);
-        let views = |r: PolygonId| receiver::light_views(scene, &s.lights, &seen, r);
+        let views = |r: PolygonId| receiver::light_views(&s.lights, &seen, r);
         let mut by_receiver: Vec<Vec<(usize, &ShadowEdge)>> =
             vec![Vec::new(); scene.polygons.len()];
         for (k, e) in s.edges.iter().enumerate() {
@@ -291,7 +291,13 @@ impl Model {
                     .map(|&r| {
                         let views = views(r);
                         let mut ra = if linear_on[r].is_empty() && area_on[r].is_empty() {
-                            receiver::build(scene, r, &by_receiver[r], &views)?
+                            receiver::build_reusing(
+                                scene,
+                                r,
+                                &by_receiver[r],
+                                &views,
+                                Some(&s.receivers[r].arrangement),
+                            )?
                         } else {
                             receiver::skeleton(scene, r, &by_receiver[r])?
                         };

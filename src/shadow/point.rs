@@ -242,6 +242,92 @@ pub fn lit_side(e: &ShadowEdge, x: &[Q; 3]) -> Sign {
     (vec3::dot(&e.lit_normal, x) - e.lit_offset.clone()).exact_sign()
 }
 
+/// Which side of `e`'s segment is lit, in its receiver's chart: the sign, on the receiver, of
+/// `e`'s plane through the light ([`lit_side`]) at the points to the left of the segment
+/// directed from `e.endpoints[0]` to `e.endpoints[1]` (`Positive`: lit). The chart drops axis
+/// `k` of the receiver's plane, of normal `normal` (`normal[k] ≠ 0`), keeping `(x_i, x_j)` with
+/// `i = k + 1`, `j = k + 2` mod 3. `Zero` when the plane holds the receiver (or the endpoints
+/// coincide in the chart).
+pub fn lit_left(e: &ShadowEdge, normal: &[Q; 3], k: usize) -> Sign {
+    let [a, b] = &e.endpoints;
+    lit_left_in(&e.lit_normal, normal, k, a, b)
+}
+
+/// [`lit_left`] for the plane of normal `lit_normal` holding the points `from` and `to` of the
+/// receiver.
+///
+/// The plane's function `f` vanishes on the segment, so at `from + (−d_1, d_0)` (`d = to −
+/// from` in the chart) it is its gradient along the receiver applied to `(−d_1, d_0)`:
+/// `(d_0 A − d_1 B) / n_k` with `A = L_j n_k − L_k n_j`, `B = L_i n_k − L_k n_i` (`L` =
+/// `lit_normal`, `n` = `normal`). Decided in outward-rounded intervals when their enclosure
+/// excludes zero, else exactly (counted as
+/// [`Pred::LitSide`](crate::num::filter::Pred::LitSide)).
+///
+/// ```
+/// use penumbra::kernel::Point3;
+/// use penumbra::num::{Q, RationalBackend, Sign};
+/// use penumbra::shadow::lit_left_in;
+/// let q = |v| Q::from_i64_exact(v);
+/// // receiver z = 0 (chart (x, y)); shadow plane x = 1, lit where x > 1
+/// let (l, n) = ([q(1), q(0), q(0)], [q(0), q(0), q(1)]);
+/// let (lo, hi) = (Point3::from_i64(1, 0, 0), Point3::from_i64(1, 5, 0));
+/// // going up (+y), the left is −x: shadowed; going down, lit
+/// assert_eq!(lit_left_in(&l, &n, 2, &lo, &hi), Sign::Negative);
+/// assert_eq!(lit_left_in(&l, &n, 2, &hi, &lo), Sign::Positive);
+/// ```
+pub fn lit_left_in(
+    lit_normal: &[Q; 3],
+    normal: &[Q; 3],
+    k: usize,
+    from: &Point3<Q>,
+    to: &Point3<Q>,
+) -> Sign {
+    use crate::num::filter::{arithmetic, record, record_unchecked, Arithmetic, Pred};
+    use crate::num::Interval;
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    // the value in intervals of doubles, each rational converted by `conv`
+    let value = |conv: fn(&Q) -> Interval, is_enclosure: bool| {
+        let [l, n] = [lit_normal, normal].map(|v| v.each_ref().map(conv));
+        let [f, t] = [from, to].map(|p| {
+            if is_enclosure {
+                p.enclose()
+            } else {
+                p.coords().each_ref().map(conv)
+            }
+        });
+        let (d0, d1) = (t[i] - f[i], t[j] - f[j]);
+        let a = l[j] * n[k] - l[k] * n[j];
+        let b = l[i] * n[k] - l[k] * n[i];
+        (d0 * a - d1 * b, n[k])
+    };
+    match arithmetic() {
+        Arithmetic::Filtered => {
+            let (v, nk) = value(Interval::enclosing, true);
+            if let (true, Some(s), Some(t)) = (v.is_finite(), v.sign(), nk.sign()) {
+                record(Pred::LitSide, true);
+                return s.times(t);
+            }
+        }
+        Arithmetic::Exact => {}
+        Arithmetic::F64 => {
+            record_unchecked(Pred::LitSide);
+            let (v, nk) = value(
+                |c| Interval::point(crate::num::RationalBackend::to_f64(c)),
+                false,
+            );
+            let s = |x: Interval| Sign::of_i32((x.lo() > 0.0) as i32 - (x.lo() < 0.0) as i32);
+            return s(v).times(s(nk));
+        }
+    }
+    record(Pred::LitSide, false);
+    let (l, n, from, to) = (lit_normal, normal, from.coords(), to.coords());
+    let d0 = to[i].clone() - from[i].clone();
+    let d1 = to[j].clone() - from[j].clone();
+    let a = l[j].clone() * n[k].clone() - l[k].clone() * n[j].clone();
+    let b = l[i].clone() * n[k].clone() - l[k].clone() * n[i].clone();
+    (d0 * a - d1 * b).exact_sign().times(n[k].exact_sign())
+}
+
 /// The scene vertex a delimiter names, if it is a real vertex.
 pub fn real_vertex(d: &Delimiter) -> Option<VertexId> {
     match d.vertex {

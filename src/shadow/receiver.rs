@@ -12,7 +12,7 @@
 
 use super::linear::LinearShadows;
 use super::linear_receiver::{edge_piece, LinearEdgeRef};
-use super::point::{lit_side, ShadowEdge};
+use super::point::{lit_left, ShadowEdge};
 use super::{
     visible_parts, visible_region, AreaEdge, AreaView, LightResult, ShadowError, VisiblePart,
 };
@@ -323,8 +323,20 @@ pub fn build(
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
 ) -> Result<ReceiverArrangement, ShadowError> {
+    build_reusing(scene, r, edges, lights, None)
+}
+
+/// [`build`], reusing what the receiver's arrangement `previous` (of some of these edges)
+/// computed ([`Arrangement::build_reusing`]): the same result.
+pub(super) fn build_reusing(
+    scene: &Scene,
+    r: PolygonId,
+    edges: &[(usize, &ShadowEdge)],
+    lights: &[LightView],
+    previous: Option<&UnifiedArrangement>,
+) -> Result<ReceiverArrangement, ShadowError> {
     let k = dominant_axis(&scene.polygons[r].normal);
-    let (arrangement, faces) = point_arrangement(scene, r, k, edges, lights)?;
+    let (arrangement, faces) = point_arrangement(scene, r, k, edges, lights, previous)?;
     with_arrangement(scene, r, k, edges, arrangement, faces)
 }
 
@@ -375,13 +387,16 @@ fn point_arrangement(
     k: usize,
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
+    previous: Option<&UnifiedArrangement>,
 ) -> Result<(UnifiedArrangement, Vec<ReceiverFace>), ShadowError> {
     let mut segments = boundary(scene, r, k);
     let n = segments.len();
     for (_, e) in edges {
         segments.push(point_segment(e, k));
     }
-    let arrangement = UnifiedArrangement::Segments(Box::new(Arrangement::build(&segments, &[])));
+    let prev = previous.and_then(UnifiedArrangement::segments);
+    let arrangement =
+        UnifiedArrangement::Segments(Box::new(Arrangement::build_reusing(&segments, &[], prev)));
     let faces = label_faces(scene, r, k, &arrangement, n, edges, lights)?;
     Ok((arrangement, faces))
 }
@@ -487,21 +502,17 @@ fn label_light(
             .copied()
             .find(|&i| edges[i].1.light == l.index)
     };
-    // per shadow edge: whether the left of its segment is lit, and its direction
-    let mut sides: Vec<Option<(bool, [Q; 2])>> = vec![None; edges.len()];
+    // per shadow edge: whether the left of its segment is lit, and the lexicographic sign of
+    // its direction in the chart
+    let mut sides: Vec<Option<(bool, Sign)>> = vec![None; edges.len()];
+    let (ci, cj) = ((k + 1) % 3, (k + 2) % 3);
     let mut any = false;
     for e in 0..arr.num_edges() {
         let Some(i) = of_light(e) else { continue };
         any = true;
         if sides[i].is_none() {
             let se = edges[i].1;
-            let [a, b] = point_segment(se, k);
-            let (a, b) = (a.coords(), b.coords());
-            let dir = [b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone()];
-            // A point off the shadow edge's line, to its left in the plane.
-            let c = Point2::new([a[0].clone() - dir[1].clone(), a[1].clone() + dir[0].clone()]);
-            let x = lift(scene, r, k, &c);
-            let left_lit = match lit_side(se, &x) {
+            let left_lit = match lit_left(se, &scene.polygons[r].normal, k) {
                 Sign::Positive => true,
                 Sign::Negative => false,
                 Sign::Zero => {
@@ -510,11 +521,12 @@ fn label_light(
                     ))
                 }
             };
-            sides[i] = Some((left_lit, dir));
+            let [a, b] = [0, 1].map(|t| se.endpoints[t].coords());
+            let lex = b[ci].cmp(&a[ci]).then_with(|| b[cj].cmp(&a[cj]));
+            sides[i] = Some((left_lit, Sign::of_i32(lex as i32)));
         }
-        let (left_lit, dir) = sides[i].as_ref().expect("just set");
-        let left_lit = *left_lit;
-        let Some((lf, rf)) = arr.edge_faces_along(e, dir) else {
+        let (left_lit, lex) = sides[i].expect("just set");
+        let Some((lf, rf)) = arr.edge_faces_along(e, lex) else {
             return Err(ShadowError::Inconsistent(format!(
                 "receiver {r}: edge {e} of a point light's shadow edge is not along it"
             )));
@@ -631,7 +643,7 @@ pub(super) fn add_linear(
             if ra.faces.is_empty() {
                 // a skeleton: the point lights' arrangement was left to this step
                 (ra.arrangement, ra.faces) =
-                    point_arrangement(scene, ra.polygon, ra.axis, &point, lights)?;
+                    point_arrangement(scene, ra.polygon, ra.axis, &point, lights, None)?;
             }
             return Ok(());
         }
@@ -652,7 +664,6 @@ pub(super) fn add_linear(
 /// How receiver `r` sees each point light of `lights` (`seen[i]`: the polygons labelling
 /// some face of light `i`'s visibility map).
 pub(super) fn light_views(
-    scene: &Scene,
     lights: &[LightResult],
     seen: &[HashSet<usize>],
     r: PolygonId,
@@ -662,7 +673,7 @@ pub(super) fn light_views(
         .zip(seen)
         .map(|(l, s)| LightView {
             index: l.index,
-            front: l.front_facing(scene, r) == Sign::Positive,
+            front: l.front_facing(r) == Sign::Positive,
             seen_somewhere: s.contains(&r),
         })
         .collect()
