@@ -235,18 +235,11 @@ impl CurveGeo {
     }
 }
 
-/// `Σ p_k N^k D^(2−k)`: `D² · p(N/D)` for `p` of degree ≤ 2.
-fn homog(p: &Poly<Q>, n: &Poly<Q>, d: &Poly<Q>) -> Poly<Q> {
+/// `Σ p_k N^k D^(2−k)`: `D² · p(N/D)` for `p` of degree ≤ 2, given `powers = [D², N D, N²]`.
+fn homog(p: &Poly<Q>, powers: &[Poly<Q>; 3]) -> Poly<Q> {
     let mut out = Poly::zero();
-    for (k, c) in p.coeffs().iter().enumerate() {
-        let mut term = Poly::constant(c.clone());
-        for _ in 0..k {
-            term = term.mul(n);
-        }
-        for _ in k..2 {
-            term = term.mul(d);
-        }
-        out = out.add(&term);
+    for (c, m) in p.coeffs().iter().zip(powers) {
+        out = out.add(&m.scale(c));
     }
     out
 }
@@ -267,14 +260,29 @@ impl CurveFaces {
     ) -> Result<CurveFaces, FaceError> {
         let options = super::CurveOptions::default();
         let prev = previous.map(CurveFaces::arrangement);
-        CurveFaces::of(CurveArrangement::build_reusing(
-            curves, isolated, &options, prev,
-        ))
+        let arr = CurveArrangement::build_reusing(curves, isolated, &options, prev);
+        // a curve's polynomials (tangent, gradient, level points) depend on the curve alone
+        let geo = match previous {
+            Some(p) => p
+                .arr
+                .index_of(&arr.curves)
+                .into_iter()
+                .zip(&arr.curves)
+                .map(|(k, c)| k.map_or_else(|| CurveGeo::of(c), |k| p.geo[k].clone()))
+                .collect(),
+            None => arr.curves.iter().map(CurveGeo::of).collect(),
+        };
+        CurveFaces::with_geometry(arr, geo)
     }
 
     /// The faces of a built arrangement.
     pub fn of(arr: CurveArrangement) -> Result<CurveFaces, FaceError> {
         let geo: Vec<CurveGeo> = arr.curves.iter().map(CurveGeo::of).collect();
+        CurveFaces::with_geometry(arr, geo)
+    }
+
+    /// The faces of `arr`, whose curves' polynomials are `geo`.
+    fn with_geometry(arr: CurveArrangement, geo: Vec<CurveGeo>) -> Result<CurveFaces, FaceError> {
         let ne = arr.edges.len();
         let mut cf = CurveFaces {
             arr,
@@ -367,6 +375,9 @@ impl CurveFaces {
     fn rotations(&mut self) {
         let ne = self.arr.edges.len();
         let mut out: Vec<Vec<usize>> = vec![Vec::new(); self.arr.vertices.len()];
+        // a conic's tangent in another curve's parameter depends on the two curves alone
+        let mut in_frame: std::collections::HashMap<(usize, usize), [Poly<Q>; 2]> =
+            std::collections::HashMap::new();
         for h in 0..2 * ne {
             let v = self.origin(h);
             let (c0, a0) = self.frame(v).expect("an edge's end lies on a curve");
@@ -376,10 +387,16 @@ impl CurveFaces {
             let p = if c == c0 || !self.arr.curves[c].is_conic() {
                 g.tan.clone()
             } else {
-                let c0c = &self.arr.curves[c0];
-                let n = c0c.form_along(&self.arr.curves[c].inv[0]);
-                let d = c0c.form_along(&self.arr.curves[c].inv[1]);
-                [homog(&g.tan[0], &n, &d), homog(&g.tan[1], &n, &d)]
+                in_frame
+                    .entry((c0, c))
+                    .or_insert_with(|| {
+                        let c0c = &self.arr.curves[c0];
+                        let n = c0c.form_along(&self.arr.curves[c].inv[0]);
+                        let d = c0c.form_along(&self.arr.curves[c].inv[1]);
+                        let powers = [d.mul(&d), n.mul(&d), n.mul(&n)];
+                        [homog(&g.tan[0], &powers), homog(&g.tan[1], &powers)]
+                    })
+                    .clone()
             };
             let p = if s == Sign::Negative {
                 p.map(|x| x.scale(&q(-1)))

@@ -344,7 +344,7 @@ impl CurveArrangement {
 
     /// For each of `curves`, the index of an equal curve of this arrangement (the `k`-th of
     /// equal curves there the `k`-th here), if any.
-    fn index_of(&self, curves: &[ParamCurve]) -> Vec<Option<usize>> {
+    pub(super) fn index_of(&self, curves: &[ParamCurve]) -> Vec<Option<usize>> {
         let mut by_key: HashMap<_, std::collections::VecDeque<usize>> = HashMap::new();
         for (k, c) in self.curves.iter().enumerate() {
             by_key.entry(c.key()).or_default().push_back(k);
