@@ -296,9 +296,9 @@ fn lit_left_case(n: [i64; 3], o: (i64, i64), l: [i64; 3], ol: (i64, i64), t: (i6
     x[i] = ci;
     x[j] = cj;
     let v = dot(&l, &x) - ol;
-    let want = if v > 0 {
+    let want = if v > qi(0) {
         Sign::Positive
-    } else if v < 0 {
+    } else if v < qi(0) {
         Sign::Negative
     } else {
         Sign::Zero
