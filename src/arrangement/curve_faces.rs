@@ -259,13 +259,16 @@ impl CurveFaces {
         previous: Option<&CurveFaces>,
     ) -> Result<CurveFaces, FaceError> {
         let options = super::CurveOptions::default();
-        let prev = previous.map(CurveFaces::arrangement);
-        let arr = CurveArrangement::build_reusing(curves, isolated, &options, prev);
+        let index = previous.map(|p| p.arr.index_of(curves));
+        let arr = CurveArrangement::build_indexed(
+            curves,
+            isolated,
+            &options,
+            previous.map(CurveFaces::arrangement).zip(index.as_deref()),
+        );
         // a curve's polynomials (tangent, gradient, level points) depend on the curve alone
-        let geo = match previous {
-            Some(p) => p
-                .arr
-                .index_of(&arr.curves)
+        let geo = match previous.zip(index) {
+            Some((p, index)) => index
                 .into_iter()
                 .zip(&arr.curves)
                 .map(|(k, c)| k.map_or_else(|| CurveGeo::of(c), |k| p.geo[k].clone()))

@@ -141,8 +141,20 @@ impl CurveArrangement {
         options: &CurveOptions,
         previous: Option<&CurveArrangement>,
     ) -> CurveArrangement {
+        let index = previous.map(|prev| prev.index_of(curves));
+        let previous = previous.zip(index.as_deref());
+        CurveArrangement::build_indexed(curves, isolated, options, previous)
+    }
+
+    /// [`CurveArrangement::build_reusing`] with `previous` given with the index there of each
+    /// of `curves` ([`CurveArrangement::index_of`]).
+    pub(super) fn build_indexed(
+        curves: &[ParamCurve],
+        isolated: &[Point2<Q>],
+        options: &CurveOptions,
+        previous: Option<(&CurveArrangement, &[Option<usize>])>,
+    ) -> CurveArrangement {
         let n = curves.len();
-        let old_index = previous.map(|prev| prev.index_of(curves));
         let mut nodes = UnionFind::new(0);
         let mut support = UnionFind::new(n);
         let mut ends = Vec::with_capacity(n);
@@ -172,12 +184,12 @@ impl CurveArrangement {
                 if apart(&boxes[i], &boxes[j]) {
                     continue;
                 }
-                let reused = match (previous, &old_index) {
-                    (Some(prev), Some(old)) => match (old[i], old[j]) {
+                let reused = match previous {
+                    Some((prev, old)) => match (old[i], old[j]) {
                         (Some(oi), Some(oj)) if oi < oj => Some(prev.meets.get(&(oi, oj))),
                         _ => None,
                     },
-                    _ => None,
+                    None => None,
                 };
                 let meet = match reused {
                     Some(None) => continue, // nothing in common, as found before

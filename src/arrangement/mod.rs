@@ -280,27 +280,23 @@ impl Arrangement {
         boxes.extend(pts.iter().map(pbox));
         // 3. split points of every segment, from candidate pairs (sweep over x-intervals);
         // a segment `previous` holds starts from its vertices there
-        let reused = previous.and_then(|p| p.curves_of(&seg));
-        let mut splits: Vec<Vec<Point2<Q>>> = match (&reused, previous) {
-            (Some(old), Some(p)) => {
-                let on = p.vertices_on_curves();
-                seg.iter()
-                    .zip(old)
-                    .map(|((a, b, _), c)| match c {
-                        Some(c) => on[*c as usize]
+        let reused = previous.and_then(|p| p.curves_of(&seg).map(|(old, on)| (p, old, on)));
+        let mut splits: Vec<Vec<Point2<Q>>> = seg
+            .iter()
+            .enumerate()
+            .map(|(i, (a, b, _))| {
+                let before = reused.as_ref().and_then(|(p, old, on)| {
+                    old[i].map(|c| {
+                        on[c as usize]
                             .iter()
                             .map(|&v| p.points[v].clone())
-                            .collect(),
-                        None => vec![a.clone(), b.clone()],
+                            .collect()
                     })
-                    .collect()
-            }
-            _ => seg
-                .iter()
-                .map(|(a, b, _)| vec![a.clone(), b.clone()])
-                .collect(),
-        };
-        let known = |i: usize| reused.as_ref().is_some_and(|o| o[i].is_some());
+                });
+                before.unwrap_or_else(|| vec![a.clone(), b.clone()])
+            })
+            .collect();
+        let known = |i: usize| reused.as_ref().is_some_and(|(_, old, _)| old[i].is_some());
         let mut order: Vec<usize> = (0..boxes.len()).collect();
         order.sort_by(|&i, &j| boxes[i][0].total_cmp(&boxes[j][0]));
         for (oi, &i) in order.iter().enumerate() {
@@ -484,46 +480,16 @@ impl Arrangement {
     }
 
     /// For each of the normalised segments `seg` (`a < b`), the curve of this arrangement that
-    /// is the same segment, when this arrangement was built from segments all among them (a
-    /// multiset) and no points; `None` otherwise.
-    fn curves_of(&self, seg: &[(Point2<Q>, Point2<Q>, u32)]) -> Option<Vec<Option<u32>>> {
+    /// is the same segment, with the vertices on each curve (increasing), when this arrangement
+    /// was built from segments all among them (a multiset) and no points; `None` otherwise.
+    #[allow(clippy::type_complexity)]
+    fn curves_of(
+        &self,
+        seg: &[(Point2<Q>, Point2<Q>, u32)],
+    ) -> Option<(Vec<Option<u32>>, Vec<Vec<VertexId>>)> {
         if self.point_inputs > 0 {
             return None;
         }
-        // each curve's ends: its least and greatest vertex (vertices are in lexicographic order)
-        let mut ends: Vec<(VertexId, VertexId)> = Vec::new();
-        for (e, &(u, v)) in self.edges.iter().enumerate() {
-            for &c in &self.curves[e] {
-                let c = c as usize;
-                if c >= ends.len() {
-                    ends.resize(c + 1, (usize::MAX, 0));
-                }
-                ends[c] = (ends[c].0.min(u), ends[c].1.max(v));
-            }
-        }
-        if ends.iter().any(|&(u, _)| u == usize::MAX) {
-            return None; // a curve id without edges: not a plain segment input
-        }
-        let mut by_ends: std::collections::HashMap<(VertexId, VertexId), Vec<u32>> =
-            std::collections::HashMap::new();
-        for (c, &key) in ends.iter().enumerate().rev() {
-            by_ends.entry(key).or_default().push(c as u32);
-        }
-        let find = |p: &Point2<Q>| self.points.binary_search_by(|q| cmp_points(q, p)).ok();
-        let mut matched = 0;
-        let old = seg
-            .iter()
-            .map(|(a, b, _)| {
-                let c = by_ends.get_mut(&(find(a)?, find(b)?))?.pop()?;
-                matched += 1;
-                Some(c)
-            })
-            .collect();
-        (matched == ends.len()).then_some(old)
-    }
-
-    /// The vertices on each curve, increasing.
-    fn vertices_on_curves(&self) -> Vec<Vec<VertexId>> {
         let mut on: Vec<Vec<VertexId>> = Vec::new();
         for (e, &(u, v)) in self.edges.iter().enumerate() {
             for &c in &self.curves[e] {
@@ -538,7 +504,25 @@ impl Arrangement {
             l.sort_unstable();
             l.dedup();
         }
-        on
+        // each curve's ends: its least and greatest vertex (vertices are in lexicographic order)
+        let mut by_ends: std::collections::HashMap<(VertexId, VertexId), Vec<u32>> =
+            std::collections::HashMap::new();
+        for (c, vs) in on.iter().enumerate().rev() {
+            // a curve id without edges (`?`): not a plain segment input
+            let (&lo, &hi) = (vs.first()?, vs.last()?);
+            by_ends.entry((lo, hi)).or_default().push(c as u32);
+        }
+        let find = |p: &Point2<Q>| self.points.binary_search_by(|q| cmp_points(q, p)).ok();
+        let mut matched = 0;
+        let old = seg
+            .iter()
+            .map(|(a, b, _)| {
+                let c = by_ends.get_mut(&(find(a)?, find(b)?))?.pop()?;
+                matched += 1;
+                Some(c)
+            })
+            .collect();
+        (matched == on.len()).then_some((old, on))
     }
 
     fn make_index(edges: &[(VertexId, VertexId)], vbox: &[[f64; 4]]) -> XIndex {

@@ -96,10 +96,8 @@ impl Polygon {
         use crate::num::filter::{arithmetic, record, Arithmetic, Pred};
         use crate::num::{Interval, Ring};
         if arithmetic() == Arithmetic::Filtered {
-            let iv = Interval::enclosing::<Q>;
-            let v = (0..3).fold(-iv(&self.offset), |acc, i| {
-                acc + iv(&self.normal[i]) * iv(&x[i])
-            });
+            let iv = |v: &[Q; 3]| v.each_ref().map(Interval::enclosing);
+            let v = vec3::dot(&iv(&self.normal), &iv(x)) - Interval::enclosing(&self.offset);
             if let (true, Some(s)) = (v.is_finite(), v.sign()) {
                 record(Pred::Orient3d, true);
                 return s;

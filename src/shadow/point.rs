@@ -283,26 +283,13 @@ pub fn lit_left_in(
     to: &Point3<Q>,
 ) -> Sign {
     use crate::num::filter::{arithmetic, record, record_unchecked, Arithmetic, Pred};
-    use crate::num::Interval;
-    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-    // the value in intervals of doubles, each rational converted by `conv`
-    let value = |conv: fn(&Q) -> Interval, is_enclosure: bool| {
-        let [l, n] = [lit_normal, normal].map(|v| v.each_ref().map(conv));
-        let [f, t] = [from, to].map(|p| {
-            if is_enclosure {
-                p.enclose()
-            } else {
-                p.coords().each_ref().map(conv)
-            }
-        });
-        let (d0, d1) = (t[i] - f[i], t[j] - f[j]);
-        let a = l[j] * n[k] - l[k] * n[j];
-        let b = l[i] * n[k] - l[k] * n[i];
-        (d0 * a - d1 * b, n[k])
-    };
+    use crate::num::{Interval, RationalBackend};
+    let f64s = |v: &[Q; 3]| v.each_ref().map(RationalBackend::to_f64);
     match arithmetic() {
         Arithmetic::Filtered => {
-            let (v, nk) = value(Interval::enclosing, true);
+            let iv = |v: &[Q; 3]| v.each_ref().map(Interval::enclosing);
+            let (l, n) = (iv(lit_normal), iv(normal));
+            let (v, nk) = lit_left_value(&l, &n, &from.enclose(), &to.enclose(), k);
             if let (true, Some(s), Some(t)) = (v.is_finite(), v.sign(), nk.sign()) {
                 record(Pred::LitSide, true);
                 return s.times(t);
@@ -311,21 +298,26 @@ pub fn lit_left_in(
         Arithmetic::Exact => {}
         Arithmetic::F64 => {
             record_unchecked(Pred::LitSide);
-            let (v, nk) = value(
-                |c| Interval::point(crate::num::RationalBackend::to_f64(c)),
-                false,
-            );
-            let s = |x: Interval| Sign::of_i32((x.lo() > 0.0) as i32 - (x.lo() < 0.0) as i32);
-            return s(v).times(s(nk));
+            let (l, n) = (f64s(lit_normal), f64s(normal));
+            let (f, t) = (f64s(from.coords()), f64s(to.coords()));
+            let (v, nk) = lit_left_value(&l, &n, &f, &t, k);
+            let sign = |x: f64| x.sign().unwrap_or(Sign::Zero);
+            return sign(v).times(sign(nk));
         }
     }
     record(Pred::LitSide, false);
-    let (l, n, from, to) = (lit_normal, normal, from.coords(), to.coords());
+    let (v, nk) = lit_left_value(lit_normal, normal, from.coords(), to.coords(), k);
+    v.exact_sign().times(nk.exact_sign())
+}
+
+/// `(d_0 A − d_1 B, n_k)` of [`lit_left_in`], in any ring.
+fn lit_left_value<T: Ring>(l: &[T; 3], n: &[T; 3], from: &[T; 3], to: &[T; 3], k: usize) -> (T, T) {
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
     let d0 = to[i].clone() - from[i].clone();
     let d1 = to[j].clone() - from[j].clone();
     let a = l[j].clone() * n[k].clone() - l[k].clone() * n[j].clone();
     let b = l[i].clone() * n[k].clone() - l[k].clone() * n[i].clone();
-    (d0 * a - d1 * b).exact_sign().times(n[k].exact_sign())
+    (d0 * a - d1 * b, n[k].clone())
 }
 
 /// The scene vertex a delimiter names, if it is a real vertex.
