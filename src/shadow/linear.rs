@@ -259,6 +259,10 @@ pub struct LinearStats {
     pub maps_built: usize,
     /// Intervals whose map is the sweep's, built at the same parameter and not again.
     pub maps_reused: usize,
+    /// Rational critical points that needed no map for their planar edges: no plane through
+    /// the eye there holds two edges one ray can meet along a segment (collinear edges with
+    /// disjoint interiors are held by such a plane at every eye and cast nothing there).
+    pub planar_without_map: usize,
 }
 
 /// Everything computed for one linear light.
@@ -800,20 +804,17 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
         .map(|e| free_parts_among(scene, e, &holding[e]))
         .collect();
     // the maps at the planar critical points, in parallel (the same on any number of threads)
-    let at: Vec<(usize, &EyePlanes)> = planes_at.iter().map(|(&j, p)| (j, p)).collect();
-    let cast = filter::par_map(
-        &at,
-        |&(j, planes)| -> Result<Vec<PlanarEdge>, ShadowError> {
-            let t = bounds[j].0.as_rational().expect("rational");
-            let eye = lerp_q(&a, &b, t);
-            let map = VisibilityMap::build(scene, &eye)?;
-            let mut out = Vec::new();
-            for se in shadow_edges(scene, light, &eye, &map)? {
-                out.extend(planar_pieces(scene, &eye, t, &se, &free, planes));
-            }
-            Ok(out)
-        },
-    );
+    // (only where a ray may meet two edges of one plane through the eye: `may_cast_planar`)
+    let at: Vec<(usize, &EyePlanes)> = planes_at
+        .iter()
+        .filter(|(_, p)| p.may_cast_planar(scene))
+        .map(|(&j, p)| (j, p))
+        .collect();
+    stats.planar_without_map = planes_at.len() - at.len();
+    let cast = filter::par_map(&at, |&(j, planes)| {
+        let t = bounds[j].0.as_rational().expect("rational");
+        planar_at(scene, light, &lerp_q(&a, &b, t), t, &free, planes)
+    });
     for (&(j, _), pieces) in at.iter().zip(cast) {
         let t = bounds[j].0.as_rational().expect("rational");
         stats.maps_built += 1;
@@ -865,6 +866,25 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
     })
 }
 
+/// The planar edges at the light's point `eye` = `L(t)`: the parts of the point-light shadow
+/// edges from there whose rays also meet a partner edge (`planar_pieces`), from a map built
+/// there.
+fn planar_at(
+    scene: &Scene,
+    light: usize,
+    eye: &[Q; 3],
+    t: &Q,
+    free: &[Vec<[Q; 2]>],
+    planes: &EyePlanes,
+) -> Result<Vec<PlanarEdge>, ShadowError> {
+    let map = VisibilityMap::build(scene, eye)?;
+    let mut out = Vec::new();
+    for se in shadow_edges(scene, light, eye, &map)? {
+        out.extend(planar_pieces(scene, eye, t, &se, free, planes));
+    }
+    Ok(out)
+}
+
 /// The scene edges grouped by their plane through an eye: the edges a casting edge may have
 /// as partners (those coplanar with it and the eye) without scanning every edge.
 pub(super) struct EyePlanes {
@@ -909,6 +929,39 @@ impl EyePlanes {
     /// edges through the eye are in none.
     pub(super) fn groups(&self) -> impl Iterator<Item = (&[Q; 3], &Vec<EdgeId>)> {
         self.by_plane.iter().filter(|(_, es)| es.len() > 1)
+    }
+
+    /// Whether some ray from the eye may meet two edges along a set of positive length — the
+    /// only way [`planar_pieces`] finds a piece: an edge through the eye, or a plane through
+    /// the eye holding two edges that are not collinear or that share a segment. Two collinear
+    /// edges with disjoint interiors are met by one ray at most (through a shared end: a
+    /// single point), since a ray meeting their line twice lies on it and the eye is off it.
+    /// Collinear edges are common (a grid of translated boxes), and every eye sees their plane
+    /// hold them, so without this test every rational critical point would need a map.
+    pub(super) fn may_cast_planar(&self, scene: &Scene) -> bool {
+        if !self.through_eye.is_empty() {
+            return true;
+        }
+        let pt = |v: VertexId| scene.vertices[v].coords();
+        self.groups().any(|(_, es)| {
+            es.iter().enumerate().any(|(i, &e)| {
+                let (p, q) = (pt(scene.edges[e].a), pt(scene.edges[e].b));
+                let d = vec3::sub(q, p);
+                let on_line = |x: &[Q; 3]| vec3::cross(&d, &vec3::sub(x, p)).iter().all(Q::is_zero);
+                // the parameter of a point of the line along p -> q
+                let at = |x: &[Q; 3]| vec3::dot(&vec3::sub(x, p), &d) / vec3::dot(&d, &d);
+                es[i + 1..].iter().any(|&f| {
+                    let (u, w) = (pt(scene.edges[f].a), pt(scene.edges[f].b));
+                    if !(on_line(u) && on_line(w)) {
+                        return true;
+                    }
+                    let (su, sw) = (at(u), at(w));
+                    let (lo, hi) = if su <= sw { (su, sw) } else { (sw, su) };
+                    // [lo, hi] and [0, 1] share a segment
+                    lo < Q::one() && hi > Q::zero()
+                })
+            })
+        })
     }
 
     /// The edges other than `e` that may lie in the plane of `e` and the eye, in index order
@@ -1106,4 +1159,133 @@ pub fn on_conic(c: &Conic<Q>, x: &[Surd<Q>; 3]) -> Option<bool> {
         + k[4].clone() * v
         + k[5].clone();
     Some(val.is_zero())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::Point3;
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::from_i64_exact(n) / Q::from_i64_exact(d)
+    }
+
+    fn pt(v: [Q; 3]) -> Point3<Q> {
+        Point3::new(v)
+    }
+
+    /// A floor and three copies of the tetrahedron `p` translated by `step (p1 − p0)` (so the
+    /// copies' edges `p0 p1` are collinear, and no other two edges of a vertex are parallel to
+    /// an edge elsewhere unless `p` is special), under a linear light `a b`.
+    fn row(p: [[Q; 3]; 4], step: Q, a: [Q; 3], b: [Q; 3]) -> Scene {
+        let mut sb = Scene::builder();
+        let f = |x: i64, y: i64| pt([Q::from_i64_exact(x), Q::from_i64_exact(y), Q::zero()]);
+        sb.add_lamina(vec![f(-20, -20), f(20, -20), f(20, 20), f(-20, 20)]);
+        let d = |k: usize| vec3::sub(&p[k], &p[0]);
+        let det = vec3::dot(&vec3::cross(&d(1), &d(2)), &d(3));
+        let mut faces = vec![vec![0, 2, 1], vec![0, 1, 3], vec![0, 3, 2], vec![1, 2, 3]];
+        if det < Q::zero() {
+            faces.iter_mut().for_each(|f| f.reverse());
+        }
+        for k in 0..3 {
+            let shift = d(1).map(|c| c * step.clone() * Q::from_i64_exact(k));
+            let vs = p
+                .iter()
+                .map(|x| pt([0, 1, 2].map(|i| x[i].clone() + shift[i].clone())))
+                .collect();
+            sb.add_polyhedron(vs, faces.clone());
+        }
+        sb.add_light(Light::Linear([pt(a), pt(b)]));
+        sb.build().expect("a valid row")
+    }
+
+    fn i3(x: i64, y: i64, z: i64) -> [Q; 3] {
+        [x, y, z].map(Q::from_i64_exact)
+    }
+
+    /// At every rational critical point inside the light, a plane set that
+    /// [`EyePlanes::may_cast_planar`] rejects gives no planar edge from a map built there (the
+    /// computation it lets the light skip); returns how many it rejected and accepted.
+    fn skipped_maps_cast_nothing(scene: &Scene) -> (usize, usize) {
+        let Some(Light::Linear([a, b])) = scene.lights.first() else {
+            unreachable!("a linear light")
+        };
+        let (a, b) = (a.coords().clone(), b.coords().clone());
+        let s = linear_light_shadows(scene, 0).expect("shadows");
+        let holding = scene.planes_holding_edges();
+        let free: Vec<Vec<[Q; 2]>> = (0..scene.edges.len())
+            .map(|e| free_parts_among(scene, e, &holding[e]))
+            .collect();
+        let (mut rejected, mut accepted) = (0, 0);
+        let mut ts: Vec<Q> = s
+            .critical
+            .iter()
+            .filter_map(|c| c.t.as_rational().cloned())
+            .collect();
+        ts.dedup();
+        for t in ts.iter().filter(|t| **t > Q::zero() && **t < Q::one()) {
+            let eye = lerp_q(&a, &b, t);
+            let planes = EyePlanes::new(scene, &eye);
+            if planes.may_cast_planar(scene) {
+                accepted += 1;
+                continue;
+            }
+            rejected += 1;
+            let pieces = planar_at(scene, 0, &eye, t, &free, &planes).expect("a map");
+            assert!(pieces.is_empty(), "t = {t:?}: {pieces:?}");
+        }
+        assert_eq!(s.stats.planar_without_map, rejected);
+        (rejected, accepted)
+    }
+
+    #[test]
+    fn collinear_edges_alone_need_no_map_on_a_lattice() {
+        // unit tetrahedra at x = 0, 2, 4 under a light above them
+        let scene = row(
+            [i3(0, 0, 0), i3(2, 0, 0), i3(0, 2, 0), i3(1, 1, 3)],
+            Q::from_i64_exact(2),
+            i3(-6, -5, 2),
+            i3(9, 4, 4),
+        );
+        let (rejected, accepted) = skipped_maps_cast_nothing(&scene);
+        assert!(rejected > 0, "rejected {rejected}, accepted {accepted}");
+    }
+
+    #[test]
+    fn collinear_edges_alone_need_no_map_on_generic_solids() {
+        // a generic rational tetrahedron repeated along its edge p0 p1, a skew light
+        let scene = row(
+            [
+                [q(1, 3), q(-2, 7), q(0, 1)],
+                [q(9, 7), q(1, 5), q(1, 11)],
+                [q(-1, 4), q(8, 9), q(1, 13)],
+                [q(1, 6), q(-1, 8), q(11, 10)],
+            ],
+            q(5, 3),
+            [q(-17, 5), q(-13, 6), q(29, 7)],
+            [q(41, 6), q(-5, 4), q(32, 9)],
+        );
+        let (rejected, accepted) = skipped_maps_cast_nothing(&scene);
+        assert!(rejected > 0, "rejected {rejected}, accepted {accepted}");
+    }
+
+    #[test]
+    fn a_ray_meets_two_edges_of_a_plane_unless_they_are_collinear_and_apart() {
+        // edges x = [0, 1] and [1, 2] on y = 0, z = 0 share an end: no segment of rays;
+        // touching boxes duplicate the edges of their common face x = 1: a shared segment
+        let scene = |second: i64| {
+            let mut sb = Scene::builder();
+            sb.add_box(pt(i3(0, 0, 0)), pt(i3(1, 1, 1)));
+            sb.add_box(pt(i3(second, 0, 0)), pt(i3(second + 1, 1, 1)));
+            sb.build().expect("two boxes")
+        };
+        let eye = [q(1, 3), q(-5, 1), q(7, 2)];
+        let apart = scene(3);
+        assert!(!EyePlanes::new(&apart, &eye).may_cast_planar(&apart));
+        let touching = scene(1);
+        assert!(EyePlanes::new(&touching, &eye).may_cast_planar(&touching));
+        // an eye in the plane z = 1 of both top faces: their edges are coplanar with it
+        let level = [q(1, 3), q(-5, 1), q(1, 1)];
+        assert!(EyePlanes::new(&apart, &level).may_cast_planar(&apart));
+    }
 }
