@@ -337,3 +337,102 @@ fn lit_left_on_a_receiver_seen_edge_on_by_huge_and_tiny_planes() {
     );
     lit_left_case([0, 0, 1], (0, 1), [1, 0, 0], (1, 1), (-1, 3));
 }
+
+/// A floor, a box, a slab a hair (`2^-60`) above it, and a generic rational tetrahedron: rays
+/// from `eye` meet polygons at depths no double tells apart (the box's top and the slab's
+/// bottom, `2^-60` apart, and its top), at generic depths, and polygons they miss.
+fn depth_scene() -> penumbra::scene::Scene {
+    use penumbra::num::Q;
+    let q = |n: i64, d: i64| Q::from_i64_exact(n) / Q::from_i64_exact(d);
+    let hair = Q::from_i64_exact(1) / Q::from_i64_exact(1 << 60);
+    let pt = |x: Q, y: Q, z: Q| Point3::new([x, y, z]);
+    let i = |v: i64| Q::from_i64_exact(v);
+    let mut sb = penumbra::scene::Scene::builder();
+    sb.add_lamina(vec![
+        pt(i(-9), i(-9), i(0)),
+        pt(i(9), i(-9), i(0)),
+        pt(i(9), i(9), i(0)),
+        pt(i(-9), i(9), i(0)),
+    ]);
+    sb.add_box(pt(i(0), i(0), i(0)), pt(i(2), i(2), i(1)));
+    sb.add_box(
+        pt(i(0), i(0), i(1) + hair.clone()),
+        pt(i(2), i(2), i(1) + hair.clone() + hair),
+    );
+    let tet = vec![
+        pt(q(31, 7), q(-5, 3), q(1, 9)),
+        pt(q(61, 11), q(-4, 7), q(2, 13)),
+        pt(q(9, 2), q(-1, 5), q(3, 17)),
+        pt(q(14, 3), q(-6, 5), q(17, 6)),
+    ];
+    sb.add_polyhedron(
+        tet,
+        vec![vec![0, 2, 1], vec![0, 1, 3], vec![0, 3, 2], vec![1, 2, 3]],
+    );
+    sb.build().expect("a valid scene")
+}
+
+fn check_depths(eye: [penumbra::num::Q; 3], targets: &[[penumbra::num::Q; 3]]) -> u64 {
+    use penumbra::kernel::{point_in_polygon_3d, Containment};
+    use penumbra::num::filter::Arithmetic;
+    use penumbra::num::Interval;
+    use penumbra::visibility::View;
+    let scene = depth_scene();
+    let view = View::new(&scene, &eye);
+    let (mut decided, mut fell_back) = (0, 0);
+    for x in targets {
+        let d: [penumbra::num::Q; 3] = [0, 1, 2].map(|k| x[k].clone() - eye[k].clone());
+        if d.iter().all(penumbra::num::ExactRing::is_zero) {
+            continue;
+        }
+        let exact = filter::with_arithmetic(Arithmetic::Exact, || view.nearest(&view.front, &d));
+        filter::take();
+        let filtered = view.nearest(&view.front, &d);
+        let st = filter::take();
+        decided += st.filtered(filter::Pred::Depth);
+        fell_back += st.exact(filter::Pred::Depth);
+        assert_eq!(filtered, exact, "nearest along {d:?} from {eye:?}");
+        // a polygon the box filter rules out is missed or not covering, exactly
+        let di = d.each_ref().map(Interval::enclosing);
+        for &p in &view.front {
+            if !view.may_hit(p, &di) {
+                if let Some(x) = view.hit(p, &d) {
+                    let pts: Vec<_> = scene.polygon_points(p).collect();
+                    let inside = point_in_polygon_3d(&x, &pts, &scene.polygons[p].normal);
+                    assert_eq!(inside, Containment::Outside, "polygon {p} along {d:?}");
+                }
+            }
+        }
+    }
+    assert!(decided > 0, "the filter decided nothing");
+    fell_back
+}
+
+#[test]
+fn nearest_polygons_filtered_are_the_exact_ones() {
+    use penumbra::num::Q;
+    let q = |n: i64, d: i64| Q::from_i64_exact(n) / Q::from_i64_exact(d);
+    let eyes = [
+        [q(1, 1), q(1, 1), q(7, 1)],
+        [q(-13, 3), q(29, 7), q(41, 5)],
+        [q(11, 2), q(-7, 3), q(9, 4)],
+    ];
+    // floor points on a grid with generic offsets, the box's and slab's corners and edges
+    // (directions through edges and corners of the near-coincident tops), the tetrahedron's
+    // corners
+    let mut targets = Vec::new();
+    for a in -6..=6 {
+        for b in -6..=6 {
+            targets.push([q(a * 7 + 1, 5), q(b * 5 - 2, 3), q(0, 1)]);
+        }
+    }
+    for a in 0..=4 {
+        for b in 0..=4 {
+            targets.push([q(a, 2), q(b, 2), q(1, 1)]);
+        }
+    }
+    targets.push([q(31, 7), q(-5, 3), q(1, 9)]);
+    targets.push([q(14, 3), q(-6, 5), q(17, 6)]);
+    let fell_back: u64 = eyes.into_iter().map(|e| check_depths(e, &targets)).sum();
+    assert!(fell_back > 0, "no ray needed exact depths");
+}

@@ -46,6 +46,9 @@ named_enum!(
         /// Which side of a point light's shadow edge on its receiver is lit, in the receiver's
         /// chart ([`crate::shadow::lit_left`]).
         LitSide => "lit_side",
+        /// Which polygons a ray from a viewpoint meets first, among those covering its
+        /// direction ([`crate::visibility::View::nearest`]): the depths' intervals first.
+        Depth => "depth",
     }
 );
 
@@ -61,7 +64,7 @@ named_enum!(
     }
 );
 
-const NP: usize = 9;
+const NP: usize = 10;
 const NC: usize = 3;
 
 thread_local! {

@@ -11,7 +11,7 @@
 //! every seam. This is a choice of coordinates, exact and deterministic — the input is never
 //! moved.
 
-use crate::num::{div_decided, ExactRing, RationalBackend, Ring, Sign, Q};
+use crate::num::{div_decided, ExactRing, Interval, RationalBackend, Ring, Sign, Q};
 
 /// A sector of directions: the cone over one face of the frame's cube.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -190,6 +190,26 @@ impl Frame {
     /// The world direction of a chart point.
     pub fn direction(&self, s: SectorId, p: &[Q; 2]) -> [Q; 3] {
         self.to_world(&self.cube_point(s, p))
+    }
+    /// An enclosure of [`Frame::direction`] from an enclosure of the chart point (the
+    /// matrix's integer entries are exact doubles).
+    pub fn direction_enclosure(&self, s: SectorId, p: &[Interval; 2]) -> [Interval; 3] {
+        let (i, j) = s.plane_axes();
+        let mut f = [Interval::ZERO; 3];
+        f[i] = p[0];
+        f[j] = p[1];
+        f[s.axis] = if s.positive {
+            Interval::ONE
+        } else {
+            -Interval::ONE
+        };
+        [0, 1, 2].map(|r| {
+            (0..3)
+                .filter(|&c| self.inv[r][c] != 0)
+                .fold(Interval::ZERO, |acc, c| {
+                    acc + Interval::from_i64(self.inv[r][c]) * f[c]
+                })
+        })
     }
     /// The sign relating chart orientation to world orientation: for chart points `a, b, c`,
     /// `sign det(dir a, dir b, dir c) = orientation_sign(s) · orient2d(a, b, c)`.

@@ -14,7 +14,7 @@ use super::view::View;
 use super::VisibilityError;
 use crate::arrangement::Arrangement;
 use crate::kernel::{point_in_polygon_3d, Containment, Point2};
-use crate::num::{RationalBackend, Q};
+use crate::num::{Interval, RationalBackend, Q};
 use crate::scene::{EdgeId, PolygonId};
 
 /// What an input curve of a sector's arrangement is.
@@ -193,8 +193,14 @@ fn label_of(
         return cover;
     }
     if let Some(&e) = arr.face_edges(f).first() {
-        let m = edge_midpoint(arr, e);
-        let at_edge = view.nearest(&cover, &frame.direction(id, &m));
+        // the midpoint's enclosure first: the exact midpoint only if the depths need it
+        let (u, v) = arr.edge_endpoints(e);
+        let (a, b) = (arr.point(u).enclose(), arr.point(v).enclose());
+        let half = Interval::point(0.5);
+        let m = [0, 1].map(|k| (a[k] + b[k]) * half);
+        let at_edge = view.nearest_enclosed(&cover, &frame.direction_enclosure(id, &m), || {
+            frame.direction(id, &edge_midpoint(arr, e))
+        });
         if at_edge.len() == 1 {
             debug_assert_eq!(
                 at_edge,
@@ -205,14 +211,22 @@ fn label_of(
         }
     }
     let s2 = arr.sample_point(f);
-    view.nearest(&cover, &frame.direction(id, s2.coords()))
+    view.nearest_enclosed(
+        &cover,
+        &frame.direction_enclosure(id, &s2.enclose()),
+        || frame.direction(id, s2.coords()),
+    )
 }
 
 /// The front-facing polygons whose projection contains direction `d` (strictly inside), by
 /// exact ray–polygon tests.
 fn cover_at(view: &View, d: &[Q; 3]) -> Result<Vec<PolygonId>, VisibilityError> {
     let mut out = Vec::new();
+    let di = d.each_ref().map(Interval::enclosing);
     for &p in &view.front {
+        if !view.may_hit(p, &di) {
+            continue;
+        }
         let Some(x) = view.hit(p, d) else { continue };
         let pts: Vec<_> = view.scene.polygon_points(p).collect();
         match point_in_polygon_3d(&x, &pts, &view.scene.polygons[p].normal) {

@@ -1,8 +1,10 @@
 //! What a viewer at a point can possibly see: the front-facing polygons, their edges, and
 //! exact depths along rays.
 
+use crate::kernel::box_tree::{enclosing_box, Box3};
 use crate::kernel::{point_in_polygon_3d, vec3, Containment};
-use crate::num::{ExactRing, Ring, Sign, Q};
+use crate::num::filter::{arithmetic, record, record_unchecked, Arithmetic, Pred};
+use crate::num::{ExactRing, Interval, RationalBackend, Ring, Sign, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 use std::collections::HashMap;
 
@@ -33,6 +35,11 @@ pub struct View<'s> {
     pub edge_front: HashMap<EdgeId, Vec<PolygonId>>,
     /// `offset − n·eye` per candidate polygon (negative for front-facing ones).
     depth_num: HashMap<PolygonId, Q>,
+    /// Per polygon id, for candidates: enclosures of the normal, of `depth_num` and of the
+    /// polygon's box (the filters of [`View::nearest`] and [`View::may_hit`]).
+    depth_iv: Vec<Option<([Interval; 3], Interval, Box3)>>,
+    /// The eye's enclosure.
+    eye_iv: [Interval; 3],
 }
 
 impl<'s> View<'s> {
@@ -69,6 +76,13 @@ impl<'s> View<'s> {
             }
             depth_num.insert(p, nums[p].clone());
         }
+        let mut depth_iv = vec![None; scene.polygons.len()];
+        for (&p, num) in &depth_num {
+            let n = scene.polygons[p].normal.each_ref().map(Interval::enclosing);
+            let corners: Vec<[Interval; 3]> =
+                scene.polygon_points(p).map(|v| v.enclose()).collect();
+            depth_iv[p] = Some((n, Interval::enclosing(num), enclosing_box(&corners)));
+        }
         let mut front_and_back = front.clone();
         front_and_back.extend(back.iter().copied());
         front_and_back.sort_unstable();
@@ -92,6 +106,8 @@ impl<'s> View<'s> {
             edges,
             edge_front,
             depth_num,
+            depth_iv,
+            eye_iv: eye.each_ref().map(Interval::enclosing),
         }
     }
     /// The direction from the eye to scene vertex `v`.
@@ -125,7 +141,151 @@ impl<'s> View<'s> {
     /// The polygons of `cover` at least depth along `d` (ties kept, sorted). A back-facing
     /// polygon among them means the ray travelled through a solid's interior: then only the
     /// back-facing ones are kept (whatever touches them there is not reached).
+    ///
+    /// Decided on the depths' enclosures when one polygon's is strictly below all others
+    /// (counted as [`Pred::Depth`]); in exact rationals otherwise, among the polygons whose
+    /// enclosures may hold the least depth.
     pub fn nearest(&self, cover: &[PolygonId], d: &[Q; 3]) -> Vec<PolygonId> {
+        self.nearest_enclosed(cover, &d.each_ref().map(Interval::enclosing), || d.clone())
+    }
+
+    /// [`View::nearest`] along the direction `exact()`, enclosed in `di`: the exact direction
+    /// is formed only when the enclosures cannot decide.
+    pub(crate) fn nearest_enclosed(
+        &self,
+        cover: &[PolygonId],
+        di: &[Interval; 3],
+        exact: impl FnOnce() -> [Q; 3],
+    ) -> Vec<PolygonId> {
+        let mut out = match arithmetic() {
+            Arithmetic::Filtered => match self.nearest_filtered(cover, di) {
+                Ok(first) => {
+                    record(Pred::Depth, true);
+                    first
+                }
+                Err(maybe) => {
+                    record(Pred::Depth, false);
+                    self.nearest_exact(&maybe, &exact())
+                }
+            },
+            Arithmetic::F64 => {
+                record_unchecked(Pred::Depth);
+                self.nearest_f64(cover, &exact())
+            }
+            Arithmetic::Exact => {
+                record(Pred::Depth, false);
+                self.nearest_exact(cover, &exact())
+            }
+        };
+        if !self.back.is_empty() && out.iter().any(|p| self.back.binary_search(p).is_ok()) {
+            out.retain(|p| self.back.binary_search(p).is_ok());
+        }
+        out
+    }
+
+    /// Whether the ray `eye + t d` (`d` enclosed in `di`) may meet candidate polygon `p`
+    /// ahead: `false` when intervals prove it meets `p`'s plane behind the eye or not at all,
+    /// or outside `p`'s box (counted as [`Pred::Depth`]); `true` when it may (the caller
+    /// decides exactly). Always `true` outside [`Arithmetic::Filtered`].
+    pub fn may_hit(&self, p: PolygonId, di: &[Interval; 3]) -> bool {
+        if arithmetic() != Arithmetic::Filtered {
+            return true;
+        }
+        let missed = match self.depth_enclosure(p, di) {
+            Ok(None) => true,
+            Ok(Some(t)) => {
+                let b = &self.depth_iv[p].as_ref().expect("a candidate polygon").2;
+                (0..3).any(|k| {
+                    let x = self.eye_iv[k] + t * di[k];
+                    x.hi() < b[k].lo() || x.lo() > b[k].hi()
+                })
+            }
+            Err(()) => false,
+        };
+        record(Pred::Depth, missed);
+        !missed
+    }
+
+    /// The enclosure of the depth of `p` along `d` (enclosed in `di`), `Ok(None)` when the ray
+    /// proves not to meet its plane ahead, `Err(())` when the enclosure cannot tell.
+    fn depth_enclosure(&self, p: PolygonId, di: &[Interval; 3]) -> Result<Option<Interval>, ()> {
+        let (n, num, _) = self.depth_iv[p].as_ref().expect("a candidate polygon");
+        let den = vec3::dot(n, di);
+        let (Some(sd), Some(sn)) = (den.sign(), num.sign()) else {
+            return Err(());
+        };
+        if sd == Sign::Zero || sn == Sign::Zero {
+            return Err(());
+        }
+        if sd != sn {
+            return Ok(None);
+        }
+        let t = *num * den.inv().ok_or(())?;
+        if t.is_finite() {
+            Ok(Some(t))
+        } else {
+            Err(())
+        }
+    }
+
+    /// The one polygon of `cover` met first along `d` (or none), when the depths' enclosures
+    /// prove it; otherwise the polygons that may be met first (a superset of the exact answer).
+    fn nearest_filtered(
+        &self,
+        cover: &[PolygonId],
+        di: &[Interval; 3],
+    ) -> Result<Vec<PolygonId>, Vec<PolygonId>> {
+        let mut ts: Vec<(PolygonId, Interval)> = Vec::with_capacity(cover.len());
+        for &p in cover {
+            match self.depth_enclosure(p, di) {
+                Ok(Some(t)) => ts.push((p, t)),
+                Ok(None) => {}
+                Err(()) => return Err(cover.to_vec()),
+            }
+        }
+        let Some(least_hi) = ts.iter().map(|(_, t)| t.hi()).reduce(f64::min) else {
+            return Ok(Vec::new());
+        };
+        let maybe: Vec<PolygonId> = ts
+            .iter()
+            .filter(|(_, t)| t.lo() <= least_hi)
+            .map(|&(p, _)| p)
+            .collect();
+        if maybe.len() == 1 {
+            Ok(maybe)
+        } else {
+            Err(maybe)
+        }
+    }
+
+    /// [`View::nearest`] in plain doubles (no guarantee: [`Arithmetic::F64`]).
+    fn nearest_f64(&self, cover: &[PolygonId], d: &[Q; 3]) -> Vec<PolygonId> {
+        let df = d.each_ref().map(RationalBackend::to_f64);
+        let mut best: Option<f64> = None;
+        let mut out = Vec::new();
+        for &p in cover {
+            let n = &self.scene.polygons[p].normal;
+            let den: f64 = (0..3).map(|k| RationalBackend::to_f64(&n[k]) * df[k]).sum();
+            let num = RationalBackend::to_f64(&self.depth_num[&p]);
+            if den == 0.0 || (den > 0.0) != (num > 0.0) {
+                continue;
+            }
+            let t = num / den;
+            match best {
+                Some(b) if t > b => {}
+                Some(b) if t == b => out.push(p),
+                _ => {
+                    best = Some(t);
+                    out.clear();
+                    out.push(p);
+                }
+            }
+        }
+        out
+    }
+
+    /// [`View::nearest`] in exact rationals, before the back-facing rule.
+    fn nearest_exact(&self, cover: &[PolygonId], d: &[Q; 3]) -> Vec<PolygonId> {
         let mut best: Option<Q> = None;
         let mut out = Vec::new();
         for &p in cover {
@@ -139,9 +299,6 @@ impl<'s> View<'s> {
                     out.push(p);
                 }
             }
-        }
-        if !self.back.is_empty() && out.iter().any(|p| self.back.binary_search(p).is_ok()) {
-            out.retain(|p| self.back.binary_search(p).is_ok());
         }
         out
     }
