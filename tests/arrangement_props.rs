@@ -452,8 +452,9 @@ fn whole(arr: &Arrangement) -> (Vec<(Q, Q)>, Vec<(usize, usize, Vec<u32>)>, Vec<
 
 /// `build_reusing(segs, iso, previous)` equals `build(segs, iso)` (numbering, curves, faces,
 /// sample points), for `previous` built from the segments `keep` selects (a sub-multiset:
-/// the reused path) and, as a fallback check, from all of them plus one more (a removal).
-/// Returns the orientation decisions of the reused and the fresh build.
+/// an insertion), from all of them plus one more (a removal) and from those `keep` selects
+/// plus that one (both). Returns the orientation decisions of the reused and the fresh
+/// build (the insertion's, and the removal's, which needs none for the pairs it keeps).
 fn reuse_agrees(segs: &[[P; 2]], iso: &[P], keep: &[bool]) -> Result<(u64, u64), TestCaseError> {
     use penumbra::num::filter::{self, Pred};
     let sub: Vec<[P; 2]> = segs
@@ -470,14 +471,28 @@ fn reuse_agrees(segs: &[[P; 2]], iso: &[P], keep: &[bool]) -> Result<(u64, u64),
     let reused_decisions = filter::take();
     prop_assert_eq!(reused.map().validate(), Ok(()));
     prop_assert_eq!(whole(&reused), whole(&fresh));
+    let extra = [pt(q(-7, 3), q(1, 5)), pt(q(11, 2), q(-3, 7))];
     let mut more = segs.to_vec();
-    more.push([pt(q(-7, 3), q(1, 5)), pt(q(11, 2), q(-3, 7))]);
+    more.push(extra.clone());
     let superset = Arrangement::build(&more, &[]);
+    filter::take();
+    let removed = Arrangement::build_reusing(segs, iso, Some(&superset));
+    let removed_decisions = filter::take();
+    prop_assert_eq!(whole(&removed), whole(&fresh));
+    let mut mixed = sub.clone();
+    mixed.push(extra);
+    let both = Arrangement::build(&mixed, &[]);
     prop_assert_eq!(
-        whole(&Arrangement::build_reusing(segs, iso, Some(&superset))),
+        whole(&Arrangement::build_reusing(segs, iso, Some(&both))),
         whole(&fresh)
     );
     let n = |s: &filter::Stats| s.filtered(Pred::Orient2d) + s.exact(Pred::Orient2d);
+    prop_assert!(
+        n(&removed_decisions) <= n(&fresh_decisions),
+        "{} orientations reusing the superset, {} fresh",
+        n(&removed_decisions),
+        n(&fresh_decisions)
+    );
     Ok((n(&reused_decisions), n(&fresh_decisions)))
 }
 
@@ -515,4 +530,43 @@ fn reusing_skips_the_pairs_the_previous_arrangement_met() {
         reused < fresh,
         "{reused} orientations reusing, {fresh} fresh"
     );
+}
+
+#[test]
+fn removing_segments_keeps_only_the_remaining_pairs_meetings() {
+    // duplicates and a partial overlap along y = 0, crossed by segments that are then
+    // removed: the crossings on the overlaps must go, the overlap's ends stay
+    use penumbra::num::filter::{self, Pred};
+    let p = |x, y| P::from_i64(x, y);
+    let all = vec![
+        [p(0, 0), p(4, 0)],
+        [p(0, 0), p(4, 0)],
+        [p(2, 0), p(6, 0)],
+        [p(3, -1), p(3, 1)],
+        [p(1, -2), p(5, 2)],
+        [p(0, 3), p(6, -3)],
+    ];
+    let previous = Arrangement::build(&all, &[]);
+    for keep in [
+        vec![0, 1],
+        vec![0, 2],
+        vec![0, 1, 2, 4],
+        vec![2, 5],
+        vec![3, 4, 5],
+    ] {
+        let segs: Vec<[P; 2]> = keep.iter().map(|&i| all[i].clone()).collect();
+        let n = |s: &filter::Stats| s.filtered(Pred::Orient2d) + s.exact(Pred::Orient2d);
+        filter::take();
+        let fresh = Arrangement::build(&segs, &[]);
+        let fresh_n = n(&filter::take());
+        let reused = Arrangement::build_reusing(&segs, &[], Some(&previous));
+        let reused_n = n(&filter::take());
+        assert_eq!(reused.map().validate(), Ok(()));
+        assert_eq!(whole(&reused), whole(&fresh), "keeping {keep:?}");
+        // every kept pair meets or overlaps: none is tested again
+        assert!(
+            reused_n < fresh_n,
+            "keeping {keep:?}: {reused_n} vs {fresh_n}"
+        );
+    }
 }

@@ -228,13 +228,14 @@ impl Arrangement {
     }
 
     /// [`Arrangement::build`], reusing the common points of the pairs of segments that
-    /// `previous` holds: when `previous` was built from segments that are all among
-    /// `segments` (as a multiset) and no points, each of those segments starts from its
-    /// vertices in `previous` (its ends and its meetings with the others, as a fresh build
-    /// finds them: the same values) and only the pairs with a segment new to `previous` are
-    /// intersected. The result is the same as the fresh build's, numbering included; with
-    /// any other `previous` (a segment of it missing, points among its inputs) it is a fresh
-    /// build. Inserting a light's shadow edges into a receiver is this with the receiver's
+    /// `previous` holds: when `previous` was built from segments and no points, each of
+    /// `segments` that `previous` holds (matched as a multiset) starts from its vertices in
+    /// `previous` (its ends and its meetings with the others, as a fresh build finds them: the
+    /// same values) — less the meetings with segments `previous` holds and `segments` does
+    /// not, found from `previous`'s edges alone — and only the pairs with a segment new to
+    /// `previous` are intersected. The result is the same as the fresh build's, numbering
+    /// included; with points among `previous`'s inputs it is a fresh build. Inserting a
+    /// light's shadow edges into a receiver, or removing them, is this with the receiver's
     /// arrangement before.
     ///
     /// ```
@@ -514,7 +515,7 @@ impl Arrangement {
         }
         let find = |p: &Point2<Q>| self.points.binary_search_by(|q| cmp_points(q, p)).ok();
         let mut matched = 0;
-        let old = seg
+        let old: Vec<Option<u32>> = seg
             .iter()
             .map(|(a, b, _)| {
                 let c = by_ends.get_mut(&(find(a)?, find(b)?))?.pop()?;
@@ -522,7 +523,57 @@ impl Arrangement {
                 Some(c)
             })
             .collect();
-        (matched == on.len()).then_some((old, on))
+        if matched < on.len() {
+            // some old segments are gone: keep on each remaining one only the points a fresh
+            // build finds for its pairs with the other remaining ones
+            let mut remains = vec![false; on.len()];
+            for c in old.iter().flatten() {
+                remains[*c as usize] = true;
+            }
+            self.keep_remaining_splits(&mut on, &remains);
+        }
+        Some((old, on))
+    }
+
+    /// Drops from `on[c]` (the vertices of curve `c`, sorted) of every remaining curve the
+    /// vertices that a fresh build of the remaining curves would not split `c` at. A fresh
+    /// build splits `c` at its ends, at the ends of the other curves lying on it, and where
+    /// another curve crosses or touches it without running along it (`intersect`); among
+    /// the vertices of `c` here those are the ends of remaining curves and the vertices with
+    /// an edge of another remaining curve that `c` does not cover (a curve running along `c`
+    /// through a vertex covers both its edges there, with `c`, unless one of them ends).
+    fn keep_remaining_splits(&self, on: &mut [Vec<VertexId>], remains: &[bool]) {
+        let nv = self.points.len();
+        let mut ends_at: Vec<Vec<u32>> = vec![Vec::new(); nv];
+        for (c, vs) in on.iter().enumerate() {
+            if remains[c] {
+                if let (Some(&lo), Some(&hi)) = (vs.first(), vs.last()) {
+                    ends_at[lo].push(c as u32);
+                    ends_at[hi].push(c as u32);
+                }
+            }
+        }
+        let mut incident: Vec<Vec<usize>> = vec![Vec::new(); nv];
+        for (e, &(u, v)) in self.edges.iter().enumerate() {
+            incident[u].push(e);
+            incident[v].push(e);
+        }
+        for (c, vs) in on.iter_mut().enumerate() {
+            if !remains[c] || vs.len() <= 2 {
+                continue;
+            }
+            let c = c as u32;
+            let (lo, hi) = (vs[0], vs[vs.len() - 1]);
+            vs.retain(|&v| {
+                v == lo
+                    || v == hi
+                    || ends_at[v].iter().any(|&d| d != c)
+                    || incident[v].iter().any(|&e| {
+                        let cs = &self.curves[e];
+                        !cs.contains(&c) && cs.iter().any(|&d| remains[d as usize])
+                    })
+            });
+        }
     }
 
     fn make_index(edges: &[(VertexId, VertexId)], vbox: &[[f64; 4]]) -> XIndex {
