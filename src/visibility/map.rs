@@ -14,7 +14,7 @@ use super::sector::{edge_midpoint, project_edges, Label, ProjectedEdges, Sector}
 use super::view::View;
 use super::VisibilityError;
 use crate::kernel::vec3;
-use crate::num::{ExactRing, RationalBackend, Sign, Q};
+use crate::num::{ExactRing, Interval, RationalBackend, Sign, Q};
 use crate::scene::{EdgeId, Scene, VertexId};
 use crate::topology::UnionFind;
 use std::collections::{BTreeMap, HashMap};
@@ -81,6 +81,8 @@ struct Piece {
     sector: usize,
     edge: usize,
     keys: [[Q; 3]; 2],
+    /// Enclosures of `keys` (from the chart points' cached ones).
+    enclosures: [[Interval; 3]; 2],
     curves: Vec<EdgeId>,
     left: Label,
     right: Label,
@@ -290,6 +292,7 @@ fn collect_pieces(
                 frame.cube_point(s.id, arr.point(u).coords()),
                 frame.cube_point(s.id, arr.point(v).coords()),
             ];
+            let enclosures = [u, v].map(|w| cube_enclosure(s.id, arr.point(w).enclose()));
             let (left, right) = if frame.orientation_sign(s.id) == Sign::Positive {
                 (ll.clone(), rl.clone())
             } else {
@@ -299,6 +302,7 @@ fn collect_pieces(
                 sector: si,
                 edge: e,
                 keys,
+                enclosures,
                 curves,
                 left,
                 right,
@@ -338,14 +342,20 @@ fn chain(
 ) -> Result<(Vec<MapVertex>, Vec<MapEdge>), VisibilityError> {
     // The pieces' end points, each cube point once, numbered in sorted order (the order
     // vertices and walks are made in); then everything below works on the numbers.
-    let mut keys: Vec<&[Q; 3]> = pieces.iter().flat_map(|p| &p.keys).collect();
-    keys.sort_unstable();
-    keys.dedup();
-    let number: HashMap<&[Q; 3], usize> = keys.iter().enumerate().map(|(i, &k)| (k, i)).collect();
-    let piece_keys: Vec<[usize; 2]> = pieces
-        .iter()
-        .map(|p| [number[&p.keys[0]], number[&p.keys[1]]])
-        .collect();
+    // (the ends sorted by their cube points, the enclosures deciding first; equal points,
+    // next to each other, get one number)
+    let mut order: Vec<(usize, usize)> = (0..pieces.len()).flat_map(|i| [(i, 0), (i, 1)]).collect();
+    let key = |&(i, k): &(usize, usize)| (&pieces[i].keys[k], &pieces[i].enclosures[k]);
+    order.sort_unstable_by(|a, b| cmp_cube_points(key(a), key(b)));
+    let mut keys: Vec<&[Q; 3]> = Vec::new();
+    let mut piece_keys: Vec<[usize; 2]> = vec![[0, 0]; pieces.len()];
+    for o in &order {
+        let k = key(o).0;
+        if keys.last() != Some(&k) {
+            keys.push(k);
+        }
+        piece_keys[o.0][o.1] = keys.len() - 1;
+    }
     let mut ends: Vec<Vec<(usize, usize)>> = vec![Vec::new(); keys.len()];
     for (i, pk) in piece_keys.iter().enumerate() {
         for (k, &key) in pk.iter().enumerate() {
@@ -447,6 +457,44 @@ fn chain(
         v.kind = classify(view, projected, key, &curves);
     }
     Ok((vertices, edges))
+}
+
+/// The enclosure of the cube point of sector `s`'s chart point enclosed in `p`
+/// ([`Frame::cube_point`]).
+fn cube_enclosure(s: SectorId, p: [Interval; 2]) -> [Interval; 3] {
+    let (i, j) = s.plane_axes();
+    let mut f = [Interval::ZERO; 3];
+    f[i] = p[0];
+    f[j] = p[1];
+    f[s.axis] = if s.positive {
+        Interval::ONE
+    } else {
+        -Interval::ONE
+    };
+    f
+}
+
+/// The lexicographic order of two cube points, each with its enclosure: a coordinate whose
+/// enclosures are disjoint decides without exact arithmetic.
+fn cmp_cube_points(
+    a: (&[Q; 3], &[Interval; 3]),
+    b: (&[Q; 3], &[Interval; 3]),
+) -> std::cmp::Ordering {
+    use std::cmp::Ordering;
+    for k in 0..3 {
+        let (x, y) = (a.1[k], b.1[k]);
+        if x.hi() < y.lo() {
+            return Ordering::Less;
+        }
+        if x.lo() > y.hi() {
+            return Ordering::Greater;
+        }
+        match a.0[k].cmp(&b.0[k]) {
+            Ordering::Equal => {}
+            o => return o,
+        }
+    }
+    Ordering::Equal
 }
 
 /// Whether map vertex `key` (a cube point, frame coordinates) is a scene vertex of `curves`
