@@ -359,16 +359,14 @@ fn depth_scene() -> penumbra::scene::Scene {
         pt(i(0), i(0), i(1) + hair.clone()),
         pt(i(2), i(2), i(1) + hair.clone() + hair),
     );
-    let tet = vec![
+    let (tet, faces) = penumbra::generators::tetrahedron(&[
         pt(q(31, 7), q(-5, 3), q(1, 9)),
         pt(q(61, 11), q(-4, 7), q(2, 13)),
         pt(q(9, 2), q(-1, 5), q(3, 17)),
         pt(q(14, 3), q(-6, 5), q(17, 6)),
-    ];
-    sb.add_polyhedron(
-        tet,
-        vec![vec![0, 2, 1], vec![0, 1, 3], vec![0, 3, 2], vec![1, 2, 3]],
-    );
+    ])
+    .expect("not flat");
+    sb.add_polyhedron(tet, faces);
     sb.build().expect("a valid scene")
 }
 

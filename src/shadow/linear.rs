@@ -1161,7 +1161,8 @@ pub fn on_conic(c: &Conic<Q>, x: &[Surd<Q>; 3]) -> Option<bool> {
     Some(val.is_zero())
 }
 
-#[cfg(test)]
+// (the scenes are made with `generators`, which comes with the `proptest` feature)
+#[cfg(all(test, feature = "proptest"))]
 mod tests {
     use super::*;
     use crate::kernel::Point3;
@@ -1181,19 +1182,14 @@ mod tests {
         let mut sb = Scene::builder();
         let f = |x: i64, y: i64| pt([Q::from_i64_exact(x), Q::from_i64_exact(y), Q::zero()]);
         sb.add_lamina(vec![f(-20, -20), f(20, -20), f(20, 20), f(-20, 20)]);
-        let d = |k: usize| vec3::sub(&p[k], &p[0]);
-        let det = vec3::dot(&vec3::cross(&d(1), &d(2)), &d(3));
-        let mut faces = vec![vec![0, 2, 1], vec![0, 1, 3], vec![0, 3, 2], vec![1, 2, 3]];
-        if det < Q::zero() {
-            faces.iter_mut().for_each(|f| f.reverse());
-        }
+        let u = vec3::sub(&p[1], &p[0]);
         for k in 0..3 {
-            let shift = d(1).map(|c| c * step.clone() * Q::from_i64_exact(k));
-            let vs = p
-                .iter()
-                .map(|x| pt([0, 1, 2].map(|i| x[i].clone() + shift[i].clone())))
-                .collect();
-            sb.add_polyhedron(vs, faces.clone());
+            let shift = u.clone().map(|c| c * step.clone() * Q::from_i64_exact(k));
+            let corners = p
+                .clone()
+                .map(|x| pt([0, 1, 2].map(|i| x[i].clone() + shift[i].clone())));
+            let (vs, faces) = crate::generators::tetrahedron(&corners).expect("not flat");
+            sb.add_polyhedron(vs, faces);
         }
         sb.add_light(Light::Linear([pt(a), pt(b)]));
         sb.build().expect("a valid row")

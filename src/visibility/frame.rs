@@ -187,13 +187,8 @@ impl Frame {
         f[s.axis] = s.sign();
         f
     }
-    /// The world direction of a chart point.
-    pub fn direction(&self, s: SectorId, p: &[Q; 2]) -> [Q; 3] {
-        self.to_world(&self.cube_point(s, p))
-    }
-    /// An enclosure of [`Frame::direction`] from an enclosure of the chart point (the
-    /// matrix's integer entries are exact doubles).
-    pub fn direction_enclosure(&self, s: SectorId, p: &[Interval; 2]) -> [Interval; 3] {
+    /// An enclosure of [`Frame::cube_point`] from an enclosure of the chart point.
+    pub fn cube_enclosure(&self, s: SectorId, p: &[Interval; 2]) -> [Interval; 3] {
         let (i, j) = s.plane_axes();
         let mut f = [Interval::ZERO; 3];
         f[i] = p[0];
@@ -203,6 +198,16 @@ impl Frame {
         } else {
             -Interval::ONE
         };
+        f
+    }
+    /// The world direction of a chart point.
+    pub fn direction(&self, s: SectorId, p: &[Q; 2]) -> [Q; 3] {
+        self.to_world(&self.cube_point(s, p))
+    }
+    /// An enclosure of [`Frame::direction`] from an enclosure of the chart point (the
+    /// matrix's integer entries are exact doubles).
+    pub fn direction_enclosure(&self, s: SectorId, p: &[Interval; 2]) -> [Interval; 3] {
+        let f = self.cube_enclosure(s, p);
         [0, 1, 2].map(|r| {
             (0..3)
                 .filter(|&c| self.inv[r][c] != 0)

@@ -292,7 +292,7 @@ fn collect_pieces(
                 frame.cube_point(s.id, arr.point(u).coords()),
                 frame.cube_point(s.id, arr.point(v).coords()),
             ];
-            let enclosures = [u, v].map(|w| cube_enclosure(s.id, arr.point(w).enclose()));
+            let enclosures = [u, v].map(|w| frame.cube_enclosure(s.id, &arr.point(w).enclose()));
             let (left, right) = if frame.orientation_sign(s.id) == Sign::Positive {
                 (ll.clone(), rl.clone())
             } else {
@@ -457,21 +457,6 @@ fn chain(
         v.kind = classify(view, projected, key, &curves);
     }
     Ok((vertices, edges))
-}
-
-/// The enclosure of the cube point of sector `s`'s chart point enclosed in `p`
-/// ([`Frame::cube_point`]).
-fn cube_enclosure(s: SectorId, p: [Interval; 2]) -> [Interval; 3] {
-    let (i, j) = s.plane_axes();
-    let mut f = [Interval::ZERO; 3];
-    f[i] = p[0];
-    f[j] = p[1];
-    f[s.axis] = if s.positive {
-        Interval::ONE
-    } else {
-        -Interval::ONE
-    };
-    f
 }
 
 /// The lexicographic order of two cube points, each with its enclosure: a coordinate whose

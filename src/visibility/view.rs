@@ -261,49 +261,38 @@ impl<'s> View<'s> {
     /// [`View::nearest`] in plain doubles (no guarantee: [`Arithmetic::F64`]).
     fn nearest_f64(&self, cover: &[PolygonId], d: &[Q; 3]) -> Vec<PolygonId> {
         let df = d.each_ref().map(RationalBackend::to_f64);
-        let mut best: Option<f64> = None;
-        let mut out = Vec::new();
-        for &p in cover {
+        least_with_ties(cover.iter().filter_map(|&p| {
             let n = &self.scene.polygons[p].normal;
             let den: f64 = (0..3).map(|k| RationalBackend::to_f64(&n[k]) * df[k]).sum();
             let num = RationalBackend::to_f64(&self.depth_num[&p]);
-            if den == 0.0 || (den > 0.0) != (num > 0.0) {
-                continue;
-            }
-            let t = num / den;
-            match best {
-                Some(b) if t > b => {}
-                Some(b) if t == b => out.push(p),
-                _ => {
-                    best = Some(t);
-                    out.clear();
-                    out.push(p);
-                }
-            }
-        }
-        out
+            (den != 0.0 && (den > 0.0) == (num > 0.0)).then(|| (p, num / den))
+        }))
     }
 
     /// [`View::nearest`] in exact rationals, before the back-facing rule.
     fn nearest_exact(&self, cover: &[PolygonId], d: &[Q; 3]) -> Vec<PolygonId> {
-        let mut best: Option<Q> = None;
-        let mut out = Vec::new();
-        for &p in cover {
-            let Some(t) = self.depth(p, d) else { continue };
-            match &best {
-                Some(b) if t > *b => {}
-                Some(b) if t == *b => out.push(p),
-                _ => {
-                    best = Some(t);
-                    out.clear();
-                    out.push(p);
-                }
-            }
-        }
-        out
+        least_with_ties(cover.iter().filter_map(|&p| Some((p, self.depth(p, d)?))))
     }
     /// Whether `p` is a front-facing candidate.
     pub fn is_front(&self, p: PolygonId) -> bool {
         self.back.binary_search(&p).is_err() && self.depth_num.contains_key(&p)
     }
+}
+
+/// The polygons of least depth among `(polygon, depth)` pairs, ties kept, in input order.
+fn least_with_ties<T: PartialOrd>(depths: impl Iterator<Item = (PolygonId, T)>) -> Vec<PolygonId> {
+    let mut best: Option<T> = None;
+    let mut out = Vec::new();
+    for (p, t) in depths {
+        match &best {
+            Some(b) if t > *b => {}
+            Some(b) if t == *b => out.push(p),
+            _ => {
+                best = Some(t);
+                out.clear();
+                out.push(p);
+            }
+        }
+    }
+    out
 }
