@@ -35,6 +35,7 @@
 use super::curves::{CurveArrangement, VertexSite};
 use super::param_curve::{eval_surd, ParamCurve};
 use crate::kernel::Point2;
+use crate::num::filter::{record, Pred};
 use crate::num::{
     cmp_surds, Algebraic, ExactRing, Interval, Poly, RationalBackend, Ring, Sign, Surd, Q,
 };
@@ -162,6 +163,8 @@ pub struct CurveFaces {
 struct CurveGeo {
     /// `X'W − XW'`, `Y'W − YW'`: the tangent (times `W²`).
     tan: [Poly<Q>; 2],
+    /// Enclosures in doubles of `tan`'s coefficients, for [`horner`].
+    tan_iv: [Vec<Interval>; 2],
     /// `W·∇I` at `P(t)`.
     grad: [Poly<Q>; 2],
     /// Turning sense from `lo` to `hi` (`Zero` for a segment).
@@ -173,10 +176,12 @@ struct CurveGeo {
     level: Vec<Algebraic<Q>>,
 }
 
-/// A direction as two polynomials in the frame parameter of a vertex, with their signs there.
-#[derive(Clone, Debug)]
+/// The direction of a half-edge where it leaves its vertex: an enclosure in doubles of a
+/// positive multiple of it (its curve's tangent on the isolating interval of the curve's
+/// parameter there), and the exact signs of its components.
+#[derive(Clone, Copy, Debug)]
 struct Dir {
-    p: [Poly<Q>; 2],
+    iv: [Interval; 2],
     s: [Sign; 2],
 }
 
@@ -207,6 +212,69 @@ fn neg(s: Sign) -> Sign {
     s.times(Sign::Negative)
 }
 
+/// An enclosure of `p(x)` for every `x` in `x` (Horner in interval arithmetic), given the
+/// enclosures `c` of `p`'s coefficients.
+fn horner(c: &[Interval], x: Interval) -> Interval {
+    let mut acc = Interval::ZERO;
+    for k in c.iter().rev() {
+        acc = acc * x + *k;
+    }
+    acc
+}
+
+/// An enclosure in doubles of the algebraic number `a` (its isolating interval, rounded out).
+fn enclosure(a: &Algebraic<Q>) -> Interval {
+    let (lo, hi) = a.bounds();
+    Interval::new(Interval::enclosing(&lo).lo(), Interval::enclosing(&hi).hi())
+}
+
+/// The sign an interval proves ([`Pred::Tangent`] counted), or `None` (the caller decides
+/// exactly, counted as the filter's failure).
+fn proven(x: Interval) -> Option<Sign> {
+    let s = x.is_finite().then(|| x.sign()).flatten();
+    record(Pred::Tangent, s.is_some());
+    s
+}
+
+/// An enclosure of curve `g`'s tangent at its parameter `a`: on `a`'s isolating interval,
+/// narrowed (by bisection, a few dozen halvings at most) while the enclosure is wide, so that
+/// the signs of the components and of cross products with other directions at the vertex
+/// are proven in doubles whenever they are not zero.
+fn tangent_enclosure(g: &CurveGeo, a: &Algebraic<Q>) -> [Interval; 2] {
+    let at = |x: Interval| [0, 1].map(|k| horner(&g.tan_iv[k], x));
+    let narrow = |iv: &[Interval; 2]| {
+        iv.iter()
+            .all(|e| e.is_finite() && e.hi() - e.lo() <= (e.lo().abs().max(e.hi().abs())) * TIGHT)
+    };
+    let mut iv = at(enclosure(a));
+    if narrow(&iv) || a.as_rational().is_some() {
+        return iv;
+    }
+    let mut b = a.clone();
+    for _ in 0..8 {
+        b.refine_times(8);
+        iv = at(enclosure(&b));
+        if narrow(&iv) || b.as_rational().is_some() {
+            break;
+        }
+    }
+    iv
+}
+
+/// A curve's parameter at a vertex and its tangent's enclosure there.
+type TangentAt<'a> = (&'a Algebraic<Q>, [Interval; 2]);
+
+/// The relative width below which a tangent's enclosure is not narrowed further.
+const TIGHT: f64 = 1.0 / (1u64 << 20) as f64;
+
+fn cross_iv(a: &[Interval; 2], b: &[Interval; 2]) -> Interval {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+fn dot_iv(a: &[Interval; 2], b: &[Interval; 2]) -> Interval {
+    a[0] * b[0] + a[1] * b[1]
+}
+
 impl CurveGeo {
     fn of(c: &ParamCurve) -> CurveGeo {
         let [x, y, w] = c.coords();
@@ -219,6 +287,7 @@ impl CurveGeo {
             .add(&w.scale(&u));
         let gy = y.scale(&(two * s)).add(&x.scale(&tt)).add(&w.scale(&v));
         let tan = [t(x), t(y)];
+        let tan_iv = [0, 1].map(|k| tan[k].coeffs().iter().map(Interval::enclosing).collect());
         let orient = c.orientation();
         let level = if orient == Sign::Zero || tan[1].is_zero() {
             Vec::new()
@@ -227,6 +296,7 @@ impl CurveGeo {
         };
         CurveGeo {
             tan,
+            tan_iv,
             grad: [gx, gy],
             orient,
             bbox: c.bbox(),
@@ -374,42 +444,85 @@ impl CurveFaces {
         }
     }
 
+    /// Half-edge `h`'s direction as two polynomials in the parameter of its vertex's frame
+    /// curve, a positive multiple of it at the vertex (the exact fallback of [`Dir`]'s
+    /// enclosures): a segment's tangent is constant, and a conic's in another curve's
+    /// parameter is its own at `N/D` times `D²`, which does not turn it.
+    fn frame_tan(&self, h: usize) -> [Poly<Q>; 2] {
+        let (c0, _) = self
+            .frame(self.origin(h))
+            .expect("an edge's end lies on a curve");
+        let (c, _, s) = self.along(h);
+        let g = &self.geo[c];
+        let p = if c == c0 || !self.arr.curves[c].is_conic() {
+            g.tan.clone()
+        } else {
+            let c0c = &self.arr.curves[c0];
+            let n = c0c.form_along(&self.arr.curves[c].inv[0]);
+            let d = c0c.form_along(&self.arr.curves[c].inv[1]);
+            let powers = [d.mul(&d), n.mul(&d), n.mul(&n)];
+            [homog(&g.tan[0], &powers), homog(&g.tan[1], &powers)]
+        };
+        if s == Sign::Negative {
+            p.map(|x| x.scale(&q(-1)))
+        } else {
+            p
+        }
+    }
+
+    /// The sign of the cross (`dot == false`) or dot product of the directions of half-edges
+    /// `x` and `y`, which leave one vertex (frame parameter `a0`): from their enclosures when
+    /// they prove it, exactly in the frame parameter otherwise.
+    fn pair_sign(&self, a0: &Algebraic<Q>, x: usize, y: usize, dot_product: bool) -> Sign {
+        let (dx, dy) = (&self.dirs[x].iv, &self.dirs[y].iv);
+        let iv = if dot_product {
+            dot_iv(dx, dy)
+        } else {
+            cross_iv(dx, dy)
+        };
+        proven(iv).unwrap_or_else(|| {
+            let (px, py) = (self.frame_tan(x), self.frame_tan(y));
+            a0.sign_of(&if dot_product {
+                dot(&px, &py)
+            } else {
+                cross(&px, &py)
+            })
+        })
+    }
+
     /// Sorts the half-edges leaving each vertex counterclockwise and links `next`.
     fn rotations(&mut self) {
         let ne = self.arr.edges.len();
         let mut out: Vec<Vec<usize>> = vec![Vec::new(); self.arr.vertices.len()];
-        // a conic's tangent in another curve's parameter depends on the two curves alone
-        let mut in_frame: std::collections::HashMap<(usize, usize), [Poly<Q>; 2]> =
-            std::collections::HashMap::new();
+        // per vertex and curve, the tangent's enclosure at the curve's parameter there (both
+        // half-edges along the curve leave with it, one each way)
+        let mut tangents = std::collections::HashMap::<(usize, usize), TangentAt>::new();
+        let mut dirs = Vec::with_capacity(2 * ne);
         for h in 0..2 * ne {
-            let v = self.origin(h);
-            let (c0, a0) = self.frame(v).expect("an edge's end lies on a curve");
-            let (c, _, s) = self.along(h);
+            // the curve's tangent at its own parameter there: a positive multiple of the
+            // direction, as in any other parameter
+            let (c, a, s) = self.along(h);
             let g = &self.geo[c];
-            // a segment's tangent is constant, and `D²` (positive) would not turn it
-            let p = if c == c0 || !self.arr.curves[c].is_conic() {
-                g.tan.clone()
-            } else {
-                in_frame
-                    .entry((c0, c))
-                    .or_insert_with(|| {
-                        let c0c = &self.arr.curves[c0];
-                        let n = c0c.form_along(&self.arr.curves[c].inv[0]);
-                        let d = c0c.form_along(&self.arr.curves[c].inv[1]);
-                        let powers = [d.mul(&d), n.mul(&d), n.mul(&n)];
-                        [homog(&g.tan[0], &powers), homog(&g.tan[1], &powers)]
-                    })
-                    .clone()
+            let v = self.origin(h);
+            let t = match tangents.get(&(v, c)) {
+                Some((b, t)) if b.same_repr(a) => *t,
+                _ => {
+                    let t = tangent_enclosure(g, a);
+                    tangents.insert((v, c), (a, t));
+                    t
+                }
             };
-            let p = if s == Sign::Negative {
-                p.map(|x| x.scale(&q(-1)))
+            let iv = if s == Sign::Negative {
+                t.map(|e| -e)
             } else {
-                p
+                t
             };
-            let sg = [a0.sign_of(&p[0]), a0.sign_of(&p[1])];
-            self.dirs.push(Dir { p, s: sg });
+            let sg = [0, 1].map(|k| proven(iv[k]).unwrap_or_else(|| a.sign_of(&g.tan[k]).times(s)));
+            dirs.push(Dir { iv, s: sg });
             out[v].push(h);
         }
+        drop(tangents);
+        self.dirs = dirs;
         for (v, hs) in out.iter_mut().enumerate() {
             if hs.len() < 2 {
                 if let Some(&h) = hs.first() {
@@ -445,7 +558,7 @@ impl CurveFaces {
             Ordering::Equal => {}
             o => return o,
         }
-        match a0.sign_of(&cross(&dx.p, &dy.p)) {
+        match self.pair_sign(a0, x, y, false) {
             Sign::Positive => Ordering::Less,
             Sign::Negative => Ordering::Greater,
             Sign::Zero => self.bend(x, y),
@@ -563,7 +676,7 @@ impl CurveFaces {
         let (t, o) = (&self.dirs[h ^ 1], &self.dirs[nx]);
         let din = [neg(t.s[0]), neg(t.s[1])];
         let dout = o.s;
-        let cr = neg(a0.sign_of(&cross(&t.p, &o.p)));
+        let cr = neg(self.pair_sign(a0, h ^ 1, nx, false));
         let pos = Sign::Positive;
         let negs = Sign::Negative;
         let z = Sign::Zero;
@@ -577,7 +690,7 @@ impl CurveFaces {
                 -(hit as i64)
             }
             Sign::Zero => {
-                if neg(a0.sign_of(&dot(&t.p, &o.p))) == pos {
+                if neg(self.pair_sign(a0, h ^ 1, nx, true)) == pos {
                     0
                 } else if nx == (h ^ 1) || self.ccw(a0, nx, h ^ 1) != Ordering::Less {
                     // the face's angle here, swept clockwise from `h ^ 1` to `nx`, is 2π: the
@@ -1305,4 +1418,140 @@ fn free_length(
         None => Q::one(),
         Some(s) => Algebraic::Rational(Q::zero()).rational_between(&s) / (q(2) * norm),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    //! The tangent filter ([`Pred::Tangent`]) against the exact decisions it replaces: at every
+    //! vertex, each direction's component signs and every pair's cross and dot signs equal
+    //! the exact ones in the vertex's frame parameter, on lattice circles that touch (exact
+    //! zeros: the filter must fall back) and on generic rational parabolas and segments.
+    use super::*;
+    use crate::num::filter;
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::from_ratio(n, d)
+    }
+
+    fn pl(c: &[Q]) -> Poly<Q> {
+        Poly::new(c.to_vec())
+    }
+
+    /// The circle of centre `(cx, cy)` and radius `r` as two rational halves.
+    fn circle(cx: i64, cy: i64, r: i64) -> [ParamCurve; 2] {
+        [1i64, -1].map(|s| {
+            let w = pl(&[q(1, 1), q(0, 1), q(1, 1)]);
+            let x = w
+                .scale(&q(cx, 1))
+                .add(&pl(&[q(r, 1), q(0, 1), q(-r, 1)]).scale(&q(s, 1)));
+            let y = w.scale(&q(cy, 1)).add(&pl(&[q(0, 1), q(2 * r, 1)]));
+            ParamCurve::new([x, y, w], Surd::rational(q(-1, 1)), Surd::rational(q(1, 1))).unwrap()
+        })
+    }
+
+    fn segment(a: [Q; 2], b: [Q; 2]) -> ParamCurve {
+        ParamCurve::segment(&Point2::new(a), &Point2::new(b)).unwrap()
+    }
+
+    /// Builds the faces of `curves`, then checks every filtered tangent decision against the
+    /// exact one; the filter's counts during the build.
+    fn check(curves: &[ParamCurve]) -> filter::Stats {
+        filter::take();
+        let f = CurveFaces::build(curves, &[]).expect("faces");
+        let st = filter::take();
+        let mut at: Vec<Vec<usize>> = vec![Vec::new(); f.arr.vertices.len()];
+        for h in 0..f.dirs.len() {
+            at[f.origin(h)].push(h);
+        }
+        for hs in &at {
+            for &x in hs {
+                let a0 = f.frame(f.origin(x)).expect("on a curve").1;
+                let px = f.frame_tan(x);
+                assert_eq!(f.dirs[x].s, [a0.sign_of(&px[0]), a0.sign_of(&px[1])]);
+                for &y in hs {
+                    let py = f.frame_tan(y);
+                    assert_eq!(f.pair_sign(a0, x, y, false), a0.sign_of(&cross(&px, &py)));
+                    assert_eq!(f.pair_sign(a0, x, y, true), a0.sign_of(&dot(&px, &py)));
+                }
+            }
+        }
+        st
+    }
+
+    #[test]
+    fn tangents_decided_on_enclosures_are_the_exact_ones_on_a_lattice() {
+        // circles touching inside (at the origin) and outside (at (3, 0)), a line through
+        // the touching point tangent to both, diameters, and the axis through the centres
+        let mut curves: Vec<ParamCurve> = [(1, 0, 1), (2, 0, 2), (5, 0, 1)]
+            .into_iter()
+            .flat_map(|(x, y, r)| circle(x, y, r))
+            .collect();
+        curves.push(segment([q(0, 1), q(-3, 1)], [q(0, 1), q(3, 1)]));
+        curves.push(segment([q(-1, 1), q(0, 1)], [q(7, 1), q(0, 1)]));
+        curves.push(segment([q(2, 1), q(-3, 1)], [q(2, 1), q(3, 1)]));
+        curves.push(segment([q(-1, 1), q(-2, 1)], [q(6, 1), q(5, 1)]));
+        let st = check(&curves);
+        assert!(st.filtered(Pred::Tangent) > 0);
+    }
+
+    #[test]
+    fn curves_touching_at_irrational_points_fall_back_to_exact_tangents() {
+        // the circle x² + y² = 2 (through (−1, 1): slope t from (1, 1)) and the ellipse
+        // x² + 2y² = 2 (slope t from (0, 1)) touch at (±√2, 0), where both run vertically at
+        // irrational parameters (t = −1 ± √2 on the circle, ∓1/√2 on the ellipse): the cross
+        // product there is zero and no enclosure proves it, nor the zero x-components
+        let w = pl(&[q(1, 1), q(0, 1), q(1, 1)]);
+        let circle = ParamCurve::new(
+            [
+                pl(&[q(-1, 1), q(-2, 1), q(1, 1)]),
+                pl(&[q(1, 1), q(-2, 1), q(-1, 1)]),
+                w,
+            ],
+            Surd::rational(q(-5, 1)),
+            Surd::rational(q(5, 1)),
+        )
+        .unwrap();
+        let ellipse = ParamCurve::new(
+            [
+                pl(&[q(0, 1), q(-4, 1)]),
+                pl(&[q(1, 1), q(0, 1), q(-2, 1)]),
+                pl(&[q(1, 1), q(0, 1), q(2, 1)]),
+            ],
+            Surd::rational(q(-2, 1)),
+            Surd::rational(q(2, 1)),
+        )
+        .unwrap();
+        let st = check(&[circle, ellipse]);
+        assert!(
+            st.exact(Pred::Tangent) > 0,
+            "touching curves need the exact signs"
+        );
+    }
+
+    #[test]
+    fn tangents_decided_on_enclosures_are_the_exact_ones_on_generic_curves() {
+        // parabolas and segments with generic rational coefficients (a fixed linear
+        // congruential sequence), meeting at roots of quartics and quadratics
+        let mut seed = 0x2545_f491_u64;
+        let mut next = |scale: i64| {
+            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            let n = ((seed >> 33) % 2001) as i64 - 1000;
+            q(n * scale, 997)
+        };
+        let mut curves = Vec::new();
+        for _ in 0..5 {
+            let x = pl(&[next(3), next(2), next(1)]);
+            let y = pl(&[next(3), next(2), next(1)]);
+            let w = Poly::constant(q(1, 1));
+            curves.push(
+                ParamCurve::new([x, y, w], Surd::rational(q(-1, 1)), Surd::rational(q(1, 1)))
+                    .unwrap(),
+            );
+        }
+        for _ in 0..4 {
+            curves.push(segment([next(3), next(3)], [next(3), next(3)]));
+        }
+        let st = check(&curves);
+        assert!(st.filtered(Pred::Tangent) > 0);
+    }
 }

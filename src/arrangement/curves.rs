@@ -354,6 +354,11 @@ impl CurveArrangement {
         self.pairs_computed
     }
 
+    /// The curves, in the input's order (curve `i` of the input is curve `i` here).
+    pub fn curves(&self) -> &[ParamCurve] {
+        &self.curves
+    }
+
     /// For each of `curves`, the index of an equal curve of this arrangement (the `k`-th of
     /// equal curves there the `k`-th here), if any.
     pub(super) fn index_of(&self, curves: &[ParamCurve]) -> Vec<Option<usize>> {

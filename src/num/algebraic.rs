@@ -273,6 +273,59 @@ impl<R: RationalBackend> Algebraic<R> {
         }
     }
 
+    /// Whether `self` and `o` have the same representation (the same rational, or the same
+    /// polynomial and isolating interval), so are equal; `false` says nothing about equality.
+    /// Decided without arithmetic.
+    pub fn same_repr(&self, o: &Algebraic<R>) -> bool {
+        match (self, o) {
+            (Algebraic::Rational(a), Algebraic::Rational(b)) => a == b,
+            (
+                Algebraic::Root { poly, lo, hi },
+                Algebraic::Root {
+                    poly: p2,
+                    lo: l2,
+                    hi: h2,
+                },
+            ) => lo == l2 && hi == h2 && poly == p2,
+            _ => false,
+        }
+    }
+
+    /// Halves the isolating interval `n` times ([`Algebraic::refine`], the polynomial's sign
+    /// at the lower end found once).
+    ///
+    /// ```
+    /// use penumbra::num::{Algebraic, Poly, RationalBackend, Q};
+    /// // √2, the positive root of x² − 2, isolated in [1, 2]
+    /// let p = Poly::new(vec![Q::from_i64_exact(-2), Q::from_i64_exact(0), Q::from_i64_exact(1)]);
+    /// let mut r = Algebraic::real_roots(&p).pop().unwrap();
+    /// r.refine_times(20);
+    /// let (lo, hi) = r.bounds();
+    /// let two = Q::from_i64_exact(2);
+    /// assert!(lo.clone() * lo.clone() < two && hi.clone() * hi.clone() > two);
+    /// assert!(hi - lo <= Q::from_ratio(1, 1 << 18));
+    /// ```
+    pub fn refine_times(&mut self, n: usize) {
+        let Algebraic::Root { poly, lo, .. } = self else {
+            return;
+        };
+        let at_lo = poly.sign_at(lo);
+        for _ in 0..n {
+            let Algebraic::Root { poly, lo, hi } = self else {
+                return;
+            };
+            let m = (lo.clone() + hi.clone()) / R::from_i64_exact(2);
+            let sm = poly.sign_at(&m);
+            if sm == Sign::Zero {
+                *self = Algebraic::Rational(m);
+            } else if sm == at_lo {
+                *lo = m;
+            } else {
+                *hi = m;
+            }
+        }
+    }
+
     /// The exact sign of `q(self)`.
     pub fn sign_of(&self, q: &Poly<R>) -> Sign {
         match self {
@@ -361,6 +414,9 @@ impl<R: RationalBackend> Algebraic<R> {
                 }
                 if qh <= pl {
                     return Ordering::Greater;
+                }
+                if self.same_repr(o) {
+                    return Ordering::Equal;
                 }
                 // overlapping intervals: equal exactly when a common root lies in both
                 let g = p.gcd(q);

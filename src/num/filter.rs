@@ -49,6 +49,10 @@ named_enum!(
         /// Which polygons a ray from a viewpoint meets first, among those covering its
         /// direction ([`crate::visibility::View::nearest`]): the depths' intervals first.
         Depth => "depth",
+        /// The directions of the curves leaving a vertex of a curve arrangement
+        /// ([`crate::arrangement::CurveFaces`]): the signs of their components and of their
+        /// cross and dot products, from enclosures of the tangents on the isolating intervals.
+        Tangent => "tangent",
     }
 );
 
@@ -64,7 +68,7 @@ named_enum!(
     }
 );
 
-const NP: usize = 10;
+const NP: usize = 11;
 const NC: usize = 3;
 
 thread_local! {

@@ -92,7 +92,7 @@ fn rational_point(p: &[Surd<Q>; 3]) -> Option<[Q; 3]> {
 }
 
 /// The edge as a rational 2D segment, or `None` (a conic arc, or an irrational endpoint).
-fn rational_segment(
+pub(super) fn rational_segment(
     linear: &[LinearShadows],
     e: &LinearEdgeRef,
     k: usize,

@@ -309,7 +309,7 @@ impl Model {
                             linear_on[r].clone(),
                             area_on[r].clone(),
                             &views,
-                            Some(&s.receivers[r].arrangement),
+                            Some(&s.receivers[r]),
                         )?;
                         harvest(acc);
                         Ok(ra)

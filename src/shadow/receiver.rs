@@ -11,7 +11,7 @@
 //! sample point on demand ([`ReceiverArrangement::face_lights`]).
 
 use super::linear::LinearShadows;
-use super::linear_receiver::{edge_piece, LinearEdgeRef};
+use super::linear_receiver::{edge_piece, rational_segment, LinearEdgeRef};
 use super::point::{lit_left, ShadowEdge};
 use super::{
     visible_parts, visible_region, AreaEdge, AreaView, LightResult, ShadowError, VisiblePart,
@@ -237,13 +237,43 @@ impl ReceiverArrangement {
         edges: &[ShadowEdge],
         linear: &[LinearShadows],
     ) -> Result<Vec<Piece>, (usize, CurveError)> {
+        self.pieces_reusing(scene, edges, linear, None)
+    }
+
+    /// [`ReceiverArrangement::pieces`], each linear light's edge that is not a rational
+    /// segment taken from `previous` (this receiver before, its linear edges numbered as
+    /// here) when that held it: the same curve, derived once.
+    fn pieces_reusing(
+        &self,
+        scene: &Scene,
+        edges: &[ShadowEdge],
+        linear: &[LinearShadows],
+        previous: Option<&ReceiverArrangement>,
+    ) -> Result<Vec<Piece>, (usize, CurveError)> {
+        let mut known: BTreeMap<LinearEdgeRef, &crate::arrangement::ParamCurve> = BTreeMap::new();
+        if let Some(UnifiedArrangement::Curves { faces, inputs }) = previous.map(|p| &p.arrangement)
+        {
+            let p = previous.expect("matched");
+            let base = p.n_boundary + p.shadow.len();
+            for (k, &piece) in inputs.iter().enumerate() {
+                if let Some(e) = piece.checked_sub(base).and_then(|j| p.linear.get(j)) {
+                    known.insert(*e, &faces.arrangement().curves()[k]);
+                }
+            }
+        }
         let mut out: Vec<Piece> =
             point_segments(scene, self.polygon, self.axis, &self.shadow, edges)
                 .into_iter()
                 .map(Piece::Segment)
                 .collect();
         for (j, e) in self.linear.iter().enumerate() {
-            out.push(edge_piece(scene, linear, e, self.axis).map_err(|err| (j, err))?);
+            let piece = match known.get(e) {
+                Some(c) if rational_segment(linear, e, self.axis).is_none() => {
+                    Piece::Curve((*c).clone())
+                }
+                _ => edge_piece(scene, linear, e, self.axis).map_err(|err| (j, err))?,
+            };
+            out.push(piece);
         }
         out.extend(self.area.iter().map(|a| a.edge.piece.clone()));
         Ok(out)
@@ -607,7 +637,7 @@ pub(super) fn add_linear(
     linear: Vec<LinearEdgeRef>,
     area: Vec<AreaEdgeRef>,
     lights: &[LightView],
-    previous: Option<&UnifiedArrangement>,
+    previous: Option<&ReceiverArrangement>,
 ) -> Result<(), ShadowError> {
     if linear.is_empty() && area.is_empty() {
         return Ok(());
@@ -630,10 +660,10 @@ pub(super) fn add_linear(
     }
     let point: Vec<(usize, &ShadowEdge)> = ra.shadow.iter().map(|&i| (i, &edges[i])).collect();
     let unified = ra
-        .pieces(scene, edges, linear_shadows)
+        .pieces_reusing(scene, edges, linear_shadows, previous)
         .map_err(|(j, err)| ArrangementFailure::NotACurve(j, err))
         .and_then(|pieces| {
-            UnifiedArrangement::build_reusing(&pieces, &[], previous)
+            UnifiedArrangement::build_reusing(&pieces, &[], previous.map(|p| &p.arrangement))
                 .map_err(ArrangementFailure::Faces)
         });
     let unified = match unified {
