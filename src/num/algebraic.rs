@@ -306,23 +306,34 @@ impl<R: RationalBackend> Algebraic<R> {
     /// assert!(hi - lo <= Q::from_ratio(1, 1 << 18));
     /// ```
     pub fn refine_times(&mut self, n: usize) {
-        let Algebraic::Root { poly, lo, .. } = self else {
+        let at_lo = self.sign_at_lo();
+        for _ in 0..n {
+            self.halve(at_lo);
+        }
+    }
+
+    /// The defining polynomial's sign at the lower end of the isolating interval (nonzero,
+    /// the same after every halving); `Zero` for a rational.
+    fn sign_at_lo(&self) -> Sign {
+        match self {
+            Algebraic::Rational(_) => Sign::Zero,
+            Algebraic::Root { poly, lo, .. } => poly.sign_at(lo),
+        }
+    }
+
+    /// [`Algebraic::refine`] given [`Algebraic::sign_at_lo`].
+    fn halve(&mut self, at_lo: Sign) {
+        let Algebraic::Root { poly, lo, hi } = self else {
             return;
         };
-        let at_lo = poly.sign_at(lo);
-        for _ in 0..n {
-            let Algebraic::Root { poly, lo, hi } = self else {
-                return;
-            };
-            let m = (lo.clone() + hi.clone()) / R::from_i64_exact(2);
-            let sm = poly.sign_at(&m);
-            if sm == Sign::Zero {
-                *self = Algebraic::Rational(m);
-            } else if sm == at_lo {
-                *lo = m;
-            } else {
-                *hi = m;
-            }
+        let m = (lo.clone() + hi.clone()) / R::from_i64_exact(2);
+        let sm = poly.sign_at(&m);
+        if sm == Sign::Zero {
+            *self = Algebraic::Rational(m);
+        } else if sm == at_lo {
+            *lo = m;
+        } else {
+            *hi = m;
         }
     }
 
@@ -428,9 +439,10 @@ impl<R: RationalBackend> Algebraic<R> {
                     }
                 }
                 let (mut a, mut b) = (self.clone(), o.clone());
+                let (sa, sb) = (a.sign_at_lo(), b.sign_at_lo());
                 loop {
-                    a.refine();
-                    b.refine();
+                    a.halve(sa);
+                    b.halve(sb);
                     let (al, ah) = a.bounds();
                     let (bl, bh) = b.bounds();
                     if ah < bl || (ah == bl && !(a.is_rational() && b.is_rational())) {
