@@ -82,6 +82,10 @@ pub struct CurveArrangement {
     meets: HashMap<(usize, usize), Meet>,
     /// Pairs of curves whose common points were computed (not reused, not apart by boxes).
     pairs_computed: usize,
+    /// Per curve, the parameters of its vertices, increasing, and every parameter found on
+    /// it with the rank of its vertex there: kept for [`CurveArrangement::build_reusing`],
+    /// which places the same points again without comparing them.
+    breaks: Vec<Breaks>,
 }
 
 /// What two curves have in common.
@@ -95,6 +99,14 @@ enum Meet {
 
 /// One point on one curve: its parameter and its node.
 type Event = (Algebraic<Q>, usize);
+
+/// A curve's vertex parameters, increasing, and each parameter found on it (in whatever
+/// representation) with its vertex's rank among them.
+#[derive(Clone, Debug, Default)]
+struct Breaks {
+    sorted: Vec<Algebraic<Q>>,
+    found: Vec<(Algebraic<Q>, usize)>,
+}
 
 impl CurveArrangement {
     /// Builds the arrangement of `curves` (curve `i` of the input is curve `i` here) and the
@@ -242,18 +254,23 @@ impl CurveArrangement {
         // sort each curve's points; equal parameters are one vertex
         let mut pieces: Vec<(usize, usize, usize, usize)> = Vec::new(); // (curve, k, a, b)
         let mut sorted: Vec<Vec<Event>> = Vec::with_capacity(n);
-        for mut evs in events {
-            evs.sort_by(|a, b| a.0.cmp(&b.0));
+        let mut breaks: Vec<Breaks> = Vec::with_capacity(n);
+        for (k, evs) in events.into_iter().enumerate() {
+            let before = previous.and_then(|(prev, old)| old[k].map(|o| &prev.breaks[o]));
             let mut merged: Vec<Event> = Vec::new();
-            for (p, v) in evs {
-                if let Some(last) = merged.last() {
-                    if last.0.cmp(&p) == Ordering::Equal {
-                        nodes.union(last.1, v);
-                        continue;
-                    }
+            let mut found = Vec::with_capacity(evs.len());
+            for (rank, group) in equal_groups(&evs, before).into_iter().enumerate() {
+                let first = group[0];
+                for &i in &group[1..] {
+                    nodes.union(evs[first].1, evs[i].1);
                 }
-                merged.push((p, v));
+                merged.push(evs[first].clone());
+                found.extend(group.iter().map(|&i| (evs[i].0.clone(), rank)));
             }
+            breaks.push(Breaks {
+                sorted: merged.iter().map(|(p, _)| p.clone()).collect(),
+                found,
+            });
             sorted.push(merged);
         }
         for (c, evs) in sorted.iter().enumerate() {
@@ -345,6 +362,7 @@ impl CurveArrangement {
             curves: curves.to_vec(),
             meets,
             pairs_computed,
+            breaks,
         }
     }
 
@@ -426,6 +444,81 @@ impl CurveArrangement {
 }
 
 /// What curves `ci` and `cj` have in common (`None`: nothing).
+/// The events of one curve in groups of equal parameters, increasing, each group's indices
+/// increasing (a stable sort by parameter, equal ones together). `before`: the curve's
+/// parameters in a previous arrangement; an event with the same representation as one found
+/// there ([`Algebraic::same_repr`]: a point found before) is placed by its vertex's rank
+/// without a comparison, the others by binary search among the vertices' parameters, so
+/// that only the new points falling between the same two old ones are compared with each
+/// other.
+fn equal_groups(evs: &[Event], before: Option<&Breaks>) -> Vec<Vec<usize>> {
+    let mut idx: Vec<usize> = (0..evs.len()).collect();
+    let Some(before) = before else {
+        idx.sort_by(|&a, &b| evs[a].0.cmp(&evs[b].0));
+        return group_by(&idx, |a, b| evs[a].0.cmp(&evs[b].0) == Ordering::Equal);
+    };
+    let mut by_repr: HashMap<u64, Vec<usize>> = HashMap::new();
+    for (i, (b, _)) in before.found.iter().enumerate() {
+        by_repr.entry(repr_hash(b)).or_default().push(i);
+    }
+    // 2r + 1: equal to the r-th vertex; 2r: strictly between the (r − 1)-th and the r-th
+    let slot: Vec<usize> = evs
+        .iter()
+        .map(|(p, _)| {
+            let known = by_repr.get(&repr_hash(p)).and_then(|is| {
+                is.iter()
+                    .map(|&i| &before.found[i])
+                    .find(|(b, _)| b.same_repr(p))
+                    .map(|(_, r)| *r)
+            });
+            let search = || before.sorted.binary_search_by(|b| b.cmp(p));
+            match known.map_or_else(search, Ok) {
+                Ok(r) => 2 * r + 1,
+                Err(r) => 2 * r,
+            }
+        })
+        .collect();
+    let cmp = |a: usize, b: usize| {
+        slot[a].cmp(&slot[b]).then_with(|| {
+            if slot[a] % 2 == 1 {
+                Ordering::Equal
+            } else {
+                evs[a].0.cmp(&evs[b].0)
+            }
+        })
+    };
+    idx.sort_by(|&a, &b| cmp(a, b));
+    group_by(&idx, |a, b| cmp(a, b) == Ordering::Equal)
+}
+
+/// Consecutive runs of `idx` whose first element is `same` as each of the others.
+fn group_by(idx: &[usize], same: impl Fn(usize, usize) -> bool) -> Vec<Vec<usize>> {
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    for &i in idx {
+        match out.last_mut() {
+            Some(g) if same(g[0], i) => g.push(i),
+            _ => out.push(vec![i]),
+        }
+    }
+    out
+}
+
+/// A hash of an algebraic number's representation (not of its value: equal numbers with
+/// different representations hash apart), for finding a representation met before.
+fn repr_hash(a: &Algebraic<Q>) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    match a {
+        Algebraic::Rational(r) => r.hash(&mut h),
+        Algebraic::Root { poly, lo, hi } => {
+            poly.hash(&mut h);
+            lo.hash(&mut h);
+            hi.hash(&mut h);
+        }
+    }
+    h.finish()
+}
+
 fn meet(ci: &ParamCurve, cj: &ParamCurve) -> Option<Meet> {
     let f = ci.implicit_of(cj);
     if f.is_zero() {
