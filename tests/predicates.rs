@@ -434,3 +434,41 @@ fn nearest_polygons_filtered_are_the_exact_ones() {
     let fell_back: u64 = eyes.into_iter().map(|e| check_depths(e, &targets)).sum();
     assert!(fell_back > 0, "no ray needed exact depths");
 }
+
+/// `View::new`'s front- and back-facing candidates with the plane sides decided in intervals
+/// (`facing`) equal those of the exact arithmetic mode, from a generic eye, a box corner (the
+/// eye on a closed solid: its back faces become candidates), the floor's plane, and a point
+/// in the plane of the slab `2^-60` above the box (that plane and the box's top are closer to
+/// the eye's height than doubles tell: the filter must fall back).
+#[test]
+fn facing_decided_in_intervals_is_the_exact_classification() {
+    use penumbra::num::filter::Arithmetic;
+    use penumbra::num::Q;
+    use penumbra::visibility::View;
+    let q = |n: i64, d: i64| Q::from_i64_exact(n) / Q::from_i64_exact(d);
+    let hair = Q::from_i64_exact(1) / Q::from_i64_exact(1 << 60);
+    let scene = depth_scene();
+    let eyes = [
+        [q(-13, 3), q(29, 7), q(41, 5)],
+        [q(2, 1), q(2, 1), q(1, 1)],
+        [q(17, 3), q(-11, 2), q(0, 1)],
+        [q(5, 1), q(-3, 1), q(1, 1) + hair],
+    ];
+    let (mut decided, mut fell_back) = (0, 0);
+    for eye in &eyes {
+        let exact = filter::with_arithmetic(Arithmetic::Exact, || View::new(&scene, eye));
+        filter::take();
+        let view = View::new(&scene, eye);
+        let st = filter::take();
+        decided += st.filtered(filter::Pred::Facing);
+        fell_back += st.exact(filter::Pred::Facing);
+        assert_eq!(view.front, exact.front, "front from {eye:?}");
+        assert_eq!(view.back, exact.back, "back from {eye:?}");
+        assert_eq!(view.edges, exact.edges, "edges from {eye:?}");
+    }
+    // the box corner sees the box's back faces
+    let corner = View::new(&scene, &eyes[1]);
+    assert!(!corner.back.is_empty());
+    assert!(decided > 0, "the filter decided nothing");
+    assert!(fell_back > 0, "no plane needed the exact side");
+}

@@ -53,6 +53,9 @@ named_enum!(
         /// ([`crate::arrangement::CurveFaces`]): the signs of their components and of their
         /// cross and dot products, from enclosures of the tangents on the isolating intervals.
         Tangent => "tangent",
+        /// Which side of a polygon's plane a viewpoint lies on (front- or back-facing, or in
+        /// the plane: [`crate::visibility::View::new`]).
+        Facing => "facing",
     }
 );
 
@@ -68,7 +71,7 @@ named_enum!(
     }
 );
 
-const NP: usize = 11;
+const NP: usize = 12;
 const NC: usize = 3;
 
 thread_local! {

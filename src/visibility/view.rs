@@ -48,10 +48,40 @@ impl<'s> View<'s> {
         let mut front = Vec::new();
         let mut back = Vec::new();
         let mut depth_num = HashMap::new();
-        let nums: Vec<Q> = scene
+        let eye_iv = eye.each_ref().map(Interval::enclosing);
+        let exact_num = |p: usize| {
+            let poly = &scene.polygons[p];
+            poly.offset.clone() - vec3::dot(&poly.normal, eye)
+        };
+        // which side of each polygon's plane the eye is on: `offset − n·eye`, its sign proven
+        // in intervals when they can (counted as `facing`), else exact; the exact value is
+        // formed only for the polygons that need it (candidates, and undecided signs)
+        let normal_iv: Vec<[Interval; 3]> = scene
             .polygons
             .iter()
-            .map(|poly| poly.offset.clone() - vec3::dot(&poly.normal, eye))
+            .map(|poly| poly.normal.each_ref().map(Interval::enclosing))
+            .collect();
+        let mut nums: Vec<Option<Q>> = vec![None; scene.polygons.len()];
+        let signs: Vec<Sign> = scene
+            .polygons
+            .iter()
+            .enumerate()
+            .map(|(p, poly)| {
+                if arithmetic() == Arithmetic::Filtered {
+                    let iv = Interval::enclosing(&poly.offset) - vec3::dot(&normal_iv[p], &eye_iv);
+                    let proven = iv.is_finite().then(|| iv.sign()).flatten();
+                    record(Pred::Facing, proven.is_some());
+                    if let Some(sg) = proven {
+                        return sg;
+                    }
+                } else {
+                    record(Pred::Facing, false);
+                }
+                let num = exact_num(p);
+                let sg = num.exact_sign();
+                nums[p] = Some(num);
+                sg
+            })
             .collect();
         let eye_pt = crate::kernel::Point3::new(eye.clone());
         let touched: Vec<bool> = scene
@@ -60,7 +90,7 @@ impl<'s> View<'s> {
             .map(|s| {
                 s.kind.is_closed_volume()
                     && s.polygons.clone().any(|p| {
-                        nums[p].is_zero() && {
+                        signs[p] == Sign::Zero && {
                             let pts: Vec<_> = scene.polygon_points(p).collect();
                             point_in_polygon_3d(eye_pt.coords(), &pts, &scene.polygons[p].normal)
                                 != Containment::Outside
@@ -69,19 +99,23 @@ impl<'s> View<'s> {
             })
             .collect();
         for (p, poly) in scene.polygons.iter().enumerate() {
-            match nums[p].exact_sign() {
+            match signs[p] {
                 Sign::Negative => front.push(p),
                 Sign::Positive if touched[poly.solid] => back.push(p),
                 _ => continue,
             }
-            depth_num.insert(p, nums[p].clone());
+            let num = nums[p].take().unwrap_or_else(|| exact_num(p));
+            depth_num.insert(p, num);
         }
         let mut depth_iv = vec![None; scene.polygons.len()];
         for (&p, num) in &depth_num {
-            let n = scene.polygons[p].normal.each_ref().map(Interval::enclosing);
             let corners: Vec<[Interval; 3]> =
                 scene.polygon_points(p).map(|v| v.enclose()).collect();
-            depth_iv[p] = Some((n, Interval::enclosing(num), enclosing_box(&corners)));
+            depth_iv[p] = Some((
+                normal_iv[p],
+                Interval::enclosing(num),
+                enclosing_box(&corners),
+            ));
         }
         let mut front_and_back = front.clone();
         front_and_back.extend(back.iter().copied());
@@ -107,7 +141,7 @@ impl<'s> View<'s> {
             edge_front,
             depth_num,
             depth_iv,
-            eye_iv: eye.each_ref().map(Interval::enclosing),
+            eye_iv,
         }
     }
     /// The direction from the eye to scene vertex `v`.
