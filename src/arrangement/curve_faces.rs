@@ -163,8 +163,6 @@ pub struct CurveFaces {
 struct CurveGeo {
     /// `X'W − XW'`, `Y'W − YW'`: the tangent (times `W²`).
     tan: [Poly<Q>; 2],
-    /// Enclosures in doubles of `tan`'s coefficients, for [`horner`].
-    tan_iv: [Vec<Interval>; 2],
     /// `W·∇I` at `P(t)`.
     grad: [Poly<Q>; 2],
     /// Turning sense from `lo` to `hi` (`Zero` for a segment).
@@ -212,16 +210,6 @@ fn neg(s: Sign) -> Sign {
     s.times(Sign::Negative)
 }
 
-/// An enclosure of `p(x)` for every `x` in `x` (Horner in interval arithmetic), given the
-/// enclosures `c` of `p`'s coefficients.
-fn horner(c: &[Interval], x: Interval) -> Interval {
-    let mut acc = Interval::ZERO;
-    for k in c.iter().rev() {
-        acc = acc * x + *k;
-    }
-    acc
-}
-
 /// An enclosure in doubles of the algebraic number `a` (its isolating interval, rounded out).
 fn enclosure(a: &Algebraic<Q>) -> Interval {
     let (lo, hi) = a.bounds();
@@ -241,7 +229,7 @@ fn proven(x: Interval) -> Option<Sign> {
 /// the signs of the components and of cross products with other directions at the vertex
 /// are proven in doubles whenever they are not zero.
 fn tangent_enclosure(g: &CurveGeo, a: &Algebraic<Q>) -> [Interval; 2] {
-    let at = |x: Interval| [0, 1].map(|k| horner(&g.tan_iv[k], x));
+    let at = |x: Interval| [0, 1].map(|k| g.tan[k].enclose_on(x));
     let narrow = |iv: &[Interval; 2]| {
         iv.iter()
             .all(|e| e.is_finite() && e.hi() - e.lo() <= (e.lo().abs().max(e.hi().abs())) * TIGHT)
@@ -287,7 +275,6 @@ impl CurveGeo {
             .add(&w.scale(&u));
         let gy = y.scale(&(two * s)).add(&x.scale(&tt)).add(&w.scale(&v));
         let tan = [t(x), t(y)];
-        let tan_iv = [0, 1].map(|k| tan[k].coeffs().iter().map(Interval::enclosing).collect());
         let orient = c.orientation();
         let level = if orient == Sign::Zero || tan[1].is_zero() {
             Vec::new()
@@ -296,7 +283,6 @@ impl CurveGeo {
         };
         CurveGeo {
             tan,
-            tan_iv,
             grad: [gx, gy],
             orient,
             bbox: c.bbox(),
@@ -360,7 +346,7 @@ impl CurveFaces {
         let mut cf = CurveFaces {
             arr,
             geo,
-            dirs: Vec::with_capacity(2 * ne),
+            dirs: Vec::new(), // made by `rotations`
             next: vec![usize::MAX; 2 * ne],
             cycle_of: vec![usize::MAX; 2 * ne],
             cycles: Vec::new(),

@@ -443,7 +443,6 @@ impl CurveArrangement {
     }
 }
 
-/// What curves `ci` and `cj` have in common (`None`: nothing).
 /// The events of one curve in groups of equal parameters, increasing, each group's indices
 /// increasing (a stable sort by parameter, equal ones together). `before`: the curve's
 /// parameters in a previous arrangement; an event with the same representation as one found
@@ -519,6 +518,7 @@ fn repr_hash(a: &Algebraic<Q>) -> u64 {
     h.finish()
 }
 
+/// What curves `ci` and `cj` have in common (`None`: nothing).
 fn meet(ci: &ParamCurve, cj: &ParamCurve) -> Option<Meet> {
     let f = ci.implicit_of(cj);
     if f.is_zero() {

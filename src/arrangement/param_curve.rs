@@ -425,12 +425,6 @@ fn interval_box(h: &[Poly<Q>; 3], lo: &Algebraic<Q>, hi: &Algebraic<Q>) -> Optio
     let (a, _) = lo.bounds();
     let (_, b) = hi.bounds();
     let (a, b) = (a.enclose().0, b.enclose().1);
-    let horner = |p: &Poly<Q>, t: Interval| {
-        p.coeffs().iter().rev().fold(Interval::ZERO, |acc, c| {
-            let (l, h) = c.enclose();
-            acc * t + Interval::new(l, h)
-        })
-    };
     let mut out = [
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -446,14 +440,14 @@ fn interval_box(h: &[Poly<Q>; 3], lo: &Algebraic<Q>, hi: &Algebraic<Q>) -> Optio
             return None; // NaN or out of order
         }
         let t = Interval::new(s0, s1);
-        let w = horner(&h[2], t);
+        let w = h[2].enclose_on(t);
         if w.lo().partial_cmp(&0.0) != Some(Ordering::Greater)
             && w.hi().partial_cmp(&0.0) != Some(Ordering::Less)
         {
             return None; // W may vanish (or NaN)
         }
         for i in 0..2 {
-            let x = horner(&h[i], t);
+            let x = h[i].enclose_on(t);
             let q = [
                 x.lo() / w.lo(),
                 x.lo() / w.hi(),

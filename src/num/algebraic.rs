@@ -259,18 +259,8 @@ impl<R: RationalBackend> Algebraic<R> {
 
     /// Halves the isolating interval (a root hit exactly becomes `Rational`).
     pub fn refine(&mut self) {
-        let Algebraic::Root { poly, lo, hi } = self else {
-            return;
-        };
-        let m = (lo.clone() + hi.clone()) / R::from_i64_exact(2);
-        let sm = poly.sign_at(&m);
-        if sm == Sign::Zero {
-            *self = Algebraic::Rational(m);
-        } else if sm == poly.sign_at(lo) {
-            *lo = m;
-        } else {
-            *hi = m;
-        }
+        let at_lo = self.sign_at_lo();
+        self.halve(at_lo);
     }
 
     /// Whether `self` and `o` have the same representation (the same rational, or the same
@@ -321,7 +311,7 @@ impl<R: RationalBackend> Algebraic<R> {
         }
     }
 
-    /// [`Algebraic::refine`] given [`Algebraic::sign_at_lo`].
+    /// One halving of the isolating interval, given [`Algebraic::sign_at_lo`].
     fn halve(&mut self, at_lo: Sign) {
         let Algebraic::Root { poly, lo, hi } = self else {
             return;

@@ -82,11 +82,7 @@ impl<R: RationalBackend> Poly<R> {
     /// assert_eq!(p.sign_at(&q(-1, 1)), Sign::Negative);
     /// ```
     pub fn sign_at(&self, x: &R) -> Sign {
-        let xi = Interval::enclosing(x);
-        let mut acc = Interval::point(0.0);
-        for c in self.c.iter().rev() {
-            acc = acc * xi + Interval::enclosing(c);
-        }
+        let acc = self.enclose_on(Interval::enclosing(x));
         if acc.is_finite() && acc.lo() > 0.0 {
             record(Pred::PolySign, true);
             return Sign::Positive;
@@ -97,6 +93,24 @@ impl<R: RationalBackend> Poly<R> {
         }
         record(Pred::PolySign, false);
         self.eval(x).exact_sign()
+    }
+
+    /// An enclosure of the values on `x` (Horner in outward-rounded interval arithmetic, each
+    /// coefficient enclosed).
+    ///
+    /// ```
+    /// use penumbra::num::{Interval, Poly, RationalBackend, Q};
+    /// // x² − 2 on [1, 2]: the enclosure holds −1 and 2, the values at the ends
+    /// let p = Poly::new(vec![Q::from_i64_exact(-2), Q::from_i64_exact(0), Q::from_i64_exact(1)]);
+    /// let v = p.enclose_on(Interval::new(1.0, 2.0));
+    /// assert!(v.lo() <= -1.0 && v.hi() >= 2.0);
+    /// ```
+    pub fn enclose_on(&self, x: Interval) -> Interval {
+        let mut acc = Interval::ZERO;
+        for c in self.c.iter().rev() {
+            acc = acc * x + Interval::enclosing(c);
+        }
+        acc
     }
 
     /// `self + o`.

@@ -92,7 +92,7 @@ fn rational_point(p: &[Surd<Q>; 3]) -> Option<[Q; 3]> {
 }
 
 /// The edge as a rational 2D segment, or `None` (a conic arc, or an irrational endpoint).
-pub(super) fn rational_segment(
+fn rational_segment(
     linear: &[LinearShadows],
     e: &LinearEdgeRef,
     k: usize,
@@ -191,9 +191,24 @@ pub fn edge_piece(
     e: &LinearEdgeRef,
     k: usize,
 ) -> Result<Piece, CurveError> {
+    edge_piece_or(scene, linear, e, k, None)
+}
+
+/// [`edge_piece`], the curve taken as `known` when it is given (the same edge's curve, derived
+/// before) instead of derived again.
+pub(super) fn edge_piece_or(
+    scene: &Scene,
+    linear: &[LinearShadows],
+    e: &LinearEdgeRef,
+    k: usize,
+    known: Option<&ParamCurve>,
+) -> Result<Piece, CurveError> {
     match rational_segment(linear, e, k) {
         Some(s) => Ok(Piece::Segment(s)),
-        None => edge_curve(scene, linear, e, k).map(Piece::Curve),
+        None => match known {
+            Some(c) => Ok(Piece::Curve(c.clone())),
+            None => edge_curve(scene, linear, e, k).map(Piece::Curve),
+        },
     }
 }
 

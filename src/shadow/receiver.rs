@@ -11,7 +11,7 @@
 //! sample point on demand ([`ReceiverArrangement::face_lights`]).
 
 use super::linear::LinearShadows;
-use super::linear_receiver::{edge_piece, rational_segment, LinearEdgeRef};
+use super::linear_receiver::{edge_piece_or, LinearEdgeRef};
 use super::point::{lit_left, ShadowEdge};
 use super::{
     visible_parts, visible_region, AreaEdge, AreaView, LightResult, ShadowError, VisiblePart,
@@ -229,7 +229,7 @@ impl ReceiverArrangement {
     }
 
     /// The pieces the arrangement is built from, in its order (boundary, point lights' edges,
-    /// linear lights' edges: [`edge_piece`]); the first linear edge that is not a curve of
+    /// linear lights' edges: [`edge_piece`](super::edge_piece)); the first linear edge that is not a curve of
     /// the plane, with why.
     pub fn pieces(
         &self,
@@ -251,13 +251,13 @@ impl ReceiverArrangement {
         previous: Option<&ReceiverArrangement>,
     ) -> Result<Vec<Piece>, (usize, CurveError)> {
         let mut known: BTreeMap<LinearEdgeRef, &crate::arrangement::ParamCurve> = BTreeMap::new();
-        if let Some(UnifiedArrangement::Curves { faces, inputs }) = previous.map(|p| &p.arrangement)
-        {
-            let p = previous.expect("matched");
-            let base = p.n_boundary + p.shadow.len();
-            for (k, &piece) in inputs.iter().enumerate() {
-                if let Some(e) = piece.checked_sub(base).and_then(|j| p.linear.get(j)) {
-                    known.insert(*e, &faces.arrangement().curves()[k]);
+        if let Some(p) = previous {
+            if let UnifiedArrangement::Curves { faces, inputs } = &p.arrangement {
+                let base = p.n_boundary + p.shadow.len();
+                for (k, &piece) in inputs.iter().enumerate() {
+                    if let Some(e) = piece.checked_sub(base).and_then(|j| p.linear.get(j)) {
+                        known.insert(*e, &faces.arrangement().curves()[k]);
+                    }
                 }
             }
         }
@@ -267,13 +267,8 @@ impl ReceiverArrangement {
                 .map(Piece::Segment)
                 .collect();
         for (j, e) in self.linear.iter().enumerate() {
-            let piece = match known.get(e) {
-                Some(c) if rational_segment(linear, e, self.axis).is_none() => {
-                    Piece::Curve((*c).clone())
-                }
-                _ => edge_piece(scene, linear, e, self.axis).map_err(|err| (j, err))?,
-            };
-            out.push(piece);
+            let known = known.get(e).copied();
+            out.push(edge_piece_or(scene, linear, e, self.axis, known).map_err(|err| (j, err))?);
         }
         out.extend(self.area.iter().map(|a| a.edge.piece.clone()));
         Ok(out)
