@@ -4,12 +4,13 @@
 use std::io::Write;
 use std::process::Command;
 
+/// `penumbra stab FILE` on `input` written to a directory of its own: one per call, as the
+/// tests of this binary run in parallel in one process and two of them may write the same
+/// input (a directory named after the input alone was removed under a concurrent run).
 fn run(input: &[u8]) -> (i32, String, String) {
-    let dir = std::env::temp_dir().join(format!(
-        "penumbra-cli-{}-{}",
-        std::process::id(),
-        rand_suffix(input)
-    ));
+    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("penumbra-cli-{}-{call}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let f = dir.join("in.json");
     std::fs::File::create(&f).unwrap().write_all(input).unwrap();
@@ -24,12 +25,6 @@ fn run(input: &[u8]) -> (i32, String, String) {
         String::from_utf8_lossy(&out.stdout).into(),
         String::from_utf8_lossy(&out.stderr).into(),
     )
-}
-
-fn rand_suffix(b: &[u8]) -> u64 {
-    b.iter().fold(1469598103934665603u64, |h, &x| {
-        (h ^ x as u64).wrapping_mul(1099511628211)
-    })
 }
 
 #[test]
