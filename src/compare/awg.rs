@@ -104,10 +104,7 @@ pub fn ear_clip(pts: &[Point2<Q>]) -> Vec<[usize; 3]> {
 /// The receiver polygon in its 2D coordinates, counter-clockwise, and the dropped axis.
 pub fn receiver_2d(scene: &Scene, r: PolygonId) -> (usize, Vec<Point2<Q>>) {
     let k = dominant_axis(&scene.polygons[r].normal);
-    let mut pts: Vec<Point2<Q>> = scene
-        .polygon_points(r)
-        .map(|p| drop_axis(p.coords(), k))
-        .collect();
+    let mut pts: Vec<Point2<Q>> = scene.polygon_points(r).map(|p| p.drop_axis(k)).collect();
     if area2(&pts).exact_sign() == Sign::Negative {
         pts.reverse();
     }

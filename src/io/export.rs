@@ -51,7 +51,7 @@ pub type Rings = (Vec<Point2<Q>>, Vec<Vec<Point2<Q>>>);
 pub fn face_rings(scene: &Scene, ra: &ReceiverArrangement, k: usize) -> Option<Rings> {
     let pts: Vec<Point2<Q>> = scene
         .polygon_points(ra.polygon)
-        .map(|p| crate::kernel::drop_axis(p.coords(), ra.axis))
+        .map(|p| p.drop_axis(ra.axis))
         .collect();
     let extent = (0..2)
         .map(|i| {

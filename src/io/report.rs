@@ -14,7 +14,7 @@ use super::schema::{
     VertexRef, SCHEMA_VERSION,
 };
 use crate::arrangement::UnifiedArrangement;
-use crate::kernel::{drop_axis, Point2};
+use crate::kernel::Point2;
 use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
 use crate::shadow::{
@@ -175,7 +175,7 @@ fn unit_normal(n: &[Q; 3]) -> F64Point {
 fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) -> Vec<FaceEntry> {
     let pts: Vec<Point2<Q>> = scene
         .polygon_points(ra.polygon)
-        .map(|p| drop_axis(p.coords(), ra.axis))
+        .map(|p| p.drop_axis(ra.axis))
         .collect();
     let extent = [0, 1]
         .into_iter()

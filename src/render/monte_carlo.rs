@@ -12,7 +12,7 @@
 
 use super::camera::Camera;
 use super::raster::{hits, on_pool, RenderError};
-use crate::kernel::{dominant_axis, drop_axis, newell_normal, triangulate, Point2};
+use crate::kernel::{dominant_axis, newell_normal, triangulate, Point2};
 use crate::num::{RationalBackend, Q};
 use crate::scene::{Light, PolygonId, Scene};
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -323,7 +323,7 @@ fn triangles_of(pts: &[crate::kernel::Point3<Q>]) -> (Vec<[V3; 3]>, Vec<f64>, f6
     let refs: Vec<_> = pts.iter().collect();
     let n = newell_normal(&refs);
     let axis = dominant_axis(&n);
-    let ring: Vec<Point2<Q>> = pts.iter().map(|p| drop_axis(p.coords(), axis)).collect();
+    let ring: Vec<Point2<Q>> = pts.iter().map(|p| p.drop_axis(axis)).collect();
     let tris = triangulate(&ring, &[]).unwrap_or_default();
     let mut triangles = Vec::with_capacity(tris.len());
     let mut cumulative = Vec::with_capacity(tris.len());

@@ -458,7 +458,7 @@ pub fn area_mesh_with(
         k,
         ring: scene
             .polygon_points(receiver)
-            .map(|p| drop_axis(p.coords(), k))
+            .map(|p| p.drop_axis(k))
             .collect(),
     };
     let refs: Vec<&Point3<Q>> = light.iter().collect();
@@ -685,7 +685,7 @@ pub fn area_mesh_with(
         n: nl.clone(),
         c: cl.clone(),
         k: ka,
-        ring: light.iter().map(|p| drop_axis(p.coords(), ka)).collect(),
+        ring: light.iter().map(|p| p.drop_axis(ka)).collect(),
     };
     let mut lines: Vec<GenLine> = fixed_segs
         .iter()

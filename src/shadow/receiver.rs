@@ -17,7 +17,7 @@ use super::{
     visible_parts, visible_region, AreaEdge, AreaView, LightResult, ShadowError, VisiblePart,
 };
 use crate::arrangement::{Arrangement, CurveError, FaceError, Piece, UnifiedArrangement};
-use crate::kernel::{dominant_axis, drop_axis, Point2};
+use crate::kernel::{dominant_axis, Point2};
 use crate::num::{Sign, Q};
 use crate::scene::{Light, PolygonId, Scene};
 use crate::visibility::VertexKind;
@@ -309,10 +309,7 @@ fn point_segments(
 
 /// The boundary edges of polygon `r` in the plane with coordinate `k` dropped.
 pub(super) fn boundary(scene: &Scene, r: PolygonId, k: usize) -> Vec<[Point2<Q>; 2]> {
-    let pts: Vec<Point2<Q>> = scene
-        .polygon_points(r)
-        .map(|p| drop_axis(p.coords(), k))
-        .collect();
+    let pts: Vec<Point2<Q>> = scene.polygon_points(r).map(|p| p.drop_axis(k)).collect();
     let n = pts.len();
     (0..n)
         .map(|i| [pts[i].clone(), pts[(i + 1) % n].clone()])
@@ -321,10 +318,7 @@ pub(super) fn boundary(scene: &Scene, r: PolygonId, k: usize) -> Vec<[Point2<Q>;
 
 /// A point light's shadow edge in the plane with coordinate `k` dropped.
 pub(super) fn point_segment(e: &ShadowEdge, k: usize) -> [Point2<Q>; 2] {
-    [
-        drop_axis(e.endpoints[0].coords(), k),
-        drop_axis(e.endpoints[1].coords(), k),
-    ]
+    [e.endpoints[0].drop_axis(k), e.endpoints[1].drop_axis(k)]
 }
 
 pub(super) fn lift(scene: &Scene, r: PolygonId, k: usize, p: &Point2<Q>) -> [Q; 3] {
