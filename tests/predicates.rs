@@ -472,3 +472,76 @@ fn facing_decided_in_intervals_is_the_exact_classification() {
     assert!(decided > 0, "the filter decided nothing");
     assert!(fell_back > 0, "no plane needed the exact side");
 }
+
+/// `cmp_points` (counted as `compare`) is the exact lexicographic order on generic rational
+/// points, on lattice points (exact doubles, equal coordinates), on pairs closer than doubles
+/// tell (`2^-70` apart) and on equal values in different forms; the independent oracle is the
+/// order of the exact coordinates' pairs. The exact mode decides the same without the filter.
+#[test]
+fn compare_points_is_the_exact_lexicographic_order() {
+    use penumbra::arrangement::cmp_points;
+    use penumbra::kernel::Point2;
+    use penumbra::num::filter::Arithmetic;
+    use penumbra::num::Q;
+    let q = |n: i64, d: i64| Q::from_i64_exact(n) / Q::from_i64_exact(d);
+    let hair = q(1, 1 << 35) * q(1, 1 << 35);
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = |m: i64| {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((state >> 33) as i64 % m) - m / 2
+    };
+    let mut pts: Vec<[Q; 2]> = Vec::new();
+    for _ in 0..40 {
+        pts.push([q(next(9), 1), q(next(9), 1)]); // lattice
+        pts.push([
+            q(next(1000), 1 + next(97).abs()),
+            q(next(1000), 1 + next(89).abs()),
+        ]);
+    }
+    for k in 0..10 {
+        let (x, y) = (q(k, 3), q(2 * k + 1, 7));
+        pts.push([x.clone() + hair.clone(), y.clone()]);
+        pts.push([x.clone(), y.clone() - hair.clone()]);
+        pts.push([x.clone(), y.clone()]);
+        pts.push([q(2 * k, 6), q(4 * k + 2, 14)]); // the same point
+    }
+    let points: Vec<Point2<Q>> = pts.iter().map(|c| Point2::new(c.clone())).collect();
+    filter::take();
+    let mut want = Vec::new();
+    let mut got = Vec::new();
+    for (i, a) in points.iter().enumerate() {
+        for (j, b) in points.iter().enumerate() {
+            want.push(pts[i].cmp(&pts[j]));
+            got.push(cmp_points(a, b));
+        }
+    }
+    let st = filter::take();
+    assert_eq!(got, want);
+    let n = (points.len() * points.len()) as u64;
+    assert_eq!(
+        st.filtered(filter::Pred::Compare) + st.exact(filter::Pred::Compare),
+        n
+    );
+    assert!(
+        st.filtered(filter::Pred::Compare) > n / 2,
+        "the doubles decided little"
+    );
+    assert!(
+        st.exact(filter::Pred::Compare) > 0,
+        "the hair-close pairs need exact"
+    );
+    let exact: Vec<_> = filter::with_arithmetic(Arithmetic::Exact, || {
+        let mut v = Vec::new();
+        for a in &points {
+            for b in &points {
+                v.push(cmp_points(a, b));
+            }
+        }
+        v
+    });
+    let st = filter::take();
+    assert_eq!(exact, want);
+    assert_eq!(st.filtered(filter::Pred::Compare), 0);
+}

@@ -79,22 +79,67 @@ pub struct Arrangement {
     point_inputs: usize,
 }
 
-/// Lexicographic exact comparison of points; the f64 shadows decide when they differ (both
-/// backends round monotonically, so different shadows order the exact values the same way).
+/// Lexicographic exact comparison of points (counted as
+/// [`Pred::Compare`](crate::num::filter::Pred::Compare)): a coordinate whose doubles differ
+/// decides (both backends round monotonically, so different doubles order the exact values
+/// the same way), equal doubles that are the points' exact values ([`Point2::is_f64_exact`])
+/// are equal coordinates, and only the rest is compared exactly (in the f64 mode the doubles'
+/// decisions count as unchecked, equal doubles are still compared exactly). In the exact mode
+/// ([`Arithmetic::Exact`](crate::num::filter::Arithmetic::Exact)) every coordinate is
+/// compared exactly.
+///
+/// ```
+/// use penumbra::arrangement::cmp_points;
+/// use penumbra::kernel::Point2;
+/// use penumbra::num::{RationalBackend, Q};
+/// use std::cmp::Ordering;
+/// let q = |n, d| Q::from_ratio(n, d);
+/// // 1/3 and 1/3 + 2^-80 round to the same double: decided exactly
+/// let a = Point2::new([q(1, 3), q(0, 1)]);
+/// let b = Point2::new([q(1, 3) + q(1, 1 << 40) * q(1, 1 << 40), q(-5, 1)]);
+/// assert_eq!(cmp_points(&a, &b), Ordering::Less);
+/// assert_eq!(cmp_points(&b, &a), Ordering::Greater);
+/// assert_eq!(cmp_points(&a, &a.clone()), Ordering::Equal);
+/// ```
 pub fn cmp_points(a: &Point2<Q>, b: &Point2<Q>) -> Ordering {
+    use crate::num::filter::{arithmetic, record, record_unchecked, Arithmetic, Pred};
+    let mode = arithmetic();
+    let exact_only = mode == Arithmetic::Exact;
+    // in the f64 mode a decision of the doubles is a plain f64 one
+    let by_doubles = |filtered: bool| {
+        if mode == Arithmetic::F64 && filtered {
+            record_unchecked(Pred::Compare)
+        } else {
+            record(Pred::Compare, filtered)
+        }
+    };
     let (fa, fb) = (a.approx(), b.approx());
+    let both_exact = a.is_f64_exact() && b.is_f64_exact();
+    let mut filtered = true;
     for i in 0..2 {
-        if fa[i] < fb[i] {
-            return Ordering::Less;
+        if !exact_only {
+            if fa[i] < fb[i] {
+                by_doubles(filtered);
+                return Ordering::Less;
+            }
+            if fa[i] > fb[i] {
+                by_doubles(filtered);
+                return Ordering::Greater;
+            }
+            if both_exact {
+                continue;
+            }
         }
-        if fa[i] > fb[i] {
-            return Ordering::Greater;
-        }
+        filtered = false;
         match a.coords()[i].cmp(&b.coords()[i]) {
             Ordering::Equal => {}
-            o => return o,
+            o => {
+                record(Pred::Compare, false);
+                return o;
+            }
         }
     }
+    by_doubles(filtered);
     Ordering::Equal
 }
 

@@ -80,6 +80,10 @@ impl<R: RationalBackend> Point2<R> {
     pub fn approx(&self) -> [f64; 2] {
         self.approx
     }
+    /// Whether [`Point2::approx`] is exactly this point (both coordinates are finite doubles).
+    pub fn is_f64_exact(&self) -> bool {
+        self.f64_exact
+    }
     /// Enclosing intervals of the coordinates (computed once, at construction).
     pub fn enclose(&self) -> [Interval; 2] {
         self.enc

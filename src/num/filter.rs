@@ -56,6 +56,10 @@ named_enum!(
         /// Which side of a polygon's plane a viewpoint lies on (front- or back-facing, or in
         /// the plane: [`crate::visibility::View::new`]).
         Facing => "facing",
+        /// The lexicographic order of two exact points: the arrangements' vertices
+        /// ([`crate::arrangement::cmp_points`]) and the visibility maps' cube points, by
+        /// their doubles or enclosures first.
+        Compare => "compare",
     }
 );
 
@@ -71,7 +75,7 @@ named_enum!(
     }
 );
 
-const NP: usize = 12;
+const NP: usize = 13;
 const NC: usize = 3;
 
 thread_local! {

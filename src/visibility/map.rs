@@ -459,26 +459,54 @@ fn chain(
     Ok((vertices, edges))
 }
 
-/// The lexicographic order of two cube points, each with its enclosure: a coordinate whose
-/// enclosures are disjoint decides without exact arithmetic.
+/// The lexicographic order of two cube points, each with its enclosure (counted as
+/// [`Pred::Compare`](crate::num::filter::Pred::Compare)): a coordinate whose enclosures are
+/// disjoint decides, two equal point enclosures are equal coordinates, and only the rest is
+/// compared exactly (every coordinate in the exact mode; in the f64 mode the enclosures'
+/// decisions count as unchecked).
 fn cmp_cube_points(
     a: (&[Q; 3], &[Interval; 3]),
     b: (&[Q; 3], &[Interval; 3]),
 ) -> std::cmp::Ordering {
+    use crate::num::filter::{arithmetic, record, record_unchecked, Arithmetic, Pred};
     use std::cmp::Ordering;
+    let mode = arithmetic();
+    let exact_only = mode == Arithmetic::Exact;
+    // in the f64 mode a decision of the doubles is a plain f64 one
+    let by_doubles = |filtered: bool| {
+        if mode == Arithmetic::F64 && filtered {
+            record_unchecked(Pred::Compare)
+        } else {
+            record(Pred::Compare, filtered)
+        }
+    };
+    let mut filtered = true;
     for k in 0..3 {
         let (x, y) = (a.1[k], b.1[k]);
-        if x.hi() < y.lo() {
-            return Ordering::Less;
+        if !exact_only {
+            if x.hi() < y.lo() {
+                by_doubles(filtered);
+                return Ordering::Less;
+            }
+            if x.lo() > y.hi() {
+                by_doubles(filtered);
+                return Ordering::Greater;
+            }
+            if x.lo() == x.hi() && y.lo() == y.hi() {
+                // both enclosures are the one double they overlap in: the values are equal
+                continue;
+            }
         }
-        if x.lo() > y.hi() {
-            return Ordering::Greater;
-        }
+        filtered = false;
         match a.0[k].cmp(&b.0[k]) {
             Ordering::Equal => {}
-            o => return o,
+            o => {
+                record(Pred::Compare, false);
+                return o;
+            }
         }
     }
+    by_doubles(filtered);
     Ordering::Equal
 }
 
