@@ -29,6 +29,7 @@ mod curve_arrangement;
 mod curve_faces;
 mod distant;
 mod export;
+mod face_lights;
 mod fuzz_regressions;
 mod generators;
 mod generic;

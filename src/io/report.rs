@@ -18,7 +18,8 @@ use crate::kernel::Point2;
 use crate::num::{to_ratio_string, RationalBackend, Surd, Q};
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
 use crate::shadow::{
-    degree_histogram, Delimiter, FaceLight, ReceiverArrangement, ShadowEdge, Shadows,
+    degree_histogram, Delimiter, FaceLight, FaceLights, FaceSample, ReceiverArrangement,
+    ShadowEdge, Shadows,
 };
 use crate::visibility::VertexKind;
 use std::collections::BTreeMap;
@@ -172,7 +173,12 @@ fn unit_normal(n: &[Q; 3]) -> F64Point {
 /// plane ([`UnifiedArrangement::face_rings`]: a proven bound, both ways), times 2 for the lift
 /// into space (the dropped axis is the normal's dominant one, so the lift stretches lengths
 /// by at most `√3`); each point records that bound plus its rounding in `boundary_tolerance`.
-fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) -> Vec<FaceEntry> {
+fn receiver_faces(
+    scene: &Scene,
+    ra: &ReceiverArrangement,
+    views: &[FaceSample],
+    tol: &mut Tolerance,
+) -> Vec<FaceEntry> {
     let pts: Vec<Point2<Q>> = scene
         .polygon_points(ra.polygon)
         .map(|p| p.drop_axis(ra.axis))
@@ -205,13 +211,12 @@ fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) 
                 }
                 None => (None, None),
             };
-            let x = ra.sample_point(scene, k);
-            let lights = ra.face_lights_at(scene, k, Some(&x));
-            let lights_seen = FaceLight::seen(&lights);
+            let FaceSample { x, lights } = &views[k];
+            let lights_seen = FaceLight::seen(lights);
             let lights = lights
                 .iter()
                 .map(|l| {
-                    let e = l.irradiance_here(scene, ra.polygon, &x);
+                    let e = l.irradiance_here(scene, ra.polygon, x);
                     let irradiance = IrradianceEntry {
                         f64: e.value,
                         error: e.error,
@@ -246,7 +251,7 @@ fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) 
             FaceEntry {
                 outer,
                 holes,
-                sample_point: exact_point(&x),
+                sample_point: exact_point(x),
                 lights_seen,
                 lights,
             }
@@ -257,6 +262,12 @@ fn receiver_faces(scene: &Scene, ra: &ReceiverArrangement, tol: &mut Tolerance) 
 /// The report of a run (point and linear lights). `timings` adds wall-clock times (which makes the report
 /// differ between runs).
 pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Report {
+    report_with(scene, s, &FaceLights::compute(scene, s), timings)
+}
+
+/// [`report`] with what the faces see computed already ([`FaceLights::compute`] of `s`):
+/// a run that also draws the receivers computes it once for both.
+pub fn report_with(scene: &Scene, s: &Shadows, views: &FaceLights, timings: bool) -> Report {
     let mut tol = Tolerance::default();
     let mut linear_edges = report_linear::edges_by_receiver(scene, &s.linear, &mut tol);
     let mut receivers = Vec::with_capacity(s.receivers.len());
@@ -265,7 +276,7 @@ pub fn report(scene: &Scene, s: &Shadows, timings: bool) -> Report {
     for ra in &s.receivers {
         let r = ra.polygon;
         let poly = &scene.polygons[r];
-        let faces = receiver_faces(scene, ra, &mut tol);
+        let faces = receiver_faces(scene, ra, views.receiver(r), &mut tol);
         for (d, c) in &degree_histogram(&ra.arrangement) {
             *max_degree_hist.entry(*d).or_insert(0) += c;
         }

@@ -3,13 +3,13 @@
 //! nothing.
 
 use super::mode::{Mode, ModeError};
-use super::report::report;
+use super::report::report_with;
 use super::schema::{FaceEntry, FaceLightEntry, Report};
 use crate::kernel::dominant_axis;
 use crate::num::{RationalBackend, Q};
-use crate::render::{encode_png, overview_svg, receiver_image, receiver_svg};
+use crate::render::{encode_png, overview_svg, receiver_image, receiver_svg_with};
 use crate::scene::{Scene, SceneError};
-use crate::shadow::{scene_shadows, Options, Progress, ShadowError};
+use crate::shadow::{scene_shadows, FaceLights, Options, Progress, ShadowError};
 use std::fmt;
 use std::path::Path;
 
@@ -90,7 +90,9 @@ pub fn run_scene(
     timings: bool,
 ) -> Result<Summary, RunError> {
     let s = scene_shadows(scene, opts).map_err(RunError::Shadow)?;
-    let rep = report(scene, &s, timings);
+    // what the faces see, once for the report and the drawings, on the run's threads
+    let views = FaceLights::compute_on(scene, &s, opts).map_err(RunError::Shadow)?;
+    let rep = report_with(scene, &s, &views, timings);
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     files.push(("report.json".into(), rep.to_json().into_bytes()));
     for l in &s.lights {
@@ -113,7 +115,7 @@ pub fn run_scene(
         let p = &scene.polygons[ra.polygon];
         files.push((
             format!("receiver-{}-{}.svg", p.solid, p.face),
-            receiver_svg(scene, &s, ra).into_bytes(),
+            receiver_svg_with(scene, &s, ra, views.receiver(ra.polygon)).into_bytes(),
         ));
         svgs += 1;
         let n = &p.normal;

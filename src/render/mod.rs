@@ -17,5 +17,5 @@ pub use chart::{bar_chart, Panel};
 pub use monte_carlo::{render_monte_carlo, McImage, McPixel, SEED};
 pub use raster::{add_irradiance, first_hit, render_exact, ExactImage, Hit, PixelHit, RenderError};
 pub use receiver_png::{receiver_image, ReceiverImage};
-pub use svg::{overview_svg, receiver_svg};
+pub use svg::{overview_svg, receiver_svg, receiver_svg_with};
 pub use tone::{auto_exposure, encode_png, grey, to_rgb, BACKGROUND, GAMMA};

@@ -5,7 +5,7 @@ use crate::kernel::{drop_axis, Point2};
 use crate::num::{cmp_surds, Surd};
 use crate::num::{RationalBackend, Q};
 use crate::scene::Scene;
-use crate::shadow::{FaceLight, ReceiverArrangement, Shadows, TraceCurve};
+use crate::shadow::{FaceLight, FaceSample, ReceiverArrangement, Shadows, TraceCurve};
 use crate::visibility::VisibilityMap;
 use std::cmp::Ordering;
 use std::fmt::Write;
@@ -67,6 +67,20 @@ fn approx(p: &Point2<Q>) -> [f64; 2] {
 /// light the visible fraction of its length), the point lights' shadow edges red, the linear
 /// lights' edges by kind, the boundary black; a legend names the lights and the edge kinds.
 pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> String {
+    let views: Vec<FaceSample> = (0..ra.faces.len())
+        .map(|k| FaceSample::of(scene, ra, k))
+        .collect();
+    receiver_svg_with(scene, s, ra, &views)
+}
+
+/// [`receiver_svg`] with what each of `ra`'s faces sees given (`views[k]` for `ra.faces[k]`:
+/// [`crate::shadow::FaceLights::receiver`], computed once for the report and the drawings).
+pub fn receiver_svg_with(
+    scene: &Scene,
+    s: &Shadows,
+    ra: &ReceiverArrangement,
+    views: &[FaceSample],
+) -> String {
     let arr = &ra.arrangement;
     let k = ra.axis;
     let flat = |x: &[Q; 3]| approx(&drop_axis(x, k));
@@ -116,7 +130,7 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
         };
         let mut cycles = vec![ring(&rings.outer)];
         cycles.extend(rings.holes.iter().map(|h| ring(h)));
-        let lights = ra.face_lights(scene, k);
+        let lights = &views[k].lights;
         let share = |l: &FaceLight| match l {
             FaceLight::Point { seen, .. } => f64::from(u8::from(*seen)),
             FaceLight::Linear { parts, .. } => parts
@@ -131,7 +145,7 @@ pub fn receiver_svg(scene: &Scene, s: &Shadows, ra: &ReceiverArrangement) -> Str
         } else {
             lights.iter().map(share).sum::<f64>() / lights.len() as f64
         };
-        let seen = FaceLight::seen(&lights);
+        let seen = FaceLight::seen(lights);
         let c = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
         let _ = writeln!(
             out,

@@ -28,6 +28,7 @@ mod closing;
 mod contact;
 mod contour;
 mod distant;
+mod face_lights;
 mod face_plane;
 pub mod irradiance;
 mod limit;
@@ -51,6 +52,7 @@ pub use area_view::{visible_region, AreaDelimiter, AreaView, VisiblePolygon, Vis
 pub use backprojection::{visible_parts, LightDelimiter, VisiblePart};
 pub use contact::{ContactEdge, ContactEnd};
 pub use distant::visible_region as distant_visible_region;
+pub use face_lights::{FaceLights, FaceSample};
 pub use linear::{
     linear_light_shadows, on_conic, LinearShadows, LinearStats, PlanarEdge, TraceCurve, TraceEnd,
     TraceGenerator, TracedEdge,
