@@ -379,3 +379,82 @@ proptest! {
         prop_assert_eq!(penumbra::num::primitive_multiple(&scaled), expected);
     }
 }
+
+/// `Poly::primitive` (both backends: the num run takes the generic path, the rug run GMP's)
+/// is a positive multiple with coprime integer coefficients, checked against the definition
+/// with `num_bigint` on random rational polynomials, and Sturm sequences made of such terms
+/// count the same roots as the plain ones (the real roots of products of known linear and
+/// quadratic factors, counted on intervals with rational ends).
+#[test]
+fn primitive_polynomials_are_positive_coprime_integer_multiples() {
+    use num_bigint::BigInt;
+    use num_integer::Integer;
+    use penumbra::num::{Algebraic, Poly, RationalBackend, Q};
+    let q = |n: i64, d: i64| Q::from_ratio(n, d);
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = |m: i64| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state % (2 * m as u64 + 1)) as i64 - m
+    };
+    for _ in 0..200 {
+        let deg = 1 + next(3).unsigned_abs() as usize;
+        let c: Vec<Q> = (0..=deg)
+            .map(|_| q(next(1_000_000_007), 1 + next(10_000).abs()))
+            .collect();
+        let p = Poly::new(c);
+        if p.is_zero() {
+            continue;
+        }
+        let pp = p.primitive();
+        assert_eq!(pp.coeffs().len(), p.coeffs().len());
+        let mut g = BigInt::from(0);
+        for c in pp.coeffs() {
+            let (n, d) = c.to_bigints();
+            assert_eq!(d, BigInt::from(1), "an integer coefficient");
+            g = g.gcd(&n);
+        }
+        assert_eq!(g, BigInt::from(1), "coprime");
+        // one ratio, positive, for every nonzero coefficient
+        let ratios: Vec<Q> = p
+            .coeffs()
+            .iter()
+            .zip(pp.coeffs())
+            .filter(|(a, _)| !a.is_zero())
+            .map(|(a, b)| b.clone() / a.clone())
+            .collect();
+        assert!(ratios.iter().all(|r| r == &ratios[0]) && ratios[0] > Q::zero());
+    }
+    // (t − 1/3)(t + 5/7)(t² − 2)(3t − 11/2): roots −√2, −5/7, 1/3, √2, 11/6
+    let lin = |a: Q, b: Q| Poly::new(vec![a, b]);
+    let p = lin(q(-1, 3), q(1, 1))
+        .mul(&lin(q(5, 7), q(1, 1)))
+        .mul(&Poly::new(vec![q(-2, 1), q(0, 1), q(1, 1)]))
+        .mul(&lin(q(-11, 2), q(3, 1)))
+        .scale(&q(-7, 13));
+    let roots = Algebraic::real_roots(&p);
+    assert_eq!(roots.len(), 5);
+    for (k, want) in [(1, q(-5, 7)), (2, q(1, 3)), (4, q(11, 6))] {
+        assert_eq!(
+            roots[k].cmp(&Algebraic::Rational(want)),
+            Ordering::Equal,
+            "root {k}"
+        );
+    }
+    let two = Algebraic::real_roots(&Poly::new(vec![q(-2, 1), q(0, 1), q(1, 1)]));
+    assert_eq!(roots[0].cmp(&two[0]), Ordering::Equal, "−√2");
+    assert_eq!(roots[3].cmp(&two[1]), Ordering::Equal, "√2");
+    for (lo, hi, n) in [
+        (q(-2, 1), q(0, 1), 2),
+        (q(0, 1), q(3, 2), 2),
+        (q(3, 2), q(2, 1), 1),
+        (q(-1, 1), q(1, 1), 2),
+    ] {
+        assert_eq!(
+            Algebraic::real_roots_between(&p, &lo, &hi).len(),
+            n,
+            "({lo:?}, {hi:?})"
+        );
+    }
+}

@@ -520,7 +520,8 @@ fn repr_hash(a: &Algebraic<Q>) -> u64 {
 
 /// What curves `ci` and `cj` have in common (`None`: nothing).
 fn meet(ci: &ParamCurve, cj: &ParamCurve) -> Option<Meet> {
-    let f = ci.implicit_of(cj);
+    // (primitive: the same roots, integer coefficients for everything that follows)
+    let f = ci.implicit_of(cj).primitive();
     if f.is_zero() {
         return Some(Meet::Overlap);
     }
@@ -528,7 +529,7 @@ fn meet(ci: &ParamCurve, cj: &ParamCurve) -> Option<Meet> {
     if ri.is_empty() {
         return None;
     }
-    let rj = Algebraic::real_roots_in(&cj.implicit_of(ci), &cj.lo_a, &cj.hi_a);
+    let rj = Algebraic::real_roots_in(&cj.implicit_of(ci).primitive(), &cj.lo_a, &cj.hi_a);
     if rj.is_empty() {
         return None;
     }

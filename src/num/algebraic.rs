@@ -24,7 +24,8 @@ use std::cmp::Ordering;
 pub enum Algebraic<R> {
     /// A rational number.
     Rational(R),
-    /// The only root of `poly` (square-free, monic, degree ≥ 2 or not known to be rational)
+    /// The only root of `poly` (square-free and primitive — integer coefficients, coprime,
+    /// leading one positive —, degree ≥ 2 or not known to be rational)
     /// in the open interval `(lo, hi)`, where `poly(lo)` and `poly(hi)` are nonzero.
     Root {
         /// The square-free defining polynomial.

@@ -182,6 +182,21 @@ impl<R: RationalBackend> Poly<R> {
         (Poly::new(q), Poly::new(r))
     }
 
+    /// The positive multiple with coprime integer coefficients (the zero polynomial stays
+    /// zero): the same roots, the same signs, and the shortest coefficients of any such
+    /// multiple — what keeps Euclid's remainders and Sturm sequences from growing.
+    ///
+    /// ```
+    /// use penumbra::num::{Poly, RationalBackend, Q};
+    /// let q = |n, d| Q::from_ratio(n, d);
+    /// let p = Poly::new(vec![q(-3, 4), q(0, 1), q(3, 2)]); // (3/2) x² − 3/4
+    /// assert_eq!(p.primitive().coeffs(), &[q(-1, 1), q(0, 1), q(2, 1)]);
+    /// assert_eq!(p.scale(&q(-1, 1)).primitive().coeffs(), &[q(1, 1), q(0, 1), q(-2, 1)]);
+    /// ```
+    pub fn primitive(&self) -> Poly<R> {
+        Poly::new(R::primitive_multiple_of(&self.c))
+    }
+
     /// The monic multiple (the zero polynomial stays zero).
     pub fn monic(&self) -> Poly<R> {
         match self.c.last() {
@@ -199,18 +214,19 @@ impl<R: RationalBackend> Poly<R> {
         while !b.is_zero() {
             let r = a.div_rem(&b).1;
             a = b;
-            b = r.monic();
+            b = r.primitive();
         }
         a.monic()
     }
 
-    /// The square-free part `p / gcd(p, p')`, monic: the same real roots, each simple.
+    /// The square-free part `p / gcd(p, p')`, primitive ([`Poly::primitive`], a positive
+    /// multiple of the monic one): the same real roots, each simple.
     pub fn square_free(&self) -> Poly<R> {
         if self.degree().unwrap_or(0) == 0 {
-            return self.monic();
+            return self.primitive();
         }
         let g = self.gcd(&self.derivative());
-        self.div_rem(&g).0.monic()
+        self.div_rem(&g).0.primitive()
     }
 
     /// The polynomial of degree `< xs.len()` through the points `(xs[i], ys[i])` (Newton's
@@ -232,10 +248,12 @@ impl<R: RationalBackend> Poly<R> {
         p
     }
 
-    /// The Sturm sequence `p, p', -rem(p, p'), …` of a nonzero polynomial.
+    /// The Sturm sequence `p, p', -rem(p, p'), …` of a nonzero polynomial, every term after
+    /// `p` made primitive ([`Poly::primitive`]: a positive multiple, so the sign variations at
+    /// every point are those of the plain sequence, with short coefficients).
     pub fn sturm(&self) -> Vec<Poly<R>> {
         let mut seq = vec![self.clone()];
-        let d = self.derivative();
+        let d = self.derivative().primitive();
         if d.is_zero() {
             return seq;
         }
@@ -246,7 +264,7 @@ impl<R: RationalBackend> Poly<R> {
             if r.is_zero() {
                 return seq;
             }
-            seq.push(r.scale(&-R::one()));
+            seq.push(r.scale(&-R::one()).primitive());
         }
     }
 

@@ -43,18 +43,27 @@ pub trait RationalBackend:
     fn from_bigints(n: &BigInt, d: &BigInt) -> Self;
     /// Numerator and denominator (denominator > 0, lowest terms) as `num_bigint` values.
     fn to_bigints(&self) -> (BigInt, BigInt);
-    /// [`primitive_multiple`] (a backend may do it in its own integers).
+    /// [`primitive_multiple`].
     fn primitive_multiple3(v: &[Self; 3]) -> [Self; 3] {
+        Self::primitive_multiple_of(v)
+            .try_into()
+            .unwrap_or_else(|_| unreachable!("three coordinates"))
+    }
+    /// The positive multiple of `v` with coprime integer entries (`v` itself when all are
+    /// zero): [`primitive_multiple`] of any length (a backend may do it in its own integers).
+    fn primitive_multiple_of(v: &[Self]) -> Vec<Self> {
         use num_integer::Integer;
-        let parts = v.each_ref().map(|c| c.to_bigints());
+        let parts: Vec<(BigInt, BigInt)> = v.iter().map(|c| c.to_bigints()).collect();
         let lcm = parts.iter().fold(BigInt::from(1), |l, (_, d)| l.lcm(d));
-        let ints = parts.map(|(n, d)| n * (&lcm / d));
+        let ints: Vec<BigInt> = parts.into_iter().map(|(n, d)| n * (&lcm / d)).collect();
         let g = ints.iter().fold(BigInt::zero(), |g, n| g.gcd(n));
         if g.is_zero() {
-            return v.clone();
+            return v.to_vec();
         }
         let one = BigInt::from(1);
-        ints.map(|n| Self::from_bigints(&(n / &g), &one))
+        ints.into_iter()
+            .map(|n| Self::from_bigints(&(n / &g), &one))
+            .collect()
     }
     /// The nearest `f64` (ties to even), or ±inf/0 on overflow/underflow. On `rug::Rational`
     /// call it as `RationalBackend::to_f64(&x)` outside generic code: the inherent
@@ -390,24 +399,29 @@ mod rug_impl {
             let d = rug::Integer::from_str_radix(&d.to_str_radix(16), 16).expect("hex digits");
             Rational::from((n, d))
         }
-        fn primitive_multiple3(v: &[Self; 3]) -> [Self; 3] {
+        fn primitive_multiple_of(v: &[Self]) -> Vec<Self> {
             let mut lcm = rug::Integer::from(1);
             for c in v {
                 lcm.lcm_mut(c.denom());
             }
-            let ints = v.each_ref().map(|c| {
-                let mut n = rug::Integer::from(&lcm / c.denom());
-                n *= c.numer();
-                n
-            });
+            let ints: Vec<rug::Integer> = v
+                .iter()
+                .map(|c| {
+                    let mut n = rug::Integer::from(&lcm / c.denom());
+                    n *= c.numer();
+                    n
+                })
+                .collect();
             let mut g = rug::Integer::new();
             for n in &ints {
                 g.gcd_mut(n);
             }
             if g == 0 {
-                return v.clone();
+                return v.to_vec();
             }
-            ints.map(|n| Rational::from(n.div_exact(&g)))
+            ints.into_iter()
+                .map(|n| Rational::from(n.div_exact(&g)))
+                .collect()
         }
         fn to_bigints(&self) -> (BigInt, BigInt) {
             let n = BigInt::parse_bytes(self.numer().to_string_radix(16).as_bytes(), 16)
