@@ -458,3 +458,63 @@ fn primitive_polynomials_are_positive_coprime_integer_multiples() {
         );
     }
 }
+
+/// `enclose` on rationals too long for doubles (numerators and denominators of 54 to 300
+/// bits, both signs, dyadic values with long numerators that doubles hold exactly or not,
+/// values next to the subnormal range) is the tightest enclosure: checked against exact
+/// comparisons of the rationals with the bounds' exact values — the bounds hold the value,
+/// are one double apart unless equal, equal exactly when the value is a double, and the
+/// nearest double is one of them.
+#[test]
+fn enclosures_of_long_rationals_are_tight_and_hold_the_value() {
+    use num_bigint::BigInt;
+    use penumbra::num::{RationalBackend, Q};
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut bits = |n: u32| -> BigInt {
+        let mut v = BigInt::from(1);
+        for _ in 0..n {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            v = v * 2 + (state & 1);
+        }
+        v
+    };
+    let mut cases: Vec<Q> = Vec::new();
+    for k in 0..300u32 {
+        let (nb, db) = (54 + (k * 7) % 247, 1 + (k * 13) % 300);
+        let (n, d) = (bits(nb), bits(db));
+        let sign = if k % 2 == 0 { 1 } else { -1 };
+        cases.push(Q::from_bigints(&(n * sign), &d));
+    }
+    // dyadics over powers of two: 2^70 + 2^18 (53 significant bits: a double, unless the
+    // power makes it subnormal), 2^60 + 1 (61 bits: not a double), −3·2^90 (a double)
+    let two = BigInt::from(2);
+    for e in [0u32, 5, 80, 1000, 1070] {
+        let den = two.pow(e);
+        cases.push(Q::from_bigints(&(two.pow(70) + two.pow(18)), &den));
+        cases.push(Q::from_bigints(&(two.pow(60) + 1), &den));
+        cases.push(Q::from_bigints(&(two.pow(90) * BigInt::from(-3)), &den));
+    }
+    for x in &cases {
+        let (lo, hi) = x.enclose();
+        let exact = |f: f64| Q::from_f64_exact(f);
+        match (exact(lo), exact(hi)) {
+            (Some(l), Some(h)) => assert!(&l <= x && x <= &h, "{x:?} in [{lo}, {hi}]"),
+            (None, Some(h)) => assert!(x <= &h && lo == f64::NEG_INFINITY, "{x:?}"),
+            (Some(l), None) => assert!(&l <= x && hi == f64::INFINITY, "{x:?}"),
+            (None, None) => panic!("{x:?}: no finite bound"),
+        }
+        let is_double = exact(RationalBackend::to_f64(x)).is_some_and(|f| &f == x);
+        if is_double {
+            assert_eq!(lo, hi, "{x:?} is a double");
+        } else {
+            assert_eq!(lo.next_up(), hi, "{x:?}: one double apart");
+        }
+        let f = RationalBackend::to_f64(x);
+        assert!(
+            f == lo || f == hi,
+            "{x:?}: nearest {f} outside [{lo}, {hi}]"
+        );
+    }
+}
