@@ -102,45 +102,16 @@ pub struct Arrangement {
 /// assert_eq!(cmp_points(&a, &a.clone()), Ordering::Equal);
 /// ```
 pub fn cmp_points(a: &Point2<Q>, b: &Point2<Q>) -> Ordering {
-    use crate::num::filter::{arithmetic, record, record_unchecked, Arithmetic, Pred};
-    let mode = arithmetic();
-    let exact_only = mode == Arithmetic::Exact;
-    // in the f64 mode a decision of the doubles is a plain f64 one
-    let by_doubles = |filtered: bool| {
-        if mode == Arithmetic::F64 && filtered {
-            record_unchecked(Pred::Compare)
-        } else {
-            record(Pred::Compare, filtered)
-        }
-    };
     let (fa, fb) = (a.approx(), b.approx());
     let both_exact = a.is_f64_exact() && b.is_f64_exact();
-    let mut filtered = true;
-    for i in 0..2 {
-        if !exact_only {
-            if fa[i] < fb[i] {
-                by_doubles(filtered);
-                return Ordering::Less;
-            }
-            if fa[i] > fb[i] {
-                by_doubles(filtered);
-                return Ordering::Greater;
-            }
-            if both_exact {
-                continue;
-            }
-        }
-        filtered = false;
-        match a.coords()[i].cmp(&b.coords()[i]) {
-            Ordering::Equal => {}
-            o => {
-                record(Pred::Compare, false);
-                return o;
-            }
-        }
-    }
-    by_doubles(filtered);
-    Ordering::Equal
+    crate::num::filter::compare_lex(
+        2,
+        |i| match fa[i].partial_cmp(&fb[i]) {
+            Some(Ordering::Equal) => both_exact.then_some(Ordering::Equal),
+            o => o,
+        },
+        |i| a.coords()[i].cmp(&b.coords()[i]),
+    )
 }
 
 fn pbox(p: &Point2<Q>) -> [f64; 4] {

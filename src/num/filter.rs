@@ -104,6 +104,43 @@ pub fn record_many(p: Pred, filtered: u64, exact: u64) {
     EXACT.with(|c| c[i].set(c[i].get() + exact));
 }
 
+/// The lexicographic order of two exact points of `dims` coordinates, counted as one
+/// [`Pred::Compare`] decision: `filter(k)` gives coordinate `k`'s order when doubles prove it
+/// (`Some(Equal)`: proven equal), `exact(k)` compares it exactly. The decision is filtered
+/// when no coordinate needed `exact`; in the exact mode every coordinate is compared exactly,
+/// in the f64 mode the filter's decisions count as unchecked.
+pub fn compare_lex(
+    dims: usize,
+    filter: impl Fn(usize) -> Option<std::cmp::Ordering>,
+    exact: impl Fn(usize) -> std::cmp::Ordering,
+) -> std::cmp::Ordering {
+    use std::cmp::Ordering;
+    let mode = arithmetic();
+    let count = |filtered: bool| {
+        if mode == Arithmetic::F64 && filtered {
+            record_unchecked(Pred::Compare);
+        } else {
+            record(Pred::Compare, filtered);
+        }
+    };
+    let mut filtered = true;
+    for k in 0..dims {
+        let o = match (mode != Arithmetic::Exact).then(|| filter(k)).flatten() {
+            Some(o) => o,
+            None => {
+                filtered = false;
+                exact(k)
+            }
+        };
+        if o != Ordering::Equal {
+            count(filtered);
+            return o;
+        }
+    }
+    count(filtered);
+    Ordering::Equal
+}
+
 /// Records one decision of `p` taken by plain f64 evaluation ([`Arithmetic::F64`]): not
 /// certified.
 #[inline]

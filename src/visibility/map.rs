@@ -468,46 +468,24 @@ fn cmp_cube_points(
     a: (&[Q; 3], &[Interval; 3]),
     b: (&[Q; 3], &[Interval; 3]),
 ) -> std::cmp::Ordering {
-    use crate::num::filter::{arithmetic, record, record_unchecked, Arithmetic, Pred};
     use std::cmp::Ordering;
-    let mode = arithmetic();
-    let exact_only = mode == Arithmetic::Exact;
-    // in the f64 mode a decision of the doubles is a plain f64 one
-    let by_doubles = |filtered: bool| {
-        if mode == Arithmetic::F64 && filtered {
-            record_unchecked(Pred::Compare)
-        } else {
-            record(Pred::Compare, filtered)
-        }
-    };
-    let mut filtered = true;
-    for k in 0..3 {
-        let (x, y) = (a.1[k], b.1[k]);
-        if !exact_only {
+    crate::num::filter::compare_lex(
+        3,
+        |k| {
+            let (x, y) = (a.1[k], b.1[k]);
             if x.hi() < y.lo() {
-                by_doubles(filtered);
-                return Ordering::Less;
-            }
-            if x.lo() > y.hi() {
-                by_doubles(filtered);
-                return Ordering::Greater;
-            }
-            if x.lo() == x.hi() && y.lo() == y.hi() {
+                Some(Ordering::Less)
+            } else if x.lo() > y.hi() {
+                Some(Ordering::Greater)
+            } else if x.lo() == x.hi() && y.lo() == y.hi() {
                 // both enclosures are the one double they overlap in: the values are equal
-                continue;
+                Some(Ordering::Equal)
+            } else {
+                None
             }
-        }
-        filtered = false;
-        match a.0[k].cmp(&b.0[k]) {
-            Ordering::Equal => {}
-            o => {
-                record(Pred::Compare, false);
-                return o;
-            }
-        }
-    }
-    by_doubles(filtered);
-    Ordering::Equal
+        },
+        |k| a.0[k].cmp(&b.0[k]),
+    )
 }
 
 /// Whether map vertex `key` (a cube point, frame coordinates) is a scene vertex of `curves`
