@@ -6,9 +6,10 @@
 //! The decisions counted while computing it are the caller's, not left on the pool's workers.
 
 use crate::common::scenes::generic_draws;
+use crate::common::triangle_light::triangle_light_above;
 use penumbra::io::report::{report, report_with};
 use penumbra::kernel::Point3;
-use penumbra::num::{RationalBackend, Ring, Q};
+use penumbra::num::{Ring, Q};
 use penumbra::scene::{Light, Scene};
 use penumbra::shadow::{
     point_light_shadows, scene_shadows, FaceLight, FaceLights, FaceSample, Options,
@@ -17,23 +18,9 @@ use proptest::test_runner::TestRunner;
 
 /// `scene` with a tilted triangle of light above its highest vertex, facing down.
 fn with_area_light(scene: &Scene) -> Scene {
-    let q = |n: i64, d: i64| Q::from_ratio(n, d);
-    let coords: Vec<[Q; 3]> = scene.vertices.iter().map(|v| v.coords().clone()).collect();
-    let n = Q::from_i64_exact(coords.len() as i64);
-    let mean = |i: usize| coords.iter().map(|c| c[i].clone()).sum::<Q>() / n.clone();
-    let top = coords.iter().map(|c| c[2].clone()).max().expect("vertices") + q(3, 1);
-    let (cx, cy) = (mean(0), mean(1));
-    let at =
-        |dx: Q, dy: Q, dz: Q| Point3::new([cx.clone() + dx, cy.clone() + dy, top.clone() + dz]);
-    // (0,1,0) × (1,0,0) points down
-    let light = vec![
-        at(q(0, 1), q(0, 1), q(0, 1)),
-        at(q(1, 7), q(5, 4), q(1, 13)),
-        at(q(6, 5), q(-1, 9), q(-1, 17)),
-    ];
     let end = scene.lights.len();
     scene
-        .with_light(end, Light::Area(light))
+        .with_light(end, triangle_light_above(scene))
         .expect("a valid area light")
 }
 

@@ -8,6 +8,7 @@ pub mod mirror;
 pub mod raycast;
 pub mod scenes;
 pub mod sweep;
+pub mod triangle_light;
 
 use penumbra::kernel::Point3;
 use penumbra::num::{to_ratio_string, Q};
