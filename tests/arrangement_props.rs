@@ -471,6 +471,7 @@ fn reuse_agrees(segs: &[[P; 2]], iso: &[P], keep: &[bool]) -> Result<(u64, u64),
     let reused_decisions = filter::take();
     prop_assert_eq!(reused.map().validate(), Ok(()));
     prop_assert_eq!(whole(&reused), whole(&fresh));
+    lineage_agrees(segs, iso, &previous, &sub, true)?;
     let extra = [pt(q(-7, 3), q(1, 5)), pt(q(11, 2), q(-3, 7))];
     let mut more = segs.to_vec();
     more.push(extra.clone());
@@ -479,6 +480,7 @@ fn reuse_agrees(segs: &[[P; 2]], iso: &[P], keep: &[bool]) -> Result<(u64, u64),
     let removed = Arrangement::build_reusing(segs, iso, Some(&superset));
     let removed_decisions = filter::take();
     prop_assert_eq!(whole(&removed), whole(&fresh));
+    lineage_agrees(segs, iso, &superset, &more, false)?;
     let mut mixed = sub.clone();
     mixed.push(extra);
     let both = Arrangement::build(&mixed, &[]);
@@ -494,6 +496,77 @@ fn reuse_agrees(segs: &[[P; 2]], iso: &[P], keep: &[bool]) -> Result<(u64, u64),
         n(&fresh_decisions)
     );
     Ok((n(&reused_decisions), n(&fresh_decisions)))
+}
+
+/// The lineage of `segs` and `iso` rebuilt from `before` (built from `before_segs`: a
+/// sub-multiset of `segs` when `added`, a super-multiset otherwise) against point location:
+/// the vertices it names are at the same points (all of `before`'s after an insertion), the
+/// curves it names are the same segments, and each face's list is what locating the faces'
+/// sample points says — after an insertion, the one face of `before` holding the face's
+/// sample point; after a removal, faces of `before` whose sample points lie in the face.
+fn lineage_agrees(
+    segs: &[[P; 2]],
+    iso: &[P],
+    before: &Arrangement,
+    before_segs: &[[P; 2]],
+    added: bool,
+) -> Result<(), TestCaseError> {
+    let (after, lineage) = Arrangement::build_with_lineage(segs, iso, before);
+    let Some(lineage) = lineage else {
+        // not reused only when `before` was built from points (zero-length segments) too
+        prop_assert!(before_segs.iter().any(|s| xy(&s[0]) == xy(&s[1])));
+        return Ok(());
+    };
+    let mut hit = vec![false; before.num_vertices()];
+    for v in 0..after.num_vertices() {
+        if let Some(w) = lineage.vertex_before(v) {
+            prop_assert_eq!(xy(after.point(v)), xy(before.point(w)));
+            hit[w] = true;
+        }
+    }
+    if added {
+        prop_assert!(hit.iter().all(|&h| h), "a vertex before is not found");
+    }
+    let same = |a: &[P; 2], b: &[P; 2]| {
+        let key = |s: &[P; 2]| {
+            let (u, v) = (xy(&s[0]), xy(&s[1]));
+            if u <= v {
+                (u, v)
+            } else {
+                (v, u)
+            }
+        };
+        key(a) == key(b)
+    };
+    for (c, seg) in segs.iter().enumerate() {
+        if let Some(d) = lineage.curve_before(c as u32) {
+            prop_assert!(
+                same(seg, &before_segs[d as usize]),
+                "curve {} is not {}",
+                c,
+                d
+            );
+        }
+    }
+    let links = lineage.faces_before(&after, before);
+    prop_assert_eq!(links.len(), after.num_faces());
+    for (f, l) in links.iter().enumerate() {
+        prop_assert!(!l.is_empty(), "face {} has no face before", f);
+        if added {
+            let at = before.locate(&after.sample_point(f));
+            prop_assert_eq!(at, Location::Face(l[0]), "face {}", f);
+            prop_assert_eq!(l.len(), 1);
+        } else {
+            for &g in l {
+                match after.locate(&before.sample_point(g)) {
+                    // an isolated point of `after` where `before` had none
+                    Location::Vertex(_) => {}
+                    at => prop_assert_eq!(at, Location::Face(f), "face {} before", g),
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 proptest! {

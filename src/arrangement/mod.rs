@@ -7,11 +7,13 @@
 
 mod curve_faces;
 mod curves;
+mod lineage;
 mod param_curve;
 mod unified;
 
 pub use curve_faces::{CurveFace, CurveFaces, CurveLocation, FaceError};
 pub use curves::{CurveArrangement, CurveEdge, CurveOptions, CurveVertex, VertexSite};
+pub use lineage::Lineage;
 pub use param_curve::{CurveError, ParamCurve};
 pub use unified::{FaceRings, Piece, UnifiedArrangement};
 
@@ -78,6 +80,9 @@ pub struct Arrangement {
     /// arrangement built without any can be reused ([`Arrangement::build_reusing`]).
     point_inputs: usize,
 }
+
+/// A point splitting a segment, with the vertex of the arrangement before at it, if any.
+type Split = (Point2<Q>, Option<VertexId>);
 
 /// Lexicographic exact comparison of points (counted as
 /// [`Pred::Compare`](crate::num::filter::Pred::Compare)): a coordinate whose doubles differ
@@ -277,6 +282,45 @@ impl Arrangement {
         isolated: &[Point2<Q>],
         previous: Option<&Arrangement>,
     ) -> Arrangement {
+        Arrangement::build_traced(segments, isolated, previous).0
+    }
+
+    /// [`Arrangement::build_reusing`] from `previous`, with the [`Lineage`] that relates the
+    /// two arrangements when `previous` was reused (`None` when it was built from points: a
+    /// fresh build, whose vertices and curves are not traced).
+    ///
+    /// ```
+    /// use penumbra::arrangement::Arrangement;
+    /// use penumbra::kernel::Point2;
+    /// use penumbra::num::Q;
+    /// let p = |x, y| Point2::<Q>::from_i64(x, y);
+    /// let square = vec![
+    ///     [p(0, 0), p(4, 0)], [p(4, 0), p(4, 4)], [p(4, 4), p(0, 4)], [p(0, 4), p(0, 0)],
+    /// ];
+    /// let before = Arrangement::build(&square, &[]);
+    /// let mut more = square.clone();
+    /// more.push([p(0, 0), p(4, 4)]); // a diagonal splits the square's face in two
+    /// let (after, lineage) = Arrangement::build_with_lineage(&more, &[], &before);
+    /// let lineage = lineage.expect("built from segments: reused");
+    /// assert_eq!(lineage.vertex_before(0), Some(0));
+    /// assert_eq!(lineage.curve_before(4), None); // the diagonal is new
+    /// // both triangles lie in the square's one bounded face
+    /// assert_eq!(lineage.faces_before(&after, &before), vec![vec![0], vec![1], vec![1]]);
+    /// ```
+    pub fn build_with_lineage(
+        segments: &[[Point2<Q>; 2]],
+        isolated: &[Point2<Q>],
+        previous: &Arrangement,
+    ) -> (Arrangement, Option<Lineage>) {
+        Arrangement::build_traced(segments, isolated, Some(previous))
+    }
+
+    /// [`Arrangement::build_reusing`], with the lineage when `previous` was reused.
+    fn build_traced(
+        segments: &[[Point2<Q>; 2]],
+        isolated: &[Point2<Q>],
+        previous: Option<&Arrangement>,
+    ) -> (Arrangement, Option<Lineage>) {
         // 1. normalised segments (a < b) and isolated points
         let mut seg: Vec<(Point2<Q>, Point2<Q>, u32)> = Vec::with_capacity(segments.len());
         let mut pts: Vec<Point2<Q>> = isolated.to_vec();
@@ -298,7 +342,8 @@ impl Arrangement {
         // 3. split points of every segment, from candidate pairs (sweep over x-intervals);
         // a segment `previous` holds starts from its vertices there
         let reused = previous.and_then(|p| p.curves_of(&seg).map(|(old, on)| (p, old, on)));
-        let mut splits: Vec<Vec<Point2<Q>>> = seg
+        // each split point with the vertex of `previous` it is, when it is one
+        let mut splits: Vec<Vec<Split>> = seg
             .iter()
             .enumerate()
             .map(|(i, (a, b, _))| {
@@ -306,11 +351,11 @@ impl Arrangement {
                     old[i].map(|c| {
                         on[c as usize]
                             .iter()
-                            .map(|&v| p.points[v].clone())
+                            .map(|&v| (p.points[v].clone(), Some(v)))
                             .collect()
                     })
                 });
-                before.unwrap_or_else(|| vec![a.clone(), b.clone()])
+                before.unwrap_or_else(|| vec![(a.clone(), None), (b.clone(), None)])
             })
             .collect();
         let known = |i: usize| reused.as_ref().is_some_and(|(_, old, _)| old[i].is_some());
@@ -335,9 +380,21 @@ impl Arrangement {
                 }
             }
         }
+        // points that are vertices of `previous` are ordered by their numbers there (the
+        // lexicographic order), the others exactly
+        let cmp_split = |a: &Split, b: &Split| match (a.1, b.1) {
+            (Some(u), Some(v)) => u.cmp(&v),
+            _ => cmp_points(&a.0, &b.0),
+        };
         for s in splits.iter_mut() {
-            s.sort_by(cmp_points);
-            s.dedup_by(|a, b| cmp_points(a, b) == Ordering::Equal);
+            s.sort_by(cmp_split);
+            s.dedup_by(|a, b| {
+                let same = cmp_split(a, b) == Ordering::Equal;
+                if same && b.1.is_none() {
+                    b.1 = a.1; // the point kept is the vertex of `previous` the other was
+                }
+                same
+            });
         }
         // 4. vertices: every occurrence sorted, equal points merged
         let mut occ: Vec<(u32, u32)> = Vec::new(); // (segment or ns + point index, position)
@@ -345,30 +402,49 @@ impl Arrangement {
             occ.extend((0..s.len()).map(|k| (i as u32, k as u32)));
         }
         occ.extend((0..pts.len()).map(|k| ((ns + k) as u32, 0)));
-        let at = |o: &(u32, u32)| -> &Point2<Q> {
+        let at = |o: &(u32, u32)| -> (&Point2<Q>, Option<VertexId>) {
             let i = o.0 as usize;
             if i < ns {
-                &splits[i][o.1 as usize]
+                let (p, v) = &splits[i][o.1 as usize];
+                (p, *v)
             } else {
-                &pts[i - ns]
+                (&pts[i - ns], None)
             }
         };
-        occ.sort_by(|a, b| cmp_points(at(a), at(b)));
+        let cmp_at =
+            |a: (&Point2<Q>, Option<VertexId>), b: (&Point2<Q>, Option<VertexId>)| match (a.1, b.1)
+            {
+                (Some(u), Some(v)) => u.cmp(&v),
+                _ => cmp_points(a.0, b.0),
+            };
+        occ.sort_by(|a, b| cmp_at(at(a), at(b)));
         let mut vid: Vec<Vec<VertexId>> = splits.iter().map(|s| vec![0; s.len()]).collect();
         let mut points: Vec<Point2<Q>> = Vec::new();
+        let mut vertex_before: Vec<Option<VertexId>> = Vec::new();
         for o in &occ {
-            let p = at(o);
-            if points
+            let (p, v) = at(o);
+            let last = points
                 .last()
-                .is_none_or(|l| cmp_points(l, p) != Ordering::Equal)
-            {
+                .map(|l| (l, *vertex_before.last().expect("paired")));
+            if last.is_none_or(|l| cmp_at(l, (p, v)) != Ordering::Equal) {
                 points.push(p.clone());
+                vertex_before.push(None);
             }
             if (o.0 as usize) < ns {
                 vid[o.0 as usize][o.1 as usize] = points.len() - 1;
+                if v.is_some() {
+                    *vertex_before.last_mut().expect("pushed") = v;
+                }
             }
         }
         drop(occ);
+        let lineage = reused.as_ref().map(|(_, old, _)| {
+            let mut curve_before = vec![None; segments.len()];
+            for (i, (_, _, c)) in seg.iter().enumerate() {
+                curve_before[*c as usize] = old[i];
+            }
+            Lineage::new(vertex_before, curve_before)
+        });
         let nv = points.len();
         // 5. edges with their curves
         let mut pieces: Vec<(VertexId, VertexId, u32)> = Vec::new();
@@ -493,7 +569,7 @@ impl Arrangement {
             f.holes.sort_unstable();
         }
         arr.map = rs.into_map(faces).expect("valid planar map");
-        arr
+        (arr, lineage)
     }
 
     /// For each of the normalised segments `seg` (`a < b`), the curve of this arrangement that
@@ -604,7 +680,7 @@ impl Arrangement {
 
     fn intersect(
         seg: &[(Point2<Q>, Point2<Q>, u32)],
-        splits: &mut [Vec<Point2<Q>>],
+        splits: &mut [Vec<Split>],
         i: usize,
         j: usize,
     ) {
@@ -616,12 +692,12 @@ impl Arrangement {
             // collinear: each endpoint inside the other segment splits it
             for x in [r, s] {
                 if strictly_between(p, x, q) {
-                    splits[i].push(x.clone());
+                    splits[i].push((x.clone(), None));
                 }
             }
             for x in [p, q] {
                 if strictly_between(r, x, s) {
-                    splits[j].push(x.clone());
+                    splits[j].push((x.clone(), None));
                 }
             }
             return;
@@ -638,30 +714,30 @@ impl Arrangement {
             // touching at an endpoint of one of them
             for (x, o) in [(r, o1), (s, o2)] {
                 if o == Sign::Zero && strictly_between(p, x, q) {
-                    splits[i].push(x.clone());
+                    splits[i].push((x.clone(), None));
                 }
             }
             for (x, o) in [(p, o3), (q, o4)] {
                 if o == Sign::Zero && strictly_between(r, x, s) {
-                    splits[j].push(x.clone());
+                    splits[j].push((x.clone(), None));
                 }
             }
             return;
         }
         let x = crossing(p, q, r, s);
-        splits[i].push(x.clone());
-        splits[j].push(x);
+        splits[i].push((x.clone(), None));
+        splits[j].push((x, None));
     }
 
     fn point_on(
         seg: &[(Point2<Q>, Point2<Q>, u32)],
-        splits: &mut [Vec<Point2<Q>>],
+        splits: &mut [Vec<Split>],
         i: usize,
         x: &Point2<Q>,
     ) {
         let (p, q) = (&seg[i].0, &seg[i].1);
         if strictly_between(p, x, q) && orient2d(p, q, x) == Sign::Zero {
-            splits[i].push(x.clone());
+            splits[i].push((x.clone(), None));
         }
     }
 

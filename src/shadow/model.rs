@@ -196,7 +196,7 @@ impl Model {
                 touched
             }
         };
-        let result = self.rebuild(&scene, &mut s, &touched, &pool, &acc);
+        let result = self.rebuild(&scene, &mut s, &touched, Some(at), &pool, &acc);
         self.finish(scene, s, touched, result, acc)
     }
 
@@ -261,17 +261,20 @@ impl Model {
         }
         shift(&mut s, |j| if j > i { j - 1 } else { j });
         filter::take();
-        let result = self.rebuild(&scene, &mut s, &touched, &pool, &acc);
+        let result = self.rebuild(&scene, &mut s, &touched, None, &pool, &acc);
         self.finish(scene, s, touched, result, acc)
     }
 
-    /// Rebuilds the receivers `touched` from every light's edges on them; on every other
-    /// receiver adds the new point lights' labels (seen from all of the receiver or none).
+    /// Rebuilds the receivers `touched` from every light's edges on them, reusing what they
+    /// computed before the light `inserted` (or a light removed: `None`) changed the scene
+    /// ([`receiver::Before`]); on every other receiver adds the new point lights' labels (seen
+    /// from all of the receiver or none).
     fn rebuild(
         &self,
         scene: &Scene,
         s: &mut Shadows,
         touched: &BTreeSet<PolygonId>,
+        inserted: Option<usize>,
         pool: &rayon::ThreadPool,
         acc: &Mutex<Stats>,
     ) -> Result<(), ShadowError> {
@@ -290,16 +293,20 @@ impl Model {
                 list.par_iter()
                     .map(|&r| {
                         let views = views(r);
+                        let before = receiver::Before {
+                            receiver: &s.receivers[r],
+                            inserted,
+                        };
                         let mut ra = if linear_on[r].is_empty() && area_on[r].is_empty() {
                             receiver::build_reusing(
                                 scene,
                                 r,
                                 &by_receiver[r],
                                 &views,
-                                Some(&s.receivers[r].arrangement),
+                                Some(&before),
                             )?
                         } else {
-                            receiver::skeleton(scene, r, &by_receiver[r])?
+                            receiver::skeleton(scene, r, &by_receiver[r], Some(&before))?
                         };
                         receiver::add_linear(
                             scene,

@@ -9,6 +9,10 @@
 //! all rational segments) and labels its faces for the point lights the same way, in the one
 //! arrangement (no point is located); what a face sees of a linear light is read at its
 //! sample point on demand ([`ReceiverArrangement::face_lights`]).
+//!
+//! A receiver of point lights only, rebuilt after a light was inserted or removed
+//! ([`Before`]), takes every other light's labels from its faces before through the
+//! arrangement's [`Lineage`](crate::arrangement::Lineage) and labels only the new light's.
 
 use super::linear::LinearShadows;
 use super::linear_receiver::{edge_piece_or, LinearEdgeRef};
@@ -345,35 +349,51 @@ pub fn build(
     build_reusing(scene, r, edges, lights, None)
 }
 
-/// [`build`], reusing what the receiver's arrangement `previous` (of some of these edges)
-/// computed ([`Arrangement::build_reusing`]): the same result.
+/// A receiver as it was before one light was inserted into the scene or removed from it,
+/// which its rebuild reuses: its arrangement's vertices and meetings
+/// ([`Arrangement::build_with_lineage`]), its faces' labels for every point light but the
+/// one inserted (face by face, through the [`Lineage`](crate::arrangement::Lineage)), and its
+/// matched endpoints (signatures hold the light: only the new light's are matched).
+///
+/// Its faces' labels must be in the new scene's light numbering, without the light removed.
+pub(super) struct Before<'a> {
+    pub(super) receiver: &'a ReceiverArrangement,
+    /// The light inserted, if one was (its index in the new scene).
+    pub(super) inserted: Option<usize>,
+}
+
+/// [`build`], reusing what the receiver computed `before` (with some of these edges): the
+/// same result.
 pub(super) fn build_reusing(
     scene: &Scene,
     r: PolygonId,
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
-    previous: Option<&UnifiedArrangement>,
+    before: Option<&Before>,
 ) -> Result<ReceiverArrangement, ShadowError> {
     let k = dominant_axis(&scene.polygons[r].normal);
-    let (arrangement, faces) = point_arrangement(scene, r, k, edges, lights, previous)?;
-    with_arrangement(scene, r, k, edges, arrangement, faces)
+    let (arrangement, faces) = point_arrangement(scene, r, k, edges, lights, before)?;
+    with_arrangement(scene, r, k, edges, arrangement, faces, before)
 }
 
-/// Receiver `r` with the point lights' `edges` on it, their endpoints matched, but no
-/// arrangement yet (an empty one, no faces): [`add_linear`] builds it when linear lights have
-/// edges there too, so that the point lights' arrangement alone is not built for nothing.
+/// Receiver `r` with the point lights' `edges` on it, their endpoints matched (those of the
+/// light inserted only, when there is a receiver `before`), but no arrangement yet (an empty
+/// one, no faces): [`add_linear`] builds it when linear lights have edges there too, so that
+/// the point lights' arrangement alone is not built for nothing.
 pub(super) fn skeleton(
     scene: &Scene,
     r: PolygonId,
     edges: &[(usize, &ShadowEdge)],
+    before: Option<&Before>,
 ) -> Result<ReceiverArrangement, ShadowError> {
     let k = dominant_axis(&scene.polygons[r].normal);
     let empty = UnifiedArrangement::Segments(Box::new(Arrangement::build(&[], &[])));
-    with_arrangement(scene, r, k, edges, empty, Vec::new())
+    with_arrangement(scene, r, k, edges, empty, Vec::new(), before)
 }
 
 /// Receiver `r` (plane mapped by dropping axis `k`) with the point lights' `edges` on it
-/// (endpoints matched) and an arrangement.
+/// (endpoints matched: all of them, or the inserted light's added to those matched `before`)
+/// and an arrangement.
 fn with_arrangement(
     scene: &Scene,
     r: PolygonId,
@@ -381,7 +401,22 @@ fn with_arrangement(
     edges: &[(usize, &ShadowEdge)],
     arrangement: UnifiedArrangement,
     faces: Vec<ReceiverFace>,
+    before: Option<&Before>,
 ) -> Result<ReceiverArrangement, ShadowError> {
+    let matched_endpoints = match before {
+        Some(Before {
+            receiver,
+            inserted: Some(l),
+        }) => {
+            let new: Vec<(usize, &ShadowEdge)> = edges
+                .iter()
+                .filter(|(_, e)| e.light == *l)
+                .copied()
+                .collect();
+            receiver.matched_endpoints + match_endpoints(&new)?
+        }
+        _ => match_endpoints(edges)?,
+    };
     Ok(ReceiverArrangement {
         polygon: r,
         axis: k,
@@ -391,7 +426,7 @@ fn with_arrangement(
         linear: Vec::new(),
         area: Vec::new(),
         faces,
-        matched_endpoints: match_endpoints(edges)?,
+        matched_endpoints,
         conic_edges: 0,
         irrational_endpoint_edges: 0,
         failure: None,
@@ -406,23 +441,71 @@ fn point_arrangement(
     k: usize,
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
-    previous: Option<&UnifiedArrangement>,
+    before: Option<&Before>,
 ) -> Result<(UnifiedArrangement, Vec<ReceiverFace>), ShadowError> {
     let mut segments = boundary(scene, r, k);
     let n = segments.len();
     for (_, e) in edges {
         segments.push(point_segment(e, k));
     }
-    let prev = previous.and_then(UnifiedArrangement::segments);
-    let arrangement =
-        UnifiedArrangement::Segments(Box::new(Arrangement::build_reusing(&segments, &[], prev)));
-    let faces = label_faces(scene, r, k, &arrangement, n, edges, lights)?;
+    let prev = before.and_then(|b| Some((b, b.receiver.arrangement.segments()?)));
+    let (arr, known) = match prev {
+        Some((b, p)) => {
+            let (arr, lineage) = Arrangement::build_with_lineage(&segments, &[], p);
+            let known = match lineage {
+                Some(l) => {
+                    labels_before(r, &arr, p, &l, &b.receiver.faces)?.map(|seen| (seen, b.inserted))
+                }
+                None => None,
+            };
+            (arr, known)
+        }
+        None => (Arrangement::build(&segments, &[]), None),
+    };
+    let arrangement = UnifiedArrangement::Segments(Box::new(arr));
+    let faces = label_faces(scene, r, k, &arrangement, n, edges, lights, known)?;
     Ok((arrangement, faces))
+}
+
+/// The point lights' labels of every face of `after` (rebuilt from `before` with `lineage`:
+/// segments added or removed) taken from the faces of `before` it lies in or holds
+/// ([`Lineage::faces_before`](crate::arrangement::Lineage::faces_before)), which must agree;
+/// `None` when a bounded face is not linked to a bounded face of `before` or `faces` are not
+/// the labels of `before`'s faces.
+fn labels_before(
+    r: PolygonId,
+    after: &Arrangement,
+    before: &Arrangement,
+    lineage: &crate::arrangement::Lineage,
+    faces: &[ReceiverFace],
+) -> Result<Option<Vec<Vec<usize>>>, ShadowError> {
+    if faces.len() + 1 != before.num_faces()
+        || faces.iter().enumerate().any(|(i, f)| f.face != i + 1)
+    {
+        return Ok(None);
+    }
+    let links = lineage.faces_before(after, before);
+    let mut seen: Vec<Vec<usize>> = vec![Vec::new(); after.num_faces()];
+    for (f, l) in links.iter().enumerate().skip(1) {
+        let Some((&g, rest)) = l.split_first().filter(|(&g, _)| g != 0) else {
+            return Ok(None);
+        };
+        let labels = &faces[g - 1].lights_seen;
+        if let Some(&h) = rest.iter().find(|&&h| faces[h - 1].lights_seen != *labels) {
+            return Err(ShadowError::Inconsistent(format!(
+                "receiver {r}: face {f} holds faces {g} and {h} seeing different point lights"
+            )));
+        }
+        seen[f] = labels.clone();
+    }
+    Ok(Some(seen))
 }
 
 /// The bounded faces of `arr` (pieces: `n_boundary` boundary edges, then the point lights'
 /// `edges`, then any others) with the point lights of `lights` each sees
-/// ([`label_light`]).
+/// ([`label_light`]); with `known` labels of every face for every light but one (or all),
+/// only that one is labelled.
+#[allow(clippy::too_many_arguments)]
 fn label_faces(
     scene: &Scene,
     r: PolygonId,
@@ -431,9 +514,13 @@ fn label_faces(
     n_boundary: usize,
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
+    known: Option<(Vec<Vec<usize>>, Option<usize>)>,
 ) -> Result<Vec<ReceiverFace>, ShadowError> {
     let nf = arr.num_faces();
-    let mut seen: Vec<Vec<usize>> = vec![Vec::new(); nf];
+    let (mut seen, only) = match known {
+        Some((seen, only)) => (seen, Some(only)),
+        None => (vec![Vec::new(); nf], None),
+    };
     // per edge, the point lights' shadow edges covering it (indices into `edges`)
     let shadow_of = |c: usize| c.checked_sub(n_boundary).filter(|&i| i < edges.len());
     let pieces: Vec<Vec<usize>> = (0..arr.num_edges())
@@ -451,13 +538,15 @@ fn label_faces(
         })
         .collect();
     for l in lights {
-        if !l.front {
+        if !l.front || only.is_some_and(|o| o != Some(l.index)) {
             continue;
         }
         let status = label_light(scene, r, k, arr, &pieces, edges, l)?;
         for f in 1..nf {
             if status[f] == Some(true) {
-                seen[f].push(l.index);
+                if let Err(at) = seen[f].binary_search(&l.index) {
+                    seen[f].insert(at, l.index);
+                }
             }
         }
     }
@@ -675,6 +764,7 @@ pub(super) fn add_linear(
         ra.n_boundary,
         &point,
         lights,
+        None,
     )?;
     ra.arrangement = unified;
     Ok(())
