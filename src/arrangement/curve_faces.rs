@@ -150,6 +150,10 @@ pub struct CurveFaces {
     geo: Vec<CurveGeo>,
     /// Per half-edge: its direction leaving its origin, in the origin's frame.
     dirs: Vec<Dir>,
+    /// Per curve and vertex rank on it (where an edge's span starts or ends): the direction
+    /// of increasing parameter there, which a rebuild reuses at the same vertex of the same
+    /// curve ([`CurveFaces::build_reusing`]).
+    along_curve: Vec<Vec<Option<Dir>>>,
     next: Vec<usize>,
     cycle_of: Vec<usize>,
     cycles: Vec<Vec<usize>>,
@@ -181,6 +185,16 @@ struct CurveGeo {
 struct Dir {
     iv: [Interval; 2],
     s: [Sign; 2],
+}
+
+impl Dir {
+    /// The opposite direction.
+    fn reversed(self) -> Dir {
+        Dir {
+            iv: self.iv.map(|e| -e),
+            s: self.s.map(|x| x.times(Sign::Negative)),
+        }
+    }
 }
 
 /// What a ray meets first.
@@ -250,8 +264,6 @@ fn tangent_enclosure(g: &CurveGeo, a: &Algebraic<Q>) -> [Interval; 2] {
 }
 
 /// A curve's parameter at a vertex and its tangent's enclosure there.
-type TangentAt<'a> = (&'a Algebraic<Q>, [Interval; 2]);
-
 /// The relative width below which a tangent's enclosure is not narrowed further.
 const TIGHT: f64 = 1.0 / (1u64 << 20) as f64;
 
@@ -323,30 +335,37 @@ impl CurveFaces {
             previous.map(CurveFaces::arrangement).zip(index.as_deref()),
         );
         // a curve's polynomials (tangent, gradient, level points) depend on the curve alone
-        let geo = match previous.zip(index) {
+        let geo = match previous.zip(index.as_ref()) {
             Some((p, index)) => index
-                .into_iter()
+                .iter()
                 .zip(&arr.curves)
                 .map(|(k, c)| k.map_or_else(|| CurveGeo::of(c), |k| p.geo[k].clone()))
                 .collect(),
             None => arr.curves.iter().map(CurveGeo::of).collect(),
         };
-        CurveFaces::with_geometry(arr, geo)
+        CurveFaces::with_geometry(arr, geo, previous.zip(index.as_deref()))
     }
 
     /// The faces of a built arrangement.
     pub fn of(arr: CurveArrangement) -> Result<CurveFaces, FaceError> {
         let geo: Vec<CurveGeo> = arr.curves.iter().map(CurveGeo::of).collect();
-        CurveFaces::with_geometry(arr, geo)
+        CurveFaces::with_geometry(arr, geo, None)
     }
 
-    /// The faces of `arr`, whose curves' polynomials are `geo`.
-    fn with_geometry(arr: CurveArrangement, geo: Vec<CurveGeo>) -> Result<CurveFaces, FaceError> {
+    /// The faces of `arr`, whose curves' polynomials are `geo`; `previous` (with the index
+    /// of each curve's equal curve there) lends its directions along the curves at the
+    /// vertices found again.
+    fn with_geometry(
+        arr: CurveArrangement,
+        geo: Vec<CurveGeo>,
+        previous: Option<(&CurveFaces, &[Option<usize>])>,
+    ) -> Result<CurveFaces, FaceError> {
         let ne = arr.edges.len();
         let mut cf = CurveFaces {
             arr,
             geo,
             dirs: Vec::new(), // made by `rotations`
+            along_curve: Vec::new(),
             next: vec![usize::MAX; 2 * ne],
             cycle_of: vec![usize::MAX; 2 * ne],
             cycles: Vec::new(),
@@ -354,7 +373,7 @@ impl CurveFaces {
             faces: Vec::new(),
             rays: 0,
         };
-        cf.rotations();
+        cf.rotations(previous);
         cf.trace_cycles();
         cf.assemble()?;
         Ok(cf)
@@ -477,38 +496,50 @@ impl CurveFaces {
     }
 
     /// Sorts the half-edges leaving each vertex counterclockwise and links `next`.
-    fn rotations(&mut self) {
+    fn rotations(&mut self, previous: Option<(&CurveFaces, &[Option<usize>])>) {
         let ne = self.arr.edges.len();
         let mut out: Vec<Vec<usize>> = vec![Vec::new(); self.arr.vertices.len()];
-        // per vertex and curve, the tangent's enclosure at the curve's parameter there (both
-        // half-edges along the curve leave with it, one each way)
-        let mut tangents = std::collections::HashMap::<(usize, usize), TangentAt>::new();
+        // per curve and vertex rank on it, the direction of increasing parameter there (both
+        // half-edges along the curve leave with it, one each way): found again in `previous`
+        // (the same vertex on the equal curve), else the tangent's enclosure at the curve's
+        // parameter there, with the signs it does not prove decided exactly
+        let mut along: Vec<Vec<Option<Dir>>> =
+            self.arr.breaks_len().map(|n| vec![None; n]).collect();
+        let before = |c: usize, rank: usize| -> Option<Dir> {
+            let (p, index) = previous?;
+            let k = index.get(c).copied().flatten()?;
+            let j = self.arr.rank_before.get(c)?.get(rank).copied().flatten()?;
+            p.along_curve.get(k)?.get(j).copied().flatten()
+        };
         let mut dirs = Vec::with_capacity(2 * ne);
         for h in 0..2 * ne {
             // the curve's tangent at its own parameter there: a positive multiple of the
             // direction, as in any other parameter
             let (c, a, s) = self.along(h);
-            let g = &self.geo[c];
-            let v = self.origin(h);
-            let t = match tangents.get(&(v, c)) {
-                Some((b, t)) if b.same_repr(a) => *t,
-                _ => {
-                    let t = tangent_enclosure(g, a);
-                    tangents.insert((v, c), (a, t));
-                    t
+            let rank = self.arr.edges[h / 2].span_rank + h % 2;
+            let up = match along[c][rank] {
+                Some(d) => d,
+                None => {
+                    let d = before(c, rank).unwrap_or_else(|| {
+                        let g = &self.geo[c];
+                        let iv = tangent_enclosure(g, a);
+                        let s =
+                            [0, 1].map(|k| proven(iv[k]).unwrap_or_else(|| a.sign_of(&g.tan[k])));
+                        Dir { iv, s }
+                    });
+                    along[c][rank] = Some(d);
+                    d
                 }
             };
-            let iv = if s == Sign::Negative {
-                t.map(|e| -e)
+            dirs.push(if s == Sign::Negative {
+                up.reversed()
             } else {
-                t
-            };
-            let sg = [0, 1].map(|k| proven(iv[k]).unwrap_or_else(|| a.sign_of(&g.tan[k]).times(s)));
-            dirs.push(Dir { iv, s: sg });
-            out[v].push(h);
+                up
+            });
+            out[self.origin(h)].push(h);
         }
-        drop(tangents);
         self.dirs = dirs;
+        self.along_curve = along;
         for (v, hs) in out.iter_mut().enumerate() {
             if hs.len() < 2 {
                 if let Some(&h) = hs.first() {

@@ -65,6 +65,9 @@ pub struct CurveEdge {
     /// Where it lies: on this curve, from the parameter at `ends[0]` to the one at `ends[1]`
     /// (increasing; for the face structure, [`super::CurveFaces`]).
     pub(super) span: (usize, Algebraic<Q>, Algebraic<Q>),
+    /// The rank of the span's first parameter among its curve's vertices (the second's is
+    /// the next).
+    pub(super) span_rank: usize,
 }
 
 /// The exact arrangement of a set of [`ParamCurve`]s, counted (module docs).
@@ -86,6 +89,10 @@ pub struct CurveArrangement {
     /// it with the rank of its vertex there: kept for [`CurveArrangement::build_reusing`],
     /// which places the same points again without comparing them.
     breaks: Vec<Breaks>,
+    /// When built from a previous arrangement: per curve and vertex rank on it, the rank on
+    /// the previous arrangement's equal curve of the same vertex, when it was one there
+    /// (placed by its representation: a point found again). Empty otherwise.
+    pub(super) rank_before: Vec<Vec<Option<usize>>>,
 }
 
 /// What two curves have in common.
@@ -255,11 +262,14 @@ impl CurveArrangement {
         let mut pieces: Vec<(usize, usize, usize, usize)> = Vec::new(); // (curve, k, a, b)
         let mut sorted: Vec<Vec<Event>> = Vec::with_capacity(n);
         let mut breaks: Vec<Breaks> = Vec::with_capacity(n);
+        let mut rank_before: Vec<Vec<Option<usize>>> = Vec::new();
         for (k, evs) in events.into_iter().enumerate() {
             let before = previous.and_then(|(prev, old)| old[k].map(|o| &prev.breaks[o]));
             let mut merged: Vec<Event> = Vec::new();
             let mut found = Vec::with_capacity(evs.len());
-            for (rank, group) in equal_groups(&evs, before).into_iter().enumerate() {
+            let mut ranks = Vec::new();
+            for (rank, (group, old)) in equal_groups(&evs, before).into_iter().enumerate() {
+                ranks.push(old);
                 let first = group[0];
                 for &i in &group[1..] {
                     nodes.union(evs[first].1, evs[i].1);
@@ -271,6 +281,9 @@ impl CurveArrangement {
                 sorted: merged.iter().map(|(p, _)| p.clone()).collect(),
                 found,
             });
+            if previous.is_some() {
+                rank_before.push(ranks);
+            }
             sorted.push(merged);
         }
         for (c, evs) in sorted.iter().enumerate() {
@@ -339,6 +352,7 @@ impl CurveArrangement {
                         ends: [va, vb],
                         curves: vec![c],
                         span: (c, sorted[c][k].0.clone(), sorted[c][k + 1].0.clone()),
+                        span_rank: k,
                     });
                     first_piece.push((c, k));
                 }
@@ -363,7 +377,13 @@ impl CurveArrangement {
             meets,
             pairs_computed,
             breaks,
+            rank_before,
         }
+    }
+
+    /// Per curve, the number of its vertices (the ranks of [`CurveEdge`]'s span).
+    pub(super) fn breaks_len(&self) -> impl Iterator<Item = usize> + '_ {
+        self.breaks.iter().map(|b| b.sorted.len())
     }
 
     /// Pairs of curves whose common points this build computed: not apart by their boxes,
@@ -450,11 +470,14 @@ impl CurveArrangement {
 /// without a comparison, the others by binary search among the vertices' parameters, so
 /// that only the new points falling between the same two old ones are compared with each
 /// other.
-fn equal_groups(evs: &[Event], before: Option<&Breaks>) -> Vec<Vec<usize>> {
+///
+/// Each group comes with the rank of its vertex among `before`'s when it is one of them.
+fn equal_groups(evs: &[Event], before: Option<&Breaks>) -> Vec<(Vec<usize>, Option<usize>)> {
     let mut idx: Vec<usize> = (0..evs.len()).collect();
     let Some(before) = before else {
         idx.sort_by(|&a, &b| evs[a].0.cmp(&evs[b].0));
-        return group_by(&idx, |a, b| evs[a].0.cmp(&evs[b].0) == Ordering::Equal);
+        let groups = group_by(&idx, |a, b| evs[a].0.cmp(&evs[b].0) == Ordering::Equal);
+        return groups.into_iter().map(|g| (g, None)).collect();
     };
     let mut by_repr: HashMap<u64, Vec<usize>> = HashMap::new();
     for (i, (b, _)) in before.found.iter().enumerate() {
@@ -488,6 +511,12 @@ fn equal_groups(evs: &[Event], before: Option<&Breaks>) -> Vec<Vec<usize>> {
     };
     idx.sort_by(|&a, &b| cmp(a, b));
     group_by(&idx, |a, b| cmp(a, b) == Ordering::Equal)
+        .into_iter()
+        .map(|g| {
+            let r = (slot[g[0]] % 2 == 1).then(|| slot[g[0]] / 2);
+            (g, r)
+        })
+        .collect()
 }
 
 /// Consecutive runs of `idx` whose first element is `same` as each of the others.
