@@ -393,6 +393,25 @@ proptest! {
             prop_assert_eq!(fresh.cycle(c), again.cycle(c));
         }
         prop_assert!(b.pairs_computed() <= a.pairs_computed());
+        // the faces before, against point location: after the insertion, the one face
+        // before holding the face's sample point; after removing the curves again, faces
+        // before whose sample points lie in the face
+        let (traced, links) = CurveFaces::build_tracing(&all, &[], &previous).unwrap();
+        prop_assert_eq!(links.len(), traced.num_faces());
+        for (f, l) in links.iter().enumerate() {
+            let at = previous.locate(&traced.sample_point(f));
+            prop_assert_eq!(l.clone(), match at {
+                CurveLocation::Face(g) => vec![g],
+                other => return Err(TestCaseError::fail(format!("sample point on {other:?}"))),
+            }, "face {} after the insertion", f);
+        }
+        let (removed, links) = CurveFaces::build_tracing(&old, &[], &fresh).unwrap();
+        for (f, l) in links.iter().enumerate() {
+            prop_assert!(!l.is_empty(), "face {} after the removal has no face before", f);
+            for &g in l {
+                prop_assert_eq!(removed.locate(&fresh.sample_point(g)), CurveLocation::Face(f));
+            }
+        }
         if !reverse && old.len() >= 2 && old.len() == all.len() {
             prop_assert_eq!(b.pairs_computed(), 0, "nothing new to compute");
         }

@@ -326,6 +326,76 @@ impl CurveFaces {
         isolated: &[Point2<Q>],
         previous: Option<&CurveFaces>,
     ) -> Result<CurveFaces, FaceError> {
+        Ok(CurveFaces::build_indexing(curves, isolated, previous)?.0)
+    }
+
+    /// [`CurveFaces::build_reusing`] from `previous`, with, for each face, the faces of
+    /// `previous` it lies in (after curves were added) or holds (after some were removed),
+    /// as [`Lineage::faces_before`](super::Lineage::faces_before) finds them for segments:
+    /// an edge along a curve both hold, from or to a vertex found again on it, lies in or
+    /// holds the edge of `previous` along that piece of the curve, its sides in or holding
+    /// that edge's sides; faces beyond an edge of new curves only lie in one face before.
+    /// With curves both added and removed the lists are not specified.
+    #[allow(clippy::type_complexity)]
+    pub fn build_tracing(
+        curves: &[ParamCurve],
+        isolated: &[Point2<Q>],
+        previous: &CurveFaces,
+    ) -> Result<(CurveFaces, Vec<Vec<usize>>), FaceError> {
+        let (cf, index) = CurveFaces::build_indexing(curves, isolated, Some(previous))?;
+        let links = cf.faces_before(previous, &index.unwrap_or_default());
+        Ok((cf, links))
+    }
+
+    /// The faces before of each face (`build_tracing`), `index` giving each curve's equal
+    /// curve in `before`.
+    fn faces_before(&self, before: &CurveFaces, index: &[Option<usize>]) -> Vec<Vec<usize>> {
+        let mut links = vec![(0, 0)];
+        let mut joins = Vec::new();
+        for (e, edge) in self.arr.edges.iter().enumerate() {
+            let (left, right) = (
+                self.face_of_halfedge(2 * e),
+                self.face_of_halfedge(2 * e + 1),
+            );
+            let old = |c: usize| index.get(c).copied().flatten();
+            if edge.curves.iter().all(|&c| old(c).is_none()) {
+                joins.push((left, right)); // new curves only: inside one face before
+                continue;
+            }
+            // the span's piece, from a vertex found again at either end, in the piece of the
+            // equal curve before from or to that vertex: both run with the parameter
+            let (c, i) = (edge.span.0, edge.span_rank);
+            let ranks = self.arr.rank_before.get(c);
+            let at = |r: usize| ranks.and_then(|rs| rs.get(r).copied().flatten());
+            let piece = match (at(i), at(i + 1)) {
+                (Some(j), _) => Some(j),
+                (None, Some(j)) => j.checked_sub(1),
+                (None, None) => None,
+            };
+            let found = old(c)
+                .zip(piece)
+                .and_then(|(k, j)| before.arr.piece_edge.get(k)?.get(j).copied().flatten());
+            if let Some((g, forward)) = found {
+                let (bl, br) = (
+                    before.face_of_halfedge(2 * g),
+                    before.face_of_halfedge(2 * g + 1),
+                );
+                let (bl, br) = if forward { (bl, br) } else { (br, bl) };
+                links.push((left, bl));
+                links.push((right, br));
+            }
+        }
+        super::lineage::faces_linked(self.faces.len(), &links, &joins)
+    }
+
+    /// [`CurveFaces::build_reusing`], with the index of each curve's equal curve in
+    /// `previous`.
+    #[allow(clippy::type_complexity)]
+    fn build_indexing(
+        curves: &[ParamCurve],
+        isolated: &[Point2<Q>],
+        previous: Option<&CurveFaces>,
+    ) -> Result<(CurveFaces, Option<Vec<Option<usize>>>), FaceError> {
         let options = super::CurveOptions::default();
         let index = previous.map(|p| p.arr.index_of(curves));
         let arr = CurveArrangement::build_indexed(
@@ -343,7 +413,8 @@ impl CurveFaces {
                 .collect(),
             None => arr.curves.iter().map(CurveGeo::of).collect(),
         };
-        CurveFaces::with_geometry(arr, geo, previous.zip(index.as_deref()))
+        let cf = CurveFaces::with_geometry(arr, geo, previous.zip(index.as_deref()))?;
+        Ok((cf, index))
     }
 
     /// The faces of a built arrangement.

@@ -93,6 +93,10 @@ pub struct CurveArrangement {
     /// the previous arrangement's equal curve of the same vertex, when it was one there
     /// (placed by its representation: a point found again). Empty otherwise.
     pub(super) rank_before: Vec<Vec<Option<usize>>>,
+    /// Per curve and rank `k` on it, the edge holding its piece from its `k`-th vertex to the
+    /// next, and whether the edge runs the same way (from `ends[0]` at the `k`-th vertex);
+    /// `None` for a piece from a vertex back to itself.
+    pub(super) piece_edge: Vec<Vec<Option<(usize, bool)>>>,
 }
 
 /// What two curves have in common.
@@ -334,6 +338,10 @@ impl CurveArrangement {
         let mut edges: Vec<CurveEdge> = Vec::new();
         let mut first_piece: Vec<(usize, usize)> = Vec::new();
         let mut by_key: HashMap<(usize, usize, usize), Vec<usize>> = HashMap::new();
+        let mut piece_edge: Vec<Vec<Option<(usize, bool)>>> = sorted
+            .iter()
+            .map(|evs| vec![None; evs.len().saturating_sub(1)])
+            .collect();
         for (c, k, a, b) in pieces {
             let (va, vb) = (vid[&a], vid[&b]);
             let key = (support.find(c), va.min(vb), va.max(vb));
@@ -344,6 +352,9 @@ impl CurveArrangement {
                     same_arc(&curves[c], &sorted[c], k, &curves[c2], &sorted[c2], k2)
                 }
             });
+            let e = same.unwrap_or(edges.len());
+            // a piece from a vertex back to itself has no direction along its edge
+            piece_edge[c][k] = (va != vb).then(|| (e, same.is_none_or(|e| edges[e].ends[0] == va)));
             match same {
                 Some(e) => edges[e].curves.push(c),
                 None => {
@@ -378,6 +389,7 @@ impl CurveArrangement {
             pairs_computed,
             breaks,
             rank_before,
+            piece_edge,
         }
     }
 

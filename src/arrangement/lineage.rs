@@ -75,24 +75,15 @@ impl Lineage {
     /// assert_eq!(lineage.unwrap().faces_before(&one, &four), vec![vec![0], vec![1, 2, 3, 4]]);
     /// ```
     pub fn faces_before(&self, after: &Arrangement, before: &Arrangement) -> Vec<Vec<FaceId>> {
-        let nf = after.num_faces();
-        let mut parent: Vec<FaceId> = (0..nf).collect();
-        fn root(parent: &mut [FaceId], mut f: FaceId) -> FaceId {
-            while parent[f] != f {
-                parent[f] = parent[parent[f]];
-                f = parent[f];
-            }
-            f
-        }
         // the unbounded faces hold each other's far parts
         let mut links: Vec<(FaceId, FaceId)> = vec![(0, 0)];
+        let mut joins: Vec<(FaceId, FaceId)> = Vec::new();
         for (e, &(u, v)) in after.edges.iter().enumerate() {
             let (left, right) = after.edge_faces(e);
             let old = after.curves[e].iter().find_map(|&c| self.curve_before(c));
             let Some(c) = old else {
                 // new segments only: inside one face of `before`
-                let (a, b) = (root(&mut parent, left), root(&mut parent, right));
-                parent[a.max(b)] = a.min(b);
+                joins.push((left, right));
                 continue;
             };
             // the edge of `before` along `c` out of a common end, in the same direction
@@ -114,20 +105,44 @@ impl Lineage {
                 links.push((right, br));
             }
         }
-        let mut of_root: Vec<Vec<FaceId>> = vec![Vec::new(); nf];
-        for (f, g) in links {
-            let r = root(&mut parent, f);
-            of_root[r].push(g);
-        }
-        for l in &mut of_root {
-            l.sort_unstable();
-            l.dedup();
-        }
-        (0..nf)
-            .map(|f| {
-                let r = root(&mut parent, f);
-                of_root[r].clone()
-            })
-            .collect()
+        faces_linked(after.num_faces(), &links, &joins)
     }
+}
+
+/// For each of `nf` faces, the faces before it is linked to (`links`: pairs (face, face
+/// before) sharing a side of an edge), directly or through faces joined to it (`joins`:
+/// pairs of faces on the two sides of an edge of new curves only, within one face before),
+/// sorted and without repetitions: a union–find over the joins.
+pub(super) fn faces_linked(
+    nf: usize,
+    links: &[(FaceId, FaceId)],
+    joins: &[(FaceId, FaceId)],
+) -> Vec<Vec<FaceId>> {
+    let mut parent: Vec<FaceId> = (0..nf).collect();
+    fn root(parent: &mut [FaceId], mut f: FaceId) -> FaceId {
+        while parent[f] != f {
+            parent[f] = parent[parent[f]];
+            f = parent[f];
+        }
+        f
+    }
+    for &(a, b) in joins {
+        let (a, b) = (root(&mut parent, a), root(&mut parent, b));
+        parent[a.max(b)] = a.min(b);
+    }
+    let mut of_root: Vec<Vec<FaceId>> = vec![Vec::new(); nf];
+    for &(f, g) in links {
+        let r = root(&mut parent, f);
+        of_root[r].push(g);
+    }
+    for l in &mut of_root {
+        l.sort_unstable();
+        l.dedup();
+    }
+    (0..nf)
+        .map(|f| {
+            let r = root(&mut parent, f);
+            of_root[r].clone()
+        })
+        .collect()
 }

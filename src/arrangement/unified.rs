@@ -161,6 +161,49 @@ impl UnifiedArrangement {
         isolated: &[Point2<Q>],
         previous: Option<&UnifiedArrangement>,
     ) -> Result<UnifiedArrangement, FaceError> {
+        Ok(UnifiedArrangement::build_traced(pieces, isolated, previous, false)?.0)
+    }
+
+    /// [`UnifiedArrangement::build_reusing`] from `previous`, with, when both are of the
+    /// same kind and `previous` was reused, the faces of `previous` each face lies in or
+    /// holds ([`Lineage::faces_before`](super::Lineage::faces_before),
+    /// [`CurveFaces::build_tracing`]: after pieces were added or removed, not both); `None`
+    /// otherwise.
+    ///
+    /// ```
+    /// use penumbra::arrangement::{Piece, UnifiedArrangement};
+    /// use penumbra::kernel::Point2;
+    /// use penumbra::num::Q;
+    /// let p = |x, y| Point2::<Q>::from_i64(x, y);
+    /// let square: Vec<Piece> = [(0, 0, 4, 0), (4, 0, 4, 4), (4, 4, 0, 4), (0, 4, 0, 0)]
+    ///     .iter()
+    ///     .map(|&(a, b, c, d)| Piece::Segment([p(a, b), p(c, d)]))
+    ///     .collect();
+    /// let before = UnifiedArrangement::build(&square, &[]).unwrap();
+    /// let mut cut = square.clone();
+    /// cut.push(Piece::Segment([p(0, 0), p(4, 4)]));
+    /// let (after, links) = UnifiedArrangement::build_tracing(&cut, &[], &before).unwrap();
+    /// assert_eq!(after.num_faces(), 3);
+    /// assert_eq!(links, Some(vec![vec![0], vec![1], vec![1]]));
+    /// ```
+    #[allow(clippy::type_complexity)]
+    pub fn build_tracing(
+        pieces: &[Piece],
+        isolated: &[Point2<Q>],
+        previous: &UnifiedArrangement,
+    ) -> Result<(UnifiedArrangement, Option<Vec<Vec<usize>>>), FaceError> {
+        UnifiedArrangement::build_traced(pieces, isolated, Some(previous), true)
+    }
+
+    /// The build from `previous`, with the faces before when `trace` and the two are of the
+    /// same kind.
+    #[allow(clippy::type_complexity)]
+    fn build_traced(
+        pieces: &[Piece],
+        isolated: &[Point2<Q>],
+        previous: Option<&UnifiedArrangement>,
+        trace: bool,
+    ) -> Result<(UnifiedArrangement, Option<Vec<Vec<usize>>>), FaceError> {
         let segments: Option<Vec<[Point2<Q>; 2]>> = pieces
             .iter()
             .map(|p| match p {
@@ -170,19 +213,32 @@ impl UnifiedArrangement {
             .collect();
         if let Some(segs) = segments {
             let prev = previous.and_then(UnifiedArrangement::segments);
-            return Ok(UnifiedArrangement::Segments(Box::new(
-                Arrangement::build_reusing(&segs, isolated, prev),
-            )));
+            let (arr, links) = match prev {
+                Some(p) if trace => {
+                    let (arr, lineage) = Arrangement::build_with_lineage(&segs, isolated, p);
+                    let links = lineage.map(|l| l.faces_before(&arr, p));
+                    (arr, links)
+                }
+                _ => (Arrangement::build_reusing(&segs, isolated, prev), None),
+            };
+            return Ok((UnifiedArrangement::Segments(Box::new(arr)), links));
         }
         let prev = previous.and_then(UnifiedArrangement::curve_faces);
         let (curves, inputs, zero_length) = Piece::split_reusing(pieces, prev);
         let mut points = isolated.to_vec();
         points.extend(zero_length);
-        let faces = CurveFaces::build_reusing(&curves, &points, prev)?;
-        Ok(UnifiedArrangement::Curves {
+        let (faces, links) = match prev {
+            Some(p) if trace => {
+                let (faces, links) = CurveFaces::build_tracing(&curves, &points, p)?;
+                (faces, Some(links))
+            }
+            _ => (CurveFaces::build_reusing(&curves, &points, prev)?, None),
+        };
+        let arr = UnifiedArrangement::Curves {
             faces: Box::new(faces),
             inputs,
-        })
+        };
+        Ok((arr, links))
     }
 
     /// The fast path's arrangement, when every piece is a rational segment.

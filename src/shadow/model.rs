@@ -316,7 +316,7 @@ impl Model {
                             linear_on[r].clone(),
                             area_on[r].clone(),
                             &views,
-                            Some(&s.receivers[r]),
+                            Some(&before),
                         )?;
                         harvest(acc);
                         Ok(ra)

@@ -10,9 +10,11 @@
 //! arrangement (no point is located); what a face sees of a linear light is read at its
 //! sample point on demand ([`ReceiverArrangement::face_lights`]).
 //!
-//! A receiver of point lights only, rebuilt after a light was inserted or removed
-//! ([`Before`]), takes every other light's labels from its faces before through the
-//! arrangement's [`Lineage`](crate::arrangement::Lineage) and labels only the new light's.
+//! A receiver rebuilt after a light was inserted or removed ([`Before`]) takes every other
+//! point light's labels from its faces before, through the faces before that each face lies
+//! in or holds ([`UnifiedArrangement::build_tracing`]: the segment arrangement's
+//! [`Lineage`](crate::arrangement::Lineage), or the curve faces' vertices found again), and
+//! labels only the new light's; when its arrangement changes kind, in full.
 
 use super::linear::LinearShadows;
 use super::linear_receiver::{edge_piece_or, LinearEdgeRef};
@@ -448,44 +450,45 @@ fn point_arrangement(
     for (_, e) in edges {
         segments.push(point_segment(e, k));
     }
-    let prev = before.and_then(|b| Some((b, b.receiver.arrangement.segments()?)));
-    let (arr, known) = match prev {
-        Some((b, p)) => {
+    let prev = before.and_then(|b| b.receiver.arrangement.segments());
+    let (arr, links) = match prev {
+        Some(p) => {
             let (arr, lineage) = Arrangement::build_with_lineage(&segments, &[], p);
-            let known = match lineage {
-                Some(l) => {
-                    labels_before(r, &arr, p, &l, &b.receiver.faces)?.map(|seen| (seen, b.inserted))
-                }
-                None => None,
-            };
-            (arr, known)
+            let links = lineage.map(|l| l.faces_before(&arr, p));
+            (arr, links)
         }
         None => (Arrangement::build(&segments, &[]), None),
     };
+    let known = labels_before(r, links, before)?;
     let arrangement = UnifiedArrangement::Segments(Box::new(arr));
     let faces = label_faces(scene, r, k, &arrangement, n, edges, lights, known)?;
     Ok((arrangement, faces))
 }
 
-/// The point lights' labels of every face of `after` (rebuilt from `before` with `lineage`:
-/// segments added or removed) taken from the faces of `before` it lies in or holds
-/// ([`Lineage::faces_before`](crate::arrangement::Lineage::faces_before)), which must agree;
-/// `None` when a bounded face is not linked to a bounded face of `before` or `faces` are not
-/// the labels of `before`'s faces.
+/// What a rebuilt receiver knows of its labels: every face's labels for every point light
+/// but the one inserted (all of them, after a removal), and that light.
+type Known = (Vec<Vec<usize>>, Option<usize>);
+
+/// The point lights' labels of every face of an arrangement rebuilt from the receiver's
+/// arrangement `before` (pieces added or removed), taken from the faces before that `links`
+/// lists for it ([`Lineage::faces_before`](crate::arrangement::Lineage::faces_before)),
+/// which must agree; `None` without links, or when a bounded face is not linked to a bounded
+/// face before or the faces before are not all labelled.
 fn labels_before(
     r: PolygonId,
-    after: &Arrangement,
-    before: &Arrangement,
-    lineage: &crate::arrangement::Lineage,
-    faces: &[ReceiverFace],
-) -> Result<Option<Vec<Vec<usize>>>, ShadowError> {
-    if faces.len() + 1 != before.num_faces()
+    links: Option<Vec<Vec<usize>>>,
+    before: Option<&Before>,
+) -> Result<Option<Known>, ShadowError> {
+    let (Some(links), Some(b)) = (links, before) else {
+        return Ok(None);
+    };
+    let faces = &b.receiver.faces;
+    if faces.len() + 1 != b.receiver.arrangement.num_faces()
         || faces.iter().enumerate().any(|(i, f)| f.face != i + 1)
     {
         return Ok(None);
     }
-    let links = lineage.faces_before(after, before);
-    let mut seen: Vec<Vec<usize>> = vec![Vec::new(); after.num_faces()];
+    let mut seen: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
     for (f, l) in links.iter().enumerate().skip(1) {
         let Some((&g, rest)) = l.split_first().filter(|(&g, _)| g != 0) else {
             return Ok(None);
@@ -498,7 +501,7 @@ fn labels_before(
         }
         seen[f] = labels.clone();
     }
-    Ok(Some(seen))
+    Ok(Some((seen, b.inserted)))
 }
 
 /// The bounded faces of `arr` (pieces: `n_boundary` boundary edges, then the point lights'
@@ -514,7 +517,7 @@ fn label_faces(
     n_boundary: usize,
     edges: &[(usize, &ShadowEdge)],
     lights: &[LightView],
-    known: Option<(Vec<Vec<usize>>, Option<usize>)>,
+    known: Option<Known>,
 ) -> Result<Vec<ReceiverFace>, ShadowError> {
     let nf = arr.num_faces();
     let (mut seen, only) = match known {
@@ -715,7 +718,7 @@ pub(super) fn add_linear(
     linear: Vec<LinearEdgeRef>,
     area: Vec<AreaEdgeRef>,
     lights: &[LightView],
-    previous: Option<&ReceiverArrangement>,
+    before: Option<&Before>,
 ) -> Result<(), ShadowError> {
     if linear.is_empty() && area.is_empty() {
         return Ok(());
@@ -737,14 +740,18 @@ pub(super) fn add_linear(
         }
     }
     let point: Vec<(usize, &ShadowEdge)> = ra.shadow.iter().map(|&i| (i, &edges[i])).collect();
+    let previous = before.map(|b| b.receiver);
     let unified = ra
         .pieces_reusing(scene, edges, linear_shadows, previous)
         .map_err(|(j, err)| ArrangementFailure::NotACurve(j, err))
         .and_then(|pieces| {
-            UnifiedArrangement::build_reusing(&pieces, &[], previous.map(|p| &p.arrangement))
-                .map_err(ArrangementFailure::Faces)
+            match previous {
+                Some(p) => UnifiedArrangement::build_tracing(&pieces, &[], &p.arrangement),
+                None => UnifiedArrangement::build(&pieces, &[]).map(|u| (u, None)),
+            }
+            .map_err(ArrangementFailure::Faces)
         });
-    let unified = match unified {
+    let (unified, links) = match unified {
         Ok(u) => u,
         Err(failure) => {
             ra.failure = Some(failure);
@@ -756,6 +763,7 @@ pub(super) fn add_linear(
             return Ok(());
         }
     };
+    let known = labels_before(ra.polygon, links, before)?;
     ra.faces = label_faces(
         scene,
         ra.polygon,
@@ -764,7 +772,7 @@ pub(super) fn add_linear(
         ra.n_boundary,
         &point,
         lights,
-        None,
+        known,
     )?;
     ra.arrangement = unified;
     Ok(())
