@@ -263,7 +263,6 @@ fn tangent_enclosure(g: &CurveGeo, a: &Algebraic<Q>) -> [Interval; 2] {
     iv
 }
 
-/// A curve's parameter at a vertex and its tangent's enclosure there.
 /// The relative width below which a tangent's enclosure is not narrowed further.
 const TIGHT: f64 = 1.0 / (1u64 << 20) as f64;
 

@@ -84,6 +84,15 @@ pub struct Arrangement {
 /// A point splitting a segment, with the vertex of the arrangement before at it, if any.
 type Split = (Point2<Q>, Option<VertexId>);
 
+/// The order of points that may be vertices of the arrangement before: two of them by their
+/// numbers there (the lexicographic order), any other pair by [`cmp_points`].
+fn cmp_traced(a: (&Point2<Q>, Option<VertexId>), b: (&Point2<Q>, Option<VertexId>)) -> Ordering {
+    match (a.1, b.1) {
+        (Some(u), Some(v)) => u.cmp(&v),
+        _ => cmp_points(a.0, b.0),
+    }
+}
+
 /// Lexicographic exact comparison of points (counted as
 /// [`Pred::Compare`](crate::num::filter::Pred::Compare)): a coordinate whose doubles differ
 /// decides (both backends round monotonically, so different doubles order the exact values
@@ -315,6 +324,18 @@ impl Arrangement {
         Arrangement::build_traced(segments, isolated, Some(previous))
     }
 
+    /// [`Arrangement::build_reusing`], with the faces of `previous` each face lies in or
+    /// holds ([`Lineage::faces_before`]) when `previous` was reused.
+    pub(crate) fn build_tracing(
+        segments: &[[Point2<Q>; 2]],
+        isolated: &[Point2<Q>],
+        previous: Option<&Arrangement>,
+    ) -> (Arrangement, Option<Vec<Vec<FaceId>>>) {
+        let (arr, lineage) = Arrangement::build_traced(segments, isolated, previous);
+        let links = lineage.zip(previous).map(|(l, p)| l.faces_before(&arr, p));
+        (arr, links)
+    }
+
     /// [`Arrangement::build_reusing`], with the lineage when `previous` was reused.
     fn build_traced(
         segments: &[[Point2<Q>; 2]],
@@ -380,12 +401,8 @@ impl Arrangement {
                 }
             }
         }
-        // points that are vertices of `previous` are ordered by their numbers there (the
-        // lexicographic order), the others exactly
-        let cmp_split = |a: &Split, b: &Split| match (a.1, b.1) {
-            (Some(u), Some(v)) => u.cmp(&v),
-            _ => cmp_points(&a.0, &b.0),
-        };
+        // points that are vertices of `previous` are ordered by their numbers there
+        let cmp_split = |a: &Split, b: &Split| cmp_traced((&a.0, a.1), (&b.0, b.1));
         for s in splits.iter_mut() {
             s.sort_by(cmp_split);
             s.dedup_by(|a, b| {
@@ -411,13 +428,7 @@ impl Arrangement {
                 (&pts[i - ns], None)
             }
         };
-        let cmp_at =
-            |a: (&Point2<Q>, Option<VertexId>), b: (&Point2<Q>, Option<VertexId>)| match (a.1, b.1)
-            {
-                (Some(u), Some(v)) => u.cmp(&v),
-                _ => cmp_points(a.0, b.0),
-            };
-        occ.sort_by(|a, b| cmp_at(at(a), at(b)));
+        occ.sort_by(|a, b| cmp_traced(at(a), at(b)));
         let mut vid: Vec<Vec<VertexId>> = splits.iter().map(|s| vec![0; s.len()]).collect();
         let mut points: Vec<Point2<Q>> = Vec::new();
         let mut vertex_before: Vec<Option<VertexId>> = Vec::new();
@@ -426,7 +437,7 @@ impl Arrangement {
             let last = points
                 .last()
                 .map(|l| (l, *vertex_before.last().expect("paired")));
-            if last.is_none_or(|l| cmp_at(l, (p, v)) != Ordering::Equal) {
+            if last.is_none_or(|l| cmp_traced(l, (p, v)) != Ordering::Equal) {
                 points.push(p.clone());
                 vertex_before.push(None);
             }

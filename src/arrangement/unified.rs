@@ -213,13 +213,10 @@ impl UnifiedArrangement {
             .collect();
         if let Some(segs) = segments {
             let prev = previous.and_then(UnifiedArrangement::segments);
-            let (arr, links) = match prev {
-                Some(p) if trace => {
-                    let (arr, lineage) = Arrangement::build_with_lineage(&segs, isolated, p);
-                    let links = lineage.map(|l| l.faces_before(&arr, p));
-                    (arr, links)
-                }
-                _ => (Arrangement::build_reusing(&segs, isolated, prev), None),
+            let (arr, links) = if trace {
+                Arrangement::build_tracing(&segs, isolated, prev)
+            } else {
+                (Arrangement::build_reusing(&segs, isolated, prev), None)
             };
             return Ok((UnifiedArrangement::Segments(Box::new(arr)), links));
         }

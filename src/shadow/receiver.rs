@@ -353,7 +353,7 @@ pub fn build(
 
 /// A receiver as it was before one light was inserted into the scene or removed from it,
 /// which its rebuild reuses: its arrangement's vertices and meetings
-/// ([`Arrangement::build_with_lineage`]), its faces' labels for every point light but the
+/// ([`Arrangement::build_with_lineage`], [`UnifiedArrangement::build_tracing`]), its faces' labels for every point light but the
 /// one inserted (face by face, through the [`Lineage`](crate::arrangement::Lineage)), and its
 /// matched endpoints (signatures hold the light: only the new light's are matched).
 ///
@@ -451,14 +451,7 @@ fn point_arrangement(
         segments.push(point_segment(e, k));
     }
     let prev = before.and_then(|b| b.receiver.arrangement.segments());
-    let (arr, links) = match prev {
-        Some(p) => {
-            let (arr, lineage) = Arrangement::build_with_lineage(&segments, &[], p);
-            let links = lineage.map(|l| l.faces_before(&arr, p));
-            (arr, links)
-        }
-        None => (Arrangement::build(&segments, &[]), None),
-    };
+    let (arr, links) = Arrangement::build_tracing(&segments, &[], prev);
     let known = labels_before(r, links, before)?;
     let arrangement = UnifiedArrangement::Segments(Box::new(arr));
     let faces = label_faces(scene, r, k, &arrangement, n, edges, lights, known)?;
