@@ -2,8 +2,10 @@
 //! decided in the curves' parameters) against independent results: the rational segment
 //! arrangement `Arrangement` (a half-edge structure built from coordinates) on random
 //! degenerate segment sets, hand-derived circle configurations (crossing, nested, tangent inside
-//! and outside, a chord with an isolated point), and on random circles the circles' own
-//! inside/outside signs, which two points of one face share.
+//! and outside, a chord with an isolated point), on random circles the circles' own
+//! inside/outside signs, which two points of one face share, and the faces before of an
+//! insertion or removal (`CurveFaces::build_tracing`) against point location, on lattice
+//! circles and segments and on generic conic arcs and segments.
 
 use crate::curve_arrangement::{circle_halves, grid_segments};
 use penumbra::arrangement::{Arrangement, CurveFaces, CurveLocation, Location, ParamCurve};
@@ -301,6 +303,85 @@ fn queries() -> Vec<P> {
     out
 }
 
+/// The faces before (`CurveFaces::build_tracing`) against point location: after inserting
+/// `all` minus `old` into `previous` (the faces of `old`), the one face before holding each
+/// face's sample point; after removing them again from `fresh` (the faces of `all`), the
+/// faces before whose sample points lie in the face, at least one per face.
+fn faces_before_agree_with_point_location(
+    all: &[ParamCurve],
+    old: &[ParamCurve],
+    previous: &CurveFaces,
+    fresh: &CurveFaces,
+) -> Result<(), TestCaseError> {
+    let (traced, links) = CurveFaces::build_tracing(all, &[], previous).unwrap();
+    prop_assert_eq!(links.len(), traced.num_faces());
+    for (f, l) in links.iter().enumerate() {
+        let at = previous.locate(&traced.sample_point(f));
+        prop_assert_eq!(
+            l.clone(),
+            match at {
+                CurveLocation::Face(g) => vec![g],
+                other => return Err(TestCaseError::fail(format!("sample point on {other:?}"))),
+            },
+            "face {} after the insertion",
+            f
+        );
+    }
+    let (removed, links) = CurveFaces::build_tracing(old, &[], fresh).unwrap();
+    prop_assert_eq!(links.len(), removed.num_faces());
+    for (f, l) in links.iter().enumerate() {
+        prop_assert!(
+            !l.is_empty(),
+            "face {} after the removal has no face before",
+            f
+        );
+        for &g in l {
+            prop_assert_eq!(
+                removed.locate(&fresh.sample_point(g)),
+                CurveLocation::Face(f)
+            );
+        }
+    }
+    Ok(())
+}
+
+/// A rational in `[-9, 9]` with a small generic denominator.
+fn generic_q() -> impl Strategy<Value = Q> {
+    (-9i64..=9, 1i64..=7).prop_map(|(n, d)| q(n, d))
+}
+
+/// A generic conic arc `(x(t) : y(t) : 1 + w₁t + w₂t²)`, `x` and `y` quadratics and `w₁`, `w₂`
+/// generic rationals (arcs of ellipses, parabolas and hyperbolas), over `[lo, hi]`,
+/// `lo ≤ 0 < hi`, `hi` rational or in `Q(√2)`, `Q(√3)` (as the linear lights' arcs end);
+/// folded maps (lines) and arcs through infinity are drawn again.
+fn generic_conic() -> impl Strategy<Value = ParamCurve> {
+    (
+        [generic_q(), generic_q(), generic_q()],
+        [generic_q(), generic_q(), generic_q()],
+        (generic_q(), generic_q()),
+        (-14i64..=0, 1i64..=7),
+        (1i64..=14, 1i64..=7),
+        prop::option::of(prop::sample::select(vec![2i64, 3])),
+    )
+        .prop_filter_map("a conic arc", |(x, y, (w1, w2), lo, hi, root)| {
+            let w = Poly::new(vec![q(1, 1), w1, w2]);
+            let hi = match root {
+                None => Surd::rational(q(hi.0, hi.1)),
+                Some(d) => Surd::new(q(hi.0, hi.1), q(1, 3), q(d, 1)),
+            };
+            let h = [Poly::new(x.to_vec()), Poly::new(y.to_vec()), w];
+            ParamCurve::new(h, Surd::rational(q(lo.0, lo.1)), hi).ok()
+        })
+}
+
+/// A segment between generic rational points.
+fn generic_segment() -> impl Strategy<Value = ParamCurve> {
+    [generic_q(), generic_q(), generic_q(), generic_q()]
+        .prop_filter_map("distinct ends", |[ax, ay, bx, by]| {
+            ParamCurve::segment(&P::new([ax, ay]), &P::new([bx, by])).ok()
+        })
+}
+
 proptest! {
     // 60 cases each with GMP; 8 with the pure-Rust backend (slower exact arithmetic in the
     // test profile: the CI's time budget)
@@ -393,28 +474,30 @@ proptest! {
             prop_assert_eq!(fresh.cycle(c), again.cycle(c));
         }
         prop_assert!(b.pairs_computed() <= a.pairs_computed());
-        // the faces before, against point location: after the insertion, the one face
-        // before holding the face's sample point; after removing the curves again, faces
-        // before whose sample points lie in the face
-        let (traced, links) = CurveFaces::build_tracing(&all, &[], &previous).unwrap();
-        prop_assert_eq!(links.len(), traced.num_faces());
-        for (f, l) in links.iter().enumerate() {
-            let at = previous.locate(&traced.sample_point(f));
-            prop_assert_eq!(l.clone(), match at {
-                CurveLocation::Face(g) => vec![g],
-                other => return Err(TestCaseError::fail(format!("sample point on {other:?}"))),
-            }, "face {} after the insertion", f);
-        }
-        let (removed, links) = CurveFaces::build_tracing(&old, &[], &fresh).unwrap();
-        for (f, l) in links.iter().enumerate() {
-            prop_assert!(!l.is_empty(), "face {} after the removal has no face before", f);
-            for &g in l {
-                prop_assert_eq!(removed.locate(&fresh.sample_point(g)), CurveLocation::Face(f));
-            }
-        }
+        faces_before_agree_with_point_location(&all, &old, &previous, &fresh)?;
         if !reverse && old.len() >= 2 && old.len() == all.len() {
             prop_assert_eq!(b.pairs_computed(), 0, "nothing new to compute");
         }
+    }
+
+    /// Generic conic arcs and segments (no lattice, ends in `Q(√d)`): the faces before of an
+    /// insertion and of a removal agree with point location, as on the lattice above.
+    #[test]
+    fn generic_conics_faces_before_agree_with_point_location(
+        conics in prop::collection::vec(generic_conic(), 1..4),
+        segs in prop::collection::vec(generic_segment(), 0..3),
+        keep in prop::collection::vec(any::<bool>(), 6),
+    ) {
+        let all: Vec<ParamCurve> = conics.into_iter().chain(segs).collect();
+        let old: Vec<ParamCurve> = all
+            .iter()
+            .zip(keep.iter().cycle())
+            .filter(|(_, &k)| k)
+            .map(|(c, _)| c.clone())
+            .collect();
+        let fresh = CurveFaces::build(&all, &[]).unwrap();
+        let previous = CurveFaces::build(&old, &[]).unwrap();
+        faces_before_agree_with_point_location(&all, &old, &previous, &fresh)?;
     }
 
     /// Random circles: two points in one face are on the same side of every circle (the
