@@ -42,6 +42,7 @@ use crate::num::{
 use crate::topology::UnionFind;
 use std::cmp::Ordering;
 use std::fmt;
+use std::sync::Arc;
 
 /// Why the faces of a [`CurveArrangement`] could not be assembled. Each is an internal
 /// inconsistency (a bug), reported as a value, never a panic.
@@ -147,7 +148,7 @@ pub enum CurveLocation {
 #[derive(Clone, Debug)]
 pub struct CurveFaces {
     arr: CurveArrangement,
-    geo: Vec<CurveGeo>,
+    geo: Vec<Arc<CurveGeo>>,
     /// Per half-edge: its direction leaving its origin, in the origin's frame.
     dirs: Vec<Dir>,
     /// Per curve and vertex rank on it (where an edge's span starts or ends): the direction
@@ -290,7 +291,7 @@ impl CurveGeo {
         let level = if orient == Sign::Zero || tan[1].is_zero() {
             Vec::new()
         } else {
-            Algebraic::real_roots_in(&tan[1], &c.lo_a, &c.hi_a)
+            Algebraic::real_roots_in(&tan[1], &c.0.lo_a, &c.0.hi_a)
         };
         CurveGeo {
             tan,
@@ -408,9 +409,13 @@ impl CurveFaces {
             Some((p, index)) => index
                 .iter()
                 .zip(&arr.curves)
-                .map(|(k, c)| k.map_or_else(|| CurveGeo::of(c), |k| p.geo[k].clone()))
+                .map(|(k, c)| k.map_or_else(|| Arc::new(CurveGeo::of(c)), |k| p.geo[k].clone()))
                 .collect(),
-            None => arr.curves.iter().map(CurveGeo::of).collect(),
+            None => arr
+                .curves
+                .iter()
+                .map(|c| Arc::new(CurveGeo::of(c)))
+                .collect(),
         };
         let cf = CurveFaces::with_geometry(arr, geo, previous.zip(index.as_deref()))?;
         Ok((cf, index))
@@ -418,7 +423,11 @@ impl CurveFaces {
 
     /// The faces of a built arrangement.
     pub fn of(arr: CurveArrangement) -> Result<CurveFaces, FaceError> {
-        let geo: Vec<CurveGeo> = arr.curves.iter().map(CurveGeo::of).collect();
+        let geo: Vec<Arc<CurveGeo>> = arr
+            .curves
+            .iter()
+            .map(|c| Arc::new(CurveGeo::of(c)))
+            .collect();
         CurveFaces::with_geometry(arr, geo, None)
     }
 
@@ -427,7 +436,7 @@ impl CurveFaces {
     /// vertices found again.
     fn with_geometry(
         arr: CurveArrangement,
-        geo: Vec<CurveGeo>,
+        geo: Vec<Arc<CurveGeo>>,
         previous: Option<(&CurveFaces, &[Option<usize>])>,
     ) -> Result<CurveFaces, FaceError> {
         let ne = arr.edges.len();
@@ -533,8 +542,8 @@ impl CurveFaces {
             g.tan.clone()
         } else {
             let c0c = &self.arr.curves[c0];
-            let n = c0c.form_along(&self.arr.curves[c].inv[0]);
-            let d = c0c.form_along(&self.arr.curves[c].inv[1]);
+            let n = c0c.form_along(&self.arr.curves[c].0.inv[0]);
+            let d = c0c.form_along(&self.arr.curves[c].0.inv[1]);
             let powers = [d.mul(&d), n.mul(&d), n.mul(&n)];
             [homog(&g.tan[0], &powers), homog(&g.tan[1], &powers)]
         };
@@ -1324,7 +1333,7 @@ struct Crossing {
 /// along the ray's line over a part in front of `p` (or through `p`).
 fn crossings(
     arr: &CurveArrangement,
-    geo: &[CurveGeo],
+    geo: &[Arc<CurveGeo>],
     p: &[Q; 2],
     d: &[Q; 2],
     skip: Option<(usize, &Q)>,
@@ -1455,7 +1464,7 @@ fn box_misses_ray(bx: &[f64; 4], p: &[Interval; 2], d: &[Interval; 2]) -> bool {
 
 fn cast_ray(
     arr: &CurveArrangement,
-    geo: &[CurveGeo],
+    geo: &[Arc<CurveGeo>],
     p: &[Q; 2],
     d: &[Q; 2],
     skip: Option<(usize, &Q)>,
@@ -1488,7 +1497,7 @@ fn cast_ray(
 /// edges: half of a rational below the first crossing, or 1 when there is none.
 fn free_length(
     arr: &CurveArrangement,
-    geo: &[CurveGeo],
+    geo: &[Arc<CurveGeo>],
     p: &[Q; 2],
     d: &[Q; 2],
     skip: (usize, &Q),

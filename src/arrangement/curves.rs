@@ -185,7 +185,7 @@ impl CurveArrangement {
         for c in curves {
             let (a, b) = (nodes.add(), nodes.add());
             ends.push([a, b]);
-            events.push(vec![(c.lo_a.clone(), a), (c.hi_a.clone(), b)]);
+            events.push(vec![(c.0.lo_a.clone(), a), (c.0.hi_a.clone(), b)]);
         }
         if options.x_monotone {
             for (k, c) in curves.iter().enumerate() {
@@ -452,8 +452,8 @@ impl CurveArrangement {
         let tol = (0..bits).fold(Q::one(), |a, _| a / Q::from_i64_exact(2));
         loop {
             let (lo, hi) = t.bounds();
-            let x = ratio_box(&c.h[0], &c.h[2], &lo, &hi);
-            let y = ratio_box(&c.h[1], &c.h[2], &lo, &hi);
+            let x = ratio_box(&c.0.h[0], &c.0.h[2], &lo, &hi);
+            let y = ratio_box(&c.0.h[1], &c.0.h[2], &lo, &hi);
             if let (Some(x), Some(y)) = (x, y) {
                 let b = [x, y];
                 let ok = b.iter().all(|[l, h]| {
@@ -566,24 +566,24 @@ fn meet(ci: &ParamCurve, cj: &ParamCurve) -> Option<Meet> {
     if f.is_zero() {
         return Some(Meet::Overlap);
     }
-    let ri = Algebraic::real_roots_in(&f, &ci.lo_a, &ci.hi_a);
+    let ri = Algebraic::real_roots_in(&f, &ci.0.lo_a, &ci.0.hi_a);
     if ri.is_empty() {
         return None;
     }
-    let rj = Algebraic::real_roots_in(&cj.implicit_of(ci).primitive(), &cj.lo_a, &cj.hi_a);
+    let rj = Algebraic::real_roots_in(&cj.implicit_of(ci).primitive(), &cj.0.lo_a, &cj.0.hi_a);
     if rj.is_empty() {
         return None;
     }
-    let num = ci.form_along(&cj.inv[0]);
-    let den = ci.form_along(&cj.inv[1]);
+    let num = ci.form_along(&cj.0.inv[0]);
+    let den = ci.form_along(&cj.0.inv[1]);
     let mut points = Vec::new();
     for alpha in ri {
         let sd = alpha.sign_of(&den);
         if sd == Sign::Zero {
             continue;
         }
-        if !ParamCurve::ratio_vs_surd(&alpha, &num, &den, sd, &cj.lo, false)
-            || !ParamCurve::ratio_vs_surd(&alpha, &num, &den, sd, &cj.hi, true)
+        if !ParamCurve::ratio_vs_surd(&alpha, &num, &den, sd, &cj.0.lo, false)
+            || !ParamCurve::ratio_vs_surd(&alpha, &num, &den, sd, &cj.0.hi, true)
         {
             continue;
         }
@@ -602,7 +602,7 @@ fn overlap_ends(
     events: &mut [Vec<Event>],
 ) {
     let (ci, cj) = (&curves[i], &curves[j]);
-    for (k, s) in [&ci.lo, &ci.hi].into_iter().enumerate() {
+    for (k, s) in [&ci.0.lo, &ci.0.hi].into_iter().enumerate() {
         let p = ci.at_surd(s);
         let Some(u) = cj.param_of(&p) else { continue };
         let ua = Algebraic::from_surd(&u);

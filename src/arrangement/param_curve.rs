@@ -15,6 +15,7 @@ use crate::kernel::Point2;
 use crate::num::{Algebraic, ExactRing, Interval, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use std::cmp::Ordering;
 use std::fmt;
+use std::sync::Arc;
 
 /// Why a [`ParamCurve`] could not be built.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -76,8 +77,21 @@ impl std::error::Error for CurveError {}
 /// let seg = ParamCurve::segment(&Point2::from_i64(0, 0), &Point2::from_i64(1, 1)).unwrap();
 /// assert!(!seg.is_conic());
 /// ```
-#[derive(Clone, Debug)]
-pub struct ParamCurve {
+///
+/// The curve is immutable and shared: a clone is a reference count (arrangements rebuilt
+/// after a light's insertion take their old curves so).
+#[derive(Clone)]
+pub struct ParamCurve(pub(super) Arc<CurveData>);
+
+impl fmt::Debug for ParamCurve {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+/// What a [`ParamCurve`] holds.
+#[derive(Debug)]
+pub(super) struct CurveData {
     pub(super) h: [Poly<Q>; 3],
     pub(super) lo: Surd<Q>,
     pub(super) hi: Surd<Q>,
@@ -88,7 +102,7 @@ pub struct ParamCurve {
     /// The inverse `t = (inv[0]·p) / (inv[1]·p)`.
     pub(super) inv: [[Q; 3]; 2],
     /// [`ParamCurve::bbox`], computed once.
-    bbox: Option<[f64; 4]>,
+    pub(super) bbox: Option<[f64; 4]>,
 }
 
 pub(super) fn dot(a: &[Q; 3], b: &[Q; 3]) -> Q {
@@ -121,7 +135,7 @@ fn dual_basis(m: &[[Q; 3]; 3]) -> Option<[[Q; 3]; 3]> {
 impl ParamCurve {
     /// What defines the curve (its map and interval; everything else follows from them).
     pub(super) fn key(&self) -> (&[Poly<Q>; 3], &Surd<Q>, &Surd<Q>) {
-        (&self.h, &self.lo, &self.hi)
+        (&self.0.h, &self.0.lo, &self.0.hi)
     }
 
     /// The curve `t ↦ (h[0](t) : h[1](t) : h[2](t))`, `t ∈ [lo, hi]` (common factors of the
@@ -169,7 +183,7 @@ impl ParamCurve {
             return Err(CurveError::ThroughInfinity);
         }
         let bbox = interval_box(&h, &lo_a, &hi_a);
-        Ok(ParamCurve {
+        Ok(ParamCurve(Arc::new(CurveData {
             h,
             lo,
             hi,
@@ -178,7 +192,7 @@ impl ParamCurve {
             forms,
             inv,
             bbox,
-        })
+        })))
     }
 
     /// The image of the curve under the projective map of the plane with homogeneous matrix
@@ -199,8 +213,8 @@ impl ParamCurve {
     /// ```
     pub fn transformed(&self, m: &[[Q; 3]; 3]) -> Result<ParamCurve, CurveError> {
         let h = [0, 1, 2]
-            .map(|i| (0..3).fold(Poly::zero(), |acc, j| acc.add(&self.h[j].scale(&m[i][j]))));
-        ParamCurve::new(h, self.lo.clone(), self.hi.clone())
+            .map(|i| (0..3).fold(Poly::zero(), |acc, j| acc.add(&self.0.h[j].scale(&m[i][j]))));
+        ParamCurve::new(h, self.0.lo.clone(), self.0.hi.clone())
     }
 
     /// The segment from `a` to `b` (`t ∈ [0, 1]`).
@@ -223,24 +237,24 @@ impl ParamCurve {
 
     /// Whether it is a conic arc (degree 2), not a segment.
     pub fn is_conic(&self) -> bool {
-        self.forms.len() == 3
+        self.0.forms.len() == 3
     }
 
     /// The homogeneous coordinate polynomials `X, Y, W` (common factors removed).
     pub fn coords(&self) -> &[Poly<Q>; 3] {
-        &self.h
+        &self.0.h
     }
 
     /// The parameter interval's ends.
     pub fn interval(&self) -> [&Surd<Q>; 2] {
-        [&self.lo, &self.hi]
+        [&self.0.lo, &self.0.hi]
     }
 
     /// The support's implicit equation `r x² + s y² + t xy + u x + v y + w = 0` as
     /// `[r, s, t, u, v, w]` (CGAL's conic order; `r = s = t = 0` for a segment).
     pub fn implicit(&self) -> [Q; 6] {
-        if self.forms.len() == 1 {
-            let n = &self.forms[0];
+        if self.0.forms.len() == 1 {
+            let n = &self.0.forms[0];
             return [
                 Q::zero(),
                 Q::zero(),
@@ -250,7 +264,7 @@ impl ParamCurve {
                 n[2].clone(),
             ];
         }
-        let [a, b, c] = [&self.forms[0], &self.forms[1], &self.forms[2]];
+        let [a, b, c] = [&self.0.forms[0], &self.0.forms[1], &self.0.forms[2]];
         // (a·p)² − (b·p)(c·p) with p = (x, y, 1)
         let sq = |i: usize, j: usize| {
             let two = if i == j {
@@ -273,20 +287,20 @@ impl ParamCurve {
     /// turns one way throughout: the affine curvature's numerator `det(P, P', P'') / W³` is
     /// `2 det(P₀, P₁, P₂) / W³` for `P = P₀ + P₁t + P₂t²`.
     pub fn orientation(&self) -> Sign {
-        if self.forms.len() == 1 {
+        if self.0.forms.len() == 1 {
             return Sign::Zero;
         }
         let coef = |k: usize| -> [Q; 3] {
-            [0, 1, 2].map(|i| self.h[i].coeffs().get(k).cloned().unwrap_or_else(Q::zero))
+            [0, 1, 2].map(|i| self.0.h[i].coeffs().get(k).cloned().unwrap_or_else(Q::zero))
         };
         let det = dot(&coef(0), &cross(&coef(1), &coef(2)));
-        let w = Algebraic::from_surd(&self.lo).sign_of(&self.h[2]);
+        let w = Algebraic::from_surd(&self.0.lo).sign_of(&self.0.h[2]);
         det.exact_sign().times(w)
     }
 
     /// The two ends `[x, y]` (at `lo`, at `hi`), exactly in the fields of the parameters.
     pub fn ends(&self) -> [[Surd<Q>; 2]; 2] {
-        [&self.lo, &self.hi].map(|t| {
+        [&self.0.lo, &self.0.hi].map(|t| {
             let p = self.at_surd(t);
             let w = p[2].inv().expect("W has no root on the interval");
             [p[0].clone() * w.clone(), p[1].clone() * w]
@@ -299,26 +313,26 @@ impl ParamCurve {
         if !self.is_conic() {
             return Vec::new();
         }
-        let [x, _, w] = &self.h;
+        let [x, _, w] = &self.0.h;
         let d = x.derivative().mul(w).sub(&x.mul(&w.derivative()));
         if d.is_zero() {
             return Vec::new();
         }
-        Algebraic::real_roots_in(&d, &self.lo_a, &self.hi_a)
+        Algebraic::real_roots_in(&d, &self.0.lo_a, &self.0.hi_a)
             .into_iter()
-            .filter(|t| *t != self.lo_a && *t != self.hi_a)
+            .filter(|t| *t != self.0.lo_a && *t != self.0.hi_a)
             .collect()
     }
 
     /// Whether the parameter `u` lies in the closed interval `[lo, hi]`.
     pub(super) fn covers(&self, u: &Algebraic<Q>) -> bool {
-        *u >= self.lo_a && *u <= self.hi_a
+        *u >= self.0.lo_a && *u <= self.0.hi_a
     }
 
     /// Whether the homogeneous rational point `p` lies on the support (its implicit equation).
     pub(super) fn on_support(&self, p: &[Q; 3]) -> bool {
-        let f = |i: usize| dot(&self.forms[i], p);
-        if self.forms.len() == 1 {
+        let f = |i: usize| dot(&self.0.forms[i], p);
+        if self.0.forms.len() == 1 {
             f(0).is_zero()
         } else {
             (f(0) * f(0) - f(1) * f(2)).is_zero()
@@ -330,32 +344,32 @@ impl ParamCurve {
     /// `None` when `W` may vanish on a piece. A filter only: disjoint boxes mean no common
     /// point.
     pub(super) fn bbox(&self) -> Option<[f64; 4]> {
-        self.bbox
+        self.0.bbox
     }
 
     /// `ℓ · P(t)` as a polynomial in `t`.
     pub(super) fn form_along(&self, l: &[Q; 3]) -> Poly<Q> {
-        self.h[0]
+        self.0.h[0]
             .scale(&l[0])
-            .add(&self.h[1].scale(&l[1]))
-            .add(&self.h[2].scale(&l[2]))
+            .add(&self.0.h[1].scale(&l[1]))
+            .add(&self.0.h[2].scale(&l[2]))
     }
 
     /// `I_o(P_self(t))`: zero exactly where this curve's support meets `o`'s.
     pub(super) fn implicit_of(&self, o: &ParamCurve) -> Poly<Q> {
-        if o.forms.len() == 1 {
-            self.form_along(&o.forms[0])
+        if o.0.forms.len() == 1 {
+            self.form_along(&o.0.forms[0])
         } else {
-            let a = self.form_along(&o.forms[0]);
-            let b = self.form_along(&o.forms[1]);
-            let c = self.form_along(&o.forms[2]);
+            let a = self.form_along(&o.0.forms[0]);
+            let b = self.form_along(&o.0.forms[1]);
+            let c = self.form_along(&o.0.forms[2]);
             a.mul(&a).sub(&b.mul(&c))
         }
     }
 
     /// The point at a rational parameter, homogeneous.
     pub(super) fn at(&self, t: &Q) -> [Q; 3] {
-        [0, 1, 2].map(|i| self.h[i].eval(t))
+        [0, 1, 2].map(|i| self.0.h[i].eval(t))
     }
 
     /// The point at a rational parameter (`None` where `W = 0`).
@@ -375,13 +389,13 @@ impl ParamCurve {
                 .map(|i| Surd::rational(l[i].clone()) * p[i].clone())
                 .fold(Surd::rational(Q::zero()), |a, b| a + b)
         };
-        let (n, d) = (lift(&self.inv[0]), lift(&self.inv[1]));
+        let (n, d) = (lift(&self.0.inv[0]), lift(&self.0.inv[1]));
         d.inv().map(|di| n * di)
     }
 
     /// The point at a surd parameter, homogeneous, in that surd's field.
     pub(super) fn at_surd(&self, t: &Surd<Q>) -> [Surd<Q>; 3] {
-        [0, 1, 2].map(|i| eval_surd(&self.h[i], t))
+        [0, 1, 2].map(|i| eval_surd(&self.0.h[i], t))
     }
 
     /// Whether `u(α) = N(α)/D(α)` (with `D(α)` of sign `sd`, nonzero) is `>= s` (`upper`
