@@ -326,7 +326,8 @@ impl CurveFaces {
         isolated: &[Point2<Q>],
         previous: Option<&CurveFaces>,
     ) -> Result<CurveFaces, FaceError> {
-        Ok(CurveFaces::build_indexing(curves, isolated, previous)?.0)
+        let index = previous.map(|p| p.arr.index_of(curves));
+        CurveFaces::build_indexing(curves, isolated, previous.zip(index.as_deref()))
     }
 
     /// [`CurveFaces::build_reusing`] from `previous`, with, for each face, the faces of
@@ -342,8 +343,24 @@ impl CurveFaces {
         isolated: &[Point2<Q>],
         previous: &CurveFaces,
     ) -> Result<(CurveFaces, Vec<Vec<usize>>), FaceError> {
-        let (cf, index) = CurveFaces::build_indexing(curves, isolated, Some(previous))?;
-        let links = cf.faces_before(previous, &index.unwrap_or_default());
+        let index = previous.arr.index_of(curves);
+        let (cf, links) = CurveFaces::build_indexed(curves, isolated, previous, index, true)?;
+        Ok((cf, links.expect("traced")))
+    }
+
+    /// [`CurveFaces::build_reusing`] from `previous`, `index` giving each curve's equal
+    /// curve there ([`CurveArrangement::index_of`]), with the faces before when `trace`
+    /// ([`CurveFaces::build_tracing`]).
+    #[allow(clippy::type_complexity)]
+    pub(super) fn build_indexed(
+        curves: &[ParamCurve],
+        isolated: &[Point2<Q>],
+        previous: &CurveFaces,
+        index: Vec<Option<usize>>,
+        trace: bool,
+    ) -> Result<(CurveFaces, Option<Vec<Vec<usize>>>), FaceError> {
+        let cf = CurveFaces::build_indexing(curves, isolated, Some((previous, &index)))?;
+        let links = trace.then(|| cf.faces_before(previous, &index));
         Ok((cf, links))
     }
 
@@ -394,18 +411,17 @@ impl CurveFaces {
     fn build_indexing(
         curves: &[ParamCurve],
         isolated: &[Point2<Q>],
-        previous: Option<&CurveFaces>,
-    ) -> Result<(CurveFaces, Option<Vec<Option<usize>>>), FaceError> {
+        previous: Option<(&CurveFaces, &[Option<usize>])>,
+    ) -> Result<CurveFaces, FaceError> {
         let options = super::CurveOptions::default();
-        let index = previous.map(|p| p.arr.index_of(curves));
         let arr = CurveArrangement::build_indexed(
             curves,
             isolated,
             &options,
-            previous.map(CurveFaces::arrangement).zip(index.as_deref()),
+            previous.map(|(p, index)| (p.arrangement(), index)),
         );
         // a curve's polynomials (tangent, gradient, level points) depend on the curve alone
-        let geo = match previous.zip(index.as_ref()) {
+        let geo = match previous {
             Some((p, index)) => index
                 .iter()
                 .zip(&arr.curves)
@@ -417,8 +433,7 @@ impl CurveFaces {
                 .map(|c| Arc::new(CurveGeo::of(c)))
                 .collect(),
         };
-        let cf = CurveFaces::with_geometry(arr, geo, previous.zip(index.as_deref()))?;
-        Ok((cf, index))
+        CurveFaces::with_geometry(arr, geo, previous)
     }
 
     /// The faces of a built arrangement.

@@ -8,7 +8,7 @@
 use super::{Arrangement, CurveFaces, CurveLocation, FaceError, Location, ParamCurve};
 use crate::kernel::Point2;
 use crate::num::{ExactRing, RationalBackend, Ring, Surd, Q};
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, VecDeque};
 
 /// One input of a [`UnifiedArrangement`].
 // Pieces are made once per receiver and read in place: the variants' sizes do not matter.
@@ -34,44 +34,69 @@ impl Piece {
     /// The pieces as curves of the plane, the piece of each curve, and the zero-length
     /// segments as points: the input of the parameter-decided arrangement ([`CurveFaces`]).
     pub fn split(pieces: &[Piece]) -> (Vec<ParamCurve>, Vec<usize>, Vec<Point2<Q>>) {
-        Piece::split_reusing(pieces, None)
+        let (curves, inputs, points, _) = Piece::split_reusing(pieces, None);
+        (curves, inputs, points)
     }
 
     /// [`Piece::split`], taking a segment's curve from `previous` when it has it (built once,
-    /// the same curve).
+    /// the same curve), with the index in `previous` of an equal curve for each curve (the
+    /// `k`-th of equal curves there for the `k`-th here, as
+    /// [`CurveArrangement::index_of`](super::CurveArrangement) finds it; empty without
+    /// `previous`): one pass over the old curves' keys.
+    #[allow(clippy::type_complexity)]
     fn split_reusing(
         pieces: &[Piece],
         previous: Option<&CurveFaces>,
-    ) -> (Vec<ParamCurve>, Vec<usize>, Vec<Point2<Q>>) {
-        let known: HashMap<_, &ParamCurve> = previous
-            .map(|f| {
-                f.arrangement()
-                    .curves
-                    .iter()
-                    .map(|c| (c.key(), c))
-                    .collect()
-            })
-            .unwrap_or_default();
-        let (mut curves, mut inputs, mut points) = (Vec::new(), Vec::new(), Vec::new());
-        for (i, p) in pieces.iter().enumerate() {
-            if let Piece::Segment([a, b]) = p {
-                let (h, lo, hi) = ParamCurve::segment_map(a, b);
-                if let Some(&c) = known.get(&(&h, &lo, &hi)) {
-                    curves.push(c.clone());
-                    inputs.push(i);
-                    continue;
-                }
-            }
-            match (p.as_curve(), p) {
-                (Some(c), _) => {
-                    curves.push(c);
-                    inputs.push(i);
-                }
-                (None, Piece::Segment([a, _])) => points.push(a.clone()),
-                (None, Piece::Curve(_)) => unreachable!("a curve is a curve"),
-            }
+    ) -> (
+        Vec<ParamCurve>,
+        Vec<usize>,
+        Vec<Point2<Q>>,
+        Vec<Option<usize>>,
+    ) {
+        let old: &[ParamCurve] = previous.map_or(&[], |f| f.arrangement().curves());
+        // each key's group of equal old curves, in their order
+        let mut group: HashMap<_, usize> = HashMap::new();
+        let mut groups: Vec<VecDeque<usize>> = Vec::new();
+        for (k, c) in old.iter().enumerate() {
+            let g = *group.entry(c.key()).or_insert_with(|| {
+                groups.push(VecDeque::new());
+                groups.len() - 1
+            });
+            groups[g].push_back(k);
         }
-        (curves, inputs, points)
+        let (mut curves, mut inputs, mut points) = (Vec::new(), Vec::new(), Vec::new());
+        let mut index = Vec::new();
+        for (i, p) in pieces.iter().enumerate() {
+            let (curve, k) = match p {
+                Piece::Segment([a, b]) => {
+                    let (h, lo, hi) = ParamCurve::segment_map(a, b);
+                    let k = group
+                        .get(&(&h, &lo, &hi))
+                        .and_then(|&g| groups[g].pop_front());
+                    match k {
+                        Some(k) => (old[k].clone(), Some(k)),
+                        None => match p.as_curve() {
+                            Some(c) => (c, None),
+                            None => {
+                                points.push(a.clone());
+                                continue;
+                            }
+                        },
+                    }
+                }
+                Piece::Curve(c) => {
+                    let k = group.get(&c.key()).and_then(|&g| groups[g].pop_front());
+                    (c.clone(), k)
+                }
+            };
+            curves.push(curve);
+            inputs.push(i);
+            index.push(k);
+        }
+        if previous.is_none() {
+            index.clear();
+        }
+        (curves, inputs, points, index)
     }
 }
 
@@ -221,15 +246,15 @@ impl UnifiedArrangement {
             return Ok((UnifiedArrangement::Segments(Box::new(arr)), links));
         }
         let prev = previous.and_then(UnifiedArrangement::curve_faces);
-        let (curves, inputs, zero_length) = Piece::split_reusing(pieces, prev);
+        let (curves, inputs, zero_length, index) = Piece::split_reusing(pieces, prev);
         let mut points = isolated.to_vec();
         points.extend(zero_length);
         let (faces, links) = match prev {
-            Some(p) if trace => {
-                let (faces, links) = CurveFaces::build_tracing(&curves, &points, p)?;
-                (faces, Some(links))
+            Some(p) => {
+                let (faces, links) = CurveFaces::build_indexed(&curves, &points, p, index, trace)?;
+                (faces, links)
             }
-            _ => (CurveFaces::build_reusing(&curves, &points, prev)?, None),
+            None => (CurveFaces::build(&curves, &points)?, None),
         };
         let arr = UnifiedArrangement::Curves {
             faces: Box::new(faces),
