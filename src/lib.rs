@@ -25,6 +25,7 @@ pub mod arrangement;
 pub mod compare;
 #[cfg(feature = "proptest")]
 pub mod generators;
+pub(crate) mod hash;
 pub mod io;
 pub mod kernel;
 pub mod num;

@@ -878,7 +878,7 @@ impl CurveFaces {
             return Err(FaceError::Unresolved { holes: left });
         }
         // faces: 0 unbounded, then one per outer cycle in cycle order
-        let mut face_of_root = std::collections::HashMap::new();
+        let mut face_of_root = crate::hash::FxHashMap::default();
         face_of_root.insert(uf.find(inf), 0usize);
         self.faces = vec![CurveFace::default()];
         for (c, &o) in outer.iter().enumerate() {

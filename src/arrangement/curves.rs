@@ -17,11 +17,11 @@
 //! Face boundaries and point location are built on top, by [`super::CurveFaces`].
 
 use super::param_curve::{ratio_box, ParamCurve};
+use crate::hash::FxHashMap;
 use crate::kernel::Point2;
 use crate::num::{Algebraic, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::topology::UnionFind;
 use std::cmp::Ordering;
-use std::collections::HashMap;
 
 /// Options of [`CurveArrangement::build_with`].
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -82,7 +82,7 @@ pub struct CurveArrangement {
     pub(super) curves: Vec<ParamCurve>,
     /// What each pair of curves `(i, j)`, `i < j`, has in common, for the pairs that have
     /// anything: kept for [`CurveArrangement::build_reusing`].
-    meets: HashMap<(usize, usize), Meet>,
+    meets: FxHashMap<(usize, usize), Meet>,
     /// Pairs of curves whose common points were computed (not reused, not apart by boxes).
     pairs_computed: usize,
     /// Per curve, the parameters of its vertices, increasing, and every parameter found on
@@ -200,7 +200,7 @@ impl CurveArrangement {
             (Some(a), Some(b)) => a[1] < b[0] || b[1] < a[0] || a[3] < b[2] || b[3] < a[2],
             _ => false,
         };
-        let mut meets: HashMap<(usize, usize), Meet> = HashMap::new();
+        let mut meets: FxHashMap<(usize, usize), Meet> = FxHashMap::default();
         let mut pairs_computed = 0;
         for i in 0..n {
             for j in i + 1..n {
@@ -297,7 +297,7 @@ impl CurveArrangement {
             }
         }
         // vertices
-        let mut vid: HashMap<usize, usize> = HashMap::new();
+        let mut vid: FxHashMap<usize, usize> = FxHashMap::default();
         let mut vertices: Vec<CurveVertex> = Vec::new();
         for (c, evs) in sorted.iter().enumerate() {
             for (p, v) in evs {
@@ -315,7 +315,7 @@ impl CurveArrangement {
             }
         }
         // isolated points (equal ones are one vertex)
-        let mut seen: HashMap<[Q; 2], usize> = HashMap::new();
+        let mut seen: FxHashMap<[Q; 2], usize> = FxHashMap::default();
         for (p, &node) in isolated.iter().zip(&point_nodes) {
             let r = nodes.find(node);
             if vid.contains_key(&r) {
@@ -337,7 +337,7 @@ impl CurveArrangement {
         // one's midpoint lies on the other)
         let mut edges: Vec<CurveEdge> = Vec::new();
         let mut first_piece: Vec<(usize, usize)> = Vec::new();
-        let mut by_key: HashMap<(usize, usize, usize), Vec<usize>> = HashMap::new();
+        let mut by_key: FxHashMap<(usize, usize, usize), Vec<usize>> = FxHashMap::default();
         let mut piece_edge: Vec<Vec<Option<(usize, bool)>>> = sorted
             .iter()
             .map(|evs| vec![None; evs.len().saturating_sub(1)])
@@ -412,7 +412,7 @@ impl CurveArrangement {
     /// For each of `curves`, the index of an equal curve of this arrangement (the `k`-th of
     /// equal curves there the `k`-th here), if any.
     pub(super) fn index_of(&self, curves: &[ParamCurve]) -> Vec<Option<usize>> {
-        let mut by_key: HashMap<_, std::collections::VecDeque<usize>> = HashMap::new();
+        let mut by_key: FxHashMap<_, std::collections::VecDeque<usize>> = FxHashMap::default();
         for (k, c) in self.curves.iter().enumerate() {
             by_key.entry(c.key()).or_default().push_back(k);
         }
@@ -491,7 +491,7 @@ fn equal_groups(evs: &[Event], before: Option<&Breaks>) -> Vec<(Vec<usize>, Opti
         let groups = group_by(&idx, |a, b| evs[a].0.cmp(&evs[b].0) == Ordering::Equal);
         return groups.into_iter().map(|g| (g, None)).collect();
     };
-    let mut by_repr: HashMap<u64, Vec<usize>> = HashMap::new();
+    let mut by_repr: FxHashMap<u64, Vec<usize>> = FxHashMap::default();
     for (i, (b, _)) in before.found.iter().enumerate() {
         by_repr.entry(repr_hash(b)).or_default().push(i);
     }

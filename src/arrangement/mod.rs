@@ -609,8 +609,8 @@ impl Arrangement {
             l.dedup();
         }
         // each curve's ends: its least and greatest vertex (vertices are in lexicographic order)
-        let mut by_ends: std::collections::HashMap<(VertexId, VertexId), Vec<u32>> =
-            std::collections::HashMap::new();
+        let mut by_ends: crate::hash::FxHashMap<(VertexId, VertexId), Vec<u32>> =
+            crate::hash::FxHashMap::default();
         for (c, vs) in on.iter().enumerate().rev() {
             // a curve id without edges (`?`): not a plain segment input
             let (&lo, &hi) = (vs.first()?, vs.last()?);

@@ -6,9 +6,10 @@
 //! boundaries as exact points (with a proven distance bound on curved boundaries).
 
 use super::{Arrangement, CurveFaces, CurveLocation, FaceError, Location, ParamCurve};
+use crate::hash::FxHashMap;
 use crate::kernel::Point2;
 use crate::num::{ExactRing, RationalBackend, Ring, Surd, Q};
-use std::collections::{BTreeMap, HashMap, VecDeque};
+use std::collections::{BTreeMap, VecDeque};
 
 /// One input of a [`UnifiedArrangement`].
 // Pieces are made once per receiver and read in place: the variants' sizes do not matter.
@@ -55,7 +56,7 @@ impl Piece {
     ) {
         let old: &[ParamCurve] = previous.map_or(&[], |f| f.arrangement().curves());
         // each key's group of equal old curves, in their order
-        let mut group: HashMap<_, usize> = HashMap::new();
+        let mut group: FxHashMap<_, usize> = FxHashMap::default();
         let mut groups: Vec<VecDeque<usize>> = Vec::new();
         for (k, c) in old.iter().enumerate() {
             let g = *group.entry(c.key()).or_insert_with(|| {

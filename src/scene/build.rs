@@ -6,9 +6,9 @@ use super::inside::Geometry;
 use super::model::{Light, Polygon, Scene, Solid, SolidKind};
 use super::validate::{check_polygon, face_error, six_volume, solid_edges};
 use super::{interpenetration, lights};
+use crate::hash::FxHashSet;
 use crate::kernel::Point3;
 use crate::num::{Sign, Q};
-use std::collections::HashSet;
 
 /// At most this many vertices in a scene (all solids together).
 pub const MAX_VERTICES: usize = 1_000_000;
@@ -168,7 +168,7 @@ impl SceneBuilder {
             }
         }
         // component id by first face
-        let mut comp_of_root = std::collections::HashMap::new();
+        let mut comp_of_root = crate::hash::FxHashMap::default();
         let mut comps: Vec<Vec<usize>> = Vec::new();
         for (fi, f) in faces.iter().enumerate() {
             let r = root(&mut parent, f[0]);
@@ -228,7 +228,7 @@ impl SceneBuilder {
             edges: Vec::new(),
             solids: Vec::with_capacity(self.solids.len()),
             lights: self.lights.clone(),
-            adjacency: HashSet::new(),
+            adjacency: FxHashSet::default(),
             frames: Default::default(),
             geometry: Default::default(),
         };
@@ -330,7 +330,7 @@ fn add_solid(scene: &mut Scene, s: usize, pend: &Pending) -> Result<(), SceneErr
                 index,
             });
         }
-        let mut seen = HashSet::with_capacity(face.len());
+        let mut seen = FxHashSet::with_capacity_and_hasher(face.len(), Default::default());
         if let Some(&vertex) = face.iter().find(|&&i| !seen.insert(i)) {
             return Err(SceneError::RepeatedVertex {
                 solid: s,

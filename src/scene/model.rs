@@ -1,8 +1,8 @@
 //! The scene data model: solids, their polygons, the half-edge topology and the lights.
 
+use crate::hash::FxHashSet;
 use crate::kernel::{vec3, Point3};
 use crate::num::{ExactRing, Sign, Q};
-use std::collections::HashSet;
 use std::ops::Range;
 
 /// Index into [`Scene::vertices`].
@@ -29,7 +29,7 @@ pub struct Scene {
     /// The lights.
     pub lights: Vec<Light>,
     /// Pairs `(p, q)`, `p < q`, of polygons sharing an edge.
-    pub(crate) adjacency: HashSet<(PolygonId, PolygonId)>,
+    pub(crate) adjacency: FxHashSet<(PolygonId, PolygonId)>,
     /// The frames of the lights at infinity, made on first use ([`Scene::distant_frame`]).
     pub(crate) frames: super::distant::FrameCache,
     /// The solids' face geometry the validation uses (boxes, projected polygons), made once at

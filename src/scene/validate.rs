@@ -4,9 +4,9 @@
 use super::error::SceneError;
 use super::geom::{drop_axis, newell, orient2, project, segments_intersect, sgn, P2};
 use super::model::{PolygonId, SceneEdge, VertexId};
+use crate::hash::{FxHashMap, FxHashSet};
 use crate::kernel::{orient3d, vec3, Point3};
 use crate::num::{ExactRing, Ring, Sign, Q};
-use std::collections::{HashMap, HashSet};
 
 /// What is wrong with a polygon (mapped to a [`SceneError`] by the caller).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -32,7 +32,7 @@ pub(crate) fn check_polygon(pts: &[&Point3<Q>]) -> Result<([Q; 3], Q), Defect> {
     if n < 3 {
         return Err(Defect::Degenerate);
     }
-    let mut seen = HashSet::with_capacity(n);
+    let mut seen = FxHashSet::with_capacity_and_hasher(n, Default::default());
     for (i, p) in pts.iter().enumerate() {
         if !seen.insert(*p) {
             return Err(Defect::Repeated(i));
@@ -139,7 +139,7 @@ pub(crate) fn solid_edges(
     first_edge: usize,
 ) -> Result<(Vec<SceneEdge>, Vec<Vec<usize>>), SceneError> {
     // (a, b) with a < b -> (uses a->b, uses b->a)
-    let mut index: HashMap<(VertexId, VertexId), usize> = HashMap::new();
+    let mut index: FxHashMap<(VertexId, VertexId), usize> = FxHashMap::default();
     let mut uses: Vec<EdgeUses> = Vec::new();
     let mut face_edges = Vec::with_capacity(faces.len());
     for (f, vs) in faces.iter().enumerate() {

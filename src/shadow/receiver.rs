@@ -23,11 +23,12 @@ use super::{
     visible_parts, visible_region, AreaEdge, AreaView, LightResult, ShadowError, VisiblePart,
 };
 use crate::arrangement::{Arrangement, CurveError, FaceError, Piece, UnifiedArrangement};
+use crate::hash::{FxHashMap, FxHashSet};
 use crate::kernel::{dominant_axis, Point2};
 use crate::num::{Sign, Q};
 use crate::scene::{Light, PolygonId, Scene};
 use crate::visibility::VertexKind;
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::BTreeMap;
 
 /// A light as the receiver pass needs it.
 #[derive(Clone, Debug)]
@@ -556,7 +557,7 @@ fn label_faces(
 
 /// Endpoints with the same signature (light, map vertex definition) must coincide exactly.
 fn match_endpoints(edges: &[(usize, &ShadowEdge)]) -> Result<usize, ShadowError> {
-    let mut by_sig: HashMap<(usize, VertexKind), &[Q; 3]> = HashMap::new();
+    let mut by_sig: FxHashMap<(usize, VertexKind), &[Q; 3]> = FxHashMap::default();
     let mut matched = 0;
     for (_, e) in edges {
         for k in 0..2 {
@@ -775,7 +776,7 @@ pub(super) fn add_linear(
 /// some face of light `i`'s visibility map).
 pub(super) fn light_views(
     lights: &[LightResult],
-    seen: &[HashSet<usize>],
+    seen: &[FxHashSet<usize>],
     r: PolygonId,
 ) -> Vec<LightView> {
     lights
@@ -790,7 +791,7 @@ pub(super) fn light_views(
 }
 
 /// For each light, the polygons labelling some face of its visibility map.
-pub(super) fn seen_sets(lights: &[LightResult]) -> Vec<HashSet<usize>> {
+pub(super) fn seen_sets(lights: &[LightResult]) -> Vec<FxHashSet<usize>> {
     lights
         .iter()
         .map(|l| l.map.faces.iter().flatten().copied().collect())

@@ -13,11 +13,12 @@ use super::frame::{in_seam_plane_frame, Frame, SectorId};
 use super::sector::{edge_midpoint, project_edges, Label, ProjectedEdges, Sector};
 use super::view::View;
 use super::VisibilityError;
+use crate::hash::FxHashMap;
 use crate::kernel::vec3;
 use crate::num::{ExactRing, Interval, RationalBackend, Sign, Q};
 use crate::scene::{EdgeId, Scene, VertexId};
 use crate::topology::UnionFind;
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 
 /// What defines a vertex of the visibility map.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -228,7 +229,7 @@ fn choose_frame(view: &View) -> Result<(Frame, ProjectedEdges), VisibilityError>
         return Ok((first, projected));
     }
     let scene = view.scene;
-    let planes: std::collections::HashSet<[Q; 3]> = view
+    let planes: crate::hash::FxHashSet<[Q; 3]> = view
         .edges
         .iter()
         .map(|&e| {
@@ -537,7 +538,7 @@ fn classify(
 fn glue_faces(
     frame: &Frame,
     sectors: &[Sector],
-) -> Result<(Vec<Label>, HashMap<(usize, usize), usize>), VisibilityError> {
+) -> Result<(Vec<Label>, FxHashMap<(usize, usize), usize>), VisibilityError> {
     let mut base = Vec::new();
     let mut off = 0;
     for s in sectors {
@@ -600,9 +601,9 @@ fn glue_faces(
             }
         }
     }
-    let mut class: HashMap<usize, usize> = HashMap::new();
+    let mut class: FxHashMap<usize, usize> = FxHashMap::default();
     let mut labels = Vec::new();
-    let mut of = HashMap::new();
+    let mut of = FxHashMap::default();
     for (si, s) in sectors.iter().enumerate() {
         for f in 1..s.arrangement.num_faces() {
             let r = d.find(base[si] + f);

@@ -34,7 +34,7 @@ pub struct View<'s> {
     /// For each such edge, its candidate polygons (one or two), sorted.
     pub edge_front: HashMap<EdgeId, Vec<PolygonId>>,
     /// `offset − n·eye` per candidate polygon (negative for front-facing ones).
-    depth_num: HashMap<PolygonId, Q>,
+    depth_num: crate::hash::FxHashMap<PolygonId, Q>,
     /// Per polygon id, for candidates: enclosures of the normal, of `depth_num` and of the
     /// polygon's box (the filters of [`View::nearest`] and [`View::may_hit`]).
     depth_iv: Vec<Option<([Interval; 3], Interval, Box3)>>,
@@ -47,7 +47,7 @@ impl<'s> View<'s> {
     pub fn new(scene: &'s Scene, eye: &[Q; 3]) -> View<'s> {
         let mut front = Vec::new();
         let mut back = Vec::new();
-        let mut depth_num = HashMap::new();
+        let mut depth_num = crate::hash::FxHashMap::default();
         let eye_iv = eye.each_ref().map(Interval::enclosing);
         let exact_num = |p: usize| {
             let poly = &scene.polygons[p];
