@@ -547,7 +547,7 @@ fn group_by(idx: &[usize], same: impl Fn(usize, usize) -> bool) -> Vec<Vec<usize
 /// different representations hash apart), for finding a representation met before.
 fn repr_hash(a: &Algebraic<Q>) -> u64 {
     use std::hash::{Hash, Hasher};
-    let mut h = std::collections::hash_map::DefaultHasher::new();
+    let mut h = crate::hash::FxHasher::default();
     match a {
         Algebraic::Rational(r) => r.hash(&mut h),
         Algebraic::Root { poly, lo, hi } => {
