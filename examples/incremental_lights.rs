@@ -4,7 +4,8 @@
 //! `−6, −2, 2, 6`) with and without its linear light; the batch time of all of them, and the
 //! time to insert the last light of each kind into the model of the others, against that light's
 //! share of the batch (the batch time of the lights with it minus without it); the receivers
-//! the insertion rebuilt; and whether the model's report equals the batch's (statistics of
+//! the insertion rebuilt, and how many of them it labelled for every light
+//! (`Model::labelled_in_full`: the others took their labels from their faces before); and whether the model's report equals the batch's (statistics of
 //! the decisions aside). Batch times are the best of 7 runs, with and without the light run
 //! alternately (a light's share is a difference of two batch times: its noise is theirs);
 //! insertion times the best of 3 (inserted, removed, inserted again).
@@ -120,8 +121,8 @@ fn main() {
         .map(|s| s.parse().expect("grid steps"))
         .collect();
     if repeats.is_none() && task.is_none() {
-        println!("| N | faces | lights | batch s | light | share s | batch / lights s | insert s | insert / share | rebuilt receivers | same report |");
-        println!("|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---|");
+        println!("| N | faces | lights | batch s | light | share s | batch / lights s | insert s | insert / share | rebuilt receivers | labelled in full | same report |");
+        println!("|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|");
     }
     for n in steps {
         let base = box_stack_linear_benchmark(&box_stack::box_stack_obj(), n).expect("grid");
@@ -163,13 +164,14 @@ fn main() {
             let same = text(model.scene(), model.shadows())
                 == text(scene, &scene_shadows(scene, &opts()).unwrap());
             println!(
-                "| {n} | {} | {} | {all:.3} | {name} | {share:.3} | {:.3} | {insert:.3} | {:.2} | {} of {} | {same} |",
+                "| {n} | {} | {} | {all:.3} | {name} | {share:.3} | {:.3} | {insert:.3} | {:.2} | {} of {} | {} | {same} |",
                 scene.polygons.len(),
                 scene.lights.len(),
                 all / scene.lights.len() as f64,
                 insert / share,
                 model.recomputed().len(),
-                scene.polygons.len()
+                scene.polygons.len(),
+                model.labelled_in_full().len()
             );
         }
     }

@@ -35,6 +35,36 @@ fn permutation(n: usize, rng: &mut common::raycast::Rng) -> Vec<usize> {
     p
 }
 
+/// After inserting or removing `light`: the receivers labelled in full are among those
+/// rebuilt, and for a point light none is, unless its curves could not be arranged — every
+/// rebuilt receiver took its faces' labels of the other lights from the faces before
+/// (through the arrangement's lineage; a wrong link there would show as a face linked to
+/// none, or as a label differing from the batch's in the report compared after).
+fn labels_taken_over(name: &str, model: &Model, light: &Light) {
+    let recomputed = model.recomputed();
+    for r in model.labelled_in_full() {
+        assert!(
+            recomputed.contains(r),
+            "{name}: receiver {r} labelled, not rebuilt"
+        );
+    }
+    if matches!(light, Light::Point(_)) {
+        let failed: Vec<usize> = model
+            .shadows()
+            .receivers
+            .iter()
+            .filter(|ra| ra.failure.is_some())
+            .map(|ra| ra.polygon)
+            .collect();
+        for r in model.labelled_in_full() {
+            assert!(
+                failed.contains(r),
+                "{name}: receiver {r} labelled in full after a point light's change"
+            );
+        }
+    }
+}
+
 /// `scene`'s lights inserted in `orders` random orders into the scene without lights, and
 /// removed in as many random orders down to a random subset: every outcome equals the batch
 /// computation. Returns the number of comparisons.
@@ -79,6 +109,7 @@ fn check(name: &str, scene: &Scene, orders: usize, rng: &mut common::raycast::Rn
                 with_edges.into_iter().collect::<Vec<_>>().as_slice(),
                 "{name}: light {k} inserted at {at}"
             );
+            labels_taken_over(name, &model, &scene.lights[k]);
         }
         assert_eq!(
             model.scene().lights,
@@ -97,6 +128,7 @@ fn check(name: &str, scene: &Scene, orders: usize, rng: &mut common::raycast::Rn
         for &k in permutation(n, rng).iter().take(n - keep.min(n)) {
             let i = left.iter().position(|&j| j == k).expect("present");
             model.remove_light(i).expect("removal");
+            labels_taken_over(name, &model, &scene.lights[k]);
             left.remove(i);
         }
         let mut rest = scene.clone();

@@ -89,6 +89,7 @@ pub struct Model {
     options: Options,
     shadows: Shadows,
     recomputed: Vec<PolygonId>,
+    labelled_in_full: Vec<PolygonId>,
 }
 
 impl Model {
@@ -112,6 +113,7 @@ impl Model {
             options,
             shadows,
             recomputed,
+            labelled_in_full: Vec::new(),
         })
     }
 
@@ -129,6 +131,36 @@ impl Model {
     /// [`Model::new`]), increasing.
     pub fn recomputed(&self) -> &[PolygonId] {
         &self.recomputed
+    }
+
+    /// The receivers among [`Model::recomputed`] whose faces the last change labelled for
+    /// every point light, increasing (empty after [`Model::new`], which labels everything).
+    /// Every other rebuilt receiver took each face's labels from the face it lies in (or the
+    /// faces it holds) before the change and labelled only the inserted point light, if any.
+    /// Labelling in full is needed where the arrangement changed kind (a receiver gaining or
+    /// losing conic arcs or irrational ends: its faces are not related to the ones before)
+    /// or its curves could not be arranged ([`ReceiverArrangement::failure`]); inserting or
+    /// removing a point light leaves this empty unless such a failure is among the rebuilt.
+    ///
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::scene::{Light, Scene};
+    /// use penumbra::shadow::{Model, Options};
+    /// let p = |x, y, z| Point3::from_i64(x, y, z);
+    /// let mut b = Scene::builder();
+    /// b.add_lamina(vec![p(-8, -8, 0), p(8, -8, 0), p(8, 8, 0), p(-8, 8, 0)])
+    ///     .add_box(p(0, 0, 0), p(1, 1, 1));
+    /// let mut model = Model::new(b.build().unwrap(), Options::default()).unwrap();
+    /// model.insert_light(0, Light::Point(p(3, 2, 5))).unwrap();
+    /// model.insert_light(1, Light::Point(p(-2, 1, 6))).unwrap();
+    /// // the floor rebuilt with both lights' shadow edges, its labels of the first taken over
+    /// assert!(model.recomputed().contains(&0));
+    /// assert!(model.labelled_in_full().is_empty());
+    /// ```
+    ///
+    /// [`ReceiverArrangement::failure`]: super::ReceiverArrangement::failure
+    pub fn labelled_in_full(&self) -> &[PolygonId] {
+        &self.labelled_in_full
     }
 
     /// Inserts `light` at index `at` (`0..=lights`; the lights from `at` on move up by one).
@@ -277,7 +309,7 @@ impl Model {
         inserted: Option<usize>,
         pool: &rayon::ThreadPool,
         acc: &Mutex<Stats>,
-    ) -> Result<(), ShadowError> {
+    ) -> Result<Vec<PolygonId>, ShadowError> {
         let seen = receiver::seen_sets(&s.lights);
         let views = |r: PolygonId| receiver::light_views(&s.lights, &seen, r);
         let mut by_receiver: Vec<Vec<(usize, &ShadowEdge)>> =
@@ -288,15 +320,12 @@ impl Model {
         let linear_on = linear_edges_by_receiver(scene, &s.linear);
         let area_on = super::area_edges_by_receiver(scene, &s.area);
         let list: Vec<PolygonId> = touched.iter().copied().collect();
-        let rebuilt: Vec<ReceiverArrangement> = guarded(self.options.arithmetic, || {
+        let rebuilt: Vec<(ReceiverArrangement, bool)> = guarded(self.options.arithmetic, || {
             pool.install(|| {
                 list.par_iter()
                     .map(|&r| {
                         let views = views(r);
-                        let before = receiver::Before {
-                            receiver: &s.receivers[r],
-                            inserted,
-                        };
+                        let before = receiver::Before::new(&s.receivers[r], inserted);
                         let mut ra = if linear_on[r].is_empty() && area_on[r].is_empty() {
                             receiver::build_reusing(
                                 scene,
@@ -319,11 +348,16 @@ impl Model {
                             Some(&before),
                         )?;
                         harvest(acc);
-                        Ok(ra)
+                        Ok((ra, before.labelled_in_full.get()))
                     })
                     .collect::<Result<_, ShadowError>>()
             })
         })?;
+        let in_full = rebuilt
+            .iter()
+            .filter(|(_, f)| *f)
+            .map(|(ra, _)| ra.polygon)
+            .collect();
         // the other receivers: point-light edge indices renumbered, labels of point lights
         // without edges there (the new one) from their views
         for r in 0..scene.polygons.len() {
@@ -348,11 +382,11 @@ impl Model {
                 }
             }
         }
-        for ra in rebuilt {
+        for (ra, _) in rebuilt {
             let r = ra.polygon;
             s.receivers[r] = ra;
         }
-        Ok(())
+        Ok(in_full)
     }
 
     fn finish(
@@ -360,20 +394,25 @@ impl Model {
         scene: Scene,
         s: Shadows,
         touched: BTreeSet<PolygonId>,
-        result: Result<(), ShadowError>,
+        result: Result<Vec<PolygonId>, ShadowError>,
         acc: Mutex<Stats>,
     ) -> Result<(), ModelError> {
         harvest(&acc);
-        if let Err(e) = result {
-            // the old state is gone; recompute it in full rather than keep a half-changed one
-            self.shadows = scene_shadows(&self.scene, &self.options)?;
-            return Err(e.into());
-        }
+        let in_full = match result {
+            Ok(in_full) => in_full,
+            Err(e) => {
+                // the old state is gone; recompute it in full rather than keep a half-changed
+                // one
+                self.shadows = scene_shadows(&self.scene, &self.options)?;
+                return Err(e.into());
+            }
+        };
         let mut s = s;
         s.stats.merge(&acc.into_inner().expect("stats lock"));
         self.shadows = s;
         self.scene = scene;
         self.recomputed = touched.into_iter().collect();
+        self.labelled_in_full = in_full;
         Ok(())
     }
 }

@@ -363,6 +363,21 @@ pub(super) struct Before<'a> {
     pub(super) receiver: &'a ReceiverArrangement,
     /// The light inserted, if one was (its index in the new scene).
     pub(super) inserted: Option<usize>,
+    /// Set by the rebuild when it labelled the faces for every point light, not only the
+    /// inserted one: some face had no face before to take its labels from (the arrangement
+    /// changed kind, or a face was not linked), or the curves could not be arranged.
+    pub(super) labelled_in_full: std::cell::Cell<bool>,
+}
+
+impl<'a> Before<'a> {
+    /// `receiver` before light `inserted` was inserted (or a light removed: `None`).
+    pub(super) fn new(receiver: &'a ReceiverArrangement, inserted: Option<usize>) -> Before<'a> {
+        Before {
+            receiver,
+            inserted,
+            labelled_in_full: std::cell::Cell::new(false),
+        }
+    }
 }
 
 /// [`build`], reusing what the receiver computed `before` (with some of these edges): the
@@ -410,6 +425,7 @@ fn with_arrangement(
         Some(Before {
             receiver,
             inserted: Some(l),
+            ..
         }) => {
             let new: Vec<(usize, &ShadowEdge)> = edges
                 .iter()
@@ -473,19 +489,26 @@ fn labels_before(
     links: Option<Vec<Vec<usize>>>,
     before: Option<&Before>,
 ) -> Result<Option<Known>, ShadowError> {
-    let (Some(links), Some(b)) = (links, before) else {
+    let Some(b) = before else {
         return Ok(None);
+    };
+    let in_full = || {
+        b.labelled_in_full.set(true);
+        Ok(None)
+    };
+    let Some(links) = links else {
+        return in_full();
     };
     let faces = &b.receiver.faces;
     if faces.len() + 1 != b.receiver.arrangement.num_faces()
         || faces.iter().enumerate().any(|(i, f)| f.face != i + 1)
     {
-        return Ok(None);
+        return in_full();
     }
     let mut seen: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
     for (f, l) in links.iter().enumerate().skip(1) {
         let Some((&g, rest)) = l.split_first().filter(|(&g, _)| g != 0) else {
-            return Ok(None);
+            return in_full();
         };
         let labels = &faces[g - 1].lights_seen;
         if let Some(&h) = rest.iter().find(|&&h| faces[h - 1].lights_seen != *labels) {
@@ -749,6 +772,9 @@ pub(super) fn add_linear(
         Ok(u) => u,
         Err(failure) => {
             ra.failure = Some(failure);
+            if let Some(b) = before {
+                b.labelled_in_full.set(true);
+            }
             if ra.faces.is_empty() {
                 // a skeleton: the point lights' arrangement was left to this step
                 (ra.arrangement, ra.faces) =
