@@ -34,6 +34,7 @@
 
 use super::curves::{CurveArrangement, VertexSite};
 use super::param_curve::{eval_surd, ParamCurve};
+use crate::hash::FxHashMap;
 use crate::kernel::Point2;
 use crate::num::filter::{record, Pred};
 use crate::num::{
@@ -1367,34 +1368,30 @@ fn crossings(
         p.each_ref().map(Interval::enclosing),
         d.each_ref().map(Interval::enclosing),
     );
+    // what the ray's line meets of each curve, found once for all the curve's edges
+    let mut on_curve: FxHashMap<usize, Option<RayOnCurve>> = FxHashMap::default();
     for &e in edges {
         let ed = &arr.edges[e];
         let (c, a, b) = &ed.span;
-        if geo[*c].bbox.is_some_and(|bx| box_misses_ray(&bx, &pi, &di)) {
+        let Some(rc) = on_curve
+            .entry(*c)
+            .or_insert_with(|| RayOnCurve::of(&arr.curves[*c], &geo[*c], p, d, &pi, &di))
+        else {
             continue; // proven: the curve's box misses the closed ray
-        }
-        let cv = &arr.curves[*c];
-        let [x, y, w] = cv.coords();
-        let gx = x.sub(&w.scale(&p[0]));
-        let gy = y.sub(&w.scale(&p[1]));
-        let g = gx.scale(&d[1]).sub(&gy.scale(&d[0]));
-        // distance along the ray times W: (P − p)·d
-        let sw = gx.scale(&d[0]).add(&gy.scale(&d[1]));
-        if g.is_zero() {
+        };
+        let w = &arr.curves[*c].coords()[2];
+        if rc.along {
             // a segment on the ray's line: harmless only when wholly behind p
             let behind = [a, b]
                 .iter()
-                .all(|t| t.sign_of(&sw).times(t.sign_of(w)) == Sign::Negative);
+                .all(|t| t.sign_of(&rc.sw).times(t.sign_of(w)) == Sign::Negative);
             if behind {
                 continue;
             }
             return None;
         }
-        let roots = surd_roots(&g);
-        let double = roots.len() == 1 && g.degree() == Some(2);
-        for t in roots {
-            let ta = Algebraic::from_surd(&t);
-            if ta < *a || ta > *b {
+        for (t, ta) in &rc.roots {
+            if ta < a || ta > b {
                 continue;
             }
             if let Some((se, st)) = skip {
@@ -1402,17 +1399,17 @@ fn crossings(
                     continue;
                 }
             }
-            let wt = eval_surd(w, &t);
-            let s = eval_surd(&sw, &t) * wt.inv().expect("W has no root on the interval");
+            let wt = eval_surd(w, t);
+            let s = eval_surd(&rc.sw, t) * wt.inv().expect("W has no root on the interval");
             if s.exact_sign() != Sign::Positive {
                 continue;
             }
-            let hit = if double || ta == *a || ta == *b {
+            let hit = if rc.double || ta == a || ta == b {
                 None
             } else {
                 let g = &geo[*c];
-                let cr = Surd::rational(d[0].clone()) * eval_surd(&g.tan[1], &t)
-                    - Surd::rational(d[1].clone()) * eval_surd(&g.tan[0], &t);
+                let cr = Surd::rational(d[0].clone()) * eval_surd(&g.tan[1], t)
+                    - Surd::rational(d[1].clone()) * eval_surd(&g.tan[0], t);
                 match cr.exact_sign() {
                     Sign::Positive => Some(2 * e),
                     Sign::Negative => Some(2 * e + 1),
@@ -1423,6 +1420,63 @@ fn crossings(
         }
     }
     Some(out)
+}
+
+/// What the line of a ray `p + s d` meets of one curve `P(t) = (X : Y : W)(t)`, for all the
+/// curve's edges at once ([`crossings`]).
+struct RayOnCurve {
+    /// `(P − p)·d` times `W`: the distance along the ray, times `W`.
+    sw: Poly<Q>,
+    /// The curve is a segment on the ray's line.
+    along: bool,
+    /// The parameters where the curve meets the line, as surds and as algebraic numbers.
+    roots: Vec<(Surd<Q>, Algebraic<Q>)>,
+    /// The line touches the curve (one double root).
+    double: bool,
+}
+
+impl RayOnCurve {
+    /// `None` when the curve's box is proven to miss the closed ray (enclosures `pi`, `di`
+    /// of `p`, `d`).
+    fn of(
+        cv: &ParamCurve,
+        g: &CurveGeo,
+        p: &[Q; 2],
+        d: &[Q; 2],
+        pi: &[Interval; 2],
+        di: &[Interval; 2],
+    ) -> Option<RayOnCurve> {
+        if g.bbox.is_some_and(|bx| box_misses_ray(&bx, pi, di)) {
+            return None;
+        }
+        let [x, y, w] = cv.coords();
+        let gx = x.sub(&w.scale(&p[0]));
+        let gy = y.sub(&w.scale(&p[1]));
+        let side = gx.scale(&d[1]).sub(&gy.scale(&d[0]));
+        let sw = gx.scale(&d[0]).add(&gy.scale(&d[1]));
+        if side.is_zero() {
+            return Some(RayOnCurve {
+                sw,
+                along: true,
+                roots: Vec::new(),
+                double: false,
+            });
+        }
+        let roots: Vec<(Surd<Q>, Algebraic<Q>)> = surd_roots(&side)
+            .into_iter()
+            .map(|t| {
+                let ta = Algebraic::from_surd(&t);
+                (t, ta)
+            })
+            .collect();
+        let double = roots.len() == 1 && side.degree() == Some(2);
+        Some(RayOnCurve {
+            sw,
+            along: false,
+            roots,
+            double,
+        })
+    }
 }
 
 /// The real roots of a polynomial of degree ≤ 2 as surds (a double root once).
