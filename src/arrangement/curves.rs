@@ -22,6 +22,7 @@ use crate::kernel::Point2;
 use crate::num::{Algebraic, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::topology::UnionFind;
 use std::cmp::Ordering;
+use std::sync::Arc;
 
 /// Options of [`CurveArrangement::build_with`].
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -82,7 +83,7 @@ pub struct CurveArrangement {
     pub(super) curves: Vec<ParamCurve>,
     /// What each pair of curves `(i, j)`, `i < j`, has in common, for the pairs that have
     /// anything: kept for [`CurveArrangement::build_reusing`].
-    meets: FxHashMap<(usize, usize), Meet>,
+    meets: FxHashMap<(usize, usize), Arc<Meet>>,
     /// Pairs of curves whose common points were computed (not reused, not apart by boxes).
     pairs_computed: usize,
     /// Per curve, the parameters of its vertices, increasing, and every parameter found on
@@ -200,7 +201,7 @@ impl CurveArrangement {
             (Some(a), Some(b)) => a[1] < b[0] || b[1] < a[0] || a[3] < b[2] || b[3] < a[2],
             _ => false,
         };
-        let mut meets: FxHashMap<(usize, usize), Meet> = FxHashMap::default();
+        let mut meets: FxHashMap<(usize, usize), Arc<Meet>> = FxHashMap::default();
         let mut pairs_computed = 0;
         for i in 0..n {
             for j in i + 1..n {
@@ -220,12 +221,12 @@ impl CurveArrangement {
                     None => {
                         pairs_computed += 1;
                         match meet(&curves[i], &curves[j]) {
-                            Some(m) => m,
+                            Some(m) => Arc::new(m),
                             None => continue,
                         }
                     }
                 };
-                match &meet {
+                match &*meet {
                     Meet::Overlap => {
                         support.union(i, j);
                         overlap_ends(curves, i, j, &ends, &mut events);
