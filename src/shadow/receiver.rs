@@ -772,10 +772,10 @@ pub(super) fn add_linear(
         Ok(u) => u,
         Err(failure) => {
             ra.failure = Some(failure);
-            if let Some(b) = before {
-                b.labelled_in_full.set(true);
-            }
             if ra.faces.is_empty() {
+                if let Some(b) = before {
+                    b.labelled_in_full.set(true); // labelled below, without the faces before
+                }
                 // a skeleton: the point lights' arrangement was left to this step
                 (ra.arrangement, ra.faces) =
                     point_arrangement(scene, ra.polygon, ra.axis, &point, lights, None)?;
