@@ -3,7 +3,7 @@
 //! each of its faces lies in (after segments were added) or holds (after some were removed).
 
 use super::Arrangement;
-use crate::topology::{FaceId, VertexId};
+use crate::topology::{FaceId, UnionFind, VertexId};
 
 /// What an arrangement rebuilt by [`Arrangement::build_with_lineage`] kept of the one before:
 /// for each of its vertices the vertex of the one before at the same point, and for each of
@@ -118,31 +118,17 @@ pub(super) fn faces_linked(
     links: &[(FaceId, FaceId)],
     joins: &[(FaceId, FaceId)],
 ) -> Vec<Vec<FaceId>> {
-    let mut parent: Vec<FaceId> = (0..nf).collect();
-    fn root(parent: &mut [FaceId], mut f: FaceId) -> FaceId {
-        while parent[f] != f {
-            parent[f] = parent[parent[f]];
-            f = parent[f];
-        }
-        f
-    }
+    let mut joined = UnionFind::new(nf);
     for &(a, b) in joins {
-        let (a, b) = (root(&mut parent, a), root(&mut parent, b));
-        parent[a.max(b)] = a.min(b);
+        joined.union(a, b);
     }
     let mut of_root: Vec<Vec<FaceId>> = vec![Vec::new(); nf];
     for &(f, g) in links {
-        let r = root(&mut parent, f);
-        of_root[r].push(g);
+        of_root[joined.find(f)].push(g);
     }
     for l in &mut of_root {
         l.sort_unstable();
         l.dedup();
     }
-    (0..nf)
-        .map(|f| {
-            let r = root(&mut parent, f);
-            of_root[r].clone()
-        })
-        .collect()
+    (0..nf).map(|f| of_root[joined.find(f)].clone()).collect()
 }
