@@ -22,6 +22,7 @@ use crate::kernel::Point2;
 use crate::num::{Algebraic, Poly, RationalBackend, Ring, Sign, Surd, Q};
 use crate::topology::UnionFind;
 use std::cmp::Ordering;
+use std::collections::VecDeque;
 use std::sync::Arc;
 
 /// Options of [`CurveArrangement::build_with`].
@@ -107,6 +108,41 @@ enum Meet {
     Overlap,
     /// Crossing or touching points: the parameter on the first curve and on the second.
     Points(Vec<(Algebraic<Q>, Algebraic<Q>)>),
+}
+
+/// What defines a curve ([`ParamCurve::key`]): its map and interval.
+pub(super) type CurveKey<'a> = (&'a [Poly<Q>; 3], &'a Surd<Q>, &'a Surd<Q>);
+
+/// The curves of a list grouped by key, handed out in order: the `k`-th curve asked for with
+/// a key gets the `k`-th curve of the list with that key ([`CurveArrangement::index_of`]).
+pub(super) struct EqualCurves<'a> {
+    group: FxHashMap<CurveKey<'a>, usize>,
+    left: Vec<VecDeque<usize>>,
+}
+
+impl<'a> EqualCurves<'a> {
+    /// The curves of `curves`, none handed out yet.
+    pub(super) fn new(curves: &'a [ParamCurve]) -> EqualCurves<'a> {
+        let mut equal = EqualCurves {
+            group: FxHashMap::default(),
+            left: Vec::new(),
+        };
+        for (k, c) in curves.iter().enumerate() {
+            let left = &mut equal.left;
+            let g = *equal.group.entry(c.key()).or_insert_with(|| {
+                left.push(VecDeque::new());
+                left.len() - 1
+            });
+            equal.left[g].push_back(k);
+        }
+        equal
+    }
+
+    /// The index of the next curve with `key` not handed out yet, if any.
+    pub(super) fn take(&mut self, key: CurveKey<'_>) -> Option<usize> {
+        let g = *self.group.get(&key)?;
+        self.left[g].pop_front()
+    }
 }
 
 /// One point on one curve: its parameter and its node.
@@ -413,14 +449,8 @@ impl CurveArrangement {
     /// For each of `curves`, the index of an equal curve of this arrangement (the `k`-th of
     /// equal curves there the `k`-th here), if any.
     pub(super) fn index_of(&self, curves: &[ParamCurve]) -> Vec<Option<usize>> {
-        let mut by_key: FxHashMap<_, std::collections::VecDeque<usize>> = FxHashMap::default();
-        for (k, c) in self.curves.iter().enumerate() {
-            by_key.entry(c.key()).or_default().push_back(k);
-        }
-        curves
-            .iter()
-            .map(|c| by_key.get_mut(&c.key()).and_then(|q| q.pop_front()))
-            .collect()
+        let mut equal = EqualCurves::new(&self.curves);
+        curves.iter().map(|c| equal.take(c.key())).collect()
     }
 
     /// Number of vertices.

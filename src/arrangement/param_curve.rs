@@ -134,7 +134,7 @@ fn dual_basis(m: &[[Q; 3]; 3]) -> Option<[[Q; 3]; 3]> {
 
 impl ParamCurve {
     /// What defines the curve (its map and interval; everything else follows from them).
-    pub(super) fn key(&self) -> (&[Poly<Q>; 3], &Surd<Q>, &Surd<Q>) {
+    pub(super) fn key(&self) -> super::curves::CurveKey<'_> {
         (&self.0.h, &self.0.lo, &self.0.hi)
     }
 

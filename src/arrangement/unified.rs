@@ -5,11 +5,11 @@
 //! see one interface: counts, edges with their pieces and faces, exact sample points, face
 //! boundaries as exact points (with a proven distance bound on curved boundaries).
 
+use super::curves::EqualCurves;
 use super::{Arrangement, CurveFaces, CurveLocation, FaceError, Location, ParamCurve};
-use crate::hash::FxHashMap;
 use crate::kernel::Point2;
 use crate::num::{ExactRing, RationalBackend, Ring, Surd, Q};
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::BTreeMap;
 
 /// One input of a [`UnifiedArrangement`].
 // Pieces are made once per receiver and read in place: the variants' sizes do not matter.
@@ -42,7 +42,7 @@ impl Piece {
     /// [`Piece::split`], taking a segment's curve from `previous` when it has it (built once,
     /// the same curve), with the index in `previous` of an equal curve for each curve (the
     /// `k`-th of equal curves there for the `k`-th here, as
-    /// [`CurveArrangement::index_of`](super::CurveArrangement) finds it; empty without
+    /// [`CurveArrangement::index_of`](super::CurveArrangement) finds it; all `None` without
     /// `previous`): one pass over the old curves' keys.
     #[allow(clippy::type_complexity)]
     fn split_reusing(
@@ -55,26 +55,14 @@ impl Piece {
         Vec<Option<usize>>,
     ) {
         let old: &[ParamCurve] = previous.map_or(&[], |f| f.arrangement().curves());
-        // each key's group of equal old curves, in their order
-        let mut group: FxHashMap<_, usize> = FxHashMap::default();
-        let mut groups: Vec<VecDeque<usize>> = Vec::new();
-        for (k, c) in old.iter().enumerate() {
-            let g = *group.entry(c.key()).or_insert_with(|| {
-                groups.push(VecDeque::new());
-                groups.len() - 1
-            });
-            groups[g].push_back(k);
-        }
+        let mut equal = EqualCurves::new(old);
         let (mut curves, mut inputs, mut points) = (Vec::new(), Vec::new(), Vec::new());
         let mut index = Vec::new();
         for (i, p) in pieces.iter().enumerate() {
             let (curve, k) = match p {
                 Piece::Segment([a, b]) => {
                     let (h, lo, hi) = ParamCurve::segment_map(a, b);
-                    let k = group
-                        .get(&(&h, &lo, &hi))
-                        .and_then(|&g| groups[g].pop_front());
-                    match k {
+                    match equal.take((&h, &lo, &hi)) {
                         Some(k) => (old[k].clone(), Some(k)),
                         None => match p.as_curve() {
                             Some(c) => (c, None),
@@ -85,17 +73,11 @@ impl Piece {
                         },
                     }
                 }
-                Piece::Curve(c) => {
-                    let k = group.get(&c.key()).and_then(|&g| groups[g].pop_front());
-                    (c.clone(), k)
-                }
+                Piece::Curve(c) => (c.clone(), equal.take(c.key())),
             };
             curves.push(curve);
             inputs.push(i);
             index.push(k);
-        }
-        if previous.is_none() {
-            index.clear();
         }
         (curves, inputs, points, index)
     }
@@ -251,10 +233,7 @@ impl UnifiedArrangement {
         let mut points = isolated.to_vec();
         points.extend(zero_length);
         let (faces, links) = match prev {
-            Some(p) => {
-                let (faces, links) = CurveFaces::build_indexed(&curves, &points, p, index, trace)?;
-                (faces, links)
-            }
+            Some(p) => CurveFaces::build_indexed(&curves, &points, p, index, trace)?,
             None => (CurveFaces::build(&curves, &points)?, None),
         };
         let arr = UnifiedArrangement::Curves {
