@@ -421,19 +421,15 @@ impl CurveFaces {
             &options,
             previous.map(|(p, index)| (p.arrangement(), index)),
         );
-        // a curve's polynomials (tangent, gradient, level points) depend on the curve alone
-        let geo = match previous {
-            Some((p, index)) => index
-                .iter()
-                .zip(&arr.curves)
-                .map(|(k, c)| k.map_or_else(|| Arc::new(CurveGeo::of(c)), |k| p.geo[k].clone()))
-                .collect(),
-            None => arr
-                .curves
-                .iter()
-                .map(|c| Arc::new(CurveGeo::of(c)))
-                .collect(),
+        let Some((p, index)) = previous else {
+            return CurveFaces::of(arr);
         };
+        // a curve's polynomials (tangent, gradient, level points) depend on the curve alone
+        let geo = index
+            .iter()
+            .zip(&arr.curves)
+            .map(|(k, c)| k.map_or_else(|| Arc::new(CurveGeo::of(c)), |k| p.geo[k].clone()))
+            .collect();
         CurveFaces::with_geometry(arr, geo, previous)
     }
 
