@@ -6,7 +6,8 @@
 //! coordinate plane, so incidences, orders along lines and cells are preserved exactly.
 
 use crate::kernel::{orient2d_in, vec3, Point3};
-use crate::num::{ExactRing, RationalBackend, Ring, Sign, Q};
+use crate::num::filter::{self, Arithmetic, Pred};
+use crate::num::{ExactRing, Interval, RationalBackend, Ring, Sign, Q};
 
 /// A point of the projection plane.
 pub(crate) type P2 = [Q; 2];
@@ -16,8 +17,21 @@ pub(crate) fn sgn(q: &Q) -> Sign {
     q.exact_sign()
 }
 
-/// Exact `orient2d`.
+/// Exact `orient2d`: the sign of the determinant in interval arithmetic on the coordinates'
+/// enclosures when it proves one, else in exact rationals (counted as
+/// [`Pred::Orient2d`](crate::num::filter::Pred::Orient2d), filtered or exact). Input checks
+/// are never approximate: [`Arithmetic::F64`](crate::num::filter::Arithmetic::F64) filters
+/// like the default mode, and [`Arithmetic::Exact`](crate::num::filter::Arithmetic::Exact)
+/// skips the filter.
 pub(crate) fn orient2(a: &P2, b: &P2, c: &P2) -> Sign {
+    if filter::arithmetic() != Arithmetic::Exact {
+        let e = |p: &P2| [Interval::enclosing(&p[0]), Interval::enclosing(&p[1])];
+        if let Some(s) = orient2d_in(&e(a), &e(b), &e(c)) {
+            filter::record(Pred::Orient2d, true);
+            return s;
+        }
+    }
+    filter::record(Pred::Orient2d, false);
     orient2d_in(a, b, c).unwrap_or(Sign::Zero)
 }
 
@@ -199,5 +213,86 @@ impl BBox {
     /// Whether the closed box contains `p`.
     pub(crate) fn contains(&self, p: &Point3<Q>) -> bool {
         (0..3).all(|i| self.lo[i] <= *p.coord(i) && *p.coord(i) <= self.hi[i])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::from_ratio(n, d)
+    }
+
+    /// `2^-k` exactly.
+    fn tiny(k: u32) -> Q {
+        (0..k).fold(Q::one(), |x, _| x * q(1, 2))
+    }
+
+    /// The filtered `orient2` is the exact sign of the determinant, in either mode, on generic
+    /// rationals, exactly collinear triples, and triples `2^-60` off a line, where the
+    /// interval filter cannot decide and must hand over to exact arithmetic (counted).
+    #[test]
+    fn orient2_filtered_is_the_exact_sign() {
+        let exact = |a: &P2, b: &P2, c: &P2| orient2d_in(a, b, c).expect("exact");
+        let mut cases: Vec<[P2; 3]> = Vec::new();
+        // generic rationals: denominators of many bits
+        for k in 1..12i64 {
+            let (a, b, c) = (
+                [q(3 * k + 1, 7), q(-5, 11 * k)],
+                [q(1_000_003, 999_983 * k), q(22, 7)],
+                [q(-k, 13), q(17 * k, 1_000_037)],
+            );
+            // both orientations
+            cases.push([a.clone(), b.clone(), c.clone()]);
+            cases.push([a, c, b]);
+        }
+        // collinear: on the line through (1/3, 2/7) with direction (5/11, -3/13)
+        let on = |s: Q| -> P2 { [q(1, 3) + s.clone() * q(5, 11), q(2, 7) - s * q(3, 13)] };
+        for k in 1..6i64 {
+            cases.push([on(q(0, 1)), on(q(k, 3)), on(q(-7, k))]);
+            // and 2^-60 off it, on both sides
+            let mut c = on(q(k, 5));
+            c[1] = c[1].clone() + tiny(60);
+            cases.push([on(q(0, 1)), on(q(1, k)), c.clone()]);
+            c[1] = c[1].clone() - tiny(60) - tiny(60);
+            cases.push([on(q(0, 1)), on(q(1, k)), c]);
+        }
+        // repeated points
+        cases.push([[q(1, 3), q(1, 7)], [q(1, 3), q(1, 7)], [q(2, 9), q(5, 3)]]);
+        let mut signs = [0usize; 3];
+        for [a, b, c] in &cases {
+            let want = exact(a, b, c);
+            signs[(want as i8 + 1) as usize] += 1;
+            for mode in [Arithmetic::Filtered, Arithmetic::Exact, Arithmetic::F64] {
+                let got = filter::with_arithmetic(mode, || orient2(a, b, c));
+                assert_eq!(got, want, "{mode:?}: {a:?} {b:?} {c:?}");
+            }
+        }
+        assert!(signs.iter().all(|&n| n >= 5), "every sign drawn: {signs:?}");
+        // the near-degenerate triples fall back to exact arithmetic, and are counted
+        filter::take();
+        let mut c = on(q(2, 5));
+        c[1] = c[1].clone() + tiny(60);
+        assert_eq!(orient2(&on(q(0, 1)), &on(q(1, 2)), &c), Sign::Positive);
+        let st = filter::take();
+        assert_eq!(
+            (st.filtered(Pred::Orient2d), st.exact(Pred::Orient2d)),
+            (0, 1)
+        );
+        // an easy one is decided by the filter
+        assert_eq!(
+            orient2(
+                &[q(0, 1), q(0, 1)],
+                &[q(1, 1), q(0, 1)],
+                &[q(0, 1), q(1, 3)]
+            ),
+            Sign::Positive
+        );
+        let st = filter::take();
+        assert_eq!(
+            (st.filtered(Pred::Orient2d), st.exact(Pred::Orient2d)),
+            (1, 0)
+        );
     }
 }

@@ -47,9 +47,11 @@ pub(crate) fn check_polygon(pts: &[&Point3<Q>]) -> Result<([Q; 3], Q), Defect> {
                 .all(|c| c.is_zero())
         })
         .ok_or(Defect::Degenerate)?;
+    // the points spanning the plane lie in it: only the others are tested (none for a triangle)
     if pts
         .iter()
-        .any(|p| orient3d(p0, p1, pts[k], p) != Sign::Zero)
+        .enumerate()
+        .any(|(i, p)| i != 0 && i != 1 && i != k && orient3d(p0, p1, pts[k], p) != Sign::Zero)
     {
         return Err(Defect::NonPlanar);
     }
