@@ -107,8 +107,7 @@ pub(crate) fn face_enters(
         if !g.bbox.overlaps(&f.bbox) {
             continue;
         }
-        let vals: Vec<Q> = g.pts3.iter().map(|p| f.value(p)).collect();
-        let signs: Vec<Sign> = vals.iter().map(sgn).collect();
+        let signs: Vec<Sign> = g.pts3.iter().map(|p| f.side(p)).collect();
         let pos = signs.contains(&Sign::Positive);
         let neg = signs.contains(&Sign::Negative);
         let zero = signs.contains(&Sign::Zero);
@@ -131,7 +130,8 @@ pub(crate) fn face_enters(
             if signs[i] == Sign::Zero {
                 pts.push(project(&g.pts3[i], f.axis));
             } else if signs[i].times(signs[j]) == Sign::Negative {
-                let c = super::geom::plane_crossing(&g.pts3[i], &g.pts3[j], &vals[i], &vals[j]);
+                let (vi, vj) = (f.value(&g.pts3[i]), f.value(&g.pts3[j]));
+                let c = super::geom::plane_crossing(&g.pts3[i], &g.pts3[j], &vi, &vj);
                 pts.push(project(&c, f.axis));
             }
         }
