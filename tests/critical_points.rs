@@ -277,3 +277,69 @@ fn eee_event_behind_the_stabber_direction() {
         Ordering::Equal
     );
 }
+
+/// The interval filter in the EEE candidates (a root whose line provably misses one of the
+/// three edges is dropped before the exact test) changes nothing: the brute force's critical
+/// points, parameters and generators, are the same in the filtered and the exact mode, on
+/// lattice scenes (degenerate: lights along box edges, in face planes) and on generic rational
+/// ones; and the filter does decide some of them there (`stab` decisions counted as filtered).
+#[test]
+fn eee_filter_changes_no_critical_point() {
+    use penumbra::num::filter::{self, Arithmetic, Pred};
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let mut cases: Vec<(Scene, Point3<Q>, Point3<Q>)> = Vec::new();
+    let lattice = |boxes: &[(i64, i64, i64)], a: Point3<Q>, b: Point3<Q>| {
+        let mut sb = Scene::builder();
+        sb.add_lamina(vec![p(-5, -5, 0), p(9, -5, 0), p(9, 9, 0), p(-5, 9, 0)]);
+        for &(x, y, h) in boxes {
+            sb.add_box(p(x, y, 0), p(x + 1, y + 1, h));
+        }
+        sb.add_light(Light::Linear([a.clone(), b.clone()]));
+        (sb.build().expect("valid lattice scene"), a, b)
+    };
+    cases.push(lattice(&[(0, 0, 2), (2, 1, 1)], p(-2, 3, 5), p(6, -1, 4)));
+    // along the top edge of the first box, and in the plane x = 0 of its face
+    cases.push(lattice(&[(0, 0, 2), (2, 1, 1)], p(-1, 0, 2), p(3, 0, 2)));
+    cases.push(lattice(
+        &[(0, 0, 1), (1, 2, 2), (3, 0, 2)],
+        p(0, -2, 4),
+        p(0, 5, 3),
+    ));
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[24; 32]),
+    );
+    let small_linear =
+        |s: &Scene| common::scenes::has_lights(s, false, true) && s.edges.len() <= 60;
+    for (_, s) in common::scenes::generic_draws(&mut runner, 3, 200, small_linear) {
+        let Some(Light::Linear([a, b])) = s.lights.iter().find(|l| matches!(l, Light::Linear(_)))
+        else {
+            unreachable!("kept for its linear light")
+        };
+        let (a, b) = (a.clone(), b.clone());
+        cases.push((s, a, b));
+    }
+    assert!(
+        cases.len() >= 5,
+        "lattice and generic scenes: {}",
+        cases.len()
+    );
+    let key = |cps: &[penumbra::visibility::CriticalPoint]| -> Vec<(String, CriticalKind)> {
+        cps.iter()
+            .map(|c| (format!("{:?}", c.t), c.kind.clone()))
+            .collect()
+    };
+    let mut decided = 0;
+    for (k, (scene, a, b)) in cases.iter().enumerate() {
+        filter::take();
+        let (filtered, _) = critical_points(scene, a, b);
+        decided += filter::take().filtered(Pred::Stab);
+        let (exact, _) =
+            filter::with_arithmetic(Arithmetic::Exact, || critical_points(scene, a, b));
+        assert_eq!(key(&filtered), key(&exact), "scene {k}");
+        assert!(filtered.iter().all(|c| exact
+            .iter()
+            .any(|e| cmp_surds(&e.t, &c.t) == Ordering::Equal)));
+    }
+    assert!(decided > 0, "the filter decided no EEE root");
+}

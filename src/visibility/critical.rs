@@ -22,7 +22,7 @@
 use super::reach::Reach;
 use super::{Label, VertexKind, VisibilityMap};
 use crate::kernel::{aligned_parameters, vec3, Aligned, Point3};
-use crate::num::{cmp_surds, filter, ExactRing, Interval, RationalBackend, Sign, Surd, Q};
+use crate::num::{cmp_surds, filter, ExactRing, Interval, RationalBackend, Ring, Sign, Surd, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, SolidKind, VertexId};
 use std::cmp::Ordering;
 
@@ -541,6 +541,10 @@ pub(super) fn eee_candidates(
         [scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords()]
     };
     st.stabbers += 1;
+    if filter::arithmetic() != filter::Arithmetic::Exact && no_root_in_unit(scene, l, es) {
+        filter::record(filter::Pred::Stab, true);
+        return out;
+    }
     let ts = match aligned_parameters(&l.a, &l.b, [ends(es[0]), ends(es[1]), ends(es[2])]) {
         Aligned::Finite(ts) => ts,
         Aligned::Everywhere => {
@@ -554,6 +558,12 @@ pub(super) fn eee_candidates(
         if !in_unit(&t) {
             continue;
         }
+        if filter::arithmetic() != filter::Arithmetic::Exact && misses_an_edge(scene, l, es, &t) {
+            filter::record(filter::Pred::Stab, true);
+            st.eee_candidates += 1; // a line exists (its direction is proven nonzero)
+            continue;
+        }
+        filter::record(filter::Pred::Stab, false);
         let lp = [0, 1, 2].map(|k| a_s[k].clone() + t.clone() * u_s[k].clone());
         // the planes through L(t) and each edge share a line: its direction
         let normals = es.map(|e| {
@@ -594,6 +604,92 @@ pub(super) fn eee_candidates(
         }
     }
     out
+}
+
+/// Whether interval arithmetic proves that the polynomial whose roots are the
+/// [`aligned_parameters`] of the three edges' lines has none in `[0, 1]` and is not
+/// identically zero: its coefficients (formed as there, in intervals) in the Bernstein basis
+/// of `[0, 1]` are all of one strict sign. Then no `t` of `[0, 1]` gives a candidate.
+fn no_root_in_unit(scene: &Scene, l: &LightSeg, es: [EdgeId; 3]) -> bool {
+    let iv = |p: &[Q; 3]| p.each_ref().map(Interval::enclosing);
+    let (a, u) = (iv(&l.a), iv(&l.u));
+    // n_i(t) = A_i + t B_i, the normal of the plane through L(t) and edge i
+    let ab = es.map(|e| {
+        let ed = &scene.edges[e];
+        let (p, q) = (
+            scene.vertices[ed.a].enclose(),
+            scene.vertices[ed.b].enclose(),
+        );
+        let (pa, qa) = (vec3::sub(&p, &a), vec3::sub(&q, &a));
+        (vec3::cross(&pa, &qa), vec3::cross(&u, &vec3::sub(&p, &q)))
+    });
+    let det =
+        |x: &[Interval; 3], y: &[Interval; 3], z: &[Interval; 3]| vec3::dot(x, &vec3::cross(y, z));
+    let ([a1, b1], [a2, b2], [a3, b3]) = (
+        [&ab[0].0, &ab[0].1],
+        [&ab[1].0, &ab[1].1],
+        [&ab[2].0, &ab[2].1],
+    );
+    let c0 = det(a1, a2, a3);
+    let c1 = det(b1, a2, a3) + det(a1, b2, a3) + det(a1, a2, b3);
+    let c2 = det(b1, b2, a3) + det(b1, a2, b3) + det(a1, b2, b3);
+    let half = Interval::point(0.5);
+    let bern = [c0, c0 + c1 * half, c0 + c1 + c2];
+    match bern[0].sign() {
+        Some(s) if s != Sign::Zero => bern.iter().all(|b| b.sign() == Some(s)),
+        _ => false,
+    }
+}
+
+/// Whether interval arithmetic proves that the line through `L(t)` meeting the lines of the
+/// three edges `es` (`t` a root of their [`aligned_parameters`]) misses one of the edges: its
+/// direction is proven nonzero and its meeting parameter along some edge proven outside
+/// `[0, 1]`. Then [`eee_candidates`]' exact test rejects `t` too: at such a root the planes
+/// through `L(t)` and each edge share one line, so every nonzero cross product of two of their
+/// normals is its direction (the scale changes nothing below), and where the line meets an
+/// edge's line the meeting parameter is the same from every component that does not vanish.
+/// `false` when the intervals prove nothing: the exact test decides (always, in the
+/// [`Exact`](filter::Arithmetic::Exact) mode).
+fn misses_an_edge(scene: &Scene, l: &LightSeg, es: [EdgeId; 3], t: &Surd<Q>) -> bool {
+    let iv = |p: &[Q; 3]| p.each_ref().map(Interval::enclosing);
+    let (a, u, ti) = (iv(&l.a), iv(&l.u), t.enclose());
+    let lp = [0, 1, 2].map(|k| a[k] + ti * u[k]);
+    let ends = |e: EdgeId| {
+        let ed = &scene.edges[e];
+        [
+            scene.vertices[ed.a].enclose(),
+            scene.vertices[ed.b].enclose(),
+        ]
+    };
+    let normals = es.map(|e| {
+        let [p, q] = ends(e);
+        vec3::cross(&vec3::sub(&p, &lp), &vec3::sub(&q, &lp))
+    });
+    let nonzero = |v: &[Interval; 3]| v.iter().any(|c| c.sign().is_some_and(|s| s != Sign::Zero));
+    let Some(d) = [(1, 2), (0, 2), (0, 1)]
+        .iter()
+        .map(|&(i, j)| vec3::cross(&normals[i], &normals[j]))
+        .find(nonzero)
+    else {
+        return false;
+    };
+    let m = vec3::cross(&lp, &d);
+    es.iter().any(|&e| {
+        let [p, q] = ends(e);
+        let w = vec3::sub(&q, &p);
+        let wd = vec3::cross(&w, &d);
+        let pd = vec3::cross(&p, &d);
+        // s = num / den along p -> q, from a component where den is proven nonzero
+        (0..3).any(|k| {
+            let Some(den) = wd[k].sign().filter(|&s| s != Sign::Zero) else {
+                return false;
+            };
+            let num = m[k] - pd[k];
+            let below = num.sign().is_some_and(|s| s == den.times(Sign::Negative)); // s < 0
+            let above = (num - wd[k]).sign().is_some_and(|s| s == den); // s > 1
+            below || above
+        })
+    })
 }
 
 /// Sorts critical points by exact parameter, ties by generators, and drops repeats.
