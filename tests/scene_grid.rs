@@ -63,3 +63,51 @@ fn box_stack_grid_validates() {
         );
     }
 }
+
+/// `Scene::planes_holding_edges` (grouped by plane direction, its dot products filtered in
+/// intervals) equals `edge_in_plane` for every edge and polygon, in the filtered and the exact
+/// mode: on the box-stack grid N = 2 (tilted cubes with decimal coordinates whose triangulated
+/// faces are not exactly coplanar; translated copies put edges in other copies' planes) and on
+/// generic rational scenes; the filter decides most of the grid's pairs.
+#[test]
+fn planes_holding_edges_is_edge_in_plane() {
+    use penumbra::num::filter::{self, Arithmetic, Pred};
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let mut scenes: Vec<Scene> = Vec::new();
+    if let Ok(text) = std::fs::read_to_string(BOX_STACK) {
+        scenes.push(grid(&text, 2, false).build().unwrap());
+    } else {
+        eprintln!("box stack skipped: {BOX_STACK} not present");
+    }
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]),
+    );
+    let drawn = crate::common::scenes::generic_draws(&mut runner, 4, 50, |_| true);
+    scenes.extend(drawn.into_iter().map(|(_, s)| s));
+    assert!(scenes.len() >= 4);
+    let (mut held, mut decided) = (0, 0);
+    for (k, scene) in scenes.iter().enumerate() {
+        filter::take();
+        let fast = scene.planes_holding_edges();
+        let st = filter::take();
+        let exact = filter::with_arithmetic(Arithmetic::Exact, || scene.planes_holding_edges());
+        assert_eq!(fast, exact, "scene {k}: filtered and exact modes");
+        for (e, ps) in fast.iter().enumerate() {
+            let direct: Vec<usize> = (0..scene.polygons.len())
+                .filter(|&p| scene.edge_in_plane(e, p))
+                .collect();
+            assert_eq!(*ps, direct, "scene {k}, edge {e}");
+            held += ps.len();
+        }
+        decided += st.filtered(Pred::Facing);
+        // a vertex on a plane needs the exact test; on the grid few are
+        if k == 0 && scenes.len() > 4 {
+            assert!(
+                st.filtered(Pred::Facing) > 10 * st.exact(Pred::Facing),
+                "the grid: the filter decides most pairs ({st:?})"
+            );
+        }
+    }
+    assert!(held > 0 && decided > 0);
+}

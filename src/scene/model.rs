@@ -2,7 +2,7 @@
 
 use crate::hash::FxHashSet;
 use crate::kernel::{vec3, Point3};
-use crate::num::{ExactRing, Sign, Q};
+use crate::num::{filter, ExactRing, Interval, Sign, Q};
 use std::ops::Range;
 
 /// Index into [`Scene::vertices`].
@@ -221,7 +221,9 @@ impl Scene {
     /// For every edge, the polygons (sorted) whose plane holds it — [`edge_in_plane`]
     /// for every pair at once, its own two polygons included. Planes are grouped by exact
     /// direction, so the cost is one dot product per vertex and plane direction (six for
-    /// axis-aligned boxes) instead of one per edge and polygon.
+    /// axis-aligned boxes) instead of one per edge and polygon — in interval arithmetic,
+    /// exactly only where the enclosures leave it open (counted as
+    /// [`Pred::Facing`](crate::num::filter::Pred::Facing); the exact mode skips the filter).
     ///
     /// [`edge_in_plane`]: Scene::edge_in_plane
     ///
@@ -255,13 +257,26 @@ impl Scene {
             dirs.entry(n).or_default().entry(c).or_default().push(p);
         }
         let mut at: Vec<Vec<PolygonId>> = vec![Vec::new(); self.vertices.len()];
+        let exact_only = filter::arithmetic() == filter::Arithmetic::Exact;
+        let (mut filtered, mut exact) = (0, 0);
         for (n, planes) in &dirs {
+            let ni = n.each_ref().map(Interval::enclosing);
+            let offsets: Vec<Interval> = planes.keys().map(Interval::enclosing).collect();
             for (v, x) in self.vertices.iter().enumerate() {
+                // the value's enclosure meets no offset's: on none of these planes
+                let e = x.enclose();
+                let d = ni[0] * e[0] + ni[1] * e[1] + ni[2] * e[2];
+                if !exact_only && offsets.iter().all(|c| d.hi() < c.lo() || c.hi() < d.lo()) {
+                    filtered += 1;
+                    continue;
+                }
+                exact += 1;
                 if let Some(ps) = planes.get(&vec3::dot(n, x.coords())) {
                     at[v].extend(ps);
                 }
             }
         }
+        filter::record_many(filter::Pred::Facing, filtered, exact);
         for ps in &mut at {
             ps.sort_unstable();
         }
