@@ -101,3 +101,68 @@ fn pipeline_f64_light_crossing_an_edge_in_its_face_plane() {
         == penumbra::shadow::TraceGenerator::Edges([13, 29])
         && e.interval.contains(&t)));
 }
+
+/// `linear` (2026-12-25), bytes `0e 00 29 00 08 00 57 00 49 01 00 49 49 00 49 00 9f a8 1f 32 5d
+/// 9f a8 00 a5 a8 a8` decoded by the target: a light along the floor, x = 3, y from −3 to 3; a
+/// box under a lamina at z = 3, a second box between them and the light. The target's oracle
+/// failed: contact edge 10 (the first box's top edge x = 0, z = 3, along y from −2 to 0) on
+/// the lamina, extent y ∈ [−2, −1], sees the same (nothing) on both sides at its midpoint.
+///
+/// The oracle was wrong there, not the edge. By hand: the second box occupies
+/// x ∈ [1, 2], y ∈ [−2, 0], z ∈ [1, 3]; the segment from a light point (3, y_l, 0) to a
+/// lamina point (0⁺, y, 3) crosses x = 1 at y₁ = (y_l + 2y)/3 and x = 2 at y₂ = (2y_l + y)/3,
+/// with z between 1 and 2, so it passes the box iff y₁, y₂ ≤ −2 (y_l ≤ −6 − 2y and
+/// y_l ≤ (−6 − y)/2) or y₁, y₂ ≥ 0 (y_l ≥ −2y). For y < −3/2 the uncovered side sees the
+/// light near its start (y_l ≤ −6 − 2y, above −3), for y > −3/2 near its end (y_l ≥ −2y,
+/// below 3), and at y = −3/2 — the extent's midpoint — only the light's two end points,
+/// grazing the box's edges: nothing, like the covered side. A single point where the lit
+/// side's view degenerates; both halves of the extent separate. The target now samples the
+/// midpoints of the two halves when the extent's midpoint separates nothing.
+#[test]
+fn linear_contact_edge_degenerate_at_its_midpoint() {
+    use crate::common::backproj;
+    use penumbra::scene::Scene;
+    use penumbra::shadow::{scene_shadows, Options};
+    use penumbra::visibility::rational_between;
+    let scene = Scene::from_json_str(
+        r#"{"solids": [
+        {"lamina": [[-4, -4, 0], [4, -4, 0], [4, 4, 0], [-4, 4, 0]]},
+        {"box": {"min": [-1, -2, 2], "max": [0, 0, 3]}},
+        {"lamina": [[-1, -2, 3], [1, -2, 3], [1, -1, 3], [-1, -1, 3]]},
+        {"box": {"min": [1, -2, 1], "max": [2, 0, 3]}}],
+      "lights": [{"linear": [[3, -3, 0], [3, 3, 0]]}]}"#,
+        std::path::Path::new("."),
+    )
+    .unwrap();
+    let opts = Options {
+        threads: Some(1),
+        ..Default::default()
+    };
+    let all = scene_shadows(&scene, &opts).expect("shadows");
+    let c = all.linear[0]
+        .contact
+        .iter()
+        .find(|c| c.edge == 10)
+        .expect("the box's top edge under the lamina is a contact edge");
+    // its extent: y from −2 to −1 along the edge from (0, −2, 3) to (0, 0, 3)
+    let (lo, hi) = (Q::from_i64_exact(0), Q::from_ratio(1, 2));
+    assert_eq!(
+        (c.range[0].as_rational(), c.range[1].as_rational()),
+        (Some(&lo), Some(&hi))
+    );
+    let mid = rational_between(&c.range[0], &c.range[1]);
+    assert_eq!(mid, Q::from_ratio(1, 4)); // y = −3/2
+    assert_eq!(backproj::contact_separates_at(&scene, c, &mid), Some(false));
+    for mu in [
+        Q::from_ratio(1, 8),
+        Q::from_ratio(3, 8),
+        Q::from_ratio(1, 20),
+        Q::from_ratio(9, 20),
+    ] {
+        assert_eq!(
+            backproj::contact_separates_at(&scene, c, &mu),
+            Some(true),
+            "mu = {mu}"
+        );
+    }
+}

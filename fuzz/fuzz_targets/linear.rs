@@ -8,7 +8,8 @@
 //! contact edge (`shadow::contact`: a scene edge lying on a receiver, where some light point sees
 //! it) separates — receiver points just beside the middle of its extent, on its two sides, see
 //! different parts of the light by the test suite's exact ray-casting oracle
-//! (`tests/common/backproj.rs`).
+//! (`tests/common/backproj.rs`, `contact_separates_at`), or, when the middle is an isolated
+//! point where the lit side's view degenerates, just beside the middles of its two halves.
 #![no_main]
 
 // The test suite's exact oracles, shared rather than copied (`backproj` uses `raycast`).
@@ -29,14 +30,13 @@ mod linear_scene;
 
 use bytes::Bytes;
 use libfuzzer_sys::fuzz_target;
-use penumbra::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
-use penumbra::num::{ExactRing, RationalBackend, Q};
+use penumbra::num::Surd;
 use penumbra::shadow::{scene_shadows, Options, ShadowError};
 use penumbra::visibility::rational_between;
 
 fuzz_target!(|data: &[u8]| {
     let mut b = Bytes(data, 0);
-    let Some((builder, la, lb)) = linear_scene::floor_solids_linear_light(&mut b) else {
+    let Some((builder, _, _)) = linear_scene::floor_solids_linear_light(&mut b) else {
         return;
     };
     let Ok(scene) = builder.build() else {
@@ -53,47 +53,31 @@ fuzz_target!(|data: &[u8]| {
         Err(_) => return,
     };
     for r in &all.receivers {
-        assert!(r.failure.is_none(), "receiver {}: {:?}", r.polygon, r.failure);
+        assert!(
+            r.failure.is_none(),
+            "receiver {}: {:?}",
+            r.polygon,
+            r.failure
+        );
     }
-    let s = &all.linear[0];
-    let (a, l) = (la.coords(), lb.coords());
-    for c in &s.contact {
-        let mu = rational_between(&c.range[0], &c.range[1]);
-        let ed = &scene.edges[c.edge];
-        let (o, e) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
-        let d = vec3::sub(e, o);
-        let x: [Q; 3] = std::array::from_fn(|k| o[k].clone() + mu.clone() * d[k].clone());
-        let poly = &scene.polygons[c.receiver];
-        let w = vec3::cross(&poly.normal, &d);
-        let m = w
-            .iter()
-            .map(|c| {
-                if c.exact_sign() == penumbra::num::Sign::Negative {
-                    -c.clone()
-                } else {
-                    c.clone()
-                }
-            })
-            .fold(Q::from_i64_exact(0), |acc, c| if c > acc { c } else { acc });
-        let delta = Q::from_ratio(1, 1000) / m;
-        let side = |sg: i64| -> [Q; 3] {
-            let f = delta.clone() * Q::from_i64_exact(sg);
-            std::array::from_fn(|k| x[k].clone() + f.clone() * w[k].clone())
-        };
-        let (x1, x2) = (side(1), side(-1));
-        let pts: Vec<&Point3<Q>> = scene.polygon_points(c.receiver).collect();
-        let inside = |x: &[Q; 3]| point_in_polygon_3d(x, &pts, &poly.normal) == Containment::Inside;
-        if !inside(&x1) || !inside(&x2) {
-            continue; // a contact edge along the receiver's own boundary
+    for c in &all.linear[0].contact {
+        let mid = rational_between(&c.range[0], &c.range[1]);
+        if backproj::contact_separates_at(&scene, c, &mid) != Some(false) {
+            continue;
         }
-        let (b1, b2) = (
-            backproj::backprojection(&scene, &x1, a, l),
-            backproj::backprojection(&scene, &x2, a, l),
-        );
-        assert_ne!(
-            b1, b2,
-            "contact edge {} on polygon {} separates nothing",
-            c.edge, c.receiver
-        );
+        // The midpoint may be an isolated point where the lit side's view degenerates (it sees
+        // only grazing points of the light: `tests/fuzz_regressions.rs`,
+        // `linear_contact_edge_degenerate_at_its_midpoint`): then both halves separate.
+        let m = Surd::rational(mid);
+        for (lo, hi) in [(&c.range[0], &m), (&m, &c.range[1])] {
+            assert_ne!(
+                backproj::contact_separates_at(&scene, c, &rational_between(lo, hi)),
+                Some(false),
+                "contact edge {} on polygon {} separates nothing at its midpoint nor at that of \
+                 one of its halves",
+                c.edge,
+                c.receiver
+            );
+        }
     }
 });

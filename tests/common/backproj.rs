@@ -228,3 +228,42 @@ pub fn in_front_of(
         })
         .collect()
 }
+
+/// Whether receiver points just beside contact edge `c` at parameter `mu` along its scene
+/// edge, `1/1000` (in the largest coordinate) away on its two sides, see different parts of
+/// the light ([`backprojection`]); the check of the contact edges' fuzz target and tests;
+/// `None` when one of them is not inside the receiver (an edge along its boundary).
+pub fn contact_separates_at(
+    scene: &penumbra::scene::Scene,
+    c: &penumbra::shadow::ContactEdge,
+    mu: &Q,
+) -> Option<bool> {
+    use penumbra::kernel::{point_in_polygon_3d, Containment, Point3};
+    use penumbra::scene::Light;
+    let Light::Linear([la, lb]) = &scene.lights[c.light] else {
+        panic!("a contact edge of a linear light")
+    };
+    let ed = &scene.edges[c.edge];
+    let (o, e) = (scene.vertices[ed.a].coords(), scene.vertices[ed.b].coords());
+    let d = vec3::sub(e, o);
+    let x: [Q; 3] = std::array::from_fn(|k| o[k].clone() + mu.clone() * d[k].clone());
+    let poly = &scene.polygons[c.receiver];
+    let w = vec3::cross(&poly.normal, &d);
+    let m = w
+        .iter()
+        .map(RationalBackend::abs)
+        .fold(Q::from_i64_exact(0), |acc, c| if c > acc { c } else { acc });
+    let delta = Q::from_ratio(1, 1000) / m;
+    let side = |sg: i64| -> [Q; 3] {
+        let f = delta.clone() * Q::from_i64_exact(sg);
+        std::array::from_fn(|k| x[k].clone() + f.clone() * w[k].clone())
+    };
+    let (x1, x2) = (side(1), side(-1));
+    let pts: Vec<&Point3<Q>> = scene.polygon_points(c.receiver).collect();
+    let inside = |x: &[Q; 3]| point_in_polygon_3d(x, &pts, &poly.normal) == Containment::Inside;
+    if !inside(&x1) || !inside(&x2) {
+        return None;
+    }
+    let (a, b) = (la.coords(), lb.coords());
+    Some(backprojection(scene, &x1, a, b) != backprojection(scene, &x2, a, b))
+}
