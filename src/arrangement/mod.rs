@@ -20,6 +20,7 @@ pub use unified::{FaceRings, Piece, UnifiedArrangement};
 use crate::kernel::{orient2d, Point2};
 use crate::num::{div_decided, simplest_between, RationalBackend, Sign, Q};
 use crate::topology::{FaceId, FaceSpec, HalfEdgeId, PlanarMap, RotationSystem, VertexId};
+use std::borrow::Cow;
 use std::cmp::Ordering;
 
 /// Where a point lies in an [`Arrangement`].
@@ -81,8 +82,10 @@ pub struct Arrangement {
     point_inputs: usize,
 }
 
-/// A point splitting a segment, with the vertex of the arrangement before at it, if any.
-type Split = (Point2<Q>, Option<VertexId>);
+/// A point splitting a segment, with the vertex of the arrangement before at it, if any: an
+/// input's end or a vertex before borrowed, a crossing owned (no point is copied before the
+/// vertices are formed).
+type Split<'a> = (Cow<'a, Point2<Q>>, Option<VertexId>);
 
 /// The order of points that may be vertices of the arrangement before: two of them by their
 /// numbers there (the lexicographic order), any other pair by [`cmp_points`].
@@ -372,11 +375,11 @@ impl Arrangement {
                     old[i].map(|c| {
                         on[c as usize]
                             .iter()
-                            .map(|&v| (p.points[v].clone(), Some(v)))
+                            .map(|&v| (Cow::Borrowed(&p.points[v]), Some(v)))
                             .collect()
                     })
                 });
-                before.unwrap_or_else(|| vec![(a.clone(), None), (b.clone(), None)])
+                before.unwrap_or_else(|| vec![(Cow::Borrowed(a), None), (Cow::Borrowed(b), None)])
             })
             .collect();
         let known = |i: usize| reused.as_ref().is_some_and(|(_, old, _)| old[i].is_some());
@@ -402,7 +405,7 @@ impl Arrangement {
             }
         }
         // points that are vertices of `previous` are ordered by their numbers there
-        let cmp_split = |a: &Split, b: &Split| cmp_traced((&a.0, a.1), (&b.0, b.1));
+        let cmp_split = |a: &Split, b: &Split| cmp_traced((&*a.0, a.1), (&*b.0, b.1));
         for s in splits.iter_mut() {
             s.sort_by(cmp_split);
             s.dedup_by(|a, b| {
@@ -423,7 +426,7 @@ impl Arrangement {
             let i = o.0 as usize;
             if i < ns {
                 let (p, v) = &splits[i][o.1 as usize];
-                (p, *v)
+                (&**p, *v)
             } else {
                 (&pts[i - ns], None)
             }
@@ -689,9 +692,9 @@ impl Arrangement {
         XIndex::new(&ranges, lo, hi)
     }
 
-    fn intersect(
-        seg: &[(Point2<Q>, Point2<Q>, u32)],
-        splits: &mut [Vec<Split>],
+    fn intersect<'a>(
+        seg: &'a [(Point2<Q>, Point2<Q>, u32)],
+        splits: &mut [Vec<Split<'a>>],
         i: usize,
         j: usize,
     ) {
@@ -703,12 +706,12 @@ impl Arrangement {
             // collinear: each endpoint inside the other segment splits it
             for x in [r, s] {
                 if strictly_between(p, x, q) {
-                    splits[i].push((x.clone(), None));
+                    splits[i].push((Cow::Borrowed(x), None));
                 }
             }
             for x in [p, q] {
                 if strictly_between(r, x, s) {
-                    splits[j].push((x.clone(), None));
+                    splits[j].push((Cow::Borrowed(x), None));
                 }
             }
             return;
@@ -725,30 +728,30 @@ impl Arrangement {
             // touching at an endpoint of one of them
             for (x, o) in [(r, o1), (s, o2)] {
                 if o == Sign::Zero && strictly_between(p, x, q) {
-                    splits[i].push((x.clone(), None));
+                    splits[i].push((Cow::Borrowed(x), None));
                 }
             }
             for (x, o) in [(p, o3), (q, o4)] {
                 if o == Sign::Zero && strictly_between(r, x, s) {
-                    splits[j].push((x.clone(), None));
+                    splits[j].push((Cow::Borrowed(x), None));
                 }
             }
             return;
         }
         let x = crossing(p, q, r, s);
-        splits[i].push((x.clone(), None));
-        splits[j].push((x, None));
+        splits[i].push((Cow::Owned(x.clone()), None));
+        splits[j].push((Cow::Owned(x), None));
     }
 
-    fn point_on(
+    fn point_on<'a>(
         seg: &[(Point2<Q>, Point2<Q>, u32)],
-        splits: &mut [Vec<Split>],
+        splits: &mut [Vec<Split<'a>>],
         i: usize,
-        x: &Point2<Q>,
+        x: &'a Point2<Q>,
     ) {
         let (p, q) = (&seg[i].0, &seg[i].1);
         if strictly_between(p, x, q) && orient2d(p, q, x) == Sign::Zero {
-            splits[i].push((x.clone(), None));
+            splits[i].push((Cow::Borrowed(x), None));
         }
     }
 
