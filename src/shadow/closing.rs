@@ -18,7 +18,7 @@
 use super::linear::{EyePlanes, PlanarEdge};
 use super::point::ShadowEdge;
 use crate::kernel::vec3;
-use crate::num::{ExactRing, Ring, Sign, Q};
+use crate::num::{filter, ExactRing, Interval, Ring, Sign, Q};
 use crate::scene::{EdgeId, Scene};
 
 /// The side of the plane `n · (x − eye) = 0` a solid lies on: `Positive`/`Negative` when all
@@ -26,8 +26,20 @@ use crate::scene::{EdgeId, Scene};
 /// or lies in it.
 fn side(scene: &Scene, solid: usize, n: &[Q; 3], eye: &[Q; 3]) -> Sign {
     let (mut pos, mut neg) = (false, false);
+    let filtered = filter::arithmetic() != filter::Arithmetic::Exact;
+    let (ni, ei) = (
+        n.each_ref().map(Interval::enclosing),
+        eye.each_ref().map(Interval::enclosing),
+    );
     for v in scene.solids[solid].vertices.clone() {
-        match vec3::dot(n, &vec3::sub(scene.vertices[v].coords(), eye)).exact_sign() {
+        // in intervals first (counted as `facing`), exactly when they straddle zero
+        let x = &scene.vertices[v];
+        let proven = filtered
+            .then(|| vec3::dot(&ni, &vec3::sub(&x.enclose(), &ei)).sign())
+            .flatten();
+        filter::record(filter::Pred::Facing, proven.is_some());
+        let sign = proven.unwrap_or_else(|| vec3::dot(n, &vec3::sub(x.coords(), eye)).exact_sign());
+        match sign {
             Sign::Positive => pos = true,
             Sign::Negative => neg = true,
             Sign::Zero => {}
@@ -140,4 +152,88 @@ fn shared(s1: &ShadowEdge, s2: &ShadowEdge) -> Option<ShadowEdge> {
         along(s2.endpoints[1].coords())?,
     );
     s1.cut(ua, ub)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::Point3;
+    use crate::num::RationalBackend;
+    use crate::scene::Light;
+    use crate::shadow::linear::lerp_q;
+    use crate::shadow::linear_light_shadows;
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::from_i64_exact(n) / Q::from_i64_exact(d)
+    }
+
+    /// The pairs at every rational critical point of the light, in the filtered and the exact
+    /// mode (which must agree), and how many there are.
+    fn pairs_both_modes(scene: &Scene) -> usize {
+        let Some(Light::Linear([a, b])) = scene.lights.first() else {
+            unreachable!("a linear light")
+        };
+        let (a, b) = (a.coords().clone(), b.coords().clone());
+        let s = linear_light_shadows(scene, 0).expect("shadows");
+        let mut n = 0;
+        for t in s.critical.iter().filter_map(|c| c.t.as_rational()) {
+            let eye = lerp_q(&a, &b, t);
+            let planes = EyePlanes::new(scene, &eye);
+            let fast = gap_pairs(scene, &eye, &planes);
+            let exact = filter::with_arithmetic(filter::Arithmetic::Exact, || {
+                gap_pairs(scene, &eye, &planes)
+            });
+            assert_eq!(fast, exact, "t = {t:?}");
+            n += fast.len();
+        }
+        n
+    }
+
+    /// `gap_pairs` (the solids' sides of a plane through the eye decided in intervals first) is
+    /// the same in the exact mode: on `tests/linear_light.rs`' hand-derived closing gap (two
+    /// lattice boxes side by side, vertices in the plane) and on the same scene moved by a
+    /// generic rational shear and offset (every coordinate a fraction of many bits).
+    #[test]
+    fn gap_pairs_filtered_are_exact() {
+        let boxes = |map: &dyn Fn([i64; 3]) -> [Q; 3]| {
+            let mut sb = Scene::builder();
+            let p = |v: [i64; 3]| Point3::new(map(v));
+            for (lo, hi) in [([2, 0, 0], [3, 1, 2]), ([0, 0, 0], [1, 1, 1])] {
+                // a box as a polyhedron, so that a sheared one stays a box
+                let c = |i: usize| {
+                    [
+                        if i & 1 == 0 { lo[0] } else { hi[0] },
+                        if i & 2 == 0 { lo[1] } else { hi[1] },
+                        if i & 4 == 0 { lo[2] } else { hi[2] },
+                    ]
+                };
+                let vs: Vec<Point3<Q>> = (0..8).map(|i| p(c(i))).collect();
+                let faces = vec![
+                    vec![0, 2, 3, 1],
+                    vec![4, 5, 7, 6],
+                    vec![0, 1, 5, 4],
+                    vec![2, 6, 7, 3],
+                    vec![0, 4, 6, 2],
+                    vec![1, 3, 7, 5],
+                ];
+                sb.add_polyhedron(vs, faces);
+            }
+            sb.add_light(Light::Linear([p([5, 3, 4]), p([0, 2, 4])]));
+            sb.build().expect("valid")
+        };
+        let lattice = boxes(&|v: [i64; 3]| v.map(Q::from_i64_exact));
+        assert!(pairs_both_modes(&lattice) > 0, "the closing gap's pair");
+        let generic = boxes(&|v: [i64; 3]| {
+            let [x, y, z] = v.map(Q::from_i64_exact);
+            [
+                x.clone() + q(3, 17) * y.clone() + q(1, 1_000_003),
+                y.clone() + q(-2, 13) * z.clone() + q(7, 999_983),
+                z + q(5, 23) * x - q(1, 7_919),
+            ]
+        });
+        assert!(
+            pairs_both_modes(&generic) > 0,
+            "the sheared closing gap's pair"
+        );
+    }
 }
