@@ -444,7 +444,7 @@ fn nearest_polygons_filtered_are_the_exact_ones() {
 fn facing_decided_in_intervals_is_the_exact_classification() {
     use penumbra::num::filter::Arithmetic;
     use penumbra::num::Q;
-    use penumbra::visibility::View;
+    use penumbra::visibility::{View, VisibilityMap};
     let q = |n: i64, d: i64| Q::from_i64_exact(n) / Q::from_i64_exact(d);
     let hair = Q::from_i64_exact(1) / Q::from_i64_exact(1 << 60);
     let scene = depth_scene();
@@ -471,6 +471,17 @@ fn facing_decided_in_intervals_is_the_exact_classification() {
     assert!(!corner.back.is_empty());
     assert!(decided > 0, "the filter decided nothing");
     assert!(fell_back > 0, "no plane needed the exact side");
+    // the map keeps its view's front-facing polygons (the corner's back faces are not)
+    for eye in &eyes {
+        let (view, map) = (View::new(&scene, eye), VisibilityMap::build(&scene, eye));
+        for p in 0..scene.polygons.len() {
+            assert_eq!(
+                map.as_ref().map(|m| m.is_front(p)),
+                Ok(view.is_front(p)),
+                "{p} from {eye:?}"
+            );
+        }
+    }
 }
 
 /// `cmp_points` (counted as `compare`) is the exact lexicographic order on generic rational

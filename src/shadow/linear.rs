@@ -68,7 +68,7 @@ use crate::num::{cmp_surds, filter, ExactRing, Poly, RationalBackend, Ring, Sign
 use crate::scene::{EdgeId, Light, PolygonId, Scene, VertexId};
 use crate::visibility::{
     critical_points_sweep_maps, rational_between, CriticalKind, CriticalPoint, CriticalStats,
-    VertexKind, View, VisibilityMap,
+    VertexKind, VisibilityMap,
 };
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
@@ -404,9 +404,9 @@ pub(super) fn trace_at(
 
 /// Whether scene edge `e` is a contour seen from the view's eye: exactly one of its two
 /// polygons faces the eye.
-fn is_contour(scene: &Scene, view: &View, e: EdgeId) -> bool {
+fn is_contour(scene: &Scene, map: &VisibilityMap, e: EdgeId) -> bool {
     let [p, q] = scene.edges[e].polygons;
-    view.is_front(p) != view.is_front(q)
+    map.is_front(p) != map.is_front(q)
 }
 
 /// The casting vertices of one map and their receivers.
@@ -414,7 +414,6 @@ fn casters(
     scene: &Scene,
     light_line: &Line<Q>,
     map: &VisibilityMap,
-    view: &View,
     eye: &[Q; 3],
     st: &mut LinearStats,
 ) -> Vec<(TraceGenerator, PolygonId)> {
@@ -443,7 +442,7 @@ fn casters(
                     st.degenerate_vertices += 1;
                     continue;
                 }
-                if !es.iter().all(|&e| is_contour(scene, view, e)) {
+                if !es.iter().all(|&e| is_contour(scene, map, e)) {
                     continue;
                 }
                 let adjacent = es.iter().flat_map(|&e| scene.edges[e].polygons).collect();
@@ -452,7 +451,7 @@ fn casters(
         };
         for &p in labels
             .iter()
-            .filter(|p| !excluded.contains(p) && view.is_front(**p))
+            .filter(|p| !excluded.contains(p) && map.is_front(**p))
         {
             // contact: a generating vertex, or a generating edge, lies on the receiver (the
             // trace is a point, or runs along that edge: the contact edges, `super::contact`)
@@ -713,8 +712,7 @@ pub fn linear_light_shadows(scene: &Scene, light: usize) -> Result<LinearShadows
             limits.entry(i).or_default()[1] =
                 end_edges_of(scene, light, &end, &b, &u, &map, only_at(i))?;
         }
-        let view = View::new(scene, &eye);
-        let now = casters(scene, &light_line, &map, &view, &eye, &mut stats);
+        let now = casters(scene, &light_line, &map, &eye, &mut stats);
         let keys: Vec<_> = open.keys().cloned().collect();
         for k in keys {
             if now.binary_search(&k).is_err() {

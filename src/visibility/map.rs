@@ -16,7 +16,7 @@ use super::VisibilityError;
 use crate::hash::FxHashMap;
 use crate::kernel::vec3;
 use crate::num::{ExactRing, Interval, RationalBackend, Sign, Q};
-use crate::scene::{EdgeId, Scene, VertexId};
+use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 use crate::topology::UnionFind;
 use std::collections::BTreeMap;
 
@@ -76,6 +76,9 @@ pub struct VisibilityMap {
     pub components: usize,
     /// Number of front-facing polygons considered.
     pub front_polygons: usize,
+    /// The polygons front-facing from the eye ([`View::is_front`]), sorted: what the shadow
+    /// edges read off the map ask of its view, without building the view again.
+    pub front_facing: Vec<PolygonId>,
 }
 
 struct Piece {
@@ -138,7 +141,19 @@ impl VisibilityMap {
             faces,
             components,
             front_polygons: view.front.len(),
+            front_facing: view
+                .front
+                .iter()
+                .copied()
+                .filter(|&p| view.is_front(p))
+                .collect(),
         })
+    }
+
+    /// Whether polygon `p` is front-facing from the map's eye: [`View::is_front`] of the view
+    /// the map was built in.
+    pub fn is_front(&self, p: PolygonId) -> bool {
+        self.front_facing.binary_search(&p).is_ok()
     }
 
     /// The map's combinatorial signature: every edge as (scene edges, definition of its first
