@@ -104,6 +104,25 @@ pub fn record_many(p: Pred, filtered: u64, exact: u64) {
     EXACT.with(|c| c[i].set(c[i].get() + exact));
 }
 
+/// A sign decided by `interval` when it proves one (counted as a filtered decision of `p`),
+/// else by `exact` (counted as exact). The interval filter is skipped in the
+/// [`Arithmetic::Exact`] mode; the [`Arithmetic::F64`] mode filters like the default one, so
+/// the decision is never approximate (the scene's input checks, the closing gaps' sides).
+pub(crate) fn proven_or_exact(
+    p: Pred,
+    interval: impl FnOnce() -> Option<crate::num::Sign>,
+    exact: impl FnOnce() -> crate::num::Sign,
+) -> crate::num::Sign {
+    if arithmetic() != Arithmetic::Exact {
+        if let Some(s) = interval() {
+            record(p, true);
+            return s;
+        }
+    }
+    record(p, false);
+    exact()
+}
+
 /// The lexicographic order of two exact points of `dims` coordinates, counted as one
 /// [`Pred::Compare`] decision: `filter(k)` gives coordinate `k`'s order when doubles prove it
 /// (`Some(Equal)`: proven equal), `exact(k)` compares it exactly. The decision is filtered

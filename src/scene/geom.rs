@@ -6,7 +6,7 @@
 //! coordinate plane, so incidences, orders along lines and cells are preserved exactly.
 
 use crate::kernel::{orient2d_in, vec3, Point3};
-use crate::num::filter::{self, Arithmetic, Pred};
+use crate::num::filter::{self, Pred};
 use crate::num::{ExactRing, Interval, RationalBackend, Ring, Sign, Q};
 
 /// A point of the projection plane.
@@ -24,15 +24,12 @@ pub(crate) fn sgn(q: &Q) -> Sign {
 /// like the default mode, and [`Arithmetic::Exact`](crate::num::filter::Arithmetic::Exact)
 /// skips the filter.
 pub(crate) fn orient2(a: &P2, b: &P2, c: &P2) -> Sign {
-    if filter::arithmetic() != Arithmetic::Exact {
-        let e = |p: &P2| [Interval::enclosing(&p[0]), Interval::enclosing(&p[1])];
-        if let Some(s) = orient2d_in(&e(a), &e(b), &e(c)) {
-            filter::record(Pred::Orient2d, true);
-            return s;
-        }
-    }
-    filter::record(Pred::Orient2d, false);
-    orient2d_in(a, b, c).unwrap_or(Sign::Zero)
+    let e = |p: &P2| [Interval::enclosing(&p[0]), Interval::enclosing(&p[1])];
+    filter::proven_or_exact(
+        Pred::Orient2d,
+        || orient2d_in(&e(a), &e(b), &e(c)),
+        || orient2d_in(a, b, c).unwrap_or(Sign::Zero),
+    )
 }
 
 /// The index of the largest `|n_i|` (first on ties).
@@ -219,6 +216,7 @@ impl BBox {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::num::filter::Arithmetic;
 
     fn q(n: i64, d: i64) -> Q {
         Q::from_ratio(n, d)

@@ -11,7 +11,7 @@
 use super::geom::{point_in_polygon, project, sgn, BBox, Loc, P2};
 use super::model::Scene;
 use crate::kernel::{vec3, Point3};
-use crate::num::filter::{self, Arithmetic, Pred};
+use crate::num::filter::{self, Pred};
 use crate::num::{Interval, Ring, Sign, Q};
 
 /// A face's geometry prepared for exact queries.
@@ -51,16 +51,12 @@ impl FaceGeom {
     /// interval arithmetic on the enclosures when they prove it, else exactly (counted as
     /// [`Pred::Facing`], filtered or exact; never approximate, as `geom::orient2`).
     pub(crate) fn side(&self, p: &Point3<Q>) -> Sign {
-        if filter::arithmetic() != Arithmetic::Exact {
-            let (n, o) = &self.enc;
-            let e = p.enclose();
-            if let Some(s) = (n[0] * e[0] + n[1] * e[1] + n[2] * e[2] - *o).sign() {
-                filter::record(Pred::Facing, true);
-                return s;
-            }
-        }
-        filter::record(Pred::Facing, false);
-        sgn(&self.value(p))
+        let (n, o) = &self.enc;
+        filter::proven_or_exact(
+            Pred::Facing,
+            || (vec3::dot(n, &p.enclose()) - *o).sign(),
+            || sgn(&self.value(p)),
+        )
     }
     /// `normal · p - offset`.
     pub(crate) fn value(&self, p: &Point3<Q>) -> Q {
@@ -169,6 +165,7 @@ fn ray_parity(faces: &[FaceGeom], sides: &[Sign], p: &Point3<Q>, d: &[Q; 3]) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::num::filter::Arithmetic;
     use crate::num::RationalBackend;
 
     fn q(n: i64, d: i64) -> Q {

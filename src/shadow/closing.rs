@@ -26,7 +26,6 @@ use crate::scene::{EdgeId, Scene};
 /// or lies in it.
 fn side(scene: &Scene, solid: usize, n: &[Q; 3], eye: &[Q; 3]) -> Sign {
     let (mut pos, mut neg) = (false, false);
-    let filtered = filter::arithmetic() != filter::Arithmetic::Exact;
     let (ni, ei) = (
         n.each_ref().map(Interval::enclosing),
         eye.each_ref().map(Interval::enclosing),
@@ -34,11 +33,11 @@ fn side(scene: &Scene, solid: usize, n: &[Q; 3], eye: &[Q; 3]) -> Sign {
     for v in scene.solids[solid].vertices.clone() {
         // in intervals first (counted as `facing`), exactly when they straddle zero
         let x = &scene.vertices[v];
-        let proven = filtered
-            .then(|| vec3::dot(&ni, &vec3::sub(&x.enclose(), &ei)).sign())
-            .flatten();
-        filter::record(filter::Pred::Facing, proven.is_some());
-        let sign = proven.unwrap_or_else(|| vec3::dot(n, &vec3::sub(x.coords(), eye)).exact_sign());
+        let sign = filter::proven_or_exact(
+            filter::Pred::Facing,
+            || vec3::dot(&ni, &vec3::sub(&x.enclose(), &ei)).sign(),
+            || vec3::dot(n, &vec3::sub(x.coords(), eye)).exact_sign(),
+        );
         match sign {
             Sign::Positive => pos = true,
             Sign::Negative => neg = true,
@@ -154,7 +153,8 @@ fn shared(s1: &ShadowEdge, s2: &ShadowEdge) -> Option<ShadowEdge> {
     s1.cut(ua, ub)
 }
 
-#[cfg(test)]
+// (the boxes are made with `generators`, which comes with the `proptest` feature)
+#[cfg(all(test, feature = "proptest"))]
 mod tests {
     use super::*;
     use crate::kernel::Point3;
@@ -199,23 +199,17 @@ mod tests {
             let mut sb = Scene::builder();
             let p = |v: [i64; 3]| Point3::new(map(v));
             for (lo, hi) in [([2, 0, 0], [3, 1, 2]), ([0, 0, 0], [1, 1, 1])] {
-                // a box as a polyhedron, so that a sheared one stays a box
-                let c = |i: usize| {
-                    [
-                        if i & 1 == 0 { lo[0] } else { hi[0] },
-                        if i & 2 == 0 { lo[1] } else { hi[1] },
-                        if i & 4 == 0 { lo[2] } else { hi[2] },
-                    ]
+                // a box as a parallelepiped, so that a sheared one stays a solid: the map is
+                // affine, so its edges are the images' differences
+                let o = map(lo);
+                let side = |k: usize| {
+                    let mut c = lo;
+                    c[k] = hi[k];
+                    vec3::sub(&map(c), &o)
                 };
-                let vs: Vec<Point3<Q>> = (0..8).map(|i| p(c(i))).collect();
-                let faces = vec![
-                    vec![0, 2, 3, 1],
-                    vec![4, 5, 7, 6],
-                    vec![0, 1, 5, 4],
-                    vec![2, 6, 7, 3],
-                    vec![0, 4, 6, 2],
-                    vec![1, 3, 7, 5],
-                ];
+                let (vs, faces) =
+                    crate::generators::parallelepiped(&o, &side(0), &side(1), &side(2))
+                        .expect("not flat");
                 sb.add_polyhedron(vs, faces);
             }
             sb.add_light(Light::Linear([p([5, 3, 4]), p([0, 2, 4])]));

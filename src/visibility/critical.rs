@@ -369,13 +369,16 @@ pub(super) struct LightSeg {
     pub(super) a: [Q; 3],
     pub(super) b: [Q; 3],
     pub(super) u: [Q; 3],
+    /// Enclosures of `a` and `u` (the EEE candidates' interval filters).
+    enc: [[Interval; 3]; 2],
 }
 
 impl LightSeg {
     pub(super) fn new(a: &Point3<Q>, b: &Point3<Q>) -> LightSeg {
         let (a, b) = (a.coords().clone(), b.coords().clone());
         let u = vec3::sub(&b, &a);
-        LightSeg { a, b, u }
+        let enc = [&a, &u].map(|p| p.each_ref().map(Interval::enclosing));
+        LightSeg { a, b, u, enc }
     }
     /// The light point `L(t)`.
     pub(super) fn at(&self, t: &Q) -> [Q; 3] {
@@ -611,8 +614,7 @@ pub(super) fn eee_candidates(
 /// identically zero: its coefficients (formed as there, in intervals) in the Bernstein basis
 /// of `[0, 1]` are all of one strict sign. Then no `t` of `[0, 1]` gives a candidate.
 fn no_root_in_unit(scene: &Scene, l: &LightSeg, es: [EdgeId; 3]) -> bool {
-    let iv = |p: &[Q; 3]| p.each_ref().map(Interval::enclosing);
-    let (a, u) = (iv(&l.a), iv(&l.u));
+    let [a, u] = l.enc;
     // n_i(t) = A_i + t B_i, the normal of the plane through L(t) and edge i
     let ab = es.map(|e| {
         let ed = &scene.edges[e];
@@ -651,8 +653,7 @@ fn no_root_in_unit(scene: &Scene, l: &LightSeg, es: [EdgeId; 3]) -> bool {
 /// `false` when the intervals prove nothing: the exact test decides (always, in the
 /// [`Exact`](filter::Arithmetic::Exact) mode).
 fn misses_an_edge(scene: &Scene, l: &LightSeg, es: [EdgeId; 3], t: &Surd<Q>) -> bool {
-    let iv = |p: &[Q; 3]| p.each_ref().map(Interval::enclosing);
-    let (a, u, ti) = (iv(&l.a), iv(&l.u), t.enclose());
+    let ([a, u], ti) = (l.enc, t.enclose());
     let lp = [0, 1, 2].map(|k| a[k] + ti * u[k]);
     let ends = |e: EdgeId| {
         let ed = &scene.edges[e];
