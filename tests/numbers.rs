@@ -201,6 +201,33 @@ proptest! {
     }
 }
 
+proptest! {
+    /// An integer combination of three rationals (`RationalBackend::int_combination3`, the
+    /// GMP backend's over a common denominator) is the sum of the products, computed one by
+    /// one in the pure-Rust backend: shared, coprime and equal denominators, zero and
+    /// cancelling coefficients, numerators far beyond 64 bits.
+    #[test]
+    fn integer_combinations_are_the_sums_of_products(
+        c in prop::array::uniform3(-3i64..4),
+        n in prop::array::uniform3(-(1i64 << 62)..(1i64 << 62)),
+        d in prop::array::uniform3(1i64..1000),
+        shared in 0u8..3,
+        big in any::<bool>(),
+    ) {
+        let x: [Q; 3] = std::array::from_fn(|k| {
+            let den = match shared { 0 => d[0], 1 => d[0] * d[k], _ => d[k] };
+            let v = Q::from_ratio(n[k], den);
+            if big { v.clone() * v * Q::from_ratio(n[(k + 1) % 3] | 1, 7) } else { v }
+        });
+        let expected = (0..3).fold(NumQ::from_i64_exact(0), |acc, k| {
+            acc + NumQ::from_i64_exact(c[k]) * convert::<Q, NumQ>(&x[k])
+        });
+        let xn: [NumQ; 3] = std::array::from_fn(|k| convert::<Q, NumQ>(&x[k]));
+        prop_assert_eq!(convert::<Q, NumQ>(&Q::int_combination3(&c, &x)), expected.clone());
+        prop_assert_eq!(NumQ::int_combination3(&c, &xn), expected);
+    }
+}
+
 /// `b·√d` with rational `b`.
 fn root(b: Q, d: i64) -> Surd<Q> {
     Surd::new(Q::from_i64_exact(0), b, Q::from_i64_exact(d))

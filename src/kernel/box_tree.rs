@@ -171,9 +171,41 @@ impl PlaneFamily {
         side.is_some()
     }
 
-    /// [`misses`](Self::misses) for a box (its eight corners).
+    /// [`misses`](Self::misses) for a box: whether every plane `f_s`, `s ∈ [lo, hi]`,
+    /// certainly misses the closed box `b`.
+    ///
+    /// The value at the box is evaluated in intervals once per bound instead of once per
+    /// corner: `f_t` is affine in each coordinate separately, so the interval
+    /// `Σ (n0 + t n1)_k · b_k + (c0 + t c1)` is, up to rounding, the hull of the values at the
+    /// eight corners (its lower bound is the sum of the per-axis minima, which one corner
+    /// attains). One strict sign at both bounds is then the corners' test of
+    /// [`misses`](Self::misses), with a quarter of the products.
+    ///
+    /// ```
+    /// use penumbra::kernel::box_tree::{corners, PlaneFamily};
+    /// use penumbra::num::Interval;
+    /// let p = |x: f64, y: f64, z: f64| [x, y, z].map(Interval::point);
+    /// // planes through the z axis turning from the x axis by 0..45°
+    /// let f = PlaneFamily::pencil(&p(0.0, 0.0, 0.0), &p(0.0, 0.0, 1.0), &p(1.0, 0.0, 0.0), &p(0.0, 1.0, 0.0));
+    /// let s = [Interval::point(0.0), Interval::point(1.0)];
+    /// let far = [Interval::new(1.0, 2.0), Interval::new(4.0, 5.0), Interval::new(-3.0, 3.0)];
+    /// let across = [Interval::new(1.0, 2.0), Interval::new(-1.0, 0.5), Interval::new(-3.0, 3.0)];
+    /// assert!(f.misses_box(&far, s) && f.misses(&corners(&far), s));
+    /// assert!(!f.misses_box(&across, s) && !f.misses(&corners(&across), s));
+    /// ```
     pub fn misses_box(&self, b: &Box3, s: [Interval; 2]) -> bool {
-        self.misses(&corners(b), s)
+        let mut side: Option<Sign> = None;
+        for &t in &s {
+            let n: [Interval; 3] = std::array::from_fn(|k| self.n0[k] + t * self.n1[k]);
+            let v = n[0] * b[0] + n[1] * b[1] + n[2] * b[2] + (self.c0 + t * self.c1);
+            match v.sign() {
+                Some(g @ (Sign::Positive | Sign::Negative)) if side.is_none_or(|h| h == g) => {
+                    side = Some(g)
+                }
+                _ => return false,
+            }
+        }
+        side.is_some()
     }
 }
 
@@ -364,6 +396,114 @@ mod tests {
             }
         }
         assert!(hits > 100, "{hits} segments meeting their box");
+    }
+
+    /// The exact value of the pencil's plane `f_s(x) = (w × (a + s u − p)) · (x − p)`.
+    fn pencil_value(p: [Q; 3], w: [Q; 3], a: [Q; 3], u: [Q; 3], s: &Q, x: &[Q; 3]) -> Q {
+        let m: [Q; 3] =
+            std::array::from_fn(|c| a[c].clone() + s.clone() * u[c].clone() - p[c].clone());
+        let n: [Q; 3] = std::array::from_fn(|c| {
+            let (i, j) = ((c + 1) % 3, (c + 2) % 3);
+            w[i].clone() * m[j].clone() - w[j].clone() * m[i].clone()
+        });
+        (0..3).fold(Q::zero(), |acc, c| {
+            acc + n[c].clone() * (x[c].clone() - p[c].clone())
+        })
+    }
+
+    /// On integer data (every interval operation exact) the box's one evaluation per bound
+    /// decides as the eight corners do, for pencils and single planes and for sub-ranges of
+    /// `s` (dyadic bounds).
+    #[test]
+    fn a_box_is_missed_exactly_when_its_corners_are() {
+        let mut r = Lcg(17);
+        let (mut missed, mut kept) = (0, 0);
+        for i in 0..3000 {
+            let (p, w, a, u) = (r.point(), r.point(), r.point(), r.point());
+            let f = if i % 4 == 0 {
+                PlaneFamily::plane(&iv(p), &iv(w))
+            } else {
+                PlaneFamily::pencil(&iv(p), &iv(w), &iv(a), &iv(u))
+            };
+            let k = r.int(0, 7) as f64;
+            let s = if i % 2 == 0 {
+                [Interval::ZERO, Interval::ONE]
+            } else {
+                [Interval::point(k / 8.0), Interval::point((k + 1.0) / 8.0)]
+            };
+            let b = random_box(&mut r);
+            let by_box = f.misses_box(&b, s);
+            assert_eq!(
+                by_box,
+                f.misses(&corners(&b), s),
+                "{p:?} {w:?} {a:?} {u:?} {b:?}"
+            );
+            if by_box {
+                missed += 1
+            } else {
+                kept += 1
+            }
+        }
+        assert!(missed > 300 && kept > 300, "{missed} missed, {kept} kept");
+    }
+
+    /// Boxes and pencils whose exact coordinates are thirds (no double is one: every
+    /// coefficient is a rounded enclosure): where the box test says "missed", the exact value
+    /// at every corner and at `s = k / 16` is nonzero and of one sign.
+    #[test]
+    fn a_missed_box_of_inexact_data_is_missed_exactly() {
+        let mut r = Lcg(19);
+        let third = |v: i64| Q::from_ratio(v, 3);
+        let enc = |x: &[Q; 3]| {
+            x.clone().map(|c| {
+                let (lo, hi) = c.enclose();
+                Interval::new(lo, hi)
+            })
+        };
+        let (mut missed, mut kept) = (0, 0);
+        for _ in 0..1500 {
+            let [p, w, a, u] = [0; 4].map(|_| r.point().map(|v| third(3 * v + 1)));
+            let f = PlaneFamily::pencil(&enc(&p), &enc(&w), &enc(&a), &enc(&u));
+            let (lo, hi) = (
+                r.point().map(|v| third(3 * v - 1)),
+                r.point().map(|v| third(3 * v + 1)),
+            );
+            let (lo, hi): ([Q; 3], [Q; 3]) = (
+                std::array::from_fn(|k| lo[k].clone().min(hi[k].clone())),
+                std::array::from_fn(|k| lo[k].clone().max(hi[k].clone())),
+            );
+            let b: Box3 =
+                std::array::from_fn(|k| Interval::new(lo[k].enclose().0, hi[k].enclose().1));
+            if !f.misses_box(&b, [Interval::ZERO, Interval::ONE]) {
+                kept += 1;
+                continue;
+            }
+            missed += 1;
+            let mut signs = Vec::new();
+            for j in 0..=16 {
+                let s = Q::from_ratio(j, 16);
+                for c in 0..8 {
+                    let x: [Q; 3] = std::array::from_fn(|k| {
+                        if c >> k & 1 == 0 {
+                            lo[k].clone()
+                        } else {
+                            hi[k].clone()
+                        }
+                    });
+                    signs.push(
+                        pencil_value(p.clone(), w.clone(), a.clone(), u.clone(), &s, &x)
+                            .exact_sign(),
+                    );
+                }
+            }
+            assert!(
+                signs
+                    .iter()
+                    .all(|g| *g == signs[0] && *g != crate::num::Sign::Zero),
+                "{p:?} {w:?} {a:?} {u:?} {lo:?} {hi:?}"
+            );
+        }
+        assert!(missed > 100 && kept > 100, "{missed} missed, {kept} kept");
     }
 
     /// Where the family "misses" points, the exact value of every plane of the family at

@@ -65,6 +65,27 @@ pub trait RationalBackend:
             .map(|n| Self::from_bigints(&(n / &g), &one))
             .collect()
     }
+    /// `Σ c[k] · x[k]`, exactly: an integer combination of three rationals (a frame's
+    /// rotation applied to a direction). A backend may form it over the common denominator
+    /// and reduce once, instead of reducing after every product and sum.
+    ///
+    /// ```
+    /// use penumbra::num::{RationalBackend, Q};
+    /// let q = |n, d| Q::from_ratio(n, d);
+    /// let x = [q(1, 6), q(-3, 4), q(5, 6)];
+    /// assert_eq!(Q::int_combination3(&[2, 0, -1], &x), q(-1, 2));
+    /// assert_eq!(Q::int_combination3(&[0, 4, 0], &x), q(-3, 1));
+    /// assert_eq!(Q::int_combination3(&[0, 0, 0], &x), q(0, 1));
+    /// ```
+    fn int_combination3(c: &[i64; 3], x: &[Self; 3]) -> Self {
+        let mut acc = Self::zero();
+        for k in 0..3 {
+            if c[k] != 0 {
+                acc = acc + Self::from_i64_exact(c[k]) * x[k].clone();
+            }
+        }
+        acc
+    }
     /// The nearest `f64` (ties to even), or ±inf/0 on overflow/underflow. On `rug::Rational`
     /// call it as `RationalBackend::to_f64(&x)` outside generic code: the inherent
     /// `Rational::to_f64` takes precedence and truncates (GMP's `mpq_get_d`).
@@ -398,6 +419,25 @@ mod rug_impl {
             let n = rug::Integer::from_str_radix(&n.to_str_radix(16), 16).expect("hex digits");
             let d = rug::Integer::from_str_radix(&d.to_str_radix(16), 16).expect("hex digits");
             Rational::from((n, d))
+        }
+        fn int_combination3(c: &[i64; 3], x: &[Self; 3]) -> Self {
+            // over the least common denominator of the terms used, reduced once
+            let mut den = rug::Integer::from(1);
+            for k in (0..3).filter(|&k| c[k] != 0) {
+                if *x[k].denom() != den {
+                    den.lcm_mut(x[k].denom());
+                }
+            }
+            let mut num = rug::Integer::new();
+            for k in (0..3).filter(|&k| c[k] != 0) {
+                let (n, d) = (x[k].numer(), x[k].denom());
+                if *d == den {
+                    num += rug::Integer::from(n * c[k]);
+                } else {
+                    num += rug::Integer::from(&den / d) * n * c[k];
+                }
+            }
+            Rational::from((num, den))
         }
         fn primitive_multiple_of(v: &[Self]) -> Vec<Self> {
             let mut lcm = rug::Integer::from(1);

@@ -375,15 +375,7 @@ fn adjugate_signed(m: &[[i64; 3]; 3]) -> [[i64; 3]; 3] {
 }
 
 fn apply(m: &[[i64; 3]; 3], d: &[Q; 3]) -> [Q; 3] {
-    [0, 1, 2].map(|r| {
-        let mut acc = Q::zero();
-        for c in 0..3 {
-            if m[r][c] != 0 {
-                acc += Q::from_i64_exact(m[r][c]) * d[c].clone();
-            }
-        }
-        acc
-    })
+    m.each_ref().map(|row| Q::int_combination3(row, d))
 }
 
 #[cfg(test)]
