@@ -228,6 +228,37 @@ proptest! {
     }
 }
 
+proptest! {
+    /// The crossing of two lines (`RationalBackend::line_crossing`, the GMP backend's in
+    /// integer homogeneous coordinates) is the pure-Rust backend's, computed along the first
+    /// line, and lies on both lines (exact cross products); shared and different
+    /// denominators, integer and fractional points.
+    #[test]
+    fn line_crossings_agree_and_lie_on_both_lines(
+        n in prop::array::uniform8(-(1i64 << 40)..(1i64 << 40)),
+        d in prop::array::uniform8(1i64..5000),
+        shared in any::<bool>(),
+    ) {
+        let pt = |k: usize| -> [Q; 2] {
+            let (d0, d1) = if shared { (d[k], d[k]) } else { (d[k], d[(k + 4) % 8]) };
+            [Q::from_ratio(n[2 * k], d0), Q::from_ratio(n[2 * k + 1], d1)]
+        };
+        let (p, q, r, s) = (pt(0), pt(1), pt(2), pt(3));
+        let det = |a: &[Q; 2], b: &[Q; 2], c: &[Q; 2]| {
+            (b[0].clone() - a[0].clone()) * (c[1].clone() - a[1].clone())
+                - (b[1].clone() - a[1].clone()) * (c[0].clone() - a[0].clone())
+        };
+        let dir = |a: &[Q; 2], b: &[Q; 2]| [b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone()];
+        let (u, v) = (dir(&p, &q), dir(&r, &s));
+        prop_assume!(u[0].clone() * v[1].clone() - u[1].clone() * v[0].clone() != Q::zero());
+        let x = Q::line_crossing(&p, &q, &r, &s);
+        prop_assert!(det(&p, &q, &x).is_zero() && det(&r, &s, &x).is_zero());
+        let num = |a: &[Q; 2]| a.clone().map(|c| convert::<Q, NumQ>(&c));
+        let y = NumQ::line_crossing(&num(&p), &num(&q), &num(&r), &num(&s));
+        prop_assert_eq!(num(&x), y);
+    }
+}
+
 /// `b·√d` with rational `b`.
 fn root(b: Q, d: i64) -> Surd<Q> {
     Surd::new(Q::from_i64_exact(0), b, Q::from_i64_exact(d))

@@ -143,17 +143,12 @@ fn strictly_between(a: &Point2<Q>, p: &Point2<Q>, b: &Point2<Q>) -> bool {
 
 /// The crossing point of the segments `pq` and `rs`, known to cross properly.
 fn crossing(p: &Point2<Q>, q: &Point2<Q>, r: &Point2<Q>, s: &Point2<Q>) -> Point2<Q> {
-    let [px, py] = p.coords().clone();
-    let d1x = q.coords()[0].clone() - px.clone();
-    let d1y = q.coords()[1].clone() - py.clone();
-    let d2x = s.coords()[0].clone() - r.coords()[0].clone();
-    let d2y = s.coords()[1].clone() - r.coords()[1].clone();
-    let rpx = r.coords()[0].clone() - px.clone();
-    let rpy = r.coords()[1].clone() - py.clone();
-    let den = d1x.clone() * d2y.clone() - d1y.clone() * d2x.clone();
-    let num = rpx * d2y - rpy * d2x;
-    let t = div_decided(num, den);
-    Point2::new([px + t.clone() * d1x, py + t * d1y])
+    Point2::new(Q::line_crossing(
+        p.coords(),
+        q.coords(),
+        r.coords(),
+        s.coords(),
+    ))
 }
 
 /// A uniform bucketing of the x-axis holding edges by their conservative x-range.

@@ -86,6 +86,34 @@ pub trait RationalBackend:
         }
         acc
     }
+    /// The point where the line through `p` and `q` meets the line through `r` and `s`, which
+    /// must not be parallel (panics otherwise: the callers' sign decisions say they cross).
+    /// A backend may form it in integer homogeneous coordinates and reduce once per
+    /// coordinate, instead of reducing after every operation.
+    ///
+    /// ```
+    /// use penumbra::num::{RationalBackend, Q};
+    /// let q = |n, d| Q::from_ratio(n, d);
+    /// // y = x/3 meets x = 1/2 at (1/2, 1/6)
+    /// let x = Q::line_crossing(
+    ///     &[q(0, 1), q(0, 1)], &[q(3, 1), q(1, 1)],
+    ///     &[q(1, 2), q(-7, 5)], &[q(1, 2), q(2, 3)],
+    /// );
+    /// assert_eq!(x, [q(1, 2), q(1, 6)]);
+    /// ```
+    fn line_crossing(p: &[Self; 2], q: &[Self; 2], r: &[Self; 2], s: &[Self; 2]) -> [Self; 2] {
+        let [px, py] = p.clone();
+        let d1x = q[0].clone() - px.clone();
+        let d1y = q[1].clone() - py.clone();
+        let d2x = s[0].clone() - r[0].clone();
+        let d2y = s[1].clone() - r[1].clone();
+        let rpx = r[0].clone() - px.clone();
+        let rpy = r[1].clone() - py.clone();
+        let den = d1x.clone() * d2y.clone() - d1y.clone() * d2x.clone();
+        let num = rpx * d2y - rpy * d2x;
+        let t = div_decided(num, den);
+        [px + t.clone() * d1x, py + t * d1y]
+    }
     /// The nearest `f64` (ties to even), or ±inf/0 on overflow/underflow. On `rug::Rational`
     /// call it as `RationalBackend::to_f64(&x)` outside generic code: the inherent
     /// `Rational::to_f64` takes precedence and truncates (GMP's `mpq_get_d`).
@@ -419,6 +447,35 @@ mod rug_impl {
             let n = rug::Integer::from_str_radix(&n.to_str_radix(16), 16).expect("hex digits");
             let d = rug::Integer::from_str_radix(&d.to_str_radix(16), 16).expect("hex digits");
             Rational::from((n, d))
+        }
+        fn line_crossing(p: &[Self; 2], q: &[Self; 2], r: &[Self; 2], s: &[Self; 2]) -> [Self; 2] {
+            use rug::Integer;
+            // (x, y) as integer homogeneous coordinates (x·w, y·w, w)
+            let hom = |p: &[Rational; 2]| -> [Integer; 3] {
+                let (xn, xd, yn, yd) = (p[0].numer(), p[0].denom(), p[1].numer(), p[1].denom());
+                if xd == yd {
+                    [xn.clone(), yn.clone(), xd.clone()]
+                } else {
+                    [
+                        Integer::from(xn * yd),
+                        Integer::from(yn * xd),
+                        Integer::from(xd * yd),
+                    ]
+                }
+            };
+            let cross = |a: &[Integer; 3], b: &[Integer; 3]| -> [Integer; 3] {
+                std::array::from_fn(|k| {
+                    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+                    Integer::from(&a[i] * &b[j]) - Integer::from(&a[j] * &b[i])
+                })
+            };
+            // the lines through the pairs, and their common point
+            let [x, y, w] = cross(&cross(&hom(p), &hom(q)), &cross(&hom(r), &hom(s)));
+            assert!(
+                w != 0,
+                "division by zero: the sign decisions contradict exact arithmetic"
+            );
+            [Rational::from((x, w.clone())), Rational::from((y, w))]
         }
         fn int_combination3(c: &[i64; 3], x: &[Self; 3]) -> Self {
             // over the least common denominator of the terms used, reduced once
