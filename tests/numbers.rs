@@ -259,6 +259,31 @@ proptest! {
     }
 }
 
+proptest! {
+    /// `Ring::sum_of_products` (dot and cross products; the GMP backend's over a common
+    /// denominator, reduced once) is the pure-Rust backend's product-by-product sum: zero
+    /// factors, subtracted terms, equal, shared and coprime denominators, empty sums.
+    #[test]
+    fn sums_of_products_are_the_products_summed(
+        n in prop::collection::vec((-(1i64 << 50)..(1i64 << 50), 1i64..400, any::<bool>()), 0..7),
+        zero in 0usize..8,
+        equal in any::<bool>(),
+    ) {
+        let xs: Vec<Q> = n
+            .iter()
+            .enumerate()
+            .map(|(i, &(v, d, _))| if i == zero { Q::zero() } else { Q::from_ratio(v, if equal { 12 } else if d % 3 == 0 { 1 } else { d }) })
+            .collect();
+        let pairs: Vec<(&Q, &Q, bool)> =
+            (0..xs.len() / 2).map(|i| (&xs[2 * i], &xs[2 * i + 1], n[2 * i].2)).collect();
+        let expected = pairs.iter().fold(NumQ::zero(), |acc, (a, b, minus)| {
+            let p = convert::<Q, NumQ>(a) * convert::<Q, NumQ>(b);
+            if *minus { acc - p } else { acc + p }
+        });
+        prop_assert_eq!(convert::<Q, NumQ>(&Q::sum_of_products(&pairs)), expected);
+    }
+}
+
 /// `b·√d` with rational `b`.
 fn root(b: Q, d: i64) -> Surd<Q> {
     Surd::new(Q::from_i64_exact(0), b, Q::from_i64_exact(d))

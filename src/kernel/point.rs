@@ -120,15 +120,18 @@ pub mod vec3 {
     use crate::num::Ring;
     /// Cross product.
     pub fn cross<F: Ring>(a: &[F; 3], b: &[F; 3]) -> [F; 3] {
-        [
-            a[1].clone() * b[2].clone() - a[2].clone() * b[1].clone(),
-            a[2].clone() * b[0].clone() - a[0].clone() * b[2].clone(),
-            a[0].clone() * b[1].clone() - a[1].clone() * b[0].clone(),
-        ]
+        std::array::from_fn(|k| {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            F::sum_of_products(&[(&a[i], &b[j], false), (&a[j], &b[i], true)])
+        })
     }
     /// Dot product.
     pub fn dot<F: Ring>(a: &[F; 3], b: &[F; 3]) -> F {
-        a[0].clone() * b[0].clone() + a[1].clone() * b[1].clone() + a[2].clone() * b[2].clone()
+        F::sum_of_products(&[
+            (&a[0], &b[0], false),
+            (&a[1], &b[1], false),
+            (&a[2], &b[2], false),
+        ])
     }
     /// Difference.
     pub fn sub<F: Ring>(a: &[F; 3], b: &[F; 3]) -> [F; 3] {

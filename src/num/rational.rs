@@ -426,6 +426,33 @@ mod rug_impl {
                 Some(self.clone().recip())
             }
         }
+        fn sum_of_products(terms: &[(&Self, &Self, bool)]) -> Self {
+            use rug::Integer;
+            // num / den accumulated without reduction (den the product of the distinct
+            // denominators met in a row), reduced once at the end
+            let mut num = Integer::new();
+            let mut den = Integer::from(1);
+            for (a, b, minus) in terms {
+                if a.cmp0() == Ordering::Equal || b.cmp0() == Ordering::Equal {
+                    continue;
+                }
+                let mut n = Integer::from(a.numer() * b.numer());
+                if *minus {
+                    n = -n;
+                }
+                let d = Integer::from(a.denom() * b.denom());
+                if d == den {
+                    num += n;
+                } else if num.cmp0() == Ordering::Equal {
+                    (num, den) = (n, d);
+                } else {
+                    num *= &d;
+                    num += n * &den;
+                    den *= d;
+                }
+            }
+            Rational::from((num, den))
+        }
     }
 
     impl ExactRing for Rational {

@@ -69,6 +69,35 @@ pub trait Ring:
     fn sign(&self) -> Option<Sign>;
     /// The multiplicative inverse; `None` when the value is (or may be) zero.
     fn inv(&self) -> Option<Self>;
+    /// `Σ ±a·b` over `terms` (`true`: the product subtracted), the value `a·b ± c·d ± …`
+    /// that dot and cross products are made of. A type may evaluate it more cheaply than
+    /// product by product (exact rationals: over a common denominator, reduced once).
+    ///
+    /// ```
+    /// use penumbra::num::{RationalBackend, Ring, Q};
+    /// let q = |n, d| Q::from_ratio(n, d);
+    /// let (a, b, c, d) = (q(1, 2), q(2, 3), q(-3, 4), q(5, 6));
+    /// // 1/2 · 2/3 − (−3/4) · 5/6 = 1/3 + 5/8
+    /// assert_eq!(Q::sum_of_products(&[(&a, &b, false), (&c, &d, true)]), q(23, 24));
+    /// ```
+    fn sum_of_products(terms: &[(&Self, &Self, bool)]) -> Self {
+        let product = |(a, b, _): &(&Self, &Self, bool)| (*a).clone() * (*b).clone();
+        let Some((first, rest)) = terms.split_first() else {
+            return Self::zero();
+        };
+        let start = if first.2 {
+            -product(first)
+        } else {
+            product(first)
+        };
+        rest.iter().fold(start, |acc, t| {
+            if t.2 {
+                acc - product(t)
+            } else {
+                acc + product(t)
+            }
+        })
+    }
 }
 
 /// A [`Ring`] whose signs are always certain: exact rationals and surds.
