@@ -182,14 +182,43 @@ fn plane_value<F: Exact>(scene: &Scene, p: PolygonId, x: &[F; 3]) -> F {
 }
 
 /// Strictly inside a closed solid (exact ray parity, directions `(1, k, k²)`).
-fn inside_solid<F: Exact>(scene: &Scene, s: usize, x: &[F; 3]) -> bool {
+fn inside_solid<F: Exact>(scene: &Scene, reach: Option<&Reach>, s: usize, x: &[F; 3]) -> bool {
     if scene.solids[s].kind == SolidKind::Lamina {
         return false;
     }
+    // with the trees, each face's crossing by the ray in intervals first (not in the exact
+    // mode): the point strictly off the face's plane, the ray's parameter there of a proven
+    // sign, the hit strictly inside or outside the face
+    let filtering = reach.filter(|_| filter::arithmetic() != filter::Arithmetic::Exact);
+    let xi: [Interval; 3] = std::array::from_fn(|k| x[k].interval());
     'dirs: for k in 2i64..64 {
         let d = [F::from_i64(1), F::from_i64(k), F::from_i64(k * k)];
+        let di = [1.0, k as f64, (k * k) as f64].map(Interval::point);
         let mut inside = false;
         for p in scene.solids[s].polygons.clone() {
+            if let Some(r) = filtering {
+                let vi = r.plane_value(p, &xi);
+                let n = &scene.polygons[p].normal;
+                let nd = n[0].clone()
+                    + n[1].clone() * Q::from_i64_exact(k)
+                    + n[2].clone() * Q::from_i64_exact(k * k);
+                let crossing = match (r.plane_side(p, &xi), nd.exact_sign()) {
+                    (Some(_), Sign::Zero) => Some(false), // parallel, off the plane
+                    (Some(sv), sn) if sv == sn => Some(false), // t = −v / nd < 0
+                    (Some(_), _) => Interval::enclosing(&nd).inv().and_then(|w| {
+                        let t = -(vi * w);
+                        let h: [Interval; 3] = std::array::from_fn(|c| xi[c] + t * di[c]);
+                        r.locate(scene, p, &h)
+                    }),
+                    (None, _) => None,
+                };
+                if let Some(hit) = crossing {
+                    filter::record(filter::Pred::Facing, true);
+                    inside ^= hit;
+                    continue;
+                }
+                filter::record(filter::Pred::Facing, false);
+            }
             let v = plane_value(scene, p, x);
             let nd = vec3::dot(&lift::<F>(&scene.polygons[p].normal), &d);
             if v.is_zero() && in_polygon(scene, p, x) != Where::Outside {
@@ -258,13 +287,46 @@ fn free<F: Exact>(scene: &Scene, reach: Option<&Reach>, s0: &[F; 3], s1: &[F; 3]
     let two = F::from_i64(2);
     let half = two.inv().expect("2 != 0");
     let enclose = |x: &[F; 3]| [0, 1, 2].map(|k| x[k].interval());
+    let (e0, e1) = (enclose(s0), enclose(s1));
     let polygons: Vec<PolygonId> = match reach {
-        Some(r) => r.polygons_meeting(&enclose(s0), &enclose(s1)),
+        Some(r) => r.polygons_meeting(&e0, &e1),
         None => (0..scene.polygons.len()).collect(),
     };
+    // with the trees, the polygons' planes in intervals first (not in the exact mode)
+    let filtering = reach.filter(|_| filter::arithmetic() != filter::Arithmetic::Exact);
     // Parameters of contacts along the segment (0 and 1 included).
     let mut cuts: Vec<F> = vec![F::zero(), F::one()];
     for p in polygons {
+        if let Some(r) = filtering {
+            match (r.plane_side(p, &e0), r.plane_side(p, &e1)) {
+                // both ends strictly on one side: the exact test below skips it too
+                (Some(a), Some(b)) if a == b => {
+                    filter::record(filter::Pred::Facing, true);
+                    continue;
+                }
+                // strictly on opposite sides: a proper crossing, perhaps located in intervals
+                (Some(_), Some(_)) => {
+                    let (v0, v1) = (r.plane_value(p, &e0), r.plane_value(p, &e1));
+                    let at = (v0 - v1).inv().map(|w| {
+                        let s = v0 * w;
+                        std::array::from_fn(|k| e0[k] + s * (e1[k] - e0[k]))
+                    });
+                    match at.and_then(|h| r.locate(scene, p, &h)) {
+                        Some(true) => {
+                            filter::record(filter::Pred::Facing, true);
+                            return false;
+                        }
+                        Some(false) => {
+                            filter::record(filter::Pred::Facing, true);
+                            continue;
+                        }
+                        None => {}
+                    }
+                }
+                _ => {}
+            }
+            filter::record(filter::Pred::Facing, false);
+        }
         let v0 = plane_value(scene, p, s0);
         let v1 = plane_value(scene, p, s1);
         let (a, b) = (v0.exact_sign(), v1.exact_sign());
@@ -293,7 +355,7 @@ fn free<F: Exact>(scene: &Scene, reach: Option<&Reach>, s0: &[F; 3], s1: &[F; 3]
             Some(r) => r.solids_meeting(&enclose(&m)),
             None => (0..scene.solids.len()).collect(),
         };
-        if solids.iter().any(|&s| inside_solid(scene, s, &m)) {
+        if solids.iter().any(|&s| inside_solid(scene, reach, s, &m)) {
             return false;
         }
     }
@@ -839,5 +901,71 @@ pub fn rational_between(lo: &Surd<Q>, hi: &Surd<Q>) -> Q {
         } else {
             return m;
         }
+    }
+}
+
+#[cfg(all(test, feature = "proptest"))]
+mod tests {
+    use super::*;
+    use crate::generators;
+    use proptest::strategy::{Strategy, ValueTree};
+    use proptest::test_runner::TestRunner;
+
+    /// Whether the segments between the scene's vertices (many through solids' interiors,
+    /// along faces and edges, through other vertices) and from them to points above are free:
+    /// with the trees and their interval filters, as the exact brute force without trees
+    /// says; returns (free, blocked) and the decisions the filters took.
+    fn check(scene: &Scene) -> (usize, usize, u64) {
+        let (a, b) = (Point3::from_i64(-3, -2, 9), Point3::from_i64(4, 3, 9));
+        let reach = Reach::new(scene, &LightSeg::new(&a, &b));
+        let above = [[1, 1, 7], [-2, 3, 6], [3, -1, 5]]
+            .map(|[x, y, z]| [x, y, z].map(|c| Q::from_ratio(3 * c + 1, 3)));
+        let pts: Vec<[Q; 3]> = scene.vertices.iter().map(|v| v.coords().clone()).collect();
+        let before = filter::snapshot().filtered(filter::Pred::Facing);
+        let (mut open, mut blocked) = (0, 0);
+        for (i, p) in pts.iter().enumerate() {
+            for q in pts[i + 1..].iter().step_by(3).chain(&above) {
+                let fast = free(scene, Some(&reach), p, q);
+                let exact = filter::with_arithmetic(filter::Arithmetic::Exact, || {
+                    free::<Q>(scene, None, p, q)
+                });
+                assert_eq!(fast, exact, "{p:?} -> {q:?}");
+                if fast {
+                    open += 1
+                } else {
+                    blocked += 1
+                }
+            }
+        }
+        (
+            open,
+            blocked,
+            filter::snapshot().filtered(filter::Pred::Facing) - before,
+        )
+    }
+
+    #[test]
+    fn free_segments_filtered_are_the_exact_ones() {
+        let mut runner = TestRunner::deterministic();
+        let (mut open, mut blocked, mut decided) = (0, 0, 0);
+        for k in 0..6 {
+            let scene = if k % 2 == 0 {
+                generators::grid_boxes()
+                    .new_tree(&mut runner)
+                    .unwrap()
+                    .current()
+            } else {
+                generators::generic_families()
+                    .new_tree(&mut runner)
+                    .unwrap()
+                    .current()
+            };
+            let (o, b, d) = check(&scene);
+            (open, blocked, decided) = (open + o, blocked + b, decided + d);
+        }
+        assert!(
+            open > 50 && blocked > 50 && decided > 500,
+            "{open} free, {blocked} blocked, {decided} decided"
+        );
     }
 }

@@ -13,7 +13,12 @@
 //!   through `L(s)` and `e1` and in the one through `L(s)` and `e2` — so `e3` meets both
 //!   pencils (and `e2` the first, `e1` the second) for some `s ∈ [0, 1]`;
 //! * a line of sight crosses or touches only polygons whose boxes it meets, and a point lies
-//!   inside a solid only within the solid's box.
+//!   inside a solid only within the solid's box;
+//! * a line of sight whose two ends lie strictly on one side of a polygon's plane does not
+//!   cross the polygon, and where the ends lie strictly on opposite sides, the crossing point's
+//!   enclosure may lie strictly inside or outside the polygon's projection
+//!   ([`Reach::plane_side`], [`Reach::locate`]: every sign proven, counted as `facing`
+//!   decisions; the exact test decides the rest).
 //!
 //! An item is dropped only when no line of its kind can meet it, where the exact test
 //! (`critical::ev_candidate`, `critical::eee_candidates`, `critical::free`) would have
@@ -25,8 +30,8 @@ use super::critical::LightSeg;
 use crate::kernel::box_tree::{
     boxes_meet, enclosing_box, segment_meets_box, Box3, BoxTree, PlaneFamily,
 };
-use crate::kernel::vec3::{cross, sub};
-use crate::num::{Interval, Q};
+use crate::kernel::vec3::{cross, dot, sub};
+use crate::num::{Interval, Ring, Sign, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 
 /// The enclosure of a rational.
@@ -50,6 +55,15 @@ pub(super) struct Reach {
     edges: BoxTree,
     polygons: BoxTree,
     solids: BoxTree,
+    /// Each polygon's plane `n · x = offset` in enclosures, and the two axes its
+    /// dominant-axis projection keeps (as `critical::in_polygon` projects it).
+    planes: Vec<PlaneEnc>,
+}
+
+struct PlaneEnc {
+    n: [Interval; 3],
+    offset: Interval,
+    axes: (usize, usize),
 }
 
 impl Reach {
@@ -78,6 +92,18 @@ impl Reach {
                 .map(|s| hull(&mut s.vertices.clone()))
                 .collect(),
         );
+        let planes = scene
+            .polygons
+            .iter()
+            .map(|poly| {
+                let k = crate::kernel::dominant_axis(&poly.normal);
+                PlaneEnc {
+                    n: point(&poly.normal),
+                    offset: interval(&poly.offset),
+                    axes: ((k + 1) % 3, (k + 2) % 3),
+                }
+            })
+            .collect();
         Reach {
             a: point(&l.a),
             u: point(&l.u),
@@ -86,6 +112,7 @@ impl Reach {
             edges,
             polygons,
             solids,
+            planes,
         }
     }
 
@@ -142,6 +169,56 @@ impl Reach {
         p1: &[Interval; 3],
     ) -> Vec<PolygonId> {
         self.polygons.query(|x| segment_meets_box(p0, p1, x))
+    }
+
+    /// An enclosure of `n · x − offset` for polygon `p`'s plane over the box `x`.
+    pub(super) fn plane_value(&self, p: PolygonId, x: &[Interval; 3]) -> Interval {
+        let pl = &self.planes[p];
+        dot(&pl.n, x) - pl.offset
+    }
+
+    /// The side of polygon `p`'s plane the whole box `x` lies on, when intervals prove it
+    /// strictly (`None`: the box may meet the plane).
+    pub(super) fn plane_side(&self, p: PolygonId, x: &[Interval; 3]) -> Option<Sign> {
+        self.plane_value(p, x)
+            .sign()
+            .filter(|s| matches!(s, Sign::Positive | Sign::Negative))
+    }
+
+    /// Whether every point of the box `x` projects strictly inside (`Some(true)`) or
+    /// strictly outside (`Some(false)`) polygon `p` in its dominant-axis projection, when
+    /// intervals decide every test of the winding count `critical::in_polygon` makes (each
+    /// edge's orientation nonzero, each comparison of ordinates strict); `None` otherwise.
+    /// The exact test then takes the same branches and returns the same answer.
+    pub(super) fn locate(&self, scene: &Scene, p: PolygonId, x: &[Interval; 3]) -> Option<bool> {
+        let (i, j) = self.planes[p].axes;
+        let q = [x[i], x[j]];
+        let vs = &scene.polygons[p].vertices;
+        // `a <= b` and `a > b`, proven
+        let le = |a: Interval, b: Interval| {
+            if a.hi() <= b.lo() {
+                Some(true)
+            } else if a.lo() > b.hi() {
+                Some(false)
+            } else {
+                None
+            }
+        };
+        let mut winding = 0i64;
+        for k in 0..vs.len() {
+            let (u, v) = (self.vertices[vs[k]], self.vertices[vs[(k + 1) % vs.len()]]);
+            let (u, v) = ([u[i], u[j]], [v[i], v[j]]);
+            let o = crate::kernel::orient2d_in(&u, &v, &q)
+                .filter(|s| matches!(s, Sign::Positive | Sign::Negative))?;
+            let (u_le, v_le) = (le(u[1], q[1])?, le(v[1], q[1])?);
+            let (up, down) = (u_le && !v_le, v_le && !u_le);
+            if up && o == Sign::Positive {
+                winding += 1;
+            } else if down && o == Sign::Negative {
+                winding -= 1;
+            }
+        }
+        Some(winding != 0)
     }
 
     /// The solids (sorted) whose boxes meet `b`: the only ones with interior points in `b`.
