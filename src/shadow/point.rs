@@ -4,7 +4,7 @@ use super::ShadowError;
 use crate::kernel::{point_in_polygon_3d, vec3, Containment, Point3};
 use crate::num::{ExactRing, Ring, Sign, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
-use crate::visibility::{VertexKind, View, VisibilityMap};
+use crate::visibility::{Hits, VertexKind, VisibilityMap};
 
 /// How one end of a shadow edge is delimited (the paper's `getOtherEdge`).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -80,7 +80,8 @@ pub(super) fn shadow_edges_of(
     only: Only<impl Fn(EdgeId) -> bool, impl Fn(PolygonId) -> bool>,
 ) -> Result<Vec<ShadowEdge>, ShadowError> {
     let Only { edges: keep, on } = only;
-    let view = View::new(scene, eye);
+    // the receivers' hits only: the map knows the front-facing polygons
+    let mut view = Hits::new(scene, eye);
     let mut out = Vec::new();
     for (mi, me) in map.edges.iter().enumerate() {
         if !me.curves.iter().any(|&e| keep(e)) {
@@ -94,7 +95,7 @@ pub(super) fn shadow_edges_of(
             };
             for &r in far
                 .iter()
-                .filter(|r| on(**r) && !near.contains(r) && view.is_front(**r))
+                .filter(|r| on(**r) && !near.contains(r) && map.is_front(**r))
             {
                 let owns = |c: PolygonId| {
                     me.curves

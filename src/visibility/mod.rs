@@ -25,6 +25,7 @@ pub use frame::{Frame, SectorId};
 pub use map::{MapEdge, MapVertex, VertexKind, VisibilityMap};
 pub use sector::{Curve, Label, Sector};
 pub use sweep::{critical_points_sweep, critical_points_sweep_maps, SweepMaps};
+pub(crate) use view::Hits;
 pub use view::View;
 
 /// Why a visibility map could not be built.

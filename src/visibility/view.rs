@@ -151,21 +151,7 @@ impl<'s> View<'s> {
     /// The ray parameter `t` at which `eye + t d` meets the plane of front-facing polygon `p`,
     /// or `None` when the ray does not meet it ahead (`t <= 0` or parallel).
     pub fn depth(&self, p: PolygonId, d: &[Q; 3]) -> Option<Q> {
-        let num = &self.depth_num[&p];
-        // n·d, skipping zero terms (axis-parallel polygons have two)
-        let n = &self.scene.polygons[p].normal;
-        let mut den = Q::zero();
-        for k in 0..3 {
-            if !n[k].is_zero() && !d[k].is_zero() {
-                let mut t = n[k].clone();
-                t *= &d[k];
-                den += t;
-            }
-        }
-        if den.exact_sign() != num.exact_sign() {
-            return None;
-        }
-        Some(num.clone() / den)
+        depth_along(&self.depth_num[&p], &self.scene.polygons[p].normal, d)
     }
     /// The point where the ray `eye + t d` meets the plane of `p` ahead, if it does.
     pub fn hit(&self, p: PolygonId, d: &[Q; 3]) -> Option<[Q; 3]> {
@@ -313,6 +299,53 @@ impl<'s> View<'s> {
     }
 }
 
+/// The ray parameter `t` where `eye + t d` meets the plane `n · x = offset` ahead, from
+/// `num = offset − n·eye`; `None` when `t <= 0` or the ray is parallel.
+fn depth_along(num: &Q, n: &[Q; 3], d: &[Q; 3]) -> Option<Q> {
+    // n·d, skipping zero terms (axis-parallel polygons have two)
+    let mut den = Q::zero();
+    for k in 0..3 {
+        if !n[k].is_zero() && !d[k].is_zero() {
+            let mut t = n[k].clone();
+            t *= &d[k];
+            den += t;
+        }
+    }
+    if den.exact_sign() != num.exact_sign() {
+        return None;
+    }
+    Some(num.clone() / den)
+}
+
+/// The points where rays from one eye meet polygons' planes ([`View::hit`]), each polygon's
+/// `offset − n·eye` formed when first asked: for callers that need a few polygons' hits and
+/// nothing else of a [`View`] (the shadow edges read off a visibility map).
+pub(crate) struct Hits<'s> {
+    scene: &'s Scene,
+    eye: [Q; 3],
+    num: Vec<Option<Q>>,
+}
+
+impl<'s> Hits<'s> {
+    pub(crate) fn new(scene: &'s Scene, eye: &[Q; 3]) -> Hits<'s> {
+        Hits {
+            scene,
+            eye: eye.clone(),
+            num: vec![None; scene.polygons.len()],
+        }
+    }
+
+    /// [`View::hit`] for polygon `p`.
+    pub(crate) fn hit(&mut self, p: PolygonId, d: &[Q; 3]) -> Option<[Q; 3]> {
+        let poly = &self.scene.polygons[p];
+        let eye = &self.eye;
+        let num =
+            self.num[p].get_or_insert_with(|| poly.offset.clone() - vec3::dot(&poly.normal, eye));
+        let t = depth_along(num, &poly.normal, d)?;
+        Some([0, 1, 2].map(|k| self.eye[k].clone() + t.clone() * d[k].clone()))
+    }
+}
+
 /// The polygons of least depth among `(polygon, depth)` pairs, ties kept, in input order.
 fn least_with_ties<T: PartialOrd>(depths: impl Iterator<Item = (PolygonId, T)>) -> Vec<PolygonId> {
     let mut best: Option<T> = None;
@@ -329,4 +362,47 @@ fn least_with_ties<T: PartialOrd>(depths: impl Iterator<Item = (PolygonId, T)>) 
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::Point3;
+
+    /// A polygon's hit computed on demand is the view's, ahead of the eye or not, for rays
+    /// through every vertex and away from it, from a generic eye and from one in a face's plane.
+    #[test]
+    fn hits_on_demand_are_the_views() {
+        let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+        let scene = Scene::builder()
+            .add_box(p(0, 0, 0), p(2, 1, 1))
+            .add_box(p(3, -1, 0), p(4, 2, 3))
+            .build()
+            .unwrap();
+        let third = |v: i64| Q::from_ratio(v, 3);
+        for eye in [
+            [third(-7), third(5), third(17)],
+            [third(9), third(-4), Q::from_i64_exact(1)],
+        ] {
+            let view = View::new(&scene, &eye);
+            let mut hits = Hits::new(&scene, &eye);
+            let (mut ahead, mut none) = (0, 0);
+            for &f in &view.front {
+                let rays = (0..scene.vertices.len()).flat_map(|v| {
+                    let d = view.rel(v);
+                    [d.clone().map(|c| -c), d]
+                });
+                for (v, d) in rays.enumerate() {
+                    let h = hits.hit(f, &d);
+                    assert_eq!(h, view.hit(f, &d), "polygon {f}, ray {v}");
+                    if h.is_some() {
+                        ahead += 1
+                    } else {
+                        none += 1
+                    }
+                }
+            }
+            assert!(ahead > 10 && none > 10, "{ahead} hits, {none} misses");
+        }
+    }
 }
