@@ -411,6 +411,11 @@ mod tests {
         })
     }
 
+    /// Whether all the signs are one and the same nonzero sign.
+    fn one_strict_sign(signs: &[Sign]) -> bool {
+        signs.iter().all(|g| *g == signs[0] && *g != Sign::Zero)
+    }
+
     /// On integer data (every interval operation exact) the box's one evaluation per bound
     /// decides as the eight corners do, for pencils and single planes and for sub-ranges of
     /// `s` (dyadic bounds).
@@ -497,9 +502,7 @@ mod tests {
                 }
             }
             assert!(
-                signs
-                    .iter()
-                    .all(|g| *g == signs[0] && *g != crate::num::Sign::Zero),
+                one_strict_sign(&signs),
                 "{p:?} {w:?} {a:?} {u:?} {lo:?} {hi:?}"
             );
         }
@@ -522,32 +525,19 @@ mod tests {
                 continue;
             }
             missed += 1;
-            // f_s(x) = (w × (a + s u − p)) · (x − p), exactly
+            let lift = |v: [i64; 3]| v.map(q);
             let signs: Vec<_> = (0..=16)
                 .flat_map(|k| {
                     let s = Q::from_ratio(k, 16);
                     pts.iter()
                         .map(|x| {
-                            let m = [0, 1, 2].map(|c| q(a[c]) + s.clone() * q(u[c]) - q(p[c]));
-                            let n = [
-                                q(w[1]) * m[2].clone() - q(w[2]) * m[1].clone(),
-                                q(w[2]) * m[0].clone() - q(w[0]) * m[2].clone(),
-                                q(w[0]) * m[1].clone() - q(w[1]) * m[0].clone(),
-                            ];
-                            let v = (0..3)
-                                .map(|c| n[c].clone() * q(x[c] - p[c]))
-                                .fold(Q::zero(), |acc, t| acc + t);
-                            v.exact_sign()
+                            pencil_value(lift(p), lift(w), lift(a), lift(u), &s, &lift(*x))
+                                .exact_sign()
                         })
                         .collect::<Vec<_>>()
                 })
                 .collect();
-            assert!(
-                signs
-                    .iter()
-                    .all(|g| *g == signs[0] && *g != crate::num::Sign::Zero),
-                "{p:?} {w:?} {a:?} {u:?} {pts:?}"
-            );
+            assert!(one_strict_sign(&signs), "{p:?} {w:?} {a:?} {u:?} {pts:?}");
         }
         assert!(missed > 100 && kept > 100, "{missed} missed, {kept} kept");
     }

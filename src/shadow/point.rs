@@ -81,7 +81,7 @@ pub(super) fn shadow_edges_of(
 ) -> Result<Vec<ShadowEdge>, ShadowError> {
     let Only { edges: keep, on } = only;
     // the receivers' hits only: the map knows the front-facing polygons
-    let mut view = Hits::new(scene, eye);
+    let mut hits = Hits::new(scene, eye);
     let mut out = Vec::new();
     for (mi, me) in map.edges.iter().enumerate() {
         if !me.curves.iter().any(|&e| keep(e)) {
@@ -115,7 +115,7 @@ pub(super) fn shadow_edges_of(
                 let continues = owns(r).is_empty();
                 debug_assert_eq!(
                     continues,
-                    view.hit(r, &me.inner).is_some_and(|x| {
+                    hits.hit(r, &me.inner).is_some_and(|x| {
                         let pts: Vec<_> = scene.polygon_points(r).collect();
                         point_in_polygon_3d(&x, &pts, &scene.polygons[r].normal)
                             == Containment::Inside
@@ -138,7 +138,7 @@ pub(super) fn shadow_edges_of(
                 let mut delimiters = Vec::with_capacity(2);
                 for &v in &me.ends {
                     let mv = &map.vertices[v];
-                    let p = view.hit(r, &mv.direction).ok_or_else(|| {
+                    let p = hits.hit(r, &mv.direction).ok_or_else(|| {
                         ShadowError::Inconsistent(format!("map vertex {v} misses receiver {r}"))
                     })?;
                     endpoints.push(Point3::new(p));

@@ -19,7 +19,7 @@
 //! of `v` and `e`, the light parallel to a critical line, infinite families of transversals)
 //! are counted, not listed.
 
-use super::reach::Reach;
+use super::reach::{strict, Reach};
 use super::{Label, VertexKind, VisibilityMap};
 use crate::kernel::{aligned_parameters, vec3, Aligned, Point3};
 use crate::num::{cmp_surds, filter, ExactRing, Interval, RationalBackend, Ring, Sign, Surd, Q};
@@ -189,24 +189,26 @@ fn inside_solid<F: Exact>(scene: &Scene, reach: Option<&Reach>, s: usize, x: &[F
     // with the trees, each face's crossing by the ray in intervals first (not in the exact
     // mode): the point strictly off the face's plane, the ray's parameter there of a proven
     // sign, the hit strictly inside or outside the face
-    let filtering = reach.filter(|_| filter::arithmetic() != filter::Arithmetic::Exact);
-    let xi: [Interval; 3] = std::array::from_fn(|k| x[k].interval());
+    let filtering = reach
+        .filter(|_| filter::arithmetic() != filter::Arithmetic::Exact)
+        .map(|r| (r, x.each_ref().map(|c| c.interval())));
     'dirs: for k in 2i64..64 {
         let d = [F::from_i64(1), F::from_i64(k), F::from_i64(k * k)];
-        let di = [1.0, k as f64, (k * k) as f64].map(Interval::point);
         let mut inside = false;
         for p in scene.solids[s].polygons.clone() {
-            if let Some(r) = filtering {
-                let vi = r.plane_value(p, &xi);
-                let n = &scene.polygons[p].normal;
-                let nd = n[0].clone()
-                    + n[1].clone() * Q::from_i64_exact(k)
-                    + n[2].clone() * Q::from_i64_exact(k * k);
-                let crossing = match (r.plane_side(p, &xi), nd.exact_sign()) {
+            // the normal's component along d, exactly (a rational: d has integer entries)
+            let n = &scene.polygons[p].normal;
+            let nd = n[0].clone()
+                + n[1].clone() * Q::from_i64_exact(k)
+                + n[2].clone() * Q::from_i64_exact(k * k);
+            if let Some((r, xi)) = &filtering {
+                let vi = r.plane_value(p, xi);
+                let crossing = match (vi.sign().and_then(strict), nd.exact_sign()) {
                     (Some(_), Sign::Zero) => Some(false), // parallel, off the plane
                     (Some(sv), sn) if sv == sn => Some(false), // t = −v / nd < 0
                     (Some(_), _) => Interval::enclosing(&nd).inv().and_then(|w| {
                         let t = -(vi * w);
+                        let di = [1.0, k as f64, (k * k) as f64].map(Interval::point);
                         let h: [Interval; 3] = std::array::from_fn(|c| xi[c] + t * di[c]);
                         r.locate(scene, p, &h)
                     }),
@@ -220,7 +222,7 @@ fn inside_solid<F: Exact>(scene: &Scene, reach: Option<&Reach>, s: usize, x: &[F
                 filter::record(filter::Pred::Facing, false);
             }
             let v = plane_value(scene, p, x);
-            let nd = vec3::dot(&lift::<F>(&scene.polygons[p].normal), &d);
+            let nd = F::from_q(&nd);
             if v.is_zero() && in_polygon(scene, p, x) != Where::Outside {
                 return false;
             }
@@ -298,7 +300,8 @@ fn free<F: Exact>(scene: &Scene, reach: Option<&Reach>, s0: &[F; 3], s1: &[F; 3]
     let mut cuts: Vec<F> = vec![F::zero(), F::one()];
     for p in polygons {
         if let Some(r) = filtering {
-            match (r.plane_side(p, &e0), r.plane_side(p, &e1)) {
+            let (v0, v1) = (r.plane_value(p, &e0), r.plane_value(p, &e1));
+            match (v0.sign().and_then(strict), v1.sign().and_then(strict)) {
                 // both ends strictly on one side: the exact test below skips it too
                 (Some(a), Some(b)) if a == b => {
                     filter::record(filter::Pred::Facing, true);
@@ -306,7 +309,6 @@ fn free<F: Exact>(scene: &Scene, reach: Option<&Reach>, s0: &[F; 3], s1: &[F; 3]
                 }
                 // strictly on opposite sides: a proper crossing, perhaps located in intervals
                 (Some(_), Some(_)) => {
-                    let (v0, v1) = (r.plane_value(p, &e0), r.plane_value(p, &e1));
                     let at = (v0 - v1).inv().map(|w| {
                         let s = v0 * w;
                         std::array::from_fn(|k| e0[k] + s * (e1[k] - e0[k]))

@@ -17,7 +17,7 @@
 //! * a line of sight whose two ends lie strictly on one side of a polygon's plane does not
 //!   cross the polygon, and where the ends lie strictly on opposite sides, the crossing point's
 //!   enclosure may lie strictly inside or outside the polygon's projection
-//!   ([`Reach::plane_side`], [`Reach::locate`]: every sign proven, counted as `facing`
+//!   ([`Reach::plane_value`], [`strict`], [`Reach::locate`]: every sign proven, counted as `facing`
 //!   decisions; the exact test decides the rest).
 //!
 //! An item is dropped only when no line of its kind can meet it, where the exact test
@@ -31,7 +31,7 @@ use crate::kernel::box_tree::{
     boxes_meet, enclosing_box, segment_meets_box, Box3, BoxTree, PlaneFamily,
 };
 use crate::kernel::vec3::{cross, dot, sub};
-use crate::num::{Interval, Ring, Sign, Q};
+use crate::num::{Interval, Sign, Q};
 use crate::scene::{EdgeId, PolygonId, Scene, VertexId};
 
 /// The enclosure of a rational.
@@ -41,6 +41,12 @@ pub(super) fn interval(q: &Q) -> Interval {
 
 fn point(c: &[Q; 3]) -> [Interval; 3] {
     [0, 1, 2].map(|k| interval(&c[k]))
+}
+
+/// A sign proven nonzero (`None` for zero, or an interval that may hold zero): the side of a
+/// plane a box lies strictly on, from [`Reach::plane_value`].
+pub(super) fn strict(s: Sign) -> Option<Sign> {
+    matches!(s, Sign::Positive | Sign::Negative).then_some(s)
 }
 
 /// The whole light, `s ∈ [0, 1]`.
@@ -177,14 +183,6 @@ impl Reach {
         dot(&pl.n, x) - pl.offset
     }
 
-    /// The side of polygon `p`'s plane the whole box `x` lies on, when intervals prove it
-    /// strictly (`None`: the box may meet the plane).
-    pub(super) fn plane_side(&self, p: PolygonId, x: &[Interval; 3]) -> Option<Sign> {
-        self.plane_value(p, x)
-            .sign()
-            .filter(|s| matches!(s, Sign::Positive | Sign::Negative))
-    }
-
     /// Whether every point of the box `x` projects strictly inside (`Some(true)`) or
     /// strictly outside (`Some(false)`) polygon `p` in its dominant-axis projection, when
     /// intervals decide every test of the winding count `critical::in_polygon` makes (each
@@ -208,8 +206,7 @@ impl Reach {
         for k in 0..vs.len() {
             let (u, v) = (self.vertices[vs[k]], self.vertices[vs[(k + 1) % vs.len()]]);
             let (u, v) = ([u[i], u[j]], [v[i], v[j]]);
-            let o = crate::kernel::orient2d_in(&u, &v, &q)
-                .filter(|s| matches!(s, Sign::Positive | Sign::Negative))?;
+            let o = crate::kernel::orient2d_in(&u, &v, &q).and_then(strict)?;
             let (u_le, v_le) = (le(u[1], q[1])?, le(v[1], q[1])?);
             let (up, down) = (u_le && !v_le, v_le && !u_le);
             if up && o == Sign::Positive {
