@@ -601,3 +601,63 @@ fn enclosures_of_long_rationals_are_tight_and_hold_the_value() {
         );
     }
 }
+
+proptest! {
+    /// Long rationals next to a double or to the midpoint between two neighbouring doubles
+    /// (`δ` of 2⁻⁶⁰ to 2⁻²⁰⁰ relative, with a non-dyadic denominator, on either side), the
+    /// midpoints themselves and the doubles (long denominators when tiny): both backends round them to the same nearest double and enclose
+    /// them in the same two neighbouring doubles. The GMP backend reads only the top bits of
+    /// such numbers when they decide; the pure-Rust backend divides them exactly. Checked
+    /// exactly as well: the enclosure holds the value, and the rounding error of the nearest
+    /// double is no larger than either neighbour's (ties to even).
+    #[test]
+    fn long_rationals_near_ties_round_and_enclose_alike(
+        m in (1u64 << 52)..(1u64 << 53),
+        e in -1100i32..960,
+        k in 60u32..200,
+        third in 1u64..1000,
+        side in 0u8..6,
+        neg in any::<bool>(),
+    ) {
+        let two = Q::from_i64_exact(2);
+        let pow2 = |p: i32| {
+            let mut x = Q::from_i64_exact(1);
+            for _ in 0..p.unsigned_abs() {
+                x = if p > 0 { x * two.clone() } else { x / two.clone() };
+            }
+            x
+        };
+        let f = Q::from_i64_exact(m as i64) * pow2(e); // a double (unless the scale leaves the range)
+        let ulp = pow2(e);
+        let half = ulp.clone() / two.clone();
+        // δ = ulp · 2^-k / (3 · third + 1), never dyadic
+        let delta = ulp.clone() * pow2(-(k as i32)) / Q::from_i64_exact((3 * third + 1) as i64);
+        let x = match side {
+            0 => f.clone() + delta,
+            1 => f.clone() - delta,
+            2 => f.clone() + half.clone() + delta,
+            3 => f.clone() + half.clone() - delta,
+            4 => f.clone() + half.clone(),
+            _ => f.clone(),
+        };
+        let x = if neg { -x } else { x };
+        let y = convert::<Q, NumQ>(&x);
+        let r = RationalBackend::to_f64(&x);
+        prop_assert_eq!(r.to_bits(), RationalBackend::to_f64(&y).to_bits(), "to_f64 of {}", x);
+        prop_assert_eq!(x.enclose(), y.enclose(), "enclose of {}", x);
+        let (lo, hi) = x.enclose();
+        if let (Some(l), Some(h)) = (Q::from_f64_exact(lo), Q::from_f64_exact(hi)) {
+            prop_assert!(l <= x && x <= h, "{} not in [{}, {}]", x, lo, hi);
+        }
+        if let Some(rq) = Q::from_f64_exact(r) {
+            let err = |g: &Q| (g.clone() - x.clone()).abs();
+            let e0 = err(&rq);
+            for g in [r.next_up(), r.next_down()] {
+                if let Some(gq) = Q::from_f64_exact(g) {
+                    let eg = err(&gq);
+                    prop_assert!(e0 < eg || (e0 == eg && r.to_bits() % 2 == 0), "{} rounds to {} not {}", x, r, g);
+                }
+            }
+        }
+    }
+}

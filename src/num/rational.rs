@@ -570,6 +570,9 @@ mod rug_impl {
                 return n.to_f64() / d.to_f64();
             }
             let neg = n.cmp0() == Ordering::Less;
+            if let Some(f) = long_quotient(n, d).rounded() {
+                return if neg { -f } else { f };
+            }
             let n = n.clone().abs();
             let shift = 65 - (n.significant_bits() as i64 - d.significant_bits() as i64);
             let (num, den) = if shift >= 0 {
@@ -610,6 +613,15 @@ mod rug_impl {
                     (f, f)
                 };
             }
+            if n.cmp0() != Ordering::Equal {
+                if let Some((lo, hi)) = long_quotient(n, d).enclosure() {
+                    return if n.cmp0() == Ordering::Less {
+                        (-hi, -lo)
+                    } else {
+                        (lo, hi)
+                    };
+                }
+            }
             let f = RationalBackend::to_f64(self);
             super::enclose_around(self, f)
         }
@@ -620,6 +632,82 @@ mod rug_impl {
             let (n, d) = (self.numer(), self.denom());
             if n.is_perfect_square() && d.is_perfect_square() {
                 Some(Rational::from((n.clone().sqrt(), d.clone().sqrt())))
+            } else {
+                None
+            }
+        }
+    }
+
+    /// The top 64 bits of `|z|` (`z ≠ 0`, `b` its significant bits): `m` in `[2⁶³, 2⁶⁴)` with
+    /// `|z|` in `[m, m + 1) · 2^(b − 64)`, and whether `|z| = m · 2^(b − 64)` is known (the
+    /// bits below the top 64 are not read: a longer `|z|` counts as inexact). No allocation.
+    fn top64(z: &rug::Integer) -> (u64, bool) {
+        let limbs = z.as_limbs();
+        let bits = z.significant_bits();
+        let w = 8 * std::mem::size_of_val(&limbs[0]) as u32;
+        // the top limbs, as many as a u128 holds
+        let (mut acc, mut taken, mut idx) = (0u128, 0u32, limbs.len());
+        while idx > 0 && taken + w <= 128 {
+            idx -= 1;
+            acc = (acc << w) | u128::from(limbs[idx]);
+            taken += w;
+        }
+        let top = bits - w * idx as u32; // the significant bits of `acc`
+        if top <= 64 {
+            ((acc << (64 - top)) as u64, idx == 0)
+        } else {
+            let low = top - 64;
+            let exact = idx == 0 && acc & ((1u128 << low) - 1) == 0;
+            ((acc >> low) as u64, exact)
+        }
+    }
+
+    /// `|n| / d` (`n ≠ 0`, `d > 0`) between two integers at one scale: `|n| / d` in
+    /// `[lo, hi] · 2^e`, with `lo, hi` in `[2⁶², 2⁶⁴]` and a few units apart, from the top 64
+    /// bits of each (no allocation).
+    struct LongQuotient {
+        lo: u128,
+        hi: u128,
+        e: i64,
+    }
+
+    /// [`LongQuotient`] of `n / d`, `n ≠ 0`, `d > 0`.
+    fn long_quotient(n: &rug::Integer, d: &rug::Integer) -> LongQuotient {
+        let (nm, n_exact) = top64(n);
+        let (dm, d_exact) = top64(d);
+        let (nm, dm) = (u128::from(nm), u128::from(dm));
+        // |n| in [nm, nm + δn] 2^(bn − 64), d in [dm, dm + δd] 2^(bd − 64)
+        let (n_hi, d_hi) = (nm + u128::from(!n_exact), dm + u128::from(!d_exact));
+        // both numerators below 2^127 + 2^63: no overflow
+        let lo = (nm << 63) / d_hi;
+        let hi = ((n_hi << 63) + dm - 1) / dm;
+        let e = i64::from(n.significant_bits()) - i64::from(d.significant_bits()) - 63;
+        LongQuotient { lo, hi, e }
+    }
+
+    impl LongQuotient {
+        /// Both bounds scaled into the normal range of doubles (then `2^e` scales exactly).
+        fn normal(&self) -> bool {
+            // lo, hi in [2^62, 2^64]: the value is in [2^(e + 62), 2^(e + 64)]
+            self.e + 62 >= -1021 && self.e + 64 <= 1023
+        }
+        /// The nearest double to the value, when both bounds round to it: rounding to nearest
+        /// is monotone, so the value between them rounds to it too.
+        fn rounded(&self) -> Option<f64> {
+            let (a, b) = (self.lo as f64, self.hi as f64);
+            (a == b && self.normal()).then(|| super::scale_pow2(a, self.e))
+        }
+        /// The tightest enclosure of the value, when its nearest double is known and the bounds
+        /// say on which side of it the value lies: the value is then not a double, and lies
+        /// within half a unit of the nearest one. A value too near its double for the bounds
+        /// (a double among them) is left to the exact comparison.
+        fn enclosure(&self) -> Option<(f64, f64)> {
+            let f = self.rounded()?;
+            let m = self.lo as f64 as u128; // the nearest double at this scale: an integer
+            if m < self.lo {
+                Some((f, f.next_up()))
+            } else if m > self.hi {
+                Some((f.next_down(), f))
             } else {
                 None
             }
