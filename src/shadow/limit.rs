@@ -134,7 +134,7 @@ pub(super) fn end_edges_of(
         let mut ends: Vec<Point3<Q>> = Vec::with_capacity(2);
         for &v in &me.ends {
             let mv = &map.vertices[v];
-            let dir = direction(scene, &mv.kind, &l, u_m, &mv.direction).ok_or_else(|| {
+            let dir = direction(scene, &mv.kind, &l, u_m, map.direction(v)).ok_or_else(|| {
                 ShadowError::Inconsistent(format!(
                     "light {light}: map vertex {v} has no direction near the light's end"
                 ))
@@ -155,10 +155,7 @@ pub(super) fn end_edges_of(
         }
         // the lit side: the limit direction of the normal, with the orientation of the edge
         // cast from the interval (d0 × d1 there, up to the sign shadow_edges chose)
-        let n_m = vec3::cross(
-            &map.vertices[me.ends[0]].direction,
-            &map.vertices[me.ends[1]].direction,
-        );
+        let n_m = vec3::cross(map.direction(me.ends[0]), map.direction(me.ends[1]));
         let flip = vec3::dot(&n_m, &se.lit_normal) < Q::zero();
         if let Some(nl) = leading(&pcross(&dirs[0], &dirs[1])) {
             se.lit_normal = if flip { nl.map(|c| -c) } else { nl };

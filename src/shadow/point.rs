@@ -107,7 +107,7 @@ pub(super) fn shadow_edges_of(
                 // The receiver must continue across the edge: the ray through the edge's inner
                 // direction meets it strictly inside. `r` is seen on the far side, so its
                 // projection covers the far face and the inner direction is in its closure;
-                // `inner` is interior to an arrangement edge, which no other projected edge
+                // `map.inner(mi)` is interior to an arrangement edge, which no other projected edge
                 // crosses, so it is on the projection of `r`'s boundary iff an edge of `r`
                 // runs along the map edge — and every such edge is among `me.curves` (they
                 // keep the edges of the polygons seen on either side). Debug builds check this
@@ -115,7 +115,7 @@ pub(super) fn shadow_edges_of(
                 let continues = owns(r).is_empty();
                 debug_assert_eq!(
                     continues,
-                    hits.hit(r, &me.inner).is_some_and(|x| {
+                    hits.hit(r, &map.inner(mi)).is_some_and(|x| {
                         let pts: Vec<_> = scene.polygon_points(r).collect();
                         point_in_polygon_3d(&x, &pts, &scene.polygons[r].normal)
                             == Containment::Inside
@@ -138,7 +138,7 @@ pub(super) fn shadow_edges_of(
                 let mut delimiters = Vec::with_capacity(2);
                 for &v in &me.ends {
                     let mv = &map.vertices[v];
-                    let p = hits.hit(r, &mv.direction).ok_or_else(|| {
+                    let p = hits.hit(r, map.direction(v)).ok_or_else(|| {
                         ShadowError::Inconsistent(format!("map vertex {v} misses receiver {r}"))
                     })?;
                     endpoints.push(Point3::new(p));
@@ -157,8 +157,8 @@ pub(super) fn shadow_edges_of(
                         lambda: others.first().copied(),
                     });
                 }
-                let d0 = &map.vertices[me.ends[0]].direction;
-                let d1 = &map.vertices[me.ends[1]].direction;
+                let d0 = map.direction(me.ends[0]);
+                let d1 = map.direction(me.ends[1]);
                 let n = vec3::cross(d0, d1);
                 // `left` is the positive side of d0 × d1; the lit side is the far side.
                 let lit_normal = if near_is_left { n.map(|c| -c) } else { n };

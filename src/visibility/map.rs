@@ -30,15 +30,18 @@ pub enum VertexKind {
     Apparent(Vec<EdgeId>),
 }
 
-/// A vertex of the visibility map.
+/// A vertex of the visibility map. Its direction from the eye is
+/// [`VisibilityMap::direction`].
 #[derive(Clone, Debug)]
 pub struct MapVertex {
-    /// Its direction from the eye (world coordinates; a point of the frame's cube mapped back).
-    pub direction: [Q; 3],
     /// Its symbolic definition.
     pub kind: VertexKind,
     /// The map edges ending here (an edge appears twice if both its ends are here).
     pub edges: Vec<usize>,
+    /// A chart point that is the vertex: (sector index, arrangement vertex).
+    site: (usize, usize),
+    /// Its world direction, formed on first use.
+    direction: std::sync::OnceLock<[Q; 3]>,
 }
 
 /// An edge of the visibility map: a maximal arc of the projection of one scene edge (or of
@@ -55,8 +58,6 @@ pub struct MapEdge {
     pub right: Label,
     /// Its pieces: `(sector index, arrangement edge)` in order along the edge.
     pub pieces: Vec<(usize, usize)>,
-    /// A direction strictly inside the arc (the midpoint of its first piece).
-    pub inner: [Q; 3],
 }
 
 /// The visibility map from a point.
@@ -114,7 +115,7 @@ impl VisibilityMap {
             .map(|&s| Sector::build_projected(&view, &frame, s, &projected))
             .collect::<Result<Vec<_>, _>>()?;
         let pieces = collect_pieces(scene, &frame, &sectors)?;
-        let (vertices, edges) = chain(&view, &frame, &projected, &sectors, &pieces)?;
+        let (vertices, edges) = chain(&view, &projected, &sectors, &pieces)?;
         let (faces, _) = glue_faces(&frame, &sectors)?;
         let components = {
             let mut d = UnionFind::new(vertices.len());
@@ -148,6 +149,59 @@ impl VisibilityMap {
                 .filter(|&p| view.is_front(p))
                 .collect(),
         })
+    }
+
+    /// The direction of map vertex `v` from the eye, in world coordinates: its point on the
+    /// frame's cube mapped back (formed on first use, then kept).
+    ///
+    /// ```
+    /// use penumbra::kernel::{vec3, Point3};
+    /// use penumbra::num::Q;
+    /// use penumbra::scene::Scene;
+    /// use penumbra::visibility::{VertexKind, VisibilityMap};
+    /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    /// let scene = Scene::builder().add_box(p(0, 0, 0), p(1, 1, 1)).build().unwrap();
+    /// let eye = p(3, 4, 5);
+    /// let map = VisibilityMap::build(&scene, eye.coords()).unwrap();
+    /// for (v, mv) in map.vertices.iter().enumerate() {
+    ///     let VertexKind::Real(w) = mv.kind else { panic!("a box alone has real vertices") };
+    ///     // the direction points at the scene vertex: parallel to it, same way
+    ///     let to = vec3::sub(scene.vertices[w].coords(), eye.coords());
+    ///     let d = map.direction(v);
+    ///     assert!(vec3::cross(d, &to).iter().all(|c| *c == Q::from(0)));
+    ///     assert!(vec3::dot(d, &to) > Q::from(0));
+    /// }
+    /// ```
+    pub fn direction(&self, v: usize) -> &[Q; 3] {
+        let mv = &self.vertices[v];
+        mv.direction.get_or_init(|| {
+            let (si, w) = mv.site;
+            let s = &self.sectors[si];
+            self.frame.direction(s.id, s.arrangement.point(w).coords())
+        })
+    }
+
+    /// A direction strictly inside map edge `e`: the midpoint of its first piece (computed on
+    /// demand).
+    ///
+    /// ```
+    /// use penumbra::kernel::Point3;
+    /// use penumbra::num::Q;
+    /// use penumbra::scene::Scene;
+    /// use penumbra::visibility::VisibilityMap;
+    /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
+    /// let scene = Scene::builder().add_box(p(0, 0, 0), p(1, 1, 1)).build().unwrap();
+    /// let map = VisibilityMap::build(&scene, p(3, 4, 5).coords()).unwrap();
+    /// for e in 0..map.edges.len() {
+    ///     // strictly between the edge's two labels: on the edge, so no label is seen there
+    ///     assert_eq!(map.label_at(&map.inner(e)), None);
+    /// }
+    /// ```
+    pub fn inner(&self, e: usize) -> [Q; 3] {
+        let (si, ae) = self.edges[e].pieces[0];
+        let s = &self.sectors[si];
+        self.frame
+            .direction(s.id, &edge_midpoint(&s.arrangement, ae))
     }
 
     /// Whether polygon `p` is front-facing from the map's eye: [`View::is_front`] of the view
@@ -351,7 +405,6 @@ fn pass_through(pieces: &[Piece], ends: &[(usize, usize)]) -> bool {
 
 fn chain(
     view: &View,
-    frame: &Frame,
     projected: &ProjectedEdges,
     sectors: &[Sector],
     pieces: &[Piece],
@@ -427,12 +480,21 @@ fn chain(
     for (i, k) in (0..keys.len()).filter(|&k| is_vertex[k]).enumerate() {
         index[k] = i;
     }
-    let mut vertices: Vec<MapVertex> = vkeys
-        .iter()
+    // each vertex's site: the chart point of one piece ending there
+    let site = |key: usize| {
+        let (i, k) = ends[key][0];
+        let (u, v) = sectors[pieces[i].sector]
+            .arrangement
+            .edge_endpoints(pieces[i].edge);
+        (pieces[i].sector, if k == 0 { u } else { v })
+    };
+    let mut vertices: Vec<MapVertex> = (0..keys.len())
+        .filter(|&k| is_vertex[k])
         .map(|k| MapVertex {
-            direction: frame.to_world(k),
             kind: VertexKind::Apparent(Vec::new()),
             edges: Vec::new(),
+            site: site(k),
+            direction: std::sync::OnceLock::new(),
         })
         .collect();
     let mut edges = Vec::new();
@@ -444,8 +506,6 @@ fn chain(
         } else {
             (first.left.clone(), first.right.clone())
         };
-        let s = &sectors[first.sector];
-        let mid = edge_midpoint(&s.arrangement, first.edge);
         let id = edges.len();
         let (i0, i1) = (index[k0], index[k1]);
         vertices[i0].edges.push(id);
@@ -459,7 +519,6 @@ fn chain(
                 .iter()
                 .map(|&(p, _)| (pieces[p].sector, pieces[p].edge))
                 .collect(),
-            inner: frame.direction(s.id, &mid),
         });
     }
     for (v, key) in vertices.iter_mut().zip(&vkeys) {
