@@ -56,7 +56,7 @@
 use super::closing::{closing_edges, gap_pairs};
 use super::contact::{ContactEdge, ContactPieces};
 use super::limit::{end_edges, end_edges_of, trace_limit};
-use super::point::{shadow_edges, Only, ShadowEdge};
+use super::point::{shadow_edges_of, Only, ShadowEdge};
 use super::seam::free_parts_among;
 use super::touch::{crossed_polygons, touch_points, uncovered, TouchEdge};
 use super::ShadowError;
@@ -877,7 +877,12 @@ fn planar_at(
 ) -> Result<Vec<PlanarEdge>, ShadowError> {
     let map = VisibilityMap::build(scene, eye)?;
     let mut out = Vec::new();
-    for se in shadow_edges(scene, light, eye, &map)? {
+    // only the map edges some of whose scene edges have a partner yield pieces
+    let only = Only {
+        edges: |e| planes.has_partner(e),
+        on: |_| true,
+    };
+    for se in shadow_edges_of(scene, light, eye, &map, only)? {
         out.extend(planar_pieces(scene, eye, t, &se, free, planes));
     }
     Ok(out)
@@ -960,6 +965,15 @@ impl EyePlanes {
                 })
             })
         })
+    }
+
+    /// Whether [`EyePlanes::coplanar_with`] of `e` is not empty: some other edge may lie in the
+    /// plane of `e` and the eye.
+    fn has_partner(&self, e: EdgeId) -> bool {
+        match &self.key[e] {
+            None => self.key.len() > 1,
+            Some(k) => self.by_plane[k].len() > 1 || !self.through_eye.is_empty(),
+        }
     }
 
     /// The edges other than `e` that may lie in the plane of `e` and the eye, in index order
@@ -1261,6 +1275,122 @@ mod tests {
         );
         let (rejected, accepted) = skipped_maps_cast_nothing(&scene);
         assert!(rejected > 0, "rejected {rejected}, accepted {accepted}");
+    }
+
+    /// At every rational critical point inside the light where a map is built, the planar
+    /// edges cast from the map edges with a possible partner only (`planar_at`) are those cast
+    /// from every shadow edge of the map; returns how many pieces there were.
+    fn planar_pieces_from_partnered_edges_are_all(scene: &Scene) -> usize {
+        let Some(Light::Linear([a, b])) = scene.lights.first() else {
+            unreachable!("a linear light")
+        };
+        let (a, b) = (a.coords().clone(), b.coords().clone());
+        let s = linear_light_shadows(scene, 0).expect("shadows");
+        let holding = scene.planes_holding_edges();
+        let free: Vec<Vec<[Q; 2]>> = (0..scene.edges.len())
+            .map(|e| free_parts_among(scene, e, &holding[e]))
+            .collect();
+        let mut ts: Vec<Q> = s
+            .critical
+            .iter()
+            .filter_map(|c| c.t.as_rational().cloned())
+            .filter(|t| *t > Q::zero() && *t < Q::one())
+            .collect();
+        ts.dedup();
+        let mut pieces = 0;
+        for t in &ts {
+            let eye = lerp_q(&a, &b, t);
+            let planes = EyePlanes::new(scene, &eye);
+            if !planes.may_cast_planar(scene) {
+                continue;
+            }
+            let got = planar_at(scene, 0, &eye, t, &free, &planes).expect("a map");
+            let map = VisibilityMap::build(scene, &eye).expect("a map");
+            let all: Vec<PlanarEdge> = super::super::point::shadow_edges(scene, 0, &eye, &map)
+                .expect("shadow edges")
+                .iter()
+                .flat_map(|se| planar_pieces(scene, &eye, t, se, &free, &planes))
+                .collect();
+            assert_eq!(format!("{got:?}"), format!("{all:?}"), "t = {t:?}");
+            pieces += all.len();
+        }
+        pieces
+    }
+
+    #[test]
+    fn planar_edges_come_from_edges_with_partners() {
+        // boxes side by side and on top of each other (shared face planes, collinear and
+        // touching edges), on a lattice and skewed by a generic rational shear, under a light
+        let scene = |shear: Q| {
+            let mut sb = Scene::builder();
+            let f = |x: i64, y: i64| pt([Q::from_i64_exact(x), Q::from_i64_exact(y), Q::zero()]);
+            sb.add_lamina(vec![f(-20, -20), f(20, -20), f(20, 20), f(-20, 20)]);
+            for (lo, hi) in [
+                (i3(0, 0, 0), i3(1, 1, 1)),
+                (i3(1, 0, 0), i3(2, 1, 2)),
+                (i3(0, 0, 1), i3(1, 1, 3)),
+                (i3(3, 0, 0), i3(4, 1, 1)),
+            ] {
+                // the box lo..hi with x += shear · z
+                let o = [
+                    lo[0].clone() + shear.clone() * lo[2].clone(),
+                    lo[1].clone(),
+                    lo[2].clone(),
+                ];
+                let d = vec3::sub(&hi, &lo);
+                let (u, v) = (
+                    [d[0].clone(), Q::zero(), Q::zero()],
+                    [Q::zero(), d[1].clone(), Q::zero()],
+                );
+                let w = [shear.clone() * d[2].clone(), Q::zero(), d[2].clone()];
+                let (vs, faces) =
+                    crate::generators::parallelepiped(&o, &u, &v, &w).expect("not flat");
+                sb.add_polyhedron(vs, faces);
+            }
+            sb.add_light(Light::Linear([
+                pt([q(-7, 2), q(-4, 1), q(6, 1)]),
+                pt([q(15, 2), q(-3, 1), q(13, 2)]),
+            ]));
+            sb.build().expect("valid boxes")
+        };
+        let lattice = planar_pieces_from_partnered_edges_are_all(&scene(Q::zero()));
+        let generic = planar_pieces_from_partnered_edges_are_all(&scene(q(2, 7)));
+        assert!(lattice > 0 && generic > 0, "pieces: {lattice}, {generic}");
+        // two triangles with parallel edges, the only two edges of their plane, which the light
+        // crosses; on a lattice and under a generic rational shear (which keeps the floor)
+        let pair = |shear: bool| {
+            let m = |v: [Q; 3]| {
+                if !shear {
+                    return pt(v);
+                }
+                let [x, y, z] = v;
+                pt([
+                    x + q(2, 7) * y.clone() + q(3, 11) * z.clone(),
+                    y + q(1, 5) * z.clone(),
+                    z,
+                ])
+            };
+            let mut sb = Scene::builder();
+            sb.add_lamina(
+                [
+                    i3(-20, -20, 0),
+                    i3(20, -20, 0),
+                    i3(20, 20, 0),
+                    i3(-20, 20, 0),
+                ]
+                .map(m)
+                .to_vec(),
+            );
+            sb.add_lamina([i3(0, 0, 2), i3(3, 0, 2), i3(1, -2, 2)].map(m).to_vec());
+            sb.add_lamina([i3(0, 2, 1), i3(2, 2, 1), i3(1, 1, 1)].map(m).to_vec());
+            let [a, b] = [i3(-4, -6, 3), i3(6, 4, 5)].map(m);
+            sb.add_light(Light::Linear([a, b]));
+            sb.build().expect("two triangles over a floor")
+        };
+        for shear in [false, true] {
+            let n = planar_pieces_from_partnered_edges_are_all(&pair(shear));
+            assert!(n > 0, "pieces with shear {shear}: {n}");
+        }
     }
 
     #[test]
