@@ -661,3 +661,23 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    /// `cmp_exact` (the GMP backend's tests equal representations first) is the exact order:
+    /// the same as `cmp` and as the pure-Rust backend's, on values built along different
+    /// paths that are often equal (`a/b` and `ka/kb`) and on nearby different ones.
+    #[test]
+    fn cmp_exact_is_the_order(a in -1000i64..1000, b in 1i64..1000, k in 1i64..50, c in -1000i64..1000, d in 1i64..1000, same in any::<bool>()) {
+        let x = Q::from_ratio(a, b);
+        let y = if same { Q::from_ratio(a * k, b * k) } else { Q::from_ratio(c, d) };
+        let o = x.cmp_exact(&y);
+        prop_assert_eq!(o, x.cmp(&y));
+        prop_assert_eq!(o, convert::<Q, NumQ>(&x).cmp_exact(&convert::<Q, NumQ>(&y)));
+        // the order of the cross products, independently
+        let (lhs, rhs) = (
+            if same { (a * k) as i128 * b as i128 } else { a as i128 * d as i128 },
+            if same { a as i128 * (b * k) as i128 } else { c as i128 * b as i128 },
+        );
+        prop_assert_eq!(o, lhs.cmp(&rhs));
+    }
+}

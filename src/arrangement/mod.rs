@@ -127,7 +127,7 @@ pub fn cmp_points(a: &Point2<Q>, b: &Point2<Q>) -> Ordering {
             Some(Ordering::Equal) => both_exact.then_some(Ordering::Equal),
             o => o,
         },
-        |i| a.coords()[i].cmp(&b.coords()[i]),
+        |i| a.coords()[i].cmp_exact(&b.coords()[i]),
     )
 }
 

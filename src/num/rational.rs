@@ -114,6 +114,20 @@ pub trait RationalBackend:
         let t = div_decided(num, den);
         [px + t.clone() * d1x, py + t * d1y]
     }
+    /// The exact order of two rationals, for comparisons that are often between equal values
+    /// (a point's coordinates met again): a backend may test the canonical representations for
+    /// equality first, which needs no products.
+    ///
+    /// ```
+    /// use penumbra::num::{RationalBackend, Q};
+    /// use std::cmp::Ordering;
+    /// let (a, b) = (Q::from_ratio(2, 6), Q::from_ratio(1, 3));
+    /// assert_eq!(a.cmp_exact(&b), Ordering::Equal);
+    /// assert_eq!(a.cmp_exact(&Q::from_ratio(1, 2)), Ordering::Less);
+    /// ```
+    fn cmp_exact(&self, other: &Self) -> Ordering {
+        self.cmp(other)
+    }
     /// The nearest `f64` (ties to even), or ±inf/0 on overflow/underflow. On `rug::Rational`
     /// call it as `RationalBackend::to_f64(&x)` outside generic code: the inherent
     /// `Rational::to_f64` takes precedence and truncates (GMP's `mpq_get_d`).
@@ -553,6 +567,15 @@ mod rug_impl {
             let d = BigInt::parse_bytes(self.denom().to_string_radix(16).as_bytes(), 16)
                 .expect("hex digits");
             (n, d)
+        }
+        fn cmp_exact(&self, other: &Self) -> Ordering {
+            // canonical: equal values have equal numerators and denominators (mpq_equal
+            // compares their limbs; mpq_cmp would form two products)
+            if self == other {
+                Ordering::Equal
+            } else {
+                self.cmp(other)
+            }
         }
         fn to_f64(&self) -> f64 {
             // GMP's mpq_get_d truncates; round to nearest like the num backend (2.2 reads

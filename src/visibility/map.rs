@@ -559,7 +559,7 @@ fn cmp_cube_points(
                 None
             }
         },
-        |k| a.0[k].cmp(&b.0[k]),
+        |k| a.0[k].cmp_exact(&b.0[k]),
     )
 }
 
