@@ -275,6 +275,25 @@ impl Mul for Interval {
     type Output = Interval;
     #[inline]
     fn mul(self, o: Interval) -> Interval {
+        // Factors of one sign each (the common case): the extreme products are known, and
+        // directed rounding is monotone, so their bounds are the bounds of all four.
+        if self.is_finite() && o.is_finite() {
+            let one_sign = |a: Interval, b: Interval| -> Option<(f64, f64, f64, f64)> {
+                match (a.lo >= 0.0, a.hi <= 0.0, b.lo >= 0.0, b.hi <= 0.0) {
+                    (true, _, true, _) => Some((a.lo, b.lo, a.hi, b.hi)),
+                    (true, _, _, true) => Some((a.hi, b.lo, a.lo, b.hi)),
+                    (_, true, true, _) => Some((a.lo, b.hi, a.hi, b.lo)),
+                    (_, true, _, true) => Some((a.hi, b.hi, a.lo, b.lo)),
+                    _ => None,
+                }
+            };
+            if let Some((x0, y0, x1, y1)) = one_sign(self, o) {
+                return Interval {
+                    lo: mul_bounds(x0, y0).0,
+                    hi: mul_bounds(x1, y1).1,
+                };
+            }
+        }
         let c = [
             mul_bounds(self.lo, o.lo),
             mul_bounds(self.lo, o.hi),
@@ -332,5 +351,81 @@ impl Ring for Interval {
         } else {
             None
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::num::{RationalBackend, Q};
+
+    /// The bounds of all four products: the product's definition.
+    fn four_products(a: Interval, b: Interval) -> Interval {
+        let c = [
+            mul_bounds(a.lo, b.lo),
+            mul_bounds(a.lo, b.hi),
+            mul_bounds(a.hi, b.lo),
+            mul_bounds(a.hi, b.hi),
+        ];
+        Interval {
+            lo: c.iter().map(|x| x.0).fold(f64::INFINITY, f64::min),
+            hi: c.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+
+    #[test]
+    fn products_of_one_signed_factors_are_the_four_products() {
+        // bounds of every sign and size: zeros, near the underflow guard, inexact products
+        let mut vals = vec![0.0, -0.0, 1.0, -1.0, 0.1, -0.3, 3.0, 1e300, -1e300];
+        for k in [-1074, -1060, -1030, -1022, -540, -520, -100, 0, 60, 500] {
+            let x = 2f64.powi(k);
+            vals.extend([x, -x, x * 1.1, -x / 3.0]);
+        }
+        vals.extend([UNDERFLOW_GUARD, -UNDERFLOW_GUARD, UNDERFLOW_GUARD.sqrt()]);
+        let mut ivs = Vec::new();
+        for &a in &vals {
+            for &b in &vals {
+                if a <= b {
+                    ivs.push(Interval::new(a, b));
+                }
+            }
+        }
+        let mut one_signed = 0;
+        for &a in &ivs {
+            for &b in &ivs {
+                let (got, want) = (a * b, four_products(a, b));
+                // never looser than the four products (equal but near the underflow guard,
+                // where those widen a product both ways and a zero factor's exact zero is
+                // the bound)
+                assert!(
+                    want.lo <= got.lo && got.hi <= want.hi,
+                    "{a:?} * {b:?}: {got:?}, the four products give {want:?}"
+                );
+                let tiny =
+                    |(x, y): (f64, f64)| x != 0.0 && y != 0.0 && (x * y).abs() < UNDERFLOW_GUARD;
+                let pairs = [(a.lo, b.lo), (a.lo, b.hi), (a.hi, b.lo), (a.hi, b.hi)];
+                if !pairs.into_iter().any(tiny) {
+                    assert_eq!(
+                        (got.lo.to_bits(), got.hi.to_bits()),
+                        (want.lo.to_bits(), want.hi.to_bits()),
+                        "{a:?} * {b:?}"
+                    );
+                }
+                // and sound: the exact products of the bounds lie inside
+                let q = |x: f64| Q::from_f64_exact(x).expect("finite");
+                for (x, y) in [(a.lo, b.lo), (a.lo, b.hi), (a.hi, b.lo), (a.hi, b.hi)] {
+                    let p = q(x) * q(y);
+                    assert!(
+                        (got.lo == f64::NEG_INFINITY || q(got.lo) <= p)
+                            && (got.hi == f64::INFINITY || p <= q(got.hi)),
+                        "{a:?} * {b:?}: {got:?}"
+                    );
+                }
+                if (a.lo >= 0.0 || a.hi <= 0.0) && (b.lo >= 0.0 || b.hi <= 0.0) {
+                    one_signed += 1;
+                }
+            }
+        }
+        assert!(one_signed > 1000, "{one_signed}");
     }
 }
