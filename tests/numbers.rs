@@ -681,3 +681,28 @@ proptest! {
         prop_assert_eq!(o, lhs.cmp(&rhs));
     }
 }
+
+proptest! {
+    /// `a + b√(p/q)` with a fractional radicand (kept as `√(pq)/q`): its sign against the
+    /// integer comparison of `a²q` with `b²p`, and `(s − a)² = b² p/q` exactly.
+    #[test]
+    fn surds_of_fractions(a in -50i64..50, b in -50i64..50, p in 0i64..40, q in 1i64..12) {
+        let d = Q::from_ratio(p, q);
+        let s = Surd::new(Q::from_i64_exact(a), Q::from_i64_exact(b), d.clone());
+        let want = if b == 0 || p == 0 {
+            Sign::of_i32(a.signum() as i32)
+        } else if a == 0 || a.signum() == b.signum() {
+            Sign::of_i32(if a == 0 { b.signum() } else { a.signum() } as i32)
+        } else {
+            match (a * a * q).cmp(&(b * b * p)) {
+                Ordering::Greater => Sign::of_i32(a.signum() as i32),
+                Ordering::Less => Sign::of_i32(b.signum() as i32),
+                Ordering::Equal => Sign::Zero,
+            }
+        };
+        prop_assert_eq!(s.exact_sign(), want);
+        let r = s - Surd::rational(Q::from_i64_exact(a));
+        let sq = r.clone() * r;
+        prop_assert_eq!(sq.as_rational(), Some(&(Q::from_i64_exact(b * b) * d)));
+    }
+}

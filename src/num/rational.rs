@@ -114,6 +114,17 @@ pub trait RationalBackend:
         let t = div_decided(num, den);
         [px + t.clone() * d1x, py + t * d1y]
     }
+    /// The denominator (positive, of the lowest terms), as a rational.
+    ///
+    /// ```
+    /// use penumbra::num::{RationalBackend, Q};
+    /// assert_eq!(Q::from_ratio(-4, 6).denominator(), Q::from_i64_exact(3));
+    /// assert_eq!(Q::from_i64_exact(-5).denominator(), Q::from_i64_exact(1));
+    /// ```
+    fn denominator(&self) -> Self {
+        let (_, d) = self.to_bigints();
+        Self::from_bigints(&d, &BigInt::from(1))
+    }
     /// The exact order of two rationals, for comparisons that are often between equal values
     /// (a point's coordinates met again): a backend may test the canonical representations for
     /// equality first, which needs no products.
@@ -567,6 +578,9 @@ mod rug_impl {
             let d = BigInt::parse_bytes(self.denom().to_string_radix(16).as_bytes(), 16)
                 .expect("hex digits");
             (n, d)
+        }
+        fn denominator(&self) -> Self {
+            Rational::from(self.denom().clone())
         }
         fn cmp_exact(&self, other: &Self) -> Ordering {
             // canonical: equal values have equal numerators and denominators (mpq_equal

@@ -87,11 +87,10 @@ impl<R: RationalBackend> Surd<R> {
             return Surd::rational(a + b * r);
         }
         // an integer radicand: √(p/q) = √(pq)/q
-        let (p, q) = d.to_bigints();
-        if q != num_bigint::BigInt::from(1) {
-            let qr = R::from_bigints(&q, &num_bigint::BigInt::from(1));
-            let d = R::from_bigints(&(p * &q), &num_bigint::BigInt::from(1));
-            return Surd(Repr::Quad { a, b: b / qr, d });
+        let q = d.denominator();
+        if q != R::one() {
+            let d = d * q.clone() * q.clone(); // p q, for d = p / q
+            return Surd(Repr::Quad { a, b: b / q, d });
         }
         Surd(Repr::Quad { a, b, d })
     }
