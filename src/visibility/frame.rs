@@ -11,6 +11,7 @@
 //! every seam. This is a choice of coordinates, exact and deterministic — the input is never
 //! moved.
 
+use crate::kernel::Point2;
 use crate::num::{div_decided, ExactRing, Interval, RationalBackend, Ring, Sign, Q};
 
 /// A sector of directions: the cone over one face of the frame's cube.
@@ -250,6 +251,9 @@ pub(crate) struct FramePoint {
     /// `[f_a − f_b, f_a + f_b]` per pair.
     pm: [[Q; 2]; 3],
     sign: [[Sign; 2]; 3],
+    /// Its chart point in each sector where it is a clipped segment's end, formed on first
+    /// use: a scene vertex ends every edge through it.
+    charts: [std::sync::OnceLock<Point2<Q>>; 6],
 }
 
 const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
@@ -259,7 +263,12 @@ impl FramePoint {
     pub(crate) fn new(f: [Q; 3]) -> FramePoint {
         let pm = PAIRS.map(|(a, b)| [f[a].clone() - &f[b], f[a].clone() + &f[b]]);
         let sign = [0, 1, 2].map(|p| [pm[p][0].exact_sign(), pm[p][1].exact_sign()]);
-        FramePoint { f, pm, sign }
+        FramePoint {
+            f,
+            pm,
+            sign,
+            charts: Default::default(),
+        }
     }
 }
 
@@ -295,6 +304,16 @@ pub(crate) fn in_seam_plane_frame(p0: &FramePoint, p1: &FramePoint) -> bool {
 /// a sign change costs a division (the parameter `t = v0 / (v0 − v1)` of the crossing, the
 /// same for `g = ±v`).
 pub(crate) fn clip_frame(s: SectorId, p0: &FramePoint, p1: &FramePoint) -> Option<[[Q; 2]; 2]> {
+    clip_frame_points(s, p0, p1).map(|ends| ends.map(|p| p.coords().clone()))
+}
+
+/// [`clip_frame`] as chart points; an end that is one of the frame points (not clipped) is
+/// that point's chart point in `s`, formed once for all the segments ending there.
+pub(crate) fn clip_frame_points(
+    s: SectorId,
+    p0: &FramePoint,
+    p1: &FramePoint,
+) -> Option<[Point2<Q>; 2]> {
     let (i, j) = s.plane_axes();
     let mut crossings: Vec<(&Q, &Q, bool)> = Vec::new();
     for (c, plus) in [(i, false), (i, true), (j, false), (j, true)] {
@@ -340,21 +359,23 @@ pub(crate) fn clip_frame(s: SectorId, p0: &FramePoint, p1: &FramePoint) -> Optio
         return None;
     }
     let (f0, f1) = (&p0.f, &p1.f);
-    let at = |t: &Option<Q>, end: &[Q; 3]| -> [Q; 3] {
-        match t {
-            None => end.clone(),
-            Some(t) => [0, 1, 2].map(|k| f0[k].clone() + t.clone() * (f1[k].clone() - &f0[k])),
-        }
-    };
     let signed = |v: &Q| if s.positive { v.clone() } else { -v.clone() };
-    let chart = |f: [Q; 3]| -> [Q; 2] {
+    let chart = |f: &[Q; 3]| -> Point2<Q> {
         let z = signed(&f[s.axis]);
-        [
+        Point2::new([
             div_decided(f[i].clone(), z.clone()),
             div_decided(f[j].clone(), z),
-        ]
+        ])
     };
-    Some([chart(at(&lo, f0)), chart(at(&hi, f1))])
+    let at = |t: &Option<Q>, end: &FramePoint| -> Point2<Q> {
+        match t {
+            None => end.charts[s.index()].get_or_init(|| chart(&end.f)).clone(),
+            Some(t) => {
+                chart(&[0, 1, 2].map(|k| f0[k].clone() + t.clone() * (f1[k].clone() - &f0[k])))
+            }
+        }
+    };
+    Some([at(&lo, p0), at(&hi, p1)])
 }
 
 /// `adj(m) · sign(det m)`.

@@ -9,7 +9,7 @@
 //! along the ray through the face's sample point (one polygon unless coplanar faces overlap);
 //! an empty label is the background.
 
-use super::frame::{clip_frame, Frame, FramePoint, SectorId};
+use super::frame::{clip_frame_points, Frame, FramePoint, SectorId};
 use super::view::View;
 use super::VisibilityError;
 use crate::arrangement::Arrangement;
@@ -60,8 +60,8 @@ impl Sector {
         let mut segments: Vec<[Point2<Q>; 2]> = Vec::new();
         let mut curves = Vec::new();
         for (&e, [p0, p1]) in view.edges.iter().zip(projected.iter()) {
-            if let Some([a, b]) = clip_frame(id, p0, p1) {
-                segments.push([Point2::new(a), Point2::new(b)]);
+            if let Some(ends) = clip_frame_points(id, p0, p1) {
+                segments.push(ends);
                 curves.push(Curve::Scene(e));
             }
         }
