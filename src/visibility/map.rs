@@ -85,13 +85,16 @@ pub struct VisibilityMap {
 struct Piece {
     sector: usize,
     edge: usize,
-    keys: [[Q; 3]; 2],
-    /// Enclosures of `keys` (from the chart points' cached ones).
-    enclosures: [[Interval; 3]; 2],
+    /// Its ends' cube points, as indices into the [`CubePoints`].
+    ends: [usize; 2],
     curves: Vec<EdgeId>,
     left: Label,
     right: Label,
 }
+
+/// The cube points of the pieces' ends (frame coordinates), each arrangement vertex's once,
+/// with their enclosures (from the chart points' cached ones).
+type CubePoints = Vec<([Q; 3], [Interval; 3])>;
 
 impl VisibilityMap {
     /// The visibility map of `scene` from `eye` (outside every solid's interior).
@@ -114,8 +117,8 @@ impl VisibilityMap {
             .iter()
             .map(|&s| Sector::build_projected(&view, &frame, s, &projected))
             .collect::<Result<Vec<_>, _>>()?;
-        let pieces = collect_pieces(scene, &frame, &sectors)?;
-        let (vertices, edges) = chain(&view, &projected, &sectors, &pieces)?;
+        let (pieces, cube) = collect_pieces(scene, &frame, &sectors)?;
+        let (vertices, edges) = chain(&view, &projected, &sectors, &pieces, &cube)?;
         let (faces, _) = glue_faces(&frame, &sectors)?;
         let components = {
             let mut d = UnionFind::new(vertices.len());
@@ -321,10 +324,12 @@ fn collect_pieces(
     scene: &Scene,
     frame: &Frame,
     sectors: &[Sector],
-) -> Result<Vec<Piece>, VisibilityError> {
+) -> Result<(Vec<Piece>, CubePoints), VisibilityError> {
     let mut pieces = Vec::new();
+    let mut cube: CubePoints = Vec::new();
     for (si, s) in sectors.iter().enumerate() {
         let arr = &s.arrangement;
+        let mut slot: Vec<Option<usize>> = vec![None; arr.num_vertices()];
         for e in 0..arr.num_edges() {
             let (l, r) = arr.edge_faces(e);
             if l == 0 || r == 0 {
@@ -358,11 +363,16 @@ fn collect_pieces(
                 )));
             }
             let (u, v) = arr.edge_endpoints(e);
-            let keys = [
-                frame.cube_point(s.id, arr.point(u).coords()),
-                frame.cube_point(s.id, arr.point(v).coords()),
-            ];
-            let enclosures = [u, v].map(|w| frame.cube_enclosure(s.id, &arr.point(w).enclose()));
+            let ends = [u, v].map(|w| {
+                *slot[w].get_or_insert_with(|| {
+                    let p = arr.point(w);
+                    cube.push((
+                        frame.cube_point(s.id, p.coords()),
+                        frame.cube_enclosure(s.id, &p.enclose()),
+                    ));
+                    cube.len() - 1
+                })
+            });
             let (left, right) = if frame.orientation_sign(s.id) == Sign::Positive {
                 (ll.clone(), rl.clone())
             } else {
@@ -371,15 +381,14 @@ fn collect_pieces(
             pieces.push(Piece {
                 sector: si,
                 edge: e,
-                keys,
-                enclosures,
+                ends,
                 curves,
                 left,
                 right,
             });
         }
     }
-    Ok(pieces)
+    Ok((pieces, cube))
 }
 
 fn pass_through(pieces: &[Piece], ends: &[(usize, usize)]) -> bool {
@@ -408,23 +417,25 @@ fn chain(
     projected: &ProjectedEdges,
     sectors: &[Sector],
     pieces: &[Piece],
+    cube: &CubePoints,
 ) -> Result<(Vec<MapVertex>, Vec<MapEdge>), VisibilityError> {
     // The pieces' end points, each cube point once, numbered in sorted order (the order
     // vertices and walks are made in); then everything below works on the numbers.
-    // (the ends sorted by their cube points, the enclosures deciding first; equal points,
-    // next to each other, get one number)
-    let mut order: Vec<(usize, usize)> = (0..pieces.len()).flat_map(|i| [(i, 0), (i, 1)]).collect();
-    let key = |&(i, k): &(usize, usize)| (&pieces[i].keys[k], &pieces[i].enclosures[k]);
-    order.sort_unstable_by(|a, b| cmp_cube_points(key(a), key(b)));
+    // (the cube points sorted, the enclosures deciding first; equal points — a seam's vertex
+    // in two sectors — next to each other, get one number)
+    let mut order: Vec<usize> = (0..cube.len()).collect();
+    let key = |c: usize| (&cube[c].0, &cube[c].1);
+    order.sort_unstable_by(|&a, &b| cmp_cube_points(key(a), key(b)));
     let mut keys: Vec<&[Q; 3]> = Vec::new();
-    let mut piece_keys: Vec<[usize; 2]> = vec![[0, 0]; pieces.len()];
-    for o in &order {
-        let k = key(o).0;
+    let mut rank = vec![0; cube.len()];
+    for &c in &order {
+        let k = &cube[c].0;
         if keys.last() != Some(&k) {
             keys.push(k);
         }
-        piece_keys[o.0][o.1] = keys.len() - 1;
+        rank[c] = keys.len() - 1;
     }
+    let piece_keys: Vec<[usize; 2]> = pieces.iter().map(|p| p.ends.map(|c| rank[c])).collect();
     let mut ends: Vec<Vec<(usize, usize)>> = vec![Vec::new(); keys.len()];
     for (i, pk) in piece_keys.iter().enumerate() {
         for (k, &key) in pk.iter().enumerate() {
