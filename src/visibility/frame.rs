@@ -241,15 +241,15 @@ impl Frame {
 }
 
 /// A direction in frame coordinates with what the sectors' half-spaces and the seam planes
-/// compare: for each pair of axes `(a, b)` in `(0, 1), (0, 2), (1, 2)`, the difference
-/// `f_a − f_b` and the sum `f_a + f_b`, with their signs. Computed once per scene vertex, for
+/// compare: for each pair of axes `(a, b)` in `(0, 1), (0, 2), (1, 2)`, the signs of the
+/// difference `f_a − f_b` and the sum `f_a + f_b` (by comparing `f_a` with `±f_b`; the values
+/// are formed only where a segment crosses the plane). Computed once per scene vertex, for
 /// all six sectors.
 #[derive(Clone, Debug)]
 pub(crate) struct FramePoint {
     /// The frame coordinates `M d`.
     pub(crate) f: [Q; 3],
-    /// `[f_a − f_b, f_a + f_b]` per pair.
-    pm: [[Q; 2]; 3],
+    /// The signs of `[f_a − f_b, f_a + f_b]` per pair.
     sign: [[Sign; 2]; 3],
     /// Its chart point in each sector where it is a clipped segment's end, formed on first
     /// use: a scene vertex ends every edge through it.
@@ -261,13 +261,28 @@ const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
 impl FramePoint {
     /// The frame point of frame coordinates `f`.
     pub(crate) fn new(f: [Q; 3]) -> FramePoint {
-        let pm = PAIRS.map(|(a, b)| [f[a].clone() - &f[b], f[a].clone() + &f[b]]);
-        let sign = [0, 1, 2].map(|p| [pm[p][0].exact_sign(), pm[p][1].exact_sign()]);
+        let of = |o: std::cmp::Ordering| match o {
+            std::cmp::Ordering::Less => Sign::Negative,
+            std::cmp::Ordering::Equal => Sign::Zero,
+            std::cmp::Ordering::Greater => Sign::Positive,
+        };
+        let sign = PAIRS.map(|(a, b)| [of(f[a].cmp(&f[b])), of(f[a].cmp(&-f[b].clone()))]);
         FramePoint {
             f,
-            pm,
             sign,
             charts: Default::default(),
+        }
+    }
+}
+
+impl FramePoint {
+    /// `f_a − f_b` (`w = 0`) or `f_a + f_b` (`w = 1`) of pair `pair`.
+    fn pm(&self, pair: usize, w: usize) -> Q {
+        let (a, b) = PAIRS[pair];
+        if w == 0 {
+            self.f[a].clone() - &self.f[b]
+        } else {
+            self.f[a].clone() + &self.f[b]
         }
     }
 }
@@ -315,7 +330,7 @@ pub(crate) fn clip_frame_points(
     p1: &FramePoint,
 ) -> Option<[Point2<Q>; 2]> {
     let (i, j) = s.plane_axes();
-    let mut crossings: Vec<(&Q, &Q, bool)> = Vec::new();
+    let mut crossings: Vec<(Q, Q, bool)> = Vec::new();
     for (c, plus) in [(i, false), (i, true), (j, false), (j, true)] {
         let (pair, w, sigma) = constraint(s.axis, s.positive, c, plus);
         let sg = |p: &FramePoint| {
@@ -331,7 +346,7 @@ pub(crate) fn clip_frame_points(
         match (neg0, neg1) {
             (true, true) => return None,
             (false, false) => {}
-            _ => crossings.push((&p0.pm[pair][w], &p1.pm[pair][w], neg0)),
+            _ => crossings.push((p0.pm(pair, w), p1.pm(pair, w), neg0)),
         }
     }
     // The parameter interval [lo, hi] (None: the segment's own end, 0 or 1).
@@ -339,7 +354,7 @@ pub(crate) fn clip_frame_points(
     let mut hi: Option<Q> = None;
     for (v0, v1, entering) in crossings {
         // entering: g0 < 0 <= g1, so t >= t*; else g0 >= 0 > g1, t <= t*
-        let t = v0.clone() / (v0.clone() - v1);
+        let t = v0.clone() / (v0 - v1);
         if entering {
             if lo.as_ref().is_none_or(|l| t > *l) {
                 lo = Some(t);
