@@ -715,9 +715,9 @@ mod rug_impl {
         let (nm, dm) = (u128::from(nm), u128::from(dm));
         // |n| in [nm, nm + δn] 2^(bn − 64), d in [dm, dm + δd] 2^(bd − 64)
         let (n_hi, d_hi) = (nm + u128::from(!n_exact), dm + u128::from(!d_exact));
-        // both numerators below 2^127 + 2^63: no overflow
+        // both numerators at most 2^127: no overflow
         let lo = (nm << 63) / d_hi;
-        let hi = ((n_hi << 63) + dm - 1) / dm;
+        let hi = (n_hi << 63).div_ceil(dm);
         let e = i64::from(n.significant_bits()) - i64::from(d.significant_bits()) - 63;
         LongQuotient { lo, hi, e }
     }
