@@ -159,7 +159,7 @@ impl VisibilityMap {
     ///
     /// ```
     /// use penumbra::kernel::{vec3, Point3};
-    /// use penumbra::num::Q;
+    /// use penumbra::num::{RationalBackend, Q};
     /// use penumbra::scene::Scene;
     /// use penumbra::visibility::{VertexKind, VisibilityMap};
     /// let p = |x, y, z| Point3::<Q>::from_i64(x, y, z);
@@ -171,8 +171,9 @@ impl VisibilityMap {
     ///     // the direction points at the scene vertex: parallel to it, same way
     ///     let to = vec3::sub(scene.vertices[w].coords(), eye.coords());
     ///     let d = map.direction(v);
-    ///     assert!(vec3::cross(d, &to).iter().all(|c| *c == Q::from(0)));
-    ///     assert!(vec3::dot(d, &to) > Q::from(0));
+    ///     let zero = Q::from_i64_exact(0);
+    ///     assert!(vec3::cross(d, &to).iter().all(|c| *c == zero));
+    ///     assert!(vec3::dot(d, &to) > zero);
     /// }
     /// ```
     pub fn direction(&self, v: usize) -> &[Q; 3] {
