@@ -294,22 +294,28 @@ impl Mul for Interval {
                 };
             }
         }
-        let c = [
-            mul_bounds(self.lo, o.lo),
-            mul_bounds(self.lo, o.hi),
-            mul_bounds(self.hi, o.lo),
-            mul_bounds(self.hi, o.hi),
-        ];
-        if c.iter().any(|(l, h)| l.is_nan() || h.is_nan()) {
-            return Interval {
-                lo: f64::NEG_INFINITY,
-                hi: f64::INFINITY,
-            };
-        }
-        let lo = c.iter().map(|x| x.0).fold(f64::INFINITY, f64::min);
-        let hi = c.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
-        Interval { lo, hi }
+        four_products(self, o)
     }
+}
+
+/// The product as the bounds of all four products of the bounds (the whole line when one is
+/// NaN): the definition, which factors straddling zero need.
+fn four_products(a: Interval, b: Interval) -> Interval {
+    let c = [
+        mul_bounds(a.lo, b.lo),
+        mul_bounds(a.lo, b.hi),
+        mul_bounds(a.hi, b.lo),
+        mul_bounds(a.hi, b.hi),
+    ];
+    if c.iter().any(|(l, h)| l.is_nan() || h.is_nan()) {
+        return Interval {
+            lo: f64::NEG_INFINITY,
+            hi: f64::INFINITY,
+        };
+    }
+    let lo = c.iter().map(|x| x.0).fold(f64::INFINITY, f64::min);
+    let hi = c.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
+    Interval { lo, hi }
 }
 
 impl Ring for Interval {
@@ -359,20 +365,6 @@ mod tests {
     use super::*;
     use crate::num::{RationalBackend, Q};
 
-    /// The bounds of all four products: the product's definition.
-    fn four_products(a: Interval, b: Interval) -> Interval {
-        let c = [
-            mul_bounds(a.lo, b.lo),
-            mul_bounds(a.lo, b.hi),
-            mul_bounds(a.hi, b.lo),
-            mul_bounds(a.hi, b.hi),
-        ];
-        Interval {
-            lo: c.iter().map(|x| x.0).fold(f64::INFINITY, f64::min),
-            hi: c.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max),
-        }
-    }
-
     #[test]
     fn products_of_one_signed_factors_are_the_four_products() {
         // bounds of every sign and size: zeros, near the underflow guard, inexact products
@@ -413,7 +405,7 @@ mod tests {
                 }
                 // and sound: the exact products of the bounds lie inside
                 let q = |x: f64| Q::from_f64_exact(x).expect("finite");
-                for (x, y) in [(a.lo, b.lo), (a.lo, b.hi), (a.hi, b.lo), (a.hi, b.hi)] {
+                for (x, y) in pairs {
                     let p = q(x) * q(y);
                     assert!(
                         (got.lo == f64::NEG_INFINITY || q(got.lo) <= p)

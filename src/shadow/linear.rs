@@ -1211,10 +1211,10 @@ mod tests {
         [x, y, z].map(Q::from_i64_exact)
     }
 
-    /// At every rational critical point inside the light, a plane set that
-    /// [`EyePlanes::may_cast_planar`] rejects gives no planar edge from a map built there (the
-    /// computation it lets the light skip); returns how many it rejected and accepted.
-    fn skipped_maps_cast_nothing(scene: &Scene) -> (usize, usize) {
+    /// The scene's linear-light shadows, the free parts of every edge (`planar_at`'s input),
+    /// and the rational critical points strictly inside the light with the light's point there.
+    #[allow(clippy::type_complexity)]
+    fn planar_points(scene: &Scene) -> (LinearShadows, Vec<Vec<[Q; 2]>>, Vec<(Q, [Q; 3])>) {
         let Some(Light::Linear([a, b])) = scene.lights.first() else {
             unreachable!("a linear light")
         };
@@ -1224,22 +1224,37 @@ mod tests {
         let free: Vec<Vec<[Q; 2]>> = (0..scene.edges.len())
             .map(|e| free_parts_among(scene, e, &holding[e]))
             .collect();
-        let (mut rejected, mut accepted) = (0, 0);
         let mut ts: Vec<Q> = s
             .critical
             .iter()
             .filter_map(|c| c.t.as_rational().cloned())
+            .filter(|t| *t > Q::zero() && *t < Q::one())
             .collect();
         ts.dedup();
-        for t in ts.iter().filter(|t| **t > Q::zero() && **t < Q::one()) {
-            let eye = lerp_q(&a, &b, t);
-            let planes = EyePlanes::new(scene, &eye);
+        let eyes = ts
+            .into_iter()
+            .map(|t| {
+                let eye = lerp_q(&a, &b, &t);
+                (t, eye)
+            })
+            .collect();
+        (s, free, eyes)
+    }
+
+    /// At every rational critical point inside the light, a plane set that
+    /// [`EyePlanes::may_cast_planar`] rejects gives no planar edge from a map built there (the
+    /// computation it lets the light skip); returns how many it rejected and accepted.
+    fn skipped_maps_cast_nothing(scene: &Scene) -> (usize, usize) {
+        let (s, free, eyes) = planar_points(scene);
+        let (mut rejected, mut accepted) = (0, 0);
+        for (t, eye) in &eyes {
+            let planes = EyePlanes::new(scene, eye);
             if planes.may_cast_planar(scene) {
                 accepted += 1;
                 continue;
             }
             rejected += 1;
-            let pieces = planar_at(scene, 0, &eye, t, &free, &planes).expect("a map");
+            let pieces = planar_at(scene, 0, eye, t, &free, &planes).expect("a map");
             assert!(pieces.is_empty(), "t = {t:?}: {pieces:?}");
         }
         assert_eq!(s.stats.planar_without_map, rejected);
@@ -1281,35 +1296,19 @@ mod tests {
     /// edges cast from the map edges with a possible partner only (`planar_at`) are those cast
     /// from every shadow edge of the map; returns how many pieces there were.
     fn planar_pieces_from_partnered_edges_are_all(scene: &Scene) -> usize {
-        let Some(Light::Linear([a, b])) = scene.lights.first() else {
-            unreachable!("a linear light")
-        };
-        let (a, b) = (a.coords().clone(), b.coords().clone());
-        let s = linear_light_shadows(scene, 0).expect("shadows");
-        let holding = scene.planes_holding_edges();
-        let free: Vec<Vec<[Q; 2]>> = (0..scene.edges.len())
-            .map(|e| free_parts_among(scene, e, &holding[e]))
-            .collect();
-        let mut ts: Vec<Q> = s
-            .critical
-            .iter()
-            .filter_map(|c| c.t.as_rational().cloned())
-            .filter(|t| *t > Q::zero() && *t < Q::one())
-            .collect();
-        ts.dedup();
+        let (_, free, eyes) = planar_points(scene);
         let mut pieces = 0;
-        for t in &ts {
-            let eye = lerp_q(&a, &b, t);
-            let planes = EyePlanes::new(scene, &eye);
+        for (t, eye) in &eyes {
+            let planes = EyePlanes::new(scene, eye);
             if !planes.may_cast_planar(scene) {
                 continue;
             }
-            let got = planar_at(scene, 0, &eye, t, &free, &planes).expect("a map");
-            let map = VisibilityMap::build(scene, &eye).expect("a map");
-            let all: Vec<PlanarEdge> = super::super::point::shadow_edges(scene, 0, &eye, &map)
+            let got = planar_at(scene, 0, eye, t, &free, &planes).expect("a map");
+            let map = VisibilityMap::build(scene, eye).expect("a map");
+            let all: Vec<PlanarEdge> = super::super::point::shadow_edges(scene, 0, eye, &map)
                 .expect("shadow edges")
                 .iter()
-                .flat_map(|se| planar_pieces(scene, &eye, t, se, &free, &planes))
+                .flat_map(|se| planar_pieces(scene, eye, t, se, &free, &planes))
                 .collect();
             assert_eq!(format!("{got:?}"), format!("{all:?}"), "t = {t:?}");
             pieces += all.len();

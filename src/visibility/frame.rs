@@ -261,11 +261,7 @@ const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
 impl FramePoint {
     /// The frame point of frame coordinates `f`.
     pub(crate) fn new(f: [Q; 3]) -> FramePoint {
-        let of = |o: std::cmp::Ordering| match o {
-            std::cmp::Ordering::Less => Sign::Negative,
-            std::cmp::Ordering::Equal => Sign::Zero,
-            std::cmp::Ordering::Greater => Sign::Positive,
-        };
+        let of = |o: std::cmp::Ordering| Sign::of_i32(o as i32);
         let sign = PAIRS.map(|(a, b)| [of(f[a].cmp(&f[b])), of(f[a].cmp(&-f[b].clone()))]);
         FramePoint {
             f,
@@ -273,9 +269,6 @@ impl FramePoint {
             charts: Default::default(),
         }
     }
-}
-
-impl FramePoint {
     /// `f_a − f_b` (`w = 0`) or `f_a + f_b` (`w = 1`) of pair `pair`.
     fn pm(&self, pair: usize, w: usize) -> Q {
         let (a, b) = PAIRS[pair];
