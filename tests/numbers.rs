@@ -602,6 +602,92 @@ fn enclosures_of_long_rationals_are_tight_and_hold_the_value() {
     }
 }
 
+/// Rationals whose nearest double is subnormal (or the least normal binade, whose grid is the
+/// same `2⁻¹⁰⁷⁴`), hand-derived: there a double has fewer than 53 significant bits, so
+/// rounding a quotient to 53 bits first and to the grid after rounds twice (found by
+/// `long_rationals_near_ties_round_and_enclose_alike`: both backends did), and GMP's
+/// truncating `mpq_get_d` is not the nearest double for a short dyadic below `2⁻¹⁰²²`.
+#[test]
+fn subnormal_quotients_round_once() {
+    let two = Q::from_i64_exact(2);
+    let pow2 = |p: i64| {
+        let mut x = Q::from_i64_exact(1);
+        for _ in 0..p.unsigned_abs() {
+            x = if p > 0 {
+                x * two.clone()
+            } else {
+                x / two.clone()
+            };
+        }
+        x
+    };
+    let grid = pow2(-1074); // the least subnormal
+    let int = |n: i64| Q::from_i64_exact(n);
+    let third = |k: i64| Q::from_i64_exact(1) / (int(3) * pow2(k)); // 1/(3·2^k): not dyadic
+                                                                    // (value in units of 2^-1074, expected nearest double in the same units)
+    let cases: Vec<(Q, i64)> = vec![
+        // k + 1/2 + ε with k = 2^20 even: 53 bits keep k + 1/2, whose tie goes to k; nearest k + 1
+        (
+            int(1 << 20) + Q::from_ratio(1, 2) + third(40),
+            (1 << 20) + 1,
+        ),
+        ((int(1 << 20) + Q::from_ratio(1, 2)) - third(40), 1 << 20),
+        // exact ties go to even
+        (int(1 << 20) + Q::from_ratio(1, 2), 1 << 20),
+        (Q::from_ratio(3, 2), 2),
+        // around half the least subnormal
+        (Q::from_ratio(1, 2), 0),
+        (Q::from_ratio(1, 2) + third(60), 1),
+        (Q::from_ratio(1, 2) - third(60), 0),
+        (third(80), 0),
+        // the least normal binade: 2^52 + 2^51 + 3/4 rounds up
+        (
+            int((1 << 52) + (1 << 51)) + Q::from_ratio(3, 4),
+            (1 << 52) + (1 << 51) + 1,
+        ),
+        (int((1 << 53) - 1) + Q::from_ratio(2, 3), 1 << 53),
+    ];
+    for (units, nearest) in cases {
+        let x = units.clone() * grid.clone();
+        // the short dyadic (2^52 + 2^27 − 1) / 2^1100 = 2^26 + 2 − 2^-26 grid units
+        for neg in [false, true] {
+            let x = if neg { -x.clone() } else { x.clone() };
+            let want = nearest as f64 * 2f64.powi(-1000) * 2f64.powi(-74);
+            let want = if neg { -want } else { want };
+            let y = convert::<Q, NumQ>(&x);
+            assert_eq!(
+                RationalBackend::to_f64(&x).to_bits(),
+                want.to_bits(),
+                "{units} units"
+            );
+            assert_eq!(
+                RationalBackend::to_f64(&y).to_bits(),
+                want.to_bits(),
+                "num: {units}"
+            );
+            let (lo, hi) = x.enclose();
+            assert_eq!((lo, hi), y.enclose(), "{units} units");
+            let (l, h) = (
+                Q::from_f64_exact(lo).unwrap(),
+                Q::from_f64_exact(hi).unwrap(),
+            );
+            assert!(l <= x && x <= h, "{units} units in [{lo:e}, {hi:e}]");
+            assert!(
+                lo == want || hi == want,
+                "{units} units: nearest in the enclosure"
+            );
+        }
+    }
+    let short = (int(1 << 52) + int(1 << 27) - int(1)) * pow2(-1100);
+    let want = ((1i64 << 26) + 2) as f64 * 2f64.powi(-1000) * 2f64.powi(-74);
+    assert_eq!(
+        RationalBackend::to_f64(&short),
+        want,
+        "GMP truncates to 2^26 + 1 units"
+    );
+    assert_eq!(RationalBackend::to_f64(&convert::<Q, NumQ>(&short)), want);
+}
+
 proptest! {
     /// Long rationals next to a double or to the midpoint between two neighbouring doubles
     /// (`δ` of 2⁻⁶⁰ to 2⁻²⁰⁰ relative, with a non-dyadic denominator, on either side), the

@@ -377,8 +377,7 @@ impl RationalBackend for num_rational::BigRational {
     }
 }
 
-/// Correctly rounded n/d for big integers (d > 0) (results in the subnormal range may be
-/// rounded twice).
+/// Correctly rounded n/d for big integers (d > 0), ties to even, subnormal results included.
 fn bigratio_to_f64(n: &BigInt, d: &BigInt) -> f64 {
     if Zero::is_zero(n) {
         return 0.0;
@@ -396,20 +395,43 @@ fn bigratio_to_f64(n: &BigInt, d: &BigInt) -> f64 {
     };
     let q = &num / &den;
     let r = &num % &den;
-    // q has 64..66 bits; keep it as u128 with a sticky bit for the remainder.
-    let mut qi = q.to_u128().unwrap_or(u128::MAX);
-    if !Zero::is_zero(&r) {
-        qi |= 1;
-    }
-    // qi * 2^-shift, rounded to nearest by the u128 -> f64 conversion (which rounds correctly),
-    // then scaled exactly by a power of two (exact unless it under/overflows).
-    let f = qi as f64; // correctly rounded (sticky bit keeps ties honest)
-    let r = scale_pow2(f, -shift);
+    // q has 64..66 bits
+    let r = round_quotient(q.to_u128().unwrap_or(u128::MAX), !Zero::is_zero(&r), shift);
     if neg {
         -r
     } else {
         r
     }
+}
+
+/// The double nearest to `(q + ε) · 2^-shift` (ties to even), where `q ≥ 2⁶³` and `ε` in
+/// `[0, 1)` is positive exactly when `inexact`: the quotient of a long division scaled to 64
+/// bits or more, with its remainder's sign. In the normal range the conversion of `q` (with a
+/// sticky bit for `ε`) rounds once and the power of two scales exactly; below `2⁻¹⁰²¹` the
+/// grid of doubles is `2⁻¹⁰⁷⁴` (fewer significant bits), so `q` is rounded to that grid
+/// directly: converting it to 53 bits first would round twice.
+fn round_quotient(q: u128, inexact: bool, shift: i64) -> f64 {
+    debug_assert!(q >= 1 << 63);
+    // the value lies in [2^lead, 2^(lead + 1))
+    let lead = i64::from(127 - q.leading_zeros()) - shift;
+    if lead >= -1021 {
+        return scale_pow2((q | u128::from(inexact)) as f64, -shift);
+    }
+    // bits of q below the 2^-1074 grid: at least 11 (q has 64 bits or more, lead < -1021)
+    let drop = shift - 1074;
+    let (kept, rest) = match drop {
+        // the value is below 2^-1075: nearer 0 than the least subnormal
+        129.. => (0, Ordering::Less),
+        128 => (0, (q, inexact).cmp(&(1 << 127, false))),
+        _ => {
+            let d = drop as u32;
+            let low = q & ((1u128 << d) - 1);
+            (q >> d, (low, inexact).cmp(&(1u128 << (d - 1), false)))
+        }
+    };
+    let up = rest == Ordering::Greater || (rest == Ordering::Equal && kept % 2 == 1);
+    // at most 2^53 (the value is below 2^-1021): exact as a double, and times 2^-1074 a double
+    scale_pow2((kept + u128::from(up)) as f64, -1074)
 }
 
 fn scale_pow2(mut f: f64, mut e: i64) -> f64 {
@@ -598,8 +620,13 @@ mod rug_impl {
             if n.cmp0() == Ordering::Equal {
                 return 0.0;
             }
-            if n.significant_bits() <= 53 && d.is_power_of_two() {
-                return Rational::to_f64(self); // a dyadic of 53 bits: exact (up to underflow)
+            if n.significant_bits() <= 53
+                && d.is_power_of_two()
+                && i64::from(n.significant_bits()) - i64::from(d.significant_bits()) >= -1021
+            {
+                // a dyadic of 53 bits at least 2^-1022 (normal): a double, which GMP's
+                // truncation returns exactly
+                return Rational::to_f64(self);
             }
             if n.significant_bits() <= 53 && d.significant_bits() <= 53 {
                 // both exact as doubles: IEEE division rounds the exact quotient to nearest,
@@ -618,11 +645,8 @@ mod rug_impl {
                 (n, d.clone() << (-shift) as u32)
             };
             let (q, r) = num.div_rem(den);
-            let mut qi = q.to_u128().unwrap_or(u128::MAX);
-            if r.cmp0() != Ordering::Equal {
-                qi |= 1; // sticky bit: ties stay honest
-            }
-            let f = super::scale_pow2(qi as f64, -shift);
+            let inexact = r.cmp0() != Ordering::Equal;
+            let f = super::round_quotient(q.to_u128().unwrap_or(u128::MAX), inexact, shift);
             if neg {
                 -f
             } else {
