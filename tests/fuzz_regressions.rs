@@ -150,8 +150,16 @@ fn linear_contact_edge_degenerate_at_its_midpoint() {
         (c.range[0].as_rational(), c.range[1].as_rational()),
         (Some(&lo), Some(&hi))
     );
-    let mid = rational_between(&c.range[0], &c.range[1]);
-    assert_eq!(mid, Q::from_ratio(1, 4)); // y = −3/2
+    // the extent's midpoint, y = −3/2 (the target's sample there was this midpoint; it is now
+    // `rational_between`, the simplest rational of the extent, 1/3, where the sides separate)
+    let mid = (lo.clone() + hi.clone()) / Q::from_i64_exact(2);
+    assert_eq!(mid, Q::from_ratio(1, 4));
+    let simplest = rational_between(&c.range[0], &c.range[1]);
+    assert_eq!(simplest, Q::from_ratio(1, 3));
+    assert_eq!(
+        backproj::contact_separates_at(&scene, c, &simplest),
+        Some(true)
+    );
     assert_eq!(backproj::contact_separates_at(&scene, c, &mid), Some(false));
     for mu in [
         Q::from_ratio(1, 8),

@@ -879,9 +879,32 @@ pub(super) fn keep_changes(
     out
 }
 
-/// A rational strictly between two exact parameters `lo < hi`.
+/// A rational strictly between two exact parameters `lo < hi`: the simplest one
+/// ([`simplest_between`](crate::num::simplest_between): least denominator) strictly between
+/// the inner ends of their enclosures when those ends are apart, else a bisection from the
+/// outer ends. The light points, maps and sample points formed at it inherit its size: a
+/// parameter like `2/5` where a midpoint of the enclosures' doubles has 50-bit terms.
+///
+/// ```
+/// use penumbra::num::{RationalBackend, Surd, Q};
+/// use penumbra::visibility::rational_between;
+/// let s = |n| Surd::new(Q::from_i64_exact(0), Q::from_i64_exact(1), Q::from_i64_exact(n));
+/// let r = |n, d| Surd::rational(Q::from_ratio(n, d));
+/// // 1.414… < 3/2 < 1.732…: no rational with denominator 1 lies between
+/// assert_eq!(rational_between(&s(2), &s(3)), Q::from_ratio(3, 2));
+/// // between 1/3 (its enclosure's upper end lies just above it) and 1/2
+/// assert_eq!(rational_between(&r(1, 3), &r(1, 2)), Q::from_ratio(2, 5));
+/// ```
 pub fn rational_between(lo: &Surd<Q>, hi: &Surd<Q>) -> Q {
     assert_eq!(cmp_surds(lo, hi), Ordering::Less, "lo < hi");
+    if let (Some(x), Some(y)) = (
+        Q::from_f64_exact(lo.enclose().hi()),
+        Q::from_f64_exact(hi.enclose().lo()),
+    ) {
+        if x < y {
+            return crate::num::simplest_between(&x, &y);
+        }
+    }
     let (mut x, mut y) = (
         Q::from_f64_exact(lo.enclose().lo()).unwrap_or_else(|| Q::from_i64_exact(-1)),
         Q::from_f64_exact(hi.enclose().hi()).unwrap_or_else(|| Q::from_i64_exact(2)),
