@@ -29,16 +29,17 @@
 //! boundary is not blocked.
 
 use super::linear::lerp_q;
-use crate::arrangement::Arrangement;
+use crate::arrangement::{cmp_points, Arrangement};
 use crate::kernel::{
-    dominant_axis, drop_axis, lift_to_plane, newell_normal, orient2d, point_in_polygon,
-    signed_area2, vec3, Containment, Point2, Point3,
+    dominant_axis, drop_axis, lift_to_plane, newell_normal, orient2d, signed_area2, vec3, Point2,
+    Point3,
 };
 use crate::num::filter::{record_many, Pred};
 use crate::num::{
     primitive_multiple, simplest_between, ExactRing, Interval, RationalBackend, Ring, Sign, Q,
 };
 use crate::scene::{EdgeId, Polygon, PolygonId, Scene};
+use std::cmp::Ordering;
 
 /// What bounds the visible region of an area light, seen from a point, along one edge.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -207,6 +208,72 @@ fn pyramid_sides(chart: &Chart, x: &[Q; 3], lo: &[Q; 2], hi: &[Q; 2]) -> Vec<[Q;
                 m
             }
         })
+        .collect()
+}
+
+/// The winding numbers of the closed rings of `segments` (segment `i` on ring `ring_of[i]`,
+/// running from its first point to its second) around every face of `arr`, their arrangement:
+/// per face the rings winding around it, sorted, with their nonzero numbers. Found by walking
+/// from the unbounded face (where every ring winds zero times) across edges: crossing a ring's
+/// segment from its right to its left adds one. Exact, and the same as the winding number at a
+/// point inside the face, with no point formed.
+fn face_windings(
+    arr: &Arrangement,
+    segments: &[[Point2<Q>; 2]],
+    ring_of: &[usize],
+) -> Vec<Vec<(usize, i64)>> {
+    // the arrangement's edges run from the lesser end to the greater
+    let forward: Vec<bool> = segments
+        .iter()
+        .map(|s| cmp_points(&s[0], &s[1]) == Ordering::Less)
+        .collect();
+    // winding on an edge's left minus on its right, per ring
+    let delta = |e: usize| -> Vec<(usize, i64)> {
+        let mut d: Vec<(usize, i64)> = Vec::new();
+        for &c in arr.edge_curves(e) {
+            let (r, s) = (
+                ring_of[c as usize],
+                if forward[c as usize] { 1 } else { -1 },
+            );
+            match d.binary_search_by_key(&r, |x| x.0) {
+                Ok(i) => d[i].1 += s,
+                Err(i) => d.insert(i, (r, s)),
+            }
+        }
+        d.retain(|x| x.1 != 0);
+        d
+    };
+    let shifted = |w: &[(usize, i64)], d: &[(usize, i64)], sign: i64| -> Vec<(usize, i64)> {
+        let mut out = w.to_vec();
+        for &(r, k) in d {
+            match out.binary_search_by_key(&r, |x| x.0) {
+                Ok(i) => out[i].1 += sign * k,
+                Err(i) => out.insert(i, (r, sign * k)),
+            }
+        }
+        out.retain(|x| x.1 != 0);
+        out
+    };
+    let mut winding: Vec<Option<Vec<(usize, i64)>>> = vec![None; arr.num_faces()];
+    winding[0] = Some(Vec::new());
+    let mut stack = vec![0];
+    while let Some(f) = stack.pop() {
+        let wf = winding[f].clone().expect("reached");
+        for e in arr.face_edges(f) {
+            let (l, r) = arr.edge_faces(e);
+            if l == r {
+                continue;
+            }
+            let (g, sign) = if l == f { (r, -1) } else { (l, 1) };
+            if winding[g].is_none() {
+                winding[g] = Some(shifted(&wf, &delta(e), sign));
+                stack.push(g);
+            }
+        }
+    }
+    winding
+        .into_iter()
+        .map(|w| w.expect("every face is reached from the unbounded one"))
         .collect()
 }
 
@@ -419,36 +486,48 @@ pub fn visible_region(
     // the arrangement of the light's edges and the hidden polygons' edges
     let mut segments: Vec<[Point2<Q>; 2]> = Vec::new();
     let mut sources: Vec<Source> = Vec::new();
+    // the ring of each segment: 0 the light's, 1 + i the i-th hidden one
+    let mut ring_of: Vec<usize> = Vec::new();
     let m = lring.len();
     for i in 0..m {
         segments.push([lring[i].clone(), lring[(i + 1) % m].clone()]);
         sources.push(Source::Light(i));
+        ring_of.push(0);
     }
-    for h in &hidden {
+    for (k, h) in hidden.iter().enumerate() {
         for i in 0..h.len() {
             let (a, b) = (&h[i].0, &h[(i + 1) % h.len()].0);
             if a != b {
                 segments.push([a.clone(), b.clone()]);
                 sources.push(h[i].1.clone());
+                ring_of.push(1 + k);
             }
         }
     }
     let arr = Arrangement::build(&segments, &[]);
-    let rings2: Vec<Vec<Point2<Q>>> = hidden
+    // a face is visible where the light's ring winds around it and no hidden ring does
+    let winding = face_windings(&arr, &segments, &ring_of);
+    let visible: Vec<bool> = winding
         .iter()
-        .map(|h| h.iter().map(|(p, _)| p.clone()).collect())
+        .enumerate()
+        .map(|(f, w)| f != 0 && w.first().is_some_and(|&(r, _)| r == 0) && w.len() == 1)
         .collect();
-    let visible: Vec<bool> = (0..arr.num_faces())
-        .map(|f| {
-            f != 0 && {
-                let s = arr.sample_point(f);
-                point_in_polygon(&s, &lring) == Containment::Inside
-                    && rings2
-                        .iter()
-                        .all(|h| point_in_polygon(&s, h) == Containment::Outside)
-            }
-        })
-        .collect();
+    #[cfg(debug_assertions)]
+    {
+        use crate::kernel::{point_in_polygon, Containment};
+        let rings2: Vec<Vec<Point2<Q>>> = hidden
+            .iter()
+            .map(|h| h.iter().map(|(p, _)| p.clone()).collect())
+            .collect();
+        for (f, &v) in visible.iter().enumerate().skip(1) {
+            let s = arr.sample_point(f);
+            let by_points = point_in_polygon(&s, &lring) == Containment::Inside
+                && rings2
+                    .iter()
+                    .all(|h| point_in_polygon(&s, h) == Containment::Outside);
+            debug_assert_eq!(v, by_points, "face {f}: windings against point location");
+        }
+    }
     let map = arr.map();
     let ring_of = |vs: Vec<usize>| -> Vec<Point2<Q>> {
         vs.into_iter().map(|v| arr.point(v).clone()).collect()
