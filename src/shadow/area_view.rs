@@ -227,31 +227,30 @@ fn face_windings(
         .iter()
         .map(|s| cmp_points(&s[0], &s[1]) == Ordering::Less)
         .collect();
+    // `w` (sorted by ring, nonzero numbers) with `k` added to ring `r`'s number
+    fn add(w: &mut Vec<(usize, i64)>, r: usize, k: i64) {
+        match w.binary_search_by_key(&r, |x| x.0) {
+            Ok(i) if w[i].1 + k == 0 => {
+                w.remove(i);
+            }
+            Ok(i) => w[i].1 += k,
+            Err(i) => w.insert(i, (r, k)),
+        }
+    }
     // winding on an edge's left minus on its right, per ring
     let delta = |e: usize| -> Vec<(usize, i64)> {
         let mut d: Vec<(usize, i64)> = Vec::new();
         for &c in arr.edge_curves(e) {
-            let (r, s) = (
-                ring_of[c as usize],
-                if forward[c as usize] { 1 } else { -1 },
-            );
-            match d.binary_search_by_key(&r, |x| x.0) {
-                Ok(i) => d[i].1 += s,
-                Err(i) => d.insert(i, (r, s)),
-            }
+            let c = c as usize;
+            add(&mut d, ring_of[c], if forward[c] { 1 } else { -1 });
         }
-        d.retain(|x| x.1 != 0);
         d
     };
     let shifted = |w: &[(usize, i64)], d: &[(usize, i64)], sign: i64| -> Vec<(usize, i64)> {
         let mut out = w.to_vec();
         for &(r, k) in d {
-            match out.binary_search_by_key(&r, |x| x.0) {
-                Ok(i) => out[i].1 += sign * k,
-                Err(i) => out.insert(i, (r, sign * k)),
-            }
+            add(&mut out, r, sign * k);
         }
-        out.retain(|x| x.1 != 0);
         out
     };
     let mut winding: Vec<Option<Vec<(usize, i64)>>> = vec![None; arr.num_faces()];
@@ -487,12 +486,12 @@ pub fn visible_region(
     let mut segments: Vec<[Point2<Q>; 2]> = Vec::new();
     let mut sources: Vec<Source> = Vec::new();
     // the ring of each segment: 0 the light's, 1 + i the i-th hidden one
-    let mut ring_of: Vec<usize> = Vec::new();
+    let mut segment_ring: Vec<usize> = Vec::new();
     let m = lring.len();
     for i in 0..m {
         segments.push([lring[i].clone(), lring[(i + 1) % m].clone()]);
         sources.push(Source::Light(i));
-        ring_of.push(0);
+        segment_ring.push(0);
     }
     for (k, h) in hidden.iter().enumerate() {
         for i in 0..h.len() {
@@ -500,13 +499,13 @@ pub fn visible_region(
             if a != b {
                 segments.push([a.clone(), b.clone()]);
                 sources.push(h[i].1.clone());
-                ring_of.push(1 + k);
+                segment_ring.push(1 + k);
             }
         }
     }
     let arr = Arrangement::build(&segments, &[]);
     // a face is visible where the light's ring winds around it and no hidden ring does
-    let winding = face_windings(&arr, &segments, &ring_of);
+    let winding = face_windings(&arr, &segments, &segment_ring);
     let visible: Vec<bool> = winding
         .iter()
         .enumerate()

@@ -897,17 +897,15 @@ pub(super) fn keep_changes(
 /// ```
 pub fn rational_between(lo: &Surd<Q>, hi: &Surd<Q>) -> Q {
     assert_eq!(cmp_surds(lo, hi), Ordering::Less, "lo < hi");
-    if let (Some(x), Some(y)) = (
-        Q::from_f64_exact(lo.enclose().hi()),
-        Q::from_f64_exact(hi.enclose().lo()),
-    ) {
+    let (lo_iv, hi_iv) = (lo.enclose(), hi.enclose());
+    if let (Some(x), Some(y)) = (Q::from_f64_exact(lo_iv.hi()), Q::from_f64_exact(hi_iv.lo())) {
         if x < y {
             return crate::num::simplest_between(&x, &y);
         }
     }
     let (mut x, mut y) = (
-        Q::from_f64_exact(lo.enclose().lo()).unwrap_or_else(|| Q::from_i64_exact(-1)),
-        Q::from_f64_exact(hi.enclose().hi()).unwrap_or_else(|| Q::from_i64_exact(2)),
+        Q::from_f64_exact(lo_iv.lo()).unwrap_or_else(|| Q::from_i64_exact(-1)),
+        Q::from_f64_exact(hi_iv.hi()).unwrap_or_else(|| Q::from_i64_exact(2)),
     );
     let two = Q::from_i64_exact(2);
     // Exactly, x <= lo < hi <= y throughout and y - x halves at each step, so the midpoint
